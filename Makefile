@@ -1,0 +1,55 @@
+# gaitfractal: one-command set-up and runs. Every target bootstraps .venv from
+# environment.lock (hash-pinned) when it is missing or older than the lock.
+PYTHON ?= python3.11
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+JOBS   ?= 2
+# Extra config overrides, e.g. make reproduce CONFIG="mirror=/srv/physionet/files"
+CONFIG ?=
+SMK    := $(BIN)/snakemake -j$(JOBS) --show-failed-logs
+
+.PHONY: all reproduce demo test bench report lint lock clean
+
+all: reproduce
+
+$(STAMP): environment.lock pyproject.toml
+	@command -v $(PYTHON) >/dev/null || { echo "error: $(PYTHON) not found; install Python 3.11 or run 'make PYTHON=/path/to/python3.11 ...'" >&2; exit 1; }
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check --require-hashes -r environment.lock
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	@touch $(STAMP)
+
+## The paper, from PhysioNet (needs network, or CONFIG="mirror=DIR"), then its report
+reproduce: $(STAMP)
+	$(SMK) $(if $(CONFIG),--config $(CONFIG))
+	$(SMK) --report results/report.html $(if $(CONFIG),--config $(CONFIG))
+
+## The whole pipeline offline, on the synthetic cohort, then its report
+demo: $(STAMP)
+	$(SMK) --config database=synthetic $(CONFIG)
+	$(SMK) --report results/report.html --config database=synthetic $(CONFIG)
+
+## The HTML report of the last run (pass the same CONFIG as that run)
+report: $(STAMP)
+	$(SMK) --report results/report.html $(if $(CONFIG),--config $(CONFIG))
+
+## The test suite (offline)
+test: $(STAMP)
+	$(BIN)/python -m pytest $(PYTEST_ARGS)
+
+## Speed benchmarks (print ratios against references measured in the same run)
+bench: $(STAMP)
+	$(BIN)/python benchmarks/run_all.py
+
+lint: $(STAMP)
+	$(BIN)/ruff check src tests workflow/scripts benchmarks
+	$(BIN)/snakefmt --check Snakefile workflow/rules
+	$(BIN)/snakemake --lint
+
+## Regenerate environment.lock from requirements.in (needs uv: pip install uv)
+lock:
+	uv pip compile --generate-hashes --python-version 3.11 requirements.in -o environment.lock
+
+clean:
+	rm -rf results/*/ results/report.html .snakemake logs

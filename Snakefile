@@ -1,0 +1,23 @@
+# gaitfractal: West & Scafetta (2003), "A nonlinear dynamical model of human gait".
+# Data flow: download -> records -> holder / scpg -> fit -> figures -> report.
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+report: "workflow/report/workflow.rst"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/download.smk"
+include: "workflow/rules/records.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all:
+    input:
+        get_final_output,
+    default_target: True

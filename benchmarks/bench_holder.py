@@ -1,0 +1,60 @@
+"""Time local_holder_exponents on a 3000-point fGn series against a plain pywt CWT.
+
+Run ``python benchmarks/bench_holder.py``. It prints the median times, their ratio and
+PASS/FAIL against the target (median <= 30 ms), and always exits 0: it informs, it does
+not gate.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from collections.abc import Callable
+
+import numpy as np
+import pywt
+
+from gaitfractal.holder import local_holder_exponents
+from gaitfractal.surrogates import fgn_davies_harte
+
+N = 3000
+HURST = 0.8
+SEED = 2003
+TARGET_MS = 30.0
+RUNS = 30
+REFERENCE_RUNS = RUNS
+BUDGET_S = 20.0  # stop the reference early if it would exceed this
+
+
+def median_ms(func: Callable[[], object], runs: int, budget_s: float = BUDGET_S) -> float:
+    """Median wall time of ``func`` in ms over ``runs`` calls, after one warm-up call."""
+    func()
+    times = []
+    start = time.perf_counter()
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        func()
+        times.append(time.perf_counter() - t0)
+        if time.perf_counter() - start > budget_s:
+            break
+    return 1e3 * float(np.median(times))
+
+
+def main() -> int:
+    x = fgn_davies_harte(N, HURST, np.random.default_rng(SEED))
+    scales = local_holder_exponents(x).scales
+    ours = median_ms(lambda: local_holder_exponents(x), RUNS)
+    ref = median_ms(lambda: pywt.cwt(x, scales, "mexh", method="conv"), REFERENCE_RUNS)
+    print(f"series: fGn H={HURST}, N={N}; {scales.size} scales {scales[0]:g}..{scales[-1]:g}")
+    print(f"local_holder_exponents (CWT + maxima + fit): {ours:8.2f} ms  (median of {RUNS})")
+    print(
+        f"pywt.cwt 'mexh' method='conv' (CWT only):    {ref:8.2f} ms  (median of {REFERENCE_RUNS})"
+    )
+    print(f"ratio ours / pywt: {ours / ref:.3f}")
+    verdict = "PASS" if ours <= TARGET_MS else "FAIL"
+    print(f"target: median <= {TARGET_MS:g} ms -> {verdict}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,77 @@
+"""Speed and accuracy benchmark of the SCPG model (gaitfractal.scpg).
+
+Times one hour of simulated gait (3000 strides, normal pace, A = 1, plus the
+transient) with the numba RK4 kernel, as the median of several runs after
+compilation, and in the same run the adaptive scipy reference
+(:func:`gaitfractal.scpg.reference_stride_intervals`, DOP853 with event
+location) on a shorter series, scaled per stride. Prints the time per 3000
+strides against the target, PASS/FAIL, the speed ratio and the maximum stride
+difference between the two on the shorter series.
+
+Run: ``.venv/bin/python benchmarks/bench_scpg.py`` (about 10 s). Exit code 0.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from gaitfractal.scpg import (
+    inner_frequencies,
+    paper_params,
+    reference_stride_intervals,
+    simulate,
+    simulate_from_frequencies,
+    vdp_stride_intervals,
+)
+
+N_STRIDES = 3000
+N_REF = 100
+REPEATS = 15
+TARGET_S = 0.020
+SEED = 20030517
+
+
+def _median_time(func, repeats: int) -> float:
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        func()
+        times.append(time.perf_counter() - t0)
+    return float(np.median(times))
+
+
+def main() -> int:
+    params = paper_params("normal", False)
+    n_total = N_STRIDES + params.transient
+    freqs = inner_frequencies(params, n_total, np.random.default_rng(SEED))
+
+    simulate(params, 10, 0)  # compile (or load the numba cache) outside the timing
+
+    t_full = _median_time(lambda: simulate(params, N_STRIDES, SEED), REPEATS)
+    t_ode = _median_time(lambda: simulate_from_frequencies(freqs, params), REPEATS)
+
+    short = freqs[:N_REF]
+    t0 = time.perf_counter()
+    ref = reference_stride_intervals(short, params.f0, params.A, mu=params.mu, p=params.p)
+    t_ref = (time.perf_counter() - t0) / N_REF * n_total
+    fast = vdp_stride_intervals(short, params.f0, params.A, mu=params.mu, p=params.p,
+                                dt=params.dt)
+    max_dt = float(np.max(np.abs(fast - ref)))
+
+    verdict = "PASS" if t_full <= TARGET_S else "FAIL"
+    print(f"SCPG benchmark: normal pace, A={params.A:g}, dt={params.dt:g} s, "
+          f"{N_STRIDES} strides + {params.transient} transient, median of {REPEATS} runs")
+    print(f"  simulate (chain + walker + RK4): {t_full * 1e3:8.2f} ms per {N_STRIDES} strides "
+          f"(target <= {TARGET_S * 1e3:.0f} ms) {verdict}")
+    print(f"  RK4 integration only           : {t_ode * 1e3:8.2f} ms per {N_STRIDES} strides")
+    print(f"  scipy DOP853 reference         : {t_ref * 1e3:8.0f} ms per {N_STRIDES} strides "
+          f"(from {N_REF} strides, scaled)")
+    print(f"  speed ratio reference / RK4    : {t_ref / t_ode:8.0f}x")
+    print(f"  max |dT| vs reference ({N_REF} strides): {max_dt:.2e} s (target <= 1e-5 s)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,183 @@
+"""Shared fixtures: a local PhysioNet-like HTTP server with fault injection, a small
+umwdb-like database the tests build themselves, and the read-only real PhysioNet copy.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import http.server
+import os
+import shutil
+import threading
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+_SHARED = Path(os.environ.get("GAITFRACTAL_SHARED_PHYSIONET",
+                              REPO.parent / "shared" / "physionet" / "files"))
+PACE_MEAN = {"slow": 1.45, "normal": 1.1, "fast": 0.95}
+
+
+def pytest_configure(config):
+    os.environ.setdefault("MPLBACKEND", "Agg")
+
+
+@pytest.fixture(scope="session")
+def shared_physionet() -> Path:
+    """The read-only real PhysioNet files (``files/<db>/<version>``); skip when absent."""
+    if not (_SHARED / "gait-maturation-db" / "1.0.0" / "SHA256SUMS.txt").is_file():
+        pytest.skip(f"real PhysioNet test data not found at {_SHARED} (it sits beside the "
+                    "repository on the project's machines; set GAITFRACTAL_SHARED_PHYSIONET "
+                    "to a copy of physionet files/ to run these tests)")
+    return _SHARED
+
+
+def write_sha256sums(root: Path) -> None:
+    """Write a PhysioNet-style SHA256SUMS.txt listing every file under ``root``."""
+    lines = []
+    for path in sorted(p for p in root.rglob("*") if p.is_file()):
+        if path.name == "SHA256SUMS.txt":
+            continue
+        digest = hashlib.sha256(path.read_bytes()).hexdigest()
+        lines.append(f"{digest}  {path.relative_to(root).as_posix()}")
+    (root / "SHA256SUMS.txt").write_text("\n".join(lines) + "\n")
+
+
+def ar1_strides(rng: np.random.Generator, n: int, mean: float, *, cv: float = 0.03,
+                a: float = 0.9) -> np.ndarray:
+    """A correlated stride series with the given mean and coefficient of variation."""
+    x = np.empty(n)
+    x[0] = rng.standard_normal()
+    eps = rng.standard_normal(n) * np.sqrt(1 - a * a)
+    for i in range(1, n):
+        x[i] = a * x[i - 1] + eps[i]
+    return mean * (1 + cv * x)
+
+
+def build_umwdb_like(root: Path, *, subjects: int = 2, n_free: int = 600, seed: int = 7,
+                     wfdb_subject: int | None = 2, pauses: bool = True) -> Path:
+    """Write a small umwdb-like database at ``root/umwdb/1.0.0`` and return that path.
+
+    Subject k walks slow / normal / fast free (``n_free`` strides) and with a metronome
+    (half as many), as ``data/<k><m?><s|n|f>.txt``: two-column text, except subject 1's
+    metronome walks (one-column) and ``wfdb_subject``'s metronome walks (WFDB header plus
+    ``.str`` annotation). Free walks get a few pauses (long intervals) to clean away.
+    """
+    import wfdb
+
+    rng = np.random.default_rng(seed)
+    base = root / "umwdb" / "1.0.0"
+    data = base / "data"
+    data.mkdir(parents=True, exist_ok=True)
+    for k in range(1, subjects + 1):
+        for metronome in (False, True):
+            for pace, mean in PACE_MEAN.items():
+                n = n_free // 2 if metronome else n_free
+                x = ar1_strides(rng, n, mean * (1 + 0.02 * (k - 1)))
+                if pauses and not metronome:
+                    x[rng.choice(np.arange(100, n), 3, replace=False)] = 4.5
+                x = np.round(x, 4)
+                t = np.round(np.cumsum(x), 4)
+                name = f"{k}{'m' if metronome else ''}{pace[0]}"
+                if metronome and k == wfdb_subject:
+                    samples = np.round(np.concatenate([[0.0], t]) * 300).astype(int) + 30
+                    wfdb.wrann(name, "str", samples, symbol=["N"] * samples.size, fs=300,
+                               write_dir=str(data))
+                    (data / f"{name}.hea").write_text(f"{name} 0 300 {samples[-1] + 300}\n")
+                elif metronome and k == 1:
+                    (data / f"{name}.txt").write_text("".join(f"{v:.4f}\n" for v in x))
+                else:
+                    (data / f"{name}.txt").write_text(
+                        "".join(f"{a:.4f}\t{b:.4f}\n" for a, b in zip(t, x, strict=True)))
+    (base / "README.txt").write_text("umwdb-like test database built by the test suite\n")
+    write_sha256sums(base)
+    return base
+
+
+@pytest.fixture
+def umwdb_mirror(tmp_path) -> Path:
+    """A mirror directory ``<mirror>/umwdb/1.0.0/...`` holding a small umwdb-like tree."""
+    mirror = tmp_path / "mirror"
+    build_umwdb_like(mirror)
+    return mirror
+
+
+class _Handler(http.server.SimpleHTTPRequestHandler):
+    """Serves files from the server's root; ``server.faults`` maps a URL path to a fault."""
+
+    def log_message(self, *args):  # keep test output quiet
+        pass
+
+    def do_GET(self):
+        fault = self.server.faults.get(self.path)
+        self.server.hits[self.path] = self.server.hits.get(self.path, 0) + 1
+        if fault == "404":
+            self.send_error(404)
+            return
+        if isinstance(fault, int):  # fail with HTTP 500 this many times, then serve
+            if self.server.hits[self.path] <= fault:
+                self.send_error(500)
+                return
+        if fault == "500":
+            self.send_error(500)
+            return
+        if fault == "truncate":
+            body = Path(self.translate_path(self.path)).read_bytes()
+            self.send_response(200)
+            self.send_header("Content-Length", str(len(body)))
+            self.end_headers()
+            self.wfile.write(body[: len(body) // 2])
+            self.wfile.flush()
+            self.close_connection = True
+            return
+        super().do_GET()
+
+
+class LocalServer:
+    """A threaded HTTP server on 127.0.0.1 serving ``root``; ``url`` is its base URL."""
+
+    def __init__(self, root: Path):
+        handler = lambda *a, **k: _Handler(*a, directory=str(root), **k)  # noqa: E731
+        self.httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+        self.httpd.faults, self.httpd.hits = {}, {}
+        self.root = root
+        self.url = f"http://127.0.0.1:{self.httpd.server_address[1]}"
+        self.thread = threading.Thread(target=self.httpd.serve_forever, daemon=True)
+        self.thread.start()
+
+    @property
+    def faults(self) -> dict:
+        return self.httpd.faults
+
+    @property
+    def hits(self) -> dict:
+        return self.httpd.hits
+
+    def close(self):
+        self.httpd.shutdown()
+        self.httpd.server_close()
+
+
+@pytest.fixture
+def http_root(tmp_path) -> Path:
+    root = tmp_path / "served"
+    root.mkdir()
+    return root
+
+
+@pytest.fixture
+def server(http_root):
+    """A local server over ``http_root``, which tests fill (copies, built trees)."""
+    srv = LocalServer(http_root)
+    yield srv
+    srv.close()
+
+
+@pytest.fixture
+def served_maturation(http_root, shared_physionet, server):
+    """The real gait-maturation-db files, copied under the local server's root."""
+    shutil.copytree(shared_physionet / "gait-maturation-db",
+                    http_root / "gait-maturation-db")
+    return server

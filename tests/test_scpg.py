@@ -1,0 +1,317 @@
+"""Tests of the SCPG model (gaitfractal.scpg): accuracy, statistics, reproducibility."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from gaitfractal import scpg
+from gaitfractal.scpg import (
+    PACE_F0,
+    PAPER_A,
+    SCPGParams,
+    ar1_chain,
+    inner_frequencies,
+    paper_params,
+    random_walk_indices,
+    reference_stride_intervals,
+    simulate,
+    simulate_from_frequencies,
+    vdp_stride_intervals,
+)
+
+PACES = ("slow", "normal", "fast")
+AMPLITUDES = (1.0, 2.0, 4.0, 8.0)
+
+
+class StubRng:
+    """Stands in for a Generator: returns prescribed standard normals, in order."""
+
+    def __init__(self, values):
+        self._values = np.asarray(values, dtype=float)
+        self._pos = 0
+
+    def standard_normal(self, size):
+        out = self._values[self._pos:self._pos + size]
+        assert out.size == size
+        self._pos += size
+        return out.copy()
+
+
+# --------------------------------------------------------------------------- parameters
+
+
+def test_paper_presets():
+    assert PACE_F0 == {"slow": 1 / 1.45, "normal": 1 / 1.1, "fast": 1 / 0.95}
+    assert {k: paper_params(*k).A for k in PAPER_A} == PAPER_A
+    p = paper_params("normal", False)
+    assert p == SCPGParams()
+    assert p.r0 == pytest.approx(25.0)
+    assert p.a == pytest.approx(math.exp(-1 / 25))
+    slow = paper_params("slow", True, C=10, standardize=False)
+    assert (slow.A, slow.C, slow.standardize) == (8.0, 10.0, False)
+    assert slow.r0 == pytest.approx(25 * (1 + 50 * (1 / 1.45 - 1 / 1.1) ** 2))
+    assert paper_params("fast", False, A=3).A == 3.0
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"f0": 0.0}, "f0 must be > 0"),
+        ({"f0": -1.0}, "f0 must be > 0"),
+        ({"A": -0.5}, "A must be >= 0"),
+        ({"C": 0.0}, "C must be > 0"),
+        ({"C": -3.0}, "C must be > 0"),
+        ({"gamma": -0.01}, "gamma must be >= 0"),
+        ({"chain_length": 1}, "chain_length must be >= 2"),
+        ({"chain_length": 10.5}, "chain_length must be an integer"),
+        ({"boundary": "absorbing"}, "boundary must be one of"),
+        ({"dt": 0.02}, "dt=0.02 s is too large for f0"),
+        ({"dt": 0.0}, "dt must be > 0"),
+        ({"r0n": 0.0}, "r0n must be > 0"),
+        ({"transient": -1}, "transient must be >= 0"),
+        ({"f0": float("nan")}, "f0 must be a finite real number"),
+        ({"standardize": "yes"}, "standardize must be True or False"),
+    ],
+)
+def test_invalid_params_raise(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        SCPGParams(**kwargs)
+
+
+def test_dt_limit_scales_with_f0():
+    # at least 100 steps per period: dt <= 1/(100 f0) = 9.09 ms at 1.1 Hz, 5 ms at 2 Hz
+    SCPGParams(f0=1.1, dt=0.009)
+    with pytest.raises(ValueError, match="at least 100 are required"):
+        SCPGParams(f0=2.0, dt=0.009)
+
+
+def test_invalid_calls_raise():
+    p = SCPGParams()
+    with pytest.raises(ValueError, match="n_strides must be an integer >= 1"):
+        simulate(p, 0, 1)
+    with pytest.raises(ValueError, match="seed_or_rng must be an int seed or a numpy"):
+        simulate(p, 10, "seed")
+    with pytest.raises(ValueError, match="pace must be one of"):
+        paper_params("brisk", False)
+    with pytest.raises(ValueError, match="n must be an integer >= 1"):
+        random_walk_indices(0, 100, 5.0, np.random.default_rng(0))
+    with pytest.raises(ValueError, match="C must be a finite number > 0"):
+        random_walk_indices(10, 100, 0.0, np.random.default_rng(0))
+    with pytest.raises(ValueError, match="inner_freqs must be finite and > 0"):
+        vdp_stride_intervals([1.0, -1.0], 1.0, 1.0)
+    with pytest.raises(ValueError, match="non-empty 1-D"):
+        vdp_stride_intervals([], 1.0, 1.0)
+    with pytest.raises(ValueError, match="A must be >= 0"):
+        vdp_stride_intervals([1.0], 1.0, -1.0)
+    with pytest.raises(ValueError, match="f0 must be > 0"):
+        vdp_stride_intervals([1.0], 0.0, 1.0)
+    with pytest.raises(ValueError, match="too large for max"):
+        vdp_stride_intervals([3.0], 1.0, 1.0, dt=0.005)
+    with pytest.raises(ValueError, match="transient=50"):
+        simulate_from_frequencies(np.ones(50), p)
+
+
+# --------------------------------------------------------------------------- oscillator
+
+
+@pytest.fixture(scope="module")
+def realistic_freqs():
+    """60 inner frequencies per pace, as the model draws them (standardised chain)."""
+    return {
+        pace: inner_frequencies(paper_params(pace, False), 60, np.random.default_rng(20030517))
+        for pace in PACES
+    }
+
+
+@pytest.mark.parametrize("A", AMPLITUDES)
+@pytest.mark.parametrize("pace", PACES)
+def test_matches_adaptive_reference(realistic_freqs, pace, A):
+    """RK4 with located crossings vs DOP853 (rtol 1e-10) with event location."""
+    freqs = realistic_freqs[pace]
+    f0 = PACE_F0[pace]
+    got = vdp_stride_intervals(freqs, f0, A)
+    ref = reference_stride_intervals(freqs, f0, A)
+    assert got.shape == ref.shape == (60,)
+    assert np.max(np.abs(got - ref)) <= 1e-5
+    # the durations are real cycles: about one driver period each
+    assert np.all(np.abs(got * f0 - 1) < 0.3)
+
+
+def test_literal_chain_matches_reference():
+    """The wide swings of the unstandardised chain are integrated as accurately."""
+    p = paper_params("slow", True, standardize=False)
+    freqs = inner_frequencies(p, 40, np.random.default_rng(7))
+    got = vdp_stride_intervals(freqs, p.f0, p.A)
+    ref = reference_stride_intervals(freqs, p.f0, p.A)
+    assert np.max(np.abs(got - ref)) <= 1e-5
+
+
+def test_error_converges_at_fourth_order(realistic_freqs):
+    freqs = realistic_freqs["fast"][:30]
+    f0 = PACE_F0["fast"]
+    ref = reference_stride_intervals(freqs, f0, 1.0)
+    e1 = np.max(np.abs(vdp_stride_intervals(freqs, f0, 1.0, dt=0.008) - ref))
+    e2 = np.max(np.abs(vdp_stride_intervals(freqs, f0, 1.0, dt=0.004) - ref))
+    assert 8 < e1 / e2 < 32  # 2^4 = 16
+
+
+def test_harmonic_limit_closed_form():
+    """mu = 0, A = 0: each cycle restarts a sine at x = 0, so T_j = 1 / f_j exactly."""
+    freqs = np.random.default_rng(3).uniform(0.6, 1.2, 40)
+    got = vdp_stride_intervals(freqs, 1.0, 0.0, mu=0.0)
+    np.testing.assert_allclose(got, 1 / freqs, rtol=0, atol=1e-7)
+
+
+def test_never_crossing_raises():
+    # overdamped near x = 0 (negative mu), no driver: x decays without crossing
+    with pytest.raises(RuntimeError, match="did not cross zero upward .* before the first"):
+        vdp_stride_intervals([1.0, 1.0], 1.0, 0.0, mu=-100.0)
+    # a cycle limit shorter than a period
+    with pytest.raises(RuntimeError, match="did not cross zero upward within 0.3"):
+        vdp_stride_intervals([1.0, 1.0], 1.0, 1.0, max_cycle_periods=0.3)
+
+
+# --------------------------------------------------------------------------- chain
+
+
+def _acf(x, lags):
+    d = x - x.mean()
+    v = d @ d / d.size
+    return np.array([d[:-r] @ d[r:] / d.size / v for r in lags])
+
+
+def _bartlett_sd(a, r, n):
+    """Large-sample SD of the sample autocorrelation of an AR(1) at lag r."""
+    a2 = a * a
+    var = ((1 + a2) * (1 - a2**r) / (1 - a2) - 2 * r * a2**r) / n
+    return math.sqrt(var)
+
+
+@pytest.mark.parametrize("pace", PACES)
+def test_chain_autocorrelation_is_exponential(pace):
+    n = 400_000
+    p = paper_params(pace, False, chain_length=n)
+    x = (ar1_chain(p, np.random.default_rng(11)) - p.f0) / p.gamma
+    lags = np.arange(1, int(3 * p.r0) + 1)
+    z = (_acf(x, lags) - np.exp(-lags / p.r0)) / np.array([_bartlett_sd(p.a, r, n) for r in lags])
+    assert np.max(np.abs(z)) < 5
+
+
+@pytest.mark.parametrize("standardize", [True, False])
+def test_chain_variance(standardize):
+    n = 400_000
+    p = SCPGParams(chain_length=n, standardize=standardize)
+    f = ar1_chain(p, np.random.default_rng(5))
+    expected = 1.0 if standardize else 1 / (1 - p.a**2)
+    # Var of the sample variance of an AR(1): 2 s^4 (1 + a^2) / ((1 - a^2) n)
+    rel_sd = math.sqrt(2 * (1 + p.a**2) / ((1 - p.a**2) * n))
+    assert np.var((f - p.f0) / p.gamma) / expected == pytest.approx(1, abs=5 * rel_sd)
+    assert np.var(f) / (p.gamma**2 * expected) == pytest.approx(1, abs=5 * rel_sd)
+    assert np.mean(f) == pytest.approx(p.f0, abs=5 * p.gamma * math.sqrt(expected * p.r0 * 2 / n))
+
+
+@pytest.mark.parametrize("standardize", [True, False])
+def test_chain_starts_stationary(standardize):
+    p = SCPGParams(chain_length=2, standardize=standardize)
+    rng = np.random.default_rng(8)
+    x0 = np.array([(ar1_chain(p, rng)[0] - p.f0) / p.gamma for _ in range(5000)])
+    expected = 1.0 if standardize else 1 / (1 - p.a**2)
+    assert np.var(x0) / expected == pytest.approx(1, abs=5 * math.sqrt(2 / 5000))
+
+
+# --------------------------------------------------------------------------- walker
+
+
+def test_walker_step_sd_is_C():
+    n, length, C = 200_000, 20_000, 25.0
+    g = random_walk_indices(n, length, C, np.random.default_rng(2))
+    assert g.dtype == np.int64 and g[0] == length // 2
+    interior = (g[:-1] > 8 * C) & (g[:-1] < length - 1 - 8 * C)
+    steps = np.diff(g)[interior]
+    assert steps.size > 0.9 * (n - 1)
+    sd_expected = math.sqrt(C**2 + 1 / 12)  # Gaussian rounded to integers
+    tol = 5 * sd_expected / math.sqrt(2 * steps.size)
+    assert np.std(steps) == pytest.approx(sd_expected, abs=tol)
+    assert abs(np.mean(steps)) < 5 * sd_expected / math.sqrt(steps.size)
+
+
+@pytest.mark.parametrize("boundary", ["reflect", "periodic"])
+@pytest.mark.parametrize(("length", "C"), [(20_000, 25.0), (50, 1000.0), (2, 3.0)])
+def test_walker_stays_on_chain(boundary, length, C):
+    g = random_walk_indices(100_000, length, C, np.random.default_rng(4), boundary=boundary)
+    assert g.min() >= 0 and g.max() < length
+
+
+def test_reflection_folds_long_steps():
+    """Mirrors half a node outside the ends: -1 -> 0, L -> L - 1, repeatedly."""
+    C, length = 1.0, 10
+    # walk: 5 -> 10 -> 9 ; 9 - 11 = -2 -> 1 ; 1 + 25 = 26 -> (26 mod 20 = 6) 6 ; 6 - 47 = -41 -> 0
+    steps = [5, 0, -11, 25, -47]
+    g = random_walk_indices(6, length, C, StubRng(steps))
+    np.testing.assert_array_equal(g, [5, 9, 9, 1, 6, 0])
+    g = random_walk_indices(6, length, C, StubRng(steps), boundary="periodic")
+    np.testing.assert_array_equal(g, [5, 0, 0, 9, 4, 7])
+
+
+def test_reflecting_walker_visits_nodes_uniformly():
+    """The symmetric mirror keeps the uniform law stationary (ends not under-weighted)."""
+    length = 20
+    g = random_walk_indices(200_000, length, 500.0, np.random.default_rng(9))
+    counts = np.bincount(g, minlength=length)
+    expected = g.size / length
+    assert np.max(np.abs(counts - expected)) < 5 * math.sqrt(expected)
+
+
+# --------------------------------------------------------------------------- full model
+
+
+@pytest.mark.parametrize("metronome", [False, True])
+@pytest.mark.parametrize("pace", PACES)
+def test_mean_stride_is_driver_period(pace, metronome):
+    p = paper_params(pace, metronome)
+    t = simulate(p, 1000, 123)
+    assert t.shape == (1000,)
+    assert np.all(np.isfinite(t)) and np.all(t > 0)
+    assert t.mean() * p.f0 == pytest.approx(1, abs=0.01)
+
+
+def test_fixed_seed_reproducible_and_seeds_differ():
+    p = paper_params("fast", False)
+    a = simulate(p, 300, 42)
+    b = simulate(p, 300, 42)
+    assert a.tobytes() == b.tobytes()
+    assert simulate(p, 300, np.random.default_rng(42)).tobytes() == a.tobytes()
+    assert not np.array_equal(a, simulate(p, 300, 43))
+
+
+def test_draw_order_chain_then_walker():
+    p = SCPGParams()
+    rng = np.random.default_rng(99)
+    chain = ar1_chain(p, rng)
+    idx = random_walk_indices(80, p.chain_length, p.C, rng, boundary=p.boundary)
+    np.testing.assert_array_equal(inner_frequencies(p, 80, np.random.default_rng(99)), chain[idx])
+    freqs = inner_frequencies(p, 130, np.random.default_rng(5))
+    np.testing.assert_array_equal(simulate(p, 80, 5), simulate_from_frequencies(freqs, p))
+
+
+def test_free_and_metronome_share_frequencies():
+    free = paper_params("normal", False)
+    metro = paper_params("normal", True)
+    assert dataclasses.replace(free, A=metro.A) == metro
+    freqs = inner_frequencies(free, 550, np.random.default_rng(17))
+    t_free = simulate_from_frequencies(freqs, free)
+    t_metro = simulate_from_frequencies(freqs, metro)
+    assert t_free.shape == t_metro.shape == (500,)
+    assert not np.allclose(t_free, t_metro)
+    # both follow the same frequency series; the stronger driver damps the variability
+    assert np.corrcoef(t_free, t_metro)[0, 1] > 0.5
+    assert np.std(t_metro) < np.std(t_free)
+
+
+def test_module_exports():
+    for name in scpg.__all__:
+        assert hasattr(scpg, name)

@@ -1,0 +1,121 @@
+"""The Snakemake pipeline end to end, against a local HTTP server (no internet)."""
+
+from __future__ import annotations
+
+import hashlib
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from conftest import REPO, build_umwdb_like
+
+pytestmark = [pytest.mark.workflow, pytest.mark.slow]
+SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+
+
+def run_snakemake(workdir: Path, *config: str, targets: tuple[str, ...] = (),
+                  extra: tuple[str, ...] = ()) -> subprocess.CompletedProcess:
+    """Run the repository's Snakefile in ``workdir`` with its own copy of config/."""
+    if not (workdir / "config").exists():
+        shutil.copytree(REPO / "config", workdir / "config")
+    cmd = [str(SNAKEMAKE), "-s", str(REPO / "Snakefile"), "-d", str(workdir), "-j2",
+           "--show-failed-logs", *extra, *targets, "--config", *config]
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+
+
+def fixture_config(server) -> tuple[str, ...]:
+    return (f"physionet_base_url={server.url}", "expected_records=12", "min_strides=50",
+            "download_retries=1", "download_backoff=0.01")
+
+
+@pytest.fixture
+def umwdb_server(http_root, server):
+    build_umwdb_like(http_root)
+    return server
+
+
+def test_umwdb_like_end_to_end(umwdb_server, tmp_path):
+    work = tmp_path / "work"
+    proc = run_snakemake(work, *fixture_config(umwdb_server))
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    tables = work / "results" / "umwdb" / "tables"
+    records = pd.read_csv(tables / "records.tsv", sep="\t")
+    strides = pd.read_csv(tables / "strides.tsv", sep="\t")
+    assert len(records) == 12 and len(strides) == records.n_raw.sum()
+    assert {"kept", "reason"} <= set(strides.columns)
+    for n in ("01", "02"):
+        for ext in ("png", "pdf"):
+            assert (work / "results" / "figures" / f"fig{n}.{ext}").stat().st_size > 1000
+    manifest = pd.read_csv(work / "data" / "raw" / "umwdb" / "1.0.0" / "MANIFEST.tsv",
+                           sep="\t")
+    assert manifest.source_url.str.startswith(umwdb_server.url).all()
+
+    # a second run from scratch gives byte-identical tables and figures
+    digests = {p: hashlib.sha256((work / p).read_bytes()).hexdigest()
+               for p in ("results/umwdb/tables/strides.tsv", "results/umwdb/tables/records.tsv",
+                         "results/figures/fig01.pdf", "results/figures/fig02.png")}
+    shutil.rmtree(work / "results")
+    assert run_snakemake(work, *fixture_config(umwdb_server)).returncode == 0
+    for p, d in digests.items():
+        assert hashlib.sha256((work / p).read_bytes()).hexdigest() == d, p
+
+    # refresh with nothing changed: no file refetched, nothing downstream reruns
+    proc = run_snakemake(work, *fixture_config(umwdb_server), targets=("refresh",))
+    assert proc.returncode == 0 and "0 fetched" in proc.stdout, proc.stderr[-2000:]
+    proc = run_snakemake(work, *fixture_config(umwdb_server), extra=("-n",))
+    assert "Nothing to be done" in proc.stdout + proc.stderr
+
+    # one upstream file changes: refresh fetches it alone, and the tables rebuild
+    src = umwdb_server.root / "umwdb" / "1.0.0"
+    from conftest import write_sha256sums
+
+    (src / "data" / "2n.txt").write_text((src / "data" / "2n.txt").read_text()
+                                         + "9999.0\t1.1\n")
+    write_sha256sums(src)
+    proc = run_snakemake(work, *fixture_config(umwdb_server), targets=("refresh",))
+    assert "1 fetched" in proc.stdout and "data/2n.txt" in proc.stdout, proc.stdout
+    proc = run_snakemake(work, *fixture_config(umwdb_server), extra=("-n",))
+    assert "records" in proc.stdout
+
+
+def test_checksum_failure_stops_before_tables(umwdb_server, tmp_path):
+    (umwdb_server.root / "umwdb" / "1.0.0" / "data" / "1n.txt").write_text("1\t1\n")
+    work = tmp_path / "work"
+    proc = run_snakemake(work, *fixture_config(umwdb_server))
+    assert proc.returncode != 0
+    assert "checksum mismatch for data/1n.txt" in proc.stdout + proc.stderr
+    assert not (work / "data" / "raw" / "umwdb" / "1.0.0" / "data" / "1n.txt").exists()
+    assert not (work / "data" / "raw" / "umwdb" / "1.0.0" / "MANIFEST.tsv").exists()
+    assert not (work / "results" / "umwdb" / "tables" / "strides.tsv").exists()
+
+
+def test_invalid_config_stops_before_any_job(tmp_path):
+    proc = run_snakemake(tmp_path / "work", "clean_method=median")
+    assert proc.returncode != 0
+    assert "clean_method" in proc.stderr and "median" in proc.stderr
+    assert not (tmp_path / "work" / "data").exists()
+
+
+def test_unreachable_physionet_fails_fast_with_advice(tmp_path):
+    proc = run_snakemake(tmp_path / "work", "physionet_base_url=http://127.0.0.1:9",
+                         "download_retries=0")
+    assert proc.returncode != 0
+    out = proc.stdout + proc.stderr
+    assert "could not reach http://127.0.0.1:9/umwdb/1.0.0/SHA256SUMS.txt" in out
+    assert "mirror=DIR" in out and "make demo" in out
+
+
+def test_children_database_from_local_server(served_maturation, tmp_path):
+    work = tmp_path / "work"
+    proc = run_snakemake(work, "database=gait-maturation-db",
+                         f"physionet_base_url={served_maturation.url}")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    strides = pd.read_csv(work / "results" / "gait-maturation-db" / "tables" / "strides.tsv",
+                          sep="\t")
+    assert len(strides) == 24148 and strides.record.nunique() == 50
+    assert strides.kept.dtype == bool and 0 < (~strides.kept).sum() < 24148 * 0.2
+    assert (work / "results" / "gait-maturation-db" / "figures" / "qc.png").is_file()
