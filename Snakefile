@@ -14,6 +14,8 @@ report: "workflow/report/workflow.rst"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/download.smk"
 include: "workflow/rules/records.smk"
+include: "workflow/rules/holder.smk"
+include: "workflow/rules/scpg.smk"
 include: "workflow/rules/figures.smk"
 
 

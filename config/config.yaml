@@ -26,3 +26,45 @@ clean_method: mad               # mad (1.4826 * median absolute deviation) | sd
 
 # --- figures -----------------------------------------------------------------------
 figure_subject: auto            # subject shown in Figures 1-3 and 5; auto = closest to the paper
+
+# --- local Hölder exponents (Struzik's mean-field estimator; method.md §2) -------------
+holder_s_lo: 2                  # small scale (samples) at which local exponents are read
+holder_voices: 8                # scales per octave
+holder_s_max_fraction: 0.0625   # largest scale = N / 16
+holder_fit_min: 0               # mean-field fit range start (samples); 0 = s_lo
+holder_fit_max_fraction: 0      # mean-field fit range end as a fraction of N; 0 = largest scale
+holder_slope_bound: 2           # bound on |d ln|W| / d ln s| between linked maxima
+holder_coi: 3                   # cone of influence: drop maxima within coi * s of an end
+holder_bin_width: 0.02          # histogram bin of the Gaussian fit
+dfa_order: 1                    # DFA cross-check: detrending order
+dfa_windows: 16                 # number of log-spaced windows
+dfa_min_window: 10              # smallest window (strides)
+dfa_max_window_fraction: 0.125  # largest window = N / 8
+surrogates_n: 100               # monofractal surrogates per record and kind
+surrogates_kinds: "fgn,phase,shuffle"  # fgn (Davies-Harte, H = h0 + 1), phase-randomised, shuffled
+surrogates_seed: 1              # seed of the surrogates (combined with the record id)
+
+# --- SCPG model (method.md §3) ---------------------------------------------------------
+scpg_seed: 2003                 # seed of the model ensembles
+scpg_n_seeds: 20                # realisations per condition
+scpg_gamma: 0.02                # frequency scale of the AR(1) chain
+scpg_r0n: 25                    # correlation range at normal pace
+scpg_B: 50                      # r0 = r0n [1 + B (f0 - f0n)^2]
+scpg_C: 25                      # SD of the random walker's steps
+scpg_mu: 1                      # Van der Pol nonlinearity
+scpg_p: 1                       # Van der Pol amplitude
+scpg_chain_length: 20000        # nodes of the frequency chain
+scpg_boundary: reflect          # reflect | periodic ends of the chain
+scpg_standardize: true          # true: Var X = 1; false: literal unit innovations
+scpg_transient: 50              # cycles dropped at the start
+scpg_dt: 0.005                  # RK4 step (s)
+scpg_strides_slow: 2500         # free-walk length (strides) of a simulated series; metronome = half
+scpg_strides_normal: 3300
+scpg_strides_fast: 3800
+
+# --- synthetic cohort (database=synthetic, make demo) -----------------------------------
+synthetic_seed: 20031           # seed of the synthetic cohort
+synthetic_subjects: 10          # subjects (each walks the six conditions)
+synthetic_jitter_A: 0.15        # SD of the log-normal per-subject factor on A
+synthetic_jitter_f0: 0.03       # relative SD of a subject's pace frequency
+synthetic_pauses: 3             # pauses (turns, stops) inserted per record, cleaned away later

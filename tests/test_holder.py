@@ -172,6 +172,29 @@ def test_bounding_removes_maxima() -> None:
     assert_array_equal(free.positions, b[(b >= 6) & (b <= x.size - 7)])
 
 
+def test_bounding_matches_naive_linking() -> None:
+    # the vectorised searchsorted link equals a plain nearest-neighbour loop
+    x = fgn_batch(0.8, 1500, 1, 14)[0]
+    res = local_holder_exponents(x)
+    W = np.abs(cwt_mexican_hat(x, res.scales))
+    mask = modulus_maxima(W)
+    pos = [
+        b[(b >= 3 * s) & (b <= x.size - 1 - 3 * s)]
+        for b, s in zip((np.flatnonzero(m) for m in mask), res.scales, strict=True)
+    ]
+    ls = np.log(res.scales)
+    counts = []
+    for i, p in enumerate(pos):
+        j = 1 if i == 0 else i - 1
+        kept = 0
+        for b in p:
+            partner = pos[j][np.argmin(np.abs(pos[j] - b))]  # ties: the left one
+            slope = (np.log(W[i, b]) - np.log(W[j, partner])) / (ls[i] - ls[j])
+            kept += abs(slope) < 2.0
+        counts.append(kept)
+    assert_array_equal(res.n_maxima, counts)
+
+
 def test_fit_range_restricts_fit() -> None:
     x = fgn_batch(0.8, 2000, 1, 12)[0]
     res = local_holder_exponents(x, fit_range=(4.0, 32.0))

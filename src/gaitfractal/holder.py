@@ -284,9 +284,9 @@ def _bounded(
     """Keep-mask for maxima (rows, cols), sorted row-major, from the slope criterion.
 
     Each maximum at scale index i >= 1 is linked to the nearest maximum (in position) at
-    index i - 1; the maxima at index 0 are linked to the nearest maximum at index 1. A
-    maximum with no partner row, or whose slope |Δ ln|W| / Δ ln s| >= slope_bound, is
-    dropped.
+    index i - 1; the maxima at index 0 are linked to the nearest maximum at index 1 (ties
+    in distance go to the left neighbour). A maximum with no partner row, or whose slope
+    |Δ ln|W| / Δ ln s| >= slope_bound, is dropped.
     """
     if rows.size == 0 or log_s.size < 2:
         return np.zeros(rows.size, dtype=bool)

@@ -33,6 +33,7 @@ __all__ = [
     "FileEntry",
     "FetchReport",
     "fetch_database",
+    "format_sha256sums",
     "parse_records",
     "parse_sha256sums",
     "read_manifest",
@@ -117,6 +118,11 @@ def parse_sha256sums(text: str, *, source: str = "SHA256SUMS.txt") -> list[FileE
     if not entries:
         raise DownloadError(f"{source} lists no files")
     return entries
+
+
+def format_sha256sums(digests: dict[str, str]) -> str:
+    """Render ``{relative path: sha256}`` in PhysioNet's SHA256SUMS.txt format, sorted."""
+    return "".join(f"{digests[p]}  {p}\n" for p in sorted(digests))
 
 
 def parse_records(text: str, *, source: str = "RECORDS") -> list[FileEntry]:

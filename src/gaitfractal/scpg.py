@@ -34,6 +34,8 @@ innovations), then the walker (``n - 1`` standard normals), all with
 from __future__ import annotations
 
 import math
+import dataclasses
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from numbers import Integral, Real
 from typing import Literal
@@ -53,6 +55,7 @@ __all__ = [
     "SCPGParams",
     "ar1_chain",
     "inner_frequencies",
+    "paired_ensemble",
     "paper_params",
     "random_walk_indices",
     "reference_stride_intervals",
@@ -585,4 +588,47 @@ def reference_stride_intervals(
         t, y = leg(t, y, w2, +1, freqs[j])
         out[j] = t - t_prev
         t_prev = t
+    return out
+
+
+def paired_ensemble(
+    base: SCPGParams,
+    A: Mapping[str, float],
+    lengths: Mapping[str, int],
+    seeds: Sequence[int],
+) -> dict[tuple[int, str], NDArray[np.float64]]:
+    """Realisations of one pace in several walk types that share frequency series.
+
+    For each seed, one inner-frequency series (long enough for the longest walk) drives
+    every walk type with its own forcing amplitude, as the paper's metronome runs reuse
+    the free runs' frequencies.
+
+    Parameters
+    ----------
+    base : SCPGParams
+        The pace's parameters (its A is ignored).
+    A : mapping walk -> float
+        Forcing amplitude per walk type, e.g. ``{"free": 1.0, "metronome": 4.0}``.
+    lengths : mapping walk -> int
+        Strides per walk type (after the transient); a shorter walk uses the start of
+        the shared frequency series.
+    seeds : sequence of int
+        One realisation per seed (``numpy.random.default_rng(seed)``).
+
+    Returns
+    -------
+    dict (seed, walk) -> NDArray[float64]
+        Stride intervals (s).
+    """
+    if set(A) != set(lengths):
+        raise ValueError(f"A and lengths must name the same walks, got {sorted(A)} and "
+                         f"{sorted(lengths)}")
+    n_max = max(int(n) for n in lengths.values())
+    out = {}
+    for seed in seeds:
+        freqs = inner_frequencies(base, n_max + base.transient, np.random.default_rng(seed))
+        for walk, a in A.items():
+            params = dataclasses.replace(base, A=float(a))
+            out[(int(seed), walk)] = simulate_from_frequencies(
+                freqs[: int(lengths[walk]) + base.transient], params)
     return out

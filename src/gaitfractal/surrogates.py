@@ -43,6 +43,12 @@ def _check_rng(rng: Any) -> np.random.Generator:
     return rng
 
 
+def _check_count(name: str, value: Any) -> int:
+    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
+        raise ValueError(f"{name} must be a positive integer, got {value!r}.")
+    return int(value)
+
+
 def _as_series(x: ArrayLike, name: str = "x", min_len: int = 2) -> NDArray[np.float64]:
     arr = np.asarray(x, dtype=float)
     if arr.ndim != 1 or arr.size < min_len:
@@ -105,8 +111,7 @@ def fgn_davies_harte(
     the eigenvalues are non-negative for every 0 < H < 1; a negative eigenvalue (beyond
     round-off) raises an error rather than being silently clipped.
     """
-    if isinstance(n, bool) or not isinstance(n, int | np.integer) or n < 1:
-        raise ValueError(f"n must be a positive integer, got {n!r}.")
+    n = _check_count("n", n)
     if not (isinstance(hurst, int | float | np.floating) and 0.0 < hurst < 1.0):
         raise ValueError(
             f"hurst must satisfy 0 < hurst < 1, got {hurst!r}; "
@@ -115,7 +120,6 @@ def fgn_davies_harte(
     if not (np.isfinite(sigma) and sigma > 0):
         raise ValueError(f"sigma must be positive and finite, got {sigma!r}.")
     rng = _check_rng(rng)
-    n = int(n)
     if n == 1:
         return sigma * rng.standard_normal(1)
     g = fgn_autocovariance(np.arange(n + 1), hurst, sigma=sigma)
@@ -229,12 +233,7 @@ def surrogate_widths(
     """
     arr = _as_series(x)
     rng = _check_rng(rng)
-    if (
-        isinstance(n_surrogates, bool)
-        or not isinstance(n_surrogates, int | np.integer)
-        or n_surrogates < 1
-    ):
-        raise ValueError(f"n_surrogates must be a positive integer, got {n_surrogates!r}.")
+    n_surrogates = _check_count("n_surrogates", n_surrogates)
     kinds = tuple(kinds)
     bad = [k for k in kinds if k not in _KINDS]
     if bad or not kinds:
@@ -252,7 +251,7 @@ def surrogate_widths(
             gaussian_fit(
                 local_holder_exponents(makers[kind](), **holder_kwargs).h, bin_width=bin_width
             )
-            for _ in range(int(n_surrogates))
+            for _ in range(n_surrogates)
         ]
         out[kind] = np.array([f.sigma for f in fits])
         out[kind + "_h0"] = np.array([f.h0 for f in fits])

@@ -21,6 +21,8 @@ PAPER_DESIGN = PRESET["design"] == "pace"
 wildcard_constraints:
     database="|".join(DATABASES),
     version=r"[0-9.]+",
+    pace="slow|normal|fast",
+    record=r"[^/]+",
 
 
 def db_setting(key):
@@ -51,6 +53,46 @@ def get_final_output(wildcards):
     tables = f"results/{DB}/tables"
     out = [f"{tables}/strides.tsv", f"{tables}/records.tsv", f"{tables}/qc.md"]
     out += expand("results/{database}/figures/qc.{ext}", database=DB, ext=["png", "pdf"])
+    out += [f"{tables}/holder_summary.tsv", f"results/{DB}/figures/surrogates.png",
+            f"results/{DB}/figures/dfa_vs_holder.png"]
     if PAPER_DESIGN:
-        out += expand("results/figures/fig{n}.{ext}", n=["01", "02"], ext=["png", "pdf"])
+        figs = [f"{n:02d}" for n in range(1, 11)]
+        out += expand("results/figures/fig{n}.{ext}", n=figs, ext=["png", "pdf"])
+    else:
+        out += [f"results/{DB}/figures/age.png", f"results/{DB}/tables/age_trends.tsv"]
     return out
+
+
+SCPG_FIELDS = ("gamma", "r0n", "B", "C", "mu", "p", "chain_length", "boundary",
+               "standardize", "transient", "dt")
+PACES = ("slow", "normal", "fast")
+WALKS = ("free", "metronome")
+
+
+def get_scpg_overrides(wildcards=None):
+    """The shared SCPG parameters from the config (scpg_<field>)."""
+    return {f: config[f"scpg_{f}"] for f in SCPG_FIELDS}
+
+
+def analysis_config():
+    """The holder_* and dfa_* keys, passed to AnalysisSettings.from_config."""
+    return {k: v for k, v in config.items() if k.startswith(("holder_", "dfa_"))}
+
+
+def get_records_table(wildcards):
+    """records.tsv of the database, once the records checkpoint has run."""
+    database = wildcards.get("database", DB)
+    return pd.read_csv(checkpoints.records.get(database=database).output.records,
+                       sep="\t", dtype={"subject": str})
+
+
+def get_holder_summaries(wildcards):
+    records = get_records_table(wildcards)
+    return expand("results/{database}/holder/summary/{record}.tsv",
+                  database=wildcards.get("database", DB), record=records.record)
+
+
+def get_holder_h(wildcards):
+    records = get_records_table(wildcards)
+    return expand("results/{database}/holder/{record}.tsv",
+                  database=wildcards.get("database", DB), record=records.record)

@@ -38,3 +38,22 @@ rule refresh:
         "../envs/download.yaml"
     script:
         "../scripts/download.py"
+
+
+# database=synthetic: the offline stand-in for umwdb, simulated and laid out as a mirror.
+rule synthetic_mirror:
+    output:
+        sums="data/mirror/synthetic/{version}/SHA256SUMS.txt",
+    log:
+        "logs/download/synthetic-{version}-mirror.log",
+    params:
+        seed=config["synthetic_seed"],
+        subjects=config["synthetic_subjects"],
+        jitter_A=config["synthetic_jitter_A"],
+        jitter_f0=config["synthetic_jitter_f0"],
+        pauses=config["synthetic_pauses"],
+        overrides=get_scpg_overrides,
+    conda:
+        "../envs/scpg.yaml"
+    script:
+        "../scripts/synthetic_mirror.py"

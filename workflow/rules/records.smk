@@ -36,6 +36,7 @@ checkpoint records:
 rule figure_subject:
     input:
         records="results/{database}/tables/records.tsv",
+        summary="results/{database}/tables/holder_summary.tsv",
     output:
         "results/{database}/tables/figure_subject.tsv",
     log:

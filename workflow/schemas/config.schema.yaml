@@ -96,4 +96,192 @@ properties:
     type: string
     default: auto
     description: Subject shown in Figures 1-3 and 5, or auto for the one closest to the paper's single-subject values.
+  holder_s_lo:
+    type: number
+    minimum: 1
+    default: 2
+    description: Small scale (samples) at which local exponents are read.
+  holder_voices:
+    type: integer
+    minimum: 1
+    maximum: 64
+    default: 8
+    description: Scales per octave.
+  holder_s_max_fraction:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 0.5
+    default: 0.0625
+    description: Largest scale as a fraction of the series length.
+  holder_fit_min:
+    type: number
+    minimum: 0
+    default: 0
+    description: Start of the mean-field fit range in samples; 0 for s_lo.
+  holder_fit_max_fraction:
+    type: number
+    minimum: 0
+    maximum: 0.5
+    default: 0
+    description: End of the mean-field fit range as a fraction of the length; 0 for the largest scale.
+  holder_slope_bound:
+    type: number
+    exclusiveMinimum: 0
+    default: 2
+    description: Bound on |d ln|W| / d ln s| between linked maxima.
+  holder_coi:
+    type: number
+    minimum: 0
+    default: 3
+    description: Cone-of-influence factor.
+  holder_bin_width:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 0.5
+    default: 0.02
+    description: Histogram bin width of the Gaussian fit.
+  dfa_order:
+    type: integer
+    minimum: 1
+    maximum: 3
+    default: 1
+    description: DFA detrending order.
+  dfa_windows:
+    type: integer
+    minimum: 4
+    default: 16
+    description: Number of log-spaced DFA windows.
+  dfa_min_window:
+    type: integer
+    minimum: 4
+    default: 10
+    description: Smallest DFA window (strides).
+  dfa_max_window_fraction:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 0.25
+    default: 0.125
+    description: Largest DFA window as a fraction of the length.
+  surrogates_n:
+    type: integer
+    minimum: 2
+    default: 100
+    description: Monofractal surrogates per record and kind.
+  surrogates_kinds:
+    type: string
+    pattern: "^(fgn|phase|shuffle)(,(fgn|phase|shuffle))*$"
+    default: "fgn,phase,shuffle"
+    description: Comma-separated surrogate kinds.
+  surrogates_seed:
+    type: integer
+    minimum: 0
+    default: 1
+    description: Seed of the surrogates (combined with the record id).
+  scpg_seed:
+    type: integer
+    minimum: 0
+    default: 2003
+    description: Seed of the model ensembles.
+  scpg_n_seeds:
+    type: integer
+    minimum: 1
+    default: 20
+    description: Realisations per condition.
+  scpg_gamma:
+    type: number
+    minimum: 0
+    default: 0.02
+    description: Frequency scale gamma of the AR(1) chain (Hz).
+  scpg_r0n:
+    type: number
+    exclusiveMinimum: 0
+    default: 25
+    description: Correlation range r0 at normal pace.
+  scpg_B:
+    type: number
+    minimum: 0
+    default: 50
+    description: Pace dependence B of the correlation range.
+  scpg_C:
+    type: number
+    exclusiveMinimum: 0
+    default: 25
+    description: SD of the random walker's steps.
+  scpg_mu:
+    type: number
+    minimum: 0
+    default: 1
+    description: Van der Pol nonlinearity mu.
+  scpg_p:
+    type: number
+    exclusiveMinimum: 0
+    default: 1
+    description: Van der Pol amplitude p.
+  scpg_chain_length:
+    type: integer
+    minimum: 2
+    default: 20000
+    description: Nodes of the frequency chain.
+  scpg_boundary:
+    type: string
+    enum: [reflect, periodic]
+    default: "reflect"
+    description: Ends of the chain.
+  scpg_standardize:
+    type: boolean
+    default: true
+    description: Standardised AR(1) chain (Var X = 1) or the literal unit-innovation reading.
+  scpg_transient:
+    type: integer
+    minimum: 0
+    default: 50
+    description: Cycles dropped at the start of a simulation.
+  scpg_dt:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 0.02
+    default: 0.005
+    description: RK4 step (s).
+  scpg_strides_slow:
+    type: integer
+    minimum: 200
+    default: 2500
+    description: Free-walk length (strides) of a simulated slow series; metronome is half.
+  scpg_strides_normal:
+    type: integer
+    minimum: 200
+    default: 3300
+    description: Free-walk length of a simulated normal series.
+  scpg_strides_fast:
+    type: integer
+    minimum: 200
+    default: 3800
+    description: Free-walk length of a simulated fast series.
+  synthetic_seed:
+    type: integer
+    minimum: 0
+    default: 20031
+    description: Seed of the synthetic cohort.
+  synthetic_subjects:
+    type: integer
+    minimum: 1
+    maximum: 99
+    default: 10
+    description: Subjects of the synthetic cohort.
+  synthetic_jitter_A:
+    type: number
+    minimum: 0
+    default: 0.15
+    description: SD of the log-normal per-subject factor on A.
+  synthetic_jitter_f0:
+    type: number
+    minimum: 0
+    maximum: 0.2
+    default: 0.03
+    description: Relative SD of a subject's pace frequency.
+  synthetic_pauses:
+    type: integer
+    minimum: 0
+    default: 3
+    description: Pauses inserted per synthetic record.
 required: [database, database_version, physionet_base_url]

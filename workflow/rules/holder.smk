@@ -1,0 +1,40 @@
+# Stage 3: local Hölder exponents of every cleaned record, the DFA cross-check and the
+# monofractal surrogate comparison.
+
+
+rule holder_record:
+    input:
+        strides="results/{database}/tables/strides.tsv",
+    output:
+        h="results/{database}/holder/{record}.tsv",
+        summary="results/{database}/holder/summary/{record}.tsv",
+    log:
+        "logs/holder/{database}-{record}.log",
+    params:
+        analysis=analysis_config(),
+        surrogates_n=config["surrogates_n"],
+        surrogates_kinds=config["surrogates_kinds"].split(","),
+        surrogates_seed=config["surrogates_seed"],
+    conda:
+        "../envs/holder.yaml"
+    script:
+        "../scripts/holder_record.py"
+
+
+rule holder_summary:
+    input:
+        records="results/{database}/tables/records.tsv",
+        summaries=get_holder_summaries,
+    output:
+        report(
+            "results/{database}/tables/holder_summary.tsv",
+            caption="../report/holder_summary.rst",
+            category="Tables",
+            labels={"table": "Hölder summary per record"},
+        ),
+    log:
+        "logs/holder/{database}-summary.log",
+    conda:
+        "../envs/holder.yaml"
+    script:
+        "../scripts/holder_summary.py"
