@@ -9,7 +9,6 @@ import socket
 
 import pytest
 
-from conftest import build_umwdb_like, write_sha256sums
 from gaitfractal.physionet import (
     ChecksumError,
     DownloadError,
@@ -18,6 +17,8 @@ from gaitfractal.physionet import (
     parse_sha256sums,
     read_manifest,
 )
+
+from conftest import build_umwdb_like, write_sha256sums
 
 FAST = {"retries": 2, "backoff": 0.01, "timeout": 5}
 

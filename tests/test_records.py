@@ -6,7 +6,6 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import build_umwdb_like
 from gaitfractal.physionet import parse_sha256sums
 from gaitfractal.records import (
     DATABASES,
@@ -20,6 +19,8 @@ from gaitfractal.records import (
     qc_report,
     read_record,
 )
+
+from conftest import build_umwdb_like
 
 UMW = DATABASES["umwdb"]
 CLEAN = {"skip_seconds": 60.0, "max_dev": 3.0, "method": "mad", "min_strides": 50}

@@ -471,7 +471,7 @@ def surrogate_width_figure(table: pd.DataFrame, *, synthetic: bool = False):
                                       gridspec_kw={"height_ratios": (2.2, 1.0)})
         observed: list = []
         handles: list = []
-        for kind in kinds:
+        for kind, marker in zip(kinds, ("o", "s", "D"), strict=False):
             name, color = _SURROGATES[kind]
             xk = x + offsets[kind]
             q05 = rows[f"sigma_{kind}_q05"].to_numpy(dtype=float)
@@ -487,18 +487,18 @@ def surrogate_width_figure(table: pd.DataFrame, *, synthetic: bool = False):
             z = rows[f"z_{kind}"].to_numpy(dtype=float)
             valid = np.isfinite(z)
             above = int(np.sum(z[valid] > _Z_CRIT))
-            axz.plot(xk, z, ls="none", marker="o", ms=3.2, color=color, zorder=3,
+            axz.plot(xk, z, ls="none", marker=marker, ms=3.2, color=color, zorder=3,
                      label=f"{name}: z > {_Z_CRIT} in {above}/{int(valid.sum())}")
         sigma = rows["sigma"].to_numpy(dtype=float)
-        ax.hlines(sigma, x - 0.4, x + 0.4, color="k", lw=0.8, zorder=4)
+        ax.hlines(sigma, x - 0.4, x + 0.4, color="k", lw=1.0, zorder=4)
         for pace in PACES:
             sel = (rows["pace"] == pace).to_numpy()
             if sel.any():
                 ax.plot(x[sel], sigma[sel], ls="none", marker=MARKERS[pace],
-                        ms=_MARKER_SIZE[MARKERS[pace]] * 0.9, color="k", mec="white",
-                        mew=0.4, zorder=5)
+                        ms=_MARKER_SIZE[MARKERS[pace]] * 1.25, color="k", mec="white",
+                        mew=0.5, zorder=5)
                 observed.append(Line2D([], [], ls="none", marker=MARKERS[pace], color="k",
-                                       ms=_MARKER_SIZE[MARKERS[pace]] * 0.9,
+                                       ms=_MARKER_SIZE[MARKERS[pace]] * 1.25,
                                        label=f"observed σ, {pace}"))
         handles = observed + handles
         handles.append(Line2D([], [], ls="none", marker="_", ms=7, mew=1.2, color="0.3",
@@ -662,8 +662,7 @@ def fit_diagnostics_figure(table: pd.DataFrame, *, title: str | None = None,
     }
     with plt.rc_context(STYLE):
         fig, axes = plt.subplots(n_rows, n_cols, figsize=(4.2 * n_cols, 2.6 * n_rows + 0.8),
-                                 sharex=True, squeeze=False, layout="constrained")
-        fig.get_layout_engine().set(rect=(0, 0, 1, _top(synthetic)))
+                                 sharex=True, squeeze=False)
         flat = axes.ravel()
         for ax, stat in zip(flat, stats, strict=False):
             sub = table[table["stat"] == stat]
@@ -687,14 +686,20 @@ def fit_diagnostics_figure(table: pd.DataFrame, *, title: str | None = None,
             for edge in np.arange(len(conditions) - 1) + 0.5:
                 ax.axvline(edge, color="0.92", lw=0.6, zorder=0)
         for ax in flat[len(stats):]:
-            ax.set_visible(False)
-        for ax in flat:
+            fig.delaxes(ax)
+        for i, ax in enumerate(flat[:len(stats)]):
             ax.set_xticks(range(len(conditions)), conditions, rotation=30, ha="right",
                           rotation_mode="anchor", fontsize=7)
-            ax.tick_params(axis="x", labelbottom=True)
+            # tick labels where no visible axes sits below (last row, or above a gap)
+            ax.tick_params(axis="x", labelbottom=i + n_cols >= len(stats))
         handles, labels = flat[0].get_legend_handles_labels()
-        fig.legend(handles, labels, loc="outside lower center", ncols=3, frameon=False)
-        fig.suptitle(title or "Model fit: observed vs simulated statistics per condition")
+        fig.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 0.0), ncols=3,
+                   frameon=False)
+        fig.suptitle(title or "Model fit: observed vs simulated statistics per condition",
+                     y=0.965 if synthetic else 0.99)
+        # the figure legend is not part of tight_layout: keep a strip free for it
+        legend_h = 0.3 / fig.get_figheight()
+        fig.tight_layout(rect=(0, legend_h, 1, _top(synthetic)))
         _stamp(fig, synthetic)
     return fig
 
@@ -728,7 +733,7 @@ def dfa_holder_figure(table: pd.DataFrame, *, synthetic: bool = False):
     r = _pearson(x, y)
     diff = y[ok] - x[ok]
     with plt.rc_context(STYLE):
-        fig, ax = plt.subplots(figsize=(6.4, 4.8))
+        fig, ax = plt.subplots(figsize=(6.2, 4.6))
         for walk in _WALKS:
             for pace in PACES:
                 sel = ok & (walks == walk) & (table["pace"] == pace).to_numpy()

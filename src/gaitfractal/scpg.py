@@ -33,8 +33,8 @@ innovations), then the walker (``n - 1`` standard normals), all with
 
 from __future__ import annotations
 
-import math
 import dataclasses
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from numbers import Integral, Real

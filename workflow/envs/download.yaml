@@ -1,9 +1,11 @@
-# Software of the download rules. The project installs it with pip from the hash-pinned
-# environment.lock (make reproduce); this file lets conda users build the same stack.
+# Software of the download rules, pinned as in environment.lock (the project installs
+# it with pip from that lock: make reproduce; conda users can build it from here).
 channels:
   - conda-forge
 dependencies:
   - python=3.11
   - pip
   - pip:
-      - -e ../..
+      - requests==2.34.2
+      - urllib3==2.8.0
+      - -e ../..  # gaitfractal itself

@@ -52,9 +52,14 @@ def get_download_input(wildcards):
 def get_final_output(wildcards):
     tables = f"results/{DB}/tables"
     out = [f"{tables}/strides.tsv", f"{tables}/records.tsv", f"{tables}/qc.md"]
-    out += expand("results/{database}/figures/qc.{ext}", database=DB, ext=["png", "pdf"])
-    out += [f"{tables}/holder_summary.tsv", f"results/{DB}/figures/surrogates.png",
-            f"results/{DB}/figures/dfa_vs_holder.png"]
+    out += expand(
+        "results/{database}/figures/qc.{ext}", database=DB, ext=["png", "pdf"]
+    )
+    out += [
+        f"{tables}/holder_summary.tsv",
+        f"results/{DB}/figures/surrogates.png",
+        f"results/{DB}/figures/dfa_vs_holder.png",
+    ]
     if PAPER_DESIGN:
         figs = [f"{n:02d}" for n in range(1, 11)]
         out += expand("results/figures/fig{n}.{ext}", n=figs, ext=["png", "pdf"])
@@ -63,8 +68,19 @@ def get_final_output(wildcards):
     return out
 
 
-SCPG_FIELDS = ("gamma", "r0n", "B", "C", "mu", "p", "chain_length", "boundary",
-               "standardize", "transient", "dt")
+SCPG_FIELDS = (
+    "gamma",
+    "r0n",
+    "B",
+    "C",
+    "mu",
+    "p",
+    "chain_length",
+    "boundary",
+    "standardize",
+    "transient",
+    "dt",
+)
 PACES = ("slow", "normal", "fast")
 WALKS = ("free", "metronome")
 
@@ -82,17 +98,46 @@ def analysis_config():
 def get_records_table(wildcards):
     """records.tsv of the database, once the records checkpoint has run."""
     database = wildcards.get("database", DB)
-    return pd.read_csv(checkpoints.records.get(database=database).output.records,
-                       sep="\t", dtype={"subject": str})
+    return pd.read_csv(
+        checkpoints.records.get(database=database).output.records,
+        sep="\t",
+        dtype={"subject": str},
+    )
 
 
 def get_holder_summaries(wildcards):
     records = get_records_table(wildcards)
-    return expand("results/{database}/holder/summary/{record}.tsv",
-                  database=wildcards.get("database", DB), record=records.record)
+    return expand(
+        "results/{database}/holder/summary/{record}.tsv",
+        database=wildcards.get("database", DB),
+        record=records.record,
+    )
 
 
 def get_holder_h(wildcards):
     records = get_records_table(wildcards)
-    return expand("results/{database}/holder/{record}.tsv",
-                  database=wildcards.get("database", DB), record=records.record)
+    return expand(
+        "results/{database}/holder/{record}.tsv",
+        database=wildcards.get("database", DB),
+        record=records.record,
+    )
+
+
+def model_dir(wildcards):
+    return (
+        "results/scpg/paper"
+        if not wildcards.get("suffix")
+        else f"results/{DB}/scpg/fitted"
+    )
+
+
+def get_model_series(wildcards):
+    return expand("{d}/{pace}.tsv", d=model_dir(wildcards), pace=PACES)
+
+
+def get_model_holder(wildcards):
+    d = model_dir(wildcards)
+    return {
+        "h": expand("{d}/{pace}-h.tsv", d=d, pace=PACES),
+        "summary": expand("{d}/{pace}-summary.tsv", d=d, pace=PACES),
+    }

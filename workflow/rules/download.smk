@@ -8,14 +8,14 @@ rule download:
         manifest="data/raw/{database}/{version}/MANIFEST.tsv",
     log:
         "logs/download/{database}-{version}.log",
+    conda:
+        "../envs/download.yaml"
     params:
         base_url=config["physionet_base_url"],
         mirror=get_mirror,
         timeout=config["download_timeout"],
         retries=config["download_retries"],
         backoff=config["download_backoff"],
-    conda:
-        "../envs/download.yaml"
     script:
         "../scripts/download.py"
 
@@ -24,9 +24,13 @@ rule download:
 # unchanged files keep their modification time, so nothing downstream reruns.
 rule refresh:
     input:
-        expand("data/raw/{database}/{version}/MANIFEST.tsv", database=DB, version=VERSION),
+        expand(
+            "data/raw/{database}/{version}/MANIFEST.tsv", database=DB, version=VERSION
+        ),
     log:
         f"logs/download/{DB}-{VERSION}-refresh.log",
+    conda:
+        "../envs/download.yaml"
     params:
         database=DB,
         base_url=config["physionet_base_url"],
@@ -34,8 +38,6 @@ rule refresh:
         timeout=config["download_timeout"],
         retries=config["download_retries"],
         backoff=config["download_backoff"],
-    conda:
-        "../envs/download.yaml"
     script:
         "../scripts/download.py"
 
@@ -46,6 +48,8 @@ rule synthetic_mirror:
         sums="data/mirror/synthetic/{version}/SHA256SUMS.txt",
     log:
         "logs/download/synthetic-{version}-mirror.log",
+    conda:
+        "../envs/scpg.yaml"
     params:
         seed=config["synthetic_seed"],
         subjects=config["synthetic_subjects"],
@@ -53,7 +57,5 @@ rule synthetic_mirror:
         jitter_f0=config["synthetic_jitter_f0"],
         pauses=config["synthetic_pauses"],
         overrides=get_scpg_overrides,
-    conda:
-        "../envs/scpg.yaml"
     script:
         "../scripts/synthetic_mirror.py"

@@ -28,31 +28,17 @@ rule fig_strides:
             labels={"figure": "{n}"},
         ),
         pdf="results/figures/fig{n}.pdf",
-    wildcard_constraints:
-        n="01|02",
     log:
         "logs/figures/fig{n}.log",
+    wildcard_constraints:
+        n="01|02",
+    conda:
+        "../envs/figures.yaml"
     params:
         metronome=lambda wildcards: wildcards.n == "02",
         synthetic=DB == "synthetic",
-    conda:
-        "../envs/figures.yaml"
     script:
         "../scripts/fig_strides.py"
-
-
-def model_dir(wildcards):
-    return "results/scpg/paper" if not wildcards.get("suffix") else f"results/{DB}/scpg/fitted"
-
-
-def get_model_series(wildcards):
-    return expand("{d}/{pace}.tsv", d=model_dir(wildcards), pace=PACES)
-
-
-def get_model_holder(wildcards):
-    d = model_dir(wildcards)
-    return {"h": expand("{d}/{pace}-h.tsv", d=d, pace=PACES),
-            "summary": expand("{d}/{pace}-summary.tsv", d=d, pace=PACES)}
 
 
 rule fig_holder_data:
@@ -69,18 +55,18 @@ rule fig_holder_data:
             labels={"figure": "{n}"},
         ),
         pdf="results/figures/fig{n}.pdf",
-    wildcard_constraints:
-        n="03|04|05|06",
     log:
         "logs/figures/fig{n}.log",
+    wildcard_constraints:
+        n="03|04|05|06",
+    conda:
+        "../envs/figures.yaml"
     params:
         metronome=lambda wildcards: wildcards.n in ("05", "06"),
         cohort=lambda wildcards: wildcards.n in ("04", "06"),
         figure=lambda wildcards: int(wildcards.n),
         bin_width=config["holder_bin_width"],
         synthetic=DB == "synthetic",
-    conda:
-        "../envs/figures.yaml"
     script:
         "../scripts/fig_holder_data.py"
 
@@ -97,16 +83,16 @@ rule fig_model_strides:
             labels={"figure": "{n}{suffix}"},
         ),
         pdf="results/figures/fig{n}{suffix}.pdf",
+    log:
+        "logs/figures/fig{n}{suffix}.log",
     wildcard_constraints:
         n="07|08",
         suffix="|_fitted",
-    log:
-        "logs/figures/fig{n}{suffix}.log",
+    conda:
+        "../envs/figures.yaml"
     params:
         walk=lambda wildcards: "metronome" if wildcards.n == "08" else "free",
         setting=lambda wildcards: "fitted" if wildcards.suffix else "paper",
-    conda:
-        "../envs/figures.yaml"
     script:
         "../scripts/fig_model_strides.py"
 
@@ -123,18 +109,18 @@ rule fig_holder_model:
             labels={"figure": "{n}{suffix}"},
         ),
         pdf="results/figures/fig{n}{suffix}.pdf",
+    log:
+        "logs/figures/fig{n}{suffix}.log",
     wildcard_constraints:
         n="09|10",
         suffix="|_fitted",
-    log:
-        "logs/figures/fig{n}{suffix}.log",
+    conda:
+        "../envs/figures.yaml"
     params:
         walk=lambda wildcards: "metronome" if wildcards.n == "10" else "free",
         figure=lambda wildcards: int(wildcards.n),
         setting=lambda wildcards: "fitted" if wildcards.suffix else "paper",
         bin_width=config["holder_bin_width"],
-    conda:
-        "../envs/figures.yaml"
     script:
         "../scripts/fig_holder_model.py"
 
@@ -157,10 +143,10 @@ rule fig_checks:
         ),
     log:
         "logs/figures/{database}-checks.log",
-    params:
-        synthetic=lambda wildcards: wildcards.database == "synthetic",
     conda:
         "../envs/figures.yaml"
+    params:
+        synthetic=lambda wildcards: wildcards.database == "synthetic",
     script:
         "../scripts/fig_checks.py"
 

@@ -15,6 +15,8 @@ checkpoint records:
         qc="results/{database}/tables/qc.md",
     log:
         "logs/records/{database}.log",
+    conda:
+        "../envs/records.yaml"
     params:
         record_pattern=db_setting("record_pattern"),
         expected_records=db_setting("expected_records"),
@@ -22,13 +24,14 @@ checkpoint records:
         text_header_lines=config["text_header_lines"],
         wfdb_annotation=config["wfdb_annotation"],
         mapping_check=config["mapping_check"],
-        length_ratio=[config["mapping_length_ratio_min"], config["mapping_length_ratio_max"]],
+        length_ratio=[
+            config["mapping_length_ratio_min"],
+            config["mapping_length_ratio_max"],
+        ],
         min_strides=config["min_strides"],
         clean_skip_seconds=config["clean_skip_seconds"],
         clean_max_sd=config["clean_max_sd"],
         clean_method=config["clean_method"],
-    conda:
-        "../envs/records.yaml"
     script:
         "../scripts/records.py"
 
@@ -41,9 +44,9 @@ rule figure_subject:
         "results/{database}/tables/figure_subject.tsv",
     log:
         "logs/records/{database}-figure_subject.log",
-    params:
-        requested=config["figure_subject"],
     conda:
         "../envs/records.yaml"
+    params:
+        requested=config["figure_subject"],
     script:
         "../scripts/figure_subject.py"

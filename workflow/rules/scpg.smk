@@ -8,13 +8,13 @@ rule scpg_paper:
         "results/scpg/paper/{pace}.tsv",
     log:
         "logs/scpg/paper-{pace}.log",
+    conda:
+        "../envs/scpg.yaml"
     params:
         overrides=get_scpg_overrides(),
         seed=config["scpg_seed"],
         n_seeds=config["scpg_n_seeds"],
         lengths=lambda wildcards: config[f"scpg_strides_{wildcards.pace}"],
-    conda:
-        "../envs/scpg.yaml"
     script:
         "../scripts/scpg_ensemble.py"
 
@@ -25,13 +25,13 @@ rule scpg_holder:
     output:
         h="{simdir}/{pace}-h.tsv",
         summary="{simdir}/{pace}-summary.tsv",
-    wildcard_constraints:
-        simdir=r"results/scpg/paper|results/[a-z-]+/scpg/fitted",
     log:
         "logs/scpg/{simdir}-{pace}-holder.log",
-    params:
-        analysis=analysis_config(),
+    wildcard_constraints:
+        simdir=r"results/scpg/paper|results/[a-z-]+/scpg/fitted",
     conda:
         "../envs/holder.yaml"
+    params:
+        analysis=analysis_config(),
     script:
         "../scripts/scpg_holder.py"

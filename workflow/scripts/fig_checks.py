@@ -6,7 +6,7 @@ from typing import TYPE_CHECKING
 import pandas as pd
 
 from gaitfractal._io import save_figure
-from gaitfractal.figures import _stamp, dfa_holder_figure, surrogate_width_figure
+from gaitfractal.figures import dfa_holder_figure, surrogate_width_figure
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
@@ -14,7 +14,6 @@ if TYPE_CHECKING:
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 summary = pd.read_csv(snakemake.input.summary, sep="\t", dtype={"subject": str})
-for fig, path in ((surrogate_width_figure(summary), snakemake.output.surrogates),
-                  (dfa_holder_figure(summary), snakemake.output.dfa)):
-    _stamp(fig, snakemake.params.synthetic)
-    save_figure(fig, path)
+synthetic = snakemake.params.synthetic
+save_figure(surrogate_width_figure(summary, synthetic=synthetic), snakemake.output.surrogates)
+save_figure(dfa_holder_figure(summary, synthetic=synthetic), snakemake.output.dfa)

@@ -1,0 +1,14 @@
+# Software of the fit rules, pinned as in environment.lock (the project installs
+# it with pip from that lock: make reproduce; conda users can build it from here).
+channels:
+  - conda-forge
+dependencies:
+  - python=3.11
+  - pip
+  - pip:
+      - numpy==2.4.6
+      - scipy==1.17.1
+      - pandas==3.1.2
+      - numba==0.68.1
+      - mfdfa==0.4.3
+      - -e ../..  # gaitfractal itself
