@@ -16,7 +16,9 @@ include: "workflow/rules/download.smk"
 include: "workflow/rules/records.smk"
 include: "workflow/rules/holder.smk"
 include: "workflow/rules/scpg.smk"
+include: "workflow/rules/fit.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/report.smk"
 
 
 rule all:

@@ -68,3 +68,19 @@ synthetic_subjects: 10          # subjects (each walks the six conditions)
 synthetic_jitter_A: 0.15        # SD of the log-normal per-subject factor on A
 synthetic_jitter_f0: 0.03       # relative SD of a subject's pace frequency
 synthetic_pauses: 3             # pauses (turns, stops) inserted per record, cleaned away later
+
+# --- fit of the model to the data (simulation-based; common random numbers) -----------
+fit_seed: 7                     # seed of the fit's simulations and bootstraps
+fit_n_seeds: 20                 # simulated series per candidate A (>= 20 recommended)
+fit_A_min: 0.25                 # coarse A grid: log-spaced from fit_A_min ...
+fit_A_max: 32                   # ... to fit_A_max,
+fit_A_per_octave: 2             # ... this many points per octave
+fit_refine: 2                   # points added per grid interval next to the coarse fit
+fit_stats: "h0,sigma,cv,alpha"  # statistics matched (comma-separated)
+fit_sim_noise: true             # add the between-seed variance to the weights
+fit_n_boot: 200                 # bootstrap replicates (subjects and seeds)
+fit_ci: 0.95                    # interval level
+fit_subjects: true              # also fit every subject's A per condition
+fit_paper_gammas: "0.005,0.0075,0.01,0.015,0.02,0.03,0.04,0.06"  # gamma grid of the paper-model fit
+fit_paper_n_seeds: 20           # seeds per gamma in the paper-model fit
+reproduction_k: 2               # reproduced when |reproduced - paper| <= k * uncertainty

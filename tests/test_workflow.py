@@ -27,9 +27,16 @@ def run_snakemake(workdir: Path, *config: str, targets: tuple[str, ...] = (),
     return subprocess.run(cmd, capture_output=True, text=True, timeout=600)
 
 
+# Small ensembles, grids and bootstraps: the workflow test checks the plumbing; the
+# statistics are tested on their own in test_holder, test_scpg and test_fit.
+SMALL = ("surrogates_n=8", "scpg_n_seeds=3", "scpg_strides_slow=700", "scpg_strides_normal=700",
+         "scpg_strides_fast=700", "fit_n_seeds=3", "fit_A_per_octave=1", "fit_refine=1",
+         "fit_n_boot=20", "fit_paper_n_seeds=3", "fit_paper_gammas=0.01,0.02")
+
+
 def fixture_config(server) -> tuple[str, ...]:
     return (f"physionet_base_url={server.url}", "expected_records=12", "min_strides=50",
-            "download_retries=1", "download_backoff=0.01")
+            "download_retries=1", "download_backoff=0.01", *SMALL)
 
 
 @pytest.fixture
@@ -47,9 +54,16 @@ def test_umwdb_like_end_to_end(umwdb_server, tmp_path):
     strides = pd.read_csv(tables / "strides.tsv", sep="\t")
     assert len(records) == 12 and len(strides) == records.n_raw.sum()
     assert {"kept", "reason"} <= set(strides.columns)
-    for n in ("01", "02"):
+    for n in [f"{i:02d}" for i in range(1, 11)] + ["07_fitted", "10_fitted"]:
         for ext in ("png", "pdf"):
             assert (work / "results" / "figures" / f"fig{n}.{ext}").stat().st_size > 1000
+    reproduction = pd.read_csv(work / "results" / "tables" / "reproduction.tsv", sep="\t")
+    assert len(reproduction) == 18 + 12 + 12  # data, model at paper and at fitted settings
+    assert reproduction.verdict.str.contains("reproduced").all()
+    fit = pd.read_csv(work / "results" / "tables" / "fit_parameters.tsv", sep="\t")
+    assert len(fit) == 6 and (fit.A_low <= fit.A).all() and (fit.A <= fit.A_high).all()
+    summary = pd.read_csv(tables / "holder_summary.tsv", sep="\t")
+    assert {"h0", "sigma", "alpha", "z_fgn", "p_shuffle"} <= set(summary.columns)
     manifest = pd.read_csv(work / "data" / "raw" / "umwdb" / "1.0.0" / "MANIFEST.tsv",
                            sep="\t")
     assert manifest.source_url.str.startswith(umwdb_server.url).all()
@@ -57,7 +71,10 @@ def test_umwdb_like_end_to_end(umwdb_server, tmp_path):
     # a second run from scratch gives byte-identical tables and figures
     digests = {p: hashlib.sha256((work / p).read_bytes()).hexdigest()
                for p in ("results/umwdb/tables/strides.tsv", "results/umwdb/tables/records.tsv",
-                         "results/figures/fig01.pdf", "results/figures/fig02.png")}
+                         "results/figures/fig01.pdf", "results/figures/fig02.png",
+                         "results/umwdb/tables/holder_summary.tsv",
+                         "results/tables/reproduction.tsv", "results/tables/fit_parameters.tsv",
+                         "results/figures/fig09.png", "results/figures/fig04.pdf")}
     shutil.rmtree(work / "results")
     assert run_snakemake(work, *fixture_config(umwdb_server)).returncode == 0
     for p, d in digests.items():

@@ -23,7 +23,14 @@ from gaitfractal.holder import (
     local_holder_exponents,
 )
 
-__all__ = ["AnalysisSettings", "analyse_series", "condition_histograms", "ensemble_histograms"]
+__all__ = [
+    "AnalysisSettings",
+    "analyse_series",
+    "cohort_bootstrap",
+    "condition_histograms",
+    "diagnostics_table",
+    "ensemble_histograms",
+]
 
 PACES = ("slow", "normal", "fast")
 Panel = tuple[NDArray[np.float64], NDArray[np.float64], float, float]
@@ -169,16 +176,79 @@ def condition_histograms(h_by_record: Mapping[str, ArrayLike], records: pd.DataF
     return panels
 
 
-def ensemble_histograms(h: Mapping[str, pd.DataFrame], *, walk: str, seed: int,
+def ensemble_histograms(h: Mapping[str, pd.DataFrame], *, walk: str, index: int = 0,
                         bin_width: float = 0.02) -> dict[str, Panel]:
     """Histogram and Gaussian fit of one model realisation per pace (Figures 9, 10).
 
-    ``h`` maps pace -> table with columns seed, walk, h.
+    ``h`` maps pace -> table with columns seed, walk, h; ``index`` picks the realisation
+    (the index-th seed of each pace's table, in order of appearance).
     """
     panels = {}
     for pace in PACES:
         t = h[pace]
+        seed = t.seed.unique()[index]
         fit = gaussian_fit(t.loc[(t.seed == seed) & (t.walk == walk), "h"].to_numpy(),
                            bin_width=bin_width)
         panels[pace] = (fit.centers, fit.density, fit.h0, fit.sigma)
     return panels
+
+
+def cohort_bootstrap(h_by_record: Mapping[str, ArrayLike], records: pd.DataFrame, *,
+                     metronome: bool, n_boot: int, rng: np.random.Generator,
+                     bin_width: float = 0.02) -> dict[str, tuple[float, float]]:
+    """Between-subject uncertainty of the cohort curve's (h0, sigma), per pace.
+
+    Resamples subjects with replacement ``n_boot`` times, rebuilds the cohort curve
+    (average of normalised histograms, then a Gaussian fit) and returns the bootstrap
+    SD of h0 and of sigma for each pace.
+    """
+    if n_boot < 2:
+        raise ValueError(f"n_boot must be at least 2, got {n_boot}")
+    sel = records[records.metronome == metronome]
+    out = {}
+    for pace in PACES:
+        recs = sel.loc[sel.pace == pace, "record"].to_numpy()
+        draws = []
+        for _ in range(n_boot):
+            pick = rng.choice(recs, size=recs.size, replace=True)
+            centers, density = cohort_histogram([h_by_record[r] for r in pick],
+                                                bin_width=bin_width)
+            draws.append(fit_gaussian_histogram(centers, density))
+        draws = np.asarray(draws)
+        out[pace] = (float(draws[:, 0].std(ddof=1)), float(draws[:, 1].std(ddof=1)))
+    return out
+
+
+def diagnostics_table(observed: pd.DataFrame, simulated: Mapping[str, pd.DataFrame], *,
+                      stats: tuple[str, ...] = ("h0", "sigma", "cv", "alpha")) -> pd.DataFrame:
+    """Observed against simulated statistics per condition (the fit-diagnostics figure).
+
+    Parameters
+    ----------
+    observed : DataFrame
+        Per-record summaries of the data: pace, metronome and the ``stats`` columns.
+    simulated : mapping setting -> DataFrame
+        Per-series summaries of model ensembles (pace, walk and the ``stats`` columns),
+        e.g. ``{"paper": ..., "fitted": ...}``.
+
+    Returns
+    -------
+    DataFrame
+        One row per (setting, condition, stat): observed (mean over subjects),
+        observed_sd (standard error of that mean), simulated (mean over seeds),
+        simulated_sd (SD between seeds: the spread of a single realisation).
+    """
+    obs = observed.assign(walk=np.where(observed.metronome.astype(bool), "metronome", "free"))
+    rows = []
+    for setting, sim in simulated.items():
+        for pace in PACES:
+            for walk in ("free", "metronome"):
+                o = obs[(obs.pace == pace) & (obs.walk == walk)]
+                s = sim[(sim.pace == pace) & (sim.walk == walk)]
+                for stat in stats:
+                    rows.append({"setting": setting, "condition": f"{pace}-{walk}",
+                                 "stat": stat, "observed": o[stat].mean(),
+                                 "observed_sd": o[stat].std(ddof=1) / np.sqrt(len(o)),
+                                 "simulated": s[stat].mean(),
+                                 "simulated_sd": s[stat].std(ddof=1)})
+    return pd.DataFrame(rows)

@@ -385,20 +385,20 @@ def holder_histogram_figure(panels: Mapping[str, tuple], *, title: str,
                               label=f"paper {pace}: h0 = {ph0:.3f}, σ = {psigma:.3f}")
             handles.append(line)
             labels.append(line.get_label())
+        ax.set_xlim(xlo, xhi)
+        ymax = max(float(np.max(line.get_ydata())) for line in ax.get_lines())
+        ax.set_ylim(0, 1.15 * ymax)
+        side = _emptier_corner(ax, xlo, xhi)  # before the guides are drawn
         for h in (-0.5, 0.0):
             ax.axvline(h, color="0.6", lw=0.6, ls=":", zorder=0)
         top = ax.secondary_xaxis("top")
         top.set_xticks([-0.5, 0.0], ["white noise", "1/f"])
         top.tick_params(labelsize=7, colors="0.4", length=2)
-        ax.set_xlim(xlo, xhi)
-        ymax = max(float(np.max(line.get_ydata())) for line in ax.get_lines())
-        ax.set_ylim(0, 1.15 * ymax)
         ax.set_title(title)
         ax.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, -0.13),
                   ncols=2 if paper else 1, frameon=False,
                   handlelength=2.5)
         if note:
-            side = _emptier_corner(ax, xlo, xhi)
             ax.text(0.02 if side == "left" else 0.98, 0.97, note, transform=ax.transAxes,
                     ha=side, va="top", fontsize=7, bbox=_TEXT_BOX, zorder=5)
         fig.tight_layout(rect=(0, 0, 1, _top(synthetic)))
@@ -453,6 +453,9 @@ def surrogate_width_figure(table: pd.DataFrame, *, synthetic: bool = False):
         raise ValueError("surrogate_width_figure: no surrogate kind has all of its columns "
                          "sigma_<kind>_mean, _q05, _q95 and z_<kind>; kinds are "
                          f"{tuple(_SURROGATES)}.")
+    unknown = sorted(set(table["pace"]) - set(PACES))
+    if unknown:
+        raise ValueError(f"surrogate_width_figure: unknown paces {unknown}; use {PACES}.")
     rows = _order_records(table)
     n = len(rows)
     walks = [_walk(m) for m in rows["metronome"]]

@@ -37,12 +37,15 @@ statistics linear in log A) between grid values; they are never extrapolated.
 Objective and weights
 ---------------------
 ``D(A) = sum_k w_k (obs_k - sim_k(A))^2`` over the chosen statistics k, with
-``w_k = 1 / Var_boot(obs_k)``, the bootstrap variance over subjects of the cohort mean
-(``n_boot < 2``: its infinite-replicate value ``Var(ddof=0) / n``). Where that variance
-is zero or undefined (one subject) the model's between-seed variance (median over the
-grid) divided by the number of subjects is used instead, and ``weight_source`` says so.
-With these weights D is roughly chi-square with (n_stats - 1) degrees of freedom when the
-model fits (ignoring the smaller noise of the simulated means).
+``w_k = 1 / (Var_boot(obs_k) + Var_seeds(k) / n_seeds)``: the bootstrap variance over
+subjects of the cohort mean (``n_boot < 2``: its infinite-replicate value
+``Var(ddof=0) / n``) plus the variance of the simulated mean over n_seeds seeds (the
+between-seed variance of one series, median over the grid; ``sim_noise=False`` drops
+this term). Where the bootstrap variance is zero or undefined (one subject) the model's
+between-seed variance divided by the number of subjects replaces it, and
+``weight_source`` says so. With these weights D is roughly chi-square with
+(n_stats - 1) degrees of freedom when the model fits; the statistics are strongly
+correlated (h0, alpha and cv all fall with A), so read it as a rough guide.
 
 The minimum is found on a fine grid (:data:`FINE_POINTS` per grid interval) of the
 interpolated objective and polished by bounded Brent; a fit at the first or last grid
@@ -164,7 +167,9 @@ class FitResult:
     boot_A : NDArray, shape (n_boot,)
         A of the joint (subjects and seeds) bootstrap replicates.
     weight_source : str
-        ``"bootstrap"``, ``"model"`` (fallback, see module notes) or ``"given"``.
+        ``"given"``, or how the variance was formed: ``"bootstrap"``, ``"model"`` or
+        ``"bootstrap+model"`` (fallback, see module notes), with ``"+sim"`` when the
+        simulation term was added.
     """
 
     A: float
@@ -241,7 +246,8 @@ class PaperModelFit:
     ----------
     fits : DataFrame
         One row per (standardize, subset) with subset in {"all", "free", "metronome"}:
-        fitted gamma with its seed-bootstrap interval, objective (sum of squared z), number
+        the quantities matched (e.g. "h0+sigma"), fitted gamma with its seed-bootstrap
+        interval, objective (sum of squared z), number
         of target numbers, at_boundary, max |z|, and the objective at the paper's gamma.
     summary : DataFrame
         One row per (standardize, setting, pace, metronome, quantity), setting in
@@ -710,6 +716,29 @@ def _model_variance(arr: _Arrays) -> NDArray:
     return np.median(np.var(arr.Y, axis=1, ddof=1), axis=0)
 
 
+def _default_weights(X: NDArray, boot_obs: NDArray, arr: _Arrays, st: tuple[str, ...],
+                     sim_noise: bool) -> tuple[NDArray, str]:
+    """w_k = 1 / (Var_boot(cohort mean) [+ Var_seeds / n_seeds]); see module notes."""
+    n_subj = X.shape[0]
+    n_boot = boot_obs.shape[0]
+    var = np.var(boot_obs, axis=0, ddof=1) if n_boot >= 2 else np.var(X, axis=0) / n_subj
+    source = "bootstrap"
+    bad = ~(np.isfinite(var) & (var > 0)) | (n_subj < 2)
+    model = _model_variance(arr)
+    if bad.any():
+        var = np.where(bad, model / n_subj, var)
+        source = "model" if bad.all() else "bootstrap+model"
+    if sim_noise:
+        var = var + model / arr.seeds.size
+        source += "+sim"
+    if np.any(~(var > 0)):
+        raise ValueError(
+            f"cannot weight stats {[k for k, v in zip(st, var, strict=True) if not v > 0]}: "
+            "zero variance in data and model; drop them from stats or pass weights."
+        )
+    return 1.0 / var, source
+
+
 def simulated_means(
     table: pd.DataFrame, A: ArrayLike, *, stats: Sequence[str] = DEFAULT_STATS
 ) -> pd.DataFrame:
@@ -792,6 +821,7 @@ def fit_condition(
     *,
     stats: Sequence[str] = DEFAULT_STATS,
     weights: Mapping[str, float] | None = None,
+    sim_noise: bool = True,
     n_boot: int = 200,
     ci: float = 0.95,
     rng: np.random.Generator,
@@ -808,7 +838,12 @@ def fit_condition(
         Statistics to match, from :data:`STATS`. Default h0, sigma, cv, alpha.
     weights : mapping, optional
         stat -> w_k. Default: 1 / bootstrap variance over subjects of the cohort mean
-        (module notes).
+        (module notes), plus the simulation term if ``sim_noise``.
+    sim_noise : bool, default True
+        Add to that variance the variance of the simulated mean,
+        Var_seeds / n_seeds (median over the grid), so that w_k = 1 / Var(obs_k - sim_k).
+        Without it, a statistic that hardly depends on A but is precisely observed
+        (sigma) lets the noise of few seeds steer the fit.
     n_boot : int, default 200
         Bootstrap replicates (each of: subjects, seeds, both); 0 skips the intervals.
     ci : float, default 0.95
@@ -841,19 +876,7 @@ def fit_condition(
     if weights is not None:
         w, source = _weights_vector(weights, st), "given"
     else:
-        var = np.var(boot_obs, axis=0, ddof=1) if n_boot >= 2 else np.var(X, axis=0) / n_subj
-        source = "bootstrap"
-        bad = ~(np.isfinite(var) & (var > 0))
-        if n_subj < 2 or bad.any():
-            model = _model_variance(arr) / n_subj
-            var = np.where(bad | (n_subj < 2), model, var)
-            source = "model" if (n_subj < 2 or bad.all()) else "bootstrap+model"
-        if np.any(var <= 0):
-            raise ValueError(
-                f"cannot weight stats {[k for k, v in zip(st, var, strict=True) if v <= 0]}: "
-                "zero variance in data and model; drop them from stats or pass weights."
-            )
-        w = 1.0 / var
+        w, source = _default_weights(X, boot_obs, arr, st, sim_noise)
 
     target = X.mean(axis=0)
     curve = _curve_from(arr)
@@ -901,9 +924,10 @@ def fit_subjects(
         The condition's :func:`simulation_table` (f0 at the cohort value).
     stats : sequence of str
     weights : mapping, optional
-        Default: 1 / variance of ONE series' statistic, estimated as the between-subject
-        variance (ddof=1) of the observed table; for one subject, or a zero variance, the
-        model's between-seed variance (median over the grid).
+        Default: 1 / (variance of ONE series' statistic + Var_seeds / n_seeds), the first
+        estimated as the between-subject variance (ddof=1) of the observed table (for one
+        subject, or a zero variance, the model's between-seed variance, median over the
+        grid), the second the noise of the simulated mean.
     subject_col : str, default "subject"
     n_boot : int, default 200
         Parametric bootstrap replicates; 0 skips the intervals.
@@ -945,8 +969,9 @@ def fit_subjects(
     else:
         var = np.var(X, axis=0, ddof=1) if n_subj >= 2 else np.full(len(st), np.nan)
         bad = ~(np.isfinite(var) & (var > 0))
-        var = np.where(bad, _model_variance(arr), var)
-        if np.any(var <= 0):
+        model = _model_variance(arr)
+        var = np.where(bad, model, var) + model / n_seeds
+        if np.any(~(var > 0)):
             raise ValueError("cannot weight a stat with zero variance in data and model; "
                              "drop it from stats or pass weights.")
         w = 1.0 / var
@@ -1047,7 +1072,13 @@ def _prepare_observed(observed: pd.DataFrame, stats: tuple[str, ...]) -> pd.Data
         raise ValueError(f"observed lacks columns {missing}; required: {need}.")
     if obs.duplicated(["subject", "pace", "metronome"]).any():
         raise ValueError("observed has duplicate (subject, pace, metronome) rows; keep one each.")
-    obs["metronome"] = obs["metronome"].astype(bool)
+    met = obs["metronome"]
+    if not (met.dtype == bool or met.isin([0, 1]).all()):
+        raise ValueError(
+            f"observed.metronome must be boolean (or 0/1), got values {sorted(set(met))[:4]}; "
+            "convert it, e.g. observed.metronome == 'metronome'."
+        )
+    obs["metronome"] = met.astype(bool)
     return obs
 
 
@@ -1070,6 +1101,7 @@ def fit_cohort(
     A_grid: ArrayLike | None = None,
     stats: Sequence[str] = DEFAULT_STATS,
     refine: int = 2,
+    sim_noise: bool = True,
     n_boot: int = 200,
     ci: float = 0.95,
     subjects: bool = True,
@@ -1098,6 +1130,8 @@ def fit_cohort(
     refine : int, default 2
         Points added to each grid interval next to the coarse fit (:func:`refine_grid`),
         0 for none.
+    sim_noise : bool, default True
+        See :func:`fit_condition`.
     n_boot : int, default 200
     ci : float, default 0.95
     subjects : bool, default True
@@ -1141,13 +1175,15 @@ def fit_cohort(
         params, lengths, f0 = _condition_setup(grp, base, len(seed_list))
         table = simulation_table(params, grid, lengths, seed_list, **kw)
         if refine:
-            coarse = fit_condition(grp, table, stats=st, n_boot=0, rng=child)
+            coarse = fit_condition(grp, table, stats=st, sim_noise=sim_noise, n_boot=0,
+                                   rng=child)
             extra = refine_grid(table, coarse.A, points_per_interval=refine)
             if extra.size:
                 more = simulation_table(params, extra, lengths, seed_list, **kw)
                 table = pd.concat([table, more]).sort_values(["A", "seed"], kind="stable")
                 table = table.reset_index(drop=True)
-        fit = fit_condition(grp, table, stats=st, n_boot=n_boot, ci=ci, rng=child)
+        fit = fit_condition(grp, table, stats=st, sim_noise=sim_noise, n_boot=n_boot, ci=ci,
+                            rng=child)
         fits[(pace, met)] = fit
         cond_rows.append({"pace": pace, "metronome": met, "f0": f0,
                           "paper_A": PAPER_A.get((pace, met), float("nan")), **fit.as_row()})
@@ -1160,7 +1196,8 @@ def fit_cohort(
 
     table_all = pd.concat(tables, ignore_index=True)
     settings = {"A_grid": [float(a) for a in grid], "seeds": list(seed_list), "stats": list(st),
-                "refine": refine, "n_boot": n_boot, "ci": ci, "bin_width": bin_width,
+                "refine": refine, "sim_noise": sim_noise, "n_boot": n_boot, "ci": ci,
+                "bin_width": bin_width,
                 "base_params": dataclasses.asdict(base)}
     return CohortFit(
         conditions=pd.DataFrame(cond_rows),
@@ -1264,6 +1301,7 @@ def fit_paper_model(
     table: pd.DataFrame,
     *,
     target: Mapping[tuple[str, bool], tuple[float, float]] | None = None,
+    quantities: Sequence[str] = ("h0", "sigma"),
     paper_gamma: float = 0.02,
     n_boot: int = 200,
     ci: float = 0.95,
@@ -1278,6 +1316,10 @@ def fit_paper_model(
     target : mapping, optional
         (pace, metronome) -> (h0, sigma). Default: Figure 9 (free) and Figure 10
         (metronome) of :data:`gaitfractal.paper.PUBLISHED`, 12 numbers.
+    quantities : sequence of str, default ("h0", "sigma")
+        Which of the two numbers per condition enter the objective; ``("h0",)`` fits the
+        six h0 only (sigma hardly depends on gamma, so an offset in sigma adds an almost
+        constant amount to the objective).
     paper_gamma : float, default 0.02
         The paper's gamma, also evaluated (interpolated) when inside the gamma grid.
     n_boot : int, default 200
@@ -1303,6 +1345,7 @@ def fit_paper_model(
     rng = _check_rng(rng)
     n_boot = _check_n_boot(n_boot)
     ci = _check_ci(ci)
+    qs = _check_stats(quantities, ("h0", "sigma"))
     tgt = dict(_paper_target() if target is None else target)
     need = ["standardize", "gamma", "seed", "pace", "metronome", "h0", "sigma"]
     if not isinstance(table, pd.DataFrame) or table.empty:
@@ -1314,7 +1357,7 @@ def fit_paper_model(
                                                  & (table.metronome == c[1])).any()])
     if not conds:
         raise ValueError("table has none of the target conditions (pace, metronome).")
-    labels = [(pace, met, q) for pace, met in conds for q in ("h0", "sigma")]
+    labels = [(pace, met, q) for pace, met in conds for q in qs]
     paper_vec = np.array([tgt[(p, m)][0 if q == "h0" else 1] for p, m, q in labels])
 
     fit_rows, summ_rows = [], []
@@ -1322,7 +1365,7 @@ def fit_paper_model(
     n_eval = int(len(table))
     for std in sorted(table.standardize.unique(), reverse=True):
         sub = table[table.standardize == std]
-        wide = _paper_wide(sub, conds)  # columns gamma, seed, then one column per label
+        wide = _paper_wide(sub, conds, qs)  # columns gamma, seed, one per label
         arr = _table_arrays(wide, tuple(wide.columns[2:]), param="gamma")
         sd = np.sqrt(_model_variance(arr))
         w_all = 1.0 / sd**2
@@ -1344,6 +1387,7 @@ def fit_paper_model(
             d_paper = (float((((paper_vec - curve(math.log(paper_gamma))) / sd) ** 2) @ mask)
                        if in_grid else float("nan"))
             fit_rows.append({"standardize": bool(std), "subset": name,
+                             "quantities": "+".join(qs),
                              "gamma": float(np.exp(u_hat)), "gamma_low": lo, "gamma_high": hi,
                              "objective": d_hat, "n_numbers": int(mask.sum()),
                              "at_boundary": _at_boundary(u_hat, arr.grid),
@@ -1372,14 +1416,15 @@ def fit_paper_model(
                          best=best, n_evaluations=n_eval)
 
 
-def _paper_wide(sub: pd.DataFrame, conds: list[tuple[str, bool]]) -> pd.DataFrame:
+def _paper_wide(sub: pd.DataFrame, conds: list[tuple[str, bool]],
+                qs: tuple[str, ...]) -> pd.DataFrame:
     """(gamma, seed) rows with one column per (pace, metronome, quantity); NaN if failed."""
     parts = []
     ok = sub["ok"].astype(bool) if "ok" in sub.columns else pd.Series(True, index=sub.index)
     for pace, met in conds:
         rows = sub[(sub.pace == pace) & (sub.metronome == met)]
         rows_ok = ok.loc[rows.index]
-        for q in ("h0", "sigma"):
+        for q in qs:
             s = rows[q].where(rows_ok)
             s.index = pd.MultiIndex.from_arrays([rows.gamma, rows.seed])
             parts.append(s.rename(f"{pace}|{int(met)}|{q}"))
@@ -1444,7 +1489,9 @@ def fit_shared(
     -----
     The objective of a candidate is the sum over conditions of the minimum over A of
     the condition objective (A profiled out), with each condition's weights fixed in
-    advance from the bootstrap over subjects (so they do not depend on the candidate).
+    advance (so they do not depend on the candidate): 1 / (Var_boot (1 + n_subjects /
+    n_seeds)), the bootstrap variance of the cohort mean plus the matching noise of the
+    simulated mean if the model's between-seed spread equals the between-subject one.
     Nelder-Mead runs in log parameters. No interval is computed.
     """
     st = _check_stats(stats)
@@ -1476,7 +1523,7 @@ def fit_shared(
             raise ValueError(f"condition ({pace}, metronome={met}) has {n} subject; "
                              "fit_shared needs >= 2 per condition for its weights.")
         idx = rng.integers(0, n, size=(max(n_boot_weights, 2), n))
-        var = np.var(X[idx].mean(axis=1), axis=0, ddof=1)
+        var = np.var(X[idx].mean(axis=1), axis=0, ddof=1) * (1.0 + n / len(seed_list))
         if np.any(var <= 0):
             raise ValueError(f"zero bootstrap variance of a statistic in ({pace}, {met}); "
                              "drop it from stats.")

@@ -9,7 +9,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-__all__ = ["PUBLISHED", "FIGURE_WHAT", "choose_figure_subject", "published_table"]
+__all__ = ["PUBLISHED", "FIGURE_WHAT", "choose_figure_subject", "published_table",
+           "reproduction_table"]
 
 #: (figure, gait) -> (h0, sigma), as printed in the captions of Figures 3, 4, 5, 9, 10.
 PUBLISHED: dict[tuple[int, str], tuple[float, float]] = {
@@ -74,3 +75,36 @@ def choose_figure_subject(records: pd.DataFrame, requested: str = "auto",
     best = min(dist, key=lambda s: (dist[s], s))
     return best, (f"auto: closest to the paper's Figures 3 and 5 (root sum of squares "
                   f"{np.sqrt(dist[best]):.3f} over 12 numbers)")
+
+
+def reproduction_table(reproduced: pd.DataFrame, *, k: float = 2.0) -> pd.DataFrame:
+    """Set reproduced values beside the 30 published numbers, with a verdict.
+
+    Parameters
+    ----------
+    reproduced : DataFrame
+        Columns figure, gait, quantity (h0 or sigma), setting ("data", "paper" or
+        "fitted"), reproduced, uncertainty, uncertainty_kind (what the uncertainty is).
+    k : float
+        A value counts as reproduced when ``|reproduced - paper| <= k * uncertainty``.
+
+    Returns
+    -------
+    DataFrame
+        figure, what, gait, quantity, setting, paper, reproduced, difference,
+        uncertainty, uncertainty_kind, verdict; sorted by figure, setting, gait, quantity.
+    """
+    if k <= 0:
+        raise ValueError(f"k must be positive, got {k}")
+    table = published_table().merge(reproduced, on=["figure", "gait", "quantity"],
+                                     how="inner", validate="1:m")
+    table["difference"] = table.reproduced - table.paper
+    within = table.difference.abs() <= k * table.uncertainty
+    table["verdict"] = np.where(within, f"reproduced (|d| <= {k:g} u)",
+                                f"not reproduced (|d| > {k:g} u)")
+    order = {g: i for i, g in enumerate(("slow", "normal", "fast"))}
+    table = table.assign(_g=table.gait.map(order)).sort_values(
+        ["figure", "setting", "_g", "quantity"]).drop(columns="_g")
+    cols = ["figure", "what", "gait", "quantity", "setting", "paper", "reproduced",
+            "difference", "uncertainty", "uncertainty_kind", "verdict"]
+    return table[cols].reset_index(drop=True)

@@ -61,8 +61,20 @@ def get_final_output(wildcards):
         f"results/{DB}/figures/dfa_vs_holder.png",
     ]
     if PAPER_DESIGN:
-        figs = [f"{n:02d}" for n in range(1, 11)]
+        figs = [f"{n:02d}" for n in range(1, 11)] + [
+            "07_fitted",
+            "08_fitted",
+            "09_fitted",
+            "10_fitted",
+        ]
         out += expand("results/figures/fig{n}.{ext}", n=figs, ext=["png", "pdf"])
+        out += [
+            "results/tables/fit_parameters.tsv",
+            "results/tables/paper_model_fit.tsv",
+            "results/tables/reproduction.tsv",
+            "results/tables/headline.md",
+            f"results/{DB}/figures/fit_diagnostics.png",
+        ]
     else:
         out += [f"results/{DB}/figures/age.png", f"results/{DB}/tables/age_trends.tsv"]
     return out
@@ -141,3 +153,11 @@ def get_model_holder(wildcards):
         "h": expand("{d}/{pace}-h.tsv", d=d, pace=PACES),
         "summary": expand("{d}/{pace}-summary.tsv", d=d, pace=PACES),
     }
+
+
+def fit_config():
+    """The fit_* keys, parsed: comma lists become lists."""
+    out = {k.removeprefix("fit_"): v for k, v in config.items() if k.startswith("fit_")}
+    out["stats"] = out["stats"].split(",")
+    out["paper_gammas"] = [float(g) for g in out["paper_gammas"].split(",")]
+    return out

@@ -284,4 +284,73 @@ properties:
     minimum: 0
     default: 3
     description: Pauses inserted per synthetic record.
+  fit_seed:
+    type: integer
+    minimum: 0
+    default: 7
+    description: Seed of the fit's simulations and bootstraps.
+  fit_n_seeds:
+    type: integer
+    minimum: 2
+    default: 20
+    description: Simulated series per candidate A.
+  fit_A_min:
+    type: number
+    exclusiveMinimum: 0
+    default: 0.25
+    description: Lowest A of the coarse grid.
+  fit_A_max:
+    type: number
+    exclusiveMinimum: 0
+    default: 32
+    description: Highest A of the coarse grid.
+  fit_A_per_octave:
+    type: integer
+    minimum: 1
+    default: 2
+    description: Grid points per octave of A.
+  fit_refine:
+    type: integer
+    minimum: 0
+    default: 2
+    description: Points added per grid interval next to the coarse fit.
+  fit_stats:
+    type: string
+    pattern: "^(h0|sigma|cv|alpha)(,(h0|sigma|cv|alpha))*$"
+    default: "h0,sigma,cv,alpha"
+    description: Statistics matched, comma-separated.
+  fit_sim_noise:
+    type: boolean
+    default: true
+    description: Add the between-seed variance of the simulated means to the weights.
+  fit_n_boot:
+    type: integer
+    minimum: 10
+    default: 200
+    description: Bootstrap replicates.
+  fit_ci:
+    type: number
+    exclusiveMinimum: 0
+    exclusiveMaximum: 1
+    default: 0.95
+    description: Interval level.
+  fit_subjects:
+    type: boolean
+    default: true
+    description: Also fit each subject's A per condition.
+  fit_paper_gammas:
+    type: string
+    pattern: "^[0-9.]+(,[0-9.]+)*$"
+    default: "0.005,0.0075,0.01,0.015,0.02,0.03,0.04,0.06"
+    description: Gamma grid of the paper-model fit.
+  fit_paper_n_seeds:
+    type: integer
+    minimum: 2
+    default: 20
+    description: Seeds per gamma in the paper-model fit.
+  reproduction_k:
+    type: number
+    exclusiveMinimum: 0
+    default: 2
+    description: A published value counts as reproduced when within k uncertainties.
 required: [database, database_version, physionet_base_url]

@@ -19,8 +19,7 @@ p = snakemake.params
 h = {pace: pd.read_csv(f, sep="\t") for pace, f in zip(PACES, snakemake.input.h, strict=True)}
 summaries = {pace: pd.read_csv(f, sep="\t") for pace, f in
              zip(PACES, snakemake.input.summary, strict=True)}
-first_seed = int(summaries["slow"].seed.iloc[0])
-panels = ensemble_histograms(h, walk=p.walk, seed=first_seed, bin_width=p.bin_width)
+panels = ensemble_histograms(h, walk=p.walk, index=0, bin_width=p.bin_width)
 lines = [f"ensemble of {summaries['slow'].seed.nunique()} seeds (mean ± SD):"]
 for pace in PACES:
     s = summaries[pace][summaries[pace].walk == p.walk]

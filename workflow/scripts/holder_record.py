@@ -31,6 +31,8 @@ null = surrogate_widths(x, h0=summary["h0"], n_surrogates=p.surrogates_n, rng=rn
                         kinds=p.surrogates_kinds, bin_width=settings.bin_width,
                         **settings.holder_kwargs(x.size))
 row["fgn_hurst"] = float(null["fgn_hurst"])
+if "fgn_h0" in null:  # spread of h0 over same-length monofractal series: its uncertainty
+    row["h0_fgn_sd"] = float(np.std(null["fgn_h0"], ddof=1))
 for kind in p.surrogates_kinds:
     widths = null[kind]
     z, pval = empirical_test(summary["sigma"], widths)
