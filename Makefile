@@ -9,7 +9,7 @@ JOBS   ?= 2
 CONFIG ?=
 SMK    := $(BIN)/snakemake -j$(JOBS) --show-failed-logs
 
-.PHONY: all reproduce demo test bench report lint lock clean
+.PHONY: all reproduce demo test bench report readme lint lock clean
 
 all: reproduce
 
@@ -33,6 +33,10 @@ demo: $(STAMP)
 ## The HTML report of the last run (pass the same CONFIG as that run)
 report: $(STAMP)
 	$(SMK) --report results/report.html $(if $(CONFIG),--config $(CONFIG))
+
+## Put the last run's headline results (results/tables/headline.md) into README.md
+readme: $(STAMP)
+	$(BIN)/gaitfractal readme README.md results/tables/headline.md
 
 ## The test suite (offline)
 test: $(STAMP)

@@ -152,7 +152,71 @@ def _run_holder(args: argparse.Namespace) -> int:
     return 0
 
 
-_COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [_add_holder]
+def _add_fetch(subparsers: argparse._SubParsersAction) -> None:
+    sp = subparsers.add_parser(
+        "fetch", help="download (or refresh) a PhysioNet database, sha256-verified",
+        description="Fetch every file listed in <base>/<database>/<version>/SHA256SUMS.txt "
+                    "into DEST, verified; files already in place are kept.")
+    sp.add_argument("database", help="e.g. umwdb or gait-maturation-db")
+    sp.add_argument("dest", help="target directory")
+    sp.add_argument("--version", dest="db_version", default="1.0.0")
+    sp.add_argument("--base-url", default="https://physionet.org/files")
+    sp.add_argument("--mirror", default=None,
+                    help="local directory laid out as MIRROR/<database>/<version>/")
+    sp.add_argument("--retries", type=int, default=3)
+    sp.add_argument("--timeout", type=float, default=30.0)
+    sp.set_defaults(func=_run_fetch)
+
+
+def _run_fetch(args: argparse.Namespace) -> int:
+    from .physionet import DownloadError, fetch_database
+
+    try:
+        report = fetch_database(args.dest, database=args.database, version=args.db_version,
+                                base_url=args.base_url, mirror=args.mirror,
+                                retries=args.retries, timeout=args.timeout,
+                                log=lambda line: print(line, file=sys.stderr))
+    except DownloadError as err:
+        print(f"{PROG} fetch: error: {err}", file=sys.stderr)
+        return 1
+    print(report.summary())
+    return 0
+
+
+README_START, README_END = "<!-- results:start -->", "<!-- results:end -->"
+
+
+def _add_readme(subparsers: argparse._SubParsersAction) -> None:
+    sp = subparsers.add_parser(
+        "readme", help="put a run's headline results into the README",
+        description=f"Replace the text between {README_START} and {README_END} in README "
+                    "with the content of HEADLINE (results/tables/headline.md).")
+    sp.add_argument("readme", type=Path)
+    sp.add_argument("headline", type=Path)
+    sp.set_defaults(func=_run_readme)
+
+
+def _run_readme(args: argparse.Namespace) -> int:
+    try:
+        text, body = args.readme.read_text(), args.headline.read_text()
+    except OSError as err:
+        print(f"{PROG} readme: error: {err}; run the pipeline first (make demo or make "
+              "reproduce)", file=sys.stderr)
+        return 2
+    start, end = text.find(README_START), text.find(README_END)
+    if start < 0 or end < start:
+        print(f"{PROG} readme: error: {args.readme} has no {README_START} ... {README_END} "
+              "block", file=sys.stderr)
+        return 2
+    new = text[: start + len(README_START)] + "\n" + body.rstrip() + "\n" + text[end:]
+    tmp = args.readme.with_name(f".{args.readme.name}.tmp")
+    tmp.write_text(new)
+    tmp.replace(args.readme)
+    return 0
+
+
+_COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [_add_holder, _add_fetch,
+                                                                  _add_readme]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -658,10 +658,10 @@ def fit_diagnostics_figure(table: pd.DataFrame, *, title: str | None = None,
     n_rows = (len(stats) + 1) // 2
     n_cols = 1 if len(stats) == 1 else 2
     styles = {
-        "observed": ("observed (mean ± SD)", -0.2, {"marker": "s", "color": "k"}),
-        "paper": ("simulated, paper settings", 0.0,
+        "observed": ("observed (mean ± s.e. over subjects)", -0.2, {"marker": "s", "color": "k"}),
+        "paper": ("simulated, paper settings (± SD between seeds)", 0.0,
                   {"marker": "o", "color": "#d95f02", "mfc": "white"}),
-        "fitted": ("simulated, fitted settings", 0.2, {"marker": "o", "color": "#1b9e77"}),
+        "fitted": ("simulated, fitted settings (± SD between seeds)", 0.2, {"marker": "o", "color": "#1b9e77"}),
     }
     with plt.rc_context(STYLE):
         fig, axes = plt.subplots(n_rows, n_cols, figsize=(4.2 * n_cols, 2.6 * n_rows + 0.8),

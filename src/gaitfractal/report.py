@@ -47,9 +47,9 @@ def _fit_section(fit: pd.DataFrame) -> list[str]:
              + (" A true |" if truth else ""),
              "|---|---|---|---|" + ("---|" if truth else "")]
     for r in fit.itertuples():
+        edge = f" (at the {r.at_boundary} grid edge)" if isinstance(r.at_boundary, str) else ""
         lines.append(f"| {r.condition} | {r.f0:.3f} | {r.A:.2f} [{r.A_low:.2f}, {r.A_high:.2f}]"
-                     f"{' (at grid edge)' if isinstance(r.at_boundary, str) and r.at_boundary else ''} | {r.paper_A:g} |"
-                     + (f" {r.A_true:g} |" if truth else ""))
+                     f"{edge} | {r.paper_A:g} |" + (f" {r.A_true:g} |" if truth else ""))
     return lines
 
 
@@ -105,6 +105,6 @@ def headline_markdown(reproduction: pd.DataFrame, fit: pd.DataFrame,
         reading = "standardised X" if row.standardize else "literal unit-innovation X"
         lines.append(f"- {reading}: best gamma {row.gamma:.4g} [{row.gamma_low:.4g}, "
                      f"{row.gamma_high:.4g}], objective (sum of z²) {row.objective:.1f} over "
-                     f"{row.n_numbers} numbers ({row.quantities}), max |z| {row.max_abs_z:.2f}; at gamma 0.02: "
-                     f"{row.objective_at_paper_gamma:.1f}")
+                     f"{row.n_numbers} numbers ({row.quantities}), max |z| "
+                     f"{row.max_abs_z:.2f}; at gamma 0.02: {row.objective_at_paper_gamma:.1f}")
     return "\n".join(lines) + "\n"

@@ -51,7 +51,12 @@ def get_download_input(wildcards):
 
 def get_final_output(wildcards):
     tables = f"results/{DB}/tables"
-    out = [f"{tables}/strides.tsv", f"{tables}/records.tsv", f"{tables}/qc.md"]
+    out = [
+        f"{tables}/strides.tsv",
+        f"{tables}/records.tsv",
+        f"{tables}/qc.md",
+        f"results/{DB}/config_used.yaml",
+    ]
     out += expand(
         "results/{database}/figures/qc.{ext}", database=DB, ext=["png", "pdf"]
     )

@@ -5,7 +5,12 @@ rule download:
     input:
         get_download_input,
     output:
-        manifest="data/raw/{database}/{version}/MANIFEST.tsv",
+        manifest=report(
+            "data/raw/{database}/{version}/MANIFEST.tsv",
+            caption="../report/manifest.rst",
+            category="Provenance",
+            labels={"table": "MANIFEST (data provenance)"},
+        ),
     log:
         "logs/download/{database}-{version}.log",
     conda:

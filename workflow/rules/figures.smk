@@ -5,7 +5,12 @@ rule fig_qc:
     input:
         records="results/{database}/tables/records.tsv",
     output:
-        png="results/{database}/figures/qc.png",
+        png=report(
+            "results/{database}/figures/qc.png",
+            caption="../report/qc.rst",
+            category="Data",
+            labels={"figure": "QC"},
+        ),
         pdf="results/{database}/figures/qc.pdf",
     log:
         "logs/figures/{database}-qc.log",

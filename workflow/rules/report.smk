@@ -83,3 +83,21 @@ rule headline:
         config=config,
     script:
         "../scripts/headline.py"
+
+
+rule run_config:
+    output:
+        report(
+            f"results/{DB}/config_used.yaml",
+            caption="../report/config.rst",
+            category="Provenance",
+            labels={"table": "configuration"},
+        ),
+    log:
+        "logs/report/config.log",
+    conda:
+        "../envs/figures.yaml"
+    params:
+        config=config,
+    script:
+        "../scripts/run_config.py"
