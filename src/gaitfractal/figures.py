@@ -661,7 +661,8 @@ def fit_diagnostics_figure(table: pd.DataFrame, *, title: str | None = None,
         "observed": ("observed (mean ± s.e. over subjects)", -0.2, {"marker": "s", "color": "k"}),
         "paper": ("simulated, paper settings (± SD between seeds)", 0.0,
                   {"marker": "o", "color": "#d95f02", "mfc": "white"}),
-        "fitted": ("simulated, fitted settings (± SD between seeds)", 0.2, {"marker": "o", "color": "#1b9e77"}),
+        "fitted": ("simulated, fitted settings (± SD between seeds)", 0.2,
+                   {"marker": "o", "color": "#1b9e77"}),
     }
     with plt.rc_context(STYLE):
         fig, axes = plt.subplots(n_rows, n_cols, figsize=(4.2 * n_cols, 2.6 * n_rows + 0.8),
