@@ -233,8 +233,9 @@ def test_fit_diagnostics_figure_panels_and_legend():
     conditions = [t.get_text() for t in fig.axes[-1].get_xticklabels()]
     assert conditions == ["slow-free", "normal-free", "fast-free", "slow-metronome",
                           "normal-metronome", "fast-metronome"]
-    assert legend_texts(fig) == ["observed (mean ± SD)", "simulated, paper settings",
-                                 "simulated, fitted settings"]
+    assert legend_texts(fig) == ["observed (mean ± s.e. over subjects)",
+                                 "simulated, paper settings (± SD between seeds)",
+                                 "simulated, fitted settings (± SD between seeds)"]
     assert figures.SYNTHETIC_NOTE in [t.get_text() for t in fig.texts]
     fig3 = figures.fit_diagnostics_figure(fit_table(stats=("h0", "sigma", "alpha")))
     assert len(fig3.axes) == 3

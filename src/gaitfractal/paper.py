@@ -53,7 +53,7 @@ def choose_figure_subject(records: pd.DataFrame, requested: str = "auto",
     -------
     subject, reason : str
     """
-    complete = records.groupby("subject").record.count()
+    complete = records.groupby("subject", sort=False).record.count()
     complete = complete[complete == 6].index.tolist()
     if requested != "auto":
         if requested not in set(records.subject):
