@@ -199,8 +199,9 @@ class _Source:
     def _unreachable(self, url: str, err: Exception) -> DownloadError:
         return DownloadError(
             f"could not reach {url} ({type(err).__name__}: {err}).\n"
-            "Check the network, or fetch from a local copy with --config mirror=DIR "
-            f"(laid out as DIR/{self.database}/{self.version}/...), "
+            "Check the network, or fetch from a local copy: set mirror=DIR "
+            f"(laid out as DIR/{self.database}/{self.version}/...; "
+            "make reproduce CONFIG=mirror=DIR), "
             "or run the offline demo on the synthetic cohort: make demo"
         )
 

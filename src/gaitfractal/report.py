@@ -47,7 +47,8 @@ def _fit_section(fit: pd.DataFrame) -> list[str]:
              + (" A true |" if truth else ""),
              "|---|---|---|---|" + ("---|" if truth else "")]
     for r in fit.itertuples():
-        edge = f" (at the {r.at_boundary} grid edge)" if isinstance(r.at_boundary, str) else ""
+        edge = (f" (at the {r.at_boundary} grid edge)"
+                if isinstance(r.at_boundary, str) and r.at_boundary else "")
         lines.append(f"| {r.condition} | {r.f0:.3f} | {r.A:.2f} [{r.A_low:.2f}, {r.A_high:.2f}]"
                      f"{edge} | {r.paper_A:g} |" + (f" {r.A_true:g} |" if truth else ""))
     return lines
