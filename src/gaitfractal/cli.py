@@ -198,7 +198,9 @@ def _add_readme(subparsers: argparse._SubParsersAction) -> None:
 
 def _run_readme(args: argparse.Namespace) -> int:
     try:
-        text, body = args.readme.read_text(), args.headline.read_text()
+        # bytes, not text mode: the rest of the README keeps its line endings exactly
+        text = args.readme.read_bytes().decode("utf-8")
+        body = args.headline.read_text(encoding="utf-8")
     except OSError as err:
         print(f"{PROG} readme: error: {err}; run the pipeline first (make demo or make "
               "reproduce)", file=sys.stderr)
@@ -210,7 +212,7 @@ def _run_readme(args: argparse.Namespace) -> int:
         return 2
     new = text[: start + len(README_START)] + "\n" + body.rstrip() + "\n" + text[end:]
     tmp = args.readme.with_name(f".{args.readme.name}.tmp")
-    tmp.write_text(new)
+    tmp.write_bytes(new.encode("utf-8"))
     tmp.replace(args.readme)
     return 0
 

@@ -4,6 +4,11 @@ from snakemake.utils import validate
 
 from gaitfractal.records import DATABASES
 
+# `--config key=true` arrives as the string "true": read such strings as booleans first.
+for _key, _value in list(config.items()):
+    if isinstance(_value, str) and _value.lower() in ("true", "false"):
+        config[_key] = _value.lower() == "true"
+
 validate(config, "../schemas/config.schema.yaml")
 
 if config["mapping_length_ratio_min"] >= config["mapping_length_ratio_max"]:
@@ -160,9 +165,10 @@ def get_model_holder(wildcards):
     }
 
 
-def fit_config():
-    """The fit_* keys, parsed: comma lists become lists."""
-    out = {k.removeprefix("fit_"): v for k, v in config.items() if k.startswith("fit_")}
+def fit_config(shared=False):
+    """The fit_* keys, parsed: comma lists become lists; fit_shared* only when asked."""
+    out = {k.removeprefix("fit_"): v for k, v in config.items() if k.startswith("fit_")
+           and (shared or not k.startswith("fit_shared"))}
     out["stats"] = out["stats"].split(",")
     out["paper_gammas"] = [float(g) for g in out["paper_gammas"].split(",")]
     return out

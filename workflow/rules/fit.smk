@@ -66,3 +66,28 @@ rule scpg_fitted:
         lengths=lambda wildcards: config[f"scpg_strides_{wildcards.pace}"],
     script:
         "../scripts/scpg_ensemble.py"
+
+
+# Optional (fit_shared=true): the shared parameters gamma, r0n, B, C across all conditions.
+rule fit_shared:
+    input:
+        summary=f"results/{DB}/tables/holder_summary.tsv",
+    output:
+        params=report(
+            "results/tables/fit_shared.tsv",
+            caption="../report/fit_shared.rst",
+            category="Fit",
+            labels={"table": "shared parameters (global fit)"},
+        ),
+        history="results/tables/fit_shared_history.tsv",
+    log:
+        "logs/fit/fit_shared.log",
+    conda:
+        "../envs/fit.yaml"
+    threads: 2
+    params:
+        fit=fit_config(shared=True),
+        overrides=get_scpg_overrides(),
+        analysis=analysis_config(),
+    script:
+        "../scripts/fit_shared.py"

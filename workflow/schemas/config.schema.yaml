@@ -353,4 +353,18 @@ properties:
     exclusiveMinimum: 0
     default: 2
     description: A published value counts as reproduced when within k uncertainties.
+  fit_shared:
+    type: boolean
+    default: false
+    description: Also fit the shared parameters gamma, r0n, B and C across all six conditions (slow).
+  fit_shared_n_seeds:
+    type: integer
+    minimum: 2
+    default: 8
+    description: Seeds per candidate in the shared-parameter fit.
+  fit_shared_maxfev:
+    type: integer
+    minimum: 1
+    default: 40
+    description: Nelder-Mead candidates of the shared-parameter fit.
 required: [database, database_version, physionet_base_url]
