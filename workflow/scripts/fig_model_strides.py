@@ -21,7 +21,7 @@ for pace, path in zip(("slow", "normal", "fast"), snakemake.input.series, strict
     series[pace] = t.sort_values("stride").interval_s.to_numpy()
     desc.append(f"{pace} A={t.A.iloc[0]:.3g}")
 title = (f"SCPG model, {'metronome' if walk == 'metronome' else 'free'} walking, "
-         f"{setting} settings ({', '.join(desc)}); first realisation")
+         f"{setting} settings, first realisation\n({', '.join(desc)})")
 fig = stride_series_figure(series, title=title)
 for path in snakemake.output:
     save_figure(fig, path)
