@@ -30,6 +30,7 @@ __all__ = [
     "condition_histograms",
     "diagnostics_table",
     "ensemble_histograms",
+    "summarise",
 ]
 
 PACES = ("slow", "normal", "fast")
@@ -125,9 +126,23 @@ def analyse_series(x: ArrayLike, settings: AnalysisSettings = AnalysisSettings()
         h_sd (sample mean and SD of the exponents), n_h, hbar, alpha.
     """
     x = np.asarray(x, dtype=float)
-    result = local_holder_exponents(x, **settings.holder_kwargs(x.size))
-    fit = gaussian_fit(result.h, bin_width=settings.bin_width)
-    alpha = dfa_alpha(x, **settings.dfa_kwargs(x.size)) if dfa else float("nan")
+    return summarise(x, holder_kwargs=settings.holder_kwargs(x.size),
+                     bin_width=settings.bin_width,
+                     dfa_kwargs=settings.dfa_kwargs(x.size) if dfa else None)
+
+
+def summarise(x: ArrayLike, *, holder_kwargs: Mapping[str, object], bin_width: float,
+              dfa_kwargs: Mapping[str, object] | None
+              ) -> tuple[HolderResult, dict[str, float]]:
+    """The statistics of one series for explicit estimator keyword arguments.
+
+    The one place where a series becomes (h0, sigma, cv, alpha, ...): used by
+    :func:`analyse_series` and by the fit's simulations. ``dfa_kwargs=None`` skips DFA.
+    """
+    x = np.asarray(x, dtype=float)
+    result = local_holder_exponents(x, **holder_kwargs)
+    fit = gaussian_fit(result.h, bin_width=bin_width)
+    alpha = dfa_alpha(x, **dfa_kwargs) if dfa_kwargs is not None else float("nan")
     summary = {"n_strides": int(x.size), "mean_s": float(x.mean()),
                "cv": float(x.std(ddof=1) / x.mean()), "h0": fit.h0, "sigma": fit.sigma,
                "h_mean": fit.mean, "h_sd": fit.sd, "n_h": int(fit.n), "hbar": result.hbar,

@@ -74,8 +74,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.interpolate import PchipInterpolator
 from scipy.optimize import minimize, minimize_scalar
 
-from gaitfractal.dfa import dfa_alpha
-from gaitfractal.holder import gaussian_fit, local_holder_exponents
+from gaitfractal.analysis import summarise
 from gaitfractal.paper import PUBLISHED
 from gaitfractal.scpg import (
     PACE_F0,
@@ -452,11 +451,10 @@ def series_statistics(
     mean = float(arr.mean()) if arr.size else float("nan")
     if not mean > 0:
         raise ValueError(f"x must have a positive mean (stride intervals), got {mean}.")
-    res = local_holder_exponents(arr, **_resolve_kwargs(holder_kwargs, arr.size))
-    g = gaussian_fit(res.h, bin_width=bin_width)
-    alpha = dfa_alpha(arr, **_resolve_kwargs(dfa_kwargs, arr.size))
-    return {"h0": float(g.h0), "sigma": float(g.sigma), "cv": float(arr.std(ddof=1) / mean),
-            "alpha": float(alpha), "mean": mean}
+    _, s = summarise(arr, holder_kwargs=_resolve_kwargs(holder_kwargs, arr.size),
+                     bin_width=bin_width, dfa_kwargs=_resolve_kwargs(dfa_kwargs, arr.size))
+    return {"h0": float(s["h0"]), "sigma": float(s["sigma"]), "cv": s["cv"],
+            "alpha": s["alpha"], "mean": mean}
 
 
 # --------------------------------------------------------------------------------------
