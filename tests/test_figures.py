@@ -299,3 +299,25 @@ def test_png_render_is_byte_identical(name):
     second = png_bytes(BUILDERS[name]())
     assert first.startswith(b"\x89PNG")
     assert first == second
+
+
+def subject_table(raise_A: bool = True) -> pd.DataFrame:
+    rows = []
+    for pace in ("slow", "normal", "fast"):
+        for k in range(4):
+            free = 1.0 + 0.1 * k
+            rows += [{"subject": str(k), "pace": pace, "metronome": False, "A": free,
+                      "A_true": 1.0},
+                     {"subject": str(k), "pace": pace, "metronome": True,
+                      "A": free * (3 if raise_A or k else 0.5), "A_true": 4.0}]
+    return pd.DataFrame(rows)
+
+
+def test_subject_A_figure_counts_subjects_whose_A_rises():
+    fig = figures.subject_A_figure(subject_table(raise_A=False), synthetic=True)
+    texts = [t.get_text() for t in fig.axes[0].texts]
+    assert texts == [f"{p}: metronome > free in 3/4" for p in ("slow", "normal", "fast")]
+    assert fig.axes[0].get_yscale() == "log"
+    assert figures.SYNTHETIC_NOTE in [t.get_text() for t in fig.texts]
+    assert png_bytes(fig) == png_bytes(figures.subject_A_figure(subject_table(False),
+                                                                synthetic=True))

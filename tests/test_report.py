@@ -71,7 +71,7 @@ def headline(database="umwdb", **tables):
     t = {"reproduction": reproduction(), "fit": fit(), "paper_model": paper_model(),
          "summary": summary(), "records": records(), **tables}
     return headline_markdown(t["reproduction"], t["fit"], t["paper_model"], t["summary"],
-                             t["records"], database=database)
+                             t["records"], database=database, subjects=t.get("subjects"))
 
 
 def test_disclaimer_only_for_the_synthetic_database():
@@ -164,3 +164,17 @@ def test_paper_model_lines_only_subset_all_standardised_first():
         "- literal unit-innovation X: best gamma 0.035 [0.015, 0.03], objective (sum of z²) "
         "20.2 over 12 numbers (h0+sigma), max |z| 1.50; at gamma 0.02: 9.0",
     ]
+
+
+def test_subject_section_counts_pairs_and_sign_test():
+    rows = []
+    for k in range(5):
+        for pace in ("slow", "fast"):
+            metro_A = 2.0 if k < 4 else 0.5  # 8 of 10 pairs rise, ratio 2 for those
+            rows += [{"subject": str(k), "pace": pace, "metronome": False, "A": 1.0},
+                     {"subject": str(k), "pace": pace, "metronome": True, "A": metro_A}]
+    text = headline(subjects=pd.DataFrame(rows))
+    # P(X >= 8 | n = 10, p = 1/2) = (45 + 10 + 1) / 1024
+    assert (f"raises A in 8 of 10 subject-pace pairs (one-sided sign test p = "
+            f"{56 / 1024:.2g}); median ratio metronome / free A = 2.00") in text
+    assert "Per-subject fits" not in headline()

@@ -32,6 +32,7 @@ __all__ = [
     "qc_figure",
     "stride_series_figure",
     "surrogate_width_figure",
+    "subject_A_figure",
 ]
 
 PACES = ("slow", "normal", "fast")
@@ -762,6 +763,44 @@ def dfa_holder_figure(table: pd.DataFrame, *, synthetic: bool = False):
         ax.set_title(f"Hölder h0 vs DFA α − 1: Pearson r = {r:.3f} (n = {int(ok.sum())})\n"
                      f"mean h0 − (α − 1) = {diff.mean():+.3f}{spread} (SD)")
         ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), **_LEGEND)
+        fig.tight_layout(rect=(0, 0, 1, _top(synthetic)))
+        _stamp(fig, synthetic)
+    return fig
+
+
+def subject_A_figure(table: pd.DataFrame, *, synthetic: bool = False):
+    """Per-subject fitted forcing amplitude A, free against metronome walking, per pace.
+
+    ``table`` has columns subject, pace, metronome, A, A_low, A_high and optionally
+    A_true (synthetic cohort). Each subject is a line from its free to its metronome A;
+    the paper's claim is that the metronome raises A.
+    """
+    _check_columns(table, ("subject", "pace", "metronome", "A"), "table")
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(figsize=(6.5, 4.2))
+        for i, pace in enumerate(PACES):
+            sub = table[table.pace == pace]
+            wide = sub.pivot_table(index="subject", columns="metronome", values="A")
+            for k, (_, row) in enumerate(wide.iterrows()):
+                x = i + np.array([-0.18, 0.18]) + 0.012 * (k - len(wide) / 2)
+                ax.plot(x, [row.get(False, np.nan), row.get(True, np.nan)], "-",
+                        color=COLORS[pace], alpha=0.5, lw=0.8,
+                        marker=MARKERS[pace], ms=5)
+            if "A_true" in sub:
+                for metro, dx in ((False, -0.3), (True, 0.3)):
+                    ax.plot(np.full(int((sub.metronome == metro).sum()), i + dx),
+                            sub.loc[sub.metronome == metro, "A_true"], "x", color="0.3",
+                            ms=4, label="true A (synthetic)" if (i, metro) == (0, False)
+                            else None)
+            up = int((wide.get(True) > wide.get(False)).sum()) if wide.shape[1] == 2 else 0
+            ax.text(i, 0.98, f"{pace}: metronome > free in {up}/{len(wide)}", ha="center",
+                    va="top", transform=ax.get_xaxis_transform(), fontsize=7)
+        ax.set_yscale("log")
+        ax.set_xticks(range(3), [f"{p}\nfree → metronome" for p in PACES])
+        ax.set_ylabel("fitted forcing amplitude A (per subject)")
+        ax.set_title("Does the metronome raise A? Per-subject fits")
+        if "A_true" in table:
+            ax.legend(loc="lower right", framealpha=0.85)
         fig.tight_layout(rect=(0, 0, 1, _top(synthetic)))
         _stamp(fig, synthetic)
     return fig

@@ -54,6 +54,19 @@ def _fit_section(fit: pd.DataFrame) -> list[str]:
     return lines
 
 
+def _subject_section(subjects: pd.DataFrame) -> list[str]:
+    from scipy.stats import binomtest
+
+    wide = subjects.pivot_table(index=["subject", "pace"], columns="metronome", values="A")
+    wide = wide.dropna()
+    up = int((wide[True] > wide[False]).sum())
+    p = binomtest(up, len(wide), 0.5, alternative="greater").pvalue
+    ratio = np.exp(np.median(np.log(wide[True] / wide[False])))
+    return [f"Per-subject fits: the metronome raises A in {up} of {len(wide)} subject-pace "
+            f"pairs (one-sided sign test p = {p:.2g}); median ratio metronome / free A = "
+            f"{ratio:.2f}."]
+
+
 def _surrogate_section(summary: pd.DataFrame) -> list[str]:
     lines = []
     for kind, name in (("fgn", "exact fGn with H = h0 + 1"), ("phase", "phase-randomised"),
@@ -69,7 +82,8 @@ def _surrogate_section(summary: pd.DataFrame) -> list[str]:
 
 def headline_markdown(reproduction: pd.DataFrame, fit: pd.DataFrame,
                       paper_model: pd.DataFrame, summary: pd.DataFrame,
-                      records: pd.DataFrame, *, database: str) -> str:
+                      records: pd.DataFrame, *, database: str,
+                      subjects: pd.DataFrame | None = None) -> str:
     """Render the headline results of a run.
 
     Parameters
@@ -93,6 +107,8 @@ def headline_markdown(reproduction: pd.DataFrame, fit: pd.DataFrame,
               "paper shows one realisation).", "",
               "### Fitted forcing amplitude A per condition", ""]
     lines += _fit_section(fit)
+    if subjects is not None and not subjects.empty:
+        lines += [""] + _subject_section(subjects)
     lines += ["", "### Multifractality check (observed width σ vs monofractal surrogates)", ""]
     lines += _surrogate_section(summary)
     alpha = summary.alpha - 1

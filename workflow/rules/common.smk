@@ -167,8 +167,11 @@ def get_model_holder(wildcards):
 
 def fit_config(shared=False):
     """The fit_* keys, parsed: comma lists become lists; fit_shared* only when asked."""
-    out = {k.removeprefix("fit_"): v for k, v in config.items() if k.startswith("fit_")
-           and (shared or not k.startswith("fit_shared"))}
+    out = {
+        k.removeprefix("fit_"): v
+        for k, v in config.items()
+        if k.startswith("fit_") and (shared or not k.startswith("fit_shared"))
+    }
     out["stats"] = out["stats"].split(",")
     out["paper_gammas"] = [float(g) for g in out["paper_gammas"].split(",")]
     return out

@@ -10,8 +10,15 @@ rule fit_diagnostics:
             database=DB,
             pace=PACES,
         ),
+        subjects="results/tables/fit_subjects.tsv",
     output:
         table=f"results/{DB}/tables/fit_diagnostics.tsv",
+        subjects=report(
+            f"results/{DB}/figures/fit_subjects.png",
+            caption="../report/fit_subjects.rst",
+            category="Fit",
+            labels={"figure": "per-subject A: free vs metronome"},
+        ),
         figure=report(
             f"results/{DB}/figures/fit_diagnostics.png",
             caption="../report/fit_diagnostics.rst",
@@ -64,6 +71,7 @@ rule headline:
     input:
         reproduction="results/tables/reproduction.tsv",
         fit="results/tables/fit_parameters.tsv",
+        subjects="results/tables/fit_subjects.tsv",
         paper_model="results/tables/paper_model_fit.tsv",
         summary=f"results/{DB}/tables/holder_summary.tsv",
         records=f"results/{DB}/tables/records.tsv",

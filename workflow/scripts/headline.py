@@ -21,5 +21,5 @@ def read(path):
 inp = snakemake.input
 text = headline_markdown(read(inp.reproduction), read(inp.fit), read(inp.paper_model),
                          read(inp.summary), read(inp.records),
-                         database=snakemake.params.database)
+                         database=snakemake.params.database, subjects=read(inp.subjects))
 write_text(snakemake.output[0], text)
