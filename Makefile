@@ -34,9 +34,11 @@ demo: $(STAMP)
 report: $(STAMP)
 	$(SMK) --report results/report.html $(if $(CONFIG),--config $(CONFIG))
 
-## Put the last run's headline results (results/tables/headline.md) into README.md
+## Put the last runs' headline results into README.md (the paper's, and the children's)
 readme: $(STAMP)
 	$(BIN)/gaitfractal readme README.md results/tables/headline.md
+	@if [ -f results/gait-maturation-db/tables/headline.md ]; then \
+	  $(BIN)/gaitfractal readme README.md results/gait-maturation-db/tables/headline.md --block maturation; fi
 
 ## The test suite (offline)
 test: $(STAMP)

@@ -315,3 +315,18 @@ def test_free_and_metronome_share_frequencies():
 def test_module_exports():
     for name in scpg.__all__:
         assert hasattr(scpg, name)
+
+
+@pytest.mark.parametrize("pace", ["slow", "normal", "fast"])
+@pytest.mark.parametrize("metronome", [False, True])
+def test_no_sensitive_dependence_on_initial_state(pace, metronome):
+    # The paper attributes the stride variability to chaos of the forced oscillator. At its
+    # settings the oscillator forgets its initial state instead: two very different
+    # starts, driven by the same frequencies, end up within 1e-5 s (stride SD ~ 0.02 s),
+    # so all the variability comes from the stochastic chain.
+    params = paper_params(pace, metronome)
+    freqs = inner_frequencies(params, 500, np.random.default_rng(11))
+    a = vdp_stride_intervals(freqs, params.f0, params.A, y0=(1e-3, 0.0))
+    b = vdp_stride_intervals(freqs, params.f0, params.A, y0=(1.5, -2.0))
+    assert np.abs(a[:20] - b[:20]).max() > 1e-3  # the starts do differ
+    assert np.abs(a[300:] - b[300:]).max() < 1e-5

@@ -183,16 +183,19 @@ def _run_fetch(args: argparse.Namespace) -> int:
     return 0
 
 
-README_START, README_END = "<!-- results:start -->", "<!-- results:end -->"
+def _markers(block: str) -> tuple[str, str]:
+    return f"<!-- {block}:start -->", f"<!-- {block}:end -->"
 
 
 def _add_readme(subparsers: argparse._SubParsersAction) -> None:
     sp = subparsers.add_parser(
         "readme", help="put a run's headline results into the README",
-        description=f"Replace the text between {README_START} and {README_END} in README "
-                    "with the content of HEADLINE (results/tables/headline.md).")
+        description="Replace the text between <!-- BLOCK:start --> and <!-- BLOCK:end --> "
+                    "in README with the content of HEADLINE (results/tables/headline.md).")
     sp.add_argument("readme", type=Path)
     sp.add_argument("headline", type=Path)
+    sp.add_argument("--block", default="results",
+                    help="name of the marked block to replace (default: results)")
     sp.set_defaults(func=_run_readme)
 
 
@@ -205,12 +208,13 @@ def _run_readme(args: argparse.Namespace) -> int:
         print(f"{PROG} readme: error: {err}; run the pipeline first (make demo or make "
               "reproduce)", file=sys.stderr)
         return 2
-    start, end = text.find(README_START), text.find(README_END)
+    begin, finish = _markers(args.block)
+    start, end = text.find(begin), text.find(finish)
     if start < 0 or end < start:
-        print(f"{PROG} readme: error: {args.readme} has no {README_START} ... {README_END} "
-              "block", file=sys.stderr)
+        print(f"{PROG} readme: error: {args.readme} has no {begin} ... {finish} block",
+              file=sys.stderr)
         return 2
-    new = text[: start + len(README_START)] + "\n" + body.rstrip() + "\n" + text[end:]
+    new = text[: start + len(begin)] + "\n" + body.rstrip() + "\n" + text[end:]
     tmp = args.readme.with_name(f".{args.readme.name}.tmp")
     tmp.write_bytes(new.encode("utf-8"))
     tmp.replace(args.readme)

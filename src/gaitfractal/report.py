@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-__all__ = ["headline_markdown"]
+__all__ = ["headline_markdown", "maturation_markdown"]
 
 _PACES = ("slow", "normal", "fast")
 
@@ -124,4 +124,34 @@ def headline_markdown(reproduction: pd.DataFrame, fit: pd.DataFrame,
                      f"{row.gamma_high:.4g}], objective (sum of z²) {row.objective:.1f} over "
                      f"{row.n_numbers} numbers ({row.quantities}), max |z| "
                      f"{row.max_abs_z:.2f}; at gamma 0.02: {row.objective_at_paper_gamma:.1f}")
+    return "\n".join(lines) + "\n"
+
+
+def maturation_markdown(summary: pd.DataFrame, trends: pd.DataFrame,
+                        records: pd.DataFrame) -> str:
+    """Render the children's-database results (real PhysioNet data, no paper numbers).
+
+    Parameters
+    ----------
+    summary : DataFrame
+        holder_summary.tsv of gait-maturation-db (with age_months).
+    trends : DataFrame
+        age_trends.tsv: statistic, slope_per_year, intercept, pearson_r, n.
+    records : DataFrame
+        records.tsv of the database.
+    """
+    t = trends.set_index("statistic")
+    alpha = summary.alpha - 1
+    lines = [f"Data: `gait-maturation-db` (real PhysioNet data), {len(records)} children aged "
+             f"{summary.age_months.min() / 12:.1f}-{summary.age_months.max() / 12:.1f} years, "
+             f"{records.n_raw.sum()} strides, {records.n_kept.sum()} kept after cleaning.", "",
+             "| statistic | mean ± SD over children | slope per year of age | Pearson r with age |",
+             "|---|---|---|---|"]
+    for stat, name in (("h0", "Hölder h0"), ("sigma", "Hölder width σ"), ("alpha", "DFA α"),
+                       ("cv", "stride CV")):
+        lines.append(f"| {name} | {summary[stat].mean():.3f} ± {summary[stat].std():.3f} | "
+                     f"{t.loc[stat, 'slope_per_year']:+.4f} | {t.loc[stat, 'pearson_r']:+.2f} |")
+    lines += ["", f"- DFA cross-check: r(h0, α − 1) = {np.corrcoef(summary.h0, alpha)[0, 1]:.2f}"
+              f"; mean h0 − (α − 1) = {(summary.h0 - alpha).mean():+.3f}"]
+    lines += _surrogate_section(summary)
     return "\n".join(lines) + "\n"

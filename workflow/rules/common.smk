@@ -86,7 +86,11 @@ def get_final_output(wildcards):
             f"results/{DB}/figures/fit_diagnostics.png",
         ]
     else:
-        out += [f"results/{DB}/figures/age.png", f"results/{DB}/tables/age_trends.tsv"]
+        out += [
+            f"results/{DB}/figures/age.png",
+            f"results/{DB}/tables/age_trends.tsv",
+            f"results/{DB}/tables/headline.md",
+        ]
     return out
 
 

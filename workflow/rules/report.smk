@@ -109,3 +109,23 @@ rule run_config:
         config=config,
     script:
         "../scripts/run_config.py"
+
+
+rule headline_maturation:
+    input:
+        summary="results/gait-maturation-db/tables/holder_summary.tsv",
+        trends="results/gait-maturation-db/tables/age_trends.tsv",
+        records="results/gait-maturation-db/tables/records.tsv",
+    output:
+        report(
+            "results/gait-maturation-db/tables/headline.md",
+            caption="../report/headline_maturation.rst",
+            category="Results",
+            labels={"table": "children: headline summary"},
+        ),
+    log:
+        "logs/report/headline-maturation.log",
+    conda:
+        "../envs/figures.yaml"
+    script:
+        "../scripts/headline_maturation.py"
