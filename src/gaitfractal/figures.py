@@ -411,15 +411,15 @@ def holder_histogram_figure(panels: Mapping[str, tuple], *, title: str,
 # Multifractality check: observed width vs monofractal surrogates
 # --------------------------------------------------------------------------------------
 def _order_records(table: pd.DataFrame) -> pd.DataFrame:
-    """Free walking first, then metronome; slow, normal, fast within each; then name."""
+    """Free walking first, then metronome; slow, normal, fast within each; otherwise the
+    table's own order (the records table's: subjects in numeric order)."""
     pace_rank = {p: i for i, p in enumerate(PACES)}
     key = table.assign(
         _walk=[int(bool(m)) for m in table["metronome"]],
         _pace=[pace_rank.get(p, len(PACES)) for p in table["pace"]],
-        _name=table["record"].astype(str),
     )
-    key = key.sort_values(["_walk", "_pace", "_name"], kind="stable")
-    return key.drop(columns=["_walk", "_pace", "_name"]).reset_index(drop=True)
+    key = key.sort_values(["_walk", "_pace"], kind="stable")
+    return key.drop(columns=["_walk", "_pace"]).reset_index(drop=True)
 
 
 def surrogate_width_figure(table: pd.DataFrame, *, synthetic: bool = False):
