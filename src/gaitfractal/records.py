@@ -42,13 +42,13 @@ __all__ = [
 ]
 
 PACES = ("slow", "normal", "fast")
-PACE_CODES = {"s": "slow", "slow": "slow", "n": "normal", "normal": "normal", "u": "normal",
-              "usual": "normal", "f": "fast", "fast": "fast"}
+PACE_CODES = {"s": "slow", "slow": "slow", "n": "normal", "normal": "normal", "norm": "normal",
+              "u": "normal", "usual": "normal", "f": "fast", "fast": "fast"}
 TEXT_SUFFIXES = (".txt", ".csv", ".tsv", ".dat", "")
 
 # Per-database defaults; each can be overridden from the configuration.
 _PACE_PATTERN = (r"(?P<subject>\d+)[-_.]?(?P<metronome>metronome|met|m)?[-_.]?"
-                 r"(?P<pace>slow|normal|usual|fast|s|n|u|f)(?:\.(?:txt|csv|tsv|dat|hea))?$")
+                 r"(?P<pace>slow|normal|norm|usual|fast|s|n|u|f)(?:\.(?:txt|csv|tsv|dat|hea))?$")
 DATABASES: dict[str, dict[str, object]] = {
     "umwdb": {"record_pattern": _PACE_PATTERN, "design": "pace", "expected_records": 60},
     "synthetic": {"record_pattern": _PACE_PATTERN, "design": "pace", "expected_records": 60},
