@@ -9,7 +9,7 @@ JOBS   ?= 2
 CONFIG ?=
 SMK    := $(BIN)/snakemake -j$(JOBS) --show-failed-logs
 
-.PHONY: all reproduce demo test bench report readme lint lock clean
+.PHONY: all reproduce demo test bench report refresh readme lint lock clean
 
 all: reproduce
 
@@ -29,6 +29,10 @@ reproduce: $(STAMP)
 demo: $(STAMP)
 	$(SMK) --config database=synthetic $(CONFIG)
 	$(SMK) --report results/report.html --config database=synthetic $(CONFIG)
+
+## Re-read SHA256SUMS.txt and re-fetch only missing or changed files (pass the same CONFIG)
+refresh: $(STAMP)
+	$(SMK) refresh $(if $(CONFIG),--config $(CONFIG))
 
 ## The HTML report of the last run (pass the same CONFIG as that run)
 report: $(STAMP)
