@@ -84,6 +84,7 @@ from gaitfractal.scpg import (
     paper_params,
     simulate_from_frequencies,
 )
+from gaitfractal.surrogates import _check_rng
 
 __all__ = [
     "DEFAULT_STATS",
@@ -297,15 +298,6 @@ class SharedFit:
 # --------------------------------------------------------------------------------------
 # Validation helpers
 # --------------------------------------------------------------------------------------
-def _check_rng(rng: object) -> np.random.Generator:
-    if not isinstance(rng, np.random.Generator):
-        raise ValueError(
-            f"rng must be a numpy.random.Generator, got {type(rng).__name__}; "
-            "pass e.g. numpy.random.default_rng(seed)."
-        )
-    return rng
-
-
 def _check_stats(stats: Sequence[str], allowed: Sequence[str] = STATS) -> tuple[str, ...]:
     if isinstance(stats, str):
         stats = (stats,)
