@@ -365,18 +365,28 @@ def test_fit_shared_runs_and_does_not_worsen():
         fit_shared(observed, **{**kw, "params": ("mu",)})
 
 
-@pytest.mark.parametrize("start", [0.06, 0.007])
-def test_fit_shared_recovers_gamma_from_either_side(start):
-    """Ground truth for the global fit: data simulated with gamma = 0.02 in two
-    conditions (A profiled out in each); starting 3x above or below, the fit lands
-    within 25 % of the truth and lowers the objective by far."""
-    gamma_true, rows = 0.02, []
+GAMMA_TRUE = 0.02
+
+
+@pytest.fixture(scope="module")
+def gamma_observed() -> pd.DataFrame:
+    """Six subjects simulated with gamma = GAMMA_TRUE in two conditions."""
+    rows = []
     for pace, met, n in (("normal", False, 1000), ("slow", True, 600)):
         for i in range(6):
-            x = simulate(paper_params(pace, met, gamma=gamma_true), n, 500 + i)
+            x = simulate(paper_params(pace, met, gamma=GAMMA_TRUE), n, 500 + i)
             rows.append({"subject": f"s{i}", "pace": pace, "metronome": met,
                          "n_strides": n, **series_statistics(x)})
-    res = fit_shared(pd.DataFrame(rows), seeds=range(6), params=("gamma",),
+    return pd.DataFrame(rows)
+
+
+@pytest.mark.parametrize("start", [0.06, 0.007])
+def test_fit_shared_recovers_gamma_from_either_side(gamma_observed, start):
+    """Ground truth for the global fit (A profiled out in each condition): starting 3x
+    above or below the true gamma, the fit lands within 25 % of it and lowers the
+    objective by far."""
+    gamma_true = GAMMA_TRUE
+    res = fit_shared(gamma_observed, seeds=range(6), params=("gamma",),
                      A_grid=[0.5, 1, 2, 4, 8, 16], maxfev=12,
                      base_params=dataclasses.replace(SCPGParams(), gamma=start),
                      rng=np.random.default_rng(0))
