@@ -8,6 +8,8 @@ JOBS   ?= 2
 # Extra config overrides, e.g. make reproduce CONFIG="mirror=/srv/physionet/files"
 CONFIG ?=
 SMK    := $(BIN)/snakemake -j$(JOBS) --show-failed-logs
+# The database of a run (the report is written beside its results): from CONFIG, or umwdb
+DB     := $(or $(patsubst database=%,%,$(filter database=%,$(CONFIG))),umwdb)
 
 .PHONY: all reproduce demo test bench report refresh readme lint lock clean
 
@@ -23,24 +25,24 @@ $(STAMP): environment.lock pyproject.toml
 ## The paper, from PhysioNet (needs network, or CONFIG="mirror=DIR"), then its report
 reproduce: $(STAMP)
 	$(SMK) $(if $(CONFIG),--config $(CONFIG))
-	$(SMK) --report results/report.html $(if $(CONFIG),--config $(CONFIG))
+	$(SMK) --report results/$(DB)/report.html $(if $(CONFIG),--config $(CONFIG))
 
 ## The whole pipeline offline, on the synthetic cohort, then its report
 demo: $(STAMP)
 	$(SMK) --config database=synthetic $(CONFIG)
-	$(SMK) --report results/report.html --config database=synthetic $(CONFIG)
+	$(SMK) --report results/synthetic/report.html --config database=synthetic $(CONFIG)
 
 ## Re-read SHA256SUMS.txt and re-fetch only missing or changed files (pass the same CONFIG)
 refresh: $(STAMP)
 	$(SMK) refresh $(if $(CONFIG),--config $(CONFIG))
 
-## The HTML report of the last run (pass the same CONFIG as that run)
+## The HTML report of a run, results/<database>/report.html (pass the same CONFIG)
 report: $(STAMP)
-	$(SMK) --report results/report.html $(if $(CONFIG),--config $(CONFIG))
+	$(SMK) --report results/$(DB)/report.html $(if $(CONFIG),--config $(CONFIG))
 
-## Put the last runs' headline results into README.md (the paper's, and the children's)
+## Put the runs' headline results into README.md: umwdb's (else the synthetic demo's), the children's
 readme: $(STAMP)
-	$(BIN)/gaitfractal readme README.md results/tables/headline.md
+	$(BIN)/gaitfractal readme README.md $(firstword $(wildcard results/umwdb/tables/headline.md) results/synthetic/tables/headline.md)
 	@if [ -f results/gait-maturation-db/tables/headline.md ]; then \
 	  $(BIN)/gaitfractal readme README.md results/gait-maturation-db/tables/headline.md --block maturation; fi
 
@@ -62,4 +64,4 @@ lock:
 	uv pip compile --generate-hashes --python-version 3.11 requirements.in -o environment.lock
 
 clean:
-	rm -rf results/*/ results/report.html .snakemake logs
+	rm -rf results/*/ .snakemake logs

@@ -1,22 +1,29 @@
 """gaitfractal: a reproducible pipeline for fractal gait analysis.
 
 Reproduces B. J. West and N. Scafetta, "A nonlinear dynamical model of human gait",
-Phys. Rev. E 67, 051917 (2003), from the PhysioNet ``umwdb`` database.
+Phys. Rev. E 67, 051917 (2003), from the PhysioNet ``umwdb`` database; the methods and
+every choice the paper leaves open are described in ``docs/method.md``.
 
-Modules, in the order of the data flow:
+The subpackages follow the data flow,
+download -> records -> holder / scpg -> fit -> figures -> report:
 
-- :mod:`gaitfractal.physionet`: fetch a database version, sha256-verified (HTTP or mirror)
-- :mod:`gaitfractal.records`: read stride files, map them to conditions, clean, tabulate
-- :mod:`gaitfractal.holder`: Struzik's wavelet mean-field local Hölder exponents
-- :mod:`gaitfractal.surrogates`: exact fGn (Davies-Harte), phase-randomised and shuffled
-  surrogates; :mod:`gaitfractal.dfa`: the DFA cross-check
-- :mod:`gaitfractal.analysis`: one series to its statistics, cohort histograms
-- :mod:`gaitfractal.scpg`: the super central pattern generator model
-- :mod:`gaitfractal.synthetic`: the synthetic stand-in cohort
-- :mod:`gaitfractal.fit`: simulation-based fits of the model to the data
-- :mod:`gaitfractal.paper`, :mod:`gaitfractal.report`: the published numbers, the
-  reproduction table and the headline summary
-- :mod:`gaitfractal.figures`: the figures; :mod:`gaitfractal.cli`: the command line
+- :mod:`gaitfractal.data`: fetch a database (sha256-verified), read, map and clean its
+  records into tidy tables;
+- :mod:`gaitfractal.estimators`: Struzik's local Hölder exponents, Gaussian fits, DFA,
+  monofractal surrogates, and :func:`~gaitfractal.estimators.summarise`, the one path
+  from a series to its statistics;
+- :mod:`gaitfractal.model`: the super central pattern generator (SCPG) and the synthetic
+  stand-in cohort;
+- :mod:`gaitfractal.fit`: simulation-based fits of the model to the data;
+- :mod:`gaitfractal.figures`: the paper's figures and the checks;
+- :mod:`gaitfractal.report`: the paper-vs-reproduction table and the headline;
+- :mod:`gaitfractal.cli`: the command line.
+
+They rest on a small typed core: :mod:`gaitfractal.conditions` (paces, walks,
+conditions), :mod:`gaitfractal.paper` (the paper's facts and its figure catalogue),
+:mod:`gaitfractal.settings` (one settings object per config group),
+:mod:`gaitfractal.rng` (named seed streams), :mod:`gaitfractal.io` (tables and figures
+on disk) and a private ``_validation`` module.
 """
 
 __version__ = "0.1.0"

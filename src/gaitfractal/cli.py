@@ -115,8 +115,7 @@ def _add_holder(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _run_holder(args: argparse.Namespace) -> int:
-    from .dfa import dfa_alpha
-    from .holder import gaussian_fit, local_holder_exponents
+    from gaitfractal.estimators import dfa_alpha, gaussian_fit, local_holder_exponents
 
     try:
         x = read_column(args.file, args.column)
@@ -169,7 +168,7 @@ def _add_fetch(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _run_fetch(args: argparse.Namespace) -> int:
-    from .physionet import DownloadError, fetch_database
+    from gaitfractal.data.physionet import DownloadError, fetch_database
 
     try:
         report = fetch_database(args.dest, database=args.database, version=args.db_version,
@@ -227,7 +226,7 @@ _COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [_add_holder, _a
 
 def build_parser() -> argparse.ArgumentParser:
     """The ``gaitfractal`` argument parser with all registered subcommands."""
-    from . import __version__
+    from gaitfractal import __version__
 
     parser = argparse.ArgumentParser(
         prog=PROG, description="Fractal analysis of gait stride-interval series."

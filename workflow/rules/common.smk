@@ -1,8 +1,23 @@
-# Configuration checks, database presets and the input functions of the other rules.
+# Configuration checks, database presets, the final targets and the input functions of
+# the other rules. Every data-dependent output is keyed by its database: the configured
+# `database` appears only in get_final_output, where the targets are chosen.
 import pandas as pd
 from snakemake.utils import validate
 
-from gaitfractal.records import DATABASES
+from gaitfractal.conditions import PACES
+from gaitfractal.data import DATABASES, databases_with_design, preset
+from gaitfractal.paper import FIGURES, figures_of
+from gaitfractal.settings import (
+    AnalysisSettings,
+    CleaningSettings,
+    DownloadSettings,
+    EnsembleSettings,
+    FitSettings,
+    ModelSettings,
+    RecordSettings,
+    SurrogateSettings,
+    SyntheticSettings,
+)
 
 # `--config key=true` arrives as the string "true": read such strings as booleans first.
 for _key, _value in list(config.items()):
@@ -17,31 +32,41 @@ if config["mapping_length_ratio_min"] >= config["mapping_length_ratio_max"]:
         f"{config['mapping_length_ratio_min']} and {config['mapping_length_ratio_max']}"
     )
 
-DB = config["database"]
 VERSION = config["database_version"]
-PRESET = DATABASES[DB]
-PAPER_DESIGN = PRESET["design"] == "pace"
+PACE_DATABASES = "|".join(databases_with_design("pace"))
+SINGLE_DATABASES = "|".join(databases_with_design("single"))
+
+
+def figure_numbers(kind, source):
+    """Wildcard pattern of the figures of one kind and source, e.g. "03|04|05|06"."""
+    return "|".join(f"{f.number:02d}" for f in figures_of(kind, source))
 
 
 wildcard_constraints:
     database="|".join(DATABASES),
     version=r"[0-9.]+",
-    pace="slow|normal|fast",
+    pace="|".join(PACES),
+    setting="paper|fitted",
     record=r"[^/]+",
 
 
-def db_setting(key):
-    """A config value, or the database preset when the config leaves it empty or 0."""
-    return config[key] or PRESET[key]
+# --- config groups, as rule params (a rule reruns only when its own group changes) -----
+def analysis_keys():
+    return AnalysisSettings.subset(config)
 
 
-def raw_dir(wildcards):
-    return f"data/raw/{wildcards.database}/{VERSION}"
+def model_keys():
+    return ModelSettings.subset(config)
+
+
+# --- per-database presets -------------------------------------------------------------
+def is_synthetic(wildcards):
+    return bool(preset(wildcards.database)["synthetic"])
 
 
 def mirror_for(database):
     """Synthetic data are always read from their locally generated mirror."""
-    return "data/mirror" if database == "synthetic" else config["mirror"]
+    return "data/mirror" if preset(database)["synthetic"] else config["mirror"]
 
 
 def get_mirror(wildcards):
@@ -49,133 +74,112 @@ def get_mirror(wildcards):
 
 
 def get_download_input(wildcards):
-    if wildcards.database == "synthetic":
-        return [f"data/mirror/synthetic/{VERSION}/SHA256SUMS.txt"]
+    if preset(wildcards.database)["synthetic"]:
+        return [f"data/mirror/{wildcards.database}/{VERSION}/SHA256SUMS.txt"]
     return []
 
 
-def get_final_output(wildcards):
-    tables = f"results/{DB}/tables"
+def truth_file(wildcards):
+    """The file of a synthetic cohort's true parameters, beside its MANIFEST ("" if none)."""
+    return preset(wildcards.database).get("truth", "")
+
+
+# --- final targets --------------------------------------------------------------------
+def final_output(database):
+    """Every target of one database's run."""
+    res = f"results/{database}"
     out = [
-        f"{tables}/strides.tsv",
-        f"{tables}/records.tsv",
-        f"{tables}/qc.md",
-        f"results/{DB}/config_used.yaml",
+        f"{res}/tables/strides.tsv",
+        f"{res}/tables/records.tsv",
+        f"{res}/tables/qc.md",
+        f"{res}/config_used.yaml",
+        f"{res}/figures/qc.png",
+        f"{res}/figures/qc.pdf",
+        f"{res}/tables/holder_summary.tsv",
+        f"{res}/figures/surrogates.png",
+        f"{res}/figures/dfa_vs_holder.png",
+        f"{res}/tables/headline.md",
     ]
-    out += expand(
-        "results/{database}/figures/qc.{ext}", database=DB, ext=["png", "pdf"]
-    )
-    out += [
-        f"{tables}/holder_summary.tsv",
-        f"results/{DB}/figures/surrogates.png",
-        f"results/{DB}/figures/dfa_vs_holder.png",
-    ]
-    if PAPER_DESIGN:
-        figs = [f"{n:02d}" for n in range(1, 11)] + [
-            "07_fitted",
-            "08_fitted",
-            "09_fitted",
-            "10_fitted",
-        ]
-        out += expand("results/figures/fig{n}.{ext}", n=figs, ext=["png", "pdf"])
+    if preset(database)["design"] == "pace":
+        names = [f.name for f in FIGURES.values()]
+        names += [f"{f.name}_fitted" for f in FIGURES.values() if f.source == "model"]
+        out += expand("{res}/figures/{name}.{ext}", res=res, name=names, ext=["png", "pdf"])
         out += [
-            "results/tables/fit_parameters.tsv",
-            "results/tables/paper_model_fit.tsv",
-            "results/tables/reproduction.tsv",
-            "results/tables/headline.md",
-            f"results/{DB}/figures/fit_diagnostics.png",
+            f"{res}/tables/fit_parameters.tsv",
+            f"{res}/tables/reproduction.tsv",
+            f"{res}/figures/fit_diagnostics.png",
+            "results/model/paper_model_fit.tsv",
         ]
+        if config["fit_shared"]:
+            out.append(f"{res}/tables/fit_shared.tsv")
     else:
-        out += [
-            f"results/{DB}/figures/age.png",
-            f"results/{DB}/tables/age_trends.tsv",
-            f"results/{DB}/tables/headline.md",
-        ]
+        out += [f"{res}/figures/age.png", f"{res}/tables/age_trends.tsv"]
     return out
 
 
-SCPG_FIELDS = (
-    "gamma",
-    "r0n",
-    "B",
-    "C",
-    "mu",
-    "p",
-    "chain_length",
-    "boundary",
-    "standardize",
-    "transient",
-    "dt",
-)
-PACES = ("slow", "normal", "fast")
-WALKS = ("free", "metronome")
+def get_final_output(wildcards):
+    return final_output(config["database"])
 
 
-def get_scpg_overrides(wildcards=None):
-    """The shared SCPG parameters from the config (scpg_<field>)."""
-    return {f: config[f"scpg_{f}"] for f in SCPG_FIELDS}
-
-
-def analysis_config():
-    """The holder_* and dfa_* keys, passed to AnalysisSettings.from_config."""
-    return {k: v for k, v in config.items() if k.startswith(("holder_", "dfa_"))}
-
-
+# --- inputs that depend on the records found ----------------------------------------
 def get_records_table(wildcards):
     """records.tsv of the database, once the records checkpoint has run."""
-    database = wildcards.get("database", DB)
     return pd.read_csv(
-        checkpoints.records.get(database=database).output.records,
+        checkpoints.records.get(database=wildcards.database).output.records,
         sep="\t",
         dtype={"subject": str},
     )
 
 
 def get_holder_summaries(wildcards):
-    records = get_records_table(wildcards)
     return expand(
         "results/{database}/holder/summary/{record}.tsv",
-        database=wildcards.get("database", DB),
-        record=records.record,
+        database=wildcards.database,
+        record=get_records_table(wildcards).record,
     )
 
 
 def get_holder_h(wildcards):
-    records = get_records_table(wildcards)
     return expand(
         "results/{database}/holder/{record}.tsv",
-        database=wildcards.get("database", DB),
-        record=records.record,
+        database=wildcards.database,
+        record=get_records_table(wildcards).record,
     )
 
 
-def model_dir(wildcards):
-    return (
-        "results/scpg/paper"
-        if not wildcards.get("suffix")
-        else f"results/{DB}/scpg/fitted"
-    )
+# --- model ensembles --------------------------------------------------------------------
+def get_ensemble_fit(wildcards):
+    """Fitted ensembles take their A and f0 from the fit; the paper's from the paper."""
+    if wildcards.setting == "fitted":
+        return [f"results/{wildcards.database}/tables/fit_parameters.tsv"]
+    return []
+
+
+def ensemble_dir(wildcards):
+    setting = "fitted" if wildcards.get("suffix") else "paper"
+    return f"results/{wildcards.database}/scpg/{setting}"
 
 
 def get_model_series(wildcards):
-    return expand("{d}/{pace}.tsv", d=model_dir(wildcards), pace=PACES)
+    return expand("{d}/{pace}.tsv", d=ensemble_dir(wildcards), pace=PACES)
 
 
 def get_model_holder(wildcards):
-    d = model_dir(wildcards)
+    d = ensemble_dir(wildcards)
     return {
         "h": expand("{d}/{pace}-h.tsv", d=d, pace=PACES),
         "summary": expand("{d}/{pace}-summary.tsv", d=d, pace=PACES),
     }
 
 
-def fit_config(shared=False):
-    """The fit_* keys, parsed: comma lists become lists; fit_shared* only when asked."""
-    out = {
-        k.removeprefix("fit_"): v
-        for k, v in config.items()
-        if k.startswith("fit_") and (shared or not k.startswith("fit_shared"))
-    }
-    out["stats"] = out["stats"].split(",")
-    out["paper_gammas"] = [float(g) for g in out["paper_gammas"].split(",")]
-    return out
+def get_ensemble_summaries(setting):
+    def inner(wildcards):
+        return expand(
+            "results/{database}/scpg/{setting}/{pace}-summary.tsv",
+            database=wildcards.database,
+            setting=setting,
+            pace=PACES,
+        )
+
+    return inner
+

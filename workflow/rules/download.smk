@@ -13,14 +13,9 @@ rule download:
         ),
     log:
         "logs/download/{database}-{version}.log",
-    conda:
-        "../envs/download.yaml"
     params:
-        base_url=config["physionet_base_url"],
+        download=DownloadSettings.subset(config),
         mirror=get_mirror,
-        timeout=config["download_timeout"],
-        retries=config["download_retries"],
-        backoff=config["download_backoff"],
     script:
         "../scripts/download.py"
 
@@ -30,19 +25,16 @@ rule download:
 rule refresh:
     input:
         expand(
-            "data/raw/{database}/{version}/MANIFEST.tsv", database=DB, version=VERSION
+            "data/raw/{database}/{version}/MANIFEST.tsv",
+            database=config["database"],
+            version=VERSION,
         ),
     log:
-        f"logs/download/{DB}-{VERSION}-refresh.log",
-    conda:
-        "../envs/download.yaml"
+        f"logs/download/{config['database']}-{VERSION}-refresh.log",
     params:
-        database=DB,
-        base_url=config["physionet_base_url"],
-        mirror=mirror_for(DB),
-        timeout=config["download_timeout"],
-        retries=config["download_retries"],
-        backoff=config["download_backoff"],
+        database=config["database"],
+        download=DownloadSettings.subset(config),
+        mirror=mirror_for(config["database"]),
     script:
         "../scripts/download.py"
 
@@ -50,17 +42,13 @@ rule refresh:
 # database=synthetic: the offline stand-in for umwdb, simulated and laid out as a mirror.
 rule synthetic_mirror:
     output:
-        sums="data/mirror/synthetic/{version}/SHA256SUMS.txt",
+        sums="data/mirror/{database}/{version}/SHA256SUMS.txt",
     log:
-        "logs/download/synthetic-{version}-mirror.log",
-    conda:
-        "../envs/scpg.yaml"
+        "logs/download/{database}-{version}-mirror.log",
+    wildcard_constraints:
+        database="synthetic",
     params:
-        seed=config["synthetic_seed"],
-        subjects=config["synthetic_subjects"],
-        jitter_A=config["synthetic_jitter_A"],
-        jitter_f0=config["synthetic_jitter_f0"],
-        pauses=config["synthetic_pauses"],
-        overrides=get_scpg_overrides,
+        synthetic=SyntheticSettings.subset(config),
+        model=model_keys(),
     script:
         "../scripts/synthetic_mirror.py"

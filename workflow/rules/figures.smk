@@ -1,4 +1,5 @@
-# Stage 6: the paper's figures and the QC figure.
+# Stage 6: the paper's Figures 1-10 (which figure shows what: gaitfractal.paper.FIGURES)
+# and the check figures, all under results/{database}/figures/.
 
 
 rule fig_qc:
@@ -14,34 +15,31 @@ rule fig_qc:
         pdf="results/{database}/figures/qc.pdf",
     log:
         "logs/figures/{database}-qc.log",
-    conda:
-        "../envs/figures.yaml"
+    params:
+        synthetic=is_synthetic,
     script:
         "../scripts/fig_qc.py"
 
 
 rule fig_strides:
     input:
-        strides=f"results/{DB}/tables/strides.tsv",
-        subject=f"results/{DB}/tables/figure_subject.tsv",
+        strides="results/{database}/tables/strides.tsv",
+        subject="results/{database}/tables/figure_subject.tsv",
     output:
         png=report(
-            "results/figures/fig{n}.png",
+            "results/{database}/figures/fig{n}.png",
             caption="../report/fig_strides.rst",
             category="Figures",
             subcategory="Stride series",
             labels={"figure": "{n}"},
         ),
-        pdf="results/figures/fig{n}.pdf",
+        pdf="results/{database}/figures/fig{n}.pdf",
     log:
-        "logs/figures/fig{n}.log",
+        "logs/figures/{database}-fig{n}.log",
     wildcard_constraints:
-        n="01|02",
-    conda:
-        "../envs/figures.yaml"
+        n=figure_numbers("strides", "data"),
     params:
-        metronome=lambda wildcards: wildcards.n == "02",
-        synthetic=DB == "synthetic",
+        synthetic=is_synthetic,
     script:
         "../scripts/fig_strides.py"
 
@@ -49,29 +47,24 @@ rule fig_strides:
 rule fig_holder_data:
     input:
         h=get_holder_h,
-        records=f"results/{DB}/tables/records.tsv",
-        subject=f"results/{DB}/tables/figure_subject.tsv",
+        records="results/{database}/tables/records.tsv",
+        subject="results/{database}/tables/figure_subject.tsv",
     output:
         png=report(
-            "results/figures/fig{n}.png",
+            "results/{database}/figures/fig{n}.png",
             caption="../report/fig_holder_data.rst",
             category="Figures",
             subcategory="Hölder exponents, data",
             labels={"figure": "{n}"},
         ),
-        pdf="results/figures/fig{n}.pdf",
+        pdf="results/{database}/figures/fig{n}.pdf",
     log:
-        "logs/figures/fig{n}.log",
+        "logs/figures/{database}-fig{n}.log",
     wildcard_constraints:
-        n="03|04|05|06",
-    conda:
-        "../envs/figures.yaml"
+        n=figure_numbers("holder", "data"),
     params:
-        metronome=lambda wildcards: wildcards.n in ("05", "06"),
-        cohort=lambda wildcards: wildcards.n in ("04", "06"),
-        figure=lambda wildcards: int(wildcards.n),
         bin_width=config["holder_bin_width"],
-        synthetic=DB == "synthetic",
+        synthetic=is_synthetic,
     script:
         "../scripts/fig_holder_data.py"
 
@@ -81,23 +74,18 @@ rule fig_model_strides:
         series=get_model_series,
     output:
         png=report(
-            "results/figures/fig{n}{suffix}.png",
+            "results/{database}/figures/fig{n}{suffix}.png",
             caption="../report/fig_model_strides.rst",
             category="Figures",
             subcategory="Model",
             labels={"figure": "{n}{suffix}"},
         ),
-        pdf="results/figures/fig{n}{suffix}.pdf",
+        pdf="results/{database}/figures/fig{n}{suffix}.pdf",
     log:
-        "logs/figures/fig{n}{suffix}.log",
+        "logs/figures/{database}-fig{n}{suffix}.log",
     wildcard_constraints:
-        n="07|08",
+        n=figure_numbers("strides", "model"),
         suffix="|_fitted",
-    conda:
-        "../envs/figures.yaml"
-    params:
-        walk=lambda wildcards: "metronome" if wildcards.n == "08" else "free",
-        setting=lambda wildcards: "fitted" if wildcards.suffix else "paper",
     script:
         "../scripts/fig_model_strides.py"
 
@@ -107,24 +95,19 @@ rule fig_holder_model:
         unpack(get_model_holder),
     output:
         png=report(
-            "results/figures/fig{n}{suffix}.png",
+            "results/{database}/figures/fig{n}{suffix}.png",
             caption="../report/fig_holder_model.rst",
             category="Figures",
             subcategory="Model",
             labels={"figure": "{n}{suffix}"},
         ),
-        pdf="results/figures/fig{n}{suffix}.pdf",
+        pdf="results/{database}/figures/fig{n}{suffix}.pdf",
     log:
-        "logs/figures/fig{n}{suffix}.log",
+        "logs/figures/{database}-fig{n}{suffix}.log",
     wildcard_constraints:
-        n="09|10",
+        n=figure_numbers("holder", "model"),
         suffix="|_fitted",
-    conda:
-        "../envs/figures.yaml"
     params:
-        walk=lambda wildcards: "metronome" if wildcards.n == "10" else "free",
-        figure=lambda wildcards: int(wildcards.n),
-        setting=lambda wildcards: "fitted" if wildcards.suffix else "paper",
         bin_width=config["holder_bin_width"],
     script:
         "../scripts/fig_holder_model.py"
@@ -148,29 +131,30 @@ rule fig_checks:
         ),
     log:
         "logs/figures/{database}-checks.log",
-    conda:
-        "../envs/figures.yaml"
     params:
-        synthetic=lambda wildcards: wildcards.database == "synthetic",
+        synthetic=is_synthetic,
     script:
         "../scripts/fig_checks.py"
 
 
-rule fig_maturation:
+# Databases of one walk per subject: exponents against the preset's covariate (age).
+rule fig_covariate:
     input:
-        summary="results/gait-maturation-db/tables/holder_summary.tsv",
+        summary="results/{database}/tables/holder_summary.tsv",
     output:
         figure=report(
-            "results/gait-maturation-db/figures/age.png",
+            "results/{database}/figures/age.png",
             caption="../report/fig_maturation.rst",
             category="Figures",
-            labels={"figure": "children: h0 and DFA vs age"},
+            labels={"figure": "h0 and DFA vs age"},
         ),
-        table="results/gait-maturation-db/tables/age.tsv",
-        trends="results/gait-maturation-db/tables/age_trends.tsv",
+        table="results/{database}/tables/age.tsv",
+        trends="results/{database}/tables/age_trends.tsv",
     log:
-        "logs/figures/gait-maturation-db-age.log",
-    conda:
-        "../envs/figures.yaml"
+        "logs/figures/{database}-age.log",
+    wildcard_constraints:
+        database=SINGLE_DATABASES,
+    params:
+        synthetic=is_synthetic,
     script:
-        "../scripts/fig_maturation.py"
+        "../scripts/fig_covariate.py"

@@ -10,13 +10,9 @@ rule holder_record:
         summary="results/{database}/holder/summary/{record}.tsv",
     log:
         "logs/holder/{database}-{record}.log",
-    conda:
-        "../envs/holder.yaml"
     params:
-        analysis=analysis_config(),
-        surrogates_n=config["surrogates_n"],
-        surrogates_kinds=config["surrogates_kinds"].split(","),
-        surrogates_seed=config["surrogates_seed"],
+        analysis=analysis_keys(),
+        surrogates=SurrogateSettings.subset(config),
     script:
         "../scripts/holder_record.py"
 
@@ -34,7 +30,5 @@ rule holder_summary:
         ),
     log:
         "logs/holder/{database}-summary.log",
-    conda:
-        "../envs/holder.yaml"
     script:
         "../scripts/holder_summary.py"

@@ -15,23 +15,9 @@ checkpoint records:
         qc="results/{database}/tables/qc.md",
     log:
         "logs/records/{database}.log",
-    conda:
-        "../envs/records.yaml"
     params:
-        record_pattern=db_setting("record_pattern"),
-        expected_records=db_setting("expected_records"),
-        design=PRESET["design"],
-        text_header_lines=config["text_header_lines"],
-        wfdb_annotation=config["wfdb_annotation"],
-        mapping_check=config["mapping_check"],
-        length_ratio=[
-            config["mapping_length_ratio_min"],
-            config["mapping_length_ratio_max"],
-        ],
-        min_strides=config["min_strides"],
-        clean_skip_seconds=config["clean_skip_seconds"],
-        clean_max_sd=config["clean_max_sd"],
-        clean_method=config["clean_method"],
+        records=RecordSettings.subset(config),
+        cleaning=CleaningSettings.subset(config),
     script:
         "../scripts/records.py"
 
@@ -44,8 +30,8 @@ rule figure_subject:
         "results/{database}/tables/figure_subject.tsv",
     log:
         "logs/records/{database}-figure_subject.log",
-    conda:
-        "../envs/records.yaml"
+    wildcard_constraints:
+        database=PACE_DATABASES,
     params:
         requested=config["figure_subject"],
     script:

@@ -1,131 +1,117 @@
-# Stage 6b: the paper-vs-reproduction table, the fit diagnostics and the headline summary.
+# Stage 6b: the paper-vs-reproduction table, the fit diagnostics, the headline summary
+# and the configuration of the run; then `snakemake --report results/{database}/report.html`.
 
 
 rule fit_diagnostics:
     input:
-        summary=f"results/{DB}/tables/holder_summary.tsv",
-        paper=expand("results/scpg/paper/{pace}-summary.tsv", pace=PACES),
-        fitted=expand(
-            "results/{database}/scpg/fitted/{pace}-summary.tsv",
-            database=DB,
-            pace=PACES,
-        ),
-        subjects="results/tables/fit_subjects.tsv",
+        summary="results/{database}/tables/holder_summary.tsv",
+        paper=get_ensemble_summaries("paper"),
+        fitted=get_ensemble_summaries("fitted"),
+        subjects="results/{database}/tables/fit_subjects.tsv",
     output:
-        table=f"results/{DB}/tables/fit_diagnostics.tsv",
+        table="results/{database}/tables/fit_diagnostics.tsv",
         subjects=report(
-            f"results/{DB}/figures/fit_subjects.png",
+            "results/{database}/figures/fit_subjects.png",
             caption="../report/fit_subjects.rst",
             category="Fit",
             labels={"figure": "per-subject A: free vs metronome"},
         ),
         figure=report(
-            f"results/{DB}/figures/fit_diagnostics.png",
+            "results/{database}/figures/fit_diagnostics.png",
             caption="../report/fit_diagnostics.rst",
             category="Fit",
             labels={"figure": "observed vs simulated statistics"},
         ),
     log:
-        "logs/report/fit_diagnostics.log",
-    conda:
-        "../envs/figures.yaml"
+        "logs/report/{database}-fit_diagnostics.log",
+    wildcard_constraints:
+        database=PACE_DATABASES,
     params:
-        synthetic=DB == "synthetic",
+        synthetic=is_synthetic,
     script:
         "../scripts/fit_diagnostics.py"
 
 
 rule reproduction:
     input:
-        records=f"results/{DB}/tables/records.tsv",
-        summary=f"results/{DB}/tables/holder_summary.tsv",
-        subject=f"results/{DB}/tables/figure_subject.tsv",
+        records="results/{database}/tables/records.tsv",
+        summary="results/{database}/tables/holder_summary.tsv",
+        subject="results/{database}/tables/figure_subject.tsv",
         h=get_holder_h,
-        model_paper=expand("results/scpg/paper/{pace}-summary.tsv", pace=PACES),
-        model_fitted=expand(
-            "results/{database}/scpg/fitted/{pace}-summary.tsv",
-            database=DB,
-            pace=PACES,
-        ),
+        model_paper=get_ensemble_summaries("paper"),
+        model_fitted=get_ensemble_summaries("fitted"),
     output:
         table=report(
-            "results/tables/reproduction.tsv",
+            "results/{database}/tables/reproduction.tsv",
             caption="../report/reproduction.rst",
             category="Reproduction",
             labels={"table": "paper vs reproduction"},
         ),
     log:
-        "logs/report/reproduction.log",
-    conda:
-        "../envs/figures.yaml"
+        "logs/report/{database}-reproduction.log",
+    wildcard_constraints:
+        database=PACE_DATABASES,
     params:
         bin_width=config["holder_bin_width"],
-        n_boot=config["fit_n_boot"],
-        seed=config["fit_seed"],
-        k=config["reproduction_k"],
+        fit=FitSettings.subset(config),
     script:
         "../scripts/reproduction.py"
 
 
 rule headline:
     input:
-        reproduction="results/tables/reproduction.tsv",
-        fit="results/tables/fit_parameters.tsv",
-        subjects="results/tables/fit_subjects.tsv",
-        paper_model="results/tables/paper_model_fit.tsv",
-        summary=f"results/{DB}/tables/holder_summary.tsv",
-        records=f"results/{DB}/tables/records.tsv",
+        reproduction="results/{database}/tables/reproduction.tsv",
+        fit="results/{database}/tables/fit_parameters.tsv",
+        subjects="results/{database}/tables/fit_subjects.tsv",
+        paper_model="results/model/paper_model_fit.tsv",
+        summary="results/{database}/tables/holder_summary.tsv",
+        records="results/{database}/tables/records.tsv",
     output:
         report(
-            "results/tables/headline.md",
+            "results/{database}/tables/headline.md",
             caption="../report/headline.rst",
             category="Reproduction",
             labels={"table": "headline summary"},
         ),
     log:
-        "logs/report/headline.log",
-    conda:
-        "../envs/figures.yaml"
-    params:
-        database=DB,
-        config=config,
+        "logs/report/{database}-headline.log",
+    wildcard_constraints:
+        database=PACE_DATABASES,
     script:
         "../scripts/headline.py"
+
+
+rule headline_covariate:
+    input:
+        summary="results/{database}/tables/holder_summary.tsv",
+        trends="results/{database}/tables/age_trends.tsv",
+        records="results/{database}/tables/records.tsv",
+    output:
+        report(
+            "results/{database}/tables/headline.md",
+            caption="../report/headline_maturation.rst",
+            category="Results",
+            labels={"table": "headline summary"},
+        ),
+    log:
+        "logs/report/{database}-headline.log",
+    wildcard_constraints:
+        database=SINGLE_DATABASES,
+    script:
+        "../scripts/headline_covariate.py"
 
 
 rule run_config:
     output:
         report(
-            f"results/{DB}/config_used.yaml",
+            "results/{database}/config_used.yaml",
             caption="../report/config.rst",
             category="Provenance",
             labels={"table": "configuration"},
         ),
     log:
-        "logs/report/config.log",
-    conda:
-        "../envs/figures.yaml"
+        "logs/report/{database}-config.log",
     params:
         config=config,
     script:
         "../scripts/run_config.py"
-
-
-rule headline_maturation:
-    input:
-        summary="results/gait-maturation-db/tables/holder_summary.tsv",
-        trends="results/gait-maturation-db/tables/age_trends.tsv",
-        records="results/gait-maturation-db/tables/records.tsv",
-    output:
-        report(
-            "results/gait-maturation-db/tables/headline.md",
-            caption="../report/headline_maturation.rst",
-            category="Results",
-            labels={"table": "children: headline summary"},
-        ),
-    log:
-        "logs/report/headline-maturation.log",
-    conda:
-        "../envs/figures.yaml"
-    script:
-        "../scripts/headline_maturation.py"

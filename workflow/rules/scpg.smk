@@ -1,37 +1,33 @@
 # Stage 4: the SCPG model. Ensembles of the six conditions at the paper's settings
-# (results/scpg/paper/) and at the fitted ones (results/{database}/scpg/fitted/), each
-# analysed like the real records.
+# (results/{database}/scpg/paper/) and at the ones fitted to the database
+# (results/{database}/scpg/fitted/), each analysed like the real records.
 
 
-rule scpg_paper:
+rule scpg_ensemble:
+    input:
+        fit=get_ensemble_fit,
     output:
-        "results/scpg/paper/{pace}.tsv",
+        "results/{database}/scpg/{setting}/{pace}.tsv",
     log:
-        "logs/scpg/paper-{pace}.log",
-    conda:
-        "../envs/scpg.yaml"
+        "logs/scpg/{database}-{setting}-{pace}.log",
+    wildcard_constraints:
+        database=PACE_DATABASES,
     params:
-        overrides=get_scpg_overrides(),
-        seed=config["scpg_seed"],
-        n_seeds=config["scpg_n_seeds"],
-        lengths=lambda wildcards: config[f"scpg_strides_{wildcards.pace}"],
+        model=model_keys(),
+        ensemble=EnsembleSettings.subset(config),
     script:
         "../scripts/scpg_ensemble.py"
 
 
 rule scpg_holder:
     input:
-        series="{simdir}/{pace}.tsv",
+        series="results/{database}/scpg/{setting}/{pace}.tsv",
     output:
-        h="{simdir}/{pace}-h.tsv",
-        summary="{simdir}/{pace}-summary.tsv",
+        h="results/{database}/scpg/{setting}/{pace}-h.tsv",
+        summary="results/{database}/scpg/{setting}/{pace}-summary.tsv",
     log:
-        "logs/scpg/{simdir}-{pace}-holder.log",
-    wildcard_constraints:
-        simdir=r"results/scpg/paper|results/[a-z-]+/scpg/fitted",
-    conda:
-        "../envs/holder.yaml"
+        "logs/scpg/{database}-{setting}-{pace}-holder.log",
     params:
-        analysis=analysis_config(),
+        analysis=analysis_keys(),
     script:
         "../scripts/scpg_holder.py"

@@ -3,7 +3,8 @@
 import sys
 from typing import TYPE_CHECKING
 
-from gaitfractal.physionet import DownloadError, fetch_database
+from gaitfractal.data import DownloadError, fetch_database
+from gaitfractal.settings import DownloadSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
@@ -12,14 +13,12 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 refresh = not snakemake.output
 database = snakemake.params.get("database") or snakemake.wildcards.database
-version = snakemake.config["database_version"]
-dest = f"data/raw/{database}/{version}"
+s = DownloadSettings.from_config(snakemake.params.download)
 try:
-    report = fetch_database(dest, database=database, version=version,
-                            base_url=snakemake.params.base_url,
-                            mirror=snakemake.params.mirror or None,
-                            timeout=snakemake.params.timeout, retries=snakemake.params.retries,
-                            backoff=snakemake.params.backoff,
+    report = fetch_database(f"data/raw/{database}/{s.version}", database=database,
+                            version=s.version, base_url=s.base_url,
+                            mirror=snakemake.params.mirror or None, timeout=s.timeout,
+                            retries=s.retries, backoff=s.backoff,
                             log=lambda line: print(line, file=sys.stderr))
 except DownloadError as err:
     print(f"error: {err}", file=sys.stderr)

@@ -3,25 +3,26 @@
 import sys
 from typing import TYPE_CHECKING
 
-import pandas as pd
-
-from gaitfractal._io import save_figure
+from gaitfractal.conditions import PACES
 from gaitfractal.figures import stride_series_figure
+from gaitfractal.io import read_table, save_figure
+from gaitfractal.paper import FIGURES
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
-walk, setting = snakemake.params.walk, snakemake.params.setting
+figure = FIGURES[int(snakemake.wildcards.n)]
+setting = "fitted" if snakemake.wildcards.suffix else "paper"
 series, desc = {}, []
-for pace, path in zip(("slow", "normal", "fast"), snakemake.input.series, strict=True):
-    t = pd.read_csv(path, sep="\t")
-    t = t[(t.walk == walk) & (t.seed == t.seed.iloc[0])]
+for pace, path in zip(PACES, snakemake.input.series, strict=True):
+    t = read_table(path)
+    t = t[(t.walk == figure.condition_walk) & (t.seed == t.seed.iloc[0])]
     series[pace] = t.sort_values("stride").interval_s.to_numpy()
     desc.append(f"{pace} A={t.A.iloc[0]:.3g}")
-title = (f"SCPG model, {'metronome' if walk == 'metronome' else 'free'} walking, "
-         f"{setting} settings, first realisation\n({', '.join(desc)})")
+title = (f"SCPG model, {figure.condition_walk} walking, {setting} settings, first "
+         f"realisation\n({', '.join(desc)})")
 fig = stride_series_figure(series, title=title)
 for path in snakemake.output:
     save_figure(fig, path)

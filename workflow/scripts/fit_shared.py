@@ -3,13 +3,11 @@
 import sys
 from typing import TYPE_CHECKING
 
-import numpy as np
 import pandas as pd
 
-from gaitfractal._io import write_table
-from gaitfractal.analysis import AnalysisSettings
-from gaitfractal.fit import default_A_grid, fit_shared
-from gaitfractal.scpg import SCPGParams
+from gaitfractal.fit import fit_shared_data
+from gaitfractal.io import read_table, write_table
+from gaitfractal.settings import AnalysisSettings, FitSettings, ModelSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
@@ -17,18 +15,11 @@ if TYPE_CHECKING:
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 p = snakemake.params
-cfg = p.fit
-settings = AnalysisSettings.from_config(p.analysis)
-observed = pd.read_csv(snakemake.input.summary, sep="\t", dtype={"subject": str})
-seeds = [int(s) for s in
-         np.random.SeedSequence([cfg["seed"], 11]).generate_state(cfg["shared_n_seeds"])]
-result = fit_shared(
-    observed, seeds=seeds, base_params=SCPGParams(**p.overrides),
-    A_grid=default_A_grid(cfg["A_min"], cfg["A_max"], cfg["A_per_octave"]),
-    stats=cfg["stats"], maxfev=cfg["shared_maxfev"], holder_kwargs=settings.holder_kwargs,
-    bin_width=settings.bin_width, dfa_kwargs=settings.dfa_kwargs, n_jobs=snakemake.threads,
-    rng=np.random.default_rng([cfg["seed"], 11]))
-params = pd.DataFrame([{"parameter": k, "value": v, "start": p.overrides[k]}
+model = ModelSettings.from_config(p.model)
+result = fit_shared_data(read_table(snakemake.input.summary), FitSettings.from_config(p.fit),
+                         model=model, analysis=AnalysisSettings.from_config(p.analysis),
+                         n_jobs=snakemake.threads)
+params = pd.DataFrame([{"parameter": k, "value": v, "start": getattr(model, k)}
                        for k, v in result.params.items()])
 params["objective"] = result.objective
 params["initial_objective"] = result.initial_objective

@@ -3,9 +3,7 @@
 import sys
 from typing import TYPE_CHECKING
 
-import pandas as pd
-
-from gaitfractal._io import write_text
+from gaitfractal.io import read_table, write_text
 from gaitfractal.report import headline_markdown
 
 if TYPE_CHECKING:
@@ -13,13 +11,9 @@ if TYPE_CHECKING:
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
-
-def read(path):
-    return pd.read_csv(path, sep="\t", dtype={"subject": str})
-
-
 inp = snakemake.input
-text = headline_markdown(read(inp.reproduction), read(inp.fit), read(inp.paper_model),
-                         read(inp.summary), read(inp.records),
-                         database=snakemake.params.database, subjects=read(inp.subjects))
+text = headline_markdown(read_table(inp.reproduction), read_table(inp.fit),
+                         read_table(inp.paper_model), read_table(inp.summary),
+                         read_table(inp.records), database=snakemake.wildcards.database,
+                         subjects=read_table(inp.subjects))
 write_text(snakemake.output[0], text)

@@ -3,56 +3,24 @@
 import sys
 from typing import TYPE_CHECKING
 
-import numpy as np
-import pandas as pd
-
-from gaitfractal._io import write_table
-from gaitfractal.analysis import PACES, cohort_bootstrap, condition_histograms
-from gaitfractal.paper import reproduction_table
+from gaitfractal import rng as streams
+from gaitfractal.io import read_table, write_table
+from gaitfractal.report import reproduced_values, reproduction_table
+from gaitfractal.settings import FitSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
-p = snakemake.params
 inp = snakemake.input
-records = pd.read_csv(inp.records, sep="\t", dtype={"subject": str})
-summary = pd.read_csv(inp.summary, sep="\t", dtype={"subject": str}).set_index("record")
-subject = pd.read_csv(inp.subject, sep="\t", dtype={"subject": str}).subject[0]
-h = {t.record.iloc[0]: t.h.to_numpy() for t in (pd.read_csv(f, sep="\t") for f in inp.h)
-     if len(t)}
-rows = []
-
-
-def add(figure, gait, setting, values, uncertainties, kind):
-    for q, v, u in zip(("h0", "sigma"), values, uncertainties, strict=True):
-        rows.append({"figure": figure, "gait": gait, "quantity": q, "setting": setting,
-                     "reproduced": v, "uncertainty": u, "uncertainty_kind": kind})
-
-
-rng = np.random.default_rng(p.seed)
-for metronome, fig_subject, fig_cohort in ((False, 3, 4), (True, 5, 6)):
-    single = condition_histograms(h, records, metronome=metronome, subject=subject,
-                                  bin_width=p.bin_width)
-    cohort = condition_histograms(h, records, metronome=metronome, bin_width=p.bin_width)
-    boot = cohort_bootstrap(h, records, metronome=metronome, n_boot=p.n_boot, rng=rng,
-                            bin_width=p.bin_width)
-    for pace in PACES:
-        rec = records[(records.subject == subject) & (records.metronome == metronome)
-                      & (records.pace == pace)].record.iloc[0]
-        add(fig_subject, pace, "data", single[pace][2:],
-            (summary.loc[rec, "h0_fgn_sd"], summary.loc[rec, "sigma_fgn_sd"]),
-            f"SD over same-length fGn surrogates (subject {subject})")
-        add(fig_cohort, pace, "data", cohort[pace][2:], boot[pace],
-            f"bootstrap over subjects ({p.n_boot} resamples)")
-for setting, files in (("paper", inp.model_paper), ("fitted", inp.get("model_fitted", []))):
-    for pace, path in zip(PACES, files, strict=True):
-        s = pd.read_csv(path, sep="\t")
-        for walk, figure in (("free", 9), ("metronome", 10)):
-            w = s[s.walk == walk]
-            add(figure, pace, setting, (w.h0.mean(), w.sigma.mean()),
-                (w.h0.std(ddof=1), w.sigma.std(ddof=1)),
-                f"SD between {len(w)} seeds (mean over seeds)")
-table = reproduction_table(pd.DataFrame(rows), k=p.k)
-write_table(table, snakemake.output.table, float_format="%.4g")
+fit = FitSettings.from_config(snakemake.params.fit)
+h = {t.record.iloc[0]: t.h.to_numpy() for t in map(read_table, inp.h) if len(t)}
+values = reproduced_values(
+    h, read_table(inp.records), read_table(inp.summary), read_table(inp.subject).subject[0],
+    {"paper": list(map(read_table, inp.model_paper)),
+     "fitted": list(map(read_table, inp.model_fitted))},
+    bin_width=snakemake.params.bin_width, n_boot=fit.n_boot,
+    rng=streams.generator(fit.seed, "reproduction"))
+write_table(reproduction_table(values, k=fit.reproduction_k), snakemake.output.table,
+            float_format="%.4g")

@@ -5,7 +5,7 @@ from typing import TYPE_CHECKING
 
 import yaml
 
-from gaitfractal._io import write_text
+from gaitfractal.io import write_text
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake

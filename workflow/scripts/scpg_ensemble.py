@@ -3,34 +3,28 @@
 import sys
 from typing import TYPE_CHECKING
 
-import numpy as np
 import pandas as pd
 
-from gaitfractal._io import write_table
-from gaitfractal.scpg import PAPER_A, paired_ensemble, paper_params
+from gaitfractal import rng as streams
+from gaitfractal.conditions import PACES
+from gaitfractal.io import read_table, write_table
+from gaitfractal.model import ensemble_setup, paired_ensemble
+from gaitfractal.settings import EnsembleSettings, ModelSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
-p = snakemake.params
 pace = snakemake.wildcards.pace
-fitted = snakemake.input.get("fit") if "fit" in snakemake.input.keys() else None
-if fitted:
-    table = pd.read_csv(fitted, sep="\t").set_index("condition")
-    A = {walk: float(table.loc[f"{pace}-{walk}", "A"]) for walk in ("free", "metronome")}
-    f0 = float(table.loc[f"{pace}-free", "f0"])
-else:
-    A = {walk: PAPER_A[(pace, walk == "metronome")] for walk in ("free", "metronome")}
-    f0 = None
-base = paper_params(pace, False, **p.overrides, **({"f0": f0} if f0 else {}))
-lengths = {"free": p.lengths, "metronome": p.lengths // 2}
-seeds = [int(s) for s in np.random.SeedSequence([p.seed, ("slow", "normal", "fast").index(pace)])
-         .generate_state(p.n_seeds)]
-series = paired_ensemble(base, A, lengths, seeds)
+ensemble = EnsembleSettings.from_config(snakemake.params.ensemble)
+model = ModelSettings.from_config(snakemake.params.model)
+fitted = read_table(snakemake.input.fit[0]) if snakemake.input.fit else None
+base, A = ensemble_setup(pace, model, fitted)
+seeds = streams.seeds(ensemble.seed, "ensemble", ensemble.n_seeds, PACES.index(pace))
+series = paired_ensemble(base, A, ensemble.lengths(pace), seeds)
 frames = [pd.DataFrame({"seed": seed, "walk": walk, "A": A[walk], "f0": base.f0,
-                        "stride": np.arange(x.size), "interval_s": x})
+                        "stride": range(x.size), "interval_s": x})
           for (seed, walk), x in series.items()]
 write_table(pd.concat(frames, ignore_index=True), snakemake.output[0])
 print(f"{pace}: f0 {base.f0:.4f} Hz, A {A}, {len(seeds)} seeds", file=sys.stderr)

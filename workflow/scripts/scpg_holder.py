@@ -5,8 +5,9 @@ from typing import TYPE_CHECKING
 
 import pandas as pd
 
-from gaitfractal._io import write_table
-from gaitfractal.analysis import AnalysisSettings, analyse_series
+from gaitfractal.estimators import summarise
+from gaitfractal.io import read_table, write_table
+from gaitfractal.settings import AnalysisSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
@@ -14,11 +15,11 @@ if TYPE_CHECKING:
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 settings = AnalysisSettings.from_config(snakemake.params.analysis)
-series = pd.read_csv(snakemake.input.series, sep="\t")
+series = read_table(snakemake.input.series)
 pace = snakemake.wildcards.pace
 h_frames, rows = [], []
 for (seed, walk), grp in series.groupby(["seed", "walk"], sort=False):
-    result, summary = analyse_series(grp.sort_values("stride").interval_s.to_numpy(), settings)
+    result, summary = summarise(grp.sort_values("stride").interval_s.to_numpy(), settings)
     rows.append({"pace": pace, "walk": walk, "seed": seed, "A": grp.A.iloc[0],
                  "f0": grp.f0.iloc[0], **summary})
     h_frames.append(pd.DataFrame({"seed": seed, "walk": walk, "h": result.h}))

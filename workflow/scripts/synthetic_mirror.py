@@ -1,37 +1,37 @@
 """Simulate the synthetic cohort and lay it out as a PhysioNet mirror (files + SHA256SUMS)."""
 
-import hashlib
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-import numpy as np
-
-from gaitfractal._io import write_table, write_text
-from gaitfractal.physionet import format_sha256sums
-from gaitfractal.synthetic import cohort_truth, render_two_column, simulate_cohort
+from gaitfractal import rng as streams
+from gaitfractal.data import format_sha256sums, sha256_file
+from gaitfractal.io import write_table, write_text
+from gaitfractal.model import cohort_truth, render_two_column, simulate_cohort, synthetic_file
+from gaitfractal.settings import ModelSettings, SyntheticSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
-p = snakemake.params
+s = SyntheticSettings.from_config(snakemake.params.synthetic)
+model = ModelSettings.from_config(snakemake.params.model)
 root = Path(snakemake.output.sums).parent
-rng = np.random.default_rng(p.seed)
-truth = cohort_truth(p.subjects, rng, jitter_A=p.jitter_A, jitter_f0=p.jitter_f0,
-                     overrides=p.overrides)
+rng = streams.generator(s.seed, "synthetic")
+truth = cohort_truth(s.subjects, rng, jitter_A=s.jitter_A, jitter_f0=s.jitter_f0,
+                     overrides=model.overrides())
 series = simulate_cohort(truth, rng)
-files = {}
+files = []
 for row in truth.itertuples():
-    rel = f"data/{row.subject}{'m' if row.metronome else ''}{row.pace[0]}.txt"
-    write_text(root / rel, render_two_column(series[row.record], rng, pauses=p.pauses))
-    files[rel] = root / rel
+    rel = synthetic_file(row.subject, row.pace, row.metronome)
+    write_text(root / rel, render_two_column(series[row.record], rng, pauses=s.pauses))
+    files.append(rel)
 write_table(truth, root / "truth.tsv")
 write_text(root / "README.txt",
            "Synthetic stand-in for PhysioNet umwdb, simulated by gaitfractal's SCPG model.\n"
            "truth.tsv holds the parameters of every record. Not real data.\n")
-files["truth.tsv"], files["README.txt"] = root / "truth.tsv", root / "README.txt"
-digests = {rel: hashlib.sha256(path.read_bytes()).hexdigest() for rel, path in files.items()}
-write_text(snakemake.output.sums, format_sha256sums(digests))
+files += ["truth.tsv", "README.txt"]
+write_text(snakemake.output.sums,
+           format_sha256sums({rel: sha256_file(root / rel) for rel in files}))
 print(f"{len(series)} synthetic records written to {root}", file=sys.stderr)

@@ -1,0 +1,67 @@
+"""Stage 1-2 of the data flow: download a database, read and clean its records.
+
+- :mod:`~gaitfractal.data.physionet`: fetch a PhysioNet database version, sha256-verified
+  (HTTP or a local mirror), with a refresh that re-fetches only what changed;
+- :mod:`~gaitfractal.data.databases`: the built-in databases' presets;
+- :mod:`~gaitfractal.data.formats`: read two-column, one-column and WFDB stride files;
+- :mod:`~gaitfractal.data.mapping`: map files to (subject, pace, metronome), check it;
+- :mod:`~gaitfractal.data.cleaning`: the cleaning rule;
+- :mod:`~gaitfractal.data.tables`: the tidy stride and record tables, and the QC report.
+
+These are the only modules of the package that read input files.
+"""
+
+from gaitfractal.data.cleaning import clean_reasons
+from gaitfractal.data.databases import DATABASES, DESIGNS, databases_with_design, preset
+from gaitfractal.data.formats import DataError, parse_stride_text, read_record, validate_series
+from gaitfractal.data.mapping import MappingError, RecordInfo, check_mapping, discover_records
+from gaitfractal.data.physionet import (
+    ChecksumError,
+    DownloadError,
+    FetchReport,
+    FileEntry,
+    fetch_database,
+    format_sha256sums,
+    parse_records,
+    parse_sha256sums,
+    read_manifest,
+    sha256_file,
+)
+from gaitfractal.data.tables import (
+    build_tables,
+    expected_for,
+    pattern_for,
+    qc_report,
+    record_series,
+)
+
+__all__ = [
+    "DATABASES",
+    "DESIGNS",
+    "ChecksumError",
+    "DataError",
+    "DownloadError",
+    "FetchReport",
+    "FileEntry",
+    "MappingError",
+    "RecordInfo",
+    "build_tables",
+    "check_mapping",
+    "clean_reasons",
+    "databases_with_design",
+    "discover_records",
+    "expected_for",
+    "fetch_database",
+    "format_sha256sums",
+    "parse_records",
+    "parse_sha256sums",
+    "parse_stride_text",
+    "pattern_for",
+    "preset",
+    "qc_report",
+    "read_manifest",
+    "read_record",
+    "record_series",
+    "sha256_file",
+    "validate_series",
+]

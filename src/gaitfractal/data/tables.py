@@ -1,0 +1,156 @@
+"""The tidy tables of a database: one row per stride, one row per record, and QC.
+
+:func:`build_tables` reads, maps, validates and cleans every record of a downloaded
+database; :func:`qc_report` renders what the cleaning removed.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from numpy.typing import NDArray
+
+from gaitfractal.conditions import pace_rank
+from gaitfractal.data.cleaning import clean_reasons
+from gaitfractal.data.databases import preset
+from gaitfractal.data.formats import DataError, read_record
+from gaitfractal.data.mapping import MappingError, check_mapping, discover_records
+from gaitfractal.settings import CleaningSettings, RecordSettings
+
+__all__ = ["build_tables", "expected_for", "pattern_for", "qc_report", "record_series"]
+
+
+def pattern_for(database: str, settings: RecordSettings) -> str:
+    """The record pattern in force: the configured one, or the database preset's."""
+    return settings.pattern or str(preset(database)["record_pattern"])
+
+
+def expected_for(database: str, settings: RecordSettings) -> int:
+    """The number of records expected: the configured one, or the preset's."""
+    return settings.expected_records or int(preset(database)["expected_records"])
+
+
+def record_series(strides: pd.DataFrame, record: str, *, kept_only: bool = True) -> NDArray:
+    """Return one record's stride intervals from the tidy strides table."""
+    rows = strides[strides["record"] == record]
+    if rows.empty:
+        raise KeyError(f"record {record!r} not in the strides table")
+    if kept_only:
+        rows = rows[rows["kept"]]
+    return rows.sort_values("stride")["interval_s"].to_numpy()
+
+
+def build_tables(root: str | Path, paths: Sequence[str], *, database: str,
+                 settings: RecordSettings = RecordSettings(),
+                 cleaning: CleaningSettings = CleaningSettings(),
+                 ) -> tuple[pd.DataFrame, pd.DataFrame, list[str]]:
+    """Read, map, validate and clean every record of a downloaded database.
+
+    Parameters
+    ----------
+    root : path
+        The database's directory (the files of ``paths`` are relative to it).
+    paths : sequence of str
+        Every file of the database, from its index or MANIFEST.tsv.
+    database : str
+        A built-in database (its preset fills ``settings.pattern`` and
+        ``settings.expected_records`` when they are empty or 0).
+    settings : RecordSettings
+        Mapping and parsing settings.
+    cleaning : CleaningSettings
+        The cleaning rule.
+
+    Returns
+    -------
+    strides : DataFrame
+        One row per raw stride: database, record, subject, pace, metronome, stride,
+        time_s, interval_s, kept, reason.
+    records : DataFrame
+        One row per record: file, format, n_raw, n_kept, n_warmup, n_outlier,
+        duration_s, mean_s, sd_s, cv (of the kept strides), plus pattern extras.
+    problems : list of str
+        Mapping inconsistencies (raised as MappingError when ``mapping_check="error"``).
+    """
+    if settings.mapping_check not in ("error", "warn"):
+        raise ValueError("mapping_check must be 'error' or 'warn', got "
+                         f"{settings.mapping_check!r}")
+    design = str(preset(database)["design"])
+    min_strides = settings.min_strides
+    infos = discover_records(paths, pattern=pattern_for(database, settings), design=design,
+                             expected_records=expected_for(database, settings))
+    stride_frames, rows = [], []
+    for info in infos:
+        time, interval, fmt = read_record(Path(root) / info.path,
+                                          header_lines=settings.header_lines,
+                                          wfdb_annotation=settings.wfdb_annotation,
+                                          min_strides=min_strides)
+        reasons = clean_reasons(time, interval, skip_seconds=cleaning.skip_seconds,
+                                max_dev=cleaning.max_dev, method=cleaning.method)
+        kept = reasons == "kept"
+        if kept.sum() < min_strides:
+            raise DataError(f"{info.path}: only {kept.sum()} strides left after cleaning, "
+                            f"fewer than min_strides={min_strides}")
+        stride_frames.append(pd.DataFrame({
+            "database": database, "record": info.record, "subject": info.subject,
+            "pace": info.pace, "metronome": info.metronome, "stride": np.arange(time.size),
+            "time_s": time, "interval_s": interval, "kept": kept, "reason": reasons}))
+        k = interval[kept]
+        rows.append({"database": database, "record": info.record, "subject": info.subject,
+                     "pace": info.pace, "metronome": info.metronome, "file": info.path,
+                     "format": fmt, "n_raw": time.size, "n_kept": int(kept.sum()),
+                     "n_warmup": int((reasons == "warmup").sum()),
+                     "n_outlier": int((reasons == "outlier").sum()),
+                     "duration_s": float(time[-1] - time[0] + interval[0]),
+                     "mean_s": float(k.mean()), "sd_s": float(k.std(ddof=1)),
+                     "cv": float(k.std(ddof=1) / k.mean()), **info.extra})
+    records = pd.DataFrame(rows)
+    records = records.assign(_s=pd.to_numeric(records.subject, errors="coerce"),
+                             _p=records.pace.map(pace_rank))
+    records = records.sort_values(["metronome", "_s", "subject", "_p"]).drop(columns=["_s", "_p"])
+    records = records.reset_index(drop=True)
+    strides = pd.concat(stride_frames, ignore_index=True)
+    strides["record"] = pd.Categorical(strides["record"], categories=records["record"])
+    strides = strides.sort_values(["record", "stride"]).reset_index(drop=True)
+    strides["record"] = strides["record"].astype(str)
+    problems = (check_mapping(records, length_ratio=settings.length_ratio)
+                if design == "pace" else [])
+    if problems and settings.mapping_check == "error":
+        raise MappingError(
+            "the file-to-condition mapping disagrees with the content:\n  "
+            + "\n  ".join(problems)
+            + "\nFix record_pattern, or set mapping_check=warn if the data really are so.")
+    return strides, records, problems
+
+
+def qc_report(records: pd.DataFrame, problems: Sequence[str], *,
+              settings: RecordSettings = RecordSettings(),
+              cleaning: CleaningSettings = CleaningSettings()) -> str:
+    """Render a Markdown QC report of the records table: what cleaning removed, and why."""
+    database = records["database"].iloc[0]
+    tot = records[["n_raw", "n_kept", "n_warmup", "n_outlier"]].sum()
+    lines = [
+        f"# QC report: {database}", "",
+        f"{len(records)} records, {tot.n_raw} raw strides, {tot.n_kept} kept "
+        f"({100 * tot.n_kept / tot.n_raw:.1f} %): {tot.n_warmup} in the first "
+        f"{cleaning.skip_seconds:g} s, {tot.n_outlier} outliers farther than "
+        f"{cleaning.max_dev:g} spreads ({cleaning.method}) from the median.",
+        "", "## Mapping check", "",
+    ]
+    lines += [f"- {p}" for p in problems] or ["Consistent: per subject, mean stride slow > "
+                                              "normal > fast, and metronome walks are about "
+                                              "half as long as free walks."]
+    lines += ["", "## Records", "",
+              "| record | file | format | raw | kept | warm-up | outliers | mean (s) | CV |",
+              "|---|---|---|---|---|---|---|---|---|"]
+    lines += [f"| {r.record} | {r.file} | {r.format} | {r.n_raw} | {r.n_kept} | {r.n_warmup} "
+              f"| {r.n_outlier} | {r.mean_s:.3f} | {r.cv:.3f} |" for r in records.itertuples()]
+    used = {**{type(settings).config_key(k): v for k, v in settings.as_dict().items()},
+            **{type(cleaning).config_key(k): v for k, v in cleaning.as_dict().items()},
+            "record_pattern": pattern_for(database, settings),
+            "expected_records": expected_for(database, settings),
+            "design": preset(database)["design"]}
+    lines += ["", "## Settings", ""] + [f"- {k}: `{v}`" for k, v in sorted(used.items())]
+    return "\n".join(lines) + "\n"

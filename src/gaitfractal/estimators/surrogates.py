@@ -1,0 +1,264 @@
+"""Monofractal surrogates and the width test for multifractality (docs/method.md §5).
+
+A Gaussian-fit width sigma of the local Hölder exponents is only evidence of
+multifractality if it exceeds the width found in same-length monofractal series. This
+module makes three kinds of surrogates: exact fractional Gaussian noise (fGn) with the
+series' own h0 (Davies-Harte), phase-randomised copies (same amplitude spectrum, hence
+same linear correlations) and shuffled copies (same values, no correlations); it measures
+their widths and compares the observed width with that null distribution.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from gaitfractal._validation import as_series, check_int, check_rng
+from gaitfractal.estimators.histogram import gaussian_fit
+from gaitfractal.estimators.holder import local_holder_exponents
+from gaitfractal.settings import AnalysisSettings
+
+__all__ = [
+    "HURST_CLIP",
+    "KINDS",
+    "empirical_test",
+    "fgn_autocovariance",
+    "fgn_davies_harte",
+    "fgn_hurst_for",
+    "phase_randomized",
+    "shuffled",
+    "surrogate_widths",
+]
+
+#: The Hurst exponent of fGn surrogates, h0 + 1, is clipped into this closed interval.
+HURST_CLIP = (0.01, 0.99)
+KINDS = ("fgn", "phase", "shuffle")
+
+
+def fgn_autocovariance(lags: ArrayLike, hurst: float, *, sigma: float = 1.0) -> NDArray:
+    """Autocovariance of fractional Gaussian noise.
+
+    Parameters
+    ----------
+    lags : array_like of int
+        Lags k, in samples.
+    hurst : float
+        Hurst exponent, 0 < H < 1.
+    sigma : float, default 1.0
+        Standard deviation of the noise.
+
+    Returns
+    -------
+    gamma : NDArray, same shape as ``lags``
+        sigma^2 / 2 (|k+1|^2H - 2|k|^2H + |k-1|^2H).
+    """
+    k = np.abs(np.asarray(lags, dtype=float))
+    two_h = 2.0 * hurst
+    return 0.5 * sigma**2 * ((k + 1) ** two_h - 2 * k**two_h + np.abs(k - 1) ** two_h)
+
+
+def fgn_davies_harte(
+    n: int, hurst: float, rng: np.random.Generator, *, sigma: float = 1.0
+) -> NDArray[np.float64]:
+    """Exact fractional Gaussian noise by circulant embedding (Davies-Harte).
+
+    Parameters
+    ----------
+    n : int
+        Number of samples (>= 1).
+    hurst : float
+        Hurst exponent, 0 < H < 1 (H = 0.5 is white noise).
+    rng : numpy.random.Generator
+        Source of randomness.
+    sigma : float, default 1.0
+        Standard deviation of each sample (> 0).
+
+    Returns
+    -------
+    x : NDArray, shape (n,)
+        Zero-mean stationary Gaussian series with the fGn autocovariance exactly.
+
+    Notes
+    -----
+    The first row c = (g_0, ..., g_n, g_{n-1}, ..., g_1) of a 2n x 2n circulant matrix
+    embeds the autocovariance g_k; its eigenvalues are lambda = FFT(c). With Z complex
+    standard normal, Re FFT(sqrt(lambda / 2n) Z)[:n] has covariance exactly g. For fGn
+    the eigenvalues are non-negative for every 0 < H < 1; a negative eigenvalue (beyond
+    round-off) raises an error rather than being silently clipped.
+    """
+    n = check_int("n", n)
+    if not (isinstance(hurst, int | float | np.floating) and 0.0 < hurst < 1.0):
+        raise ValueError(
+            f"hurst must satisfy 0 < hurst < 1, got {hurst!r}; "
+            "for a noise with exponent h use hurst = h + 1."
+        )
+    if not (np.isfinite(sigma) and sigma > 0):
+        raise ValueError(f"sigma must be positive and finite, got {sigma!r}.")
+    rng = check_rng(rng)
+    if n == 1:
+        return sigma * rng.standard_normal(1)
+    g = fgn_autocovariance(np.arange(n + 1), hurst, sigma=sigma)
+    row = np.concatenate([g, g[-2:0:-1]])
+    m = row.size  # 2n
+    lam = np.fft.fft(row).real
+    tol = 1e-10 * np.abs(lam).max()
+    if lam.min() < -tol:
+        raise ValueError(
+            f"circulant embedding has a negative eigenvalue {lam.min():.3g} for "
+            f"hurst={hurst}, n={n}; the Davies-Harte method does not apply here."
+        )
+    lam = np.clip(lam, 0.0, None)
+    z = rng.standard_normal(m) + 1j * rng.standard_normal(m)
+    return np.fft.fft(np.sqrt(lam / m) * z).real[:n]
+
+
+def phase_randomized(x: ArrayLike, rng: np.random.Generator) -> NDArray[np.float64]:
+    """Surrogate with the same amplitude spectrum and random Fourier phases.
+
+    Parameters
+    ----------
+    x : array_like, shape (N,)
+        Series.
+    rng : numpy.random.Generator
+        Source of randomness.
+
+    Returns
+    -------
+    y : NDArray, shape (N,)
+        |rfft(y)| == |rfft(x)|, with uniform random phases at every frequency except DC
+        and (for even N) Nyquist, which stay real and unchanged. So y has the mean,
+        variance and periodogram (hence circular autocovariance) of x.
+    """
+    arr = as_series(x, min_len=2)
+    rng = check_rng(rng)
+    spec = np.fft.rfft(arr)
+    phases = rng.uniform(0.0, 2.0 * np.pi, spec.size)
+    phases[0] = 0.0
+    if arr.size % 2 == 0:
+        phases[-1] = 0.0
+    return np.fft.irfft(spec * np.exp(1j * phases), n=arr.size)
+
+
+def shuffled(x: ArrayLike, rng: np.random.Generator) -> NDArray[np.float64]:
+    """Random permutation of the series (same values, correlations destroyed).
+
+    Parameters
+    ----------
+    x : array_like, shape (N,)
+        Series.
+    rng : numpy.random.Generator
+        Source of randomness.
+
+    Returns
+    -------
+    y : NDArray, shape (N,)
+    """
+    return check_rng(rng).permutation(as_series(x, min_len=2))
+
+
+def fgn_hurst_for(h0: float) -> float:
+    """Hurst exponent of the fGn surrogate for a series with exponent h0.
+
+    Returns h0 + 1 clipped into :data:`HURST_CLIP` = [0.01, 0.99]: fGn only exists for
+    0 < H < 1, so a series with h0 <= -1 or h0 >= 0 (1/f-like or non-stationary) is
+    compared with the nearest admissible fGn, and that surrogate's h0 differs from the
+    observed one.
+    """
+    if not np.isfinite(h0):
+        raise ValueError(f"h0 must be finite, got {h0!r}.")
+    return float(np.clip(h0 + 1.0, *HURST_CLIP))
+
+
+def surrogate_widths(
+    x: ArrayLike,
+    *,
+    h0: float,
+    n_surrogates: int = 100,
+    rng: np.random.Generator,
+    kinds: Sequence[str] = KINDS,
+    settings: AnalysisSettings = AnalysisSettings(),
+) -> dict[str, NDArray[np.float64]]:
+    """Gaussian-fit widths of the Hölder exponents of same-length surrogates.
+
+    Parameters
+    ----------
+    x : array_like, shape (N,)
+        The observed series.
+    h0 : float
+        Its fitted h0 (sets the fGn surrogates' Hurst exponent, see :func:`fgn_hurst_for`).
+    n_surrogates : int, default 100
+        Surrogates per kind.
+    rng : numpy.random.Generator
+        Source of randomness (surrogates are drawn kind by kind, in ``kinds`` order).
+    kinds : sequence of {"fgn", "phase", "shuffle"}
+        "fgn": Davies-Harte fGn with H = clip(h0 + 1, 0.01, 0.99) and the SD of x;
+        "phase": :func:`phase_randomized` copies of x; "shuffle": :func:`shuffled` copies.
+    settings : AnalysisSettings
+        The estimator settings of the observed series (the surrogates are analysed
+        exactly as it is).
+
+    Returns
+    -------
+    widths : dict of str to NDArray
+        For each kind k: ``widths[k]`` the fitted sigma, shape (n_surrogates,), and
+        ``widths[k + "_h0"]`` the fitted h0, shape (n_surrogates,). With "fgn" also
+        ``widths["fgn_hurst"]``, a 0-d array holding the Hurst exponent used.
+    """
+    arr = as_series(x, min_len=2)
+    rng = check_rng(rng)
+    n_surrogates = check_int("n_surrogates", n_surrogates)
+    kinds = tuple(kinds)
+    bad = [k for k in kinds if k not in KINDS]
+    if bad or not kinds:
+        raise ValueError(f"kinds must be a non-empty subset of {KINDS}, got {kinds!r}.")
+    hurst = fgn_hurst_for(h0) if "fgn" in kinds else None
+    sd = float(arr.std()) or 1.0
+    makers = {
+        "fgn": lambda: fgn_davies_harte(arr.size, hurst, rng, sigma=sd),
+        "phase": lambda: phase_randomized(arr, rng),
+        "shuffle": lambda: shuffled(arr, rng),
+    }
+    out: dict[str, NDArray[np.float64]] = {}
+    holder_kwargs = settings.holder_kwargs(arr.size)
+    for kind in kinds:
+        fits = [
+            gaussian_fit(local_holder_exponents(makers[kind](), **holder_kwargs).h,
+                         bin_width=settings.bin_width)
+            for _ in range(n_surrogates)
+        ]
+        out[kind] = np.array([f.sigma for f in fits])
+        out[kind + "_h0"] = np.array([f.h0 for f in fits])
+    if hurst is not None:
+        out["fgn_hurst"] = np.array(hurst)
+    return out
+
+
+def empirical_test(observed: float, null: ArrayLike) -> tuple[float, float]:
+    """Compare an observed width with a null distribution of surrogate widths.
+
+    Parameters
+    ----------
+    observed : float
+        Observed statistic (e.g. the Gaussian-fit sigma of the series).
+    null : array_like, shape (n,)
+        The statistic on n surrogates (n >= 2, finite, not all equal).
+
+    Returns
+    -------
+    z : float
+        (observed - mean(null)) / SD(null) (ddof=1).
+    p : float
+        One-sided empirical p-value for "observed is larger than the null":
+        (k + 1) / (n + 1), with k the number of null values >= observed.
+    """
+    if not np.isfinite(observed):
+        raise ValueError(f"observed must be finite, got {observed!r}.")
+    arr = as_series(np.ravel(np.asarray(null, dtype=float)), "null", min_len=2)
+    sd = float(arr.std(ddof=1))
+    if sd == 0:
+        raise ValueError("null has zero spread (all values equal); a z-score is undefined.")
+    z = (float(observed) - float(arr.mean())) / sd
+    k = int(np.count_nonzero(arr >= observed))
+    return z, (k + 1) / (arr.size + 1)

@@ -1,0 +1,131 @@
+"""Stage 5 of the data flow: simulation-based fits of the SCPG model, with uncertainty.
+
+West & Scafetta (2003) chose the SCPG parameters by hand and showed one realisation.
+This module estimates them by the simulated method of moments (docs/method.md §4):
+the summary statistics of the cleaned stride series (Hölder h0 and sigma from the
+Gaussian fit of the local-exponent histogram, stride CV, DFA alpha) are matched to those
+of simulated series of the same lengths.
+
+Architecture
+------------
+The expensive step is simulating and analysing series. :func:`simulation_table`
+(:mod:`~gaitfractal.fit.table`) does it once per condition: for each A on a grid and each
+seed, the statistics of one simulated series. Everything else is arithmetic on that table
+(:mod:`~gaitfractal.fit.curve`): :func:`fit_condition` (cohort fit), :func:`fit_subjects`
+(one fit per subject), and their bootstrap replicates over subjects and over seeds.
+:func:`fit_cohort` runs the six conditions (coarse grid, local refinement, fits;
+:mod:`~gaitfractal.fit.condition`). :func:`paper_model_table` / :func:`fit_paper_model`
+fit the paper's own model figures (9, 10; :mod:`~gaitfractal.fit.paper_model`);
+:func:`fit_shared` is the optional global fit of (gamma, r0n, B, C;
+:mod:`~gaitfractal.fit.shared`). Results are frozen objects
+(:mod:`~gaitfractal.fit.results`). The ``fit_data``, ``fit_paper`` and
+``fit_shared_data`` functions run them from the settings, as the pipeline does.
+
+Common random numbers (CRN)
+---------------------------
+A seed fixes the inner-frequency series: :func:`~gaitfractal.model.inner_frequencies` is
+drawn once per seed and reused (through
+:func:`~gaitfractal.model.simulate_from_frequencies`) for every A. A changes only the
+deterministic oscillator, so each seed's statistics are a smooth-ish function of A and
+the objective does not jitter between candidate values. The same seed list is used for
+every condition and every candidate of the shared parameters.
+
+Aggregation (the same on both sides)
+------------------------------------
+* cohort statistic  = mean over subjects of the per-subject statistics;
+* simulated statistic = mean over seeds of the per-seed statistics, where the seeds'
+  series lengths cycle through the subjects' lengths (seed i gets the length of subject
+  i mod n_subjects), so the ensemble has the cohort's mix of lengths.
+The simulated means are interpolated in log A by a monotone cubic (PCHIP, exact for
+statistics linear in log A) between grid values; they are never extrapolated.
+
+Objective and weights
+---------------------
+``D(A) = sum_k w_k (obs_k - sim_k(A))^2`` over the chosen statistics k, with
+``w_k = 1 / (Var_boot(obs_k) + Var_seeds(k) / n_seeds)``: the bootstrap variance over
+subjects of the cohort mean (``n_boot < 2``: its infinite-replicate value
+``Var(ddof=0) / n``) plus the variance of the simulated mean over n_seeds seeds (the
+between-seed variance of one series, median over the grid; ``sim_noise=False`` drops
+this term). Where the bootstrap variance is zero or undefined (one subject) the model's
+between-seed variance divided by the number of subjects replaces it, and
+``weight_source`` says so. With these weights D is roughly chi-square with
+(n_stats - 1) degrees of freedom when the model fits; the statistics are strongly
+correlated (h0, alpha and cv all fall with A), so read it as a rough guide.
+
+The minimum is found on a fine grid (:data:`FINE_POINTS` per grid interval) of the
+interpolated objective and polished by bounded Brent; a fit at the first or last grid
+value is flagged in ``at_boundary``, and its interval is truncated by the grid.
+
+Uncertainty
+-----------
+Percentile intervals from bootstrap replicates: resampling subjects (observed side),
+resampling seeds (simulated side), and both at once (the reported ``A_low, A_high``).
+Per-subject fits use a parametric bootstrap (see :func:`fit_subjects`).
+"""
+
+from gaitfractal.fit.condition import (
+    ConditionData,
+    fit_cohort,
+    fit_condition,
+    fit_data,
+    fit_subjects,
+    objective_curve,
+    simulated_means,
+    split_conditions,
+)
+from gaitfractal.fit.paper_model import (
+    PAPER_MODEL_LENGTHS,
+    fit_paper,
+    fit_paper_model,
+    paper_model_table,
+)
+from gaitfractal.fit.results import (
+    CohortFit,
+    FitResult,
+    PaperModelFit,
+    SharedFit,
+    cohort_tables,
+)
+from gaitfractal.fit.shared import fit_shared, fit_shared_data
+from gaitfractal.fit.table import (
+    DEFAULT_STATS,
+    FINE_POINTS,
+    MIN_SEEDS,
+    SHARED_PARAMS,
+    STATS,
+    default_A_grid,
+    refine_grid,
+    series_statistics,
+    simulation_table,
+)
+
+__all__ = [
+    "DEFAULT_STATS",
+    "FINE_POINTS",
+    "MIN_SEEDS",
+    "PAPER_MODEL_LENGTHS",
+    "SHARED_PARAMS",
+    "STATS",
+    "CohortFit",
+    "ConditionData",
+    "FitResult",
+    "PaperModelFit",
+    "SharedFit",
+    "cohort_tables",
+    "default_A_grid",
+    "fit_cohort",
+    "fit_condition",
+    "fit_data",
+    "fit_paper",
+    "fit_paper_model",
+    "fit_shared",
+    "fit_shared_data",
+    "fit_subjects",
+    "objective_curve",
+    "paper_model_table",
+    "refine_grid",
+    "series_statistics",
+    "simulated_means",
+    "simulation_table",
+    "split_conditions",
+]

@@ -1,0 +1,21 @@
+"""The last stage of the data flow: what a run found, as tables and Markdown.
+
+- :mod:`~gaitfractal.report.reproduction`: the paper-vs-reproduction table and the
+  choice of the single-subject figures' subject;
+- :mod:`~gaitfractal.report.headline`: the headline summary pasted into the README.
+"""
+
+from gaitfractal.report.headline import headline_markdown, maturation_markdown
+from gaitfractal.report.reproduction import (
+    choose_figure_subject,
+    reproduced_values,
+    reproduction_table,
+)
+
+__all__ = [
+    "choose_figure_subject",
+    "headline_markdown",
+    "maturation_markdown",
+    "reproduced_values",
+    "reproduction_table",
+]

@@ -1,0 +1,156 @@
+"""The headline summary of a run, as Markdown (for the report and the README)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+__all__ = ["headline_markdown", "maturation_markdown"]
+
+
+
+def _fmt(value: float, unc: float | None = None) -> str:
+    if unc is None or not np.isfinite(unc):
+        return f"{value:.3f}"
+    return f"{value:.3f} ± {unc:.3f}"
+
+
+def _reproduction_section(rep: pd.DataFrame) -> list[str]:
+    lines = ["| figure | what | setting | gait | h0 paper | h0 here | σ paper | σ here | "
+             "reproduced (h0, σ) |", "|---|---|---|---|---|---|---|---|---|"]
+    wide = rep.pivot_table(index=["figure", "what", "setting", "gait"], columns="quantity",
+                           values=["paper", "reproduced", "uncertainty", "verdict"],
+                           aggfunc="first")
+    for (fig, what, setting, gait), r in wide.iterrows():
+        ok = ["yes" if str(r[("verdict", q)]).startswith("reproduced") else "no"
+              for q in ("h0", "sigma")]
+        lines.append(
+            f"| {fig} | {what} | {setting} | {gait} | {r[('paper', 'h0')]:.3f} | "
+            f"{_fmt(r[('reproduced', 'h0')], r[('uncertainty', 'h0')])} | "
+            f"{r[('paper', 'sigma')]:.3f} | "
+            f"{_fmt(r[('reproduced', 'sigma')], r[('uncertainty', 'sigma')])} | "
+            f"{ok[0]}, {ok[1]} |")
+    n_ok = rep.verdict.str.startswith("reproduced")
+    data = rep.setting == "data"
+    lines += ["", f"Reproduced within the uncertainty: {n_ok[data].sum()} of {data.sum()} "
+              "data numbers (Figures 3-5), "
+              + ", ".join(f"{n_ok[rep.setting == s].sum()} of {(rep.setting == s).sum()} model "
+                          f"numbers at the {s} settings (Figures 9-10)"
+                          for s in ("paper", "fitted") if (rep.setting == s).any()) + "."]
+    return lines
+
+
+def _fit_section(fit: pd.DataFrame) -> list[str]:
+    truth = "A_true" in fit.columns
+    lines = ["| condition | f0 (Hz) | A fitted [95 % interval] | A paper |"
+             + (" A true |" if truth else ""),
+             "|---|---|---|---|" + ("---|" if truth else "")]
+    for r in fit.itertuples():
+        edge = (f" (at the {r.at_boundary} grid edge)"
+                if isinstance(r.at_boundary, str) and r.at_boundary else "")
+        lines.append(f"| {r.condition} | {r.f0:.3f} | {r.A:.2f} [{r.A_low:.2f}, {r.A_high:.2f}]"
+                     f"{edge} | {r.paper_A:g} |" + (f" {r.A_true:g} |" if truth else ""))
+    return lines
+
+
+def _subject_section(subjects: pd.DataFrame) -> list[str]:
+    from scipy.stats import binomtest
+
+    wide = subjects.pivot_table(index=["subject", "pace"], columns="metronome", values="A")
+    wide = wide.dropna()
+    up = int((wide[True] > wide[False]).sum())
+    p = binomtest(up, len(wide), 0.5, alternative="greater").pvalue
+    ratio = np.exp(np.median(np.log(wide[True] / wide[False])))
+    return [f"Per-subject fits: the metronome raises A in {up} of {len(wide)} subject-pace "
+            f"pairs (one-sided sign test p = {p:.2g}); median ratio metronome / free A = "
+            f"{ratio:.2f}."]
+
+
+def _surrogate_section(summary: pd.DataFrame) -> list[str]:
+    lines = []
+    for kind, name in (("fgn", "exact fGn with H = h0 + 1"), ("phase", "phase-randomised"),
+                       ("shuffle", "shuffled")):
+        if f"z_{kind}" not in summary:
+            continue
+        z, p = summary[f"z_{kind}"], summary[f"p_{kind}"]
+        lines.append(f"- against {name} surrogates: observed σ above their 95th percentile "
+                     f"(p < 0.05) in {(p < 0.05).sum()} of {len(p)} records; median z = "
+                     f"{z.median():.2f}")
+    return lines
+
+
+def headline_markdown(reproduction: pd.DataFrame, fit: pd.DataFrame,
+                      paper_model: pd.DataFrame, summary: pd.DataFrame,
+                      records: pd.DataFrame, *, database: str,
+                      subjects: pd.DataFrame | None = None) -> str:
+    """Render the headline results of a run.
+
+    Parameters
+    ----------
+    reproduction, fit, paper_model, summary, records : DataFrame
+        reproduction.tsv, fit_parameters.tsv, paper_model_fit.tsv, holder_summary.tsv
+        and records.tsv of the run.
+    database : str
+        The database the run analysed (a synthetic run says so).
+    """
+    lines = []
+    if database == "synthetic":
+        lines += ["**These numbers come from the synthetic stand-in cohort (`make demo`), not "
+                  "from PhysioNet's umwdb: they test the pipeline, not the paper.**", ""]
+    lines += [f"Data: `{database}`, {len(records)} records, {records.n_raw.sum()} strides, "
+              f"{records.n_kept.sum()} kept after cleaning.", "",
+              "### Paper vs reproduction (h0 / σ of the Hölder exponent histograms)", ""]
+    lines += _reproduction_section(reproduction)
+    lines += ["", "Uncertainties: single subject, SD of h0 and σ over same-length fGn "
+              "surrogates; cohort, bootstrap over subjects; model, SD between seeds (the "
+              "paper shows one realisation).", "",
+              "### Fitted forcing amplitude A per condition", ""]
+    lines += _fit_section(fit)
+    if subjects is not None and not subjects.empty:
+        lines += [""] + _subject_section(subjects)
+    lines += ["", "### Multifractality check (observed width σ vs monofractal surrogates)", ""]
+    lines += _surrogate_section(summary)
+    alpha = summary.alpha - 1
+    r = np.corrcoef(summary.h0, alpha)[0, 1]
+    lines += [f"- DFA cross-check: Pearson r(h0, α − 1) = {r:.2f} over {len(summary)} records; "
+              f"mean h0 − (α − 1) = {(summary.h0 - alpha).mean():+.3f}", "",
+              "### Which reading of the model reproduces the paper's own Figures 9-10?", ""]
+    allfit = paper_model[paper_model.subset == "all"].sort_values(
+        ["quantities", "standardize"], ascending=[False, False])
+    for row in allfit.itertuples():
+        reading = "standardised X" if row.standardize else "literal unit-innovation X"
+        lines.append(f"- {reading}: best gamma {row.gamma:.4g} [{row.gamma_low:.4g}, "
+                     f"{row.gamma_high:.4g}], objective (sum of z²) {row.objective:.1f} over "
+                     f"{row.n_numbers} numbers ({row.quantities}), max |z| "
+                     f"{row.max_abs_z:.2f}; at gamma 0.02: {row.objective_at_paper_gamma:.1f}")
+    return "\n".join(lines) + "\n"
+
+
+def maturation_markdown(summary: pd.DataFrame, trends: pd.DataFrame,
+                        records: pd.DataFrame) -> str:
+    """Render the children's-database results (real PhysioNet data, no paper numbers).
+
+    Parameters
+    ----------
+    summary : DataFrame
+        holder_summary.tsv of gait-maturation-db (with age_months).
+    trends : DataFrame
+        age_trends.tsv: statistic, slope_per_year, intercept, pearson_r, n.
+    records : DataFrame
+        records.tsv of the database.
+    """
+    t = trends.set_index("statistic")
+    alpha = summary.alpha - 1
+    lines = [f"Data: `gait-maturation-db` (real PhysioNet data), {len(records)} children aged "
+             f"{summary.age_months.min() / 12:.1f}-{summary.age_months.max() / 12:.1f} years, "
+             f"{records.n_raw.sum()} strides, {records.n_kept.sum()} kept after cleaning.", "",
+             "| statistic | mean ± SD over children | slope per year of age | Pearson r with age |",
+             "|---|---|---|---|"]
+    for stat, name in (("h0", "Hölder h0"), ("sigma", "Hölder width σ"), ("alpha", "DFA α"),
+                       ("cv", "stride CV")):
+        lines.append(f"| {name} | {summary[stat].mean():.3f} ± {summary[stat].std():.3f} | "
+                     f"{t.loc[stat, 'slope_per_year']:+.4f} | {t.loc[stat, 'pearson_r']:+.2f} |")
+    lines += ["", f"- DFA cross-check: r(h0, α − 1) = {np.corrcoef(summary.h0, alpha)[0, 1]:.2f}"
+              f"; mean h0 − (α − 1) = {(summary.h0 - alpha).mean():+.3f}"]
+    lines += _surrogate_section(summary)
+    return "\n".join(lines) + "\n"

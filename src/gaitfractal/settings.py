@@ -1,0 +1,330 @@
+"""Settings objects, one per group of flat configuration keys.
+
+The configuration (``config/config.yaml``) is flat so that any key can be overridden with
+``--config key=value``; the code takes one frozen settings object per group instead of
+loose keyword arguments. Each class knows its keys: :meth:`from_config` builds it from a
+flat mapping (missing keys keep their defaults) and :meth:`subset` picks its keys out of a
+configuration, which is what a Snakemake rule passes as a param, so that changing an
+unrelated key reruns nothing.
+
+=====================  =================================  =========================
+class                  keys                               used by
+=====================  =================================  =========================
+:class:`DownloadSettings`   physionet_base_url, mirror, download_*   data.physionet
+:class:`RecordSettings`     record_pattern, ..., min_strides     data.records
+:class:`CleaningSettings`   clean_*                            data.records
+:class:`AnalysisSettings`   holder_*, dfa_*                    estimators
+:class:`SurrogateSettings`  surrogates_*                       estimators.summary
+:class:`ModelSettings`      scpg_* (model parameters)          model
+:class:`EnsembleSettings`   scpg_seed, scpg_n_seeds, scpg_strides_*   model ensembles
+:class:`SyntheticSettings`  synthetic_*                        model.synthetic
+:class:`FitSettings`        fit_*, reproduction_k              fit, report
+=====================  =================================  =========================
+
+Examples
+--------
+>>> AnalysisSettings.from_config({"holder_s_lo": 3, "dfa_order": 2}).s_lo
+3.0
+>>> FitSettings.from_config({"fit_stats": "h0,cv"}).stats
+('h0', 'cv')
+>>> sorted(SurrogateSettings.subset({"surrogates_n": 10, "fit_seed": 1}))
+['surrogates_n']
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, field, fields
+from typing import Any, ClassVar
+
+from gaitfractal.conditions import PACES
+from gaitfractal.paper import PAPER_LENGTHS
+
+__all__ = [
+    "AnalysisSettings",
+    "CleaningSettings",
+    "DownloadSettings",
+    "EnsembleSettings",
+    "FitSettings",
+    "ModelSettings",
+    "RecordSettings",
+    "SurrogateSettings",
+    "SyntheticSettings",
+]
+
+
+def _coerce(default: Any, value: Any, item: type | None) -> Any:
+    """Convert a config value to the type of the field's default."""
+    if isinstance(default, bool):
+        if isinstance(value, str):
+            return value.strip().lower() == "true"
+        return bool(value)
+    if isinstance(default, tuple):
+        parts = value.split(",") if isinstance(value, str) else list(value)
+        return tuple((item or str)(p.strip() if isinstance(p, str) else p) for p in parts)
+    if default is None:
+        return value
+    return type(default)(value)
+
+
+class _Group:
+    """Mixin: a frozen dataclass whose fields map to flat config keys."""
+
+    #: Prefix of the config keys (``holder_`` for field ``s_lo`` -> ``holder_s_lo``).
+    PREFIX: ClassVar[str] = ""
+    #: Fields whose config key does not follow the prefix rule.
+    KEYS: ClassVar[dict[str, str]] = {}
+
+    @classmethod
+    def config_key(cls, name: str) -> str:
+        """The flat config key of field ``name``."""
+        return cls.KEYS.get(name, cls.PREFIX + name)
+
+    @classmethod
+    def from_config(cls, config: Mapping[str, Any]):
+        """Build from flat keys; a key that is absent keeps the field's default."""
+        values = {}
+        for f in fields(cls):  # type: ignore[arg-type]
+            key = cls.config_key(f.name)
+            if key in config:
+                default = f.default if f.default is not dataclasses.MISSING else f.default_factory()
+                values[f.name] = _coerce(default, config[key], f.metadata.get("item"))
+        return cls(**values)
+
+    @classmethod
+    def subset(cls, config: Mapping[str, Any]) -> dict[str, Any]:
+        """The group's keys of ``config`` (what a rule passes as its param)."""
+        keys = [cls.config_key(f.name) for f in fields(cls)]  # type: ignore[arg-type]
+        return {k: config[k] for k in keys if k in config}
+
+    def as_dict(self) -> dict[str, Any]:
+        return asdict(self)  # type: ignore[call-overload]
+
+
+@dataclass(frozen=True)
+class DownloadSettings(_Group):
+    """Where and how files are fetched (docs/method.md §1)."""
+
+    KEYS: ClassVar[dict[str, str]] = {"base_url": "physionet_base_url", "mirror": "mirror",
+                                      "version": "database_version"}
+    PREFIX: ClassVar[str] = "download_"
+
+    base_url: str = "https://physionet.org/files"
+    mirror: str = ""
+    version: str = "1.0.0"
+    timeout: float = 30.0
+    retries: int = 3
+    backoff: float = 0.5
+
+
+@dataclass(frozen=True)
+class RecordSettings(_Group):
+    """How files map to records and are parsed (docs/method.md §1).
+
+    ``record_pattern`` and ``expected_records`` left empty / 0 take the database preset.
+    """
+
+    KEYS: ClassVar[dict[str, str]] = {
+        "pattern": "record_pattern", "expected_records": "expected_records",
+        "header_lines": "text_header_lines", "wfdb_annotation": "wfdb_annotation",
+        "mapping_check": "mapping_check", "ratio_min": "mapping_length_ratio_min",
+        "ratio_max": "mapping_length_ratio_max", "min_strides": "min_strides",
+    }
+
+    pattern: str = ""
+    expected_records: int = 0
+    header_lines: int = 0
+    wfdb_annotation: str = "str"
+    mapping_check: str = "error"
+    ratio_min: float = 0.3
+    ratio_max: float = 0.75
+    min_strides: int = 100
+
+    @property
+    def length_ratio(self) -> tuple[float, float]:
+        """(min, max) length of a metronome walk relative to the free walk."""
+        return (self.ratio_min, self.ratio_max)
+
+
+@dataclass(frozen=True)
+class CleaningSettings(_Group):
+    """Hausdorff-style cleaning of a stride series (docs/method.md §1)."""
+
+    PREFIX: ClassVar[str] = "clean_"
+    KEYS: ClassVar[dict[str, str]] = {"max_dev": "clean_max_sd"}
+
+    skip_seconds: float = 60.0
+    max_dev: float = 3.0
+    method: str = "mad"
+
+
+@dataclass(frozen=True)
+class AnalysisSettings(_Group):
+    """Estimator settings (docs/method.md §2); scale limits relative to the length N.
+
+    Attributes
+    ----------
+    s_lo : float
+        Small scale (samples) at which local exponents are read.
+    voices : int
+        Scales per octave.
+    s_max_fraction : float
+        Largest scale as a fraction of N (1/16).
+    fit_min, fit_max_fraction : float
+        Fit range of the mean-field exponent: from ``fit_min`` samples (0: s_lo) to
+        ``fit_max_fraction * N`` (0: the largest scale).
+    slope_bound : float
+        Bound on |d ln|W| / d ln s| between linked maxima.
+    coi : float
+        Cone-of-influence factor: maxima within ``coi * s`` of an end are dropped.
+    bin_width : float
+        Histogram bin of the Gaussian fit.
+    dfa_order, dfa_windows, dfa_min_window, dfa_max_window_fraction
+        DFA cross-check: detrending order, number of log-spaced windows, smallest window
+        (strides), largest window as a fraction of N.
+    """
+
+    PREFIX: ClassVar[str] = "holder_"
+    KEYS: ClassVar[dict[str, str]] = {k: k for k in ("dfa_order", "dfa_windows",
+                                                     "dfa_min_window",
+                                                     "dfa_max_window_fraction")}
+
+    s_lo: float = 2.0
+    voices: int = 8
+    s_max_fraction: float = 1 / 16
+    fit_min: float = 0.0
+    fit_max_fraction: float = 0.0
+    slope_bound: float = 2.0
+    coi: float = 3.0
+    bin_width: float = 0.02
+    dfa_order: int = 1
+    dfa_windows: int = 16
+    dfa_min_window: int = 10
+    dfa_max_window_fraction: float = 1 / 8
+
+    def holder_kwargs(self, n: int) -> dict[str, object]:
+        """Keyword arguments of ``local_holder_exponents`` for a series of length n."""
+        s_max = max(2 * self.s_lo, n * self.s_max_fraction)
+        lo = self.fit_min or self.s_lo
+        hi = self.fit_max_fraction * n if self.fit_max_fraction else None
+        return {"s_lo": self.s_lo, "voices": self.voices, "s_max": s_max,
+                "fit_range": None if (lo == self.s_lo and hi is None) else (lo, hi or s_max),
+                "slope_bound": self.slope_bound, "coi": self.coi}
+
+    def dfa_kwargs(self, n: int) -> dict[str, object]:
+        """Keyword arguments of ``dfa_alpha`` for a series of length n."""
+        return {"order": self.dfa_order, "n_windows": self.dfa_windows,
+                "min_window": self.dfa_min_window,
+                "max_window": int(n * self.dfa_max_window_fraction)}
+
+
+@dataclass(frozen=True)
+class SurrogateSettings(_Group):
+    """The monofractal null of the width test (docs/method.md §5)."""
+
+    PREFIX: ClassVar[str] = "surrogates_"
+
+    n: int = 100
+    kinds: tuple[str, ...] = ("fgn", "phase", "shuffle")
+    seed: int = 1
+
+
+@dataclass(frozen=True)
+class ModelSettings(_Group):
+    """The shared SCPG parameters (config ``scpg_<field>``; docs/method.md §3).
+
+    f0 and A are set per condition; :meth:`overrides` gives the fields to pass to
+    ``SCPGParams`` or ``paper_params``.
+    """
+
+    PREFIX: ClassVar[str] = "scpg_"
+
+    gamma: float = 0.02
+    r0n: float = 25.0
+    B: float = 50.0
+    C: float = 25.0
+    mu: float = 1.0
+    p: float = 1.0
+    chain_length: int = 20000
+    boundary: str = "reflect"
+    standardize: bool = True
+    transient: int = 50
+    dt: float = 0.005
+
+    def overrides(self) -> dict[str, Any]:
+        """Field -> value, for ``SCPGParams(**...)``."""
+        return self.as_dict()
+
+
+@dataclass(frozen=True)
+class EnsembleSettings(_Group):
+    """Model ensembles: seed, realisations per condition, free-walk lengths per pace."""
+
+    PREFIX: ClassVar[str] = "scpg_"
+
+    seed: int = 2003
+    n_seeds: int = 20
+    strides_slow: int = PAPER_LENGTHS["slow"]
+    strides_normal: int = PAPER_LENGTHS["normal"]
+    strides_fast: int = PAPER_LENGTHS["fast"]
+
+    def lengths(self, pace: str) -> dict[str, int]:
+        """walk -> strides of a simulated series at ``pace`` (metronome: half)."""
+        n = getattr(self, f"strides_{pace}")
+        return {"free": n, "metronome": n // 2}
+
+    def paper_lengths(self) -> dict[str, tuple[int, int]]:
+        """pace -> (free, metronome) lengths."""
+        return {p: (self.lengths(p)["free"], self.lengths(p)["metronome"]) for p in PACES}
+
+
+@dataclass(frozen=True)
+class SyntheticSettings(_Group):
+    """The synthetic stand-in cohort of ``make demo`` (docs/method.md §1)."""
+
+    PREFIX: ClassVar[str] = "synthetic_"
+
+    seed: int = 20031
+    subjects: int = 10
+    jitter_A: float = 0.15
+    jitter_f0: float = 0.03
+    pauses: int = 3
+
+
+@dataclass(frozen=True)
+class FitSettings(_Group):
+    """The simulation-based fits (docs/method.md §4) and the reproduction verdict."""
+
+    PREFIX: ClassVar[str] = "fit_"
+    KEYS: ClassVar[dict[str, str]] = {"reproduction_k": "reproduction_k",
+                                      "shared": "fit_shared"}
+
+    seed: int = 7
+    n_seeds: int = 20
+    A_min: float = 0.25
+    A_max: float = 32.0
+    A_per_octave: int = 2
+    refine: int = 2
+    stats: tuple[str, ...] = ("h0", "sigma", "cv", "alpha")
+    sim_noise: bool = True
+    n_boot: int = 200
+    ci: float = 0.95
+    subjects: bool = True
+    paper_gammas: tuple[float, ...] = field(
+        default=(0.005, 0.0075, 0.01, 0.015, 0.02, 0.03, 0.04, 0.06),
+        metadata={"item": float})
+    paper_n_seeds: int = 20
+    reproduction_k: float = 2.0
+    shared: bool = False
+    shared_n_seeds: int = 8
+    shared_maxfev: int = 40
+
+    @classmethod
+    def subset(cls, config: Mapping[str, Any], *, shared: bool = False) -> dict[str, Any]:
+        """The fit keys; the ``fit_shared*`` keys only when ``shared`` (so that switching
+        the optional shared fit on reruns nothing else)."""
+        out = super().subset(config)
+        if not shared:
+            out = {k: v for k, v in out.items() if not k.startswith("fit_shared")}
+        return out
