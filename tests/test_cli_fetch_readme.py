@@ -8,7 +8,7 @@ import socket
 import pytest
 
 from gaitfractal.cli import main
-from gaitfractal.physionet import parse_sha256sums, read_manifest
+from gaitfractal.data import parse_sha256sums, read_manifest
 
 from conftest import build_umwdb_like
 

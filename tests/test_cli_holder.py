@@ -10,9 +10,7 @@ import numpy as np
 import pytest
 
 from gaitfractal.cli import main
-from gaitfractal.dfa import dfa_alpha
-from gaitfractal.holder import gaussian_fit, local_holder_exponents
-from gaitfractal.surrogates import fgn_davies_harte
+from gaitfractal.estimators import dfa_alpha, fgn_davies_harte, gaussian_fit, local_holder_exponents
 
 
 @pytest.fixture

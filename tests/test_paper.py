@@ -1,18 +1,17 @@
-"""The paper's published numbers, the reproduction verdicts and the choice of the subject of
-the single-subject figures."""
+"""The catalogue of the paper's facts: published numbers and what each figure shows."""
 
 from __future__ import annotations
 
-import numpy as np
-import pandas as pd
 import pytest
 
 from gaitfractal.paper import (
     FIGURE_WHAT,
+    FIGURES,
+    PACE_F0,
+    PAPER_A,
     PUBLISHED,
-    choose_figure_subject,
+    figures_of,
     published_table,
-    reproduction_table,
 )
 
 PACES = ("slow", "normal", "fast")
@@ -38,155 +37,31 @@ def test_published_table_has_the_30_numbers():
     assert (t[(t.quantity == "h0") & t.figure.isin([5, 10])].paper < 0).all()
 
 
-# --------------------------------------------------------------------------------------
-# reproduction_table
-# --------------------------------------------------------------------------------------
-def rep(rows):
-    return pd.DataFrame(rows, columns=["figure", "gait", "quantity", "setting", "reproduced",
-                                       "uncertainty", "uncertainty_kind"])
+def test_figure_catalogue_covers_figures_1_to_10():
+    assert sorted(FIGURES) == list(range(1, 11))
+    assert [f.number for f in figures_of("strides", "data")] == [1, 2]
+    assert [f.number for f in figures_of("holder", "data")] == [3, 4, 5, 6]
+    assert [f.number for f in figures_of("strides", "model")] == [7, 8]
+    assert [f.number for f in figures_of("holder", "model")] == [9, 10]
+    # metronome walks are the even figures of each pair, the cohorts 4 and 6
+    assert [n for n, f in FIGURES.items() if f.metronome] == [2, 5, 6, 8, 10]
+    assert [n for n, f in FIGURES.items() if f.cohort] == [4, 6]
+    assert FIGURES[1].name == "fig01" and FIGURES[10].name == "fig10"
 
 
-def test_reproduction_table_difference_sign_and_columns():
-    t = reproduction_table(rep([(3, "slow", "h0", "data", 0.205, 0.01, "fGn"),
-                                (4, "fast", "sigma", "data", 0.051, 0.01, "bootstrap")]))
-    assert list(t.columns) == ["figure", "what", "gait", "quantity", "setting", "paper",
-                               "reproduced", "difference", "uncertainty", "uncertainty_kind",
-                               "verdict"]
-    r3, r4 = t.iloc[0], t.iloc[1]
-    assert (r3.figure, r3.paper, r3.what) == (3, 0.105, FIGURE_WHAT[3])
-    assert r3.difference == pytest.approx(0.1, abs=1e-12)  # above the paper: positive
-    assert r4.paper == 0.081 and r4.difference == pytest.approx(-0.03, abs=1e-12)
-    assert r3.verdict == "not reproduced (|d| > 2 u)"
-    assert r4.verdict == "not reproduced (|d| > 2 u)"
-    assert r4.uncertainty_kind == "bootstrap"
+@pytest.mark.parametrize("number", [3, 4, 5, 9, 10])
+def test_figure_paper_numbers_are_the_published_ones(number):
+    assert FIGURES[number].paper() == {p: PUBLISHED[(number, p)] for p in PACES}
 
 
-@pytest.mark.parametrize("k", [2.0, 4.0, 0.5])
-def test_reproduction_table_verdict_boundary_is_inclusive(k):
-    paper = PUBLISHED[(9, "normal")][0]
-    value = 0.3
-    d = value - paper  # the difference as the table computes it
-    u = abs(d) / k  # division and multiplication by a power of two are exact
-    assert k * u == abs(d)
-    below = np.nextafter(u, 0.0)
-    t = reproduction_table(rep([(9, "normal", "h0", "paper", value, u, "seeds"),
-                                (9, "normal", "h0", "fitted", value, below, "seeds")]), k=k)
-    verdict = dict(zip(t.setting, t.verdict, strict=True))
-    assert verdict == {"paper": f"reproduced (|d| <= {k:g} u)",
-                       "fitted": f"not reproduced (|d| > {k:g} u)"}
+def test_figures_without_numbers():
+    assert FIGURES[6].paper() is None and not FIGURES[6].published
+    assert FIGURE_WHAT == {3: "data, free, one subject", 4: "data, free, cohort",
+                           5: "data, metronome, one subject", 9: "model, free",
+                           10: "model, metronome"}
 
 
-def test_reproduction_table_k_appears_in_the_verdict():
-    t = reproduction_table(rep([(10, "fast", "sigma", "paper", 0.063, 0.001, "seeds")]), k=1.5)
-    assert t.verdict.tolist() == ["reproduced (|d| <= 1.5 u)"]
-    assert t.difference.tolist() == [0.0]
-
-
-def test_reproduction_table_nan_uncertainty_is_not_reproduced():
-    t = reproduction_table(rep([(3, "fast", "h0", "data", -0.012, np.nan, "none")]))
-    assert t.verdict.tolist() == ["not reproduced (|d| > 2 u)"]
-
-
-@pytest.mark.parametrize("k", [0, -1.0, -0.01])
-def test_reproduction_table_rejects_non_positive_k(k):
-    with pytest.raises(ValueError, match=rf"k must be positive, got {k}"):
-        reproduction_table(rep([(3, "slow", "h0", "data", 0.1, 0.01, "fGn")]), k=k)
-
-
-def test_reproduction_table_drops_numbers_the_paper_does_not_print_and_sorts():
-    rows = [(10, "slow", "sigma", "paper", 0.07, 0.01, "seeds"),
-            (6, "slow", "h0", "data", -0.5, 0.05, "bootstrap"),   # Figure 6: no caption numbers
-            (6, "normal", "sigma", "data", 0.07, 0.01, "bootstrap"),
-            (9, "fast", "h0", "paper", 0.0, 0.01, "seeds"),
-            (9, "slow", "sigma", "paper", 0.07, 0.01, "seeds"),
-            (9, "slow", "h0", "fitted", 0.05, 0.01, "seeds"),
-            (9, "slow", "h0", "paper", 0.05, 0.01, "seeds"),
-            (3, "normal", "sigma", "data", 0.06, 0.01, "fGn")]
-    t = reproduction_table(rep(rows))
-    assert 6 not in set(t.figure)
-    keys = list(zip(t.figure, t.setting, t.gait, t.quantity, strict=True))
-    assert keys == [(3, "data", "normal", "sigma"),
-                    (9, "fitted", "slow", "h0"),
-                    (9, "paper", "slow", "h0"), (9, "paper", "slow", "sigma"),
-                    (9, "paper", "fast", "h0"),
-                    (10, "paper", "slow", "sigma")]
-    assert t.index.tolist() == list(range(6))
-
-
-# --------------------------------------------------------------------------------------
-# choose_figure_subject
-# --------------------------------------------------------------------------------------
-def records_for(subjects, missing=()):
-    """Records table in the order build_tables writes it (walk, subject number, pace)."""
-    rows = [{"record": f"{s}-{p}-{'metronome' if m else 'free'}", "subject": s, "pace": p,
-             "metronome": m}
-            for m in (False, True) for s in subjects for p in PACES]
-    return pd.DataFrame([r for r in rows if r["record"] not in missing])
-
-
-def summary_for(records, offset):
-    """Each record's (h0, sigma): the paper's Figures 3 / 5 numbers plus offset[subject]."""
-    rows = []
-    for r in records.itertuples():
-        h0, sigma = PUBLISHED[(5 if r.metronome else 3, r.pace)]
-        d = offset[r.subject]
-        rows.append({"record": r.record, "h0": h0 + d, "sigma": sigma + d})
-    return pd.DataFrame(rows)
-
-
-def test_explicit_subject_is_taken():
-    records = records_for(["1", "2"], missing={"1-fast-metronome"})
-    assert choose_figure_subject(records, "2") == ("2", "set by figure_subject")
-    assert choose_figure_subject(records, "1") == ("1", "set by figure_subject")
-
-
-def test_unknown_subject_lists_the_choices():
-    records = records_for(["1", "2", "3"])
-    with pytest.raises(ValueError, match=r"figure_subject='7' is not a subject of the data; "
-                                         r"choose one of \['1', '2', '3'\] or auto"):
-        choose_figure_subject(records, "7")
-
-
-def test_auto_without_summary_takes_the_first_complete_subject():
-    records = records_for(["1", "2", "3"], missing={"1-normal-free"})
-    assert choose_figure_subject(records) == ("2", "first subject with all six records")
-    assert choose_figure_subject(records_for(["4", "5"]))[0] == "4"
-
-
-def test_auto_without_summary_follows_the_table_order_not_string_order():
-    # subject 1 incomplete; of 2 and 10 the records table (numeric order) has 2 first
-    records = records_for(["1", "2", "10"], missing={"1-slow-metronome"})
-    assert choose_figure_subject(records)[0] == "2"
-
-
-def test_auto_without_any_complete_subject_raises():
-    records = records_for(["1", "2"], missing={"1-slow-free", "2-fast-metronome"})
-    with pytest.raises(ValueError, match=r"no subject has all six records"):
-        choose_figure_subject(records)
-
-
-def test_auto_with_summary_picks_the_subject_nearest_the_paper():
-    records = records_for(["1", "2", "3", "4"], missing={"1-fast-free"})
-    summary = summary_for(records, {"1": 0.0, "2": 0.05, "3": 0.0, "4": -0.02})
-    # subject 1 matches exactly but lacks a record; subject 3 matches exactly
-    subject, reason = choose_figure_subject(records, "auto", summary)
-    assert subject == "3"
-    assert reason == ("auto: closest to the paper's Figures 3 and 5 (root sum of squares "
-                      "0.000 over 12 numbers)")
-    # without subject 3, subject 4 (0.02 off in all 12 numbers: sqrt(12) * 0.02 = 0.069)
-    sub = records[records.subject != "3"]
-    subject, reason = choose_figure_subject(sub, "auto", summary)
-    assert subject == "4"
-    assert f"root sum of squares {np.sqrt(12) * 0.02:.3f} over 12 numbers" in reason
-
-
-def test_auto_with_summary_compares_metronome_walks_with_figure_5():
-    records = records_for(["1", "2"])
-    # subject 1: every walk at the Figure 3 (free) numbers, metronome too -- far from Fig 5;
-    # subject 2: 0.03 off the right figure everywhere
-    rows = []
-    for r in records.itertuples():
-        h0, sigma = PUBLISHED[(3, r.pace)] if r.subject == "1" else tuple(
-            v + 0.03 for v in PUBLISHED[(5 if r.metronome else 3, r.pace)])
-        rows.append({"record": r.record, "h0": h0, "sigma": sigma})
-    assert choose_figure_subject(records, summary=pd.DataFrame(rows))[0] == "2"
+def test_model_settings_of_the_paper():
+    assert PACE_F0 == {"slow": 1 / 1.45, "normal": 1 / 1.1, "fast": 1 / 0.95}
+    assert PAPER_A == {("slow", False): 2.0, ("normal", False): 1.0, ("fast", False): 2.0,
+                       ("slow", True): 8.0, ("normal", True): 4.0, ("fast", True): 8.0}

@@ -56,11 +56,14 @@ def test_umwdb_like_end_to_end(umwdb_server, tmp_path):
     assert {"kept", "reason"} <= set(strides.columns)
     for n in [f"{i:02d}" for i in range(1, 11)] + ["07_fitted", "10_fitted"]:
         for ext in ("png", "pdf"):
-            assert (work / "results" / "figures" / f"fig{n}.{ext}").stat().st_size > 1000
-    reproduction = pd.read_csv(work / "results" / "tables" / "reproduction.tsv", sep="\t")
+            assert (work / "results" / "umwdb" / "figures" / f"fig{n}.{ext}"
+                    ).stat().st_size > 1000
+    # every output of the run is keyed by its database (the paper-model fit by "model")
+    assert sorted(p.name for p in (work / "results").iterdir()) == ["model", "umwdb"]
+    reproduction = pd.read_csv(tables / "reproduction.tsv", sep="\t")
     assert len(reproduction) == 18 + 12 + 12  # data, model at paper and at fitted settings
     assert reproduction.verdict.str.contains("reproduced").all()
-    fit = pd.read_csv(work / "results" / "tables" / "fit_parameters.tsv", sep="\t")
+    fit = pd.read_csv(tables / "fit_parameters.tsv", sep="\t")
     assert len(fit) == 6 and (fit.A_low <= fit.A).all() and (fit.A <= fit.A_high).all()
     summary = pd.read_csv(tables / "holder_summary.tsv", sep="\t")
     assert {"h0", "sigma", "alpha", "z_fgn", "p_shuffle"} <= set(summary.columns)
@@ -71,10 +74,12 @@ def test_umwdb_like_end_to_end(umwdb_server, tmp_path):
     # a second run from scratch gives byte-identical tables and figures
     digests = {p: hashlib.sha256((work / p).read_bytes()).hexdigest()
                for p in ("results/umwdb/tables/strides.tsv", "results/umwdb/tables/records.tsv",
-                         "results/figures/fig01.pdf", "results/figures/fig02.png",
+                         "results/umwdb/figures/fig01.pdf", "results/umwdb/figures/fig02.png",
                          "results/umwdb/tables/holder_summary.tsv",
-                         "results/tables/reproduction.tsv", "results/tables/fit_parameters.tsv",
-                         "results/figures/fig09.png", "results/figures/fig04.pdf")}
+                         "results/umwdb/tables/reproduction.tsv",
+                         "results/umwdb/tables/fit_parameters.tsv",
+                         "results/umwdb/figures/fig09.png", "results/umwdb/figures/fig04.pdf",
+                         "results/model/paper_model_fit.tsv")}
     shutil.rmtree(work / "results")
     assert run_snakemake(work, *fixture_config(umwdb_server)).returncode == 0
     for p, d in digests.items():
@@ -126,11 +131,25 @@ def test_unreachable_physionet_fails_fast_with_advice(tmp_path):
     assert "mirror=DIR" in out and "make demo" in out
 
 
-def test_children_database_from_local_server(served_maturation, tmp_path):
+def test_children_database_from_local_server(served_maturation, http_root, tmp_path):
     work = tmp_path / "work"
+    # an umwdb-like database's tables first, in the same working directory
+    build_umwdb_like(http_root)
+    umw = (f"physionet_base_url={served_maturation.url}", "expected_records=12",
+           "min_strides=50")
+    target = "results/umwdb/tables/records.tsv"
+    assert run_snakemake(work, *umw, targets=(target,)).returncode == 0
+    before = (work / target).read_bytes()
     proc = run_snakemake(work, "database=gait-maturation-db",
                          f"physionet_base_url={served_maturation.url}")
     assert proc.returncode == 0, proc.stderr[-3000:]
+    # the children's run keeps the other database's results as they were
+    assert (work / target).read_bytes() == before
+    proc = run_snakemake(work, *umw, targets=(target,), extra=("-n",))
+    assert "Nothing to be done" in proc.stdout + proc.stderr
+    for name in ("age.png", "dfa_vs_holder.png", "surrogates.png"):
+        assert (work / "results" / "gait-maturation-db" / "figures" / name).is_file()
+    assert (work / "results" / "gait-maturation-db" / "tables" / "headline.md").is_file()
     strides = pd.read_csv(work / "results" / "gait-maturation-db" / "tables" / "strides.tsv",
                           sep="\t")
     assert len(strides) == 24148 and strides.record.nunique() == 50

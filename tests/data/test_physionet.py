@@ -9,7 +9,7 @@ import socket
 
 import pytest
 
-from gaitfractal.physionet import (
+from gaitfractal.data import (
     ChecksumError,
     DownloadError,
     fetch_database,

@@ -6,8 +6,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_array_equal
 
-from gaitfractal.dfa import dfa_alpha, dfa_windows
-from gaitfractal.surrogates import fgn_davies_harte
+from gaitfractal.estimators import dfa_alpha, dfa_windows, fgn_davies_harte
 
 
 def reference_dfa1(x: np.ndarray, windows: np.ndarray) -> float:

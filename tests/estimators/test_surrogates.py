@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose, assert_array_equal
 
-from gaitfractal.surrogates import (
+from gaitfractal.estimators import (
     empirical_test,
     fgn_autocovariance,
     fgn_davies_harte,
@@ -15,6 +15,7 @@ from gaitfractal.surrogates import (
     shuffled,
     surrogate_widths,
 )
+from gaitfractal.settings import AnalysisSettings
 
 
 def test_fgn_autocovariance_closed_form() -> None:
@@ -126,7 +127,8 @@ def test_surrogate_widths() -> None:
     again = surrogate_widths(x, h0=-0.2, n_surrogates=4, rng=np.random.default_rng(1))
     assert_array_equal(again["phase"], out["phase"])
     one = surrogate_widths(
-        x, h0=0.4, n_surrogates=2, rng=np.random.default_rng(2), kinds=("fgn",), s_lo=3.0
+        x, h0=0.4, n_surrogates=2, rng=np.random.default_rng(2), kinds=("fgn",),
+        settings=AnalysisSettings(s_lo=3.0),
     )
     assert set(one) == {"fgn", "fgn_h0", "fgn_hurst"}
     assert float(one["fgn_hurst"]) == 0.99

@@ -8,20 +8,19 @@ import math
 import numpy as np
 import pytest
 
-from gaitfractal import scpg
-from gaitfractal.scpg import (
-    PACE_F0,
-    PAPER_A,
+from gaitfractal.model import (
     SCPGParams,
     ar1_chain,
     inner_frequencies,
     paper_params,
     random_walk_indices,
     reference_stride_intervals,
+    scpg,
     simulate,
     simulate_from_frequencies,
     vdp_stride_intervals,
 )
+from gaitfractal.paper import PACE_F0, PAPER_A
 
 PACES = ("slow", "normal", "fast")
 AMPLITUDES = (1.0, 2.0, 4.0, 8.0)

@@ -14,7 +14,7 @@ import pytest  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 from gaitfractal import figures  # noqa: E402
-from gaitfractal.holder import gaussian_fit  # noqa: E402
+from gaitfractal.estimators import gaussian_fit  # noqa: E402
 
 PACES = ("slow", "normal", "fast")
 PAPER_FIG3 = {"slow": (0.105, 0.060), "normal": (-0.125, 0.063), "fast": (-0.012, 0.056)}

@@ -10,9 +10,10 @@ import pywt
 from numpy.testing import assert_allclose, assert_array_equal
 from scipy.special import gamma, zeta
 
-from gaitfractal.holder import (
+from gaitfractal.estimators import (
     cohort_histogram,
     cwt_mexican_hat,
+    fgn_davies_harte,
     fit_gaussian_histogram,
     gaussian_fit,
     histogram,
@@ -20,7 +21,6 @@ from gaitfractal.holder import (
     log_scales,
     modulus_maxima,
 )
-from gaitfractal.surrogates import fgn_davies_harte
 
 # Constant of pywt's 'mexh' wavelet: psi_pywt = PYWT_MEXH * (1 - t^2) exp(-t^2 / 2).
 PYWT_MEXH = 2.0 / (np.sqrt(3.0) * np.pi**0.25)

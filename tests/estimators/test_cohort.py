@@ -1,171 +1,27 @@
-"""The analysis layer: settings from the flat config, one series' summary, the histogram panels
-of the figures, the cohort bootstrap and the fit-diagnostics table."""
+"""Cohort views: the histogram panels of the figures, the cohort bootstrap, the
+fit-diagnostics table and covariate trends."""
 
 from __future__ import annotations
-
-import math
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from gaitfractal.analysis import (
-    AnalysisSettings,
-    analyse_series,
+from gaitfractal.estimators import (
     cohort_bootstrap,
+    cohort_histogram,
     condition_histograms,
+    covariate_trends,
     diagnostics_table,
     ensemble_histograms,
-)
-from gaitfractal.dfa import dfa_alpha
-from gaitfractal.holder import (
-    cohort_histogram,
     fit_gaussian_histogram,
     gaussian_fit,
-    local_holder_exponents,
 )
-from gaitfractal.surrogates import fgn_davies_harte
 
 PACES = ("slow", "normal", "fast")
 #: Centre of the synthetic exponents of each condition: far apart, so a mix-up shows.
 CENTRE = {("slow", False): 0.10, ("normal", False): -0.10, ("fast", False): 0.00,
           ("slow", True): -0.75, ("normal", True): -0.20, ("fast", True): -0.45}
-
-
-# --------------------------------------------------------------------------------------
-# AnalysisSettings
-# --------------------------------------------------------------------------------------
-def test_from_config_empty_gives_defaults():
-    assert AnalysisSettings.from_config({}) == AnalysisSettings()
-
-
-def test_from_config_reads_prefixed_keys_and_casts_types():
-    cfg = {"holder_s_lo": "3", "holder_voices": 12.0, "holder_bin_width": "0.01",
-           "holder_fit_min": 4, "dfa_order": 2.0, "dfa_windows": "20",
-           "dfa_max_window_fraction": 0.25}
-    s = AnalysisSettings.from_config(cfg)
-    assert (s.s_lo, s.voices, s.bin_width, s.fit_min) == (3.0, 12, 0.01, 4.0)
-    assert (s.dfa_order, s.dfa_windows, s.dfa_max_window_fraction) == (2, 20, 0.25)
-    for name in ("s_lo", "bin_width", "fit_min", "dfa_max_window_fraction"):
-        assert type(getattr(s, name)) is float, name
-    for name in ("voices", "dfa_order", "dfa_windows"):
-        assert type(getattr(s, name)) is int, name
-    # untouched fields keep their defaults
-    assert (s.coi, s.slope_bound, s.s_max_fraction, s.dfa_min_window) == (3.0, 2.0, 1 / 16, 10)
-
-
-def test_from_config_ignores_unprefixed_and_foreign_keys():
-    cfg = {"s_lo": 9, "voices": 3, "holder_dfa_order": 5, "dfa_s_lo": 7, "coi": 1.0,
-           "mirror": "/somewhere", "holder_unknown": 1}
-    assert AnalysisSettings.from_config(cfg) == AnalysisSettings()
-
-
-def test_holder_kwargs_default_scale_range():
-    kw = AnalysisSettings().holder_kwargs(3200)
-    assert kw == {"s_lo": 2.0, "voices": 8, "s_max": 200.0, "fit_range": None,
-                  "slope_bound": 2.0, "coi": 3.0}
-
-
-def test_holder_kwargs_s_max_is_floored_at_twice_s_lo():
-    # 40 / 16 = 2.5 < 2 * 2 = 4
-    assert AnalysisSettings().holder_kwargs(40)["s_max"] == 4.0
-    assert AnalysisSettings(s_lo=3.0).holder_kwargs(80)["s_max"] == 6.0
-    # exactly at the floor and just above it
-    assert AnalysisSettings().holder_kwargs(64)["s_max"] == 4.0
-    assert AnalysisSettings().holder_kwargs(80)["s_max"] == 5.0
-
-
-@pytest.mark.parametrize("settings, expected", [
-    (AnalysisSettings(fit_min=4.0), (4.0, 200.0)),
-    (AnalysisSettings(fit_max_fraction=1 / 32), (2.0, 100.0)),
-    (AnalysisSettings(fit_min=8.0, fit_max_fraction=1 / 64), (8.0, 50.0)),
-    (AnalysisSettings(fit_min=2.0), None),  # = s_lo: the default range, nothing set
-])
-def test_holder_kwargs_fit_range_only_when_set(settings, expected):
-    assert settings.holder_kwargs(3200)["fit_range"] == expected
-
-
-def test_dfa_kwargs():
-    assert AnalysisSettings().dfa_kwargs(3000) == {"order": 1, "n_windows": 16,
-                                                   "min_window": 10, "max_window": 375}
-    # int() truncates: 1001 / 8 = 125.125
-    assert AnalysisSettings().dfa_kwargs(1001)["max_window"] == 125
-    s = AnalysisSettings(dfa_order=2, dfa_windows=12, dfa_min_window=16,
-                         dfa_max_window_fraction=0.25)
-    assert s.dfa_kwargs(1000) == {"order": 2, "n_windows": 12, "min_window": 16,
-                                  "max_window": 250}
-
-
-# --------------------------------------------------------------------------------------
-# analyse_series
-# --------------------------------------------------------------------------------------
-@pytest.fixture(scope="module")
-def strides():
-    """fGn strides standardised exactly to mean 1.1 s and SD 0.033 s (so cv = 0.03)."""
-    z = fgn_davies_harte(2048, 0.8, np.random.default_rng(11))
-    z = (z - z.mean()) / z.std(ddof=1)
-    return 1.1 + 0.033 * z
-
-
-SUMMARY_KEYS = {"n_strides", "mean_s", "cv", "h0", "sigma", "h_mean", "h_sd", "n_h", "hbar",
-                "alpha"}
-
-
-def test_analyse_series_matches_direct_calls(strides):
-    result, summary = analyse_series(strides)
-    assert set(summary) == SUMMARY_KEYS
-    # default settings spelled out by hand: s_max = 2048 / 16, DFA windows up to 2048 / 8
-    direct = local_holder_exponents(strides, s_lo=2.0, voices=8, s_max=128.0,
-                                    slope_bound=2.0, coi=3.0)
-    np.testing.assert_array_equal(result.h, direct.h)
-    fit = gaussian_fit(direct.h, bin_width=0.02)
-    alpha = dfa_alpha(strides, order=1, n_windows=16, min_window=10, max_window=256)
-    assert summary["n_strides"] == 2048
-    assert summary["mean_s"] == pytest.approx(1.1, rel=1e-14)
-    assert summary["cv"] == pytest.approx(0.03, rel=1e-12)
-    assert summary["h0"] == fit.h0 and summary["sigma"] == fit.sigma
-    assert summary["h_mean"] == fit.mean and summary["h_sd"] == fit.sd
-    assert summary["n_h"] == fit.n == direct.h.size
-    assert summary["hbar"] == direct.hbar
-    assert summary["alpha"] == alpha
-
-
-def test_analyse_series_uses_its_settings(strides):
-    s = AnalysisSettings(s_lo=3.0, voices=6, bin_width=0.01, fit_min=4.0, dfa_order=2,
-                         dfa_windows=10, dfa_min_window=12)
-    result, summary = analyse_series(strides, s)
-    direct = local_holder_exponents(strides, s_lo=3.0, voices=6, s_max=128.0,
-                                    fit_range=(4.0, 128.0))
-    np.testing.assert_array_equal(result.h, direct.h)
-    assert summary["hbar"] == direct.hbar
-    fit = gaussian_fit(direct.h, bin_width=0.01)
-    assert (summary["h0"], summary["sigma"]) == (fit.h0, fit.sigma)
-    assert summary["alpha"] == dfa_alpha(strides, order=2, n_windows=10, min_window=12,
-                                         max_window=256)
-    # and the settings matter: the defaults give other exponents
-    assert summary["h0"] != analyse_series(strides)[1]["h0"]
-
-
-def test_analyse_series_without_dfa(strides):
-    _, with_dfa = analyse_series(strides)
-    _, without = analyse_series(strides, dfa=False)
-    assert math.isnan(without["alpha"])
-    assert {k: v for k, v in without.items() if k != "alpha"} == \
-        {k: v for k, v in with_dfa.items() if k != "alpha"}
-
-
-def test_analyse_series_of_a_list_and_a_rescaled_series(strides):
-    # a list is accepted; doubling the series doubles the mean and leaves cv and the
-    # exponents (differences of ln|W|, in which the unit cancels) unchanged
-    _, base = analyse_series(strides)
-    _, listed = analyse_series(list(strides))
-    assert listed == base
-    _, doubled = analyse_series(2 * strides)
-    assert doubled["mean_s"] == pytest.approx(2.2, rel=1e-14)
-    assert doubled["cv"] == pytest.approx(0.03, rel=1e-12)
-    assert doubled["n_h"] == base["n_h"]
-    for key in ("h0", "sigma", "h_mean", "h_sd", "hbar", "alpha"):
-        assert doubled[key] == pytest.approx(base[key], rel=1e-9, abs=1e-12), key
 
 
 # --------------------------------------------------------------------------------------
@@ -341,3 +197,14 @@ def test_diagnostics_table_means_and_standard_errors():
             r = t.loc[("fitted", f"{pace}-{walk}", "h0")]
             assert (r.simulated, r.simulated_sd) == pytest.approx((2 * base + 4, 2.0),
                                                                   rel=1e-12)
+
+
+def test_covariate_trends_recovers_a_line():
+    age = np.arange(36.0, 168.0, 6.0)
+    table = pd.DataFrame({"age_months": age, "h0": 0.1 - 0.02 * age / 12,
+                          "cv": 0.05 + 0.0 * age})
+    t = covariate_trends(table, "age_months", ["h0"], scale=12.0, unit="year")
+    row = t.iloc[0]
+    assert list(t.columns) == ["statistic", "slope_per_year", "intercept", "pearson_r", "n"]
+    assert row.slope_per_year == pytest.approx(-0.02) and row.intercept == pytest.approx(0.1)
+    assert row.pearson_r == pytest.approx(-1.0) and row.n == len(age)

@@ -12,7 +12,7 @@ import pytest
 from numpy.testing import assert_allclose, assert_array_equal
 
 from gaitfractal import fit
-from gaitfractal.dfa import dfa_alpha
+from gaitfractal.estimators import dfa_alpha, gaussian_fit, local_holder_exponents
 from gaitfractal.fit import (
     DEFAULT_STATS,
     STATS,
@@ -29,13 +29,13 @@ from gaitfractal.fit import (
     simulated_means,
     simulation_table,
 )
-from gaitfractal.holder import gaussian_fit, local_holder_exponents
-from gaitfractal.paper import PUBLISHED
-from gaitfractal.scpg import PACE_F0, PAPER_A, SCPGParams, paper_params, simulate
+from gaitfractal.model import SCPGParams, paper_params, simulate
+from gaitfractal.paper import PACE_F0, PAPER_A, PUBLISHED
+from gaitfractal.settings import AnalysisSettings
 
 # statistic k of the toy tables = INTERCEPT[k] + SLOPE[k] * ln A  (+ zero-mean seed noise)
-INTERCEPT = {"h0": -0.2, "sigma": 0.08, "cv": 0.02, "alpha": 0.8, "mean": 1.1}
-SLOPE = {"h0": -0.15, "sigma": 0.001, "cv": -0.002, "alpha": -0.12, "mean": 0.0}
+INTERCEPT = {"h0": -0.2, "sigma": 0.08, "cv": 0.02, "alpha": 0.8, "mean_s": 1.1}
+SLOPE = {"h0": -0.15, "sigma": 0.001, "cv": -0.002, "alpha": -0.12, "mean_s": 0.0}
 GRID = default_A_grid(0.25, 32.0, 2)
 
 
@@ -249,22 +249,32 @@ def test_errors_name_the_argument():
 # --------------------------------------------------------------------------- real pieces
 
 
+def stats_of(x, analysis=AnalysisSettings()):
+    """The fit's statistics of one series (as a simulation table row holds them)."""
+    stats, ok = series_statistics(x, analysis)
+    assert ok
+    return stats
+
+
 def test_series_statistics_matches_the_estimators():
     x = 1.0 + 0.02 * np.random.default_rng(3).standard_normal(3000)
-    s = series_statistics(x)
+    s = stats_of(x)
     assert set(s) == set(STATS)
     g = gaussian_fit(local_holder_exponents(x).h, bin_width=0.02)
     assert (s["h0"], s["sigma"]) == (g.h0, g.sigma)
     assert s["alpha"] == dfa_alpha(x)
     assert s["cv"] == pytest.approx(np.std(x, ddof=1) / np.mean(x), rel=1e-12)
-    assert s["mean"] == pytest.approx(np.mean(x))
+    assert s["mean_s"] == pytest.approx(np.mean(x))
     assert abs(s["h0"] + 0.5) < 0.1 and abs(s["alpha"] - 0.5) < 0.1  # white noise
-    # settings that scale with the length, given as callables
-    t = series_statistics(x, holder_kwargs=lambda n: {"s_max": n / 32},
-                          dfa_kwargs=lambda n: {"max_window": n // 10})
+    # settings that scale with the length
+    t = stats_of(x, AnalysisSettings(s_max_fraction=1 / 32, dfa_max_window_fraction=0.1))
     assert t["alpha"] == dfa_alpha(x, max_window=300)
+    assert t["h0"] == gaussian_fit(local_holder_exponents(x, s_max=3000 / 32).h).h0
+    # a failed simulation is a NaN row, flagged
+    nan, ok = series_statistics(None, AnalysisSettings())
+    assert not ok and all(np.isnan(v) for v in nan.values())
     with pytest.raises(ValueError, match="positive mean"):
-        series_statistics(-x)
+        series_statistics(-x, AnalysisSettings())
 
 
 def test_simulation_table_uses_common_random_numbers():
@@ -277,7 +287,7 @@ def test_simulation_table_uses_common_random_numbers():
         # simulate() draws its inner frequencies from the seed exactly as the table does,
         # so the same frequencies drive both amplitudes
         x = simulate(dataclasses.replace(base, A=row.A), row.n_strides, row.seed)
-        want = series_statistics(x)
+        want = stats_of(x)
         assert {k: getattr(row, k) for k in STATS} == want
     assert table.ok.all()
     parallel = simulation_table(base, [1.0, 4.0], [300, 400], [3, 5], n_jobs=2)
@@ -336,7 +346,7 @@ def test_paper_model_table_follows_the_paper_protocol():
     met = table[(table.gamma == 0.02) & (table.seed == 1) & table.metronome].iloc[0]
     assert (free.A, met.A) == (PAPER_A[("normal", False)], PAPER_A[("normal", True)])
     assert met.n_strides == 150 and free.f0 == PACE_F0["normal"]
-    want = series_statistics(simulate(paper_params("normal", False, gamma=0.02), 300, 1))
+    want = stats_of(simulate(paper_params("normal", False, gamma=0.02), 300, 1))
     assert {k: free[k] for k in STATS} == want
     res = fit_paper_model(table, target={("normal", False): (-0.093, 0.058),
                                          ("normal", True): (-0.276, 0.059)},
@@ -349,7 +359,7 @@ def test_fit_shared_runs_and_does_not_worsen():
     for i in range(3):
         x = simulate(paper_params("normal", True), 300, 100 + i)
         rows.append({"subject": f"s{i}", "pace": "normal", "metronome": True,
-                     "n_strides": 300, **series_statistics(x)})
+                     "n_strides": 300, **stats_of(x)})
     observed = pd.DataFrame(rows)
     kw = {"seeds": [0, 1], "params": ("gamma",), "A_grid": [2.0, 4.0, 8.0], "maxfev": 4,
           "rng": np.random.default_rng(0)}
@@ -376,7 +386,7 @@ def gamma_observed() -> pd.DataFrame:
         for i in range(6):
             x = simulate(paper_params(pace, met, gamma=GAMMA_TRUE), n, 500 + i)
             rows.append({"subject": f"s{i}", "pace": pace, "metronome": met,
-                         "n_strides": n, **series_statistics(x)})
+                         "n_strides": n, **stats_of(x)})
     return pd.DataFrame(rows)
 
 
@@ -415,7 +425,7 @@ def synthetic_cohort(seed: int = 2024) -> pd.DataFrame:
                 x = simulate(paper_params(pace, met, f0=f0, A=A), n,
                              int(rng.integers(2**31)))
                 rows.append({"subject": f"s{s:02d}", "pace": pace, "metronome": met,
-                             "n_strides": n, **series_statistics(x)})
+                             "n_strides": n, **stats_of(x)})
     return pd.DataFrame(rows)
 
 

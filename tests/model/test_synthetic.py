@@ -10,20 +10,18 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from gaitfractal.records import DATABASES, build_tables, parse_stride_text
-from gaitfractal.scpg import (
-    PACE_F0,
-    PAPER_A,
+from gaitfractal.data import build_tables, parse_stride_text
+from gaitfractal.model import (
+    cohort_truth,
     inner_frequencies,
     paper_params,
-    simulate_from_frequencies,
-)
-from gaitfractal.synthetic import (
-    PAPER_LENGTHS,
-    cohort_truth,
     render_two_column,
     simulate_cohort,
+    simulate_from_frequencies,
+    synthetic_file,
 )
+from gaitfractal.paper import PACE_F0, PAPER_A, PAPER_LENGTHS
+from gaitfractal.settings import RecordSettings
 
 PACES = ("slow", "normal", "fast")
 SHORT = {"slow": 241, "normal": 260, "fast": 283}  # odd lengths: metronome = floor(n / 2)
@@ -208,15 +206,13 @@ def test_rendered_cohort_maps_and_cleans_like_umwdb(tmp_path):
     series = simulate_cohort(truth, rng, lengths=lengths)
     paths = []
     for row in truth.itertuples():
-        rel = f"data/{row.subject}{'m' if row.metronome else ''}{row.pace[0]}.txt"
+        rel = synthetic_file(row.subject, row.pace, row.metronome)
         (tmp_path / "data").mkdir(exist_ok=True)
         (tmp_path / rel).write_text(render_two_column(series[row.record], rng, pauses=3))
         paths.append(rel)
-    db = DATABASES["synthetic"]
     strides, records, problems = build_tables(
-        tmp_path, paths + ["README.txt"], database="synthetic", pattern=db["record_pattern"],
-        design=db["design"], expected_records=12, skip_seconds=60.0, max_dev=3.0,
-        method="mad", min_strides=50)
+        tmp_path, paths + ["README.txt"], database="synthetic",
+        settings=RecordSettings(expected_records=12, min_strides=50))
     assert problems == []
     assert sorted(records.record) == sorted(truth.record)
     merged = records.merge(truth[["record", "subject", "pace", "metronome"]], on="record",

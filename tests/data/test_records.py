@@ -6,8 +6,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from gaitfractal.physionet import parse_sha256sums
-from gaitfractal.records import (
+from gaitfractal.data import (
     DATABASES,
     DataError,
     MappingError,
@@ -15,22 +14,22 @@ from gaitfractal.records import (
     check_mapping,
     clean_reasons,
     discover_records,
+    parse_sha256sums,
     parse_stride_text,
     qc_report,
     read_record,
 )
+from gaitfractal.settings import CleaningSettings, RecordSettings
 
 from conftest import build_umwdb_like
 
 UMW = DATABASES["umwdb"]
-CLEAN = {"skip_seconds": 60.0, "max_dev": 3.0, "method": "mad", "min_strides": 50}
 
 
 def umwdb_tables(base, **kw):
     paths = [e.path for e in parse_sha256sums((base / "SHA256SUMS.txt").read_text())]
-    args = {"database": "umwdb", "pattern": UMW["record_pattern"], "design": "pace",
-            "expected_records": 12, **CLEAN, **kw}
-    return build_tables(base, paths, **args)
+    settings = RecordSettings(expected_records=12, min_strides=50, **kw)
+    return build_tables(base, paths, database="umwdb", settings=settings)
 
 
 def test_two_column_text():
@@ -149,8 +148,13 @@ def test_build_tables_on_umwdb_like_tree(tmp_path):
     assert list(strides.columns) == ["database", "record", "subject", "pace", "metronome",
                                      "stride", "time_s", "interval_s", "kept", "reason"]
     assert strides.kept.sum() == records.n_kept.sum()
-    report = qc_report(records, problems, params={"clean_method": "mad"})
+    report = qc_report(records, problems, settings=RecordSettings(expected_records=12),
+                       cleaning=CleaningSettings(skip_seconds=30.0))
     assert "| 1-slow-free | data/1s.txt | text-2col | 600 |" in report
+    # the settings in force are listed under their config keys, presets resolved
+    assert "- clean_skip_seconds: `30.0`" in report and "- expected_records: `12`" in report
+    assert f"- record_pattern: `{UMW['record_pattern']}`" in report
+    assert "strides in the first 30 s" not in report and "in the first 30 s" in report
 
 
 def test_swapped_mapping_is_reported(tmp_path):

@@ -1,0 +1,136 @@
+"""Settings objects: built from the flat configuration, and the keyword arguments they give."""
+
+from __future__ import annotations
+
+import pytest
+
+from gaitfractal.settings import (
+    AnalysisSettings,
+    CleaningSettings,
+    EnsembleSettings,
+    FitSettings,
+    ModelSettings,
+    RecordSettings,
+    SurrogateSettings,
+)
+
+
+# --------------------------------------------------------------------------------------
+# AnalysisSettings
+# --------------------------------------------------------------------------------------
+def test_from_config_empty_gives_defaults():
+    assert AnalysisSettings.from_config({}) == AnalysisSettings()
+
+
+def test_from_config_reads_prefixed_keys_and_casts_types():
+    cfg = {"holder_s_lo": "3", "holder_voices": 12.0, "holder_bin_width": "0.01",
+           "holder_fit_min": 4, "dfa_order": 2.0, "dfa_windows": "20",
+           "dfa_max_window_fraction": 0.25}
+    s = AnalysisSettings.from_config(cfg)
+    assert (s.s_lo, s.voices, s.bin_width, s.fit_min) == (3.0, 12, 0.01, 4.0)
+    assert (s.dfa_order, s.dfa_windows, s.dfa_max_window_fraction) == (2, 20, 0.25)
+    for name in ("s_lo", "bin_width", "fit_min", "dfa_max_window_fraction"):
+        assert type(getattr(s, name)) is float, name
+    for name in ("voices", "dfa_order", "dfa_windows"):
+        assert type(getattr(s, name)) is int, name
+    # untouched fields keep their defaults
+    assert (s.coi, s.slope_bound, s.s_max_fraction, s.dfa_min_window) == (3.0, 2.0, 1 / 16, 10)
+
+
+def test_from_config_ignores_unprefixed_and_foreign_keys():
+    cfg = {"s_lo": 9, "voices": 3, "holder_dfa_order": 5, "dfa_s_lo": 7, "coi": 1.0,
+           "mirror": "/somewhere", "holder_unknown": 1}
+    assert AnalysisSettings.from_config(cfg) == AnalysisSettings()
+
+
+def test_holder_kwargs_default_scale_range():
+    kw = AnalysisSettings().holder_kwargs(3200)
+    assert kw == {"s_lo": 2.0, "voices": 8, "s_max": 200.0, "fit_range": None,
+                  "slope_bound": 2.0, "coi": 3.0}
+
+
+def test_holder_kwargs_s_max_is_floored_at_twice_s_lo():
+    # 40 / 16 = 2.5 < 2 * 2 = 4
+    assert AnalysisSettings().holder_kwargs(40)["s_max"] == 4.0
+    assert AnalysisSettings(s_lo=3.0).holder_kwargs(80)["s_max"] == 6.0
+    # exactly at the floor and just above it
+    assert AnalysisSettings().holder_kwargs(64)["s_max"] == 4.0
+    assert AnalysisSettings().holder_kwargs(80)["s_max"] == 5.0
+
+
+@pytest.mark.parametrize("settings, expected", [
+    (AnalysisSettings(fit_min=4.0), (4.0, 200.0)),
+    (AnalysisSettings(fit_max_fraction=1 / 32), (2.0, 100.0)),
+    (AnalysisSettings(fit_min=8.0, fit_max_fraction=1 / 64), (8.0, 50.0)),
+    (AnalysisSettings(fit_min=2.0), None),  # = s_lo: the default range, nothing set
+])
+def test_holder_kwargs_fit_range_only_when_set(settings, expected):
+    assert settings.holder_kwargs(3200)["fit_range"] == expected
+
+
+def test_dfa_kwargs():
+    assert AnalysisSettings().dfa_kwargs(3000) == {"order": 1, "n_windows": 16,
+                                                   "min_window": 10, "max_window": 375}
+    # int() truncates: 1001 / 8 = 125.125
+    assert AnalysisSettings().dfa_kwargs(1001)["max_window"] == 125
+    s = AnalysisSettings(dfa_order=2, dfa_windows=12, dfa_min_window=16,
+                         dfa_max_window_fraction=0.25)
+    assert s.dfa_kwargs(1000) == {"order": 2, "n_windows": 12, "min_window": 16,
+                                  "max_window": 250}
+
+
+def test_every_config_key_belongs_to_one_settings_group():
+    """config.yaml and the settings classes agree: no key is read by two groups, and every
+    key but the database choice is read by some group."""
+    import yaml
+
+    from gaitfractal import settings as mod
+
+    from conftest import REPO
+
+    config = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
+    groups = [getattr(mod, name) for name in mod.__all__]
+    owners: dict[str, list[str]] = {}
+    for group in groups:
+        keys = (group.subset(config, shared=True) if group is FitSettings
+                else group.subset(config))
+        for key in keys:
+            owners.setdefault(key, []).append(group.__name__)
+    for key, names in owners.items():
+        assert len(names) == 1, (key, names)
+    unowned = set(config) - set(owners) - {"database", "figure_subject"}
+    assert not unowned, unowned
+
+
+def test_list_keys_parse_from_comma_strings():
+    fit = FitSettings.from_config({"fit_stats": "h0,sigma", "fit_paper_gammas": "0.01,0.02",
+                                   "fit_subjects": "false"})
+    assert fit.stats == ("h0", "sigma") and fit.paper_gammas == (0.01, 0.02)
+    assert fit.subjects is False
+    assert SurrogateSettings.from_config({"surrogates_kinds": "fgn"}).kinds == ("fgn",)
+
+
+def test_fit_subset_leaves_out_the_shared_fit_unless_asked():
+    config = {"fit_seed": 1, "fit_shared": True, "fit_shared_maxfev": 5, "scpg_gamma": 0.1}
+    assert FitSettings.subset(config) == {"fit_seed": 1}
+    assert FitSettings.subset(config, shared=True) == {"fit_seed": 1, "fit_shared": True,
+                                                      "fit_shared_maxfev": 5}
+
+
+def test_groups_read_their_renamed_keys():
+    r = RecordSettings.from_config({"record_pattern": "x", "mapping_length_ratio_min": 0.2,
+                                    "text_header_lines": 1})
+    assert (r.pattern, r.ratio_min, r.header_lines) == ("x", 0.2, 1)
+    assert r.length_ratio == (0.2, 0.75)
+    assert CleaningSettings.from_config({"clean_max_sd": 4}).max_dev == 4.0
+    m = ModelSettings.from_config({"scpg_gamma": 0.03, "scpg_standardize": "false"})
+    assert m.overrides()["gamma"] == 0.03 and m.standardize is False
+    e = EnsembleSettings.from_config({"scpg_strides_fast": 1000})
+    assert e.lengths("fast") == {"free": 1000, "metronome": 500}
+
+
+@pytest.mark.parametrize("group", [AnalysisSettings, FitSettings, ModelSettings])
+def test_subset_round_trips(group):
+    default = group()
+    config = {group.config_key(k): v for k, v in default.as_dict().items()}
+    assert group.from_config(group.subset(config)) == default
