@@ -54,10 +54,16 @@ test: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run_all.py
 
+## ruff, snakefmt and snakemake --lint. The rules declare no conda environments on
+## purpose: the supported deployment is the hash-pinned venv (README), so that one lint
+## is the only one allowed; any other fails.
 lint: $(STAMP)
 	$(BIN)/ruff check src tests workflow/scripts benchmarks
 	$(BIN)/snakefmt --check Snakefile workflow/rules
-	$(BIN)/snakemake --lint
+	@$(BIN)/snakemake --lint > .snakemake-lint.txt 2>&1 || true
+	@if grep '^    \* ' .snakemake-lint.txt | grep -v 'Specify a conda environment or container'; \
+	then cat .snakemake-lint.txt; rm -f .snakemake-lint.txt; exit 1; fi
+	@rm -f .snakemake-lint.txt; echo "snakemake --lint: no lints but the deliberate one (no conda envs)"
 
 ## Regenerate environment.lock from requirements.in (needs uv: pip install uv)
 lock:

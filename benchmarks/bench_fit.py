@@ -23,7 +23,7 @@ import time
 import numpy as np
 import pandas as pd
 
-from gaitfractal.dfa import dfa_alpha
+from gaitfractal.estimators import dfa_alpha, gaussian_fit, local_holder_exponents
 from gaitfractal.fit import (
     default_A_grid,
     fit_cohort,
@@ -33,19 +33,18 @@ from gaitfractal.fit import (
     series_statistics,
     simulation_table,
 )
-from gaitfractal.holder import gaussian_fit, local_holder_exponents
-from gaitfractal.scpg import (
-    PACE_F0,
-    PAPER_A,
+from gaitfractal.model import (
     inner_frequencies,
     paper_params,
     simulate,
     simulate_from_frequencies,
 )
+from gaitfractal.paper import PACE_F0, PAPER_A, PAPER_LENGTHS
+from gaitfractal.settings import AnalysisSettings
 
 TARGET_S = 120.0
 N_SUBJECTS = 10
-LENGTHS = {"slow": 2500, "normal": 3300, "fast": 3800}  # free; metronome is half
+LENGTHS = PAPER_LENGTHS  # free; metronome is half
 N_ONE = 3000
 SEED = 20030517
 
@@ -70,7 +69,7 @@ def _observed_cohort(rng: np.random.Generator) -> pd.DataFrame:
                 n = n_free // 2 if met else n_free
                 x = simulate(paper_params(pace, met, f0=f0, A=A), n, int(rng.integers(2**31)))
                 rows.append({"subject": f"s{s:02d}", "pace": pace, "metronome": met,
-                             "n_strides": n, **series_statistics(x)})
+                             "n_strides": n, **series_statistics(x, AnalysisSettings())[0]})
     return pd.DataFrame(rows)
 
 

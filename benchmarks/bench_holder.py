@@ -14,8 +14,7 @@ from collections.abc import Callable
 import numpy as np
 import pywt
 
-from gaitfractal.holder import local_holder_exponents
-from gaitfractal.surrogates import fgn_davies_harte
+from gaitfractal.estimators import fgn_davies_harte, local_holder_exponents
 
 N = 3000
 HURST = 0.8

@@ -1,9 +1,9 @@
-"""Speed and accuracy benchmark of the SCPG model (gaitfractal.scpg).
+"""Speed and accuracy benchmark of the SCPG model (gaitfractal.model).
 
 Times one hour of simulated gait (3000 strides, normal pace, A = 1, plus the
 transient) with the numba RK4 kernel, as the median of several runs after
 compilation, and in the same run the adaptive scipy reference
-(:func:`gaitfractal.scpg.reference_stride_intervals`, DOP853 with event
+(:func:`gaitfractal.model.reference_stride_intervals`, DOP853 with event
 location) on a shorter series, scaled per stride. Prints the time per 3000
 strides against the target, PASS/FAIL, the speed ratio and the maximum stride
 difference between the two on the shorter series.
@@ -17,7 +17,7 @@ import time
 
 import numpy as np
 
-from gaitfractal.scpg import (
+from gaitfractal.model import (
     inner_frequencies,
     paper_params,
     reference_stride_intervals,

@@ -27,7 +27,7 @@ clean_method: mad               # mad (1.4826 * median absolute deviation) | sd
 # --- figures -----------------------------------------------------------------------
 figure_subject: auto            # subject shown in Figures 1-3 and 5; auto = closest to the paper
 
-# --- local Hölder exponents (Struzik's mean-field estimator; method.md §2) -------------
+# --- local Hölder exponents (Struzik's mean-field estimator; docs/method.md §2) --------
 holder_s_lo: 2                  # small scale (samples) at which local exponents are read
 holder_voices: 8                # scales per octave
 holder_s_max_fraction: 0.0625   # largest scale = N / 16
@@ -44,7 +44,7 @@ surrogates_n: 100               # monofractal surrogates per record and kind
 surrogates_kinds: "fgn,phase,shuffle"  # fgn (Davies-Harte, H = h0 + 1), phase-randomised, shuffled
 surrogates_seed: 1              # seed of the surrogates (combined with the record id)
 
-# --- SCPG model (method.md §3) ---------------------------------------------------------
+# --- SCPG model (docs/method.md §3) -----------------------------------------------------
 scpg_seed: 2003                 # seed of the model ensembles
 scpg_n_seeds: 20                # realisations per condition
 scpg_gamma: 0.02                # frequency scale of the AR(1) chain

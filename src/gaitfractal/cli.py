@@ -190,7 +190,8 @@ def _add_readme(subparsers: argparse._SubParsersAction) -> None:
     sp = subparsers.add_parser(
         "readme", help="put a run's headline results into the README",
         description="Replace the text between <!-- BLOCK:start --> and <!-- BLOCK:end --> "
-                    "in README with the content of HEADLINE (results/tables/headline.md).")
+                    "in README with the content of HEADLINE "
+                    "(results/<database>/tables/headline.md).")
     sp.add_argument("readme", type=Path)
     sp.add_argument("headline", type=Path)
     sp.add_argument("--block", default="results",

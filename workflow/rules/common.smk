@@ -103,7 +103,9 @@ def final_output(database):
     if preset(database)["design"] == "pace":
         names = [f.name for f in FIGURES.values()]
         names += [f"{f.name}_fitted" for f in FIGURES.values() if f.source == "model"]
-        out += expand("{res}/figures/{name}.{ext}", res=res, name=names, ext=["png", "pdf"])
+        out += expand(
+            "{res}/figures/{name}.{ext}", res=res, name=names, ext=["png", "pdf"]
+        )
         out += [
             f"{res}/tables/fit_parameters.tsv",
             f"{res}/tables/reproduction.tsv",
@@ -182,4 +184,3 @@ def get_ensemble_summaries(setting):
         )
 
     return inner
-

@@ -202,7 +202,7 @@ def holder_histogram_figure(panels: Mapping[str, tuple], *, title: str,
     panels : mapping pace -> (centers, density, h0, sigma)
         For any of "slow", "normal", "fast": the normalised histogram (bin centres and
         density) and its fitted Gaussian mean and SD. A
-        :class:`gaitfractal.holder.GaussianFit` is accepted in place of the tuple.
+        :class:`gaitfractal.estimators.GaussianFit` is accepted in place of the tuple.
     title : str
         Axes title.
     synthetic : bool
