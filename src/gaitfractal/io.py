@@ -46,11 +46,21 @@ def write_table(df: pd.DataFrame, path: str | os.PathLike, *,
 
 
 def save_figure(fig, path: str | os.PathLike) -> None:
-    """Save a matplotlib figure atomically with no timestamps in its metadata."""
+    """Save a matplotlib figure atomically, in the project's style, without timestamps.
+
+    The style file of :mod:`gaitfractal.figures` is applied at save time too, so its
+    ``savefig.dpi`` and font types (TrueType in PDF) take effect; the format follows the
+    file's suffix.
+    """
+    import matplotlib.pyplot as plt
+
+    from gaitfractal.figures._style import STYLE
+
     path = Path(path)
     fmt = path.suffix.lstrip(".")
     metadata = {"pdf": {"CreationDate": None, "ModDate": None, "Producer": None},
                 "png": {"Software": None}, "svg": {"Date": None}}.get(fmt, {})
     tmp = atomic_path(path)
-    fig.savefig(tmp, format=fmt, metadata=metadata)
+    with plt.style.context(STYLE):
+        fig.savefig(tmp, format=fmt, metadata=metadata)
     os.replace(tmp, path)

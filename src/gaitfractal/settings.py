@@ -39,6 +39,7 @@ from dataclasses import asdict, dataclass, field, fields
 from typing import Any, ClassVar
 
 from gaitfractal.conditions import PACES
+from gaitfractal.model.scpg import SCPGParams
 from gaitfractal.paper import PAPER_LENGTHS
 
 __all__ = [
@@ -52,6 +53,10 @@ __all__ = [
     "SurrogateSettings",
     "SyntheticSettings",
 ]
+
+
+#: The model's defaults (the paper's settings, and the choices of docs/method.md §3).
+_MODEL = SCPGParams()
 
 
 def _coerce(default: Any, value: Any, item: type | None) -> Any:
@@ -240,17 +245,17 @@ class ModelSettings(_Group):
 
     PREFIX: ClassVar[str] = "scpg_"
 
-    gamma: float = 0.02
-    r0n: float = 25.0
-    B: float = 50.0
-    C: float = 25.0
-    mu: float = 1.0
-    p: float = 1.0
-    chain_length: int = 20000
-    boundary: str = "reflect"
-    standardize: bool = True
-    transient: int = 50
-    dt: float = 0.005
+    gamma: float = _MODEL.gamma
+    r0n: float = _MODEL.r0n
+    B: float = _MODEL.B
+    C: float = _MODEL.C
+    mu: float = _MODEL.mu
+    p: float = _MODEL.p
+    chain_length: int = _MODEL.chain_length
+    boundary: str = _MODEL.boundary
+    standardize: bool = _MODEL.standardize
+    transient: int = _MODEL.transient
+    dt: float = _MODEL.dt
 
     def overrides(self) -> dict[str, Any]:
         """Field -> value, for ``SCPGParams(**...)``."""

@@ -6,6 +6,8 @@ with a star, normal with a triangle and fast with a circle.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -24,11 +26,8 @@ MARKERS = {"slow": "*", "normal": "^", "fast": "o"}
 COLORS = {"slow": "#1b6ca8", "normal": "#2a9d3f", "fast": "#c0392b"}
 
 
-STYLE = {
-    "figure.dpi": 100, "savefig.dpi": 150, "font.size": 9, "axes.titlesize": 9,
-    "axes.labelsize": 9, "legend.fontsize": 8, "svg.hashsalt": "gaitfractal",
-    "pdf.compression": 6, "path.simplify": False,
-}
+#: The style file of every figure (a path: use it with ``matplotlib.style.context``).
+STYLE = str(Path(__file__).with_name("gaitfractal.mplstyle"))
 
 
 SYNTHETIC_NOTE = "SYNTHETIC DATA (model-generated stand-in, not PhysioNet umwdb)"

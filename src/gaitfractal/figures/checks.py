@@ -54,7 +54,7 @@ def qc_figure(records: pd.DataFrame, *, synthetic: bool = False):
     fig : matplotlib Figure
         Stride counts on top; mean stride and CV (right axis) below.
     """
-    with plt.rc_context(STYLE):
+    with plt.style.context(STYLE):
         fig, (ax0, ax1) = plt.subplots(2, 1, figsize=(7.5, 5.5), sharex=True)
         x = np.arange(len(records))
         bottom = np.zeros(len(records))
@@ -136,7 +136,7 @@ def surrogate_width_figure(table: pd.DataFrame, *, synthetic: bool = False):
     bar_lw = float(np.clip(0.16 * slot_pt, 1.2, 5.0))
     offsets = dict(zip(kinds, np.linspace(-0.25, 0.25, len(kinds)) if len(kinds) > 1
                        else [0.0], strict=True))
-    with plt.rc_context(STYLE):
+    with plt.style.context(STYLE):
         fig, (ax, axz) = plt.subplots(2, 1, figsize=(width, 5.6), sharex=True,
                                       gridspec_kw={"height_ratios": (2.2, 1.0)})
         observed: list = []
@@ -258,7 +258,7 @@ def maturation_figure(table: pd.DataFrame, trends: pd.DataFrame | None = None, *
         trends = covariate_trends(table, "age_months", ("h0", "alpha"), scale=12.0,
                                   unit="year")
     trend = trends.set_index("statistic")
-    with plt.rc_context(STYLE):
+    with plt.style.context(STYLE):
         fig, (ax0, ax1) = plt.subplots(1, 2, figsize=(8.5, 3.8))
         if "sigma" in table.columns:
             sd = table["sigma"].to_numpy(dtype=float)
@@ -312,7 +312,7 @@ def dfa_holder_figure(table: pd.DataFrame, *, synthetic: bool = False):
     ok = np.isfinite(x) & np.isfinite(y)
     r = _pearson(x, y)
     diff = y[ok] - x[ok]
-    with plt.rc_context(STYLE):
+    with plt.style.context(STYLE):
         fig, ax = plt.subplots(figsize=(6.2, 4.6))
         for walk in WALKS:
             for pace in PACES:

@@ -80,7 +80,7 @@ def fit_diagnostics_figure(table: pd.DataFrame, *, title: str | None = None,
         "fitted": ("simulated, fitted settings (± SD between seeds)", 0.2,
                    {"marker": "o", "color": "#1b9e77"}),
     }
-    with plt.rc_context(STYLE):
+    with plt.style.context(STYLE):
         fig, axes = plt.subplots(n_rows, n_cols, figsize=(4.2 * n_cols, 2.6 * n_rows + 0.8),
                                  sharex=True, squeeze=False)
         flat = axes.ravel()
@@ -132,7 +132,7 @@ def subject_A_figure(table: pd.DataFrame, *, synthetic: bool = False):
     the paper's claim is that the metronome raises A.
     """
     _check_columns(table, ("subject", "pace", "metronome", "A"), "table")
-    with plt.rc_context(STYLE):
+    with plt.style.context(STYLE):
         fig, ax = plt.subplots(figsize=(6.5, 4.2))
         for i, pace in enumerate(PACES):
             sub = table[table.pace == pace]

@@ -79,7 +79,7 @@ def stride_series_figure(series: Mapping[str, ArrayLike], *, title: str,
     fig : matplotlib Figure
         Three axes, slow on top.
     """
-    with plt.rc_context(STYLE):
+    with plt.style.context(STYLE):
         fig, axes = plt.subplots(3, 1, figsize=(6.5, 6.5), sharex=True)
         for ax, pace in zip(axes, PACES, strict=True):
             y = np.asarray(series[pace], dtype=float)
@@ -227,7 +227,7 @@ def holder_histogram_figure(panels: Mapping[str, tuple], *, title: str,
         raise ValueError(f"unknown pace keys {unknown}; use {PACES}.")
     if not panels:
         raise ValueError("panels is empty; pass at least one pace.")
-    with plt.rc_context(STYLE):
+    with plt.style.context(STYLE):
         fig, ax = plt.subplots(figsize=(6.0, 4.8))
         handles: list = []
         labels: list[str] = []

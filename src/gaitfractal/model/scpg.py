@@ -50,7 +50,6 @@ from gaitfractal._validation import as_rng, is_real
 from gaitfractal.conditions import WALKS, Condition, check_pace, is_metronome
 from gaitfractal.model import _vdp
 from gaitfractal.paper import F0_NORMAL, PACE_F0, PAPER_A
-from gaitfractal.settings import ModelSettings
 
 __all__ = [
     "BOUNDARIES",
@@ -579,15 +578,15 @@ def paired_ensemble(
     return out
 
 
-def ensemble_setup(pace: str, model: ModelSettings,
+def ensemble_setup(pace: str, overrides: Mapping[str, object] | None = None,
                    fitted: pd.DataFrame | None = None) -> tuple[SCPGParams, dict[str, float]]:
     """The parameters and amplitudes of one pace's model ensemble.
 
     Parameters
     ----------
     pace : {"slow", "normal", "fast"}
-    model : ModelSettings
-        The shared parameters.
+    overrides : mapping, optional
+        Shared :class:`SCPGParams` fields (e.g. ``ModelSettings.overrides()``).
     fitted : DataFrame, optional
         A fit table (columns condition, A, f0; e.g. ``fit_parameters.tsv``). When given,
         the ensemble uses the fitted A of the free and metronome walks and the free
@@ -602,13 +601,13 @@ def ensemble_setup(pace: str, model: ModelSettings,
 
     Examples
     --------
-    >>> base, A = ensemble_setup("normal", ModelSettings())
+    >>> base, A = ensemble_setup("normal")
     >>> A
     {'free': 1.0, 'metronome': 4.0}
     """
     check_pace(pace)
     conditions = {walk: Condition(pace, is_metronome(walk)) for walk in WALKS}
-    overrides = model.overrides()
+    overrides = dict(overrides or {})
     if fitted is None:
         A = {walk: PAPER_A[c.key] for walk, c in conditions.items()}
     else:

@@ -1,0 +1,61 @@
+"""Writing outputs: atomic tables, and figures saved in the project's style."""
+
+from __future__ import annotations
+
+import struct
+
+import matplotlib
+
+matplotlib.use("Agg")
+import pandas as pd  # noqa: E402
+
+from gaitfractal.figures import holder_histogram_figure  # noqa: E402
+from gaitfractal.io import read_table, save_figure, write_table  # noqa: E402
+
+
+def panels():
+    import numpy as np
+
+    from gaitfractal.estimators import gaussian_fit
+
+    rng = np.random.default_rng(0)
+    return {pace: gaussian_fit(rng.normal(c, 0.06, 500))
+            for pace, c in (("slow", 0.1), ("normal", -0.1), ("fast", 0.0))}
+
+
+def png_size(path):
+    head = path.read_bytes()[:24]
+    assert head[:8] == b"\x89PNG\r\n\x1a\n"
+    return struct.unpack(">II", head[16:24])
+
+
+def test_png_is_saved_at_the_styles_dpi(tmp_path):
+    fig = holder_histogram_figure(panels(), title="t")
+    save_figure(fig, tmp_path / "f.png")
+    width, height = fig.get_size_inches()
+    assert png_size(tmp_path / "f.png") == (round(150 * width), round(150 * height))
+
+
+def test_pdf_embeds_truetype_fonts_and_no_timestamp(tmp_path):
+    save_figure(holder_histogram_figure(panels(), title="Hölder"), tmp_path / "f.pdf")
+    pdf = (tmp_path / "f.pdf").read_bytes()
+    assert b"/FontFile2" in pdf  # Type 42: the TrueType program is embedded
+    assert b"/Subtype /Type3" not in pdf
+    assert b"/CreationDate" not in pdf
+
+
+def test_same_figure_gives_the_same_bytes(tmp_path):
+    for name in ("a", "b"):
+        save_figure(holder_histogram_figure(panels(), title="t"), tmp_path / f"{name}.png")
+        save_figure(holder_histogram_figure(panels(), title="t"), tmp_path / f"{name}.pdf")
+    for ext in ("png", "pdf"):
+        assert (tmp_path / f"a.{ext}").read_bytes() == (tmp_path / f"b.{ext}").read_bytes()
+
+
+def test_tables_round_trip_with_text_subjects_and_no_temporary_left(tmp_path):
+    t = pd.DataFrame({"subject": ["01", "2"], "x": [0.1, 1 / 3]})
+    write_table(t, tmp_path / "t.tsv")
+    back = read_table(tmp_path / "t.tsv")
+    assert back.subject.tolist() == ["01", "2"]
+    assert back.x.iloc[1] == float("%.10g" % (1 / 3))
+    assert [p.name for p in tmp_path.iterdir()] == ["t.tsv"]
