@@ -113,12 +113,12 @@ def fit_diagnostics_figure(table: pd.DataFrame, *, title: str | None = None,
             # tick labels where no visible axes sits below (last row, or above a gap)
             ax.tick_params(axis="x", labelbottom=i + n_cols >= len(stats))
         handles, labels = flat[0].get_legend_handles_labels()
-        fig.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 0.0), ncols=3,
+        fig.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 0.0), ncols=2,
                    frameon=False)
         fig.suptitle(title or "Model fit: observed vs simulated statistics per condition",
                      y=0.965 if synthetic else 0.99)
         # the figure legend is not part of tight_layout: keep a strip free for it
-        legend_h = 0.3 / fig.get_figheight()
+        legend_h = 0.5 / fig.get_figheight()  # two rows
         fig.tight_layout(rect=(0, legend_h, 1, _top(synthetic)))
         _stamp(fig, synthetic)
     return fig
