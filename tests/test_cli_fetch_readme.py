@@ -56,7 +56,7 @@ def test_fetch_from_a_mirror(umwdb_mirror, tmp_path):
 def test_fetch_unknown_version_fails_with_a_message(http_root, server, tmp_path, capsys):
     build_umwdb_like(http_root)
     dest = tmp_path / "raw"
-    code = main(["fetch", "umwdb", str(dest), "--base-url", server.url, "--version", "9.9",
+    code = main(["fetch", "umwdb", str(dest), "--base-url", server.url, "--db-version", "9.9",
                  "--retries", "0"])
     assert code == 1
     err = capsys.readouterr().err
@@ -78,7 +78,7 @@ def test_fetch_unreachable_server(tmp_path, capsys):
     err = captured.err
     assert err.startswith("gaitfractal fetch: error: could not reach "
                           f"http://127.0.0.1:{port}/umwdb/1.0.0/SHA256SUMS.txt")
-    assert "mirror" in err and "make demo" in err
+    assert "--mirror DIR" in err and "make demo" in err  # the command's own option
     assert not dest.exists() or files_under(dest) == []
 
 
@@ -168,3 +168,15 @@ def test_readme_missing_readme(tmp_path, capsys):
     assert main(["readme", str(tmp_path / "nope.md"), str(head)]) == 2
     assert "nope.md" in capsys.readouterr().err
     assert not (tmp_path / "nope.md").exists()
+
+
+def test_fetch_help_gives_every_default(capsys):
+    assert main(["fetch", "--help"]) == 0
+    out = capsys.readouterr().out
+    flat = " ".join(out.split())  # argparse wraps the help text
+    for text in ("--db-version VERSION", "(default: 1.0.0)", "(default: 3)",
+                 "(default: 30.0)", "https://physionet.org/files"):
+        assert text in flat, text
+    assert main(["--version"]) == 0  # the program's version, not a database's
+    assert capsys.readouterr().out.startswith("gaitfractal ")
+

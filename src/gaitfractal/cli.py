@@ -13,9 +13,13 @@ import math
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
+
+if TYPE_CHECKING:
+    from gaitfractal.settings import RecordSettings
 
 __all__ = ["build_parser", "main", "read_column"]
 
@@ -70,100 +74,163 @@ def read_column(path: str | Path, column: int = -1) -> NDArray[np.float64]:
 # --------------------------------------------------------------------------------------
 # holder
 # --------------------------------------------------------------------------------------
+def repository_config() -> Path | None:
+    """``config/config.yaml`` of the checkout the package runs from, if there is one."""
+    path = Path(__file__).resolve().parents[2] / "config" / "config.yaml"
+    return path if path.is_file() else None
+
+
+def _load_config(path: str | None) -> tuple[dict, str]:
+    """The flat config of ``--config FILE``, else the repository's, else the defaults."""
+    import yaml
+
+    chosen = Path(path) if path else repository_config()
+    if chosen is None:
+        return {}, "built-in defaults (no config/config.yaml found)"
+    try:
+        config = yaml.safe_load(chosen.read_text(encoding="utf-8")) or {}
+    except (OSError, yaml.YAMLError) as exc:
+        raise InputFileError(f"{chosen}: cannot read the configuration: {exc}") from None
+    if not isinstance(config, dict):
+        raise InputFileError(f"{chosen}: a configuration must be a mapping of flat keys")
+    return config, str(chosen)
+
+
 def _add_holder(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser(
         "holder",
-        help="local Hölder exponents of a series (Gaussian fit, mean field, DFA)",
+        help="Hölder and DFA summary of one stride file, cleaned as the pipeline cleans it",
         description=(
-            "Struzik's mean-field local Hölder exponents of one numeric column of a "
-            "text file, with a Gaussian fit of their histogram and the DFA-1 alpha. "
+            "Read one stride file with the pipeline's reader (two-column or one-column "
+            "text, or a WFDB header with its stride annotation), clean it with the "
+            "pipeline's rule, and print Struzik's local Hölder exponents' Gaussian fit "
+            "(h0, sigma) and the DFA alpha of the kept strides: the numbers the pipeline "
+            "writes to holder_summary.tsv for the same record and configuration. "
             "Exit status 2 on an unreadable or unusable file."
         ),
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
-    p.add_argument(
-        "file",
-        metavar="FILE",
-        help="whitespace/tab separated numeric text file "
-        "('#' comments and blank lines are skipped)",
-    )
-    p.add_argument(
-        "--column",
-        type=int,
-        default=-1,
-        metavar="N",
-        help="ZERO-based column index; negative counts from the end (default: -1, the last column)",
-    )
+    p.add_argument("file", metavar="FILE",
+                   help="stride file: text (time and interval, or intervals alone; "
+                        "whitespace, tab or comma separated) or a WFDB .hea header")
+    p.add_argument("--config", metavar="YAML", default=None,
+                   help="configuration whose clean_*, holder_*, dfa_*, text_header_lines and "
+                        "wfdb_annotation keys apply (default: the repository's "
+                        "config/config.yaml, else the built-in defaults, which equal it)")
+    p.add_argument("--column", type=int, default=None, metavar="N",
+                   help="read this ZERO-based column of a text file of any width instead "
+                        "(negative counts from the end); times are then the cumulative sum")
+    p.add_argument("--no-clean", action="store_true",
+                   help="analyse every stride, without the pipeline's cleaning")
+    p.add_argument("--s-lo", type=float, default=None, metavar="S",
+                   help="small scale of the local exponents, in samples (default: "
+                        "holder_s_lo of the configuration)")
+    p.add_argument("--voices", type=int, default=None, metavar="V",
+                   help="wavelet scales per octave (default: holder_voices)")
+    p.add_argument("--bin-width", type=float, default=None, metavar="W",
+                   help="histogram bin of the Gaussian fit (default: holder_bin_width)")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
-    p.add_argument(
-        "--s-lo",
-        type=float,
-        default=2.0,
-        metavar="S",
-        help="small scale of the local exponents, in samples (default: 2)",
-    )
-    p.add_argument(
-        "--voices", type=int, default=8, metavar="V", help="wavelet scales per octave (default: 8)"
-    )
-    p.add_argument(
-        "--bin-width",
-        type=float,
-        default=0.02,
-        metavar="W",
-        help="histogram bin width of the Gaussian fit (default: 0.02)",
-    )
     p.set_defaults(func=_run_holder)
 
 
+def _read_strides(args: argparse.Namespace, records: RecordSettings
+                  ) -> tuple[NDArray[np.float64], NDArray[np.float64], str]:
+    from gaitfractal.data import read_record
+
+    if args.column is not None:
+        x = read_column(args.file, args.column)
+        return np.cumsum(x), x, f"text, column {args.column}"
+    path = Path(args.file)
+    if not path.is_file():
+        raise InputFileError(f"{path}: cannot read file: no such file")
+    return read_record(path, header_lines=records.header_lines,
+                       wfdb_annotation=records.wfdb_annotation)
+
+
 def _run_holder(args: argparse.Namespace) -> int:
-    from gaitfractal.estimators import dfa_alpha, gaussian_fit, local_holder_exponents
+    import dataclasses
+
+    from gaitfractal.data import DataError, clean_reasons
+    from gaitfractal.estimators import summarise
+    from gaitfractal.settings import AnalysisSettings, CleaningSettings, RecordSettings
 
     try:
-        x = read_column(args.file, args.column)
-        res = local_holder_exponents(x, s_lo=args.s_lo, voices=args.voices)
-        fit = gaussian_fit(res.h, bin_width=args.bin_width)
-        alpha = dfa_alpha(x)
-    except (ValueError, RuntimeError) as exc:  # InputFileError, too short, fit failure
-        msg = str(exc) if isinstance(exc, InputFileError) else f"{args.file}: {exc}"
-        print(f"{PROG} holder: error: {msg}", file=sys.stderr)
+        config, source = _load_config(args.config)
+        records = RecordSettings.from_config(config)
+        cleaning = CleaningSettings.from_config(config)
+        analysis = AnalysisSettings.from_config(config)
+        overrides = {k: v for k, v in (("s_lo", args.s_lo), ("voices", args.voices),
+                                       ("bin_width", args.bin_width)) if v is not None}
+        analysis = dataclasses.replace(analysis, **overrides)
+        time, interval, fmt = _read_strides(args, records)
+        if args.no_clean:
+            reasons = np.full(interval.shape, "kept")
+        else:
+            reasons = clean_reasons(time, interval, skip_seconds=cleaning.skip_seconds,
+                                    max_dev=cleaning.max_dev, method=cleaning.method)
+        kept = interval[reasons == "kept"]
+        result, summary = summarise(kept, analysis)
+    except (ValueError, RuntimeError) as exc:  # InputFileError, DataError, too short, ...
+        known = isinstance(exc, InputFileError | DataError)
+        print(f"{PROG} holder: error: {exc if known else f'{args.file}: {exc}'}",
+              file=sys.stderr)
         return 2
     out = {
         "file": str(args.file),
-        "column": args.column,
-        "length": int(x.size),
-        "h0": fit.h0,
-        "sigma": fit.sigma,
-        "mean": fit.mean,
-        "sd": fit.sd,
-        "n": fit.n,
-        "hbar": res.hbar,
-        "alpha": alpha,
-        "s_lo": res.s_lo,
-        "voices": res.voices,
-        "bin_width": fit.bin_width,
+        "format": fmt,
+        "config": source,
+        "n_raw": int(interval.size),
+        "n_kept": int(kept.size),
+        "n_warmup": int((reasons == "warmup").sum()),
+        "n_outlier": int((reasons == "outlier").sum()),
+        **summary,
+        "s_lo": result.s_lo,
+        "voices": result.voices,
+        "bin_width": analysis.bin_width,
     }
     if args.json:
         print(json.dumps(out, indent=2))
+        return 0
+    if args.no_clean:
+        print("cleaning: off (--no-clean); every stride analysed", file=sys.stderr)
     else:
-        width = max(len(k) for k in out)
-        for key, value in out.items():
-            text = f"{value:.4f}" if isinstance(value, float) else str(value)
-            print(f"{key:<{width}}  {text}")
+        print(f"cleaning ({cleaning.method}, first {cleaning.skip_seconds:g} s, "
+              f"{cleaning.max_dev:g} spreads): kept {out['n_kept']} of {out['n_raw']} "
+              f"strides ({out['n_warmup']} warm-up, {out['n_outlier']} outliers)",
+              file=sys.stderr)
+    width = max(len(k) for k in out)
+    for key, value in out.items():
+        text = f"{value:.4f}" if isinstance(value, float) else str(value)
+        print(f"{key:<{width}}  {text}")
     return 0
 
 
+# --------------------------------------------------------------------------------------
+# fetch
+# --------------------------------------------------------------------------------------
 def _add_fetch(subparsers: argparse._SubParsersAction) -> None:
+    from gaitfractal.settings import DownloadSettings
+
+    d = DownloadSettings()
     sp = subparsers.add_parser(
         "fetch", help="download (or refresh) a PhysioNet database, sha256-verified",
-        description="Fetch every file listed in <base>/<database>/<version>/SHA256SUMS.txt "
-                    "into DEST, verified; files already in place are kept.")
-    sp.add_argument("database", help="e.g. umwdb or gait-maturation-db")
-    sp.add_argument("dest", help="target directory")
-    sp.add_argument("--version", dest="db_version", default="1.0.0")
-    sp.add_argument("--base-url", default="https://physionet.org/files")
-    sp.add_argument("--mirror", default=None,
-                    help="local directory laid out as MIRROR/<database>/<version>/")
-    sp.add_argument("--retries", type=int, default=3)
-    sp.add_argument("--timeout", type=float, default=30.0)
+        description="Fetch every file listed in BASE/DATABASE/VERSION/SHA256SUMS.txt (or "
+                    "implied by its RECORDS) into DEST, each verified against its sha256; "
+                    "files already in place with the listed hash are kept, so a second "
+                    "call re-fetches only what changed. Exit status 1 on a failed fetch.",
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    sp.add_argument("database", help="PhysioNet database, e.g. umwdb or gait-maturation-db")
+    sp.add_argument("dest", help="target directory (created if needed)")
+    sp.add_argument("--db-version", default=d.version, metavar="VERSION",
+                    help="version directory of the database")
+    sp.add_argument("--base-url", default=d.base_url, help="PhysioNet's file root")
+    sp.add_argument("--mirror", default=None, metavar="DIR",
+                    help="read from a local copy laid out as DIR/DATABASE/VERSION/ "
+                         "instead of the network")
+    sp.add_argument("--retries", type=int, default=d.retries,
+                    help="retries per request (connection errors, HTTP 429/5xx, truncation)")
+    sp.add_argument("--timeout", type=float, default=d.timeout,
+                    help="seconds allowed per connection and per read")
     sp.set_defaults(func=_run_fetch)
 
 
@@ -175,13 +242,16 @@ def _run_fetch(args: argparse.Namespace) -> int:
                                 base_url=args.base_url, mirror=args.mirror,
                                 retries=args.retries, timeout=args.timeout,
                                 log=lambda line: print(line, file=sys.stderr))
-    except DownloadError as err:
+    except (DownloadError, ValueError) as err:
         print(f"{PROG} fetch: error: {err}", file=sys.stderr)
         return 1
     print(report.summary())
     return 0
 
 
+# --------------------------------------------------------------------------------------
+# readme
+# --------------------------------------------------------------------------------------
 def _markers(block: str) -> tuple[str, str]:
     return f"<!-- {block}:start -->", f"<!-- {block}:end -->"
 

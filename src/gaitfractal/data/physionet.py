@@ -195,9 +195,9 @@ class _Source:
     def _unreachable(self, url: str, err: Exception) -> DownloadError:
         return DownloadError(
             f"could not reach {url} ({type(err).__name__}: {err}).\n"
-            "Check the network, or fetch from a local copy: set mirror=DIR "
-            f"(laid out as DIR/{self.database}/{self.version}/...; "
-            "make reproduce CONFIG=mirror=DIR), "
+            "Check the network, or fetch from a local copy laid out as "
+            f"DIR/{self.database}/{self.version}/... (the pipeline's config key mirror=DIR, "
+            "e.g. make reproduce CONFIG=mirror=DIR; the command line's --mirror DIR), "
             "or run the offline demo on the synthetic cohort: make demo"
         )
 
