@@ -321,3 +321,21 @@ def test_subject_A_figure_counts_subjects_whose_A_rises():
     assert figures.SYNTHETIC_NOTE in [t.get_text() for t in fig.texts]
     assert png_bytes(fig) == png_bytes(figures.subject_A_figure(subject_table(False),
                                                                 synthetic=True))
+
+
+def test_subject_A_figure_rings_fits_at_the_grid_edge():
+    table = subject_table().assign(at_boundary="")
+    table.loc[(table.subject == "0") & table.metronome & (table.pace == "fast"),
+              "at_boundary"] = "upper"
+    table.loc[(table.subject == "2") & ~table.metronome & (table.pace == "slow"),
+              "at_boundary"] = "lower"
+    fig = figures.subject_A_figure(table)
+    ax = fig.axes[0]
+    rings = [line for line in ax.get_lines() if line.get_markeredgecolor() == "#b00020"]
+    assert len(rings) == 2
+    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert "fit at the edge of the A grid (2): only a bound" in legend
+    # no edge fits: no rings and no such legend entry
+    fig = figures.subject_A_figure(subject_table().assign(at_boundary=np.nan))
+    legend = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert not any("edge" in t for t in legend)

@@ -363,7 +363,10 @@ def test_fit_shared_runs_and_does_not_worsen():
     observed = pd.DataFrame(rows)
     kw = {"seeds": [0, 1], "params": ("gamma",), "A_grid": [2.0, 4.0, 8.0], "maxfev": 4,
           "rng": np.random.default_rng(0)}
-    res = fit_shared(observed, **kw)
+    lines = []
+    res = fit_shared(observed, **kw, log=lines.append)
+    assert len(lines) == len(res.history)  # one progress line per candidate
+    assert lines[0].startswith("shared fit (candidates, at most): 1/4") and "gamma" in lines[0]
     assert set(res.params) == {"gamma"}
     assert res.objective <= res.initial_objective
     assert len(res.history) >= 2 and res.n_evaluations == len(res.history) * 6

@@ -84,6 +84,17 @@ def truth_file(wildcards):
     return preset(wildcards.database).get("truth", "")
 
 
+def figure_labels(wildcards):
+    """Report labels of a paper figure: which figure, and at which setting (data, the
+    paper's model settings or the fitted ones), so the report can toggle between them."""
+    figure = FIGURES[int(wildcards.n)]
+    if figure.source == "data":
+        setting = "data"
+    else:
+        setting = "fitted" if wildcards.get("suffix") else "paper"
+    return {"figure": f"Figure {figure.number}", "setting": setting}
+
+
 # --- final targets --------------------------------------------------------------------
 def final_output(database):
     """Every target of one database's run."""

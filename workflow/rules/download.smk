@@ -8,7 +8,7 @@ rule download:
         manifest=report(
             "data/raw/{database}/{version}/MANIFEST.tsv",
             caption="../report/manifest.rst",
-            category="Provenance",
+            category="6. Provenance",
             labels={"table": "MANIFEST (data provenance)"},
         ),
     log:

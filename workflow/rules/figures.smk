@@ -9,7 +9,7 @@ rule fig_qc:
         png=report(
             "results/{database}/figures/qc.png",
             caption="../report/qc.rst",
-            category="Data",
+            category="5. Data",
             labels={"figure": "QC"},
         ),
         pdf="results/{database}/figures/qc.pdf",
@@ -29,9 +29,9 @@ rule fig_strides:
         png=report(
             "results/{database}/figures/fig{n}.png",
             caption="../report/fig_strides.rst",
-            category="Figures",
+            category="2. Figures",
             subcategory="Stride series",
-            labels={"figure": "{n}"},
+            labels=figure_labels,
         ),
         pdf="results/{database}/figures/fig{n}.pdf",
     log:
@@ -53,9 +53,9 @@ rule fig_holder_data:
         png=report(
             "results/{database}/figures/fig{n}.png",
             caption="../report/fig_holder_data.rst",
-            category="Figures",
+            category="2. Figures",
             subcategory="Hölder exponents, data",
-            labels={"figure": "{n}"},
+            labels=figure_labels,
         ),
         pdf="results/{database}/figures/fig{n}.pdf",
     log:
@@ -76,9 +76,9 @@ rule fig_model_strides:
         png=report(
             "results/{database}/figures/fig{n}{suffix}.png",
             caption="../report/fig_model_strides.rst",
-            category="Figures",
+            category="2. Figures",
             subcategory="Model",
-            labels={"figure": "{n}{suffix}"},
+            labels=figure_labels,
         ),
         pdf="results/{database}/figures/fig{n}{suffix}.pdf",
     log:
@@ -97,9 +97,9 @@ rule fig_holder_model:
         png=report(
             "results/{database}/figures/fig{n}{suffix}.png",
             caption="../report/fig_holder_model.rst",
-            category="Figures",
+            category="2. Figures",
             subcategory="Model",
-            labels={"figure": "{n}{suffix}"},
+            labels=figure_labels,
         ),
         pdf="results/{database}/figures/fig{n}{suffix}.pdf",
     log:
@@ -120,13 +120,13 @@ rule fig_checks:
         surrogates=report(
             "results/{database}/figures/surrogates.png",
             caption="../report/fig_surrogates.rst",
-            category="Checks",
+            category="4. Checks",
             labels={"figure": "multifractality: surrogate widths"},
         ),
         dfa=report(
             "results/{database}/figures/dfa_vs_holder.png",
             caption="../report/fig_dfa.rst",
-            category="Checks",
+            category="4. Checks",
             labels={"figure": "DFA vs Hölder h0"},
         ),
     log:
@@ -145,7 +145,7 @@ rule fig_covariate:
         figure=report(
             "results/{database}/figures/age.png",
             caption="../report/fig_maturation.rst",
-            category="Figures",
+            category="2. Figures",
             labels={"figure": "h0 and DFA vs age"},
         ),
         table="results/{database}/tables/age.tsv",

@@ -11,7 +11,7 @@ rule fit:
         conditions=report(
             "results/{database}/tables/fit_parameters.tsv",
             caption="../report/fit_parameters.rst",
-            category="Fit",
+            category="3. Fit",
             labels={"table": "fitted parameters per condition"},
         ),
         subjects="results/{database}/tables/fit_subjects.tsv",
@@ -34,7 +34,7 @@ rule fit_paper_model:
         fits=report(
             "results/model/paper_model_fit.tsv",
             caption="../report/paper_model_fit.rst",
-            category="Fit",
+            category="3. Fit",
             labels={"table": "which reading reproduces the paper's model figures"},
         ),
         summary="results/model/paper_model_summary.tsv",
@@ -57,7 +57,7 @@ rule fit_shared:
         params=report(
             "results/{database}/tables/fit_shared.tsv",
             caption="../report/fit_shared.rst",
-            category="Fit",
+            category="3. Fit",
             labels={"table": "shared parameters (global fit)"},
         ),
         history="results/{database}/tables/fit_shared_history.tsv",

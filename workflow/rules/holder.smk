@@ -25,7 +25,7 @@ rule holder_summary:
         report(
             "results/{database}/tables/holder_summary.tsv",
             caption="../report/holder_summary.rst",
-            category="Tables",
+            category="5. Data",
             labels={"table": "Hölder summary per record"},
         ),
     log:

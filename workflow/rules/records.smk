@@ -9,7 +9,7 @@ checkpoint records:
         records=report(
             "results/{database}/tables/records.tsv",
             caption="../report/records.rst",
-            category="Data",
+            category="5. Data",
             labels={"table": "records"},
         ),
         qc="results/{database}/tables/qc.md",

@@ -13,13 +13,13 @@ rule fit_diagnostics:
         subjects=report(
             "results/{database}/figures/fit_subjects.png",
             caption="../report/fit_subjects.rst",
-            category="Fit",
+            category="3. Fit",
             labels={"figure": "per-subject A: free vs metronome"},
         ),
         figure=report(
             "results/{database}/figures/fit_diagnostics.png",
             caption="../report/fit_diagnostics.rst",
-            category="Fit",
+            category="3. Fit",
             labels={"figure": "observed vs simulated statistics"},
         ),
     log:
@@ -44,7 +44,7 @@ rule reproduction:
         table=report(
             "results/{database}/tables/reproduction.tsv",
             caption="../report/reproduction.rst",
-            category="Reproduction",
+            category="1. Results",
             labels={"table": "paper vs reproduction"},
         ),
     log:
@@ -70,7 +70,7 @@ rule headline:
         report(
             "results/{database}/tables/headline.md",
             caption="../report/headline.rst",
-            category="Reproduction",
+            category="1. Results",
             labels={"table": "headline summary"},
         ),
     log:
@@ -90,7 +90,7 @@ rule headline_covariate:
         report(
             "results/{database}/tables/headline.md",
             caption="../report/headline_maturation.rst",
-            category="Results",
+            category="1. Results",
             labels={"table": "headline summary"},
         ),
     log:
@@ -106,7 +106,7 @@ rule run_config:
         report(
             "results/{database}/config_used.yaml",
             caption="../report/config.rst",
-            category="Provenance",
+            category="6. Provenance",
             labels={"table": "configuration"},
         ),
     log:

@@ -18,7 +18,8 @@ p = snakemake.params
 start = time.perf_counter()
 result = fit_data(read_table(snakemake.input.summary), FitSettings.from_config(p.fit),
                   model=ModelSettings.from_config(p.model),
-                  analysis=AnalysisSettings.from_config(p.analysis), n_jobs=snakemake.threads)
+                  analysis=AnalysisSettings.from_config(p.analysis), n_jobs=snakemake.threads,
+                  log=lambda line: print(line, file=sys.stderr, flush=True))
 elapsed = time.perf_counter() - start
 # a synthetic cohort's true parameters travel with its files
 truth = (read_table(Path(snakemake.input.manifest).parent / p.truth) if p.truth else None)

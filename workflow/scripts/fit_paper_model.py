@@ -18,7 +18,8 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 p = snakemake.params
 results = fit_paper(FitSettings.from_config(p.fit), model=ModelSettings.from_config(p.model),
                     analysis=AnalysisSettings.from_config(p.analysis),
-                    n_jobs=snakemake.threads)
+                    n_jobs=snakemake.threads,
+                    log=lambda line: print(line, file=sys.stderr, flush=True))
 write_table(pd.concat([r.fits for r in results], ignore_index=True), snakemake.output.fits)
 write_table(results[0].summary, snakemake.output.summary)
 print(f"best reading: {results[0].best}; {results[0].n_evaluations} simulated series",

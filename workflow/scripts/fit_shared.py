@@ -18,7 +18,8 @@ p = snakemake.params
 model = ModelSettings.from_config(p.model)
 result = fit_shared_data(read_table(snakemake.input.summary), FitSettings.from_config(p.fit),
                          model=model, analysis=AnalysisSettings.from_config(p.analysis),
-                         n_jobs=snakemake.threads)
+                         n_jobs=snakemake.threads,
+                         log=lambda line: print(line, file=sys.stderr, flush=True))
 params = pd.DataFrame([{"parameter": k, "value": v, "start": getattr(model, k)}
                        for k, v in result.params.items()])
 params["objective"] = result.objective

@@ -128,8 +128,9 @@ def subject_A_figure(table: pd.DataFrame, *, synthetic: bool = False):
     """Per-subject fitted forcing amplitude A, free against metronome walking, per pace.
 
     ``table`` has columns subject, pace, metronome, A, A_low, A_high and optionally
-    A_true (synthetic cohort). Each subject is a line from its free to its metronome A;
-    the paper's claim is that the metronome raises A.
+    A_true (synthetic cohort) and at_boundary ("lower"/"upper" for a fit at an end of
+    the A grid, whose value is only a bound; drawn as a red ring). Each subject is a line
+    from its free to its metronome A; the paper's claim is that the metronome raises A.
     """
     _check_columns(table, ("subject", "pace", "metronome", "A"), "table")
     with plt.style.context(STYLE):
@@ -137,11 +138,19 @@ def subject_A_figure(table: pd.DataFrame, *, synthetic: bool = False):
         for i, pace in enumerate(PACES):
             sub = table[table.pace == pace]
             wide = sub.pivot_table(index="subject", columns="metronome", values="A")
-            for k, (_, row) in enumerate(wide.iterrows()):
+            edge = (sub.assign(_edge=sub["at_boundary"].isin(("lower", "upper")))
+                    .pivot_table(index="subject", columns="metronome", values="_edge",
+                                 aggfunc="any")
+                    if "at_boundary" in sub else None)
+            for k, (subject, row) in enumerate(wide.iterrows()):
                 x = i + np.array([-0.18, 0.18]) + 0.012 * (k - len(wide) / 2)
-                ax.plot(x, [row.get(False, np.nan), row.get(True, np.nan)], "-",
-                        color=COLORS[pace], alpha=0.5, lw=0.8,
+                y = [row.get(False, np.nan), row.get(True, np.nan)]
+                ax.plot(x, y, "-", color=COLORS[pace], alpha=0.5, lw=0.8,
                         marker=MARKERS[pace], ms=5)
+                for j, metro in enumerate((False, True)):
+                    if edge is not None and bool(edge.loc[subject].get(metro, False)):
+                        ax.plot(x[j], y[j], "o", ms=9, mfc="none", mec="#b00020", mew=1.2,
+                                zorder=4, label="_edge")
             if "A_true" in sub:
                 for metro, dx in ((False, -0.3), (True, 0.3)):
                     ax.plot(np.full(int((sub.metronome == metro).sum()), i + dx),
@@ -155,8 +164,14 @@ def subject_A_figure(table: pd.DataFrame, *, synthetic: bool = False):
         ax.set_xticks(range(3), [f"{p}\nfree → metronome" for p in PACES])
         ax.set_ylabel("fitted forcing amplitude A (per subject)")
         ax.set_title("Does the metronome raise A? Per-subject fits")
-        if "A_true" in table:
-            ax.legend(loc="lower right", framealpha=0.85)
+        handles, labels = ax.get_legend_handles_labels()
+        rings = [line for line in ax.get_lines() if line.get_label() == "_edge"]
+        if rings:
+            n_edge = len(rings)
+            rings[0].set_label(f"fit at the edge of the A grid ({n_edge}): only a bound")
+            handles, labels = ax.get_legend_handles_labels()
+        if handles:
+            ax.legend(handles, labels, loc="lower right", framealpha=0.85)
         fig.tight_layout(rect=(0, 0, 1, _top(synthetic)))
         _stamp(fig, synthetic)
     return fig

@@ -11,7 +11,7 @@ intervals), and :func:`fit_data` is the pipeline's call of it from the settings
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,8 +19,9 @@ import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 
 from gaitfractal import rng as streams
+from gaitfractal._progress import Progress
 from gaitfractal._validation import check_fraction, check_int, check_rng, check_seeds
-from gaitfractal.conditions import sort_conditions
+from gaitfractal.conditions import sort_conditions, walk_name
 from gaitfractal.fit.curve import (
     at_boundary,
     curve_from,
@@ -406,6 +407,7 @@ def fit_cohort(
     analysis: AnalysisSettings = AnalysisSettings(),
     n_jobs: int = 1,
     rng: np.random.Generator,
+    log: Callable[[str], None] | None = None,
 ) -> CohortFit:
     """Fit A for every condition of a cohort (f0 from the data's mean stride).
 
@@ -438,6 +440,8 @@ def fit_cohort(
         Worker processes for the simulations.
     rng : numpy.random.Generator
         Drives the bootstraps (one child generator per condition, via ``rng.spawn``).
+    log : callable, optional
+        Receives a progress line (with an estimate of the time left) per condition.
 
     Returns
     -------
@@ -458,6 +462,7 @@ def fit_cohort(
         raise ValueError("A_grid needs at least 2 values to interpolate.")
     conds = split_conditions(observed, st, base, len(seed_list))
     children = rng.spawn(len(conds))
+    progress = Progress(len(conds), "fit (conditions)", log)
 
     fits: dict[tuple[str, bool], FitResult] = {}
     cond_rows, subj_tables, tables = [], [], []
@@ -485,6 +490,7 @@ def fit_cohort(
             sub.insert(0, "pace", pace)
             subj_tables.append(sub)
         tables.append(table.assign(pace=pace, metronome=met, f0=f0))
+        progress.step(detail=f"{pace}-{walk_name(met)}: A = {fit.A:.3g}")
 
     table_all = pd.concat(tables, ignore_index=True)
     settings = {"A_grid": [float(a) for a in grid], "seeds": list(seed_list), "stats": list(st),
@@ -502,7 +508,8 @@ def fit_cohort(
 
 def fit_data(observed: pd.DataFrame, settings: FitSettings, *,
              model: ModelSettings = ModelSettings(),
-             analysis: AnalysisSettings = AnalysisSettings(), n_jobs: int = 1) -> CohortFit:
+             analysis: AnalysisSettings = AnalysisSettings(), n_jobs: int = 1,
+             log: Callable[[str], None] | None = None) -> CohortFit:
     """:func:`fit_cohort` as the pipeline runs it: everything from the settings.
 
     The simulation seeds and the bootstrap generator come from the ``"fit"`` seed stream
@@ -515,4 +522,5 @@ def fit_data(observed: pd.DataFrame, settings: FitSettings, *,
         A_grid=default_A_grid(settings.A_min, settings.A_max, settings.A_per_octave),
         stats=settings.stats, refine=settings.refine, sim_noise=settings.sim_noise,
         n_boot=settings.n_boot, ci=settings.ci, subjects=settings.subjects,
-        analysis=analysis, n_jobs=n_jobs, rng=streams.generator(settings.seed, "fit"))
+        analysis=analysis, n_jobs=n_jobs, rng=streams.generator(settings.seed, "fit"),
+        log=log)

@@ -10,7 +10,7 @@ call from the settings.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -18,6 +18,7 @@ import pandas as pd
 from numpy.typing import ArrayLike
 
 from gaitfractal import rng as streams
+from gaitfractal._progress import Progress
 from gaitfractal._validation import check_fraction, check_int, check_rng, check_seeds
 from gaitfractal.conditions import PACES, WALKS, is_metronome, sort_conditions
 from gaitfractal.fit.curve import at_boundary, curve_from, interval, model_variance, table_arrays
@@ -72,6 +73,7 @@ def paper_model_table(
     base_params: Mapping[str, Any] | None = None,
     analysis: AnalysisSettings = AnalysisSettings(),
     n_jobs: int = 1,
+    log: Callable[[str], None] | None = None,
 ) -> pd.DataFrame:
     """Model ensembles at the paper's settings (Figures 9, 10), over gamma and readings.
 
@@ -90,6 +92,8 @@ def paper_model_table(
         Other SCPGParams fields (f0 and A are the paper's per condition).
     analysis, n_jobs
         As in :func:`~gaitfractal.fit.table.simulation_table`.
+    log : callable, optional
+        Receives a progress line (with an estimate of the time left) per seed.
 
     Returns
     -------
@@ -115,7 +119,8 @@ def paper_model_table(
     paces = tuple(p for p in PACES if p in lens)
     jobs = [(s, tuple(g), readings, paces, lens, base, analysis)
             for s in seed_list]
-    rows = run_jobs(_paper_rows, jobs, check_int("n_jobs", n_jobs))
+    progress = Progress(len(jobs), "paper-model ensembles (seeds)", log)
+    rows = run_jobs(_paper_rows, jobs, check_int("n_jobs", n_jobs), progress)
     return (pd.DataFrame(rows)
             .sort_values(["standardize", "gamma", "seed", "pace", "metronome"], kind="stable")
             .reset_index(drop=True))
@@ -268,8 +273,8 @@ def _paper_wide(sub: pd.DataFrame, conds: list[tuple[str, bool]],
 
 
 def fit_paper(settings: FitSettings, *, model: ModelSettings = ModelSettings(),
-              analysis: AnalysisSettings = AnalysisSettings(),
-              n_jobs: int = 1) -> list[PaperModelFit]:
+              analysis: AnalysisSettings = AnalysisSettings(), n_jobs: int = 1,
+              log: Callable[[str], None] | None = None) -> list[PaperModelFit]:
     """The paper-model fit as the pipeline runs it, from the settings.
 
     Simulates :func:`paper_model_table` over ``settings.paper_gammas`` with
@@ -280,7 +285,7 @@ def fit_paper(settings: FitSettings, *, model: ModelSettings = ModelSettings(),
     seeds = streams.seeds(settings.seed, "paper_model", settings.paper_n_seeds)
     base = {k: v for k, v in model.overrides().items() if k not in ("gamma", "standardize")}
     table = paper_model_table(settings.paper_gammas, seeds, base_params=base,
-                              analysis=analysis, n_jobs=n_jobs)
+                              analysis=analysis, n_jobs=n_jobs, log=log)
     return [fit_paper_model(table, quantities=qs, n_boot=settings.n_boot, ci=settings.ci,
                             rng=streams.generator(settings.seed, "paper_model"))
             for qs in (("h0", "sigma"), ("h0",))]

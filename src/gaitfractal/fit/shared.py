@@ -9,7 +9,7 @@ one simulation table per condition.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 import pandas as pd
@@ -17,6 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import minimize
 
 from gaitfractal import rng as streams
+from gaitfractal._progress import Progress
 from gaitfractal._validation import check_int, check_rng, check_seeds
 from gaitfractal.fit.condition import split_conditions
 from gaitfractal.fit.curve import at_boundary, curve_from, observed_matrix, table_arrays
@@ -50,6 +51,7 @@ def fit_shared(
     analysis: AnalysisSettings = AnalysisSettings(),
     n_jobs: int = 1,
     rng: np.random.Generator,
+    log: Callable[[str], None] | None = None,
 ) -> SharedFit:
     """Global fit of shared SCPG parameters across all conditions (optional, slow).
 
@@ -78,6 +80,9 @@ def fit_shared(
         As in :func:`~gaitfractal.fit.table.simulation_table`.
     rng : numpy.random.Generator
         Drives the weight bootstrap only.
+    log : callable, optional
+        Receives a progress line per candidate (out of at most ``maxfev``), with the
+        candidate, its objective and an estimate of the time left.
 
     Returns
     -------
@@ -125,6 +130,7 @@ def fit_shared(
 
     kw = {"analysis": analysis, "n_jobs": n_jobs}
     cache: dict[tuple[float, ...], tuple[float, list[dict]]] = {}
+    progress = Progress(int(maxfev), "shared fit (candidates, at most)", log)
     history: list[dict[str, float]] = []
     n_sim = 0
 
@@ -155,6 +161,8 @@ def fit_shared(
                             "objective": d, "at_boundary": at_boundary(u, arr.grid)})
         cache[key] = (total, per)
         history.append({**{k: float(v) for k, v in values.items()}, "objective": total})
+        progress.step(detail=", ".join(f"{k} {v:.4g}" for k, v in values.items())
+                      + f": objective {total:.4g}")
         return total
 
     u0 = np.log(x0)
@@ -177,8 +185,8 @@ def fit_shared(
 
 def fit_shared_data(observed: pd.DataFrame, settings: FitSettings, *,
                     model: ModelSettings = ModelSettings(),
-                    analysis: AnalysisSettings = AnalysisSettings(),
-                    n_jobs: int = 1) -> SharedFit:
+                    analysis: AnalysisSettings = AnalysisSettings(), n_jobs: int = 1,
+                    log: Callable[[str], None] | None = None) -> SharedFit:
     """:func:`fit_shared` as the pipeline runs it, from the settings (``"shared_fit"``
     seed stream, ``shared_n_seeds`` seeds, at most ``shared_maxfev`` candidates)."""
     return fit_shared(
@@ -186,4 +194,4 @@ def fit_shared_data(observed: pd.DataFrame, settings: FitSettings, *,
         base_params=SCPGParams(**model.overrides()),
         A_grid=default_A_grid(settings.A_min, settings.A_max, settings.A_per_octave),
         stats=settings.stats, maxfev=settings.shared_maxfev, analysis=analysis,
-        n_jobs=n_jobs, rng=streams.generator(settings.seed, "shared_fit"))
+        n_jobs=n_jobs, rng=streams.generator(settings.seed, "shared_fit"), log=log)

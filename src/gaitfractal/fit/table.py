@@ -19,6 +19,7 @@ import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 
+from gaitfractal._progress import Progress
 from gaitfractal._validation import check_int, check_seeds
 from gaitfractal.estimators.summary import summarise
 from gaitfractal.model.scpg import SCPGParams, inner_frequencies, simulate_from_frequencies
@@ -162,11 +163,18 @@ def _seed_rows(job: tuple) -> list[dict[str, Any]]:
     return rows
 
 
-def run_jobs(func: Callable[[tuple], list[dict]], jobs: list[tuple], n_jobs: int) -> list:
+def run_jobs(func: Callable[[tuple], list[dict]], jobs: list[tuple], n_jobs: int,
+             progress: Progress | None = None) -> list:
+    """``func`` over ``jobs`` (in worker processes when n_jobs > 1), rows in job order."""
+    def count(rows):
+        if progress is not None:
+            progress.step()
+        return rows
+
     if n_jobs == 1 or len(jobs) < 2:
-        return [row for job in jobs for row in func(job)]
+        return [row for job in jobs for row in count(func(job))]
     with ProcessPoolExecutor(max_workers=min(n_jobs, len(jobs))) as pool:
-        return [row for rows in pool.map(func, jobs) for row in rows]
+        return [row for rows in pool.map(func, jobs) for row in count(rows)]
 
 
 def simulation_table(
