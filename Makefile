@@ -10,27 +10,37 @@ CONFIG ?=
 SMK    := $(BIN)/snakemake -j$(JOBS) --show-failed-logs
 # The database of a run (the report is written beside its results): from CONFIG, or umwdb
 DB     := $(or $(patsubst database=%,%,$(filter database=%,$(CONFIG))),umwdb)
+# Wall time of a target's recipe, written to results/timings/<name>.s for `make readme`
+TIMINGS := results/timings
+T0      := t0=$$(date +%s)
+TSAVE    = rc=$$?; mkdir -p $(TIMINGS); echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/$@.s; exit $$rc
 
-.PHONY: all reproduce demo test bench report refresh readme lint lock clean
+.PHONY: all help reproduce demo test bench report refresh readme lint lock clean
 
 all: reproduce
 
+## List the targets (this text); variables: CONFIG="key=value ...", JOBS=2, PYTHON=python3.11
+help:
+	@awk '/^## /{doc=substr($$0, 4); next} /^# /{next} /^[a-z][a-z-]*:/{if (doc) {split($$0, t, ":"); \
+	  printf "  make %-10s %s\n", t[1], doc}; doc=""; next} {doc=""}' $(MAKEFILE_LIST)
+
 $(STAMP): environment.lock pyproject.toml
 	@command -v $(PYTHON) >/dev/null || { echo "error: $(PYTHON) not found; install Python 3.11 or run 'make PYTHON=/path/to/python3.11 ...'" >&2; exit 1; }
-	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check --require-hashes -r environment.lock
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	@$(T0); set -e; $(PYTHON) -m venv $(VENV) && \
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check --require-hashes -r environment.lock && \
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e . ; \
+	mkdir -p $(TIMINGS); echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/install.s
 	@touch $(STAMP)
 
 ## The paper, from PhysioNet (needs network, or CONFIG="mirror=DIR"), then its report
 reproduce: $(STAMP)
-	$(SMK) $(if $(CONFIG),--config $(CONFIG))
-	$(SMK) --report results/$(DB)/report.html $(if $(CONFIG),--config $(CONFIG))
+	@$(T0); $(SMK) $(if $(CONFIG),--config $(CONFIG)) && \
+	$(SMK) --report results/$(DB)/report.html $(if $(CONFIG),--config $(CONFIG)); $(TSAVE)
 
 ## The whole pipeline offline, on the synthetic cohort, then its report
 demo: $(STAMP)
-	$(SMK) --config database=synthetic $(CONFIG)
-	$(SMK) --report results/synthetic/report.html --config database=synthetic $(CONFIG)
+	@$(T0); $(SMK) --config database=synthetic $(CONFIG) && \
+	$(SMK) --report results/synthetic/report.html --config database=synthetic $(CONFIG); $(TSAVE)
 
 ## Re-read SHA256SUMS.txt and re-fetch only missing or changed files (pass the same CONFIG)
 refresh: $(STAMP)
@@ -40,23 +50,28 @@ refresh: $(STAMP)
 report: $(STAMP)
 	$(SMK) --report results/$(DB)/report.html $(if $(CONFIG),--config $(CONFIG))
 
-## Put the runs' headline results into README.md: umwdb's (else the synthetic demo's), the children's
+## Paste the runs' headlines into README.md (umwdb's, else the demo's; the children's)
 readme: $(STAMP)
 	$(BIN)/gaitfractal readme README.md $(firstword $(wildcard results/umwdb/tables/headline.md) results/synthetic/tables/headline.md)
 	@if [ -f results/gait-maturation-db/tables/headline.md ]; then \
 	  $(BIN)/gaitfractal readme README.md results/gait-maturation-db/tables/headline.md --block maturation; fi
+	@mkdir -p $(TIMINGS); { echo "Wall times of the last runs in this clone ($$(nproc) cores):"; \
+	  for t in install test demo reproduce; do [ -f $(TIMINGS)/$$t.s ] && \
+	  awk -v t=$$t '{printf "- `%s`: %d min %02d s\n", (t == "install" ? "venv install" : "make " t), $$1 / 60, $$1 % 60}' $(TIMINGS)/$$t.s; done; \
+	  true; } > $(TIMINGS)/timings.md
+	$(BIN)/gaitfractal readme README.md $(TIMINGS)/timings.md --block timings
 
 ## The test suite (offline)
 test: $(STAMP)
-	$(BIN)/python -m pytest $(PYTEST_ARGS)
+	@$(T0); $(BIN)/python -m pytest $(PYTEST_ARGS); $(TSAVE)
 
 ## Speed benchmarks (print ratios against references measured in the same run)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run_all.py
 
-## ruff, snakefmt and snakemake --lint. The rules declare no conda environments on
-## purpose: the supported deployment is the hash-pinned venv (README), so that one lint
-## is the only one allowed; any other fails.
+## Lint: ruff, snakefmt and snakemake --lint (only the deliberate no-conda lint allowed)
+# The rules declare no conda environments on purpose: the supported deployment is the
+# hash-pinned venv (README), so that one lint is allowed and any other fails.
 lint: $(STAMP)
 	$(BIN)/ruff check src tests workflow/scripts benchmarks
 	$(BIN)/snakefmt --check Snakefile workflow/rules
@@ -69,5 +84,6 @@ lint: $(STAMP)
 lock:
 	uv pip compile --generate-hashes --python-version 3.11 requirements.in -o environment.lock
 
+## Remove results/*/, logs and Snakemake's state (downloads in data/ are kept)
 clean:
 	rm -rf results/*/ .snakemake logs

@@ -26,4 +26,4 @@ conditions), :mod:`gaitfractal.paper` (the paper's facts and its figure catalogu
 on disk) and a private ``_validation`` module.
 """
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
