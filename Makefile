@@ -7,13 +7,13 @@ STAMP  := $(VENV)/.installed
 JOBS   ?= 2
 # Extra config overrides, e.g. make reproduce CONFIG="mirror=/srv/physionet/files"
 CONFIG ?=
-SMK    := $(BIN)/snakemake -j$(JOBS) --show-failed-logs
+SMK    := $(BIN)/snakemake -j$(JOBS)
 # The database of a run (the report is written beside its results): from CONFIG, or umwdb
 DB     := $(or $(patsubst database=%,%,$(filter database=%,$(CONFIG))),umwdb)
 # Wall time of a target's recipe, written to results/timings/<name>.s for `make readme`
 TIMINGS := results/timings
 T0      := t0=$$(date +%s)
-TSAVE    = rc=$$?; mkdir -p $(TIMINGS); echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/$@.s; exit $$rc
+TSAVE    = rc=$$?; mkdir -p $(TIMINGS); [ $$rc -ne 0 ] || echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/$(or $(TNAME),$@).s; exit $$rc
 
 .PHONY: all help reproduce demo test bench report refresh readme lint lock clean
 
@@ -33,6 +33,7 @@ $(STAMP): environment.lock pyproject.toml
 	@touch $(STAMP)
 
 ## The paper, from PhysioNet (needs network, or CONFIG="mirror=DIR"), then its report
+reproduce: TNAME = reproduce-$(DB)
 reproduce: $(STAMP)
 	@$(T0); $(SMK) $(if $(CONFIG),--config $(CONFIG)) && \
 	$(SMK) --report results/$(DB)/report.html $(if $(CONFIG),--config $(CONFIG)); $(TSAVE)
@@ -56,8 +57,10 @@ readme: $(STAMP)
 	@if [ -f results/gait-maturation-db/tables/headline.md ]; then \
 	  $(BIN)/gaitfractal readme README.md results/gait-maturation-db/tables/headline.md --block maturation; fi
 	@mkdir -p $(TIMINGS); { echo "Wall times of the last runs in this clone ($$(nproc) cores):"; \
-	  for t in install test demo reproduce; do [ -f $(TIMINGS)/$$t.s ] && \
-	  awk -v t=$$t '{printf "- `%s`: %d min %02d s\n", (t == "install" ? "venv install" : "make " t), $$1 / 60, $$1 % 60}' $(TIMINGS)/$$t.s; done; \
+	  for f in install test demo $$(cd $(TIMINGS) && ls reproduce-*.s 2>/dev/null | sed 's/[.]s$$//'); do \
+	  [ -f $(TIMINGS)/$$f.s ] && awk -v t=$$f '{d = t; sub(/^reproduce-/, "", d); \
+	  name = t == "install" ? "venv install" : t ~ /^reproduce-/ ? "make reproduce (database " d ")" : "make " t; \
+	  printf "- %s: %d min %02d s\n", name, $$1 / 60, $$1 % 60}' $(TIMINGS)/$$f.s; done; \
 	  true; } > $(TIMINGS)/timings.md
 	$(BIN)/gaitfractal readme README.md $(TIMINGS)/timings.md --block timings
 

@@ -10,6 +10,8 @@ mirror: ""                      # local directory laid out as <mirror>/<database
 download_timeout: 30            # seconds, per connection and per read
 download_retries: 3             # retries per request (connection errors, 5xx, truncation)
 download_backoff: 0.5           # backoff factor, seconds (waits 0.5, 1, 2, ...)
+download_deadline: 0            # seconds allowed for one file however it trickles; 0 = 10 x timeout
+download_retry_after_max: 60    # longest wait a server's Retry-After may impose, seconds
 
 # --- records: mapping files to conditions, and cleaning ------------------------------
 record_pattern: ""              # regex with named groups subject, pace[, metronome]; "" = database preset

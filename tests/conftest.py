@@ -4,11 +4,13 @@ umwdb-like database the tests build themselves, and the read-only real PhysioNet
 
 from __future__ import annotations
 
+import gzip
 import hashlib
 import http.server
 import os
 import shutil
 import threading
+import time
 from pathlib import Path
 
 import numpy as np
@@ -110,9 +112,64 @@ class _Handler(http.server.SimpleHTTPRequestHandler):
     def log_message(self, *args):  # keep test output quiet
         pass
 
+    def _body(self) -> bytes:
+        return Path(self.translate_path(self.path)).read_bytes()
+
+    def _send(self, status: int, body: bytes, headers: dict | None = None) -> None:
+        self.send_response(status)
+        for key, value in {"Content-Length": str(len(body)), **(headers or {})}.items():
+            self.send_header(key, value)
+        self.end_headers()
+        self.wfile.write(body)
+
     def do_GET(self):
         fault = self.server.faults.get(self.path)
         self.server.hits[self.path] = self.server.hits.get(self.path, 0) + 1
+        self.server.request_headers[self.path] = dict(self.headers)
+        if isinstance(fault, tuple):  # (mode, argument...)
+            mode, *args = fault
+            if mode == "stall":  # no response at all for args[0] seconds
+                time.sleep(args[0])
+                return
+            if mode == "trickle":  # headers at once, then one byte every args[0] seconds
+                body = self._body()
+                self.send_response(200)
+                self.send_header("Content-Length", str(len(body)))
+                self.end_headers()
+                try:
+                    for i in range(min(len(body), args[1] if len(args) > 1 else 10**9)):
+                        self.wfile.write(body[i:i + 1])
+                        self.wfile.flush()
+                        time.sleep(args[0])
+                except (BrokenPipeError, ConnectionResetError):
+                    pass
+                self.close_connection = True
+                return
+            if mode == "retry-after":  # HTTP 429 with Retry-After: args[1] the first args[0] times
+                if self.server.hits[self.path] <= args[0]:
+                    self._send(429, b"slow down", {"Retry-After": str(args[1])})
+                    return
+                fault = None
+        if fault == "gzip":  # compressed whatever the client asked for, as some proxies do
+            body = gzip.compress(self._body(), mtime=0)
+            self._send(200, body, {"Content-Encoding": "gzip"})
+            return
+        if fault == "redirect-loop":
+            self.send_response(302)
+            self.send_header("Location", self.path)
+            self.send_header("Content-Length", "0")
+            self.end_headers()
+            return
+        if fault == "html":  # a login page served with 200 in place of the file
+            self._send(200, b"<html><body>Please log in</body></html>",
+                       {"Content-Type": "text/html; charset=utf-8"})
+            return
+        if fault == "403":
+            self.send_error(403)
+            return
+        if fault == "latin1":  # the file's bytes re-encoded, not UTF-8
+            self._send(200, "caf\xe9 \xb5\n".encode("latin-1"))
+            return
         if fault == "404":
             self.send_error(404)
             return
@@ -124,7 +181,7 @@ class _Handler(http.server.SimpleHTTPRequestHandler):
             self.send_error(500)
             return
         if fault == "truncate":
-            body = Path(self.translate_path(self.path)).read_bytes()
+            body = self._body()
             self.send_response(200)
             self.send_header("Content-Length", str(len(body)))
             self.end_headers()
@@ -141,7 +198,7 @@ class LocalServer:
     def __init__(self, root: Path):
         handler = lambda *a, **k: _Handler(*a, directory=str(root), **k)  # noqa: E731
         self.httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-        self.httpd.faults, self.httpd.hits = {}, {}
+        self.httpd.faults, self.httpd.hits, self.httpd.request_headers = {}, {}, {}
         self.root = root
         self.url = f"http://127.0.0.1:{self.httpd.server_address[1]}"
         self.thread = threading.Thread(target=self.httpd.serve_forever, daemon=True)
@@ -154,6 +211,10 @@ class LocalServer:
     @property
     def hits(self) -> dict:
         return self.httpd.hits
+
+    @property
+    def request_headers(self) -> dict:
+        return self.httpd.request_headers
 
     def close(self):
         self.httpd.shutdown()

@@ -121,6 +121,8 @@ class DownloadSettings(_Group):
     timeout: float = 30.0
     retries: int = 3
     backoff: float = 0.5
+    deadline: float = 0.0
+    retry_after_max: float = 60.0
 
 
 @dataclass(frozen=True)

@@ -111,8 +111,9 @@ def test_checksum_mismatch_discards_file(umwdb_served, tmp_path):
     with pytest.raises(ChecksumError, match=f"data/1s.txt.*expected sha256 {expected}, "
                                             f"got {actual}"):
         fetch(umwdb_served, dest)
-    assert not (dest / "data" / "1s.txt").exists()
-    assert not (dest / "MANIFEST.tsv").exists() and not leftovers(dest)
+    assert not (dest / "data" / "1s.txt").exists() and not leftovers(dest)
+    # the manifest lists what was verified before the failure, and nothing else
+    assert "data/1s.txt" not in read_manifest(dest / "MANIFEST.tsv")
 
 
 def test_404_names_the_url(umwdb_served, tmp_path):
@@ -120,7 +121,7 @@ def test_404_names_the_url(umwdb_served, tmp_path):
     with pytest.raises(DownloadError, match=r"/umwdb/1.0.0/data/1n.txt: 404.*SHA256SUMS"):
         fetch(umwdb_served, tmp_path / "raw")
     assert not (tmp_path / "raw" / "data" / "1n.txt").exists()
-    assert not (tmp_path / "raw" / "MANIFEST.tsv").exists()
+    assert "data/1n.txt" not in read_manifest(tmp_path / "raw" / "MANIFEST.tsv")
 
 
 def test_server_error_then_success_is_retried(umwdb_served, tmp_path):

@@ -10,7 +10,6 @@ from gaitfractal.paper import FIGURES, figures_of
 from gaitfractal.settings import (
     AnalysisSettings,
     CleaningSettings,
-    DownloadSettings,
     EnsembleSettings,
     FitSettings,
     ModelSettings,
@@ -62,15 +61,6 @@ def model_keys():
 # --- per-database presets -------------------------------------------------------------
 def is_synthetic(wildcards):
     return bool(preset(wildcards.database)["synthetic"])
-
-
-def mirror_for(database):
-    """Synthetic data are always read from their locally generated mirror."""
-    return "data/mirror" if preset(database)["synthetic"] else config["mirror"]
-
-
-def get_mirror(wildcards):
-    return mirror_for(wildcards.database)
 
 
 def get_download_input(wildcards):

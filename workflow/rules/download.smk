@@ -13,9 +13,8 @@ rule download:
         ),
     log:
         "logs/download/{database}-{version}.log",
-    params:
-        download=DownloadSettings.subset(config),
-        mirror=get_mirror,
+    # The transport settings (URL or mirror, timeouts, retries) are read by the script
+    # from the config, not passed as params: changing them must not rerun the analysis.
     script:
         "../scripts/download.py"
 
@@ -33,8 +32,6 @@ rule refresh:
         f"logs/download/{config['database']}-{VERSION}-refresh.log",
     params:
         database=config["database"],
-        download=DownloadSettings.subset(config),
-        mirror=mirror_for(config["database"]),
     script:
         "../scripts/download.py"
 

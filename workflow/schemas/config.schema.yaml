@@ -38,6 +38,16 @@ properties:
     minimum: 0
     default: 0.5
     description: Backoff factor in seconds between retries (doubling).
+  download_deadline:
+    type: number
+    minimum: 0
+    default: 0
+    description: Seconds allowed for the whole transfer of one file, however steadily a server trickles it; 0 for 10 times download_timeout.
+  download_retry_after_max:
+    type: number
+    minimum: 0
+    default: 60
+    description: Longest wait in seconds that a server's Retry-After header may impose before a retry (longer requests are capped, and logged).
   record_pattern:
     type: string
     default: ""

@@ -3,7 +3,7 @@
 import sys
 from typing import TYPE_CHECKING
 
-from gaitfractal.data import DownloadError, fetch_database
+from gaitfractal.data import DownloadError, fetch_database, preset
 from gaitfractal.settings import DownloadSettings
 
 if TYPE_CHECKING:
@@ -13,15 +13,19 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 refresh = not snakemake.output
 database = snakemake.params.get("database") or snakemake.wildcards.database
-s = DownloadSettings.from_config(snakemake.params.download)
+# read here, not as rule params, so that changing them reruns nothing downstream
+s = DownloadSettings.from_config(snakemake.config)
+# a synthetic cohort is always read from the mirror the pipeline generated
+mirror = "data/mirror" if preset(database)["synthetic"] else s.mirror
 try:
     report = fetch_database(f"data/raw/{database}/{s.version}", database=database,
-                            version=s.version, base_url=s.base_url,
-                            mirror=snakemake.params.mirror or None, timeout=s.timeout,
-                            retries=s.retries, backoff=s.backoff,
+                            version=s.version, base_url=s.base_url, mirror=mirror or None,
+                            timeout=s.timeout, retries=s.retries, backoff=s.backoff,
+                            deadline=s.deadline, retry_after_max=s.retry_after_max,
                             log=lambda line: print(line, file=sys.stderr))
 except DownloadError as err:
     print(f"error: {err}", file=sys.stderr)
+    sys.__stderr__.write(f"\ndownload of {database} failed: {err}\n")
     sys.exit(1)
 summary = ("refresh: " if refresh else "download: ") + report.summary()
 print(summary, file=sys.stderr)

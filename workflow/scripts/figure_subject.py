@@ -19,6 +19,7 @@ try:
                                             read_table(snakemake.input.summary))
 except ValueError as err:
     print(f"error: {err}", file=sys.stderr)
+    sys.__stderr__.write(f"\nerror while choosing the figure subject:\n{err}\n")
     sys.exit(1)
 print(f"figure subject {subject}: {reason}", file=sys.stderr)
 write_table(pd.DataFrame({"subject": [subject], "reason": [reason]}), snakemake.output[0])

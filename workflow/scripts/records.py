@@ -21,6 +21,8 @@ try:
         database=snakemake.wildcards.database, settings=settings, cleaning=cleaning)
 except (DataError, MappingError) as err:
     print(f"error: {err}", file=sys.stderr)
+    database = snakemake.wildcards.database
+    sys.__stderr__.write(f"\nerror while reading the records of {database}:\n{err}\n")
     sys.exit(1)
 for line in problems:
     print(f"warning: {line}", file=sys.stderr)

@@ -17,6 +17,7 @@ from __future__ import annotations
 import csv
 import hashlib
 import os
+import threading
 import time
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
@@ -25,6 +26,7 @@ from pathlib import Path, PurePosixPath
 
 import requests
 from requests.adapters import HTTPAdapter
+from urllib3.exceptions import ReadTimeoutError
 from urllib3.util.retry import Retry
 
 from gaitfractal.io import write_text
@@ -44,6 +46,10 @@ __all__ = [
 
 MANIFEST_NAME = "MANIFEST.tsv"
 MANIFEST_COLUMNS = ("path", "sha256", "bytes", "source_url", "retrieved_utc")
+#: Default cap on a server's Retry-After wait, in seconds.
+RETRY_AFTER_MAX = 60.0
+#: Default overall time allowed for one file, in multiples of the per-read timeout.
+DEADLINE_FACTOR = 10
 WFDB_SUFFIXES = (".hea", ".str")
 _CHUNK = 1 << 16
 
@@ -79,10 +85,23 @@ class FetchReport:
         return "\n".join(lines)
 
 
+#: Longest file or directory name most file systems accept, in bytes.
+_NAME_MAX = 255
+
+
 def _safe_relpath(path: str, source: str, lineno: int) -> str:
     rel = PurePosixPath(path)
     if rel.is_absolute() or ".." in rel.parts or not rel.parts:
         raise DownloadError(f"{source}, line {lineno}: unsafe file path {path!r} in the index")
+    long = [part for part in rel.parts if len(part.encode()) > _NAME_MAX]
+    if long:
+        raise DownloadError(f"{source}, line {lineno}: the name {long[0][:40]!r}... is "
+                            f"{len(long[0].encode())} bytes long, more than the file system's "
+                            f"{_NAME_MAX}; the index is corrupt or not a PhysioNet index")
+    if rel.as_posix() == MANIFEST_NAME:
+        raise DownloadError(f"{source}, line {lineno}: the index lists a file named "
+                            f"{MANIFEST_NAME}, the name of the pipeline's own provenance "
+                            "file; the two would overwrite each other")
     return rel.as_posix()
 
 
@@ -168,21 +187,56 @@ def _write_manifest(path: Path, rows: Iterable[dict[str, str]]) -> None:
     write_text(path, "\n".join(lines) + "\n")
 
 
+def _decode_index(data: bytes, url: str) -> str:
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as err:
+        raise DownloadError(f"{url} is not UTF-8 text ({err}); it is not a PhysioNet index "
+                            "(a wrong physionet_base_url, or a proxy's error page?)") from None
+
+
+def _capped_retry(cap: float, log: Callable[[str], None]) -> type[Retry]:
+    """A Retry that honours Retry-After up to ``cap`` seconds, and says so."""
+
+    class CappedRetry(Retry):
+        def get_retry_after(self, response):
+            after = super().get_retry_after(response)
+            if after is None:
+                return None
+            if after > cap:
+                log(f"server asked to wait {after:g} s before retrying (Retry-After); "
+                    f"waiting {cap:g} s instead (download_retry_after_max)")
+                return cap
+            log(f"server asked to wait {after:g} s before retrying (Retry-After); waiting")
+            return after
+
+    return CappedRetry
+
+
 class _Source:
     """Where files come from: an HTTP base URL (with retries) or a local mirror directory."""
 
     def __init__(self, *, base_url: str, mirror: str | os.PathLike | None, database: str,
-                 version: str, timeout: float, retries: int, backoff: float):
+                 version: str, timeout: float, retries: int, backoff: float,
+                 deadline: float, retry_after_max: float, log: Callable[[str], None]):
         self.database, self.version = database, version
         self.mirror = Path(mirror) / database / version if mirror else None
+        if mirror and not self.mirror.is_dir():
+            missing = Path(mirror) if not Path(mirror).is_dir() else self.mirror
+            raise DownloadError(f"mirror directory {missing} does not exist (mirror={mirror}); "
+                                f"a mirror is laid out as DIR/{database}/{version}/...")
         self.root_url = f"{base_url.rstrip('/')}/{database}/{version}/"
         self.timeout, self.retries, self.backoff = timeout, retries, backoff
+        self.deadline = deadline
         self.session: requests.Session | None = None
         if self.mirror is None:
-            retry = Retry(total=retries, connect=retries, read=retries, status=retries,
-                          backoff_factor=backoff, status_forcelist=(429, 500, 502, 503, 504),
-                          allowed_methods=("GET",), raise_on_status=False)
+            retry = _capped_retry(retry_after_max, log)(
+                total=retries, connect=retries, read=retries, status=retries,
+                backoff_factor=backoff, status_forcelist=_RETRIED_STATUS,
+                allowed_methods=("GET",), raise_on_status=False)
             self.session = requests.Session()
+            # no compression: the byte count can then be checked against Content-Length
+            self.session.headers["Accept-Encoding"] = "identity"
             self.session.mount("http://", HTTPAdapter(max_retries=retry))
             self.session.mount("https://", HTTPAdapter(max_retries=retry))
 
@@ -201,49 +255,115 @@ class _Source:
             "or run the offline demo on the synthetic cohort: make demo"
         )
 
-    def chunks(self, rel: str) -> Iterator[bytes]:
-        """Yield the bytes of one file; raise DownloadError (FileNotFoundError if absent)."""
-        if self.mirror is not None:
-            path = self.mirror / rel
-            if not path.is_file():
-                raise FileNotFoundError(f"{path} is missing from the mirror")
-            with path.open("rb") as fh:
-                yield from iter(lambda: fh.read(_CHUNK), b"")
-            return
-        url = self.url(rel)
+    def _mirror_chunks(self, rel: str) -> Iterator[bytes]:
+        path = self.mirror / rel
+        # a mirror is read as files: links could copy anything on this machine into data/
+        for part in [path, *path.parents]:
+            if part == self.mirror.parent:
+                break
+            if part.is_symlink():
+                raise DownloadError(f"{part} in the mirror is a symbolic link; links are not "
+                                    "followed (copy the file into the mirror instead)")
+        if not path.is_file():
+            raise FileNotFoundError(f"{path} is missing from the mirror")
+        with path.open("rb") as fh:
+            yield from iter(lambda: fh.read(_CHUNK), b"")
+
+    def _get(self, url: str) -> requests.Response:
         try:
-            resp = self.session.get(url, stream=True, timeout=self.timeout)
+            return self.session.get(url, stream=True, timeout=self.timeout)
         except requests.exceptions.RetryError as err:
             raise DownloadError(f"{url}: server kept failing after {self.retries} retries "
                                 f"({err})") from err
-        except (requests.ConnectionError, requests.Timeout) as err:
+        except requests.exceptions.TooManyRedirects as err:
+            raise DownloadError(f"{url}: the server redirects in a loop ({err}); check "
+                                "physionet_base_url") from err
+        except (requests.exceptions.InvalidURL, requests.exceptions.MissingSchema,
+                requests.exceptions.InvalidSchema) as err:
+            raise DownloadError(f"{url} is not a valid URL ({err}); set physionet_base_url "
+                                "to e.g. https://physionet.org/files") from err
+        except requests.exceptions.ConnectTimeout as err:
             raise self._unreachable(url, err) from err
+        except requests.exceptions.ReadTimeout as err:
+            raise self._stalled(url) from err
+        except requests.ConnectionError as err:
+            reason = getattr(err.args[0], "reason", None) if err.args else None
+            if isinstance(reason, ReadTimeoutError):  # retried, then given up
+                raise self._stalled(url) from err
+            raise self._unreachable(url, err) from err
+
+    def _stalled(self, url: str) -> DownloadError:
+        return DownloadError(
+            f"{url}: the server accepted the connection but sent no response within "
+            f"{self.timeout:g} s (download_timeout), {self.retries + 1} time(s); it may be "
+            "overloaded: try again later, or raise download_timeout")
+
+    def chunks(self, rel: str, *, expect_hash: bool = True) -> Iterator[bytes]:
+        """Yield the bytes of one file; raise DownloadError (FileNotFoundError if absent).
+
+        ``expect_hash=False`` (no published hash to verify against): an HTML page served in
+        place of the file is refused by its Content-Type.
+        """
+        if self.mirror is not None:
+            yield from self._mirror_chunks(rel)
+            return
+        url = self.url(rel)
+        start = time.monotonic()
+        resp = self._get(url)
         with resp:
             if resp.status_code == 404:
                 raise FileNotFoundError(f"{url}: 404 Not Found")
             if resp.status_code != 200:
-                raise DownloadError(f"{url}: HTTP {resp.status_code} {resp.reason} "
-                                    f"(after {self.retries} retries)")
+                tried = (f" (after {self.retries} retries)"
+                         if resp.status_code in _RETRIED_STATUS else "")
+                raise DownloadError(f"{url}: HTTP {resp.status_code} {resp.reason}{tried}")
+            kind = resp.headers.get("Content-Type", "")
+            if not expect_hash and kind.split(";")[0].strip().lower() in _PAGE_TYPES:
+                raise DownloadError(
+                    f"{url}: the server sent a web page ({kind}) instead of the file, and no "
+                    "hash is published to check it against (a login or error page?); the "
+                    "file was not saved")
             expected = resp.headers.get("Content-Length")
+            encoded = resp.headers.get("Content-Encoding", "identity").lower() != "identity"
+            expired = threading.Event()
+            timer = _arm_deadline(resp, self.deadline - (time.monotonic() - start), expired)
             n = 0
             try:
-                for chunk in resp.iter_content(_CHUNK):
-                    n += len(chunk)
-                    yield chunk
-            except (requests.exceptions.ChunkedEncodingError,
-                    requests.exceptions.ConnectionError) as err:
-                raise _Truncated(f"{url}: connection broke after {n} bytes ({err})") from err
-            if expected is not None and n != int(expected):
-                raise _Truncated(f"{url}: got {n} bytes, the server announced {expected}")
+                try:
+                    for chunk in resp.iter_content(_CHUNK):
+                        n += len(chunk)
+                        yield chunk
+                except (requests.exceptions.ChunkedEncodingError,
+                        requests.exceptions.ConnectionError) as err:
+                    if not expired.is_set():
+                        raise _Truncated(f"{url}: connection broke after {resp.raw.tell()} "
+                                         f"bytes ({err})") from err
+                except Exception:
+                    if not expired.is_set():
+                        raise
+                if expired.is_set():
+                    raise DownloadError(
+                        f"{url}: not complete after {self.deadline:g} s (download_deadline; "
+                        f"{resp.raw.tell()} bytes so far): the server sends too slowly. Try "
+                        "again later, or raise download_deadline")
+            finally:
+                timer.cancel()
+            # a compressing server or proxy announces the compressed length
+            received = resp.raw.tell() if encoded else n
+            if expected is not None and received != int(expected):
+                raise _Truncated(f"{url}: got {received} bytes, the server announced "
+                                 f"{expected}")
 
     def read_text(self, rel: str) -> str:
-        return b"".join(self.fetch_with_retries(rel, lambda c: c)).decode("utf-8")
+        data = b"".join(self.fetch_with_retries(rel, lambda c: c))
+        return _decode_index(data, self.url(rel))
 
-    def fetch_with_retries(self, rel: str, consume: Callable[[Iterator[bytes]], object]):
+    def fetch_with_retries(self, rel: str, consume: Callable[[Iterator[bytes]], object], *,
+                           expect_hash: bool = True):
         """Run ``consume(chunks)``, retrying truncated transfers with backoff."""
         for attempt in range(self.retries + 1):
             try:
-                return consume(self.chunks(rel))
+                return consume(self.chunks(rel, expect_hash=expect_hash))
             except _Truncated as err:
                 if attempt == self.retries:
                     raise DownloadError(f"{err}; gave up after {attempt + 1} attempts") from err
@@ -253,6 +373,29 @@ class _Source:
 
 class _Truncated(DownloadError):
     pass
+
+
+def _arm_deadline(resp: requests.Response, seconds: float,
+                  expired: threading.Event) -> threading.Timer:
+    """After ``seconds``, set ``expired`` and shut the response's socket down, which ends
+    a read that a server keeps alive by trickling bytes (no read timeout fires then)."""
+    def fire() -> None:
+        expired.set()
+        try:
+            resp.raw.shutdown()  # urllib3 >= 2.3: wakes a read blocked on the socket
+        except (ValueError, RuntimeError, OSError):
+            pass
+
+    timer = threading.Timer(max(seconds, 0.0), fire)
+    timer.daemon = True
+    timer.start()
+    return timer
+
+
+#: HTTP statuses that are retried (with backoff, honouring Retry-After).
+_RETRIED_STATUS = (429, 500, 502, 503, 504)
+#: Content types of a web page, refused where no hash can tell the page from the file.
+_PAGE_TYPES = ("text/html", "application/xhtml+xml")
 
 
 def _fetch_index(src: _Source) -> tuple[list[FileEntry], str]:
@@ -284,7 +427,8 @@ def _fetch_file(src: _Source, entry: FileEntry, final: Path) -> tuple[str, int]:
         return digest.hexdigest(), size
 
     try:
-        actual, size = src.fetch_with_retries(entry.path, consume)
+        actual, size = src.fetch_with_retries(entry.path, consume,
+                                              expect_hash=entry.sha256 is not None)
         if entry.sha256 is not None and actual != entry.sha256:
             raise ChecksumError(
                 f"checksum mismatch for {entry.path} (from {src.url(entry.path)}): "
@@ -297,69 +441,103 @@ def _fetch_file(src: _Source, entry: FileEntry, final: Path) -> tuple[str, int]:
         tmp.unlink(missing_ok=True)
 
 
+def _remove_partials(dest: Path, log: Callable[[str], None]) -> None:
+    """Remove ``.<name>.<pid>.part`` files an earlier, killed fetch left behind."""
+    if not dest.is_dir():
+        return
+    for part in sorted(dest.rglob(".*.part")):
+        if part.is_file():
+            part.unlink()
+            log(f"removed {part.relative_to(dest)}, left by an interrupted fetch")
+
+
+def _row(entry_path: str, digest: str, size: int, url: str) -> dict[str, str]:
+    return {"path": entry_path, "sha256": digest, "bytes": str(size), "source_url": url,
+            "retrieved_utc": datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ")}
+
+
 def fetch_database(dest: str | os.PathLike, *, database: str, version: str,
                    base_url: str = "https://physionet.org/files", mirror: str | None = None,
                    timeout: float = 30.0, retries: int = 3, backoff: float = 0.5,
+                   deadline: float = 0.0, retry_after_max: float = RETRY_AFTER_MAX,
                    log: Callable[[str], None] = print) -> FetchReport:
     """Fetch (or refresh) every file of a PhysioNet database version into ``dest``.
 
     Parameters
     ----------
     dest : path
-        Target directory; files keep their relative paths, and ``MANIFEST.tsv`` is
-        written there last.
+        Target directory; files keep their relative paths, and ``MANIFEST.tsv`` records
+        each verified file.
     database, version : str
         E.g. ``"umwdb"``, ``"1.0.0"``.
     base_url : str
         PhysioNet's file root, ``https://physionet.org/files``.
     mirror : str or None
         A local directory laid out like ``<mirror>/<database>/<version>/...``; when
-        given, no network is used.
+        given, no network is used. Symbolic links in it are refused.
     timeout : float
         Seconds for connecting and for each read.
     retries : int
         Retries per request (connection errors, HTTP 429/5xx, truncated bodies).
     backoff : float
         Backoff factor in seconds (waits ``backoff * 2**k``).
+    deadline : float
+        Seconds allowed for one file's transfer, however steadily it trickles in; 0 for
+        ``DEADLINE_FACTOR * timeout``.
+    retry_after_max : float
+        Longest wait a server's ``Retry-After`` may impose before a retry (logged).
     log : callable
-        Receives one progress line per fetched file.
+        Receives one progress line per fetched file, and the waits.
 
     Returns
     -------
     FetchReport
-        Which files were fetched and which were already in place. A file already in
-        place with the listed hash is not touched; the manifest is rewritten only when
-        something changed.
+        Which files were fetched and which were already in place. A file counts as in
+        place only when its hash on disk, its MANIFEST row and the index all agree; such
+        a file is not touched.
 
     Raises
     ------
     DownloadError, ChecksumError
         The message names the URL or file and what to do. No file is left under its
-        final name unverified.
+        final name unverified, and MANIFEST.tsv is rewritten (atomically) after every
+        file that is verified, so an interrupted run leaves it true to the disk.
     """
-    if retries < 0 or timeout <= 0 or backoff < 0:
-        raise ValueError(f"need retries >= 0, timeout > 0, backoff >= 0; got {retries}, "
-                         f"{timeout}, {backoff}")
+    if retries < 0 or timeout <= 0 or backoff < 0 or deadline < 0 or retry_after_max < 0:
+        raise ValueError(f"need retries >= 0, timeout > 0, backoff, deadline and "
+                         f"retry_after_max >= 0; got {retries}, {timeout}, {backoff}, "
+                         f"{deadline}, {retry_after_max}")
     dest = Path(dest)
     src = _Source(base_url=base_url, mirror=mirror, database=database, version=version,
-                  timeout=timeout, retries=retries, backoff=backoff)
+                  timeout=timeout, retries=retries, backoff=backoff,
+                  deadline=deadline or DEADLINE_FACTOR * timeout,
+                  retry_after_max=retry_after_max, log=log)
     entries, index_name = _fetch_index(src)
+    _remove_partials(dest, log)
     manifest_path = dest / MANIFEST_NAME
     old = read_manifest(manifest_path)
-    rows, fetched, unchanged = [], [], []
+    listed = {e.path for e in entries}
+    rows = {p: row for p, row in old.items() if p in listed}
+    fetched, unchanged = [], []
+    changed = len(rows) != len(old)
+
+    def save() -> None:
+        dest.mkdir(parents=True, exist_ok=True)
+        _write_manifest(manifest_path, [rows[e.path] for e in entries if e.path in rows])
+
     for entry in entries:
         final = dest / entry.path
-        prev = old.get(entry.path)
-        in_place = final.is_file() and (
-            (entry.sha256 is not None and sha256_file(final) == entry.sha256)
-            or (entry.sha256 is None and prev is not None and sha256_file(final) == prev["sha256"])
-        )
-        if in_place and prev is not None:
-            rows.append(prev)
+        prev = rows.get(entry.path)
+        disk = sha256_file(final) if final.is_file() else None
+        want = entry.sha256 if entry.sha256 is not None else (prev or {}).get("sha256")
+        if disk is not None and disk == want and prev is not None and prev["sha256"] == disk:
             unchanged.append(entry.path)
             continue
-        if in_place:
-            digest, size = entry.sha256, final.stat().st_size
+        if disk is not None and entry.sha256 is not None and disk == entry.sha256:
+            # the right file, but its row is missing or stale (an interrupted run)
+            rows[entry.path] = _row(entry.path, disk, final.stat().st_size,
+                                    src.url(entry.path))
+            log(f"recorded {entry.path} (already in place, verified)")
         else:
             try:
                 digest, size = _fetch_file(src, entry, final)
@@ -368,15 +546,12 @@ def fetch_database(dest: str | os.PathLike, *, database: str, version: str,
                     log(f"no stride annotation for {entry.path} ({err}); skipped")
                     continue
                 raise DownloadError(f"{err}; it is listed in {index_name}") from err
+            rows[entry.path] = _row(entry.path, digest, size, src.url(entry.path))
             log(f"fetched {entry.path} ({size} bytes)")
             fetched.append(entry.path)
-        rows.append({"path": entry.path, "sha256": digest, "bytes": size,
-                     "source_url": src.url(entry.path),
-                     "retrieved_utc": datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ")})
-    listed = {e.path for e in entries}
+        changed = True
+        save()
     stale = tuple(sorted(p for p in old if p not in listed))
-    if fetched or not manifest_path.exists() or stale or len(rows) != len(old):
-        dest.mkdir(parents=True, exist_ok=True)
-        _write_manifest(manifest_path, rows)
+    if changed or not manifest_path.exists():
+        save()
     return FetchReport(tuple(fetched), tuple(unchanged), stale)
-
