@@ -22,6 +22,7 @@ mapping_check: error            # error | warn: what an inconsistent mapping doe
 mapping_length_ratio_min: 0.3   # metronome walk / free walk length (strides), lower bound
 mapping_length_ratio_max: 0.75  # ... upper bound
 min_strides: 100                # a record with fewer raw or kept strides is an error
+time_tolerance: 0.01            # s: two-column files' times must follow their intervals this closely
 clean_skip_seconds: 60          # drop strides in the first seconds of a walk
 clean_max_sd: 3                 # drop strides farther than this many spreads from the median
 clean_method: mad               # mad (1.4826 * median absolute deviation) | sd

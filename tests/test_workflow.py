@@ -90,18 +90,36 @@ def test_umwdb_like_end_to_end(umwdb_server, tmp_path):
     assert proc.returncode == 0 and "0 fetched" in proc.stdout, proc.stderr[-2000:]
     proc = run_snakemake(work, *fixture_config(umwdb_server), extra=("-n",))
     assert "Nothing to be done" in proc.stdout + proc.stderr
+    # transport settings are not part of any result: changing them reruns nothing
+    proc = run_snakemake(work, *fixture_config(umwdb_server), "download_timeout=7",
+                         "download_retries=2", extra=("-n",))
+    assert "Nothing to be done" in proc.stdout + proc.stderr, proc.stdout[-2000:]
 
-    # one upstream file changes: refresh fetches it alone, and the tables rebuild
+    # one upstream file changes: refresh fetches it alone, and only its record reruns
+    summaries = sorted((work / "results" / "umwdb" / "holder" / "summary").glob("*.tsv"))
+    before = {p.name: p.stat().st_mtime_ns for p in summaries}
     src = umwdb_server.root / "umwdb" / "1.0.0"
     from conftest import write_sha256sums
 
-    (src / "data" / "2n.txt").write_text((src / "data" / "2n.txt").read_text()
-                                         + "9999.0\t1.1\n")
+    text = (src / "data" / "2n.txt").read_text()
+    last = float(text.splitlines()[-1].split()[0])
+    (src / "data" / "2n.txt").write_text(text + f"{last + 1.1:.4f}\t1.1000\n")
     write_sha256sums(src)
     proc = run_snakemake(work, *fixture_config(umwdb_server), targets=("refresh",))
     assert "1 fetched" in proc.stdout and "data/2n.txt" in proc.stdout, proc.stdout
-    proc = run_snakemake(work, *fixture_config(umwdb_server), extra=("-n",))
-    assert "records" in proc.stdout
+    proc = run_snakemake(work, *fixture_config(umwdb_server))
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    rerun = sorted(p.name for p in summaries if p.stat().st_mtime_ns != before[p.name])
+    assert rerun == ["2-normal-free.tsv"]
+
+    # a raw file edited by hand is noticed before it is parsed, with the fix
+    raw = work / "data" / "raw" / "umwdb" / "1.0.0" / "data" / "1s.txt"
+    raw.write_text(raw.read_text().replace("\t1.4", "\t1.5", 1))
+    proc = run_snakemake(work, *fixture_config(umwdb_server))
+    assert proc.returncode != 0
+    assert "data/1s.txt: its content differs from the sha256 recorded in MANIFEST.tsv" in (
+        proc.stderr), proc.stderr[-3000:]
+    assert "make refresh" in proc.stderr
 
 
 def test_checksum_failure_stops_before_tables(umwdb_server, tmp_path):

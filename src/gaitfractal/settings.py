@@ -137,6 +137,7 @@ class RecordSettings(_Group):
         "header_lines": "text_header_lines", "wfdb_annotation": "wfdb_annotation",
         "mapping_check": "mapping_check", "ratio_min": "mapping_length_ratio_min",
         "ratio_max": "mapping_length_ratio_max", "min_strides": "min_strides",
+        "time_tolerance": "time_tolerance",
     }
 
     pattern: str = ""
@@ -147,6 +148,7 @@ class RecordSettings(_Group):
     ratio_min: float = 0.3
     ratio_max: float = 0.75
     min_strides: int = 100
+    time_tolerance: float = 0.01
 
     @property
     def length_ratio(self) -> tuple[float, float]:

@@ -17,6 +17,7 @@ from gaitfractal.data import (
     parse_sha256sums,
     parse_stride_text,
     qc_report,
+    read_clean_record,
     read_record,
 )
 from gaitfractal.settings import CleaningSettings, RecordSettings
@@ -131,7 +132,10 @@ def test_cleaning_drops_warmup_and_pauses():
     x += np.linspace(-0.01, 0.01, 200)
     t = np.cumsum(x)
     reasons = clean_reasons(t, x, skip_seconds=60, max_dev=3, method="mad")
-    assert (reasons[:59] == "warmup").all() and reasons[60] == "kept"
+    # strides ending within 60 s of the first heel strike: t[i] - t[0] < 60
+    warm = t - t[0] < 60
+    assert (reasons[warm] == "warmup").all() and reasons[np.argmin(warm)] == "kept"
+    assert warm.sum() == 61
     assert reasons[150] == "outlier" and (reasons == "outlier").sum() == 1
     with pytest.raises(ValueError, match="clean_method must be"):
         clean_reasons(t, x, method="iqr")
@@ -178,3 +182,61 @@ def test_length_ratio_check():
         "n_raw": [1000, 1000]})
     (problem,) = check_mapping(records)
     assert "1mn.txt: 1000 strides is 1.00 times the free walk" in problem
+
+
+def test_warmup_counts_from_the_first_heel_strike_even_after_a_huge_first_interval():
+    x = np.full(300, 1.0)
+    x[0] = 5000.0  # an implausible first interval must not disable the warm-up cut
+    t = np.cumsum(x)
+    reasons = clean_reasons(t, x, skip_seconds=60, max_dev=3)
+    assert (reasons[1:60] == "warmup").all() and reasons[61] == "kept"
+
+
+def test_times_must_follow_the_intervals():
+    text = "1.0\t1.0\n2.1\t1.1\n3.6\t0.9\n"  # 3.6 - 2.1 = 1.5, not 0.9
+    with pytest.raises(DataError, match=r"f.txt, line 3: the time 3.6 s is 1.5 s after the "
+                                        r"previous heel strike, but the stride interval is "
+                                        r"0.9 s .*time_tolerance=0.01"):
+        parse_stride_text(text, source="f.txt")
+    t, _ = parse_stride_text(text, source="f.txt", tolerance=1.0)
+    assert t.size == 3
+
+
+def test_a_byte_order_mark_is_not_a_header():
+    t, x = parse_stride_text("\ufeff1.0\t1.0\n2.1\t1.1\n", source="bom.txt")
+    np.testing.assert_array_equal(x, [1.0, 1.1])
+
+
+def test_patterns_match_whole_names():
+    with pytest.raises(MappingError, match="matched 0 files"):
+        discover_records(["data/1_1s.txt", "data/x2n.txt"], pattern=UMW["record_pattern"],
+                         design="pace")
+    (info,) = discover_records(["data/12ms.txt"], pattern=UMW["record_pattern"],
+                               design="pace")
+    assert info.record == "12-slow-metronome"
+
+
+def test_raw_files_are_verified_against_the_manifest(tmp_path):
+    base = build_umwdb_like(tmp_path)
+    manifest = {e.path: {"sha256": e.sha256} for e in
+                parse_sha256sums((base / "SHA256SUMS.txt").read_text())}
+    strides, _, _ = umwdb_tables(base)  # fine as downloaded
+    (base / "data" / "1n.txt").write_text((base / "data" / "1n.txt").read_text()[:-20])
+    paths = sorted(manifest)
+    with pytest.raises(DataError, match=r"data/1n.txt: its content differs from the sha256 "
+                                        r"recorded in MANIFEST.tsv.*make refresh"):
+        build_tables(base, paths, database="umwdb", manifest=manifest,
+                     settings=RecordSettings(expected_records=12, min_strides=50))
+    with pytest.raises(DataError, match="2ms.str: not in MANIFEST.tsv"):
+        read_clean_record(base, "data/2ms.hea", manifest={"data/2ms.hea": manifest[
+            "data/2ms.hea"]})
+
+
+def test_qc_names_implausible_intervals(tmp_path):
+    base = build_umwdb_like(tmp_path)
+    _, records, problems = umwdb_tables(base)
+    assert (records.n_long[~records.metronome] == 3).all()  # the three 4.5 s pauses
+    report = qc_report(records, problems)
+    assert "## Implausible intervals" in report
+    assert "- 1-slow-free (data/1s.txt): 0 short, 3 long" in report
+

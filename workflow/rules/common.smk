@@ -5,11 +5,12 @@ import pandas as pd
 from snakemake.utils import validate
 
 from gaitfractal.conditions import PACES
-from gaitfractal.data import DATABASES, databases_with_design, preset
+from gaitfractal.data import DATABASES, databases_with_design, preset, record_files
 from gaitfractal.paper import FIGURES, figures_of
 from gaitfractal.settings import (
     AnalysisSettings,
     CleaningSettings,
+    DownloadSettings,
     EnsembleSettings,
     FitSettings,
     ModelSettings,
@@ -58,6 +59,14 @@ def model_keys():
     return ModelSettings.subset(config)
 
 
+def run_config_keys():
+    """The configuration recorded with the results: all but the transport settings
+    (where the files came from is in MANIFEST.tsv; how they were fetched changes no
+    result, so changing it must rerun nothing)."""
+    transport = set(DownloadSettings.subset(config)) - {"database_version"}
+    return {k: v for k, v in config.items() if k not in transport}
+
+
 # --- per-database presets -------------------------------------------------------------
 def is_synthetic(wildcards):
     return bool(preset(wildcards.database)["synthetic"])
@@ -76,7 +85,8 @@ def truth_file(wildcards):
 
 def figure_labels(wildcards):
     """Report labels of a paper figure: which figure, and at which setting (data, the
-    paper's model settings or the fitted ones), so the report can toggle between them."""
+    paper's model settings or the fitted ones), so the report can toggle between them.
+    """
     figure = FIGURES[int(wildcards.n)]
     if figure.source == "data":
         setting = "data"
@@ -132,6 +142,32 @@ def get_records_table(wildcards):
         sep="\t",
         dtype={"subject": str},
     )
+
+
+def record_row(wildcards):
+    """The records-table row of one record; a record that is not in it is an error that
+    lists the records there are."""
+    records = get_records_table(wildcards).set_index("record", drop=False)
+    if wildcards.record not in records.index:
+        shown = ", ".join(records.record[:12]) + (", ..." if len(records) > 12 else "")
+        raise ValueError(
+            f"no record {wildcards.record!r} in results/{wildcards.database}/tables/"
+            f"records.tsv; the records are: {shown}"
+        )
+    return records.loc[wildcards.record]
+
+
+def get_record_files(wildcards):
+    """The raw files one record is read from (so a refresh of one file reruns its record's
+    jobs alone)."""
+    row = record_row(wildcards)
+    files = record_files(row.file, row.format, config["wfdb_annotation"])
+    return [f"data/raw/{wildcards.database}/{VERSION}/{f}" for f in files]
+
+
+def get_record_meta(wildcards):
+    row = record_row(wildcards)
+    return {k: row[k] for k in ("database", "record", "subject", "pace", "metronome")}
 
 
 def get_holder_summaries(wildcards):

@@ -2,15 +2,20 @@
 # monofractal surrogate comparison.
 
 
+# Each record is read from its own raw files, verified against MANIFEST.tsv, and cleaned
+# as the records table is: a refresh of one file reruns that record's job alone.
 rule holder_record:
     input:
-        strides="results/{database}/tables/strides.tsv",
+        files=get_record_files,
     output:
         h="results/{database}/holder/{record}.tsv",
         summary="results/{database}/holder/summary/{record}.tsv",
     log:
         "logs/holder/{database}-{record}.log",
     params:
+        meta=get_record_meta,
+        records=RecordSettings.subset(config),
+        cleaning=CleaningSettings.subset(config),
         analysis=analysis_keys(),
         surrogates=SurrogateSettings.subset(config),
     script:

@@ -112,6 +112,6 @@ rule run_config:
     log:
         "logs/report/{database}-config.log",
     params:
-        config=config,
+        config=run_config_keys(),
     script:
         "../scripts/run_config.py"

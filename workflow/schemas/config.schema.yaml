@@ -87,6 +87,11 @@ properties:
     minimum: 1
     default: 100
     description: A record with fewer raw, or kept, strides is an error.
+  time_tolerance:
+    type: number
+    exclusiveMinimum: 0
+    default: 0.01
+    description: Seconds by which a two-column file's heel-strike times may differ from the running sum of its intervals before the file is refused (PhysioNet's files agree to 1e-4 s).
   clean_skip_seconds:
     type: number
     minimum: 0

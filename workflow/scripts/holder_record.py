@@ -1,34 +1,49 @@
 """Hölder exponents, Gaussian fit, DFA and surrogate widths of one cleaned record."""
 
 import sys
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 import pandas as pd
 
 from gaitfractal import rng as streams
-from gaitfractal.data import record_series
+from gaitfractal.data import DataError, read_clean_record, read_manifest
 from gaitfractal.estimators import summarise, surrogate_summary
-from gaitfractal.io import read_table, write_table
-from gaitfractal.settings import AnalysisSettings, SurrogateSettings
+from gaitfractal.io import write_table
+from gaitfractal.settings import (
+    AnalysisSettings,
+    CleaningSettings,
+    RecordSettings,
+    SurrogateSettings,
+)
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
+p = snakemake.params
 record = snakemake.wildcards.record
-strides = read_table(snakemake.input.strides)
-x = record_series(strides, record)
-meta = strides.loc[strides.record == record, ["database", "record", "subject", "pace",
-                                              "metronome"]].iloc[0].to_dict()
-settings = AnalysisSettings.from_config(snakemake.params.analysis)
-surrogates = SurrogateSettings.from_config(snakemake.params.surrogates)
+root = Path(f"data/raw/{snakemake.wildcards.database}/{snakemake.config['database_version']}")
+first = Path(snakemake.input.files[0]).relative_to(root).as_posix()
+try:
+    _, interval, reasons, _ = read_clean_record(
+        root, first, settings=RecordSettings.from_config(p.records),
+        cleaning=CleaningSettings.from_config(p.cleaning),
+        manifest=read_manifest(root / "MANIFEST.tsv"))
+except DataError as err:
+    print(f"error: {err}", file=sys.stderr)
+    sys.__stderr__.write(f"\nerror while reading record {record}:\n{err}\n")
+    sys.exit(1)
+x = interval[reasons == "kept"]
+settings = AnalysisSettings.from_config(p.analysis)
+surrogates = SurrogateSettings.from_config(p.surrogates)
 result, summary = summarise(x, settings)
 rng = streams.generator(surrogates.seed, "surrogates", streams.record_key(record))
 null = surrogate_summary(x, h0=summary["h0"], sigma=summary["sigma"], rng=rng,
                          surrogates=surrogates, settings=settings)
 write_table(pd.DataFrame({"record": record, "position": result.positions, "h": result.h}),
             snakemake.output.h)
-write_table(pd.DataFrame([{**meta, **summary, **null}]), snakemake.output.summary)
+write_table(pd.DataFrame([{**p.meta, **summary, **null}]), snakemake.output.summary)
 print(f"{record}: h0 {summary['h0']:.3f}, sigma {summary['sigma']:.3f}, "
       f"alpha {summary['alpha']:.3f}", file=sys.stderr)

@@ -15,10 +15,13 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 settings = RecordSettings.from_config(snakemake.params.records)
 cleaning = CleaningSettings.from_config(snakemake.params.cleaning)
+manifest = read_manifest(snakemake.input.manifest)
 try:
+    # every file is verified against the sha256 its download recorded, then parsed
     strides, records, problems = build_tables(
-        Path(snakemake.input.manifest).parent, sorted(read_manifest(snakemake.input.manifest)),
-        database=snakemake.wildcards.database, settings=settings, cleaning=cleaning)
+        Path(snakemake.input.manifest).parent, sorted(manifest),
+        database=snakemake.wildcards.database, settings=settings, cleaning=cleaning,
+        manifest=manifest)
 except (DataError, MappingError) as err:
     print(f"error: {err}", file=sys.stderr)
     database = snakemake.wildcards.database

@@ -11,9 +11,16 @@
 These are the only modules of the package that read input files.
 """
 
-from gaitfractal.data.cleaning import clean_reasons
+from gaitfractal.data.cleaning import PLAUSIBLE_S, clean_reasons, implausible
 from gaitfractal.data.databases import DATABASES, DESIGNS, databases_with_design, preset
-from gaitfractal.data.formats import DataError, parse_stride_text, read_record, validate_series
+from gaitfractal.data.formats import (
+    TIME_TOLERANCE,
+    DataError,
+    parse_stride_text,
+    read_record,
+    record_files,
+    validate_series,
+)
 from gaitfractal.data.mapping import MappingError, RecordInfo, check_mapping, discover_records
 from gaitfractal.data.physionet import (
     ChecksumError,
@@ -32,11 +39,15 @@ from gaitfractal.data.tables import (
     expected_for,
     pattern_for,
     qc_report,
+    read_clean_record,
     record_series,
+    verify_files,
 )
 
 __all__ = [
     "DATABASES",
+    "PLAUSIBLE_S",
+    "TIME_TOLERANCE",
     "DESIGNS",
     "ChecksumError",
     "DataError",
@@ -52,6 +63,7 @@ __all__ = [
     "discover_records",
     "expected_for",
     "fetch_database",
+    "implausible",
     "format_sha256sums",
     "parse_records",
     "parse_sha256sums",
@@ -60,8 +72,11 @@ __all__ = [
     "preset",
     "qc_report",
     "read_manifest",
+    "read_clean_record",
     "read_record",
+    "record_files",
     "record_series",
     "sha256_file",
     "validate_series",
+    "verify_files",
 ]

@@ -5,7 +5,23 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["clean_reasons"]
+__all__ = ["PLAUSIBLE_S", "clean_reasons", "implausible"]
+
+#: Stride intervals outside this range (s) are named in the QC report: longer ones are
+#: pauses or turns, shorter ones double detections of a heel strike.
+PLAUSIBLE_S = (0.25, 3.0)
+
+
+def implausible(interval_s: ArrayLike) -> tuple[int, int]:
+    """Numbers of intervals below and above :data:`PLAUSIBLE_S`.
+
+    Examples
+    --------
+    >>> implausible([0.1, 1.0, 1.1, 7.5, 9.0])
+    (1, 2)
+    """
+    x = np.asarray(interval_s, dtype=float)
+    return int((x < PLAUSIBLE_S[0]).sum()), int((x > PLAUSIBLE_S[1]).sum())
 
 
 def clean_reasons(time_s: ArrayLike, interval_s: ArrayLike, *, skip_seconds: float = 60.0,
@@ -17,8 +33,9 @@ def clean_reasons(time_s: ArrayLike, interval_s: ArrayLike, *, skip_seconds: flo
     time_s, interval_s : array_like, shape (n,)
         Heel-strike times (s, end of stride) and intervals (s).
     skip_seconds : float
-        Strides ending within this many seconds of the record's start (the first
-        stride's start, ``time_s[0] - interval_s[0]``) are warm-up.
+        Strides ending within this many seconds of the record's first heel strike
+        (``time_s[0]``) are warm-up. The first time stamp, not the first stride's start,
+        is the reference: an implausibly long first interval must not move the start.
     max_dev : float
         Strides farther than ``max_dev`` spreads from the median of the remaining
         strides are outliers (pauses, turns).
@@ -37,7 +54,7 @@ def clean_reasons(time_s: ArrayLike, interval_s: ArrayLike, *, skip_seconds: flo
         raise ValueError(f"need clean_skip_seconds >= 0 and clean_max_sd > 0, got "
                          f"{skip_seconds}, {max_dev}")
     reasons = np.full(time_s.shape, "kept", dtype="<U7")
-    start = time_s[0] - interval_s[0]
+    start = time_s[0]
     warm = time_s - start < skip_seconds
     reasons[warm] = "warmup"
     rest = interval_s[~warm]

@@ -20,16 +20,20 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["TEXT_SUFFIXES", "DataError", "parse_stride_text", "read_record", "validate_series"]
+__all__ = ["TEXT_SUFFIXES", "TIME_TOLERANCE", "DataError", "parse_stride_text", "read_record",
+           "record_files", "validate_series"]
 
 TEXT_SUFFIXES = (".txt", ".csv", ".tsv", ".dat", "")
+#: Default agreement (s) between a two-column file's times and its intervals.
+TIME_TOLERANCE = 0.01
 
 
 class DataError(ValueError):
     """A stride file is malformed; the message names the file, the line and the fix."""
 
 
-def parse_stride_text(text: str, *, source: str, header_lines: int = 0
+def parse_stride_text(text: str, *, source: str, header_lines: int = 0,
+                      tolerance: float = TIME_TOLERANCE
                       ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Parse a one- or two-column stride text file.
 
@@ -41,7 +45,11 @@ def parse_stride_text(text: str, *, source: str, header_lines: int = 0
     source : str
         File name for error messages.
     header_lines : int
-        Leading lines to skip (0 for PhysioNet's gait databases).
+        Leading lines to skip (0 for PhysioNet's gait databases). A UTF-8 byte-order mark
+        is not a line: it is dropped.
+    tolerance : float
+        Two-column files: each heel-strike time must follow the previous one by the
+        stride interval, within this many seconds (PhysioNet's files agree to 1e-4 s).
 
     Returns
     -------
@@ -53,6 +61,7 @@ def parse_stride_text(text: str, *, source: str, header_lines: int = 0
     DataError
         Naming the file and line of a non-numeric field, a wrong field count, or a NaN.
     """
+    text = text.removeprefix("\ufeff")
     rows: list[list[float]] = []
     lines: list[int] = []
     ncol = None
@@ -90,6 +99,16 @@ def parse_stride_text(text: str, *, source: str, header_lines: int = 0
     else:
         time, interval = arr[:, 0], arr[:, 1]
     validate_series(time, interval, source=source, lines=np.asarray(lines))
+    if ncol == 2:
+        gap = np.abs(np.diff(time) - interval[1:])
+        bad = np.flatnonzero(gap > tolerance)
+        if bad.size:
+            i = bad[0] + 1
+            raise DataError(
+                f"{source}, line {lines[i]}: the time {time[i]:g} s is {time[i] - time[i - 1]:g} "
+                f"s after the previous heel strike, but the stride interval is "
+                f"{interval[i]:g} s (they differ by more than time_tolerance={tolerance:g} "
+                "s): the columns disagree; fix the file, or raise time_tolerance")
     return time, interval
 
 
@@ -149,7 +168,8 @@ def _read_wfdb(stem: Path, annotation: str) -> tuple[NDArray, NDArray]:
 
 
 def read_record(path: str | Path, *, header_lines: int = 0, wfdb_annotation: str = "str",
-                min_strides: int = 1) -> tuple[NDArray[np.float64], NDArray[np.float64], str]:
+                min_strides: int = 1, tolerance: float = TIME_TOLERANCE
+                ) -> tuple[NDArray[np.float64], NDArray[np.float64], str]:
     """Read one record file, detecting its format.
 
     Returns
@@ -163,12 +183,25 @@ def read_record(path: str | Path, *, header_lines: int = 0, wfdb_annotation: str
         fmt = "wfdb"
     else:
         try:
-            text = path.read_text()
+            text = path.read_text(encoding="utf-8")
         except UnicodeDecodeError as err:
             raise DataError(f"{path}: not a text file ({err}); is it a WFDB record without "
                             "its .hea header?") from err
-        time, interval = parse_stride_text(text, source=str(path), header_lines=header_lines)
+        time, interval = parse_stride_text(text, source=str(path), header_lines=header_lines,
+                                           tolerance=tolerance)
         fmt = f"text-{_text_columns(text, header_lines)}col"
     validate_series(time, interval, source=str(path), min_strides=min_strides)
     return time, interval, fmt
 
+
+def record_files(file: str, fmt: str, wfdb_annotation: str = "str") -> list[str]:
+    """The files a record is read from: the file itself, and a WFDB header's annotation.
+
+    Examples
+    --------
+    >>> record_files("data/2ms.hea", "wfdb")
+    ['data/2ms.hea', 'data/2ms.str']
+    """
+    if fmt == "wfdb":
+        return [file, f"{file.removesuffix('.hea')}.{wfdb_annotation}"]
+    return [file]

@@ -49,7 +49,8 @@ def discover_records(paths: Sequence[str], *, pattern: str, design: str,
     paths : sequence of str
         Relative paths of all files of the database (from its index).
     pattern : str
-        Regular expression searched (case-insensitively) in each file's name. For
+        Regular expression searched (case-insensitively) in each file's name; anchor it
+        (``^...$``) so that it matches whole names, as the presets do. For
         ``design="pace"`` it needs named groups ``subject`` and ``pace`` (a code in
         ``PACE_CODES``) and may have ``metronome`` (non-empty match: metronome walk).
         For ``design="single"`` it needs ``subject``; other named groups are kept as
@@ -109,10 +110,12 @@ def discover_records(paths: Sequence[str], *, pattern: str, design: str,
     if not records or (expected_records is not None and len(records) != expected_records):
         listing = "\n  ".join(unmatched[:40]) or "(none)"
         raise MappingError(
-            f"record_pattern matched {len(records)} files, expected {expected_records}. "
+            f"record_pattern matched {len(records)} files, expected "
+            f"{expected_records if expected_records is not None else 'at least one'}. "
             f"Files it did not match:\n  {listing}\nSet record_pattern (a regex with named "
             "groups subject, pace and optionally metronome) and/or expected_records in "
-            "config/config.yaml or with --config record_pattern=...")
+            "config/config.yaml or with --config record_pattern=...; if the names are "
+            "not the preset's guess, a pattern that matches them is all it takes")
     return records
 
 

@@ -6,7 +6,7 @@ database; :func:`qc_report` renders what the cleaning removed.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -14,13 +14,15 @@ import pandas as pd
 from numpy.typing import NDArray
 
 from gaitfractal.conditions import pace_rank
-from gaitfractal.data.cleaning import clean_reasons
+from gaitfractal.data.cleaning import PLAUSIBLE_S, clean_reasons, implausible
 from gaitfractal.data.databases import preset
-from gaitfractal.data.formats import DataError, read_record
+from gaitfractal.data.formats import DataError, read_record, record_files
 from gaitfractal.data.mapping import MappingError, check_mapping, discover_records
+from gaitfractal.data.physionet import sha256_file
 from gaitfractal.settings import CleaningSettings, RecordSettings
 
-__all__ = ["build_tables", "expected_for", "pattern_for", "qc_report", "record_series"]
+__all__ = ["build_tables", "expected_for", "pattern_for", "qc_report", "read_clean_record",
+           "record_series", "verify_files"]
 
 
 def pattern_for(database: str, settings: RecordSettings) -> str:
@@ -43,9 +45,64 @@ def record_series(strides: pd.DataFrame, record: str, *, kept_only: bool = True)
     return rows.sort_values("stride")["interval_s"].to_numpy()
 
 
+def verify_files(root: str | Path, files: Sequence[str],
+                 manifest: Mapping[str, Mapping[str, str]]) -> None:
+    """Check files against the sha256 their download recorded in MANIFEST.tsv.
+
+    Raises
+    ------
+    DataError
+        Naming a file that is not in the manifest or whose content changed since it was
+        downloaded and verified, and the fix.
+    """
+    for rel in files:
+        row = manifest.get(rel)
+        if row is None:
+            raise DataError(f"{Path(root) / rel}: not in MANIFEST.tsv, so it was not verified "
+                            "at download; run make refresh (snakemake refresh)")
+        if sha256_file(Path(root) / rel) != row["sha256"]:
+            raise DataError(f"{Path(root) / rel}: its content differs from the sha256 recorded "
+                            "in MANIFEST.tsv when it was downloaded (edited or damaged since?); "
+                            "run make refresh (snakemake refresh) to fetch it again")
+
+
+def read_clean_record(root: str | Path, file: str, *,
+                      settings: RecordSettings = RecordSettings(),
+                      cleaning: CleaningSettings = CleaningSettings(),
+                      manifest: Mapping[str, Mapping[str, str]] | None = None,
+                      ) -> tuple[NDArray, NDArray, NDArray, str]:
+    """Read one record as the records table does, and label its strides.
+
+    With ``manifest``, its files are first verified (:func:`verify_files`).
+
+    Returns
+    -------
+    time_s, interval_s : ndarray
+    reasons : ndarray of str
+        ``kept``, ``warmup`` or ``outlier`` per stride (:func:`clean_reasons`).
+    format : str
+        As :func:`~gaitfractal.data.read_record` detected it.
+    """
+    if manifest is not None:
+        kind = "wfdb" if file.endswith(".hea") else "text"
+        verify_files(root, record_files(file, kind, settings.wfdb_annotation), manifest)
+    time, interval, fmt = read_record(Path(root) / file, header_lines=settings.header_lines,
+                                    wfdb_annotation=settings.wfdb_annotation,
+                                    min_strides=settings.min_strides,
+                                    tolerance=settings.time_tolerance)
+    reasons = clean_reasons(time, interval, skip_seconds=cleaning.skip_seconds,
+                            max_dev=cleaning.max_dev, method=cleaning.method)
+    kept = int((reasons == "kept").sum())
+    if kept < settings.min_strides:
+        raise DataError(f"{file}: only {kept} strides left after cleaning, "
+                        f"fewer than min_strides={settings.min_strides}")
+    return time, interval, reasons, fmt
+
+
 def build_tables(root: str | Path, paths: Sequence[str], *, database: str,
                  settings: RecordSettings = RecordSettings(),
                  cleaning: CleaningSettings = CleaningSettings(),
+                 manifest: Mapping[str, Mapping[str, str]] | None = None,
                  ) -> tuple[pd.DataFrame, pd.DataFrame, list[str]]:
     """Read, map, validate and clean every record of a downloaded database.
 
@@ -62,6 +119,8 @@ def build_tables(root: str | Path, paths: Sequence[str], *, database: str,
         Mapping and parsing settings.
     cleaning : CleaningSettings
         The cleaning rule.
+    manifest : mapping, optional
+        MANIFEST.tsv rows: every record's files are verified against them before parsing.
 
     Returns
     -------
@@ -78,21 +137,14 @@ def build_tables(root: str | Path, paths: Sequence[str], *, database: str,
         raise ValueError("mapping_check must be 'error' or 'warn', got "
                          f"{settings.mapping_check!r}")
     design = str(preset(database)["design"])
-    min_strides = settings.min_strides
     infos = discover_records(paths, pattern=pattern_for(database, settings), design=design,
                              expected_records=expected_for(database, settings))
     stride_frames, rows = [], []
     for info in infos:
-        time, interval, fmt = read_record(Path(root) / info.path,
-                                          header_lines=settings.header_lines,
-                                          wfdb_annotation=settings.wfdb_annotation,
-                                          min_strides=min_strides)
-        reasons = clean_reasons(time, interval, skip_seconds=cleaning.skip_seconds,
-                                max_dev=cleaning.max_dev, method=cleaning.method)
+        time, interval, reasons, fmt = read_clean_record(root, info.path, settings=settings,
+                                                         cleaning=cleaning, manifest=manifest)
         kept = reasons == "kept"
-        if kept.sum() < min_strides:
-            raise DataError(f"{info.path}: only {kept.sum()} strides left after cleaning, "
-                            f"fewer than min_strides={min_strides}")
+        n_short, n_long = implausible(interval)
         stride_frames.append(pd.DataFrame({
             "database": database, "record": info.record, "subject": info.subject,
             "pace": info.pace, "metronome": info.metronome, "stride": np.arange(time.size),
@@ -103,6 +155,7 @@ def build_tables(root: str | Path, paths: Sequence[str], *, database: str,
                      "format": fmt, "n_raw": time.size, "n_kept": int(kept.sum()),
                      "n_warmup": int((reasons == "warmup").sum()),
                      "n_outlier": int((reasons == "outlier").sum()),
+                     "n_short": n_short, "n_long": n_long,
                      "duration_s": float(time[-1] - time[0] + interval[0]),
                      "mean_s": float(k.mean()), "sd_s": float(k.std(ddof=1)),
                      "cv": float(k.std(ddof=1) / k.mean()), **info.extra})
@@ -142,6 +195,12 @@ def qc_report(records: pd.DataFrame, problems: Sequence[str], *,
     lines += [f"- {p}" for p in problems] or ["Consistent: per subject, mean stride slow > "
                                               "normal > fast, and metronome walks are about "
                                               "half as long as free walks."]
+    odd = records[(records.n_short > 0) | (records.n_long > 0)]
+    lines += ["", "## Implausible intervals", "",
+              f"Intervals shorter than {PLAUSIBLE_S[0]:g} s (double detections) or longer "
+              f"than {PLAUSIBLE_S[1]:g} s (pauses, turns), before cleaning:", ""]
+    lines += [f"- {r.record} ({r.file}): {r.n_short} short, {r.n_long} long"
+              for r in odd.itertuples()] or ["None."]
     lines += ["", "## Records", "",
               "| record | file | format | raw | kept | warm-up | outliers | mean (s) | CV |",
               "|---|---|---|---|---|---|---|---|---|"]
