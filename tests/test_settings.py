@@ -89,7 +89,7 @@ def test_every_config_key_belongs_to_one_settings_group():
     from conftest import REPO
 
     config = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
-    groups = [getattr(mod, name) for name in mod.__all__]
+    groups = [g for g in (getattr(mod, name) for name in mod.__all__) if isinstance(g, type)]
     owners: dict[str, list[str]] = {}
     for group in groups:
         keys = (group.subset(config, shared=True) if group is FitSettings
@@ -134,3 +134,22 @@ def test_subset_round_trips(group):
     default = group()
     config = {group.config_key(k): v for k, v in default.as_dict().items()}
     assert group.from_config(group.subset(config)) == default
+
+
+def test_check_config_on_the_shipped_config_and_its_schema():
+    import yaml
+
+    from gaitfractal.settings import check_config
+
+    from conftest import REPO
+
+    config = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
+    schema = yaml.safe_load((REPO / "workflow" / "schemas" / "config.schema.yaml").read_text())
+    assert check_config(config, schema) == []
+    bad = {**config, "surogates_n": 5, "fit_ci": 2, "fit_stats": "h0,cv", "database": "x"}
+    problems = check_config(bad, schema)
+    assert problems[0].startswith("unknown config key 'surogates_n' (did you mean "
+                                  "surrogates_n")
+    assert any(p.startswith("config key database='x': must be one of") for p in problems)
+    assert any(p.startswith("config key fit_ci=2:") for p in problems)
+    assert len(problems) == 3  # one line each; fit_stats is fine

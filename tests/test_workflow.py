@@ -107,7 +107,8 @@ def test_umwdb_like_end_to_end(umwdb_server, tmp_path):
     write_sha256sums(src)
     proc = run_snakemake(work, *fixture_config(umwdb_server), targets=("refresh",))
     assert "1 fetched" in proc.stdout and "data/2n.txt" in proc.stdout, proc.stdout
-    proc = run_snakemake(work, *fixture_config(umwdb_server))
+    summary = ("results/umwdb/tables/holder_summary.tsv",)  # the per-record stage is enough
+    proc = run_snakemake(work, *fixture_config(umwdb_server), targets=summary)
     assert proc.returncode == 0, proc.stderr[-3000:]
     rerun = sorted(p.name for p in summaries if p.stat().st_mtime_ns != before[p.name])
     assert rerun == ["2-normal-free.tsv"]
@@ -115,7 +116,7 @@ def test_umwdb_like_end_to_end(umwdb_server, tmp_path):
     # a raw file edited by hand is noticed before it is parsed, with the fix
     raw = work / "data" / "raw" / "umwdb" / "1.0.0" / "data" / "1s.txt"
     raw.write_text(raw.read_text().replace("\t1.4", "\t1.5", 1))
-    proc = run_snakemake(work, *fixture_config(umwdb_server))
+    proc = run_snakemake(work, *fixture_config(umwdb_server), targets=summary)
     assert proc.returncode != 0
     assert "data/1s.txt: its content differs from the sha256 recorded in MANIFEST.tsv" in (
         proc.stderr), proc.stderr[-3000:]
@@ -173,3 +174,17 @@ def test_children_database_from_local_server(served_maturation, http_root, tmp_p
     assert len(strides) == 24148 and strides.record.nunique() == 50
     assert strides.kept.dtype == bool and 0 < (~strides.kept).sum() < 24148 * 0.2
     assert (work / "results" / "gait-maturation-db" / "figures" / "qc.png").is_file()
+
+
+@pytest.mark.parametrize("config, message", [
+    (("holder_s_l0=3",), "unknown config key 'holder_s_l0' (did you mean holder_s_lo"),
+    (("fit_paper_gammas=1.2.3",), "config key fit_paper_gammas='1.2.3' is not a "
+                                  "comma-separated list of float values"),
+    (("clean_method=median",), "config key clean_method='median': must be one of"),
+])
+def test_config_errors_are_one_line_each_and_name_the_key(tmp_path, config, message):
+    proc = run_snakemake(tmp_path / "work", *config, extra=("-n",))
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert message in out, out[-2000:]
+    assert len(out.splitlines()) < 15  # not the schema, not a traceback

@@ -44,6 +44,7 @@ from gaitfractal.paper import PAPER_LENGTHS
 
 __all__ = [
     "AnalysisSettings",
+    "check_config",
     "CleaningSettings",
     "DownloadSettings",
     "EnsembleSettings",
@@ -73,6 +74,58 @@ def _coerce(default: Any, value: Any, item: type | None) -> Any:
     return type(default)(value)
 
 
+def _show(default: Any) -> str:
+    return ",".join(map(str, default)) if isinstance(default, tuple) else repr(default)
+
+
+def check_config(config: Mapping[str, Any], schema: Mapping[str, Any]) -> list[str]:
+    """One line per problem of a flat configuration against its JSON schema.
+
+    Unknown keys get a "did you mean" from the known ones; a bad value names its key, the
+    value, what is allowed and the key's description. Every settings group is also built,
+    so a list key that does not parse is named too.
+
+    Examples
+    --------
+    >>> schema = {"type": "object", "additionalProperties": False,
+    ...           "properties": {"holder_s_lo": {"type": "number", "minimum": 1}}}
+    >>> check_config({"holder_s_l0": 2}, schema)
+    ["unknown config key 'holder_s_l0' (did you mean holder_s_lo?)"]
+    >>> check_config({"holder_s_lo": 0.5}, schema)[0].startswith("config key holder_s_lo=0.5")
+    True
+    """
+    import difflib
+
+    import jsonschema
+
+    known = schema.get("properties", {})
+    problems = []
+    for key in sorted(set(config) - set(known)):
+        close = difflib.get_close_matches(key, list(known), n=3, cutoff=0.6)
+        hint = f" (did you mean {' or '.join(close)}?)" if close else (
+            "; the keys are described in workflow/schemas/config.schema.yaml")
+        problems.append(f"unknown config key {key!r}{hint}")
+    validator = jsonschema.Draft202012Validator({**schema, "additionalProperties": True})
+    for err in sorted(validator.iter_errors(dict(config)), key=lambda e: list(e.path)):
+        key = err.path[0] if err.path else None
+        if key is None:
+            problems.append(f"config: {err.message}")
+            continue
+        desc = known.get(key, {}).get("description", "")
+        allowed = known.get(key, {}).get("enum")
+        what = f"must be one of {allowed}" if allowed else err.message.removeprefix(
+            f"{config[key]!r} ")
+        problems.append(f"config key {key}={config[key]!r}: {what}"
+                        + (f" ({desc})" if desc else ""))
+    if not problems:
+        for group in _GROUPS:
+            try:
+                group.from_config(config)
+            except ValueError as err:
+                problems.append(str(err))
+    return problems
+
+
 class _Group:
     """Mixin: a frozen dataclass whose fields map to flat config keys."""
 
@@ -94,7 +147,14 @@ class _Group:
             key = cls.config_key(f.name)
             if key in config:
                 default = f.default if f.default is not dataclasses.MISSING else f.default_factory()
-                values[f.name] = _coerce(default, config[key], f.metadata.get("item"))
+                try:
+                    values[f.name] = _coerce(default, config[key], f.metadata.get("item"))
+                except (TypeError, ValueError):
+                    item = f.metadata.get("item")
+                    kind = (f"a comma-separated list of {(item or str).__name__} values"
+                            if isinstance(default, tuple) else type(default).__name__)
+                    raise ValueError(f"config key {key}={config[key]!r} is not {kind} "
+                                     f"(default: {_show(default)})") from None
         return cls(**values)
 
     @classmethod
@@ -337,3 +397,7 @@ class FitSettings(_Group):
         if not shared:
             out = {k: v for k, v in out.items() if not k.startswith("fit_shared")}
         return out
+
+
+_GROUPS = (DownloadSettings, RecordSettings, CleaningSettings, AnalysisSettings,
+           SurrogateSettings, ModelSettings, EnsembleSettings, SyntheticSettings, FitSettings)

@@ -1,7 +1,11 @@
 # Configuration checks, database presets, the final targets and the input functions of
 # the other rules. Every data-dependent output is keyed by its database: the configured
 # `database` appears only in get_final_output, where the targets are chosen.
+from pathlib import Path
+
 import pandas as pd
+import yaml
+from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from gaitfractal.conditions import PACES
@@ -17,20 +21,33 @@ from gaitfractal.settings import (
     RecordSettings,
     SurrogateSettings,
     SyntheticSettings,
+    check_config,
 )
+
+CONFIG_SCHEMA = "workflow/schemas/config.schema.yaml"
+
+
+class ConfigError(WorkflowError):
+    """A configuration problem, shown as its message alone."""
 
 # `--config key=true` arrives as the string "true": read such strings as booleans first.
 for _key, _value in list(config.items()):
     if isinstance(_value, str) and _value.lower() in ("true", "false"):
         config[_key] = _value.lower() == "true"
 
-validate(config, "../schemas/config.schema.yaml")
-
-if config["mapping_length_ratio_min"] >= config["mapping_length_ratio_max"]:
-    raise ValueError(
+# One line per problem (unknown keys with a "did you mean", bad values with what is
+# allowed), before any job runs; then the schema fills in defaults.
+_problems = check_config(
+    config, yaml.safe_load(Path(workflow.basedir, CONFIG_SCHEMA).read_text())
+)
+if config.get("mapping_length_ratio_min", 0) >= config.get("mapping_length_ratio_max", 1):
+    _problems.append(
         "config: mapping_length_ratio_min must be below mapping_length_ratio_max, got "
         f"{config['mapping_length_ratio_min']} and {config['mapping_length_ratio_max']}"
     )
+if _problems:
+    raise ConfigError("\n".join(_problems))
+validate(config, "../schemas/config.schema.yaml")
 
 VERSION = config["database_version"]
 PACE_DATABASES = "|".join(databases_with_design("pace"))
