@@ -18,12 +18,15 @@ SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 
 
 def run_snakemake(workdir: Path, *config: str, targets: tuple[str, ...] = (),
-                  extra: tuple[str, ...] = ()) -> subprocess.CompletedProcess:
-    """Run the repository's Snakefile in ``workdir`` with its own copy of config/."""
+                  extra: tuple[str, ...] = (), plain: bool = False
+                  ) -> subprocess.CompletedProcess:
+    """Run the repository's Snakefile in ``workdir`` with its own copy of config/
+    (``plain``: as a user types it, without --show-failed-logs)."""
     if not (workdir / "config").exists():
         shutil.copytree(REPO / "config", workdir / "config")
     cmd = [str(SNAKEMAKE), "-s", str(REPO / "Snakefile"), "-d", str(workdir), "-j2",
-           "--show-failed-logs", *extra, *targets, "--config", *config]
+           *(() if plain else ("--show-failed-logs",)), *extra, *targets,
+           "--config", *config]
     return subprocess.run(cmd, capture_output=True, text=True, timeout=600)
 
 
@@ -159,8 +162,12 @@ def test_children_database_from_local_server(served_maturation, http_root, tmp_p
     target = "results/umwdb/tables/records.tsv"
     assert run_snakemake(work, *umw, targets=(target,)).returncode == 0
     before = (work / target).read_bytes()
-    proc = run_snakemake(work, "database=gait-maturation-db",
-                         f"physionet_base_url={served_maturation.url}")
+    # another database's targets, without --config database=: its own preset applies
+    targets = tuple(f"results/gait-maturation-db/{t}" for t in (
+        "tables/headline.md", "figures/age.png", "figures/dfa_vs_holder.png",
+        "figures/surrogates.png", "figures/qc.png"))
+    proc = run_snakemake(work, f"physionet_base_url={served_maturation.url}",
+                         targets=targets)
     assert proc.returncode == 0, proc.stderr[-3000:]
     # the children's run keeps the other database's results as they were
     assert (work / target).read_bytes() == before
@@ -188,3 +195,31 @@ def test_config_errors_are_one_line_each_and_name_the_key(tmp_path, config, mess
     assert proc.returncode != 0
     assert message in out, out[-2000:]
     assert len(out.splitlines()) < 15  # not the schema, not a traceback
+
+
+def test_plain_snakemake_shows_a_mapping_error_on_the_console(http_root, server, tmp_path):
+    base = build_umwdb_like(http_root)
+    (base / "data" / "1s.txt").rename(base / "data" / "one-slowish.txt")
+    from conftest import write_sha256sums
+
+    write_sha256sums(base)
+    work = tmp_path / "work"
+    proc = run_snakemake(work, *fixture_config(server), plain=True,
+                         targets=("results/umwdb/tables/records.tsv",))
+    assert proc.returncode != 0
+    out = proc.stdout + proc.stderr
+    assert "record_pattern matched 11 files, expected 12" in out
+    assert "data/one-slowish.txt" in out
+
+
+def test_a_mistyped_record_target_names_the_records(umwdb_server, tmp_path):
+    work = tmp_path / "work"
+    assert run_snakemake(work, *fixture_config(umwdb_server),
+                         targets=("results/umwdb/tables/records.tsv",)).returncode == 0
+    proc = run_snakemake(work, *fixture_config(umwdb_server), extra=("-n",),
+                         targets=("results/umwdb/holder/1-slwo-free.tsv",))
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert "no record '1-slwo-free' in results/umwdb/tables/records.tsv" in out
+    assert "the records are: 1-slow-free" in out
+
