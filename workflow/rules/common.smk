@@ -30,6 +30,7 @@ CONFIG_SCHEMA = "workflow/schemas/config.schema.yaml"
 class ConfigError(WorkflowError):
     """A configuration problem, shown as its message alone."""
 
+
 # `--config key=true` arrives as the string "true": read such strings as booleans first.
 for _key, _value in list(config.items()):
     if isinstance(_value, str) and _value.lower() in ("true", "false"):
@@ -40,7 +41,9 @@ for _key, _value in list(config.items()):
 _problems = check_config(
     config, yaml.safe_load(Path(workflow.basedir, CONFIG_SCHEMA).read_text())
 )
-if config.get("mapping_length_ratio_min", 0) >= config.get("mapping_length_ratio_max", 1):
+if config.get("mapping_length_ratio_min", 0) >= config.get(
+    "mapping_length_ratio_max", 1
+):
     _problems.append(
         "config: mapping_length_ratio_min must be below mapping_length_ratio_max, got "
         f"{config['mapping_length_ratio_min']} and {config['mapping_length_ratio_max']}"
