@@ -19,7 +19,6 @@ __all__ = [
     "as_finite",
     "as_rng",
     "as_series",
-    "check_choice",
     "check_fraction",
     "check_int",
     "check_positive",
@@ -94,13 +93,6 @@ def check_fraction(name: str, value: Any, *, example: float = 0.95) -> float:
     if not is_real(value) or not 0 < value < 1:
         raise ValueError(f"{name} must lie in (0, 1), got {value!r}; e.g. {example}.")
     return float(value)
-
-
-def check_choice(name: str, value: Any, allowed: Sequence[Any]) -> Any:
-    """``value`` if it is one of ``allowed``."""
-    if value not in allowed:
-        raise ValueError(f"{name} must be one of {tuple(allowed)}, got {value!r}")
-    return value
 
 
 def check_rng(rng: Any) -> np.random.Generator:

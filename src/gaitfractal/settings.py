@@ -38,7 +38,6 @@ from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field, fields
 from typing import Any, ClassVar
 
-from gaitfractal.conditions import PACES
 from gaitfractal.model.scpg import SCPGParams
 from gaitfractal.paper import PAPER_LENGTHS
 
@@ -342,10 +341,6 @@ class EnsembleSettings(_Group):
         """walk -> strides of a simulated series at ``pace`` (metronome: half)."""
         n = getattr(self, f"strides_{pace}")
         return {"free": n, "metronome": n // 2}
-
-    def paper_lengths(self) -> dict[str, tuple[int, int]]:
-        """pace -> (free, metronome) lengths."""
-        return {p: (self.lengths(p)["free"], self.lengths(p)["metronome"]) for p in PACES}
 
 
 @dataclass(frozen=True)
