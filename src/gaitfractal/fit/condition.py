@@ -131,6 +131,16 @@ def _stat_dict(stats: tuple[str, ...], values: ArrayLike) -> dict[str, float]:
     return {k: float(v) for k, v in zip(stats, np.asarray(values, dtype=float), strict=True)}
 
 
+def _fit_inputs(observed: pd.DataFrame, table: pd.DataFrame, stats: Sequence[str],
+                n_boot: int, ci: float, rng: np.random.Generator) -> tuple:
+    """The checked arguments of a fit against one table: stats, n_boot, ci, rng, the
+    observed matrix (subjects x stats) and the table's arrays."""
+    st = check_stats(stats)
+    return (st, check_int("n_boot", n_boot, minimum=0, hint="e.g. 200"),
+            check_fraction("ci", ci), check_rng(rng), observed_matrix(observed, st),
+            table_arrays(table, st))
+
+
 def fit_condition(
     observed: pd.DataFrame,
     table: pd.DataFrame,
@@ -178,12 +188,7 @@ def fit_condition(
     grid. Bootstrap replicates keep the weights fixed and refit with resampled subjects,
     resampled seeds, or both.
     """
-    st = check_stats(stats)
-    n_boot = check_int("n_boot", n_boot, minimum=0, hint="e.g. 200")
-    ci = check_fraction("ci", ci)
-    rng = check_rng(rng)
-    X = observed_matrix(observed, st)
-    arr = table_arrays(table, st)
+    st, n_boot, ci, rng, X, arr = _fit_inputs(observed, table, stats, n_boot, ci, rng)
     n_subj, n_seeds = X.shape[0], arr.seeds.size
     subj_idx = rng.integers(0, n_subj, size=(n_boot, n_subj))
     seed_idx = rng.integers(0, n_seeds, size=(n_boot, n_seeds))
@@ -268,12 +273,7 @@ def fit_subjects(
     from the ensemble mean, at the grid value nearest the subject's fit (the sampling
     noise of one series under the model).
     """
-    st = check_stats(stats)
-    n_boot = check_int("n_boot", n_boot, minimum=0, hint="e.g. 200")
-    ci = check_fraction("ci", ci)
-    rng = check_rng(rng)
-    X = observed_matrix(observed, st)
-    arr = table_arrays(table, st)
+    st, n_boot, ci, rng, X, arr = _fit_inputs(observed, table, stats, n_boot, ci, rng)
     n_subj, n_seeds = X.shape[0], arr.seeds.size
     if subject_col in observed.columns:
         subjects = observed[subject_col].tolist()
