@@ -26,6 +26,8 @@ time_tolerance: 0.01            # s: two-column files' times must follow their i
 clean_skip_seconds: 60          # drop strides in the first seconds of a walk
 clean_max_sd: 3                 # drop strides farther than this many spreads from the median
 clean_method: mad               # mad (1.4826 * median absolute deviation) | sd
+recorder_hz: 0                  # Hz at which the recorder timed heel strikes; model series are
+                                # quantised to it before cleaning; 0 = database preset (300)
 
 # --- figures -----------------------------------------------------------------------
 figure_subject: auto            # subject shown in Figures 1-3 and 5; auto = closest to the paper

@@ -150,8 +150,8 @@ def _read_strides(args: argparse.Namespace, records: RecordSettings
 def _run_holder(args: argparse.Namespace) -> int:
     import dataclasses
 
-    from gaitfractal.data import DataError, clean_reasons
-    from gaitfractal.estimators import summarise
+    from gaitfractal.data import DataError
+    from gaitfractal.estimators import process, summarise
     from gaitfractal.settings import AnalysisSettings, CleaningSettings, RecordSettings
 
     try:
@@ -165,11 +165,11 @@ def _run_holder(args: argparse.Namespace) -> int:
         time, interval, fmt = _read_strides(args, records)
         if args.no_clean:
             reasons = np.full(interval.shape, "kept")
+            kept = interval
+            result, summary = summarise(kept, analysis)
         else:
-            reasons = clean_reasons(time, interval, skip_seconds=cleaning.skip_seconds,
-                                    max_dev=cleaning.max_dev, method=cleaning.method)
-        kept = interval[reasons == "kept"]
-        result, summary = summarise(kept, analysis)
+            out = process(interval, cleaning, analysis, time_s=time)
+            kept, reasons, result, summary = out.kept, out.reasons, out.result, out.summary
     except (ValueError, RuntimeError) as exc:  # InputFileError, DataError, too short, ...
         known = isinstance(exc, InputFileError | DataError)
         print(f"{PROG} holder: error: {exc if known else f'{args.file}: {exc}'}",

@@ -33,6 +33,7 @@ import pandas as pd
 from gaitfractal.conditions import PACES, walk_name
 
 __all__ = [
+    "PAPER_DATABASE",
     "F0_NORMAL",
     "FIGURES",
     "FIGURE_WHAT",
@@ -68,6 +69,10 @@ PAPER_A: dict[tuple[str, bool], float] = {
     ("normal", True): 4.0,
     ("fast", True): 8.0,
 }
+#: The database the paper analyses (PhysioNet's umwdb): outputs that depend on no data,
+#: such as the fit of the paper's own model figures, process model series as its records.
+PAPER_DATABASE = "umwdb"
+
 #: Typical umwdb stride counts of a free walk (about 1 h); metronome walks are half.
 PAPER_LENGTHS: dict[str, int] = {"slow": 2500, "normal": 3300, "fast": 3800}
 

@@ -217,14 +217,29 @@ class RecordSettings(_Group):
 
 @dataclass(frozen=True)
 class CleaningSettings(_Group):
-    """Hausdorff-style cleaning of a stride series (docs/method.md §1)."""
+    """How a stride series is observed before it is analysed (docs/method.md §1).
+
+    Real records and simulated series pass the same steps: a simulated series is first
+    quantised as the database's recorder quantises heel strikes (``recorder_hz``; 0 =
+    continuous, no quantisation), then both are cleaned Hausdorff-style (warm-up and
+    outlier strides dropped).
+    """
 
     PREFIX: ClassVar[str] = "clean_"
-    KEYS: ClassVar[dict[str, str]] = {"max_dev": "clean_max_sd"}
+    KEYS: ClassVar[dict[str, str]] = {"max_dev": "clean_max_sd", "recorder_hz": "recorder_hz"}
 
     skip_seconds: float = 60.0
     max_dev: float = 3.0
     method: str = "mad"
+    recorder_hz: float = 0.0
+
+    def __post_init__(self) -> None:
+        if self.method not in ("mad", "sd"):
+            raise ValueError(f"clean_method must be 'mad' or 'sd', got {self.method!r}")
+        if self.skip_seconds < 0 or self.max_dev <= 0 or self.recorder_hz < 0:
+            raise ValueError("need clean_skip_seconds >= 0, clean_max_sd > 0 and "
+                             f"recorder_hz >= 0, got {self.skip_seconds}, {self.max_dev}, "
+                             f"{self.recorder_hz}")
 
 
 @dataclass(frozen=True)

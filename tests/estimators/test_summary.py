@@ -89,3 +89,26 @@ def test_summarise_of_a_list_and_a_rescaled_series(strides):
         assert doubled[key] == pytest.approx(base[key], rel=1e-9, abs=1e-12), key
 
 
+
+
+# process: the one path of every series
+# --------------------------------------------------------------------------------------
+def test_process_is_clean_series_then_summarise():
+    from gaitfractal.data import clean_series
+    from gaitfractal.estimators import process
+    from gaitfractal.settings import CleaningSettings
+
+    rng = np.random.default_rng(8)
+    x = 1.0 + 0.03 * rng.standard_normal(1200)
+    x[700] = 5.0
+    cleaning = CleaningSettings(recorder_hz=300)
+    out = process(x, cleaning, simulated=True, dfa=False)
+    kept, reasons = clean_series(x, cleaning, simulated=True)
+    _, expected = summarise(kept, dfa=False)
+    np.testing.assert_array_equal(out.kept, kept)
+    np.testing.assert_array_equal(out.reasons, reasons)
+    got = dict(out.summary)
+    assert got.pop("n_raw") == 1200
+    assert math.isnan(got.pop("alpha")) and math.isnan(expected.pop("alpha"))  # dfa=False
+    assert got == expected
+    assert out.summary["n_strides"] < 1200 - 50  # warm-up and the pause are gone

@@ -162,7 +162,7 @@ def intervals():
 
 def test_render_round_trip_except_pauses(intervals):
     text = render_two_column(intervals, np.random.default_rng(14), pauses=4,
-                             pause_s=(3.0, 8.0))
+                             pause_s=(3.0, 8.0), rate_hz=0)
     lines = text.splitlines()
     assert len(lines) == 500 and text.endswith("\n")
     assert all(re.fullmatch(r"\d+\.\d{4}\t\d+\.\d{4}", line) for line in lines)
@@ -179,10 +179,21 @@ def test_render_round_trip_except_pauses(intervals):
     np.testing.assert_allclose(t, np.cumsum(x), rtol=0, atol=1e-4)
 
 
+def test_render_times_heel_strikes_on_the_recorder_grid(intervals):
+    text = render_two_column(intervals, np.random.default_rng(14), pauses=0, rate_hz=300)
+    t, x = parse_stride_text(text, source="rendered.txt")
+    # heel strikes on the 1/300 s grid (to the 4 written decimals), intervals too
+    np.testing.assert_allclose(t * 300, np.round(t * 300), rtol=0, atol=300 * 5e-5)
+    np.testing.assert_allclose(x * 300, np.round(x * 300), rtol=0, atol=300 * 1e-4)
+    # each strike moves by at most half a sample, so the intervals by at most one
+    assert np.max(np.abs(x - intervals)) <= 1 / 300 + 1e-4
+    assert np.max(np.abs(t - np.cumsum(intervals))) <= 0.5 / 300 + 5e-5
+
+
 def test_render_without_pauses_and_pause_range(intervals):
     _, x = parse_stride_text(render_two_column(intervals, np.random.default_rng(15),
                                                pauses=0), source="r.txt")
-    np.testing.assert_allclose(x, intervals, rtol=0, atol=5e-5 + 1e-12)
+    np.testing.assert_allclose(x, intervals, rtol=0, atol=1 / 300 + 1e-4)
     _, x = parse_stride_text(render_two_column(intervals, np.random.default_rng(15),
                                                pauses=6, pause_s=(20.0, 21.0)), source="r.txt")
     pauses = x[x > 2]
@@ -226,4 +237,6 @@ def test_rendered_cohort_maps_and_cleans_like_umwdb(tmp_path):
         assert r.n_raw == x.size
         assert r.n_outlier >= 3  # the three pauses, all after stride 100 (> 60 s)
         kept = strides[(strides.record == r.record) & strides.kept]
-        np.testing.assert_allclose(kept.interval_s, x[kept.stride], rtol=0, atol=5e-5 + 1e-12)
+        # the generator timed the strikes at 300 Hz: within one sample of the series
+        np.testing.assert_allclose(kept.interval_s, x[kept.stride], rtol=0,
+                                   atol=1 / 300 + 1e-4)

@@ -47,5 +47,6 @@ rule synthetic_mirror:
     params:
         synthetic=SyntheticSettings.subset(config),
         model=model_keys(),
+        recorder_hz=config["recorder_hz"],
     script:
         "../scripts/synthetic_mirror.py"

@@ -24,6 +24,7 @@ rule fit:
         fit=FitSettings.subset(config),
         model=model_keys(),
         analysis=analysis_keys(),
+        cleaning=CleaningSettings.subset(config),
         truth=truth_file,
     script:
         "../scripts/fit.py"
@@ -45,6 +46,7 @@ rule fit_paper_model:
         fit=FitSettings.subset(config),
         model=model_keys(),
         analysis=analysis_keys(),
+        cleaning=CleaningSettings.subset(config),
     script:
         "../scripts/fit_paper_model.py"
 
@@ -70,5 +72,6 @@ rule fit_shared:
         fit=FitSettings.subset(config, shared=True),
         model=model_keys(),
         analysis=analysis_keys(),
+        cleaning=CleaningSettings.subset(config),
     script:
         "../scripts/fit_shared.py"

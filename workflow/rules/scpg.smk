@@ -29,5 +29,6 @@ rule scpg_holder:
         "logs/scpg/{database}-{setting}-{pace}-holder.log",
     params:
         analysis=analysis_keys(),
+        cleaning=CleaningSettings.subset(config),
     script:
         "../scripts/scpg_holder.py"

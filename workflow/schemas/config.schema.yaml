@@ -107,6 +107,14 @@ properties:
     enum: [mad, sd]
     default: mad
     description: Spread used by the outlier rule, scaled MAD (robust) or standard deviation.
+  recorder_hz:
+    type: number
+    minimum: 0
+    default: 0
+    description: Sampling rate (Hz) of the recorder that timed the heel strikes; simulated
+      series are quantised to it before they are cleaned and analysed, as the records were
+      (docs/method.md §1); 0 takes the database preset (300 Hz for PhysioNet's and the
+      synthetic databases).
   figure_subject:
     type: string
     default: auto

@@ -5,9 +5,10 @@ import time
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from gaitfractal.data import cleaning_for
 from gaitfractal.fit import cohort_tables, fit_data
 from gaitfractal.io import read_table, write_table
-from gaitfractal.settings import AnalysisSettings, FitSettings, ModelSettings
+from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
@@ -15,10 +16,13 @@ if TYPE_CHECKING:
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 p = snakemake.params
+# simulated series are processed as this database's records are (estimators.process)
+cleaning = cleaning_for(snakemake.wildcards.database, CleaningSettings.from_config(p.cleaning))
 start = time.perf_counter()
 result = fit_data(read_table(snakemake.input.summary), FitSettings.from_config(p.fit),
                   model=ModelSettings.from_config(p.model),
-                  analysis=AnalysisSettings.from_config(p.analysis), n_jobs=snakemake.threads,
+                  analysis=AnalysisSettings.from_config(p.analysis), cleaning=cleaning,
+                  n_jobs=snakemake.threads,
                   log=lambda line: print(line, file=sys.stderr, flush=True))
 elapsed = time.perf_counter() - start
 # a synthetic cohort's true parameters travel with its files

@@ -6,9 +6,11 @@ from typing import TYPE_CHECKING
 
 import pandas as pd
 
+from gaitfractal.data import cleaning_for
 from gaitfractal.fit import fit_paper
 from gaitfractal.io import write_table
-from gaitfractal.settings import AnalysisSettings, FitSettings, ModelSettings
+from gaitfractal.paper import PAPER_DATABASE
+from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
@@ -18,6 +20,8 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 p = snakemake.params
 results = fit_paper(FitSettings.from_config(p.fit), model=ModelSettings.from_config(p.model),
                     analysis=AnalysisSettings.from_config(p.analysis),
+                    cleaning=cleaning_for(PAPER_DATABASE,
+                                          CleaningSettings.from_config(p.cleaning)),
                     n_jobs=snakemake.threads,
                     log=lambda line: print(line, file=sys.stderr, flush=True))
 write_table(pd.concat([r.fits for r in results], ignore_index=True), snakemake.output.fits)

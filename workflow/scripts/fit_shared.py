@@ -5,9 +5,10 @@ from typing import TYPE_CHECKING
 
 import pandas as pd
 
+from gaitfractal.data import cleaning_for
 from gaitfractal.fit import fit_shared_data
 from gaitfractal.io import read_table, write_table
-from gaitfractal.settings import AnalysisSettings, FitSettings, ModelSettings
+from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
@@ -16,9 +17,10 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 p = snakemake.params
 model = ModelSettings.from_config(p.model)
+cleaning = cleaning_for(snakemake.wildcards.database, CleaningSettings.from_config(p.cleaning))
 result = fit_shared_data(read_table(snakemake.input.summary), FitSettings.from_config(p.fit),
                          model=model, analysis=AnalysisSettings.from_config(p.analysis),
-                         n_jobs=snakemake.threads,
+                         cleaning=cleaning, n_jobs=snakemake.threads,
                          log=lambda line: print(line, file=sys.stderr, flush=True))
 params = pd.DataFrame([{"parameter": k, "value": v, "start": getattr(model, k)}
                        for k, v in result.params.items()])

@@ -1,4 +1,5 @@
-"""Hölder exponents, Gaussian fit, DFA and surrogate widths of one cleaned record."""
+"""Hölder exponents, Gaussian fit, DFA and surrogate widths of one record, processed as
+every series is (estimators.process: cleaned, then analysed)."""
 
 import sys
 from pathlib import Path
@@ -7,8 +8,8 @@ from typing import TYPE_CHECKING
 import pandas as pd
 
 from gaitfractal import rng as streams
-from gaitfractal.data import DataError, read_clean_record, read_manifest
-from gaitfractal.estimators import summarise, surrogate_summary
+from gaitfractal.data import DataError, cleaning_for, read_clean_record, read_manifest
+from gaitfractal.estimators import process, surrogate_summary
 from gaitfractal.io import write_table
 from gaitfractal.settings import (
     AnalysisSettings,
@@ -26,19 +27,19 @@ p = snakemake.params
 record = snakemake.wildcards.record
 root = Path(f"data/raw/{snakemake.wildcards.database}/{snakemake.config['database_version']}")
 first = Path(snakemake.input.files[0]).relative_to(root).as_posix()
+cleaning = cleaning_for(snakemake.wildcards.database, CleaningSettings.from_config(p.cleaning))
 try:
-    _, interval, reasons, _ = read_clean_record(
-        root, first, settings=RecordSettings.from_config(p.records),
-        cleaning=CleaningSettings.from_config(p.cleaning),
+    time, interval, _, _ = read_clean_record(
+        root, first, settings=RecordSettings.from_config(p.records), cleaning=cleaning,
         manifest=read_manifest(root / "MANIFEST.tsv"))
 except DataError as err:
     print(f"error: {err}", file=sys.stderr)
     sys.__stderr__.write(f"\nerror while reading record {record}:\n{err}\n")
     sys.exit(1)
-x = interval[reasons == "kept"]
 settings = AnalysisSettings.from_config(p.analysis)
 surrogates = SurrogateSettings.from_config(p.surrogates)
-result, summary = summarise(x, settings)
+out = process(interval, cleaning, settings, time_s=time)
+x, result, summary = out.kept, out.result, out.summary
 rng = streams.generator(surrogates.seed, "surrogates", streams.record_key(record))
 null = surrogate_summary(x, h0=summary["h0"], sigma=summary["sigma"], rng=rng,
                          surrogates=surrogates, settings=settings)

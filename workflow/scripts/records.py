@@ -4,7 +4,14 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from gaitfractal.data import DataError, MappingError, build_tables, qc_report, read_manifest
+from gaitfractal.data import (
+    DataError,
+    MappingError,
+    build_tables,
+    cleaning_for,
+    qc_report,
+    read_manifest,
+)
 from gaitfractal.io import write_table, write_text
 from gaitfractal.settings import CleaningSettings, RecordSettings
 
@@ -14,7 +21,8 @@ if TYPE_CHECKING:
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 settings = RecordSettings.from_config(snakemake.params.records)
-cleaning = CleaningSettings.from_config(snakemake.params.cleaning)
+cleaning = cleaning_for(snakemake.wildcards.database,
+                        CleaningSettings.from_config(snakemake.params.cleaning))
 manifest = read_manifest(snakemake.input.manifest)
 try:
     # every file is verified against the sha256 its download recorded, then parsed

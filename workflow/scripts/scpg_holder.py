@@ -1,13 +1,15 @@
-"""Hölder exponents and summaries of every series of a model ensemble."""
+"""Hölder exponents and summaries of every series of a model ensemble, each processed as
+the database's records are (quantised at its recorder's rate, cleaned, analysed)."""
 
 import sys
 from typing import TYPE_CHECKING
 
 import pandas as pd
 
-from gaitfractal.estimators import summarise
+from gaitfractal.data import cleaning_for
+from gaitfractal.estimators import process
 from gaitfractal.io import read_table, write_table
-from gaitfractal.settings import AnalysisSettings
+from gaitfractal.settings import AnalysisSettings, CleaningSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
@@ -15,11 +17,15 @@ if TYPE_CHECKING:
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 settings = AnalysisSettings.from_config(snakemake.params.analysis)
+cleaning = cleaning_for(snakemake.wildcards.database,
+                        CleaningSettings.from_config(snakemake.params.cleaning))
 series = read_table(snakemake.input.series)
 pace = snakemake.wildcards.pace
 h_frames, rows = [], []
 for (seed, walk), grp in series.groupby(["seed", "walk"], sort=False):
-    result, summary = summarise(grp.sort_values("stride").interval_s.to_numpy(), settings)
+    out = process(grp.sort_values("stride").interval_s.to_numpy(), cleaning, settings,
+                  simulated=True)
+    result, summary = out.result, out.summary
     rows.append({"pace": pace, "walk": walk, "seed": seed, "A": grp.A.iloc[0],
                  "f0": grp.f0.iloc[0], **summary})
     h_frames.append(pd.DataFrame({"seed": seed, "walk": walk, "h": result.h}))

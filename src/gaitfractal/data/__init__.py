@@ -5,14 +5,26 @@
 - :mod:`~gaitfractal.data.databases`: the built-in databases' presets;
 - :mod:`~gaitfractal.data.formats`: read two-column, one-column and WFDB stride files;
 - :mod:`~gaitfractal.data.mapping`: map files to (subject, pace, metronome), check it;
-- :mod:`~gaitfractal.data.cleaning`: the cleaning rule;
+- :mod:`~gaitfractal.data.cleaning`: the recorder's quantisation and the cleaning rule;
 - :mod:`~gaitfractal.data.tables`: the tidy stride and record tables, and the QC report.
 
 These are the only modules of the package that read input files.
 """
 
-from gaitfractal.data.cleaning import PLAUSIBLE_S, clean_reasons, implausible
-from gaitfractal.data.databases import DATABASES, DESIGNS, databases_with_design, preset
+from gaitfractal.data.cleaning import (
+    PLAUSIBLE_S,
+    clean_reasons,
+    clean_series,
+    implausible,
+    quantise,
+)
+from gaitfractal.data.databases import (
+    DATABASES,
+    DESIGNS,
+    cleaning_for,
+    databases_with_design,
+    preset,
+)
 from gaitfractal.data.formats import (
     TIME_TOLERANCE,
     DataError,
@@ -59,6 +71,8 @@ __all__ = [
     "build_tables",
     "check_mapping",
     "clean_reasons",
+    "clean_series",
+    "cleaning_for",
     "databases_with_design",
     "discover_records",
     "expected_for",
@@ -69,6 +83,7 @@ __all__ = [
     "parse_sha256sums",
     "parse_stride_text",
     "pattern_for",
+    "quantise",
     "preset",
     "qc_report",
     "read_manifest",

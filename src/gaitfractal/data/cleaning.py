@@ -1,11 +1,19 @@
-"""Cleaning a stride series: warm-up and outlier strides (docs/method.md §1)."""
+"""Observing a stride series: the recorder's resolution, warm-up and outlier strides.
+
+Real records arrive quantised by their recorder and are cleaned here; simulated series are
+first quantised as the recorder would (:func:`quantise`), then cleaned by the same rule
+(:func:`clean_series`), so that both carry the same resolution and the same cuts
+(docs/method.md §1, §4).
+"""
 
 from __future__ import annotations
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["PLAUSIBLE_S", "clean_reasons", "implausible"]
+from gaitfractal.settings import CleaningSettings
+
+__all__ = ["PLAUSIBLE_S", "clean_reasons", "clean_series", "implausible", "quantise"]
 
 #: Stride intervals outside this range (s) are named in the QC report: longer ones are
 #: pauses or turns, shorter ones double detections of a heel strike.
@@ -64,3 +72,84 @@ def clean_reasons(time_s: ArrayLike, interval_s: ArrayLike, *, skip_seconds: flo
         reasons[~warm & (np.abs(interval_s - med) > max_dev * spread)] = "outlier"
     return reasons
 
+
+
+def quantise(interval_s: ArrayLike, rate_hz: float) -> tuple[NDArray[np.float64],
+                                                          NDArray[np.float64]]:
+    """Heel-strike times and intervals of a continuous series as a recorder samples them.
+
+    The strikes ``t_k = sum(interval_s[:k + 1])`` (the walk starting at t = 0) are rounded
+    to the recorder's sample grid, ``round(t_k * rate_hz) / rate_hz``, and the intervals
+    are their differences: each interval carries the rounding errors of its two ends, as
+    a footswitch's do.
+
+    Parameters
+    ----------
+    interval_s : array_like, shape (n,)
+        Stride intervals (s), positive.
+    rate_hz : float
+        Sampling rate of the recorder (Hz); 0 leaves the series continuous.
+
+    Returns
+    -------
+    time_s, interval_s : ndarray, shape (n,)
+
+    Examples
+    --------
+    >>> t, x = quantise([1.0014, 0.9990, 1.0021], 300)
+    >>> np.round(x * 300, 9).tolist()
+    [300.0, 300.0, 301.0]
+    """
+    x = np.asarray(interval_s, dtype=float)
+    if x.ndim != 1 or not np.all(np.isfinite(x)) or np.any(x <= 0):
+        raise ValueError("interval_s must be a 1-D array of finite positive intervals (s)")
+    if not (np.isfinite(rate_hz) and rate_hz >= 0):
+        raise ValueError(f"rate_hz must be >= 0 (0 = no quantisation), got {rate_hz!r}")
+    t = np.cumsum(x)
+    if rate_hz == 0:
+        return t, x
+    t = np.round(t * rate_hz) / rate_hz
+    return t, np.diff(t, prepend=0.0)
+
+
+def clean_series(interval_s: ArrayLike, cleaning: CleaningSettings = CleaningSettings(), *,
+                 time_s: ArrayLike | None = None, simulated: bool = False
+                 ) -> tuple[NDArray[np.float64], NDArray[np.str_]]:
+    """A stride series as the pipeline analyses it: observed, then cleaned.
+
+    The one path of every series, real or simulated, to the estimators.
+
+    Parameters
+    ----------
+    interval_s : array_like, shape (n,)
+        Stride intervals (s).
+    cleaning : CleaningSettings
+        The database's recorder rate and cleaning rule.
+    time_s : array_like, optional
+        Heel-strike times of a real record; default: the cumulative sum of the intervals.
+    simulated : bool
+        True for a model series: it is first quantised at ``cleaning.recorder_hz``
+        (:func:`quantise`); real records were quantised by their recorder.
+
+    Returns
+    -------
+    kept : ndarray
+        The intervals kept (s), in order.
+    reasons : ndarray of str, shape (n,)
+        ``kept``, ``warmup`` or ``outlier`` per stride (:func:`clean_reasons`).
+
+    Examples
+    --------
+    >>> x = np.r_[np.full(70, 1.0), 6.0, np.full(50, 1.0)] + 0.01 * np.sin(np.arange(121))
+    >>> kept, reasons = clean_series(x, CleaningSettings(recorder_hz=300), simulated=True)
+    >>> kept.size, int((reasons == "warmup").sum()), int((reasons == "outlier").sum())
+    (60, 60, 1)
+    """
+    if simulated:
+        time, interval = quantise(interval_s, cleaning.recorder_hz)
+    else:
+        interval = np.asarray(interval_s, dtype=float)
+        time = np.cumsum(interval) if time_s is None else np.asarray(time_s, dtype=float)
+    reasons = clean_reasons(time, interval, skip_seconds=cleaning.skip_seconds,
+                            max_dev=cleaning.max_dev, method=cleaning.method)
+    return interval[reasons == "kept"], reasons

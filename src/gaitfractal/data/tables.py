@@ -14,7 +14,7 @@ import pandas as pd
 from numpy.typing import NDArray
 
 from gaitfractal.conditions import pace_rank
-from gaitfractal.data.cleaning import PLAUSIBLE_S, clean_reasons, implausible
+from gaitfractal.data.cleaning import PLAUSIBLE_S, clean_series, implausible
 from gaitfractal.data.databases import preset
 from gaitfractal.data.formats import DataError, read_record, record_files
 from gaitfractal.data.mapping import MappingError, check_mapping, discover_records
@@ -79,7 +79,7 @@ def read_clean_record(root: str | Path, file: str, *,
     -------
     time_s, interval_s : ndarray
     reasons : ndarray of str
-        ``kept``, ``warmup`` or ``outlier`` per stride (:func:`clean_reasons`).
+        ``kept``, ``warmup`` or ``outlier`` per stride (:func:`clean_series`).
     format : str
         As :func:`~gaitfractal.data.read_record` detected it.
     """
@@ -90,8 +90,7 @@ def read_clean_record(root: str | Path, file: str, *,
                                     wfdb_annotation=settings.wfdb_annotation,
                                     min_strides=settings.min_strides,
                                     tolerance=settings.time_tolerance)
-    reasons = clean_reasons(time, interval, skip_seconds=cleaning.skip_seconds,
-                            max_dev=cleaning.max_dev, method=cleaning.method)
+    _, reasons = clean_series(interval, cleaning, time_s=time)
     kept = int((reasons == "kept").sum())
     if kept < settings.min_strides:
         raise DataError(f"{file}: only {kept} strides left after cleaning, "

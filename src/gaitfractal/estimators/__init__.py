@@ -35,7 +35,13 @@ from gaitfractal.estimators.holder import (
     log_scales,
     modulus_maxima,
 )
-from gaitfractal.estimators.summary import STATISTICS, summarise, surrogate_summary
+from gaitfractal.estimators.summary import (
+    STATISTICS,
+    Processed,
+    process,
+    summarise,
+    surrogate_summary,
+)
 from gaitfractal.estimators.surrogates import (
     HURST_CLIP,
     KINDS,
@@ -54,6 +60,7 @@ __all__ = [
     "STATISTICS",
     "GaussianFit",
     "HolderResult",
+    "Processed",
     "cohort_bootstrap",
     "cohort_histogram",
     "condition_histograms",
@@ -74,6 +81,7 @@ __all__ = [
     "log_scales",
     "modulus_maxima",
     "phase_randomized",
+    "process",
     "shuffled",
     "summarise",
     "surrogate_summary",

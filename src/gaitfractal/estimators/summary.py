@@ -1,24 +1,30 @@
 """One series in, the pipeline's statistics out: the single entry point of the estimators.
 
-Real records, simulated series and surrogates all go through :func:`summarise`, with one
-:class:`~gaitfractal.settings.AnalysisSettings`, so that they are analysed the same way
-(docs/method.md §2). :func:`surrogate_summary` adds the width test against monofractal
-surrogates of the same length (docs/method.md §5).
+:func:`process` is the one path of every series, a real record or a simulated one, from
+its raw intervals to its statistics: observed and cleaned as the database's records are
+(:func:`~gaitfractal.data.cleaning.clean_series`), then analysed by :func:`summarise` with
+one :class:`~gaitfractal.settings.AnalysisSettings` (docs/method.md §1, §2). Surrogates,
+already of a processed series, go through :func:`summarise` alone;
+:func:`surrogate_summary` adds the width test against monofractal surrogates of the same
+length (docs/method.md §5).
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 from gaitfractal._validation import as_series
+from gaitfractal.data.cleaning import clean_series
 from gaitfractal.estimators.dfa import dfa_alpha
 from gaitfractal.estimators.histogram import gaussian_fit
 from gaitfractal.estimators.holder import HolderResult, local_holder_exponents
 from gaitfractal.estimators.surrogates import empirical_test, surrogate_widths
-from gaitfractal.settings import AnalysisSettings, SurrogateSettings
+from gaitfractal.settings import AnalysisSettings, CleaningSettings, SurrogateSettings
 
-__all__ = ["STATISTICS", "summarise", "surrogate_summary"]
+__all__ = ["STATISTICS", "Processed", "process", "summarise", "surrogate_summary"]
 
 #: The statistics of one series, as returned by :func:`summarise`.
 STATISTICS = ("n_strides", "mean_s", "cv", "h0", "sigma", "h_mean", "h_sd", "n_h", "hbar",
@@ -66,6 +72,54 @@ def summarise(x: ArrayLike, settings: AnalysisSettings = AnalysisSettings(), *,
                "h_mean": fit.mean, "h_sd": fit.sd, "n_h": int(fit.n), "hbar": result.hbar,
                "alpha": float(alpha)}
     return result, summary
+
+
+@dataclass(frozen=True)
+class Processed:
+    """A series after :func:`process`: what was kept, its exponents and statistics."""
+
+    kept: NDArray[np.float64]
+    reasons: NDArray[np.str_]
+    result: HolderResult
+    summary: dict[str, float]
+
+
+def process(interval_s: ArrayLike, cleaning: CleaningSettings = CleaningSettings(),
+            analysis: AnalysisSettings = AnalysisSettings(), *,
+            time_s: ArrayLike | None = None, simulated: bool = False,
+            dfa: bool = True) -> Processed:
+    """A raw stride series to its statistics, as the pipeline treats every series.
+
+    Parameters
+    ----------
+    interval_s : array_like, shape (n,)
+        Raw stride intervals (s): a record as read, or a model series as simulated.
+    cleaning : CleaningSettings
+        The database's recorder rate and cleaning rule.
+    analysis : AnalysisSettings
+        Estimator settings.
+    time_s : array_like, optional
+        Heel-strike times of a real record (default: cumulative intervals).
+    simulated : bool
+        A model series: quantised at ``cleaning.recorder_hz`` before cleaning.
+    dfa : bool
+        Also compute the DFA exponent.
+
+    Returns
+    -------
+    Processed
+        ``summary`` holds :data:`STATISTICS` of the kept strides plus ``n_raw``.
+
+    Examples
+    --------
+    >>> x = 1.0 + 0.02 * np.random.default_rng(1).standard_normal(1500)
+    >>> out = process(x, CleaningSettings(recorder_hz=300), simulated=True, dfa=False)
+    >>> out.summary["n_raw"], out.summary["n_strides"] < 1500
+    (1500, True)
+    """
+    kept, reasons = clean_series(interval_s, cleaning, time_s=time_s, simulated=simulated)
+    result, summary = summarise(kept, analysis, dfa=dfa)
+    return Processed(kept, reasons, result, {**summary, "n_raw": int(reasons.size)})
 
 
 def surrogate_summary(x: ArrayLike, *, h0: float, sigma: float, rng: np.random.Generator,

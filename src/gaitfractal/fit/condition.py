@@ -44,7 +44,7 @@ from gaitfractal.fit.table import (
 )
 from gaitfractal.model.scpg import SCPGParams
 from gaitfractal.paper import PAPER_A
-from gaitfractal.settings import AnalysisSettings, FitSettings, ModelSettings
+from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
 
 __all__ = [
     "ConditionData",
@@ -354,7 +354,8 @@ class ConditionData:
     params : SCPGParams
         The shared parameters with f0 = 1 / (mean over subjects of the mean stride).
     lengths : tuple of int
-        One series length per seed: the subjects' lengths in turn.
+        One series length per seed: the subjects' raw lengths in turn (simulated series
+        are cleaned as the records were, so they start at the records' raw length).
     """
 
     pace: str
@@ -374,7 +375,9 @@ def split_conditions(observed: pd.DataFrame, stats: Sequence[str], base: SCPGPar
 
     Per condition, f0 = 1 / (mean over subjects of the mean stride) and the seeds' series
     lengths cycle through the subjects' lengths (seed i gets the length of subject
-    i mod n_subjects), so the ensemble has the cohort's mix of lengths.
+    i mod n_subjects), so the ensemble has the cohort's mix of lengths. The lengths are
+    the raw ones (``n_raw``, before cleaning) where the table has them, since every
+    simulated series is cleaned as the records were; else ``n_strides``.
     """
     if not isinstance(base, SCPGParams):
         raise ValueError(f"base_params must be an SCPGParams, got {type(base).__name__}.")
@@ -385,7 +388,7 @@ def split_conditions(observed: pd.DataFrame, stats: Sequence[str], base: SCPGPar
         means = grp["mean_s"].to_numpy(dtype=float)
         if not np.all(np.isfinite(means)) or np.any(means <= 0):
             raise ValueError("observed mean stride must be finite and positive.")
-        lengths = grp["n_strides"].to_numpy()
+        lengths = grp["n_raw" if "n_raw" in grp.columns else "n_strides"].to_numpy()
         cyc = tuple(int(lengths[i % lengths.size]) for i in range(n_seeds))
         out.append(ConditionData(pace, bool(met), grp,
                                  dataclasses.replace(base, f0=1.0 / float(means.mean())), cyc))
@@ -405,6 +408,7 @@ def fit_cohort(
     ci: float = 0.95,
     subjects: bool = True,
     analysis: AnalysisSettings = AnalysisSettings(),
+    cleaning: CleaningSettings = CleaningSettings(),
     n_jobs: int = 1,
     rng: np.random.Generator,
     log: Callable[[str], None] | None = None,
@@ -436,6 +440,8 @@ def fit_cohort(
         Also run :func:`fit_subjects` for each condition.
     analysis : AnalysisSettings
         Estimator settings of the simulated series: those of the data.
+    cleaning : CleaningSettings
+        The data's recorder rate and cleaning rule, applied to every simulated series.
     n_jobs : int, default 1
         Worker processes for the simulations.
     rng : numpy.random.Generator
@@ -466,7 +472,7 @@ def fit_cohort(
 
     fits: dict[tuple[str, bool], FitResult] = {}
     cond_rows, subj_tables, tables = [], [], []
-    kw = {"analysis": analysis, "n_jobs": n_jobs}
+    kw = {"analysis": analysis, "cleaning": cleaning, "n_jobs": n_jobs}
     for cond, child in zip(conds, children, strict=True):
         pace, met, grp, f0 = cond.pace, cond.metronome, cond.observed, cond.f0
         params, lengths = cond.params, cond.lengths
@@ -495,7 +501,7 @@ def fit_cohort(
     table_all = pd.concat(tables, ignore_index=True)
     settings = {"A_grid": [float(a) for a in grid], "seeds": list(seed_list), "stats": list(st),
                 "refine": refine, "sim_noise": sim_noise, "n_boot": n_boot, "ci": ci,
-                "analysis": analysis.as_dict(),
+                "analysis": analysis.as_dict(), "cleaning": cleaning.as_dict(),
                 "base_params": dataclasses.asdict(base)}
     return CohortFit(
         conditions=pd.DataFrame(cond_rows),
@@ -508,7 +514,8 @@ def fit_cohort(
 
 def fit_data(observed: pd.DataFrame, settings: FitSettings, *,
              model: ModelSettings = ModelSettings(),
-             analysis: AnalysisSettings = AnalysisSettings(), n_jobs: int = 1,
+             analysis: AnalysisSettings = AnalysisSettings(),
+             cleaning: CleaningSettings = CleaningSettings(), n_jobs: int = 1,
              log: Callable[[str], None] | None = None) -> CohortFit:
     """:func:`fit_cohort` as the pipeline runs it: everything from the settings.
 
@@ -522,5 +529,5 @@ def fit_data(observed: pd.DataFrame, settings: FitSettings, *,
         A_grid=default_A_grid(settings.A_min, settings.A_max, settings.A_per_octave),
         stats=settings.stats, refine=settings.refine, sim_noise=settings.sim_noise,
         n_boot=settings.n_boot, ci=settings.ci, subjects=settings.subjects,
-        analysis=analysis, n_jobs=n_jobs, rng=streams.generator(settings.seed, "fit"),
-        log=log)
+        analysis=analysis, cleaning=cleaning, n_jobs=n_jobs,
+        rng=streams.generator(settings.seed, "fit"), log=log)

@@ -32,7 +32,7 @@ from gaitfractal.fit.table import (
 )
 from gaitfractal.model.scpg import paired_series, paper_params
 from gaitfractal.paper import PAPER_A, PAPER_LENGTHS, figures_of
-from gaitfractal.settings import AnalysisSettings, FitSettings, ModelSettings
+from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
 
 __all__ = ["PAPER_MODEL_LENGTHS", "fit_paper", "fit_paper_model", "paper_model_table"]
 
@@ -43,7 +43,7 @@ PAPER_MODEL_LENGTHS: dict[str, tuple[int, int]] = {
 
 
 def _paper_rows(job: tuple) -> list[dict[str, Any]]:
-    seed, gammas, readings, paces, lengths, base, analysis = job
+    seed, gammas, readings, paces, lengths, base, analysis, cleaning = job
     rows = []
     for std in readings:
         for gamma in gammas:
@@ -55,7 +55,7 @@ def _paper_rows(job: tuple) -> list[dict[str, Any]]:
                 walks = paired_series(p, amplitudes, {"free": n_free, "metronome": n_met},
                                       np.random.default_rng(seed), strict=False)
                 for walk, x in walks.items():
-                    stats, ok = series_statistics(x, analysis)
+                    stats, ok = series_statistics(x, analysis, cleaning)
                     rows.append({"standardize": bool(std), "gamma": float(gamma), "seed": seed,
                                  "pace": pace, "metronome": is_metronome(walk),
                                  "A": amplitudes[walk], "f0": p.f0,
@@ -72,6 +72,7 @@ def paper_model_table(
     lengths: Mapping[str, tuple[int, int]] | None = None,
     base_params: Mapping[str, Any] | None = None,
     analysis: AnalysisSettings = AnalysisSettings(),
+    cleaning: CleaningSettings = CleaningSettings(),
     n_jobs: int = 1,
     log: Callable[[str], None] | None = None,
 ) -> pd.DataFrame:
@@ -90,7 +91,7 @@ def paper_model_table(
         pace -> (n_free, n_metronome); default :data:`PAPER_MODEL_LENGTHS`.
     base_params : mapping, optional
         Other SCPGParams fields (f0 and A are the paper's per condition).
-    analysis, n_jobs
+    analysis, cleaning, n_jobs
         As in :func:`~gaitfractal.fit.table.simulation_table`.
     log : callable, optional
         Receives a progress line (with an estimate of the time left) per seed.
@@ -117,7 +118,7 @@ def paper_model_table(
         if k in base:
             raise ValueError(f"base_params must not set {k!r}; it is set per run.")
     paces = tuple(p for p in PACES if p in lens)
-    jobs = [(s, tuple(g), readings, paces, lens, base, analysis)
+    jobs = [(s, tuple(g), readings, paces, lens, base, analysis, cleaning)
             for s in seed_list]
     progress = Progress(len(jobs), "paper-model ensembles (seeds)", log)
     rows = run_jobs(_paper_rows, jobs, check_int("n_jobs", n_jobs), progress)
@@ -273,7 +274,8 @@ def _paper_wide(sub: pd.DataFrame, conds: list[tuple[str, bool]],
 
 
 def fit_paper(settings: FitSettings, *, model: ModelSettings = ModelSettings(),
-              analysis: AnalysisSettings = AnalysisSettings(), n_jobs: int = 1,
+              analysis: AnalysisSettings = AnalysisSettings(),
+              cleaning: CleaningSettings = CleaningSettings(), n_jobs: int = 1,
               log: Callable[[str], None] | None = None) -> list[PaperModelFit]:
     """The paper-model fit as the pipeline runs it, from the settings.
 
@@ -281,11 +283,13 @@ def fit_paper(settings: FitSettings, *, model: ModelSettings = ModelSettings(),
     ``paper_n_seeds`` seeds of the ``"paper_model"`` stream, then fits gamma twice: to
     the 12 numbers (h0 and sigma) and to the six h0 alone (sigma hardly depends on
     gamma, so an offset in sigma adds an almost constant amount to the objective).
+    ``cleaning`` is that of the paper's database (umwdb): the model series are processed
+    as its records would be.
     """
     seeds = streams.seeds(settings.seed, "paper_model", settings.paper_n_seeds)
     base = {k: v for k, v in model.overrides().items() if k not in ("gamma", "standardize")}
     table = paper_model_table(settings.paper_gammas, seeds, base_params=base,
-                              analysis=analysis, n_jobs=n_jobs, log=log)
+                              analysis=analysis, cleaning=cleaning, n_jobs=n_jobs, log=log)
     return [fit_paper_model(table, quantities=qs, n_boot=settings.n_boot, ci=settings.ci,
                             rng=streams.generator(settings.seed, "paper_model"))
             for qs in (("h0", "sigma"), ("h0",))]

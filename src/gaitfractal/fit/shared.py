@@ -32,7 +32,7 @@ from gaitfractal.fit.table import (
     simulation_table,
 )
 from gaitfractal.model.scpg import SCPGParams
-from gaitfractal.settings import AnalysisSettings, FitSettings, ModelSettings
+from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
 
 __all__ = ["fit_shared", "fit_shared_data"]
 
@@ -49,6 +49,7 @@ def fit_shared(
     step: float = 0.3,
     n_boot_weights: int = 200,
     analysis: AnalysisSettings = AnalysisSettings(),
+    cleaning: CleaningSettings = CleaningSettings(),
     n_jobs: int = 1,
     rng: np.random.Generator,
     log: Callable[[str], None] | None = None,
@@ -76,7 +77,7 @@ def fit_shared(
         Initial simplex step in log parameter.
     n_boot_weights : int, default 200
         Bootstrap replicates for the (fixed) weights of each condition.
-    analysis, n_jobs
+    analysis, cleaning, n_jobs
         As in :func:`~gaitfractal.fit.table.simulation_table`.
     rng : numpy.random.Generator
         Drives the weight bootstrap only.
@@ -128,7 +129,7 @@ def fit_shared(
                              "drop it from stats.")
         setups.append((pace, met, cond.f0, cond.lengths, X.mean(axis=0), 1.0 / var))
 
-    kw = {"analysis": analysis, "n_jobs": n_jobs}
+    kw = {"analysis": analysis, "cleaning": cleaning, "n_jobs": n_jobs}
     cache: dict[tuple[float, ...], tuple[float, list[dict]]] = {}
     progress = Progress(int(maxfev), "shared fit (candidates, at most)", log)
     history: list[dict[str, float]] = []
@@ -185,7 +186,8 @@ def fit_shared(
 
 def fit_shared_data(observed: pd.DataFrame, settings: FitSettings, *,
                     model: ModelSettings = ModelSettings(),
-                    analysis: AnalysisSettings = AnalysisSettings(), n_jobs: int = 1,
+                    analysis: AnalysisSettings = AnalysisSettings(),
+                    cleaning: CleaningSettings = CleaningSettings(), n_jobs: int = 1,
                     log: Callable[[str], None] | None = None) -> SharedFit:
     """:func:`fit_shared` as the pipeline runs it, from the settings (``"shared_fit"``
     seed stream, ``shared_n_seeds`` seeds, at most ``shared_maxfev`` candidates)."""
@@ -194,4 +196,5 @@ def fit_shared_data(observed: pd.DataFrame, settings: FitSettings, *,
         base_params=SCPGParams(**model.overrides()),
         A_grid=default_A_grid(settings.A_min, settings.A_max, settings.A_per_octave),
         stats=settings.stats, maxfev=settings.shared_maxfev, analysis=analysis,
+        cleaning=cleaning,
         n_jobs=n_jobs, rng=streams.generator(settings.seed, "shared_fit"), log=log)

@@ -21,9 +21,9 @@ from numpy.typing import ArrayLike, NDArray
 
 from gaitfractal._progress import Progress
 from gaitfractal._validation import check_int, check_seeds
-from gaitfractal.estimators.summary import summarise
+from gaitfractal.estimators.summary import process
 from gaitfractal.model.scpg import SCPGParams, inner_frequencies, simulate_from_frequencies
-from gaitfractal.settings import AnalysisSettings
+from gaitfractal.settings import AnalysisSettings, CleaningSettings
 
 __all__ = [
     "DEFAULT_STATS",
@@ -132,16 +132,18 @@ def _nan_stats() -> dict[str, float]:
     return {k: float("nan") for k in STATS}
 
 
-def series_statistics(x: NDArray | None, analysis: AnalysisSettings) -> tuple[dict, bool]:
+def series_statistics(x: NDArray | None, analysis: AnalysisSettings,
+                      cleaning: CleaningSettings = CleaningSettings()) -> tuple[dict, bool]:
     """The fit's statistics (:data:`STATS`) of one simulated series, and whether it exists.
 
-    ``x`` is None for a simulation that failed (inner frequencies <= 0 Hz or too fast
-    for the RK4 step, or an oscillator that stopped crossing zero): its row is NaN and
-    flagged, never fitted.
+    The series is processed as the data are (:func:`~gaitfractal.estimators.process`:
+    quantised at the recorder's rate, cleaned, analysed). ``x`` is None for a simulation
+    that failed (inner frequencies <= 0 Hz or too fast for the RK4 step, or an oscillator
+    that stopped crossing zero): its row is NaN and flagged, never fitted.
     """
     if x is None:
         return _nan_stats(), False
-    _, s = summarise(x, analysis)
+    s = process(x, cleaning, analysis, simulated=True).summary
     return {k: s[k] for k in STATS}, True
 
 
@@ -153,12 +155,12 @@ def _simulate_or_none(freqs: NDArray, params: SCPGParams) -> NDArray | None:
 
 
 def _seed_rows(job: tuple) -> list[dict[str, Any]]:
-    base, A_values, n, seed, analysis = job
+    base, A_values, n, seed, analysis, cleaning = job
     freqs = inner_frequencies(base, n + base.transient, np.random.default_rng(seed))
     rows = []
     for A in A_values:
         x = _simulate_or_none(freqs, dataclasses.replace(base, A=float(A)))
-        stats, ok = series_statistics(x, analysis)
+        stats, ok = series_statistics(x, analysis, cleaning)
         rows.append({"A": float(A), "seed": seed, "n_strides": n, **stats, "ok": ok})
     return rows
 
@@ -184,6 +186,7 @@ def simulation_table(
     seeds: Sequence[int],
     *,
     analysis: AnalysisSettings = AnalysisSettings(),
+    cleaning: CleaningSettings = CleaningSettings(),
     n_jobs: int = 1,
 ) -> pd.DataFrame:
     """Statistics of simulated series for every (A, seed), with common random numbers.
@@ -195,13 +198,16 @@ def simulation_table(
     A_grid : array_like, shape (n_A,)
         Driver amplitudes; positive and strictly increasing.
     n_strides : int or sequence of int
-        Length of the simulated series (after the transient): one for all seeds, or one
-        per seed (e.g. the subjects' lengths in turn).
+        Length of the simulated series (after the transient, before cleaning): one for
+        all seeds, or one per seed (e.g. the subjects' raw lengths in turn).
     seeds : sequence of int
         Distinct non-negative seeds. Seed s draws the inner frequencies once, with
         ``numpy.random.default_rng(s)``, and they drive every A.
     analysis : AnalysisSettings
         Estimator settings: those of the data the table will be compared with.
+    cleaning : CleaningSettings
+        The data's recorder rate and cleaning rule: every series is processed as the
+        records are (:func:`series_statistics`).
     n_jobs : int, default 1
         Worker processes (seeds are distributed; the result does not depend on n_jobs).
 
@@ -227,7 +233,7 @@ def simulation_table(
     seed_list = check_seeds(seeds)
     lengths = check_lengths(n_strides, len(seed_list))
     n_jobs = check_int("n_jobs", n_jobs)
-    jobs = [(base_params, tuple(grid), n, s, analysis)
+    jobs = [(base_params, tuple(grid), n, s, analysis, cleaning)
             for s, n in zip(seed_list, lengths, strict=True)]
     rows = run_jobs(_seed_rows, jobs, n_jobs)
     table = pd.DataFrame(rows, columns=["A", "seed", "n_strides", *STATS, "ok"])

@@ -100,16 +100,29 @@ def synthetic_file(subject: str, pace: str, metronome: bool) -> str:
 
 
 def render_two_column(intervals: NDArray[np.float64], rng: np.random.Generator, *,
-                      pauses: int = 3, pause_s: tuple[float, float] = (3.0, 8.0)) -> str:
+                      pauses: int = 3, pause_s: tuple[float, float] = (3.0, 8.0),
+                      rate_hz: float = 300.0) -> str:
     """Render a stride series as umwdb-like two-column text with a few artefacts.
 
     ``pauses`` strides (after the first 100) are replaced by pauses of ``pause_s``
-    seconds, as turns and stops appear in real recordings; times are cumulative and
-    both columns have 4 decimals (as PhysioNet's gait files).
+    seconds, as turns and stops appear in real recordings; the heel strikes are then
+    timed by a recorder sampling at ``rate_hz`` (:func:`~gaitfractal.data.quantise`, as
+    PhysioNet's 300 Hz footswitch recordings; 0 = continuous), and both columns are
+    written with 4 decimals (as PhysioNet's gait files).
+
+    Examples
+    --------
+    >>> text = render_two_column(np.full(200, 1.0021), np.random.default_rng(0), pauses=0)
+    >>> text.split()[:4]
+    ['1.0033', '1.0033', '2.0033', '1.0000']
     """
-    x = np.round(np.asarray(intervals, dtype=float), 4)
+    # imported here: gaitfractal.data needs the settings, whose defaults come from the model
+    from gaitfractal.data.cleaning import quantise
+
+    x = np.asarray(intervals, dtype=float).copy()
     if pauses:
         where = rng.choice(np.arange(100, x.size), size=pauses, replace=False)
-        x[where] = np.round(rng.uniform(*pause_s, size=pauses), 4)
-    t = np.cumsum(x)
+        x[where] = rng.uniform(*pause_s, size=pauses)
+    # continuous: the 4 written decimals are the only rounding, applied before summing
+    t, x = quantise(x, rate_hz) if rate_hz else (np.cumsum(np.round(x, 4)), np.round(x, 4))
     return "".join(f"{a:.4f}\t{b:.4f}\n" for a, b in zip(t, x, strict=True))
