@@ -63,6 +63,14 @@ scpg_boundary: reflect          # reflect | periodic ends of the chain
 scpg_standardize: true          # true: Var X = 1; false: literal unit innovations
 scpg_transient: 50              # cycles dropped at the start
 scpg_dt: 0.005                  # RK4 step (s)
+# model choices the paper leaves open (docs/method.md §3)
+scpg_f0n: 0.9090909090909091    # normal-pace frequency of the r0 law (Hz; the paper's 1/1.1)
+scpg_f0n_from_data: false       # true: the fit and fitted ensembles take f0n from the data
+scpg_x_init: 0.001              # initial state of the oscillator: x(0) ...
+scpg_v_init: 0.0                # ... and x'(0)
+scpg_walker_start: middle       # middle | random: the walker's first node
+scpg_chain_start: stationary    # stationary | zero: how X_0 of the AR(1) chain is drawn
+scpg_C_reading: sd              # sd | fwhm | variance: what the walker's "width C" is
 scpg_strides_slow: 2500         # free-walk length (strides) of a simulated series; metronome = half
 scpg_strides_normal: 3300
 scpg_strides_fast: 3800

@@ -315,14 +315,19 @@ class SurrogateSettings(_Group):
 
 @dataclass(frozen=True)
 class ModelSettings(_Group):
-    """The shared SCPG parameters (config ``scpg_<field>``; docs/method.md §3).
+    """The shared SCPG parameters and model choices (config ``scpg_<field>``;
+    docs/method.md §3).
 
     f0 and A are set per condition; :meth:`overrides` gives the fields to pass to
-    ``SCPGParams`` or ``paper_params``.
+    ``SCPGParams`` or ``paper_params``. ``f0n_from_data``: the fit and the fitted
+    ensembles take f0n, the normal pace of the r0 law, from the data's normal free walks
+    instead of the paper's 1/1.1 Hz.
     """
 
     PREFIX: ClassVar[str] = "scpg_"
 
+    f0n: float = _MODEL.f0n
+    f0n_from_data: bool = False
     gamma: float = _MODEL.gamma
     r0n: float = _MODEL.r0n
     B: float = _MODEL.B
@@ -334,10 +339,16 @@ class ModelSettings(_Group):
     standardize: bool = _MODEL.standardize
     transient: int = _MODEL.transient
     dt: float = _MODEL.dt
+    x_init: float = _MODEL.x_init
+    v_init: float = _MODEL.v_init
+    walker_start: str = _MODEL.walker_start
+    chain_start: str = _MODEL.chain_start
+    C_reading: str = _MODEL.C_reading
 
     def overrides(self) -> dict[str, Any]:
-        """Field -> value, for ``SCPGParams(**...)``."""
-        return self.as_dict()
+        """Field -> value, for ``SCPGParams(**...)`` (all but ``f0n_from_data``, which
+        tells the fit and the fitted ensembles to set f0n from the data)."""
+        return {k: v for k, v in self.as_dict().items() if k != "f0n_from_data"}
 
 
 @dataclass(frozen=True)

@@ -12,6 +12,7 @@ import pytest
 from numpy.testing import assert_allclose, assert_array_equal
 
 from gaitfractal import fit
+from gaitfractal.data import clean_series
 from gaitfractal.estimators import dfa_alpha, gaussian_fit, local_holder_exponents
 from gaitfractal.fit import (
     DEFAULT_STATS,
@@ -31,7 +32,7 @@ from gaitfractal.fit import (
 )
 from gaitfractal.model import SCPGParams, paper_params, simulate
 from gaitfractal.paper import PACE_F0, PAPER_A, PUBLISHED
-from gaitfractal.settings import AnalysisSettings
+from gaitfractal.settings import AnalysisSettings, CleaningSettings
 
 # statistic k of the toy tables = INTERCEPT[k] + SLOPE[k] * ln A  (+ zero-mean seed noise)
 INTERCEPT = {"h0": -0.2, "sigma": 0.08, "cv": 0.02, "alpha": 0.8, "mean_s": 1.1}
@@ -257,23 +258,26 @@ def stats_of(x, analysis=AnalysisSettings()):
 
 
 def test_series_statistics_matches_the_estimators():
-    x = 1.0 + 0.02 * np.random.default_rng(3).standard_normal(3000)
-    s = stats_of(x)
+    raw = 1.0 + 0.02 * np.random.default_rng(3).standard_normal(3000)
+    s = stats_of(raw)
     assert set(s) == set(STATS)
+    # a simulated series is processed as a record: its warm-up and outliers are dropped
+    x, _ = clean_series(raw, CleaningSettings(), simulated=True)
+    assert 2900 < x.size < 3000 - 55
     g = gaussian_fit(local_holder_exponents(x).h, bin_width=0.02)
     assert (s["h0"], s["sigma"]) == (g.h0, g.sigma)
-    assert s["alpha"] == dfa_alpha(x)
+    assert s["alpha"] == dfa_alpha(x, max_window=x.size // 8)
     assert s["cv"] == pytest.approx(np.std(x, ddof=1) / np.mean(x), rel=1e-12)
     assert s["mean_s"] == pytest.approx(np.mean(x))
     assert abs(s["h0"] + 0.5) < 0.1 and abs(s["alpha"] - 0.5) < 0.1  # white noise
     # settings that scale with the length
-    t = stats_of(x, AnalysisSettings(s_max_fraction=1 / 32, dfa_max_window_fraction=0.1))
-    assert t["alpha"] == dfa_alpha(x, max_window=300)
-    assert t["h0"] == gaussian_fit(local_holder_exponents(x, s_max=3000 / 32).h).h0
+    t = stats_of(raw, AnalysisSettings(s_max_fraction=1 / 32, dfa_max_window_fraction=0.1))
+    assert t["alpha"] == dfa_alpha(x, max_window=int(x.size * 0.1))
+    assert t["h0"] == gaussian_fit(local_holder_exponents(x, s_max=x.size / 32).h).h0
     # a failed simulation is a NaN row, flagged
     nan, ok = series_statistics(None, AnalysisSettings())
     assert not ok and all(np.isnan(v) for v in nan.values())
-    with pytest.raises(ValueError, match="positive mean"):
+    with pytest.raises(ValueError, match="positive"):
         series_statistics(-x, AnalysisSettings())
 
 
@@ -474,3 +478,17 @@ def test_recovery_outputs(recovered):
     med = s.groupby(["pace", "metronome"]).A.median()
     cohort_A = c.set_index(["pace", "metronome"]).A
     assert np.all(np.abs(np.log(med / cohort_A.loc[med.index])) < 0.5)
+
+
+def test_f0n_from_data_takes_the_normal_free_walks():
+    from gaitfractal.fit.condition import data_f0n, model_base
+    from gaitfractal.settings import ModelSettings
+
+    obs = pd.DataFrame({"subject": ["1", "2", "1", "2"], "pace": ["normal"] * 2 + ["slow"] * 2,
+                        "metronome": [False, False, False, False],
+                        "mean_s": [1.0, 1.25, 1.4, 1.5]})
+    assert data_f0n(obs) == pytest.approx(1 / 1.125)
+    assert model_base(obs, ModelSettings()).f0n == pytest.approx(1 / 1.1)
+    assert model_base(obs, ModelSettings(f0n_from_data=True)).f0n == pytest.approx(1 / 1.125)
+    with pytest.raises(ValueError, match="normal-pace free walks"):
+        data_f0n(obs[obs.pace == "slow"])

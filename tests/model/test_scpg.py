@@ -329,3 +329,75 @@ def test_no_sensitive_dependence_on_initial_state(pace, metronome):
     b = vdp_stride_intervals(freqs, params.f0, params.A, y0=(1.5, -2.0))
     assert np.abs(a[:20] - b[:20]).max() > 1e-3  # the starts do differ
     assert np.abs(a[300:] - b[300:]).max() < 1e-5
+
+
+# Model choices the paper leaves open (config scpg_*; docs/method.md §3)
+# --------------------------------------------------------------------------------------
+def test_default_choices_keep_the_documented_draw_order():
+    """Chain (chain_length normals), then walker steps (n - 1 normals), from mid-chain."""
+    p = dataclasses.replace(paper_params("normal", False), chain_length=500)
+    rng = np.random.default_rng(5)
+    z = rng.standard_normal(500)
+    steps = np.rint(p.C * rng.standard_normal(99)).astype(int)
+    got = inner_frequencies(p, 100, np.random.default_rng(5))
+    # the first cycle reads the middle node, whose value is set by the first 251 draws
+    a = p.a
+    x = np.empty(500)
+    x[0] = z[0]
+    for i in range(1, 500):
+        x[i] = a * x[i - 1] + math.sqrt(1 - a * a) * z[i]
+    assert got[0] == pytest.approx(p.f0 + p.gamma * x[250], abs=1e-12)
+    if abs(steps[0]) < 200:
+        assert got[1] == pytest.approx(p.f0 + p.gamma * x[250 + steps[0]], abs=1e-12)
+
+
+def test_chain_start_zero_starts_the_chain_at_f0():
+    p = SCPGParams(chain_start="zero", chain_length=100)
+    chain = ar1_chain(p, np.random.default_rng(1))
+    assert chain[0] == p.f0
+    ref = ar1_chain(dataclasses.replace(p, chain_start="stationary"), np.random.default_rng(1))
+    assert chain[0] != ref[0]
+    # the same innovations follow: the two chains converge geometrically
+    np.testing.assert_allclose(chain[1:] - ref[1:], (chain[1] - ref[1]) * p.a ** np.arange(99),
+                               rtol=1e-9, atol=1e-15)
+
+
+def test_walker_start_random_is_a_seeded_uniform_node():
+    p = SCPGParams(walker_start="random", chain_length=1000, gamma=0.05)
+    starts = set()
+    for seed in range(20):
+        g = random_walk_indices(5, 1000, 1.0, np.random.default_rng(seed), start="random")
+        starts.add(int(g[0]))
+    assert len(starts) > 15  # not mid-chain every time
+    a = inner_frequencies(p, 50, np.random.default_rng(3))
+    b = inner_frequencies(p, 50, np.random.default_rng(3))
+    np.testing.assert_array_equal(a, b)
+    with pytest.raises(ValueError, match="start"):
+        random_walk_indices(5, 1000, 1.0, np.random.default_rng(0), start=1000)
+
+
+@pytest.mark.parametrize(("reading", "sd"), [("sd", 25.0), ("fwhm", 25.0 / 2.35482),
+                                             ("variance", 5.0)])
+def test_C_reading_sets_the_walker_step_sd(reading, sd):
+    p = SCPGParams(C=25.0, C_reading=reading, chain_length=10**6)
+    assert p.step_sd == pytest.approx(sd, rel=1e-5)
+    # the walker's steps (far from the walls) have that SD
+    g = random_walk_indices(20000, p.chain_length, p.step_sd, np.random.default_rng(2))
+    assert np.diff(g).std() == pytest.approx(sd, rel=0.03)
+
+
+def test_initial_state_reaches_the_oscillator():
+    p = paper_params("normal", False, transient=0)
+    freqs = inner_frequencies(p, 400, np.random.default_rng(4))
+    a = simulate_from_frequencies(freqs, p)
+    b = simulate_from_frequencies(freqs, dataclasses.replace(p, x_init=1.5, v_init=-2.0))
+    assert abs(a[0] - b[0]) > 1e-3  # the start differs
+    direct = vdp_stride_intervals(freqs, p.f0, p.A, mu=p.mu, p=p.p, y0=(1.5, -2.0), dt=p.dt)
+    np.testing.assert_array_equal(b, direct)
+
+
+@pytest.mark.parametrize(("field", "value"), [("walker_start", "left"),
+                                              ("chain_start", "one"), ("C_reading", "iqr")])
+def test_unknown_model_choices_are_rejected(field, value):
+    with pytest.raises(ValueError, match=field):
+        SCPGParams(**{field: value})

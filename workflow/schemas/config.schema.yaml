@@ -265,6 +265,41 @@ properties:
     maximum: 0.02
     default: 0.005
     description: RK4 step (s).
+  scpg_f0n:
+    type: number
+    exclusiveMinimum: 0
+    default: 0.9090909090909091
+    description: Normal-pace frequency f0n (Hz) of r0 = r0n [1 + B (f0 - f0n)^2]; the
+      paper's 1/1.1 Hz (docs/method.md §3).
+  scpg_f0n_from_data:
+    type: boolean
+    default: false
+    description: The fit and the fitted ensembles take f0n from the data (1 / mean stride
+      of the normal free walks) instead of scpg_f0n.
+  scpg_x_init:
+    type: number
+    default: 0.001
+    description: Initial position x(0) of the Van der Pol oscillator (the paper gives none).
+  scpg_v_init:
+    type: number
+    default: 0.0
+    description: Initial velocity x'(0) of the Van der Pol oscillator.
+  scpg_walker_start:
+    type: string
+    enum: [middle, random]
+    default: middle
+    description: First node of the random walker, mid-chain or drawn uniformly.
+  scpg_chain_start:
+    type: string
+    enum: [stationary, zero]
+    default: stationary
+    description: X_0 of the AR(1) chain, from its stationary distribution or 0.
+  scpg_C_reading:
+    type: string
+    enum: [sd, fwhm, variance]
+    default: sd
+    description: What the paper's "Gaussian distribution of width C" of the walker's steps
+      is, its standard deviation, full width at half maximum or variance.
   scpg_strides_slow:
     type: integer
     minimum: 200

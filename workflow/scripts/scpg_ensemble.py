@@ -20,7 +20,7 @@ pace = snakemake.wildcards.pace
 ensemble = EnsembleSettings.from_config(snakemake.params.ensemble)
 model = ModelSettings.from_config(snakemake.params.model)
 fitted = read_table(snakemake.input.fit[0]) if snakemake.input.fit else None
-base, A = ensemble_setup(pace, model.overrides(), fitted)
+base, A = ensemble_setup(pace, model.overrides(), fitted, f0n_from_data=model.f0n_from_data)
 seeds = streams.seeds(ensemble.seed, "ensemble", ensemble.n_seeds, PACES.index(pace))
 series = paired_ensemble(base, A, ensemble.lengths(pace), seeds)
 frames = [pd.DataFrame({"seed": seed, "walk": walk, "A": A[walk], "f0": base.f0,

@@ -512,6 +512,30 @@ def fit_cohort(
 
 
 
+def data_f0n(observed: pd.DataFrame) -> float:
+    """f0n read from the data: 1 / (mean over subjects of the normal free walks' mean stride).
+
+    Examples
+    --------
+    >>> obs = pd.DataFrame({"pace": ["normal", "normal", "slow"],
+    ...                     "metronome": [False, False, False], "mean_s": [1.0, 1.2, 1.4]})
+    >>> round(data_f0n(obs), 4)
+    0.9091
+    """
+    rows = observed[(observed.pace == "normal") & ~observed.metronome.astype(bool)]
+    if rows.empty:
+        raise ValueError("scpg_f0n_from_data=true needs normal-pace free walks in the data; "
+                         "set scpg_f0n instead")
+    return 1.0 / float(rows["mean_s"].mean())
+
+
+def model_base(observed: pd.DataFrame, model: ModelSettings) -> SCPGParams:
+    """The shared parameters of a fit to ``observed``: the model settings, with f0n from
+    the data when ``model.f0n_from_data``."""
+    base = SCPGParams(**model.overrides())
+    return dataclasses.replace(base, f0n=data_f0n(observed)) if model.f0n_from_data else base
+
+
 def fit_data(observed: pd.DataFrame, settings: FitSettings, *,
              model: ModelSettings = ModelSettings(),
              analysis: AnalysisSettings = AnalysisSettings(),
@@ -525,7 +549,7 @@ def fit_data(observed: pd.DataFrame, settings: FitSettings, *,
     """
     return fit_cohort(
         observed, seeds=streams.seeds(settings.seed, "fit", settings.n_seeds),
-        base_params=SCPGParams(**model.overrides()),
+        base_params=model_base(observed, model),
         A_grid=default_A_grid(settings.A_min, settings.A_max, settings.A_per_octave),
         stats=settings.stats, refine=settings.refine, sim_noise=settings.sim_noise,
         n_boot=settings.n_boot, ci=settings.ci, subjects=settings.subjects,

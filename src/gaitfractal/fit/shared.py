@@ -19,7 +19,7 @@ from scipy.optimize import minimize
 from gaitfractal import rng as streams
 from gaitfractal._progress import Progress
 from gaitfractal._validation import check_int, check_rng, check_seeds
-from gaitfractal.fit.condition import split_conditions
+from gaitfractal.fit.condition import model_base, split_conditions
 from gaitfractal.fit.curve import at_boundary, curve_from, observed_matrix, table_arrays
 from gaitfractal.fit.results import SharedFit
 from gaitfractal.fit.table import (
@@ -193,7 +193,7 @@ def fit_shared_data(observed: pd.DataFrame, settings: FitSettings, *,
     seed stream, ``shared_n_seeds`` seeds, at most ``shared_maxfev`` candidates)."""
     return fit_shared(
         observed, seeds=streams.seeds(settings.seed, "shared_fit", settings.shared_n_seeds),
-        base_params=SCPGParams(**model.overrides()),
+        base_params=model_base(observed, model),
         A_grid=default_A_grid(settings.A_min, settings.A_max, settings.A_per_octave),
         stats=settings.stats, maxfev=settings.shared_maxfev, analysis=analysis,
         cleaning=cleaning,

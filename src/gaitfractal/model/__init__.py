@@ -11,8 +11,11 @@
 from gaitfractal.model.reference import reference_stride_intervals
 from gaitfractal.model.scpg import (
     BOUNDARIES,
+    C_READINGS,
+    CHAIN_STARTS,
     DEFAULT_DT,
     MIN_STEPS_PER_PERIOD,
+    WALKER_STARTS,
     SCPGParams,
     ar1_chain,
     ensemble_setup,
@@ -34,6 +37,9 @@ from gaitfractal.model.synthetic import (
 
 __all__ = [
     "BOUNDARIES",
+    "C_READINGS",
+    "CHAIN_STARTS",
+    "WALKER_STARTS",
     "DEFAULT_DT",
     "MIN_STEPS_PER_PERIOD",
     "SCPGParams",

@@ -53,6 +53,9 @@ from gaitfractal.paper import F0_NORMAL, PACE_F0, PAPER_A
 
 __all__ = [
     "BOUNDARIES",
+    "C_READINGS",
+    "CHAIN_STARTS",
+    "WALKER_STARTS",
     "DEFAULT_DT",
     "MIN_STEPS_PER_PERIOD",
     "SCPGParams",
@@ -78,6 +81,13 @@ DEFAULT_DT = 0.005
 MIN_STEPS_PER_PERIOD = 100
 #: Accepted walker boundary conditions.
 BOUNDARIES = ("reflect", "periodic")
+#: Where the walker starts: mid-chain (the paper's reading) or at a uniformly drawn node.
+WALKER_STARTS = ("middle", "random")
+#: How X_0 is drawn: from the AR(1) chain's stationary distribution, or X_0 = 0.
+CHAIN_STARTS = ("stationary", "zero")
+#: Readings of the walker's "Gaussian distribution of width C": C is its standard
+#: deviation, its full width at half maximum, or its variance (docs/method.md §3).
+C_READINGS = ("sd", "fwhm", "variance")
 #: Default limit on a single cycle, in inner periods 1 / f_j, before giving up.
 DEFAULT_MAX_CYCLE_PERIODS = 50.0
 
@@ -119,6 +129,18 @@ class SCPGParams:
     dt : float
         RK4 step (s); > 0 and at most ``1 / (MIN_STEPS_PER_PERIOD f0)``.
         Default :data:`DEFAULT_DT`.
+    x_init, v_init : float
+        Initial state (x, x') of the oscillator at t = 0. Default (1e-3, 0): near rest,
+        the paper gives none.
+    walker_start : {"middle", "random"}
+        g(0): mid-chain (default) or a node drawn uniformly (one extra draw, after the
+        walker's steps).
+    chain_start : {"stationary", "zero"}
+        X_0 from the chain's stationary distribution (default) or 0.
+    C_reading : {"sd", "fwhm", "variance"}
+        What the paper's "width C" of the walker's step distribution is: its standard
+        deviation (default), its full width at half maximum (step SD C / 2.3548) or its
+        variance (step SD sqrt C); see :attr:`step_sd`.
 
     Notes
     -----
@@ -146,9 +168,15 @@ class SCPGParams:
     standardize: bool = True
     transient: int = 50
     dt: float = DEFAULT_DT
+    x_init: float = 1e-3
+    v_init: float = 0.0
+    walker_start: Literal["middle", "random"] = "middle"
+    chain_start: Literal["stationary", "zero"] = "stationary"
+    C_reading: Literal["sd", "fwhm", "variance"] = "sd"
 
     def __post_init__(self) -> None:
-        real_fields = ("f0", "A", "f0n", "r0n", "B", "gamma", "C", "mu", "p", "dt")
+        real_fields = ("f0", "A", "f0n", "r0n", "B", "gamma", "C", "mu", "p", "dt", "x_init",
+                       "v_init")
         for name in real_fields:
             value = getattr(self, name)
             if not is_real(value) or not math.isfinite(float(value)):
@@ -187,6 +215,10 @@ class SCPGParams:
             raise ValueError(f"boundary must be one of {BOUNDARIES}, got {self.boundary!r}")
         if self.transient < 0:
             raise ValueError(f"transient must be >= 0 cycles, got {self.transient}")
+        for name, allowed in (("walker_start", WALKER_STARTS), ("chain_start", CHAIN_STARTS),
+                              ("C_reading", C_READINGS)):
+            if getattr(self, name) not in allowed:
+                raise ValueError(f"{name} must be one of {allowed}, got {getattr(self, name)!r}")
         _check_dt(self.dt, self.f0, "f0")
 
     @property
@@ -198,6 +230,21 @@ class SCPGParams:
     def a(self) -> float:
         """AR(1) coefficient ``exp(-1 / r0)``."""
         return math.exp(-1.0 / self.r0)
+
+    @property
+    def step_sd(self) -> float:
+        """Standard deviation of the walker's step (nodes), from C and its reading.
+
+        Examples
+        --------
+        >>> round(SCPGParams(C=25, C_reading="fwhm").step_sd, 3)
+        10.617
+        """
+        if self.C_reading == "fwhm":
+            return self.C / (2.0 * math.sqrt(2.0 * math.log(2.0)))
+        if self.C_reading == "variance":
+            return math.sqrt(self.C)
+        return self.C
 
 
 def _check_dt(dt: float, f_max: float, what: str) -> None:
@@ -258,7 +305,8 @@ def ar1_chain(params: SCPGParams, rng: np.random.Generator) -> NDArray[np.float6
 
     Notes
     -----
-    ``X_0`` is drawn from the stationary distribution, then
+    ``X_0`` is drawn from the stationary distribution (or is 0 with
+    ``chain_start="zero"``; the draw is made either way), then
     ``X_i = a X_{i-1} + s eps_i``. With ``standardize=True``, ``s = sqrt(1 - a^2)``
     and Var X = 1; with ``standardize=False`` (the paper's literal wording),
     ``s = 1`` and Var X = 1 / (1 - a^2). Either way the autocorrelation is
@@ -271,7 +319,7 @@ def ar1_chain(params: SCPGParams, rng: np.random.Generator) -> NDArray[np.float6
     else:
         innov, sd0 = 1.0, 1.0 / math.sqrt(1.0 - a * a)
     e = z * innov
-    e[0] = z[0] * sd0
+    e[0] = z[0] * sd0 if params.chain_start == "stationary" else 0.0
     x = lfilter([1.0], [1.0, -a], e)
     return params.f0 + params.gamma * x
 
@@ -283,6 +331,7 @@ def random_walk_indices(
     rng: np.random.Generator,
     *,
     boundary: Literal["reflect", "periodic"] = "reflect",
+    start: int | Literal["random"] | None = None,
 ) -> NDArray[np.int64]:
     """Positions g(0..n-1) of the Gaussian random walker on the chain.
 
@@ -303,10 +352,13 @@ def random_walk_indices(
         so every node is equally likely in the long run. "periodic": modulo
         chain_length.
 
+    start : int or "random", optional
+        g(0): a node of the chain, ``"random"`` (drawn uniformly with
+        ``rng.integers``, after the steps), or by default mid-chain, ``chain_length // 2``.
+
     Returns
     -------
     NDArray[int64], shape (n,)
-        ``g(0) = chain_length // 2``.
     """
     if not isinstance(n, Integral) or isinstance(n, bool) or n < 1:
         raise ValueError(f"n must be an integer >= 1, got {n!r}")
@@ -320,17 +372,30 @@ def random_walk_indices(
         raise ValueError(f"boundary must be one of {BOUNDARIES}, got {boundary!r}")
     steps = np.rint(C * rng.standard_normal(int(n) - 1)).astype(np.int64)
     length = int(chain_length)
-    return _vdp.walk_indices(steps, length // 2, length, boundary == "periodic")
+    if start is None:
+        g0 = length // 2
+    elif isinstance(start, str) and start == "random":
+        g0 = int(rng.integers(length))
+    elif isinstance(start, Integral) and not isinstance(start, bool):
+        g0 = int(start)
+    else:
+        raise ValueError(f"start must be a node, 'random' or None, got {start!r}")
+    if not 0 <= g0 < length:
+        raise ValueError(f"start must be a node in [0, {length}), got {start!r}")
+    return _vdp.walk_indices(steps, g0, length, boundary == "periodic")
 
 
 def inner_frequencies(params: SCPGParams, n: int, rng: np.random.Generator) -> NDArray[np.float64]:
     """Inner frequency of each of n cycles: the chain read by the walker.
 
-    Draws the chain (:func:`ar1_chain`) first, then the walker
-    (:func:`random_walk_indices`), and returns ``f_{g(j)}``, j = 0 .. n-1 (Hz).
+    Draws the chain (:func:`ar1_chain`) first, then the walker's steps
+    (:func:`random_walk_indices`, step SD :attr:`SCPGParams.step_sd`), then, with
+    ``walker_start="random"``, its start; returns ``f_{g(j)}``, j = 0 .. n-1 (Hz).
     """
     chain = ar1_chain(params, rng)
-    idx = random_walk_indices(n, params.chain_length, params.C, rng, boundary=params.boundary)
+    start = "random" if params.walker_start == "random" else None
+    idx = random_walk_indices(n, params.chain_length, params.step_sd, rng,
+                              boundary=params.boundary, start=start)
     return chain[idx]
 
 
@@ -458,7 +523,8 @@ def simulate_from_frequencies(inner_freqs: ArrayLike, params: SCPGParams) -> NDA
             f"inner_freqs has {freqs.size} values but transient={params.transient}; "
             "pass more than transient frequencies"
         )
-    out = vdp_stride_intervals(freqs, params.f0, params.A, mu=params.mu, p=params.p, dt=params.dt)
+    out = vdp_stride_intervals(freqs, params.f0, params.A, mu=params.mu, p=params.p,
+                               y0=(params.x_init, params.v_init), dt=params.dt)
     return out[params.transient:]
 
 
@@ -579,7 +645,8 @@ def paired_ensemble(
 
 
 def ensemble_setup(pace: str, overrides: Mapping[str, object] | None = None,
-                   fitted: pd.DataFrame | None = None) -> tuple[SCPGParams, dict[str, float]]:
+                   fitted: pd.DataFrame | None = None, *, f0n_from_data: bool = False
+                   ) -> tuple[SCPGParams, dict[str, float]]:
     """The parameters and amplitudes of one pace's model ensemble.
 
     Parameters
@@ -591,6 +658,8 @@ def ensemble_setup(pace: str, overrides: Mapping[str, object] | None = None,
         A fit table (columns condition, A, f0; e.g. ``fit_parameters.tsv``). When given,
         the ensemble uses the fitted A of the free and metronome walks and the free
         walk's f0; otherwise the paper's f0 and A.
+    f0n_from_data : bool
+        With ``fitted``: f0n is the fitted normal free walk's f0 (as the fit used it).
 
     Returns
     -------
@@ -614,4 +683,6 @@ def ensemble_setup(pace: str, overrides: Mapping[str, object] | None = None,
         table = fitted.set_index("condition")
         A = {walk: float(table.loc[c.label, "A"]) for walk, c in conditions.items()}
         overrides["f0"] = float(table.loc[conditions["free"].label, "f0"])
+        if f0n_from_data:
+            overrides["f0n"] = float(table.loc[Condition("normal", False).label, "f0"])
     return paper_params(pace, False, **overrides), A

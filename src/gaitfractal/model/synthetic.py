@@ -60,9 +60,8 @@ def cohort_truth(n_subjects: int, rng: np.random.Generator, *, jitter_A: float =
                 rows.append({"subject": str(k), "pace": pace, "metronome": metronome,
                              "record": record_id(str(k), pace, metronome),
                              "f0": f0, "A": A, "A_condition": a_cond, "r0": p.r0,
-                             **{f: getattr(p, f) for f in ("gamma", "r0n", "B", "C", "mu", "p",
-                                                           "chain_length", "boundary",
-                                                           "standardize", "transient", "dt")}})
+                             **{f.name: getattr(p, f.name) for f in dataclasses.fields(p)
+                                if f.name not in ("f0", "A")}})
     return pd.DataFrame(rows)
 
 
