@@ -97,6 +97,7 @@ fit_subjects: true              # also fit every subject's A per condition
 fit_paper_gammas: "0.005,0.0075,0.01,0.015,0.02,0.03,0.04,0.06"  # gamma grid of the paper-model fit
 fit_paper_n_seeds: 20           # seeds per gamma in the paper-model fit
 reproduction_k: 2               # reproduced when |reproduced - paper| <= k * uncertainty
+reproduction_alpha: 0.05        # joint test per figure: inconsistent when p < alpha
 fit_shared: false               # also fit gamma, r0n, B, C across all six conditions (slow, minutes)
 fit_shared_n_seeds: 8           # seeds per candidate in the shared-parameter fit
 fit_shared_maxfev: 40           # Nelder-Mead candidates of the shared-parameter fit

@@ -18,7 +18,7 @@ class                  keys                               used by
 :class:`ModelSettings`      scpg_* (model parameters)          model
 :class:`EnsembleSettings`   scpg_seed, scpg_n_seeds, scpg_strides_*   model ensembles
 :class:`SyntheticSettings`  synthetic_*                        model.synthetic
-:class:`FitSettings`        fit_*, reproduction_k              fit, report
+:class:`FitSettings`        fit_*, reproduction_*              fit, report
 =====================  =================================  =========================
 
 Examples
@@ -388,6 +388,7 @@ class FitSettings(_Group):
 
     PREFIX: ClassVar[str] = "fit_"
     KEYS: ClassVar[dict[str, str]] = {"reproduction_k": "reproduction_k",
+                                      "reproduction_alpha": "reproduction_alpha",
                                       "shared": "fit_shared"}
 
     seed: int = 7
@@ -406,6 +407,7 @@ class FitSettings(_Group):
         metadata={"item": float})
     paper_n_seeds: int = 20
     reproduction_k: float = 2.0
+    reproduction_alpha: float = 0.05
     shared: bool = False
     shared_n_seeds: int = 8
     shared_maxfev: int = 40

@@ -88,13 +88,12 @@ def test_disclaimer_only_for_the_synthetic_database():
 
 def test_counts_of_reproduced_numbers():
     text = headline()
-    assert ("Reproduced within the uncertainty: 2 of 4 data numbers (Figures 3-5), 1 of 2 "
-            "model numbers at the paper settings (Figures 9-10), 3 of 4 model numbers at the "
-            "fitted settings (Figures 9-10).") in text.splitlines()
+    assert ("Per number, within k uncertainties: 2 of 4 (data); 1 of 2 (paper); 3 of 4 "
+            "(fitted).") in text.splitlines()
     text = headline(reproduction=reproduction(with_fitted=False))
-    assert ("Reproduced within the uncertainty: 2 of 4 data numbers (Figures 3-5), 1 of 2 "
-            "model numbers at the paper settings (Figures 9-10).") in text.splitlines()
-    assert "fitted settings" not in text
+    assert ("Per number, within k uncertainties: 2 of 4 (data); 1 of 2 (paper).") in (
+        text.splitlines())
+    assert "(fitted)" not in text
 
 
 def test_reproduction_rows():
@@ -166,15 +165,18 @@ def test_paper_model_lines_only_subset_all_standardised_first():
     ]
 
 
-def test_subject_section_counts_pairs_and_sign_test():
+def test_subject_section_tests_one_difference_per_subject():
     rows = []
     for k in range(5):
         for pace in ("slow", "fast"):
-            metro_A = 2.0 if k < 4 else 0.5  # 8 of 10 pairs rise, ratio 2 for those
+            metro_A = 2.0 if k < 4 else 0.5  # 4 of 5 subjects rise, ratio 2 for those
             rows += [{"subject": str(k), "pace": pace, "metronome": False, "A": 1.0},
                      {"subject": str(k), "pace": pace, "metronome": True, "A": metro_A}]
     text = headline(subjects=pd.DataFrame(rows))
-    # P(X >= 8 | n = 10, p = 1/2) = (45 + 10 + 1) / 1024
-    assert (f"raises A in 8 of 10 subject-pace pairs (one-sided sign test p = "
-            f"{56 / 1024:.2g}); median ratio metronome / free A = 2.00") in text
+    # sign test over 5 subjects, not 10 pairs: P(X >= 4 or X <= 1 | n = 5) = 12 / 32
+    assert (f"in 4 of 5 subjects (sign test p = {12 / 32:.2g}, Wilcoxon signed-rank p = "
+            in text)
+    assert "from 10 subject-pace pairs" in text
+    # geometric mean of (2, 2, 2, 2, 0.5) = 2 ** 0.6
+    assert f"ratio metronome / free A = {2 ** 0.6:.2f} [" in text
     assert "Per-subject fits" not in headline()

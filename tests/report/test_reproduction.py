@@ -79,10 +79,10 @@ def test_reproduction_table_drops_numbers_the_paper_does_not_print_and_sorts():
     t = reproduction_table(rep(rows))
     assert 6 not in set(t.figure)
     keys = list(zip(t.figure, t.setting, t.gait, t.quantity, strict=True))
+    # settings in the order data, all subjects, paper, fitted
     assert keys == [(3, "data", "normal", "sigma"),
-                    (9, "fitted", "slow", "h0"),
                     (9, "paper", "slow", "h0"), (9, "paper", "slow", "sigma"),
-                    (9, "paper", "fast", "h0"),
+                    (9, "paper", "fast", "h0"), (9, "fitted", "slow", "h0"),
                     (10, "paper", "slow", "sigma")]
     assert t.index.tolist() == list(range(6))
 
@@ -164,3 +164,99 @@ def test_auto_with_summary_compares_metronome_walks_with_figure_5():
             v + 0.03 for v in PUBLISHED[(5 if r.metronome else 3, r.pace)])
         rows.append({"record": r.record, "h0": h0, "sigma": sigma})
     assert choose_figure_subject(records, summary=pd.DataFrame(rows))[0] == "2"
+
+
+# --------------------------------------------------------------------------------------
+# joint verdicts
+# --------------------------------------------------------------------------------------
+def test_joint_chi2_is_the_mahalanobis_distance():
+    from gaitfractal.report.reproduction import joint_chi2
+
+    cov = np.array([[4.0, 0.0], [0.0, 0.25]])
+    stat, df, p = joint_chi2([2.0, 0.5], cov)
+    assert (stat, df) == (2.0, 2)
+    assert p == pytest.approx(np.exp(-1.0))  # chi2(2) survival = exp(-x / 2)
+    # correlation matters: the same differences along the correlated direction are likelier
+    corr = np.array([[1.0, 0.9], [0.9, 1.0]])
+    assert joint_chi2([1.0, 1.0], corr)[0] < joint_chi2([1.0, -1.0], corr)[0]
+    with pytest.raises(ValueError, match="covariance"):
+        joint_chi2([1.0, 2.0, 3.0], np.eye(2))
+
+
+def test_joint_predictive_holds_its_level_for_a_new_draw():
+    """Under the null (the target is one more draw), p < 0.05 in 5 % of trials."""
+    from gaitfractal.report.reproduction import joint_predictive
+
+    rng = np.random.default_rng(11)
+    cov = np.array([[1.0, 0.6], [0.6, 2.0]])
+    chol = np.linalg.cholesky(np.kron(np.eye(3), cov))
+    pvals = []
+    for _ in range(2000):
+        z = rng.standard_normal((21, 6)) @ chol.T
+        pvals.append(joint_predictive(z[:20], z[20])[3])
+    rate = np.mean(np.asarray(pvals) < 0.05)
+    assert 0.035 < rate < 0.065
+    # far from the draws: rejected; too few draws: no test
+    z = rng.standard_normal((20, 6))
+    assert joint_predictive(z, np.full(6, 3.0))[3] < 0.01
+    assert np.isnan(joint_predictive(z[:6], np.zeros(6))[3])
+
+
+def test_reproduction_table_adds_the_joint_verdict_per_figure():
+    values = rep([(9, pace, q, "paper", PUBLISHED[(9, pace)][i], 0.05, "seeds")
+                  for pace in PACES for i, q in enumerate(("h0", "sigma"))])
+    joint = pd.DataFrame({"figure": [9], "setting": ["paper"], "joint_statistic": [5.0],
+                          "joint_df": [6], "joint_p": [0.01], "joint_method": ["F"]})
+    t = reproduction_table(values, joint, alpha=0.05)
+    assert (t.verdict.str.startswith("reproduced")).all()  # each number on its own ...
+    assert set(t.joint_verdict) == {"inconsistent (p < 0.05)"}  # ... but not jointly
+    t = reproduction_table(values, joint.assign(joint_p=0.2), alpha=0.05)
+    assert set(t.joint_verdict) == {"consistent (p >= 0.05)"}
+
+
+@pytest.fixture(scope="module")
+def small_run():
+    """Five subjects x six records of Gaussian 'exponents', and two model ensembles."""
+    rng = np.random.default_rng(4)
+    records, summary, h = [], [], {}
+    for subject in "12345":
+        for metronome in (False, True):
+            for k, pace in enumerate(PACES):
+                rec = f"{subject}{'m' if metronome else ''}{pace[0]}"
+                center = -0.1 * k - 0.4 * metronome + 0.03 * rng.standard_normal()
+                h[rec] = center + 0.07 * rng.standard_normal(3000)
+                records.append({"record": rec, "subject": subject, "pace": pace,
+                                "metronome": metronome})
+                summary.append({"record": rec, "h0": center, "sigma": 0.07,
+                                "h0_fgn_sd": 0.04, "sigma_fgn_sd": 0.005})
+    ens = [pd.DataFrame({"walk": np.repeat(["free", "metronome"], 20), "seed": np.tile(
+        np.arange(20), 2), "h0": rng.normal(-0.2, 0.1, 40), "sigma": rng.normal(0.07, 0.005,
+                                                                                 40)})
+           for _ in PACES]
+    return h, pd.DataFrame(records), pd.DataFrame(summary), {"paper": ens}
+
+
+def test_reproduced_values_scores_the_figure_subject_against_all_subjects(small_run):
+    from gaitfractal.report import reproduced_values
+
+    h, records, summary, ensembles = small_run
+    values, joint = reproduced_values(h, records, summary, "2", ensembles, bin_width=0.02,
+                                      n_boot=30, rng=np.random.default_rng(0), selected=True)
+    allsub = values[values.setting == "all subjects"]
+    assert set(allsub.figure) == {3, 5} and len(allsub) == 12
+    assert (allsub.n_subjects == 5).all()
+    assert allsub.percentile.between(0, 100).all()
+    assert allsub.n_within.between(0, 5).all()
+    # the paper's slow free h0 (0.105) lies above all five subjects (centres near 0)
+    slow = allsub[(allsub.figure == 3) & (allsub.gait == "slow") & (allsub.quantity == "h0")]
+    assert slow.percentile.iloc[0] == 100.0
+    single = values[(values.setting == "data") & values.figure.isin([3, 5])]
+    assert single.selected.all() and single.uncertainty_kind.str.contains("not a test").all()
+    assert set(zip(joint.figure, joint.setting)) == {
+        (3, "data"), (4, "data"), (5, "data"), (3, "all subjects"), (5, "all subjects"),
+        (9, "paper"), (10, "paper")}
+    # five subjects cannot estimate a 6 x 6 covariance: no joint test there
+    assert joint[joint.setting == "all subjects"].joint_p.isna().all()
+    assert joint[joint.setting == "paper"].joint_p.between(0, 1).all()
+    t = reproduction_table(values, joint)
+    assert {"joint_verdict", "percentile", "selected"} <= set(t.columns)

@@ -15,6 +15,7 @@ rule fit:
             labels={"table": "fitted parameters per condition"},
         ),
         subjects="results/{database}/tables/fit_subjects.tsv",
+        effect="results/{database}/tables/metronome_effect.tsv",
     log:
         "logs/fit/{database}-fit.log",
     wildcard_constraints:

@@ -411,6 +411,13 @@ properties:
     exclusiveMinimum: 0
     default: 2
     description: A published value counts as reproduced when within k uncertainties.
+  reproduction_alpha:
+    type: number
+    exclusiveMinimum: 0
+    exclusiveMaximum: 1
+    default: 0.05
+    description: Level of the joint test of each figure's numbers (docs/method.md §7); a
+      figure whose numbers give p below it is called inconsistent with the paper.
   fit_shared:
     type: boolean
     default: false

@@ -5,8 +5,10 @@ import time
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+import pandas as pd
+
 from gaitfractal.data import cleaning_for
-from gaitfractal.fit import cohort_tables, fit_data
+from gaitfractal.fit import cohort_tables, fit_data, metronome_effect
 from gaitfractal.io import read_table, write_table
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
 
@@ -30,6 +32,10 @@ truth = (read_table(Path(snakemake.input.manifest).parent / p.truth) if p.truth 
 conditions, subjects = cohort_tables(result, truth)
 write_table(conditions, snakemake.output.conditions)
 write_table(subjects, snakemake.output.subjects)
+# the metronome's effect, tested with one paired difference per subject (not per pair)
+effect = (metronome_effect(subjects, ci=FitSettings.from_config(p.fit).ci) if len(subjects)
+          else pd.DataFrame([{"n_subjects": 0}]))
+write_table(effect, snakemake.output.effect)
 print(f"fit: {result.n_evaluations} simulated series in {elapsed:.1f} s", file=sys.stderr)
 print(conditions[["condition", "f0", "A", "A_low", "A_high", "objective"]].to_string(),
       file=sys.stderr)

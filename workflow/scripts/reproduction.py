@@ -16,11 +16,15 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 inp = snakemake.input
 fit = FitSettings.from_config(snakemake.params.fit)
 h = {t.record.iloc[0]: t.h.to_numpy() for t in map(read_table, inp.h) if len(t)}
-values = reproduced_values(
-    h, read_table(inp.records), read_table(inp.summary), read_table(inp.subject).subject[0],
+chosen = read_table(inp.subject)
+values, joint = reproduced_values(
+    h, read_table(inp.records), read_table(inp.summary), chosen.subject[0],
     {"paper": list(map(read_table, inp.model_paper)),
      "fitted": list(map(read_table, inp.model_fitted))},
     bin_width=snakemake.params.bin_width, n_boot=fit.n_boot,
-    rng=streams.generator(fit.seed, "reproduction"))
-write_table(reproduction_table(values, k=fit.reproduction_k), snakemake.output.table,
-            float_format="%.4g")
+    rng=streams.generator(fit.seed, "reproduction"), k=fit.reproduction_k,
+    # figure_subject: auto picks the subject closest to the paper: its rows are no test
+    selected=str(chosen.reason[0]).startswith("auto"))
+write_table(reproduction_table(values, joint, k=fit.reproduction_k,
+                               alpha=fit.reproduction_alpha),
+            snakemake.output.table, float_format="%.4g")

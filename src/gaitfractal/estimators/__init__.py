@@ -15,6 +15,7 @@ All functions are pure: arrays and tables in, arrays and tables out.
 
 from gaitfractal.estimators.cohort import (
     cohort_bootstrap,
+    cohort_bootstrap_draws,
     condition_histograms,
     covariate_trends,
     diagnostics_table,
@@ -62,6 +63,7 @@ __all__ = [
     "HolderResult",
     "Processed",
     "cohort_bootstrap",
+    "cohort_bootstrap_draws",
     "cohort_histogram",
     "condition_histograms",
     "covariate_trends",

@@ -20,6 +20,7 @@ from gaitfractal.estimators.histogram import (
 __all__ = [
     "Panel",
     "cohort_bootstrap",
+    "cohort_bootstrap_draws",
     "condition_histograms",
     "covariate_trends",
     "diagnostics_table",
@@ -88,30 +89,50 @@ def ensemble_histograms(h: Mapping[str, pd.DataFrame], *, walk: str, index: int 
     return panels
 
 
+def cohort_bootstrap_draws(h_by_record: Mapping[str, ArrayLike], records: pd.DataFrame, *,
+                           metronome: bool, n_boot: int, rng: np.random.Generator,
+                           bin_width: float = 0.02) -> dict[str, NDArray[np.float64]]:
+    """Bootstrap draws of the cohort curve's (h0, sigma) per pace, subjects resampled jointly.
+
+    Each replicate draws subjects with replacement once and rebuilds the cohort curve of
+    every pace from those subjects' records (average of normalised histograms, then a
+    Gaussian fit), so that the draws keep the correlation between paces that comes from
+    sharing subjects.
+
+    Returns
+    -------
+    dict pace -> ndarray, shape (n_boot, 2)
+        Replicates of (h0, sigma), in the same replicate order for every pace.
+    """
+    if n_boot < 2:
+        raise ValueError(f"n_boot must be at least 2, got {n_boot}")
+    sel = records[records.metronome == metronome]
+    subjects = np.array(sorted(set(sel.subject)))
+    by_pace = {pace: dict(zip(sel.loc[sel.pace == pace, "subject"],
+                              sel.loc[sel.pace == pace, "record"], strict=True))
+               for pace in PACES}
+    draws: dict[str, list] = {pace: [] for pace in PACES}
+    for _ in range(n_boot):
+        pick = rng.choice(subjects, size=subjects.size, replace=True)
+        for pace in PACES:
+            recs = [by_pace[pace][s] for s in pick if s in by_pace[pace]]
+            centers, density = cohort_histogram([h_by_record[r] for r in recs],
+                                                bin_width=bin_width)
+            draws[pace].append(fit_gaussian_histogram(centers, density))
+    return {pace: np.asarray(d, dtype=float) for pace, d in draws.items()}
+
+
 def cohort_bootstrap(h_by_record: Mapping[str, ArrayLike], records: pd.DataFrame, *,
                      metronome: bool, n_boot: int, rng: np.random.Generator,
                      bin_width: float = 0.02) -> dict[str, tuple[float, float]]:
     """Between-subject uncertainty of the cohort curve's (h0, sigma), per pace.
 
-    Resamples subjects with replacement ``n_boot`` times, rebuilds the cohort curve
-    (average of normalised histograms, then a Gaussian fit) and returns the bootstrap
-    SD of h0 and of sigma for each pace.
+    The bootstrap SD of h0 and of sigma over :func:`cohort_bootstrap_draws`.
     """
-    if n_boot < 2:
-        raise ValueError(f"n_boot must be at least 2, got {n_boot}")
-    sel = records[records.metronome == metronome]
-    out = {}
-    for pace in PACES:
-        recs = sel.loc[sel.pace == pace, "record"].to_numpy()
-        draws = []
-        for _ in range(n_boot):
-            pick = rng.choice(recs, size=recs.size, replace=True)
-            centers, density = cohort_histogram([h_by_record[r] for r in pick],
-                                                bin_width=bin_width)
-            draws.append(fit_gaussian_histogram(centers, density))
-        draws = np.asarray(draws)
-        out[pace] = (float(draws[:, 0].std(ddof=1)), float(draws[:, 1].std(ddof=1)))
-    return out
+    draws = cohort_bootstrap_draws(h_by_record, records, metronome=metronome, n_boot=n_boot,
+                                   rng=rng, bin_width=bin_width)
+    return {pace: (float(d[:, 0].std(ddof=1)), float(d[:, 1].std(ddof=1)))
+            for pace, d in draws.items()}
 
 
 def diagnostics_table(observed: pd.DataFrame, simulated: Mapping[str, pd.DataFrame], *,

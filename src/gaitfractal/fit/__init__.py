@@ -18,7 +18,9 @@ seed, the statistics of one simulated series. Everything else is arithmetic on t
 fit the paper's own model figures (9, 10; :mod:`~gaitfractal.fit.paper_model`);
 :func:`fit_shared` is the optional global fit of (gamma, r0n, B, C;
 :mod:`~gaitfractal.fit.shared`). Results are frozen objects
-(:mod:`~gaitfractal.fit.results`). The ``fit_data``, ``fit_paper`` and
+(:mod:`~gaitfractal.fit.results`); :func:`metronome_effect` tests the metronome's effect
+on the per-subject fits with one difference per subject (:mod:`~gaitfractal.fit.effects`).
+The ``fit_data``, ``fit_paper`` and
 ``fit_shared_data`` functions run them from the settings, as the pipeline does.
 
 Common random numbers (CRN)
@@ -73,6 +75,7 @@ from gaitfractal.fit.condition import (
     simulated_means,
     split_conditions,
 )
+from gaitfractal.fit.effects import metronome_effect
 from gaitfractal.fit.paper_model import (
     PAPER_MODEL_LENGTHS,
     fit_paper,
@@ -116,6 +119,7 @@ __all__ = [
     "fit_cohort",
     "fit_condition",
     "fit_data",
+    "metronome_effect",
     "fit_paper",
     "fit_paper_model",
     "fit_shared",

@@ -5,6 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from gaitfractal.fit.effects import metronome_effect
+from gaitfractal.report.reproduction import SETTINGS
+
 __all__ = ["headline_markdown", "maturation_markdown"]
 
 
@@ -18,10 +21,12 @@ def _fmt(value: float, unc: float | None = None) -> str:
 def _reproduction_section(rep: pd.DataFrame) -> list[str]:
     lines = ["| figure | what | setting | gait | h0 paper | h0 here | σ paper | σ here | "
              "reproduced (h0, σ) |", "|---|---|---|---|---|---|---|---|---|"]
-    wide = rep.pivot_table(index=["figure", "what", "setting", "gait"], columns="quantity",
+    rep = rep.assign(_s=rep.setting.map(SETTINGS.index))
+    wide = rep.pivot_table(index=["figure", "what", "_s", "setting", "gait"],
+                           columns="quantity",
                            values=["paper", "reproduced", "uncertainty", "verdict"],
-                           aggfunc="first")
-    for (fig, what, setting, gait), r in wide.iterrows():
+                           aggfunc="first", sort=False)
+    for (fig, what, _, setting, gait), r in wide.sort_index(level=[0, 2]).iterrows():
         ok = ["yes" if str(r[("verdict", q)]).startswith("reproduced") else "no"
               for q in ("h0", "sigma")]
         lines.append(
@@ -31,39 +36,75 @@ def _reproduction_section(rep: pd.DataFrame) -> list[str]:
             f"{_fmt(r[('reproduced', 'sigma')], r[('uncertainty', 'sigma')])} | "
             f"{ok[0]}, {ok[1]} |")
     n_ok = rep.verdict.str.startswith("reproduced")
-    data = rep.setting == "data"
-    lines += ["", f"Reproduced within the uncertainty: {n_ok[data].sum()} of {data.sum()} "
-              "data numbers (Figures 3-5), "
-              + ", ".join(f"{n_ok[rep.setting == s].sum()} of {(rep.setting == s).sum()} model "
-                          f"numbers at the {s} settings (Figures 9-10)"
-                          for s in ("paper", "fitted") if (rep.setting == s).any()) + "."]
+    counted = {s: rep.setting == s for s in SETTINGS if (rep.setting == s).any()}
+    lines += ["", "Per number, within k uncertainties: " + "; ".join(
+        f"{n_ok[m].sum()} of {m.sum()} ({s})" for s, m in counted.items()) + "."]
+    if "joint_verdict" in rep.columns:
+        lines += ["", "**Joint verdict per figure** (all its numbers together, with their "
+                  "covariance; docs/method.md §7):", "",
+                  "| figure | what | setting | test | statistic (df) | p | verdict |",
+                  "|---|---|---|---|---|---|---|"]
+        joint = rep.drop_duplicates(["figure", "setting"]).sort_values(["figure", "_s"])
+        for r in joint.itertuples():
+            stat = (f"{r.joint_statistic:.2f} ({int(r.joint_df)})"
+                    if np.isfinite(r.joint_statistic) else "–")
+            pval = f"{r.joint_p:.2g}" if np.isfinite(r.joint_p) else "–"
+            lines.append(f"| {r.figure} | {r.what} | {r.setting} | {r.joint_method} | "
+                         f"{stat} | {pval} | {r.joint_verdict} |")
+    if "selected" in rep.columns and rep.selected.fillna(False).astype(bool).any():
+        lines += ["", "The subject of Figures 3 and 5 (setting `data`) was chosen as the one "
+                  "closest to the paper (`figure_subject: auto`), so those rows show a "
+                  "likeness, not a test; the `all subjects` rows test whether the paper's "
+                  "subject is typical of the cohort."]
+    if "percentile" in rep.columns:
+        allsub = rep[rep.setting == "all subjects"].dropna(subset=["percentile"])
+        if len(allsub):
+            lines += ["", "Where the paper's single-subject values fall among all subjects "
+                      "(percentile; subjects within k estimator-noise SDs of it):", ""]
+            for (fig, gait), g in allsub.groupby(["figure", "gait"], sort=False):
+                parts = [f"{r.quantity} {r.percentile:.0f} % ({int(r.n_within)} of "
+                         f"{int(r.n_subjects)})" for r in g.itertuples()]
+                lines.append(f"- Figure {fig}, {gait}: " + "; ".join(parts))
     return lines
 
 
 def _fit_section(fit: pd.DataFrame) -> list[str]:
     truth = "A_true" in fit.columns
+    realised = "A_true_subject_mean" in fit.columns
     lines = ["| condition | f0 (Hz) | A fitted [95 % interval] | A paper |"
-             + (" A true |" if truth else ""),
-             "|---|---|---|---|" + ("---|" if truth else "")]
+             + (" A true |" if truth else "")
+             + (" A subject mean (realised) | within 20 % | in interval |" if realised else ""),
+             "|---|---|---|---|" + ("---|" if truth else "") + ("---|---|---|" if realised
+                                                                 else "")]
+    hits = []
     for r in fit.itertuples():
         edge = (f" (at the {r.at_boundary} grid edge)"
                 if isinstance(r.at_boundary, str) and r.at_boundary else "")
-        lines.append(f"| {r.condition} | {r.f0:.3f} | {r.A:.2f} [{r.A_low:.2f}, {r.A_high:.2f}]"
-                     f"{edge} | {r.paper_A:g} |" + (f" {r.A_true:g} |" if truth else ""))
+        line = (f"| {r.condition} | {r.f0:.3f} | {r.A:.2f} [{r.A_low:.2f}, {r.A_high:.2f}]"
+                f"{edge} | {r.paper_A:g} |" + (f" {r.A_true:g} |" if truth else ""))
+        if realised:
+            m = r.A_true_subject_mean
+            close, inside = abs(r.A / m - 1) <= 0.2, r.A_low <= m <= r.A_high
+            hits.append((close, inside))
+            line += f" {m:.2f} | {'yes' if close else 'no'} | {'yes' if inside else 'no'} |"
+        lines.append(line)
+    if hits:
+        lines += ["", f"Against the realised subject-mean A: within 20 % in "
+                  f"{sum(h[0] for h in hits)} of {len(hits)} conditions; the 95 % interval "
+                  f"contains it in {sum(h[1] for h in hits)} of {len(hits)}."]
     return lines
 
 
-def _subject_section(subjects: pd.DataFrame) -> list[str]:
-    from scipy.stats import binomtest
-
-    wide = subjects.pivot_table(index=["subject", "pace"], columns="metronome", values="A")
-    wide = wide.dropna()
-    up = int((wide[True] > wide[False]).sum())
-    p = binomtest(up, len(wide), 0.5, alternative="greater").pvalue
-    ratio = np.exp(np.median(np.log(wide[True] / wide[False])))
-    return [f"Per-subject fits: the metronome raises A in {up} of {len(wide)} subject-pace "
-            f"pairs (one-sided sign test p = {p:.2g}); median ratio metronome / free A = "
-            f"{ratio:.2f}."]
+def _subject_section(effect: pd.DataFrame) -> list[str]:
+    r = effect.iloc[0]
+    if not r.get("n_subjects", 0):
+        return []
+    return [f"Per-subject fits: the metronome raises the subject's mean log A (over paces) "
+            f"in {int(r.n_up)} of {int(r.n_subjects)} subjects (sign test p = "
+            f"{r.sign_p:.2g}, Wilcoxon signed-rank p = {r.wilcoxon_p:.2g}; one difference "
+            f"per subject, from {int(r.n_pairs)} subject-pace pairs); geometric-mean ratio "
+            f"metronome / free A = {r.ratio:.2f} [{r.ratio_low:.2f}, {r.ratio_high:.2f}] "
+            f"({100 * r.ci:.0f} % t interval over subjects)."]
 
 
 def _surrogate_section(summary: pd.DataFrame) -> list[str]:
@@ -82,7 +123,8 @@ def _surrogate_section(summary: pd.DataFrame) -> list[str]:
 def headline_markdown(reproduction: pd.DataFrame, fit: pd.DataFrame,
                       paper_model: pd.DataFrame, summary: pd.DataFrame,
                       records: pd.DataFrame, *, database: str,
-                      subjects: pd.DataFrame | None = None) -> str:
+                      subjects: pd.DataFrame | None = None,
+                      effect: pd.DataFrame | None = None) -> str:
     """Render the headline results of a run.
 
     Parameters
@@ -92,6 +134,8 @@ def headline_markdown(reproduction: pd.DataFrame, fit: pd.DataFrame,
         and records.tsv of the run.
     database : str
         The database the run analysed (a synthetic run says so).
+    subjects, effect : DataFrame, optional
+        fit_subjects.tsv and metronome_effect.tsv (computed from ``subjects`` if absent).
     """
     lines = []
     if database == "synthetic":
@@ -102,12 +146,15 @@ def headline_markdown(reproduction: pd.DataFrame, fit: pd.DataFrame,
               "### Paper vs reproduction (h0 / σ of the Hölder exponent histograms)", ""]
     lines += _reproduction_section(reproduction)
     lines += ["", "Uncertainties: single subject, SD of h0 and σ over same-length fGn "
-              "surrogates; cohort, bootstrap over subjects; model, SD between seeds (the "
-              "paper shows one realisation).", "",
+              "surrogates (the estimator's noise for one series); all subjects, SD over the "
+              "subjects' records; cohort, bootstrap over subjects; model, SD between seeds "
+              "(the paper shows one realisation).", "",
               "### Fitted forcing amplitude A per condition", ""]
     lines += _fit_section(fit)
-    if subjects is not None and not subjects.empty:
-        lines += [""] + _subject_section(subjects)
+    if subjects is not None and not subjects.empty and effect is None:
+        effect = metronome_effect(subjects)
+    if effect is not None and len(effect):
+        lines += [""] + _subject_section(effect)
     lines += ["", "### Multifractality check (observed width σ vs monofractal surrogates)", ""]
     lines += _surrogate_section(summary)
     alpha = summary.alpha - 1

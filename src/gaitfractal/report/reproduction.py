@@ -2,9 +2,10 @@
 
 :func:`reproduced_values` computes, from a run's per-record exponents and model ensembles,
 the numbers each published figure reports, with an uncertainty of a stated kind;
-:func:`reproduction_table` sets them beside the published values with a verdict; the
-subject of the single-subject figures is chosen by :func:`choose_figure_subject`
-(docs/method.md §6).
+:func:`reproduction_table` sets them beside the published values with a verdict per
+number and a joint verdict per figure (:func:`joint_chi2`, :func:`joint_predictive`); the
+subject of the single-subject figures is chosen by :func:`choose_figure_subject`, and the
+single-subject figures are also scored against every subject (docs/method.md §6, §7).
 """
 
 from __future__ import annotations
@@ -13,13 +14,16 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 import pandas as pd
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
+from scipy.stats import chi2
+from scipy.stats import f as f_dist
 
 from gaitfractal.conditions import CONDITIONS, PACES, pace_rank
-from gaitfractal.estimators.cohort import cohort_bootstrap, condition_histograms
+from gaitfractal.estimators.cohort import cohort_bootstrap_draws, condition_histograms
 from gaitfractal.paper import FIGURES, PUBLISHED, published_table
 
-__all__ = ["choose_figure_subject", "reproduced_values", "reproduction_table"]
+__all__ = ["SETTINGS", "choose_figure_subject", "joint_chi2", "joint_predictive",
+           "reproduced_values", "reproduction_table"]
 
 
 def choose_figure_subject(records: pd.DataFrame, requested: str = "auto",
@@ -68,44 +72,139 @@ def choose_figure_subject(records: pd.DataFrame, requested: str = "auto",
                   f"{np.sqrt(dist[best]):.3f} over 12 numbers)")
 
 
-def reproduction_table(reproduced: pd.DataFrame, *, k: float = 2.0) -> pd.DataFrame:
-    """Set reproduced values beside the 30 published numbers, with a verdict.
+def joint_chi2(difference: ArrayLike, cov: ArrayLike) -> tuple[float, int, float]:
+    """Joint test of several differences with a known covariance: d' S^-1 d ~ chi2(p).
+
+    Parameters
+    ----------
+    difference : array_like, shape (p,)
+        Reproduced minus published values.
+    cov : array_like, shape (p, p)
+        Their covariance (e.g. diagonal estimator noise, or a bootstrap covariance).
+
+    Returns
+    -------
+    statistic, df, p_value
+
+    Examples
+    --------
+    >>> stat, df, p = joint_chi2([1.0, -1.0], np.eye(2))
+    >>> stat, df, round(p, 4)
+    (2.0, 2, 0.3679)
+    """
+    d = np.asarray(difference, dtype=float)
+    cov = np.atleast_2d(np.asarray(cov, dtype=float))
+    if d.ndim != 1 or cov.shape != (d.size, d.size) or not np.all(np.isfinite(cov)):
+        raise ValueError(f"need p differences and a finite p x p covariance, got shapes "
+                         f"{d.shape} and {cov.shape}")
+    stat = float(d @ np.linalg.pinv(cov) @ d)
+    return stat, int(d.size), float(chi2.sf(stat, d.size))
+
+
+def joint_predictive(samples: ArrayLike, target: ArrayLike) -> tuple[float, int, int, float]:
+    """Is ``target`` a plausible new draw from the distribution of ``samples``?
+
+    Hotelling's predictive test: with the sample mean m and covariance S of n draws of p
+    numbers, ``T2 = n / (n + 1) (x - m)' S^-1 (x - m)`` and
+    ``F = T2 (n - p) / (p (n - 1))`` follows F(p, n - p) for a Gaussian new draw x.
+    The paper shows one realisation of its model (and one subject), so its numbers are
+    compared with the spread of single realisations (seeds) or of single subjects.
+
+    Returns
+    -------
+    F, df1, df2, p_value
+        NaN statistic and p when n <= p (too few draws to estimate S).
+
+    Examples
+    --------
+    >>> draws = np.random.default_rng(0).standard_normal((40, 2))
+    >>> bool(joint_predictive(draws, [0.0, 0.0])[3] > 0.5)
+    True
+    >>> bool(joint_predictive(draws, [4.0, 4.0])[3] < 1e-3)
+    True
+    """
+    x = np.asarray(samples, dtype=float)
+    t = np.asarray(target, dtype=float)
+    if x.ndim != 2 or t.shape != (x.shape[1],):
+        raise ValueError(f"samples must be (n, p) and target (p,), got {x.shape} and {t.shape}")
+    n, p = x.shape
+    if n <= p:
+        return float("nan"), p, n - p, float("nan")
+    d = t - x.mean(axis=0)
+    t2 = n / (n + 1) * float(d @ np.linalg.pinv(np.cov(x, rowvar=False)) @ d)
+    stat = t2 * (n - p) / (p * (n - 1))
+    return stat, p, n - p, float(f_dist.sf(stat, p, n - p))
+
+
+def reproduction_table(reproduced: pd.DataFrame, joint: pd.DataFrame | None = None, *,
+                       k: float = 2.0, alpha: float = 0.05) -> pd.DataFrame:
+    """Set reproduced values beside the published numbers, with verdicts.
 
     Parameters
     ----------
     reproduced : DataFrame
-        Columns figure, gait, quantity (h0 or sigma), setting ("data", "paper" or
-        "fitted"), reproduced, uncertainty, uncertainty_kind (what the uncertainty is).
+        Columns figure, gait, quantity (h0 or sigma), setting ("data", "all subjects",
+        "paper" or "fitted"), reproduced, uncertainty, uncertainty_kind; optional
+        percentile, n_within, n_subjects, selected (see :func:`reproduced_values`).
+    joint : DataFrame, optional
+        One row per (figure, setting): joint_statistic, joint_df, joint_p, joint_method
+        (:func:`reproduced_values`).
     k : float
         A value counts as reproduced when ``|reproduced - paper| <= k * uncertainty``.
+    alpha : float
+        A figure's numbers are jointly consistent with the paper when ``joint_p >= alpha``.
 
     Returns
     -------
     DataFrame
         figure, what, gait, quantity, setting, paper, reproduced, difference,
-        uncertainty, uncertainty_kind, verdict; sorted by figure, setting, gait, quantity.
+        uncertainty, uncertainty_kind, verdict, then the optional columns and
+        joint_verdict; sorted by figure, setting, gait, quantity.
     """
     if k <= 0:
         raise ValueError(f"k must be positive, got {k}")
+    if not 0 < alpha < 1:
+        raise ValueError(f"alpha must lie in (0, 1), got {alpha}")
     table = published_table().merge(reproduced, on=["figure", "gait", "quantity"],
                                      how="inner", validate="1:m")
     table["difference"] = table.reproduced - table.paper
     within = table.difference.abs() <= k * table.uncertainty
     table["verdict"] = np.where(within, f"reproduced (|d| <= {k:g} u)",
                                 f"not reproduced (|d| > {k:g} u)")
-    table = table.assign(_g=table.gait.map(pace_rank)).sort_values(
-        ["figure", "setting", "_g", "quantity"]).drop(columns="_g")
     cols = ["figure", "what", "gait", "quantity", "setting", "paper", "reproduced",
             "difference", "uncertainty", "uncertainty_kind", "verdict"]
+    cols += [c for c in ("selected", "percentile", "n_within", "n_subjects")
+             if c in table.columns]
+    if joint is not None and len(joint):
+        table = table.merge(joint, on=["figure", "setting"], how="left", validate="m:1")
+        table["joint_verdict"] = np.where(
+            table.joint_p.isna(), "no joint test",
+            np.where(table.joint_p >= alpha, f"consistent (p >= {alpha:g})",
+                     f"inconsistent (p < {alpha:g})"))
+        cols += ["joint_statistic", "joint_df", "joint_p", "joint_method", "joint_verdict"]
+    table = table.assign(_g=table.gait.map(pace_rank),
+                         _s=table.setting.map(SETTINGS.index)).sort_values(
+        ["figure", "_s", "_g", "quantity"]).drop(columns=["_g", "_s"])
     return table[cols].reset_index(drop=True)
 
+
+#: Settings of the reproduced numbers, in the table's order: the figure subject's records,
+#: every subject's records, the model at the paper's and at the fitted parameters.
+SETTINGS = ("data", "all subjects", "paper", "fitted")
+
+
+def _vector(values: Mapping[str, Sequence[float]]) -> NDArray[np.float64]:
+    """(h0, sigma) per pace, slow to fast, as one vector of 6 numbers."""
+    return np.array([v for pace in PACES for v in values[pace]], dtype=float)
 
 
 def reproduced_values(h_by_record: Mapping[str, ArrayLike], records: pd.DataFrame,
                       summary: pd.DataFrame, subject: str,
                       ensembles: Mapping[str, Sequence[pd.DataFrame]], *, bin_width: float,
-                      n_boot: int, rng: np.random.Generator) -> pd.DataFrame:
-    """The reproduction's value of every published number, with its uncertainty.
+                      n_boot: int, rng: np.random.Generator, k: float = 2.0,
+                      selected: bool = False) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The reproduction's value of every published number, with its uncertainty, and a
+    joint test of each figure's numbers.
 
     Parameters
     ----------
@@ -114,32 +213,54 @@ def reproduced_values(h_by_record: Mapping[str, ArrayLike], records: pd.DataFram
     records : DataFrame
         The records table (record, subject, pace, metronome).
     summary : DataFrame
-        The Hölder summary per record (record, h0_fgn_sd, sigma_fgn_sd).
+        The Hölder summary per record (record, h0, sigma, h0_fgn_sd, sigma_fgn_sd).
     subject : str
         The subject of the single-subject figures.
     ensembles : mapping setting -> sequence of DataFrame
         Per model setting ("paper", "fitted"), the per-pace ensemble summaries (columns
-        walk, h0, sigma), slow to fast.
+        walk, seed, h0, sigma), slow to fast.
     bin_width : float
         Histogram bin.
     n_boot : int
         Bootstrap replicates over subjects for the cohort figures.
     rng : numpy.random.Generator
         Drives the bootstrap.
+    k : float
+        Noise multiple of the all-subjects rows' ``n_within`` count.
+    selected : bool
+        The figure subject was chosen as the one closest to the paper
+        (``figure_subject: auto``): its rows are then marked, since numbers selected on
+        their outcome are no test; the all-subjects rows are.
 
     Returns
     -------
-    DataFrame
-        figure, gait, quantity, setting, reproduced, uncertainty, uncertainty_kind: the
-        input of :func:`reproduction_table`.
+    values : DataFrame
+        figure, gait, quantity, setting, reproduced, uncertainty, uncertainty_kind, and
+        for the single-subject figures ``selected`` and, on the "all subjects" rows,
+        ``percentile`` (the paper's value's percentile among the subjects' values, %),
+        ``n_within`` (subjects whose value lies within k times their record's estimator
+        noise of the paper's) and ``n_subjects``: the input of :func:`reproduction_table`.
+    joint : DataFrame
+        One row per (figure, setting): joint_statistic, joint_df, joint_p, joint_method.
+        Single subject: sum of z^2 with the estimator noise (paces are different records,
+        h0 and sigma taken as uncorrelated), chi2(6). Cohort: d' S^-1 d with the
+        bootstrap covariance of the six numbers (subjects resampled jointly over paces),
+        chi2(6). All subjects and model: Hotelling's predictive F test of the paper's six
+        numbers as one more subject, or one more realisation (:func:`joint_predictive`).
     """
     summary = summary.set_index("record")
-    rows = []
+    rows, joint = [], []
 
-    def add(figure, gait, setting, values, uncertainties, kind):
-        for q, v, u in zip(("h0", "sigma"), values, uncertainties, strict=True):
+    def add(figure, gait, setting, values, uncertainties, kind, **extra):
+        for i, (q, v, u) in enumerate(zip(("h0", "sigma"), values, uncertainties, strict=True)):
             rows.append({"figure": figure, "gait": gait, "quantity": q, "setting": setting,
-                         "reproduced": v, "uncertainty": u, "uncertainty_kind": kind})
+                         "reproduced": v, "uncertainty": u, "uncertainty_kind": kind,
+                         **{key: (val[i] if isinstance(val, tuple) else val)
+                            for key, val in extra.items()}})
+
+    def add_joint(figure, setting, stat, df, p, method):
+        joint.append({"figure": figure, "setting": setting, "joint_statistic": stat,
+                      "joint_df": df, "joint_p": p, "joint_method": method})
 
     data = [f for f in FIGURES.values() if f.published and f.source == "data"]
     for metronome in (False, True):
@@ -147,26 +268,73 @@ def reproduced_values(h_by_record: Mapping[str, ArrayLike], records: pd.DataFram
                                       subject=subject, bin_width=bin_width)
         cohort = condition_histograms(h_by_record, records, metronome=metronome,
                                       bin_width=bin_width)
-        boot = cohort_bootstrap(h_by_record, records, metronome=metronome, n_boot=n_boot,
-                                rng=rng, bin_width=bin_width)
+        draws = cohort_bootstrap_draws(h_by_record, records, metronome=metronome,
+                                       n_boot=n_boot, rng=rng, bin_width=bin_width)
         fig_subject = next(f.number for f in data if f.metronome == metronome
                            and not f.cohort)
         fig_cohort = [f.number for f in data if f.metronome == metronome and f.cohort]
+        walk = records[records.metronome == metronome].merge(
+            summary[["h0", "sigma", "h0_fgn_sd", "sigma_fgn_sd"]], left_on="record",
+            right_index=True)
+        noise, subj_vectors = {}, {}
+        note = (" (subject chosen as the closest to the paper: not a test)" if selected
+                else "")
         for pace in PACES:
-            rec = records[(records.subject == subject) & (records.metronome == metronome)
-                          & (records.pace == pace)].record.iloc[0]
-            add(fig_subject, pace, "data", single[pace][2:],
-                (summary.loc[rec, "h0_fgn_sd"], summary.loc[rec, "sigma_fgn_sd"]),
-                f"SD over same-length fGn surrogates (subject {subject})")
+            rec = walk[(walk.subject == subject) & (walk.pace == pace)].record.iloc[0]
+            noise[pace] = (summary.loc[rec, "h0_fgn_sd"], summary.loc[rec, "sigma_fgn_sd"])
+            add(fig_subject, pace, "data", single[pace][2:], noise[pace],
+                f"SD over same-length fGn surrogates (subject {subject}){note}",
+                selected=selected)
+            # every subject's record of this condition: is the paper's subject typical?
+            at = walk[walk.pace == pace].sort_values("subject")
+            paper = PUBLISHED[(fig_subject, pace)]
+            stats = []
+            for i, q in enumerate(("h0", "sigma")):
+                v = at[q].to_numpy()
+                u = at[f"{q}_fgn_sd"].to_numpy()
+                stats.append((float(np.median(v)), float(v.std(ddof=1)),
+                              float(100 * np.mean(v <= paper[i])),
+                              int(np.sum(np.abs(v - paper[i]) <= k * u))))
+            add(fig_subject, pace, "all subjects", tuple(s[0] for s in stats),
+                tuple(s[1] for s in stats),
+                f"median and SD over the {len(at)} subjects' records",
+                percentile=tuple(s[2] for s in stats), n_within=tuple(s[3] for s in stats),
+                n_subjects=len(at))
+            subj_vectors[pace] = at.set_index("subject")[["h0", "sigma"]]
             for number in fig_cohort:
-                add(number, pace, "data", cohort[pace][2:], boot[pace],
+                sd = draws[pace].std(axis=0, ddof=1)
+                add(number, pace, "data", cohort[pace][2:], (float(sd[0]), float(sd[1])),
                     f"bootstrap over subjects ({n_boot} resamples)")
+        paper_vec = _vector({pace: PUBLISHED[(fig_subject, pace)] for pace in PACES})
+        mine = _vector({pace: single[pace][2:] for pace in PACES})
+        add_joint(fig_subject, "data",
+                  *joint_chi2(mine - paper_vec, np.diag(np.square(_vector(noise)))),
+                  "chi2: sum of z^2 over estimator noise (fGn surrogates)")
+        both = pd.concat([subj_vectors[pace].add_prefix(f"{pace}_") for pace in PACES],
+                         axis=1, join="inner")
+        f_stat, df1, _, p_val = joint_predictive(both.to_numpy(), paper_vec)
+        add_joint(fig_subject, "all subjects", f_stat, df1, p_val,
+                  f"Hotelling predictive F over {len(both)} subjects")
+        boot = np.hstack([draws[pace] for pace in PACES])
+        for number in fig_cohort:
+            paper_c = _vector({pace: PUBLISHED[(number, pace)] for pace in PACES})
+            mine_c = _vector({pace: cohort[pace][2:] for pace in PACES})
+            add_joint(number, "data", *joint_chi2(mine_c - paper_c, np.cov(boot, rowvar=False)),
+                      f"chi2: bootstrap covariance over subjects ({n_boot} resamples)")
     model = [f for f in FIGURES.values() if f.published and f.source == "model"]
     for setting, tables in ensembles.items():
-        for pace, s in zip(PACES, tables, strict=True):
-            for fig in model:
+        for fig in model:
+            per_pace = []
+            for pace, s in zip(PACES, tables, strict=True):
                 w = s[s.walk == fig.condition_walk]
                 add(fig.number, pace, setting, (w.h0.mean(), w.sigma.mean()),
                     (w.h0.std(ddof=1), w.sigma.std(ddof=1)),
                     f"SD between {len(w)} seeds (mean over seeds)")
-    return pd.DataFrame(rows)
+                per_pace.append(w[["h0", "sigma"]].to_numpy())
+            n = min(len(x) for x in per_pace)
+            samples = np.hstack([x[:n] for x in per_pace])  # paces: independent seeds
+            paper_m = _vector({pace: PUBLISHED[(fig.number, pace)] for pace in PACES})
+            f_stat, df1, _, p_val = joint_predictive(samples, paper_m)
+            add_joint(fig.number, setting, f_stat, df1, p_val,
+                      f"Hotelling predictive F over {n} seeds")
+    return pd.DataFrame(rows), pd.DataFrame(joint)
