@@ -65,6 +65,16 @@ scpg_strides_slow: 2500         # free-walk length (strides) of a simulated seri
 scpg_strides_normal: 3300
 scpg_strides_fast: 3800
 
+# --- chaos check: Lyapunov exponents of the forced oscillator (docs/method.md §3) -------
+lyapunov_A: "0.25,0.5,1,2,4,8,16,32"  # driver amplitudes of the grid (at each pace's f0)
+lyapunov_mu: "0.5,1,2"          # Van der Pol nonlinearities of the grid
+lyapunov_n_init: 8              # independent runs per cell (initial states, frequency series)
+lyapunov_duration: 1000         # seconds integrated per run ...
+lyapunov_transient: 200         # ... of which the first are discarded
+lyapunov_seed: 51917            # seed of the runs' initial states and frequencies
+lyapunov_resolution: 0.002      # |exponent| (1/s) below which it counts as zero
+lyapunov_memory_after: 100      # cycles after which the initial state's memory is measured
+
 # --- synthetic cohort (database=synthetic, make demo) -----------------------------------
 synthetic_seed: 20031           # seed of the synthetic cohort
 synthetic_subjects: 10          # subjects (each walks the six conditions)

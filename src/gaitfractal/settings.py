@@ -19,6 +19,7 @@ class                  keys                               used by
 :class:`EnsembleSettings`   scpg_seed, scpg_n_seeds, scpg_strides_*   model ensembles
 :class:`SyntheticSettings`  synthetic_*                        model.synthetic
 :class:`FitSettings`        fit_*, reproduction_k              fit, report
+:class:`LyapunovSettings`   lyapunov_*                         model.lyapunov
 =====================  =================================  =========================
 
 Examples
@@ -48,6 +49,7 @@ __all__ = [
     "DownloadSettings",
     "EnsembleSettings",
     "FitSettings",
+    "LyapunovSettings",
     "ModelSettings",
     "RecordSettings",
     "SurrogateSettings",
@@ -394,5 +396,36 @@ class FitSettings(_Group):
         return out
 
 
+@dataclass(frozen=True)
+class LyapunovSettings(_Group):
+    """The chaos check: Lyapunov exponents of the forced oscillator (docs/method.md §3).
+
+    The grid is paces x A x mu x {deterministic, stochastic}; the other model parameters
+    come from :class:`ModelSettings`.
+
+    Examples
+    --------
+    >>> LyapunovSettings.from_config({"lyapunov_A": "1,4"}).A
+    (1.0, 4.0)
+    """
+
+    PREFIX: ClassVar[str] = "lyapunov_"
+
+    A: tuple[float, ...] = field(default=(0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0),
+                                 metadata={"item": float})
+    mu: tuple[float, ...] = field(default=(0.5, 1.0, 2.0), metadata={"item": float})
+    n_init: int = 8
+    duration: float = 1000.0
+    transient: float = 200.0
+    seed: int = 51917
+    resolution: float = 0.002
+    memory_after: int = 100
+
+    def grid_kwargs(self) -> dict[str, Any]:
+        """Keyword arguments of ``model.lyapunov.lyapunov_grid`` (all but ``base``)."""
+        return self.as_dict()
+
+
 _GROUPS = (DownloadSettings, RecordSettings, CleaningSettings, AnalysisSettings,
-           SurrogateSettings, ModelSettings, EnsembleSettings, SyntheticSettings, FitSettings)
+           SurrogateSettings, ModelSettings, EnsembleSettings, SyntheticSettings, FitSettings,
+           LyapunovSettings)

@@ -147,3 +147,24 @@ def test_bad_run_inputs():
         lyapunov_exponents(1.0, 1.0, dt=0.05)
     with pytest.raises(RuntimeError, match="ran out"):
         lyapunov_exponents(1.0, 1.0, inner_freqs=[1.0] * 10, duration=100.0, transient=1.0)
+
+
+def test_chaos_markdown_and_figure_from_a_table(tmp_path):
+    from gaitfractal.figures import lyapunov_figure
+    from gaitfractal.io import read_table, write_table
+    from gaitfractal.report import chaos_markdown
+
+    t = lyapunov_grid([1.0, 4.0], [1.0], paces=["normal"], n_init=2, duration=120.0,
+                      transient=20.0)
+    write_table(t, tmp_path / "l.tsv")
+    back = read_table(tmp_path / "l.tsv")  # the empty "paper" labels come back as NaN
+    md = chaos_markdown(back, transient_cycles=50)
+    assert md == chaos_markdown(t, transient_cycles=50)
+    assert "not chaotic anywhere on the grid" in md
+    assert "| normal free | 1 |" in md and "| normal metronome | 4 |" in md
+    assert "50-cycle transient leaves" in md
+    # a positive cell changes the verdict
+    flipped = t.assign(sign=["positive"] + ["negative"] * (len(t) - 1))
+    assert "positive largest Lyapunov exponent in 1 of 4" in chaos_markdown(flipped)
+    fig = lyapunov_figure(back)
+    assert len(fig.axes) == 2

@@ -17,6 +17,7 @@ from gaitfractal.settings import (
     DownloadSettings,
     EnsembleSettings,
     FitSettings,
+    LyapunovSettings,
     ModelSettings,
     RecordSettings,
     SurrogateSettings,
@@ -142,6 +143,9 @@ def final_output(database):
             f"{res}/tables/reproduction.tsv",
             f"{res}/figures/fit_diagnostics.png",
             "results/model/paper_model_fit.tsv",
+            "results/model/lyapunov.tsv",
+            "results/model/figures/lyapunov.png",
+            "results/model/lyapunov.md",
         ]
         if config["fit_shared"]:
             out.append(f"{res}/tables/fit_shared.tsv")

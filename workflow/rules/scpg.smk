@@ -31,3 +31,29 @@ rule scpg_holder:
         analysis=analysis_keys(),
     script:
         "../scripts/scpg_holder.py"
+
+
+# The chaos check (data-independent: results/model/): the largest Lyapunov exponent of
+# the forced oscillator over a grid of A and mu, deterministic and stochastic forcing.
+rule lyapunov:
+    output:
+        table=report(
+            "results/model/lyapunov.tsv",
+            caption="../report/lyapunov.rst",
+            category="4. Checks",
+            labels={"table": "Lyapunov exponents of the oscillator"},
+        ),
+        figure=report(
+            "results/model/figures/lyapunov.png",
+            caption="../report/lyapunov.rst",
+            category="4. Checks",
+            labels={"figure": "is the oscillator chaotic?"},
+        ),
+        md="results/model/lyapunov.md",
+    log:
+        "logs/scpg/lyapunov.log",
+    params:
+        model=model_keys(),
+        lyapunov=LyapunovSettings.subset(config),
+    script:
+        "../scripts/lyapunov.py"

@@ -272,6 +272,46 @@ properties:
     minimum: 200
     default: 3800
     description: Free-walk length of a simulated fast series.
+  lyapunov_A:
+    type: string
+    pattern: "^[0-9.]+(,[0-9.]+)*$"
+    default: "0.25,0.5,1,2,4,8,16,32"
+    description: Driver amplitudes A of the Lyapunov-exponent grid (comma-separated, >= 0), at each pace's f0.
+  lyapunov_mu:
+    type: string
+    pattern: "^[0-9.]+(,[0-9.]+)*$"
+    default: "0.5,1,2"
+    description: Van der Pol nonlinearities mu of the Lyapunov-exponent grid (comma-separated, >= 0).
+  lyapunov_n_init:
+    type: integer
+    minimum: 2
+    default: 8
+    description: Independent runs per grid cell (initial states; with stochastic forcing also frequency series); the uncertainty is over these.
+  lyapunov_duration:
+    type: number
+    exclusiveMinimum: 0
+    default: 1000
+    description: Seconds integrated per Lyapunov run, transient included.
+  lyapunov_transient:
+    type: number
+    minimum: 0
+    default: 200
+    description: Seconds discarded at the start of each Lyapunov run; must be below lyapunov_duration.
+  lyapunov_seed:
+    type: integer
+    minimum: 0
+    default: 51917
+    description: Seed of the Lyapunov runs' initial states and inner frequencies (seed stream "lyapunov").
+  lyapunov_resolution:
+    type: number
+    minimum: 0
+    default: 0.002
+    description: Largest exponents within this distance of 0 (1/s) count as zero (a neutral direction's finite-time exponent decays only as 1/duration).
+  lyapunov_memory_after:
+    type: integer
+    minimum: 0
+    default: 100
+    description: Cycles after which the memory of the initial state (mean |difference| of strides from two starts) is measured.
   synthetic_seed:
     type: integer
     minimum: 0

@@ -3,7 +3,7 @@
 - :mod:`~gaitfractal.figures.paper`: the paper's Figures 1-10 (stride series and
   Hölder-exponent histograms);
 - :mod:`~gaitfractal.figures.checks`: QC, the width test against surrogates, DFA against
-  Hölder, exponents against a covariate;
+  Hölder, exponents against a covariate, the oscillator's Lyapunov exponent;
 - :mod:`~gaitfractal.figures.fit`: observed against simulated statistics, per-subject A.
 
 Plot functions draw on an ``ax`` (created when None) and return it; figure functions
@@ -14,6 +14,7 @@ with :func:`gaitfractal.io.save_figure`.
 from gaitfractal.figures._style import COLORS, MARKERS, STYLE, SYNTHETIC_NOTE
 from gaitfractal.figures.checks import (
     dfa_holder_figure,
+    lyapunov_figure,
     maturation_figure,
     qc_figure,
     surrogate_width_figure,
@@ -34,6 +35,7 @@ __all__ = [
     "dfa_holder_figure",
     "fit_diagnostics_figure",
     "holder_histogram_figure",
+    "lyapunov_figure",
     "maturation_figure",
     "plot_holder_histogram",
     "plot_stride_series",

@@ -1,5 +1,6 @@
 """The pipeline's check figures: QC of the records, the width test against surrogates,
-DFA against Hölder h0, and exponents against a covariate (the children's age).
+DFA against Hölder h0, exponents against a covariate (the children's age), and the
+largest Lyapunov exponent of the model's oscillator.
 """
 
 from __future__ import annotations
@@ -24,7 +25,8 @@ from gaitfractal.figures._style import (
     _top,
 )
 
-__all__ = ["dfa_holder_figure", "maturation_figure", "qc_figure", "surrogate_width_figure"]
+__all__ = ["dfa_holder_figure", "lyapunov_figure", "maturation_figure", "qc_figure",
+           "surrogate_width_figure"]
 
 #: Surrogate kinds of :func:`surrogate_width_figure`: legend text and colour.
 _SURROGATES = {
@@ -342,3 +344,88 @@ def dfa_holder_figure(table: pd.DataFrame, *, synthetic: bool = False):
         _stamp(fig, synthetic)
     return fig
 
+
+
+#: Line styles of the mu values of :func:`lyapunov_figure`, in increasing mu.
+_MU_STYLES = ("-", "--", ":", "-.")
+
+
+def lyapunov_figure(table: pd.DataFrame):
+    """The largest Lyapunov exponent of the forced oscillator against A.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The grid of :func:`gaitfractal.model.lyapunov.lyapunov_grid`: columns pace,
+        forcing, A, mu, paper, lambda_mean, lambda_low, lambda_high, resolution.
+
+    Returns
+    -------
+    fig : matplotlib Figure
+        Rows: deterministic and stochastic forcing; columns: paces. One line per mu (line
+        style), in the pace's colour, error bars the interval of the mean; the zero line,
+        the band counted as zero (grey) and the paper's settings (the pace's marker,
+        filled free, open metronome). Symmetric-log y axis.
+    """
+    cols = ("pace", "forcing", "A", "mu", "paper", "lambda_mean", "lambda_low",
+            "lambda_high", "resolution")
+    _check_columns(table, cols, "lyapunov_figure")
+    paces = [p for p in PACES if p in set(table["pace"])]
+    forcings = [f for f in ("deterministic", "stochastic") if f in set(table["forcing"])]
+    mus = sorted(set(table["mu"]))
+    if len(mus) > len(_MU_STYLES):
+        raise ValueError(f"lyapunov_figure draws at most {len(_MU_STYLES)} mu values, got "
+                         f"{len(mus)}")
+    table = table.assign(paper=table["paper"].fillna("").astype(str))  # "" reads as NaN
+    res = float(table["resolution"].iloc[0])
+    low = float(table["lambda_low"].min())
+    with plt.style.context(STYLE):
+        fig, axes = plt.subplots(len(forcings), len(paces), sharex=True, sharey=True,
+                                 figsize=(3.0 * len(paces) + 1.0, 2.9 * len(forcings)),
+                                 squeeze=False)
+        for i, forcing in enumerate(forcings):
+            for j, pace in enumerate(paces):
+                ax = axes[i, j]
+                ax.axhspan(-res, res, color="0.88", zorder=0, lw=0)
+                ax.axhline(0.0, color="k", lw=0.8, zorder=1)
+                cell = table[(table["forcing"] == forcing) & (table["pace"] == pace)]
+                for mu, ls in zip(mus, _MU_STYLES, strict=False):
+                    d = cell[cell["mu"] == mu].sort_values("A")
+                    y = d["lambda_mean"].to_numpy()
+                    err = np.vstack([y - d["lambda_low"].to_numpy(),
+                                     d["lambda_high"].to_numpy() - y])
+                    ax.errorbar(d["A"], y, yerr=err, color=COLORS[pace], ls=ls, lw=1.2,
+                                marker=".", ms=3, capsize=2, elinewidth=0.8,
+                                label=f"mu = {mu:g}", zorder=2)
+                    for row in d[d["paper"] != ""].itertuples():
+                        m = MARKERS[pace]
+                        free = row.paper.endswith("free")
+                        ax.plot(row.A, row.lambda_mean, ls="none", marker=m,
+                                ms=_MARKER_SIZE[m] * 1.6, color=COLORS[pace], mec="k",
+                                mew=0.8, mfc=COLORS[pace] if free else "white", zorder=4,
+                                label="paper, free" if free else "paper, metronome")
+                ax.set_xscale("log", base=2)
+                ticks = sorted(set(table["A"]) - {0.0})
+                ax.set_xticks(ticks, [f"{a:g}" for a in ticks], fontsize=7)
+                ax.minorticks_off()
+                ax.set_yscale("symlog", linthresh=0.01, linscale=1.0)
+                ax.set_ylim(min(1.3 * low, -0.02), 0.02)
+                if i == 0:
+                    ax.set_title(f"{pace} (f0 = {cell['f0'].iloc[0]:.3f} Hz)"
+                                 if "f0" in cell and len(cell) else pace)
+                if i == len(forcings) - 1:
+                    ax.set_xlabel("driver amplitude A")
+                if j == 0:
+                    what = "f_j = f0" if forcing == "deterministic" else "stochastic f_j"
+                    ax.set_ylabel(f"{forcing} ({what})\nlargest exponent λ (1/s)")
+        handles, labels = axes[0, 0].get_legend_handles_labels()
+        uniq = dict(zip(labels, handles, strict=False))
+        for mu, ls in zip(mus, _MU_STYLES, strict=False):  # styles, not colours
+            uniq[f"mu = {mu:g}"] = Line2D([], [], color="0.3", ls=ls, lw=1.2)
+        uniq[f"|λ| < {res:g} (zero)"] = plt.Rectangle((0, 0), 1, 1, color="0.88")
+        fig.legend(uniq.values(), uniq.keys(), loc="lower center", ncols=len(uniq),
+                   bbox_to_anchor=(0.5, 0.0), **_LEGEND)
+        fig.suptitle("Largest Lyapunov exponent of the forced Van der Pol oscillator "
+                     "(mean and 95 % interval)")
+        fig.tight_layout(rect=(0, 0.07, 1, 1))
+    return fig

@@ -540,6 +540,8 @@ def lyapunov_grid(
     seed: int = 0,
     renorm_steps: int = 200,
     ci: float = 0.95,
+    memory_after: int = 100,
+    resolution: float = 0.002,
 ) -> pd.DataFrame:
     """The largest Lyapunov exponent over a grid of paces x A x mu x forcings.
 
@@ -565,6 +567,13 @@ def lyapunov_grid(
         Steps between re-orthonormalisations.
     ci : float
         Level of the interval of the mean.
+    memory_after : int
+        Cycles after which :func:`initial_state_memory` measures what is left of the
+        initial state (same seeds; deterministic forcing: gamma = 0).
+    resolution : float
+        Exponents closer to 0 than this (1/s) count as zero: along a neutral
+        (quasi-periodic) direction the finite-time exponent decays only as 1 / window,
+        so a small positive interval is not yet chaos.
 
     Returns
     -------
@@ -573,9 +582,11 @@ def lyapunov_grid(
         this pace and A when mu = p = 1, else ""), lambda_mean, lambda_sd, lambda_se,
         lambda_low, lambda_high (largest exponent, 1/s), lambda_cycle_mean,
         lambda_cycle_low, lambda_cycle_high (per cycle), lambda2_mean (second
-        exponent, 1/s), divergence_mean (1/s), mean_cycle_s, sign ("negative",
-        "zero" or "positive": the interval below, containing or above 0), n_init,
-        duration_s, transient_s.
+        exponent, 1/s), divergence_mean (1/s), mean_cycle_s, sign ("negative" or
+        "positive": the whole interval below -resolution or above +resolution; else
+        "zero"), resolution, memory_after, memory_s
+        (mean |difference| of strides from two initial states after ``memory_after``
+        cycles, s), n_init, duration_s, transient_s.
 
     Examples
     --------
@@ -595,6 +606,8 @@ def lyapunov_grid(
             raise ValueError(f"forcing must be one of {FORCINGS}, got {forcing!r}")
     n_init = _check_int("n_init", n_init, 2)
     duration, transient = _check_times(duration, transient)
+    memory_after = _check_int("memory_after", memory_after, 0)
+    resolution = _check_real("resolution", resolution, low=0.0)
     base = base or SCPGParams()
     seeds = streams.seeds(seed, "lyapunov", n_init)
     rows = []
@@ -607,8 +620,8 @@ def lyapunov_grid(
                                          transient=transient, renorm_steps=renorm_steps)
                     lam = summarize_runs([r.lambda1 for r in runs], ci)
                     cyc = summarize_runs([r.lambda1_per_cycle for r in runs], ci)
-                    sign = ("positive" if lam["low"] > 0 else
-                            "negative" if lam["high"] < 0 else "zero")
+                    sign = ("positive" if lam["low"] > resolution else
+                            "negative" if lam["high"] < -resolution else "zero")
                     rows.append({
                         "pace": pace, "forcing": forcing, "A": a, "mu": mu_value,
                         "f0": params.f0, "paper": _paper_label(pace, a, params),
@@ -619,7 +632,12 @@ def lyapunov_grid(
                         "lambda2_mean": float(np.mean([r.lambda2 for r in runs])),
                         "divergence_mean": float(np.mean([r.divergence for r in runs])),
                         "mean_cycle_s": float(np.mean([r.mean_cycle_s for r in runs])),
-                        "sign": sign, "n_init": n_init, "duration_s": duration,
+                        "sign": sign, "resolution": resolution, "memory_after": memory_after,
+                        "memory_s": initial_state_memory(
+                            params if forcing == "stochastic" else
+                            dataclasses.replace(params, gamma=0.0),
+                            seeds, after=memory_after),
+                        "n_init": n_init, "duration_s": duration,
                         "transient_s": transient,
                     })
     return pd.DataFrame(rows)

@@ -5,7 +5,7 @@
 - :mod:`~gaitfractal.report.headline`: the headline summary pasted into the README.
 """
 
-from gaitfractal.report.headline import headline_markdown, maturation_markdown
+from gaitfractal.report.headline import chaos_markdown, headline_markdown, maturation_markdown
 from gaitfractal.report.reproduction import (
     choose_figure_subject,
     reproduced_values,
@@ -13,6 +13,7 @@ from gaitfractal.report.reproduction import (
 )
 
 __all__ = [
+    "chaos_markdown",
     "choose_figure_subject",
     "headline_markdown",
     "maturation_markdown",

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-__all__ = ["headline_markdown", "maturation_markdown"]
+__all__ = ["chaos_markdown", "headline_markdown", "maturation_markdown"]
 
 
 
@@ -154,3 +154,98 @@ def maturation_markdown(summary: pd.DataFrame, trends: pd.DataFrame,
               f"; mean h0 − (α − 1) = {(summary.h0 - alpha).mean():+.3f}"]
     lines += _surrogate_section(summary)
     return "\n".join(lines) + "\n"
+
+
+def _interval(row) -> str:
+    return f"{row.lambda_mean:+.4f} [{row.lambda_low:+.4f}, {row.lambda_high:+.4f}]"
+
+
+def chaos_markdown(table: pd.DataFrame, *, transient_cycles: int | None = None) -> str:
+    """Render the chaos check (``results/model/lyapunov.tsv``) as a README bullet.
+
+    Parameters
+    ----------
+    table : DataFrame
+        The grid of :func:`gaitfractal.model.lyapunov.lyapunov_grid` (columns pace,
+        forcing, A, mu, paper, lambda_mean, lambda_low, lambda_high, lambda_cycle_mean,
+        sign, resolution, memory_s, n_init, duration_s, transient_s).
+    transient_cycles : int, optional
+        The model's transient (``scpg_transient``): how much of the initial state it
+        removes at the paper's normal free setting is added to the text.
+
+    Returns
+    -------
+    str
+        A Markdown list item: the verdict over the grid, a table of the paper's six
+        settings and the memory of the initial state.
+
+    Examples
+    --------
+    >>> from gaitfractal.model.lyapunov import lyapunov_grid
+    >>> t = lyapunov_grid([1.0], [1.0], paces=["normal"], n_init=2, duration=100.0,
+    ...                   transient=20.0)
+    >>> print(chaos_markdown(t).splitlines()[0])
+    - **The forced Van der Pol oscillator is not chaotic anywhere on the grid.** ...
+    """
+    table = table.assign(paper=table.paper.fillna("").astype(str))  # "" reads as NaN
+    n_pos = int((table.sign == "positive").sum())
+    n_zero = int((table.sign == "zero").sum())
+    n_neg = int((table.sign == "negative").sum())
+    res = float(table.resolution.iloc[0])
+    first = table.iloc[0]
+    if n_pos == 0:
+        head = ("- **The forced Van der Pol oscillator is not chaotic anywhere on the grid.** "
+                "Its largest Lyapunov exponent is negative (entrained) or indistinguishable "
+                "from zero (quasi-periodic), never positive, so the stride variability "
+                "comes from the stochastic chain of inner frequencies, not from chaos.")
+    else:
+        cells = table[table.sign == "positive"]
+        shown = "; ".join(f"{r.pace}, {r.forcing}, A = {r.A:g}, mu = {r.mu:g}: "
+                          f"{_interval(r)} 1/s" for r in cells.head(5).itertuples())
+        head = (f"- **The forced Van der Pol oscillator has a positive largest Lyapunov "
+                f"exponent in {n_pos} of {len(table)} grid cells** ({shown}"
+                f"{'; ...' if n_pos > 5 else ''}).")
+    lines = [head,
+             f"  Grid: paces {', '.join(dict.fromkeys(table.pace))} (the paper's f0) × "
+             f"A = {', '.join(f'{a:g}' for a in sorted(set(table.A)))} × "
+             f"mu = {', '.join(f'{m:g}' for m in sorted(set(table.mu)))} × deterministic "
+             "(f_j = f0) and stochastic (the SCPG chain's f_j) forcing; per cell "
+             f"{int(first.n_init)} runs of {first.duration_s:g} s ({first.transient_s:g} s "
+             f"discarded) from independent initial states and frequency series. Largest "
+             f"exponent: {n_neg} cells negative, {n_zero} within ±{res:g} 1/s of zero, "
+             f"{n_pos} positive (95 % interval of the mean entirely beyond ±{res:g}); "
+             f"highest upper bound {table.lambda_high.max():+.4f} 1/s.", "",
+             "  | paper's setting (mu = 1) | A | λ deterministic (1/s) | λ stochastic (1/s) "
+             "| λ per stride, stochastic | memory after "
+             f"{_memory_after(table)} cycles (s) |",
+             "  |---|---|---|---|---|---|"]
+    paper = table[table.paper != ""]
+    for label in dict.fromkeys(paper.paper):
+        rows = paper[paper.paper == label].set_index("forcing")
+        det = _interval(rows.loc["deterministic"]) if "deterministic" in rows.index else "-"
+        if "stochastic" in rows.index:
+            sto = rows.loc["stochastic"]
+            sto_text, cyc, mem = (_interval(sto), f"{sto.lambda_cycle_mean:+.4f}",
+                                  f"{sto.memory_s:.1e}")
+        else:
+            sto_text = cyc = mem = "-"
+        lines.append(f"  | {label} | {rows.A.iloc[0]:g} | {det} | {sto_text} | {cyc} | "
+                     f"{mem} |")
+    normal = paper[(paper.paper == "normal free") & (paper.forcing == "stochastic")]
+    if len(normal):
+        row = normal.iloc[0]
+        efold = -1.0 / row.lambda_mean if row.lambda_mean < 0 else float("nan")
+        text = (f"  The memory is the mean |difference| of the strides of two starts, (x, x') "
+                f"= (0.001, 0) and (1.5, -2), driven by the same frequencies. At the normal "
+                f"free setting (A = {row.A:g}) the initial state fades with an e-folding time "
+                f"of {efold:.0f} s ({efold / row.mean_cycle_s:.0f} strides)")
+        if transient_cycles is not None:
+            kept = np.exp(row.lambda_mean * transient_cycles * row.mean_cycle_s)
+            text += (f"; the model's {transient_cycles}-cycle transient leaves "
+                     f"{100 * kept:.0f} % of it")
+        lines += ["", text + "."]
+    return "\n".join(lines) + "\n"
+
+
+def _memory_after(table: pd.DataFrame) -> str:
+    return str(int(table.memory_after.iloc[0])) if "memory_after" in table else "?"
