@@ -51,11 +51,13 @@ refresh: $(STAMP)
 report: $(STAMP)
 	$(SMK) --report results/$(DB)/report.html $(if $(CONFIG),--config $(CONFIG))
 
-## Paste the runs' headlines into README.md (umwdb's, else the demo's; the children's)
+## Paste the runs' headlines into README.md (umwdb's, else the demo's; the children's; the chaos check)
 readme: $(STAMP)
 	$(BIN)/gaitfractal readme README.md $(firstword $(wildcard results/umwdb/tables/headline.md) results/synthetic/tables/headline.md)
 	@if [ -f results/gait-maturation-db/tables/headline.md ]; then \
 	  $(BIN)/gaitfractal readme README.md results/gait-maturation-db/tables/headline.md --block maturation; fi
+	@if [ -f results/model/lyapunov.md ]; then \
+	  $(BIN)/gaitfractal readme README.md results/model/lyapunov.md --block chaos; fi
 	@mkdir -p $(TIMINGS); { echo "Wall times of the last runs in this clone ($$(nproc) cores):"; \
 	  for f in install test demo $$(cd $(TIMINGS) && ls reproduce-*.s 2>/dev/null | sed 's/[.]s$$//'); do \
 	  [ -f $(TIMINGS)/$$f.s ] && awk -v t=$$f '{d = t; sub(/^reproduce-/, "", d); \
