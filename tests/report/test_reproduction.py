@@ -252,7 +252,7 @@ def test_reproduced_values_scores_the_figure_subject_against_all_subjects(small_
     assert slow.percentile.iloc[0] == 100.0
     single = values[(values.setting == "data") & values.figure.isin([3, 5])]
     assert single.selected.all() and single.uncertainty_kind.str.contains("not a test").all()
-    assert set(zip(joint.figure, joint.setting)) == {
+    assert set(zip(joint.figure, joint.setting, strict=True)) == {
         (3, "data"), (4, "data"), (5, "data"), (3, "all subjects"), (5, "all subjects"),
         (9, "paper"), (10, "paper")}
     # five subjects cannot estimate a 6 x 6 covariance: no joint test there
