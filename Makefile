@@ -56,6 +56,8 @@ readme: $(STAMP)
 	$(BIN)/gaitfractal readme README.md $(firstword $(wildcard results/umwdb/tables/headline.md) results/synthetic/tables/headline.md)
 	@if [ -f results/gait-maturation-db/tables/headline.md ]; then \
 	  $(BIN)/gaitfractal readme README.md results/gait-maturation-db/tables/headline.md --block maturation; fi
+	@if [ -f results/model/paper_model.md ]; then \
+	  $(BIN)/gaitfractal readme README.md results/model/paper_model.md --block paper_model; fi
 	@if [ -f results/model/lyapunov.md ]; then \
 	  $(BIN)/gaitfractal readme README.md results/model/lyapunov.md --block chaos; fi
 	@mkdir -p $(TIMINGS); { echo "Wall times of the last runs in this clone ($$(nproc) cores):"; \

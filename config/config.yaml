@@ -61,7 +61,7 @@ scpg_p: 1                       # Van der Pol amplitude
 scpg_chain_length: 20000        # nodes of the frequency chain
 scpg_boundary: reflect          # reflect | periodic ends of the chain
 scpg_standardize: true          # true: Var X = 1; false: literal unit innovations
-scpg_transient: 50              # cycles dropped at the start
+scpg_transient: 250             # cycles dropped at the start
 scpg_dt: 0.005                  # RK4 step (s)
 # model choices the paper leaves open (docs/method.md §3)
 scpg_f0n: 0.9090909090909091    # normal-pace frequency of the r0 law (Hz; the paper's 1/1.1)

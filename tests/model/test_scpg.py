@@ -110,7 +110,7 @@ def test_invalid_calls_raise():
         vdp_stride_intervals([1.0], 0.0, 1.0)
     with pytest.raises(ValueError, match="too large for max"):
         vdp_stride_intervals([3.0], 1.0, 1.0, dt=0.005)
-    with pytest.raises(ValueError, match="transient=50"):
+    with pytest.raises(ValueError, match="transient=250"):
         simulate_from_frequencies(np.ones(50), p)
 
 

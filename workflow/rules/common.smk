@@ -143,6 +143,7 @@ def final_output(database):
             f"{res}/tables/reproduction.tsv",
             f"{res}/figures/fit_diagnostics.png",
             "results/model/paper_model_fit.tsv",
+            "results/model/paper_model.md",
             "results/model/lyapunov.tsv",
             "results/model/figures/lyapunov.png",
             "results/model/lyapunov.md",

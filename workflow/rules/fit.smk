@@ -52,6 +52,20 @@ rule fit_paper_model:
         "../scripts/fit_paper_model.py"
 
 
+# The paper-model fit as a README finding (pasted by make readme).
+rule paper_model_md:
+    input:
+        fits="results/model/paper_model_fit.tsv",
+        summary="results/model/paper_model_summary.tsv",
+    output:
+        "results/model/paper_model.md",
+    log:
+        "logs/fit/paper_model_md.log",
+    localrule: True
+    script:
+        "../scripts/paper_model_md.py"
+
+
 # Optional (fit_shared=true): the shared parameters gamma, r0n, B, C across all conditions.
 rule fit_shared:
     input:

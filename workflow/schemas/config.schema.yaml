@@ -257,8 +257,9 @@ properties:
   scpg_transient:
     type: integer
     minimum: 0
-    default: 50
-    description: Cycles dropped at the start of a simulation.
+    default: 250
+    description: Cycles dropped at the start of a simulation, so that the oscillator forgets its
+      initial state (docs/method.md §3: about 5 e-folding times at the normal free setting).
   scpg_dt:
     type: number
     exclusiveMinimum: 0

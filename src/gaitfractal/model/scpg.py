@@ -125,7 +125,9 @@ class SCPGParams:
         True: X has unit stationary variance. False: the literal reading of the
         paper, unit innovations, Var X = 1 / (1 - a^2). Default True.
     transient : int
-        Number of initial cycles discarded by :func:`simulate`; >= 0. Default 50.
+        Number of initial cycles discarded by :func:`simulate`; >= 0. Default 250
+        (about five e-folding times of the initial state at the normal free setting;
+        docs/method.md §3).
     dt : float
         RK4 step (s); > 0 and at most ``1 / (MIN_STEPS_PER_PERIOD f0)``.
         Default :data:`DEFAULT_DT`.
@@ -166,7 +168,7 @@ class SCPGParams:
     chain_length: int = 20000
     boundary: Literal["reflect", "periodic"] = "reflect"
     standardize: bool = True
-    transient: int = 50
+    transient: int = 250
     dt: float = DEFAULT_DT
     x_init: float = 1e-3
     v_init: float = 0.0

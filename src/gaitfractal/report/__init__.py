@@ -5,7 +5,12 @@
 - :mod:`~gaitfractal.report.headline`: the headline summary pasted into the README.
 """
 
-from gaitfractal.report.headline import chaos_markdown, headline_markdown, maturation_markdown
+from gaitfractal.report.headline import (
+    chaos_markdown,
+    headline_markdown,
+    maturation_markdown,
+    paper_model_markdown,
+)
 from gaitfractal.report.reproduction import (
     choose_figure_subject,
     reproduced_values,
@@ -17,6 +22,7 @@ __all__ = [
     "choose_figure_subject",
     "headline_markdown",
     "maturation_markdown",
+    "paper_model_markdown",
     "reproduced_values",
     "reproduction_table",
 ]

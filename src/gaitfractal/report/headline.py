@@ -8,7 +8,8 @@ import pandas as pd
 from gaitfractal.fit.effects import metronome_effect
 from gaitfractal.report.reproduction import SETTINGS
 
-__all__ = ["chaos_markdown", "headline_markdown", "maturation_markdown"]
+__all__ = ["chaos_markdown", "headline_markdown", "maturation_markdown",
+           "paper_model_markdown"]
 
 
 
@@ -296,3 +297,50 @@ def chaos_markdown(table: pd.DataFrame, *, transient_cycles: int | None = None) 
 
 def _memory_after(table: pd.DataFrame) -> str:
     return str(int(table.memory_after.iloc[0])) if "memory_after" in table else "?"
+
+
+def paper_model_markdown(fits: pd.DataFrame, summary: pd.DataFrame, *,
+                         level: float = 0.95) -> str:
+    """Render the fit of the paper's own model figures as a README finding.
+
+    Parameters
+    ----------
+    fits : DataFrame
+        ``results/model/paper_model_fit.tsv``: one row per (reading, subset, quantities).
+    summary : DataFrame
+        ``results/model/paper_model_summary.tsv``: per (reading, setting, number) the
+        paper's value, the ensemble mean and SD.
+    level : float
+        An objective (sum of z^2 over n numbers) counts as a match when below the
+        chi-square(n) quantile of this level.
+    """
+    from scipy.stats import chi2
+
+    lines = []
+    at = summary[(summary.setting == "paper") & summary.standardize.astype(bool)]
+    if len(at):
+        gamma = at.gamma.iloc[0]
+        parts = []
+        for met, fig in ((False, 9), (True, 10)):
+            h = at[(at.metronome.astype(bool) == met) & (at.quantity == "h0")]
+            d = h.model_mean - h.paper
+            parts.append(f"Figure {fig}'s h0 by {d.min():+.2f} to {d.max():+.2f}")
+        sig = at[at.quantity == "sigma"]
+        lines.append(
+            f"- At the paper's stated settings (gamma {gamma:g}, standardised chain), the "
+            f"model's ensemble means (model minus paper) miss " + " and ".join(parts)
+            + f"; its widths sigma are {sig.model_mean.min():.3f}-{sig.model_mean.max():.3f} "
+            f"against the published {sig.paper.min():.3f}-{sig.paper.max():.3f}.")
+    allfit = fits[fits.subset == "all"].sort_values(["quantities", "standardize"],
+                                                    ascending=[True, False])
+    for r in allfit.itertuples():
+        reading = "standardised X" if r.standardize else "literal unit-innovation X"
+        limit = chi2.ppf(level, r.n_numbers)
+        verdict = "matches" if r.objective <= limit else "does not match"
+        lines.append(
+            f"- Fitting gamma to the {r.n_numbers} numbers ({r.quantities}), {reading}: "
+            f"gamma {r.gamma:.3g} [{r.gamma_low:.3g}, {r.gamma_high:.3g}], objective "
+            f"(sum of z²) {r.objective:.1f}, {verdict} (chi-square({r.n_numbers}) "
+            f"{100 * level:.0f} % point {limit:.1f}); {r.objective_at_paper_gamma:.1f} at "
+            f"the paper's gamma.")
+    return "\n".join(lines) + "\n"
