@@ -90,3 +90,9 @@ reproduction_k: 2               # reproduced when |reproduced - paper| <= k * un
 fit_shared: false               # also fit gamma, r0n, B, C across all six conditions (slow, minutes)
 fit_shared_n_seeds: 8           # seeds per candidate in the shared-parameter fit
 fit_shared_maxfev: 40           # Nelder-Mead candidates of the shared-parameter fit
+
+# --- the estimator on exact fGn of known H (data-independent; docs/method.md §2) -------
+check_fgn_H: "0.5,0.65,0.8,0.95"         # Hurst exponents of the fGn series
+check_fgn_lengths: "1000,2000,3000,4000" # series lengths N
+check_fgn_n: 100                         # series per (H, N)
+check_fgn_seed: 2003                     # seed of the series

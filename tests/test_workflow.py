@@ -34,7 +34,8 @@ def run_snakemake(workdir: Path, *config: str, targets: tuple[str, ...] = (),
 # statistics are tested on their own in test_holder, test_scpg and test_fit.
 SMALL = ("surrogates_n=8", "scpg_n_seeds=3", "scpg_strides_slow=700", "scpg_strides_normal=700",
          "scpg_strides_fast=700", "fit_n_seeds=3", "fit_A_per_octave=1", "fit_refine=1",
-         "fit_n_boot=20", "fit_paper_n_seeds=3", "fit_paper_gammas=0.01,0.02")
+         "fit_n_boot=20", "fit_paper_n_seeds=3", "fit_paper_gammas=0.01,0.02",
+         "check_fgn_n=3", "check_fgn_H=0.5,0.8", "check_fgn_lengths=512")
 
 
 def fixture_config(server) -> tuple[str, ...]:

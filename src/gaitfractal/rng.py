@@ -33,6 +33,7 @@ STREAMS: dict[str, int | None] = {
     "ensemble": None,  # scpg_seed, keyed by pace index: model ensembles
     "surrogates": None,  # surrogates_seed, keyed by record: surrogate series
     "synthetic": None,  # synthetic_seed: the synthetic cohort
+    "estimator_check": 13,  # check_fgn_seed: exact fGn series of the estimator check
 }
 
 

@@ -19,6 +19,7 @@ class                  keys                               used by
 :class:`EnsembleSettings`   scpg_seed, scpg_n_seeds, scpg_strides_*   model ensembles
 :class:`SyntheticSettings`  synthetic_*                        model.synthetic
 :class:`FitSettings`        fit_*, reproduction_k              fit, report
+:class:`EstimatorCheckSettings`  check_fgn_*                  estimators.validation
 =====================  =================================  =========================
 
 Examples
@@ -47,6 +48,7 @@ __all__ = [
     "CleaningSettings",
     "DownloadSettings",
     "EnsembleSettings",
+    "EstimatorCheckSettings",
     "FitSettings",
     "ModelSettings",
     "RecordSettings",
@@ -66,7 +68,10 @@ def _coerce(default: Any, value: Any, item: type | None) -> Any:
             return value.strip().lower() == "true"
         return bool(value)
     if isinstance(default, tuple):
-        parts = value.split(",") if isinstance(value, str) else list(value)
+        if isinstance(value, str):
+            parts = value.split(",")
+        else:  # a list, or one number (``--config key=3000`` arrives as an int)
+            parts = list(value) if isinstance(value, list | tuple) else [value]
         return tuple((item or str)(p.strip() if isinstance(p, str) else p) for p in parts)
     if default is None:
         return value
@@ -394,5 +399,31 @@ class FitSettings(_Group):
         return out
 
 
+@dataclass(frozen=True)
+class EstimatorCheckSettings(_Group):
+    """The estimator on exact fGn of known H (docs/method.md §2).
+
+    Attributes
+    ----------
+    H : tuple of float
+        Hurst exponents of the fGn series (0 < H < 1).
+    lengths : tuple of int
+        Series lengths N.
+    n : int
+        Series per (H, N).
+    seed : int
+        Seed of the series (stream ``estimator_check`` of :mod:`gaitfractal.rng`).
+    """
+
+    PREFIX: ClassVar[str] = "check_fgn_"
+
+    H: tuple[float, ...] = field(default=(0.5, 0.65, 0.8, 0.95), metadata={"item": float})
+    lengths: tuple[int, ...] = field(default=(1000, 2000, 3000, 4000),
+                                     metadata={"item": int})
+    n: int = 100
+    seed: int = 2003
+
+
 _GROUPS = (DownloadSettings, RecordSettings, CleaningSettings, AnalysisSettings,
-           SurrogateSettings, ModelSettings, EnsembleSettings, SyntheticSettings, FitSettings)
+           SurrogateSettings, ModelSettings, EnsembleSettings, SyntheticSettings, FitSettings,
+           EstimatorCheckSettings)

@@ -16,6 +16,7 @@ from gaitfractal.settings import (
     CleaningSettings,
     DownloadSettings,
     EnsembleSettings,
+    EstimatorCheckSettings,
     FitSettings,
     ModelSettings,
     RecordSettings,
@@ -130,6 +131,9 @@ def final_output(database):
         f"{res}/figures/surrogates.png",
         f"{res}/figures/dfa_vs_holder.png",
         f"{res}/tables/headline.md",
+        "results/model/estimator_fgn.tsv",
+        "results/model/figures/estimator_fgn.png",
+        "results/model/estimator_fgn.md",
     ]
     if preset(database)["design"] == "pace":
         names = [f.name for f in FIGURES.values()]

@@ -37,3 +37,29 @@ rule holder_summary:
         "logs/holder/{database}-summary.log",
     script:
         "../scripts/holder_summary.py"
+
+
+# The estimators on exact fGn of known H (data-independent: results/model/): how far h0
+# and alpha fall from their true values, and how wide a monofractal series already is.
+rule estimator_check:
+    output:
+        table=report(
+            "results/model/estimator_fgn.tsv",
+            caption="../report/estimator_fgn.rst",
+            category="4. Checks",
+            labels={"table": "the estimators on exact fGn"},
+        ),
+        figure=report(
+            "results/model/figures/estimator_fgn.png",
+            caption="../report/estimator_fgn.rst",
+            category="4. Checks",
+            labels={"figure": "the estimators on exact fGn"},
+        ),
+        markdown="results/model/estimator_fgn.md",
+    log:
+        "logs/holder/estimator_check.log",
+    params:
+        check=EstimatorCheckSettings.subset(config),
+        analysis=analysis_keys(),
+    script:
+        "../scripts/estimator_check.py"

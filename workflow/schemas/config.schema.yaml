@@ -382,4 +382,24 @@ properties:
     minimum: 1
     default: 40
     description: Nelder-Mead candidates of the shared-parameter fit.
+  check_fgn_H:
+    type: [string, number]
+    pattern: "^0?[.][0-9]+(,0?[.][0-9]+)*$"
+    default: "0.5,0.65,0.8,0.95"
+    description: Hurst exponents (comma-separated, each 0 < H < 1) of the exact fGn series on which the estimator check runs the Hölder and DFA estimators.
+  check_fgn_lengths:
+    type: [string, integer]
+    pattern: "^[0-9]+(,[0-9]+)*$"
+    default: "1000,2000,3000,4000"
+    description: Series lengths N (comma-separated, each >= 256) of the estimator check.
+  check_fgn_n:
+    type: integer
+    minimum: 2
+    default: 100
+    description: Exact fGn series per (H, N) in the estimator check.
+  check_fgn_seed:
+    type: integer
+    minimum: 0
+    default: 2003
+    description: Seed of the estimator check's fGn series.
 required: [database, database_version, physionet_base_url]

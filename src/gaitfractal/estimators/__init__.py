@@ -8,7 +8,8 @@
 - :mod:`~gaitfractal.estimators.summary`: :func:`summarise`, the one path from a series
   to its statistics, and the surrogate row of a record;
 - :mod:`~gaitfractal.estimators.cohort`: per-condition histograms, subject bootstraps,
-  ensembles, covariate trends.
+  ensembles, covariate trends;
+- :mod:`~gaitfractal.estimators.validation`: the estimators on exact fGn of known H.
 
 All functions are pure: arrays and tables in, arrays and tables out.
 """
@@ -47,6 +48,7 @@ from gaitfractal.estimators.surrogates import (
     shuffled,
     surrogate_widths,
 )
+from gaitfractal.estimators.validation import fgn_check, fgn_check_markdown
 
 __all__ = [
     "HURST_CLIP",
@@ -63,6 +65,8 @@ __all__ = [
     "dfa_windows",
     "diagnostics_table",
     "empirical_test",
+    "fgn_check",
+    "fgn_check_markdown",
     "ensemble_histograms",
     "fgn_autocovariance",
     "fgn_davies_harte",

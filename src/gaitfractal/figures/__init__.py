@@ -14,6 +14,7 @@ with :func:`gaitfractal.io.save_figure`.
 from gaitfractal.figures._style import COLORS, MARKERS, STYLE, SYNTHETIC_NOTE
 from gaitfractal.figures.checks import (
     dfa_holder_figure,
+    estimator_fgn_figure,
     maturation_figure,
     qc_figure,
     surrogate_width_figure,
@@ -32,6 +33,7 @@ __all__ = [
     "STYLE",
     "SYNTHETIC_NOTE",
     "dfa_holder_figure",
+    "estimator_fgn_figure",
     "fit_diagnostics_figure",
     "holder_histogram_figure",
     "maturation_figure",

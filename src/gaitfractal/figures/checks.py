@@ -1,5 +1,6 @@
 """The pipeline's check figures: QC of the records, the width test against surrogates,
-DFA against Hölder h0, and exponents against a covariate (the children's age).
+DFA against Hölder h0, exponents against a covariate (the children's age), and the
+estimator on exact fGn of known H.
 """
 
 from __future__ import annotations
@@ -24,7 +25,8 @@ from gaitfractal.figures._style import (
     _top,
 )
 
-__all__ = ["dfa_holder_figure", "maturation_figure", "qc_figure", "surrogate_width_figure"]
+__all__ = ["dfa_holder_figure", "estimator_fgn_figure", "maturation_figure", "qc_figure",
+           "surrogate_width_figure"]
 
 #: Surrogate kinds of :func:`surrogate_width_figure`: legend text and colour.
 _SURROGATES = {
@@ -342,3 +344,53 @@ def dfa_holder_figure(table: pd.DataFrame, *, synthetic: bool = False):
         _stamp(fig, synthetic)
     return fig
 
+
+
+def estimator_fgn_figure(table: pd.DataFrame):
+    """Bias of h0, width sigma and bias of DFA alpha on exact fGn, against H.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The table of :func:`gaitfractal.estimators.validation.fgn_check`: one row per
+        (H, N) with columns H, N, n_series, h0_bias, h0_bias_se, sigma_mean, sigma_sd,
+        alpha_bias and alpha_bias_se.
+
+    Returns
+    -------
+    fig : matplotlib Figure
+        Three panels against H, one line per length N (offset slightly in H so the bars
+        do not overlap): mean h0 - (H - 1) with its standard error, the mean width sigma
+        with its SD over series (the spread of one series' width), and mean alpha - H
+        with its standard error; zero bias is a dashed line.
+    """
+    _check_columns(table, ("H", "N", "n_series", "h0_bias", "h0_bias_se", "sigma_mean",
+                           "sigma_sd", "alpha_bias", "alpha_bias_se"), "estimator_fgn_figure")
+    lengths = sorted(int(n) for n in table["N"].unique())
+    hs = np.sort(table["H"].unique())
+    step = float(np.diff(hs).min()) if hs.size > 1 else 0.1
+    offsets = (np.arange(len(lengths)) - (len(lengths) - 1) / 2) * 0.12 * step
+    cmap = plt.get_cmap("viridis")
+    panels = (("h0_bias", "h0_bias_se", "mean h0 − (H − 1)  (± SE)", True),
+              ("sigma_mean", "sigma_sd", "Hölder width σ  (mean ± SD)", False),
+              ("alpha_bias", "alpha_bias_se", "DFA: mean α − H  (± SE)", True))
+    with plt.style.context(STYLE):
+        fig, axes = plt.subplots(1, 3, figsize=(11.0, 3.9))
+        for ax, (col, err, label, zero) in zip(axes, panels, strict=True):
+            for i, n in enumerate(lengths):
+                rows = table[table["N"] == n].sort_values("H")
+                color = cmap(0.85 * i / max(len(lengths) - 1, 1))
+                ax.errorbar(rows["H"] + offsets[i], rows[col], yerr=rows[err], marker="o",
+                            ms=4, lw=1.2, capsize=2.5, color=color, label=f"N = {n}")
+            if zero:
+                ax.axhline(0.0, color="0.4", lw=0.9, ls="--", zorder=1)
+            ax.set_xlabel("Hurst exponent H of the fGn")
+            ax.set_ylabel(label)
+            ax.set_xticks(hs)
+        axes[0].legend(loc="best", **_LEGEND)
+        n_series = table["n_series"]
+        per = (f"{int(n_series.iloc[0])}" if n_series.nunique() == 1
+               else f"{int(n_series.min())}-{int(n_series.max())}")
+        fig.suptitle(f"The estimators on exact fGn of known H ({per} series per point)")
+        fig.tight_layout()
+    return fig
