@@ -51,11 +51,15 @@ refresh: $(STAMP)
 report: $(STAMP)
 	$(SMK) --report results/$(DB)/report.html $(if $(CONFIG),--config $(CONFIG))
 
-## Paste the runs' headlines into README.md (umwdb's, else the demo's; the children's)
+## Paste the runs' headlines into README.md (umwdb's, else the demo's; children's; fGn check; bench)
 readme: $(STAMP)
 	$(BIN)/gaitfractal readme README.md $(firstword $(wildcard results/umwdb/tables/headline.md) results/synthetic/tables/headline.md)
 	@if [ -f results/gait-maturation-db/tables/headline.md ]; then \
 	  $(BIN)/gaitfractal readme README.md results/gait-maturation-db/tables/headline.md --block maturation; fi
+	@if [ -f results/model/estimator_fgn.md ]; then \
+	  $(BIN)/gaitfractal readme README.md results/model/estimator_fgn.md --block estimator; fi
+	@if [ -f results/bench/summary.md ]; then \
+	  $(BIN)/gaitfractal readme README.md results/bench/summary.md --block bench; fi
 	@mkdir -p $(TIMINGS); { echo "Wall times of the last runs in this clone ($$(nproc) cores):"; \
 	  for f in install test demo $$(cd $(TIMINGS) && ls reproduce-*.s 2>/dev/null | sed 's/[.]s$$//'); do \
 	  [ -f $(TIMINGS)/$$f.s ] && awk -v t=$$f '{d = t; sub(/^reproduce-/, "", d); \
@@ -68,7 +72,7 @@ readme: $(STAMP)
 test: $(STAMP)
 	@$(T0); $(BIN)/python -m pytest $(PYTEST_ARGS); $(TSAVE)
 
-## Speed benchmarks (print ratios against references measured in the same run)
+## Speed benchmarks (ratios against references timed in the same run; results/bench/*.md)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run_all.py
 

@@ -10,6 +10,9 @@
    run for real with :func:`gaitfractal.fit.fit_cohort` when the extrapolation is within
    the 2-minute target (``--no-full`` skips it).
 
+The numbers are also written to results/bench/bench_fit.md (for the README's ``bench``
+block).
+
 Run: ``.venv/bin/python benchmarks/bench_fit.py [--n-jobs 2] [--seeds 20]`` (about 1-2
 minutes on 2 cores). Exit code 0.
 """
@@ -22,6 +25,7 @@ import time
 
 import numpy as np
 import pandas as pd
+from _summary import write_summary
 
 from gaitfractal.estimators import dfa_alpha, gaussian_fit, local_holder_exponents
 from gaitfractal.fit import (
@@ -137,6 +141,19 @@ def main(argv: list[str] | None = None) -> int:
           f"{N_SUBJECTS} subjects): ~{n_eval_all} evaluations")
     print(f"   extrapolated from step 2 by simulated strides (x{scale:.2f}): {t_est:6.1f} s "
           f"(target <= {TARGET_S:.0f} s) {verdict}")
+    items = [
+        f"one (A, seed) evaluation at {N_ONE} strides: {t_eval * 1e3:.1f} ms (simulator "
+        f"{t_sim * 1e3:.1f}, Hölder {t_hold * 1e3:.1f}, Gaussian fit {t_gauss * 1e3:.1f}, "
+        f"DFA {t_dfa * 1e3:.1f} ms; medians of 7)",
+        f"one condition (normal, free, {N_ONE} strides): {n_eval} evaluations in "
+        f"{t_coarse + t_refine:.1f} s ({(t_coarse + t_refine) / n_eval * 1e3:.1f} ms of "
+        f"wall time each with {args.n_jobs} worker(s): "
+        f"{(t_coarse + t_refine) / n_eval / t_eval:.2f}x the evaluation timed alone), "
+        f"cohort and subject fits with bootstraps {t_fit + t_subj:.1f} s",
+        f"six conditions ({N_SUBJECTS} subjects, free "
+        f"{'/'.join(map(str, LENGTHS.values()))} strides, metronome half): extrapolated "
+        f"{t_est:.0f} s (target <= {TARGET_S:.0f} s: {verdict})",
+    ]
     if not args.no_full and t_est <= TARGET_S:
         obs = _observed_cohort(np.random.default_rng(SEED))
         t0 = time.perf_counter()
@@ -146,6 +163,9 @@ def main(argv: list[str] | None = None) -> int:
         verdict = "PASS" if t_all <= TARGET_S else "FAIL"
         print(f"   measured fit_cohort: {cohort.n_evaluations} evaluations in {t_all:6.1f} s "
               f"(target <= {TARGET_S:.0f} s) {verdict}")
+        items.append(f"measured fit_cohort: {cohort.n_evaluations} evaluations in "
+                     f"{t_all:.0f} s ({t_all / t_est:.2f}x the extrapolation; target <= "
+                     f"{TARGET_S:.0f} s: {verdict})")
         c = cohort.conditions
         for row in c.itertuples():
             print(f"     {row.pace:6s} {'metronome' if row.metronome else 'free':9s} "
@@ -153,6 +173,10 @@ def main(argv: list[str] | None = None) -> int:
                   f"{row.A_high:5.2f}]")
     elif not args.no_full:
         print("   (not run: the extrapolation exceeds the target)")
+        items.append("the full fit_cohort was not run: the extrapolation exceeds the target")
+    path = write_summary("bench_fit", "Simulation-based fit",
+                         f"{args.n_jobs} worker process(es), {args.seeds} seeds per A", items)
+    print(f"   summary: {path}")
     return 0
 
 

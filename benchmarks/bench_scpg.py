@@ -6,7 +6,8 @@ compilation, and in the same run the adaptive scipy reference
 (:func:`gaitfractal.model.reference_stride_intervals`, DOP853 with event
 location) on a shorter series, scaled per stride. Prints the time per 3000
 strides against the target, PASS/FAIL, the speed ratio and the maximum stride
-difference between the two on the shorter series.
+difference between the two on the shorter series, and writes them to
+results/bench/bench_scpg.md (for the README's ``bench`` block).
 
 Run: ``.venv/bin/python benchmarks/bench_scpg.py`` (about 10 s). Exit code 0.
 """
@@ -16,6 +17,7 @@ from __future__ import annotations
 import time
 
 import numpy as np
+from _summary import write_summary
 
 from gaitfractal.model import (
     inner_frequencies,
@@ -42,12 +44,13 @@ def _median_time(func, repeats: int) -> float:
     return float(np.median(times))
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
     params = paper_params("normal", False)
     n_total = N_STRIDES + params.transient
     freqs = inner_frequencies(params, n_total, np.random.default_rng(SEED))
 
     simulate(params, 10, 0)  # compile (or load the numba cache) outside the timing
+    minutes = float(np.sum(simulate(params, N_STRIDES, SEED))) / 60  # simulated gait
 
     t_full = _median_time(lambda: simulate(params, N_STRIDES, SEED), REPEATS)
     t_ode = _median_time(lambda: simulate_from_frequencies(freqs, params), REPEATS)
@@ -70,6 +73,19 @@ def main() -> int:
           f"(from {N_REF} strides, scaled)")
     print(f"  speed ratio reference / RK4    : {t_ref / t_ode:8.0f}x")
     print(f"  max |dT| vs reference ({N_REF} strides): {max_dt:.2e} s (target <= 1e-5 s)")
+    path = write_summary(
+        "bench_scpg", "SCPG model",
+        f"normal pace, A = {params.A:g}, dt = {params.dt:g} s, {N_STRIDES} strides "
+        f"({minutes:.0f} min of simulated gait) + {params.transient} transient cycles, "
+        f"median of {REPEATS} runs",
+        [f"simulate (chain + walker + RK4): {t_full * 1e3:.1f} ms per {N_STRIDES} strides "
+         f"(target <= {TARGET_S * 1e3:.0f} ms: {verdict})",
+         f"RK4 integration only: {t_ode * 1e3:.1f} ms; the adaptive scipy DOP853 reference "
+         f"with event location: {t_ref * 1e3:.0f} ms (timed on {N_REF} strides, scaled), "
+         f"{t_ref / t_ode:.0f}x slower",
+         f"max |dT| between RK4 and the reference over {N_REF} strides: {max_dt:.1e} s "
+         f"(target <= 1e-5 s: {'PASS' if max_dt <= 1e-5 else 'FAIL'})"])
+    print(f"  summary: {path}")
     return 0
 
 
