@@ -34,6 +34,7 @@ STREAMS: dict[str, int | None] = {
     "surrogates": None,  # surrogates_seed, keyed by record: surrogate series
     "synthetic": None,  # synthetic_seed: the synthetic cohort
     "lyapunov": 13,  # lyapunov_seed: initial states and frequencies of the chaos check
+    "estimator_check": 14,  # check_fgn_seed: exact fGn series of the estimator check
 }
 
 

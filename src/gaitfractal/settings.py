@@ -20,6 +20,7 @@ class                  keys                               used by
 :class:`SyntheticSettings`  synthetic_*                        model.synthetic
 :class:`FitSettings`        fit_*, reproduction_*              fit, report
 :class:`LyapunovSettings`   lyapunov_*                         model.lyapunov
+:class:`EstimatorCheckSettings`  check_fgn_*                  estimators.validation
 =====================  =================================  =========================
 
 Examples
@@ -48,6 +49,7 @@ __all__ = [
     "CleaningSettings",
     "DownloadSettings",
     "EnsembleSettings",
+    "EstimatorCheckSettings",
     "FitSettings",
     "LyapunovSettings",
     "ModelSettings",
@@ -68,7 +70,10 @@ def _coerce(default: Any, value: Any, item: type | None) -> Any:
             return value.strip().lower() == "true"
         return bool(value)
     if isinstance(default, tuple):
-        parts = value.split(",") if isinstance(value, str) else list(value)
+        if isinstance(value, str):
+            parts = value.split(",")
+        else:  # a list, or one number (``--config key=3000`` arrives as an int)
+            parts = list(value) if isinstance(value, list | tuple) else [value]
         return tuple((item or str)(p.strip() if isinstance(p, str) else p) for p in parts)
     if default is None:
         return value
@@ -452,8 +457,30 @@ class LyapunovSettings(_Group):
     def grid_kwargs(self) -> dict[str, Any]:
         """Keyword arguments of ``model.lyapunov.lyapunov_grid`` (all but ``base``)."""
         return self.as_dict()
+class EstimatorCheckSettings(_Group):
+    """The estimator on exact fGn of known H (docs/method.md §2).
+
+    Attributes
+    ----------
+    H : tuple of float
+        Hurst exponents of the fGn series (0 < H < 1).
+    lengths : tuple of int
+        Series lengths N.
+    n : int
+        Series per (H, N).
+    seed : int
+        Seed of the series (stream ``estimator_check`` of :mod:`gaitfractal.rng`).
+    """
+
+    PREFIX: ClassVar[str] = "check_fgn_"
+
+    H: tuple[float, ...] = field(default=(0.5, 0.65, 0.8, 0.95), metadata={"item": float})
+    lengths: tuple[int, ...] = field(default=(1000, 2000, 3000, 4000),
+                                     metadata={"item": int})
+    n: int = 100
+    seed: int = 2003
 
 
 _GROUPS = (DownloadSettings, RecordSettings, CleaningSettings, AnalysisSettings,
            SurrogateSettings, ModelSettings, EnsembleSettings, SyntheticSettings, FitSettings,
-           LyapunovSettings)
+           LyapunovSettings, EstimatorCheckSettings)
