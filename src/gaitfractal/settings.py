@@ -457,6 +457,9 @@ class LyapunovSettings(_Group):
     def grid_kwargs(self) -> dict[str, Any]:
         """Keyword arguments of ``model.lyapunov.lyapunov_grid`` (all but ``base``)."""
         return self.as_dict()
+
+
+@dataclass(frozen=True)
 class EstimatorCheckSettings(_Group):
     """The estimator on exact fGn of known H (docs/method.md §2).
 

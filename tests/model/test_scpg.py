@@ -293,7 +293,7 @@ def test_draw_order_chain_then_walker():
     chain = ar1_chain(p, rng)
     idx = random_walk_indices(80, p.chain_length, p.C, rng, boundary=p.boundary)
     np.testing.assert_array_equal(inner_frequencies(p, 80, np.random.default_rng(99)), chain[idx])
-    freqs = inner_frequencies(p, 130, np.random.default_rng(5))
+    freqs = inner_frequencies(p, 80 + p.transient, np.random.default_rng(5))
     np.testing.assert_array_equal(simulate(p, 80, 5), simulate_from_frequencies(freqs, p))
 
 
@@ -301,7 +301,7 @@ def test_free_and_metronome_share_frequencies():
     free = paper_params("normal", False)
     metro = paper_params("normal", True)
     assert dataclasses.replace(free, A=metro.A) == metro
-    freqs = inner_frequencies(free, 550, np.random.default_rng(17))
+    freqs = inner_frequencies(free, 500 + free.transient, np.random.default_rng(17))
     t_free = simulate_from_frequencies(freqs, free)
     t_metro = simulate_from_frequencies(freqs, metro)
     assert t_free.shape == t_metro.shape == (500,)

@@ -259,7 +259,7 @@ properties:
     minimum: 0
     default: 250
     description: Cycles dropped at the start of a simulation, so that the oscillator forgets its
-      initial state (docs/method.md §3: about 5 e-folding times at the normal free setting).
+      initial state (about 5 e-folding times at the normal free setting, docs/method.md §3).
   scpg_dt:
     type: number
     exclusiveMinimum: 0
