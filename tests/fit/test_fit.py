@@ -432,29 +432,38 @@ def synthetic_cohort(seed: int = 2024) -> pd.DataFrame:
                 x = simulate(paper_params(pace, met, f0=f0, A=A), n,
                              int(rng.integers(2**31)))
                 rows.append({"subject": f"s{s:02d}", "pace": pace, "metronome": met,
-                             "n_strides": n, **stats_of(x)})
+                             "n_strides": n, "A_true": A, **stats_of(x)})
     return pd.DataFrame(rows)
 
 
 @pytest.fixture(scope="module")
-def recovered() -> fit.CohortFit:
-    return fit_cohort(synthetic_cohort(), seeds=RECOVERY_SEEDS, n_boot=200,
+def cohort() -> pd.DataFrame:
+    return synthetic_cohort()
+
+
+@pytest.fixture(scope="module")
+def recovered(cohort) -> fit.CohortFit:
+    return fit_cohort(cohort, seeds=RECOVERY_SEEDS, n_boot=200,
                       rng=np.random.default_rng(7), n_jobs=2)
 
 
 @pytest.mark.slow
-def test_parameter_recovery(recovered):
+def test_parameter_recovery(recovered, cohort):
+    """The fitted A against the realised subject-mean A of each condition: within 20 % and
+    inside the 95 % interval in at least 5 of 6 conditions. Observed and simulated series
+    are processed alike (cleaned; no recorder here, so not quantised)."""
     c = recovered.conditions
     assert len(c) == 6
-    true = np.array([PAPER_A[(p, m)] for p, m in zip(c.pace, c.metronome, strict=True)])
+    realised = cohort.groupby(["pace", "metronome"]).A_true.mean()
+    true = np.array([realised[(p, m)] for p, m in zip(c.pace, c.metronome, strict=True)])
     rel = c.A.to_numpy() / true - 1
     inside = (c.A_low.to_numpy() <= true) & (true <= c.A_high.to_numpy())
     report = "\n".join(f"{p:6s} metronome={m!s:5s} true {t:4.1f} fit {a:6.2f} "
                        f"[{lo:5.2f}, {hi:5.2f}]"
                        for p, m, t, a, lo, hi in zip(c.pace, c.metronome, true, c.A,
                                                      c.A_low, c.A_high, strict=True))
-    assert np.sum(np.abs(rel) <= 0.30) >= 5, report
-    assert inside.sum() >= 4, report
+    assert np.sum(np.abs(rel) <= 0.20) >= 5, report
+    assert inside.sum() >= 5, report
     # the metronome amplitudes are well identified: tight and ordered like the truth
     met = c[c.metronome].set_index("pace")
     assert met.loc["normal", "A"] < min(met.loc["slow", "A"], met.loc["fast", "A"]), report
