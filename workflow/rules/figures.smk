@@ -86,6 +86,8 @@ rule fig_model_strides:
     wildcard_constraints:
         n=figure_numbers("strides", "model"),
         suffix="|_fitted",
+    params:
+        cleaning=CleaningSettings.subset(config),
     script:
         "../scripts/fig_model_strides.py"
 
