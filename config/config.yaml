@@ -91,4 +91,13 @@ fit_paper_n_seeds: 20           # seeds per gamma in the paper-model fit
 reproduction_k: 2               # reproduced when |reproduced - paper| <= k * uncertainty
 fit_shared: false               # also fit gamma, r0n, B, C across all six conditions (slow, minutes)
 fit_shared_n_seeds: 8           # seeds per candidate in the shared-parameter fit
-fit_shared_maxfev: 40           # Nelder-Mead candidates of the shared-parameter fit
+fit_shared_start: ""            # start values overriding scpg_*, e.g. "gamma=0.035,r0n=15,B=80,C=40"
+fit_shared_xatol: 0.01          # Nelder-Mead stops when its simplex spans < this in every log parameter
+fit_shared_fatol: 0.5           # ... and < this in objective (sum of squared z)
+fit_shared_maxfev: 400          # safety cap on objective calls of the shared-parameter fit
+fit_shared_restarts: 1          # fresh Nelder-Mead runs from the best point once converged
+fit_shared_profile: gamma       # parameters profiled for a 95 % interval (comma-separated; "" none)
+fit_shared_profile_points: 6    # profile points on each side of the estimate
+fit_shared_profile_span: 0.3    # half-width of the profile grid, in log parameter
+fit_shared_profile_refit: true  # re-minimise the other parameters at each point (false: conditional)
+fit_shared_profile_maxfev: 20   # Nelder-Mead calls per profile point

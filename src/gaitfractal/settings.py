@@ -397,7 +397,16 @@ class FitSettings(_Group):
     reproduction_k: float = 2.0
     shared: bool = False
     shared_n_seeds: int = 8
-    shared_maxfev: int = 40
+    shared_start: tuple[str, ...] = ()
+    shared_xatol: float = 0.01
+    shared_fatol: float = 0.5
+    shared_maxfev: int = 400
+    shared_restarts: int = 1
+    shared_profile: tuple[str, ...] = ("gamma",)
+    shared_profile_points: int = 6
+    shared_profile_span: float = 0.3
+    shared_profile_refit: bool = True
+    shared_profile_maxfev: int = 20
 
     @classmethod
     def subset(cls, config: Mapping[str, Any], *, shared: bool = False) -> dict[str, Any]:

@@ -362,7 +362,7 @@ def test_fit_shared_runs_and_does_not_worsen():
                      "n_strides": 300, **stats_of(x)})
     observed = pd.DataFrame(rows)
     kw = {"seeds": [0, 1], "params": ("gamma",), "A_grid": [2.0, 4.0, 8.0], "maxfev": 4,
-          "rng": np.random.default_rng(0)}
+          "profile": (), "rng": np.random.default_rng(0)}
     lines = []
     res = fit_shared(observed, **kw, log=lines.append)
     assert len(lines) == len(res.history)  # one progress line per candidate
@@ -400,7 +400,7 @@ def test_fit_shared_recovers_gamma_from_either_side(gamma_observed, start):
     objective by far."""
     gamma_true = GAMMA_TRUE
     res = fit_shared(gamma_observed, seeds=range(6), params=("gamma",),
-                     A_grid=[0.5, 1, 2, 4, 8, 16], maxfev=12,
+                     A_grid=[0.5, 1, 2, 4, 8, 16], maxfev=12, profile=(),
                      base_params=dataclasses.replace(SCPGParams(), gamma=start),
                      rng=np.random.default_rng(0))
     assert abs(res.params["gamma"] / gamma_true - 1) < 0.25, res.params

@@ -144,7 +144,11 @@ def final_output(database):
             "results/model/paper_model_fit.tsv",
         ]
         if config["fit_shared"]:
-            out.append(f"{res}/tables/fit_shared.tsv")
+            out += [
+                f"{res}/tables/fit_shared.tsv",
+                f"{res}/tables/fit_shared.md",
+                f"{res}/figures/fit_shared_profile.png",
+            ]
     else:
         out += [f"{res}/figures/age.png", f"{res}/tables/age_trends.tsv"]
     return out

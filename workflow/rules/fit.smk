@@ -55,6 +55,7 @@ rule fit_paper_model:
 rule fit_shared:
     input:
         summary="results/{database}/tables/holder_summary.tsv",
+        manifest=f"data/raw/{{database}}/{VERSION}/MANIFEST.tsv",
     output:
         params=report(
             "results/{database}/tables/fit_shared.tsv",
@@ -63,6 +64,14 @@ rule fit_shared:
             labels={"table": "shared parameters (global fit)"},
         ),
         history="results/{database}/tables/fit_shared_history.tsv",
+        profile="results/{database}/tables/fit_shared_profile.tsv",
+        summary="results/{database}/tables/fit_shared.md",
+        figure=report(
+            "results/{database}/figures/fit_shared_profile.png",
+            caption="../report/fit_shared_profile.rst",
+            category="3. Fit",
+            labels={"figure": "profile interval of the shared fit"},
+        ),
     log:
         "logs/fit/{database}-fit_shared.log",
     wildcard_constraints:
@@ -73,5 +82,7 @@ rule fit_shared:
         model=model_keys(),
         analysis=analysis_keys(),
         cleaning=CleaningSettings.subset(config),
+        truth=truth_file,
+        synthetic=is_synthetic,
     script:
         "../scripts/fit_shared.py"

@@ -385,9 +385,53 @@ properties:
     minimum: 2
     default: 8
     description: Seeds per candidate in the shared-parameter fit.
+  fit_shared_start:
+    type: string
+    pattern: "^((gamma|r0n|B|C)=[0-9.eE+-]+(,(gamma|r0n|B|C)=[0-9.eE+-]+)*)?$"
+    default: ""
+    description: Start values of the shared-parameter fit overriding scpg_*, e.g. gamma=0.035,r0n=15,B=80,C=40.
+  fit_shared_xatol:
+    type: number
+    exclusiveMinimum: 0
+    default: 0.01
+    description: The shared-parameter fit converges when every simplex vertex is within this of the best one in every log parameter...
+  fit_shared_fatol:
+    type: number
+    exclusiveMinimum: 0
+    default: 0.5
+    description: ... and within this in objective (sum of squared z-scores).
   fit_shared_maxfev:
     type: integer
     minimum: 1
-    default: 40
-    description: Nelder-Mead candidates of the shared-parameter fit.
+    default: 400
+    description: Safety cap on objective calls of the shared-parameter fit, restarts included (reaching it means not converged).
+  fit_shared_restarts:
+    type: integer
+    minimum: 0
+    default: 1
+    description: Fresh Nelder-Mead runs from the best point after convergence (the objective is jagged at small scales).
+  fit_shared_profile:
+    type: string
+    pattern: "^((gamma|r0n|B|C)(,(gamma|r0n|B|C))*)?$"
+    default: "gamma"
+    description: Fitted shared parameters profiled for a 95 % likelihood-ratio interval (comma-separated; empty for none).
+  fit_shared_profile_points:
+    type: integer
+    minimum: 1
+    default: 6
+    description: Profile points on each side of the estimate (a side stops at the first point above the 3.84 rise).
+  fit_shared_profile_span:
+    type: number
+    exclusiveMinimum: 0
+    default: 0.3
+    description: Half-width of the profile grid in log parameter.
+  fit_shared_profile_refit:
+    type: boolean
+    default: true
+    description: Re-minimise the other fitted parameters at each profile point (false gives a cheaper conditional interval).
+  fit_shared_profile_maxfev:
+    type: integer
+    minimum: 1
+    default: 20
+    description: Nelder-Mead calls allowed per profile point.
 required: [database, database_version, physionet_base_url]

@@ -1,13 +1,15 @@
-"""Optional global fit of the shared SCPG parameters (gamma, r0n, B, C), A profiled out."""
+"""Optional global fit of the shared SCPG parameters (gamma, r0n, B, C), A profiled out,
+with a profile-likelihood interval for gamma; tables, a Markdown summary and a figure."""
 
 import sys
+import time
+from pathlib import Path
 from typing import TYPE_CHECKING
 
-import pandas as pd
-
 from gaitfractal.data import cleaning_for
-from gaitfractal.fit import fit_shared_data
-from gaitfractal.io import read_table, write_table
+from gaitfractal.figures import shared_profile_figure
+from gaitfractal.fit import SHARED_PARAMS, fit_shared_data, shared_summary, shared_tables
+from gaitfractal.io import read_table, save_figure, write_table, write_text
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
 
 if TYPE_CHECKING:
@@ -17,16 +19,27 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 p = snakemake.params
 model = ModelSettings.from_config(p.model)
+settings = FitSettings.from_config(p.fit)
 cleaning = cleaning_for(snakemake.wildcards.database, CleaningSettings.from_config(p.cleaning))
-result = fit_shared_data(read_table(snakemake.input.summary), FitSettings.from_config(p.fit),
+start = time.perf_counter()
+result = fit_shared_data(read_table(snakemake.input.summary), settings,
                          model=model, analysis=AnalysisSettings.from_config(p.analysis),
                          cleaning=cleaning, n_jobs=snakemake.threads,
                          log=lambda line: print(line, file=sys.stderr, flush=True))
-params = pd.DataFrame([{"parameter": k, "value": v, "start": getattr(model, k)}
-                       for k, v in result.params.items()])
-params["objective"] = result.objective
-params["initial_objective"] = result.initial_objective
-params["converged"] = result.converged
-params["n_evaluations"] = result.n_evaluations
+elapsed = time.perf_counter() - start
+# a synthetic cohort's true parameters travel with its files (the same in every row)
+truth = None
+if p.truth:
+    table = read_table(Path(snakemake.input.manifest).parent / p.truth)
+    truth = {k: float(table[k].iloc[0]) for k in SHARED_PARAMS if k in table.columns}
+params, history, profile = shared_tables(result, truth)
 write_table(params, snakemake.output.params)
-write_table(result.history, snakemake.output.history)
+write_table(history, snakemake.output.history)
+write_table(profile, snakemake.output.profile)
+write_text(snakemake.output.summary,
+           shared_summary(params, wall_time=elapsed, n_seeds=settings.shared_n_seeds))
+save_figure(shared_profile_figure(profile, params, synthetic=p.synthetic),
+            snakemake.output.figure)
+print(f"fit_shared: {result.n_evaluations} simulated series in {elapsed:.1f} s; "
+      f"{result.reason}", file=sys.stderr)
+print(params.to_string(), file=sys.stderr)

@@ -4,7 +4,8 @@
   Hölder-exponent histograms);
 - :mod:`~gaitfractal.figures.checks`: QC, the width test against surrogates, DFA against
   Hölder, exponents against a covariate;
-- :mod:`~gaitfractal.figures.fit`: observed against simulated statistics, per-subject A.
+- :mod:`~gaitfractal.figures.fit`: observed against simulated statistics, per-subject A,
+  the shared fit's profile.
 
 Plot functions draw on an ``ax`` (created when None) and return it; figure functions
 compose them. Nothing here reads or writes files: the workflow scripts save the figures
@@ -18,7 +19,11 @@ from gaitfractal.figures.checks import (
     qc_figure,
     surrogate_width_figure,
 )
-from gaitfractal.figures.fit import fit_diagnostics_figure, subject_A_figure
+from gaitfractal.figures.fit import (
+    fit_diagnostics_figure,
+    shared_profile_figure,
+    subject_A_figure,
+)
 from gaitfractal.figures.paper import (
     holder_histogram_figure,
     plot_holder_histogram,
@@ -38,6 +43,7 @@ __all__ = [
     "plot_holder_histogram",
     "plot_stride_series",
     "qc_figure",
+    "shared_profile_figure",
     "stride_series_figure",
     "subject_A_figure",
     "surrogate_width_figure",

@@ -86,7 +86,15 @@ from gaitfractal.fit.results import (
     SharedFit,
     cohort_tables,
 )
-from gaitfractal.fit.shared import fit_shared, fit_shared_data
+from gaitfractal.fit.shared import (
+    CHI2_1_95,
+    SHARED_COLUMNS,
+    fit_shared,
+    fit_shared_data,
+    profile_interval,
+    shared_summary,
+    shared_tables,
+)
 from gaitfractal.fit.table import (
     DEFAULT_STATS,
     FINE_POINTS,
@@ -100,10 +108,12 @@ from gaitfractal.fit.table import (
 )
 
 __all__ = [
+    "CHI2_1_95",
     "DEFAULT_STATS",
     "FINE_POINTS",
     "MIN_SEEDS",
     "PAPER_MODEL_LENGTHS",
+    "SHARED_COLUMNS",
     "SHARED_PARAMS",
     "STATS",
     "CohortFit",
@@ -123,8 +133,11 @@ __all__ = [
     "fit_subjects",
     "objective_curve",
     "paper_model_table",
+    "profile_interval",
     "refine_grid",
     "series_statistics",
+    "shared_summary",
+    "shared_tables",
     "simulated_means",
     "simulation_table",
     "split_conditions",

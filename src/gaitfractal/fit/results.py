@@ -162,7 +162,27 @@ class SharedFit:
     n_evaluations : int
         Simulated series in total.
     converged : bool
-        Whether Nelder-Mead met its tolerances within ``maxfev``.
+        Whether Nelder-Mead met its tolerances (``xatol``, ``fatol``) within ``maxfev``.
+    start : dict
+        Starting values (name -> value).
+    reason : str
+        Nelder-Mead's message (why it stopped).
+    n_candidates : int
+        Distinct candidates of the fit (the first ``n_candidates`` rows of ``history``;
+        the profile's follow, with ``phase`` "profile").
+    nfev : int
+        Objective calls of the fit's Nelder-Mead (repeated candidates included).
+    simplex_spread, objective_spread : float
+        Largest distance of the final simplex's vertices from the best one, in log
+        parameter and in objective (what ``xatol`` and ``fatol`` bound).
+    settings : dict
+        Tolerances, caps and profile settings used.
+    profile : DataFrame
+        Profile points: parameter, kind, value, objective, the other fitted parameters
+        there, converged, nfev, estimate (empty when nothing was profiled).
+    intervals : dict
+        Profiled parameter -> {"low", "high", "kind", "open"}: the 95 % interval where
+        the profile rises by 3.84, "profile" or "conditional", and its open side(s).
     """
 
     params: dict[str, float]
@@ -172,6 +192,15 @@ class SharedFit:
     history: pd.DataFrame
     n_evaluations: int
     converged: bool
+    start: dict[str, float] = field(default_factory=dict)
+    reason: str = ""
+    n_candidates: int = 0
+    nfev: int = 0
+    simplex_spread: float = float("nan")
+    objective_spread: float = float("nan")
+    settings: dict[str, Any] = field(default_factory=dict)
+    profile: pd.DataFrame = field(default_factory=pd.DataFrame, repr=False)
+    intervals: dict[str, dict[str, Any]] = field(default_factory=dict)
 
 
 
