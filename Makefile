@@ -56,6 +56,8 @@ readme: $(STAMP)
 	$(BIN)/gaitfractal readme README.md $(firstword $(wildcard results/umwdb/tables/headline.md) results/synthetic/tables/headline.md)
 	@if [ -f results/gait-maturation-db/tables/headline.md ]; then \
 	  $(BIN)/gaitfractal readme README.md results/gait-maturation-db/tables/headline.md --block maturation; fi
+	@f=$(firstword $(wildcard results/umwdb/tables/fit_shared.md results/synthetic/tables/fit_shared.md)); \
+	  if [ -n "$$f" ]; then $(BIN)/gaitfractal readme README.md $$f --block shared_fit; fi
 	@mkdir -p $(TIMINGS); { echo "Wall times of the last runs in this clone ($$(nproc) cores):"; \
 	  for f in install test demo $$(cd $(TIMINGS) && ls reproduce-*.s 2>/dev/null | sed 's/[.]s$$//'); do \
 	  [ -f $(TIMINGS)/$$f.s ] && awk -v t=$$f '{d = t; sub(/^reproduce-/, "", d); \

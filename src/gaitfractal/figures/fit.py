@@ -5,6 +5,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+from matplotlib.ticker import FormatStrFormatter
 
 from gaitfractal.conditions import PACES, WALKS
 from gaitfractal.figures._style import (
@@ -225,6 +226,8 @@ def shared_profile_figure(profile: pd.DataFrame, params: pd.DataFrame, *,
                 ax.axvline(row.truth, color="#2a9d3f", lw=1.2, ls=":",
                            label=f"truth {row.truth:.3g}")
             ax.set_xscale("log")
+            for axis_set in (ax.xaxis.set_major_formatter, ax.xaxis.set_minor_formatter):
+                axis_set(FormatStrFormatter("%.3g"))
             ax.set_xlabel(name)
             ax.set_ylabel("objective (sum of squared z, A refitted)")
             ax.set_ylim(fmin - 0.1 * rise, max(fmin + 3 * rise, float(sub.objective.max()) * 1.05)
