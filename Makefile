@@ -43,6 +43,12 @@ demo: $(STAMP)
 	@$(T0); $(SMK) --config database=synthetic $(CONFIG) && \
 	$(SMK) --report results/synthetic/report.html --config database=synthetic $(CONFIG); $(TSAVE)
 
+.PHONY: sensitivity
+## One-at-a-time sensitivity of h0, sigma and verdicts to estimator and cleaning choices
+sensitivity: TNAME = sensitivity-$(DB)
+sensitivity: $(STAMP)
+	@$(T0); $(SMK) sensitivity $(if $(CONFIG),--config $(CONFIG)); $(TSAVE)
+
 ## Re-read SHA256SUMS.txt and re-fetch only missing or changed files (pass the same CONFIG)
 refresh: $(STAMP)
 	$(SMK) refresh $(if $(CONFIG),--config $(CONFIG))

@@ -48,6 +48,8 @@ dfa_max_window_fraction: 0.125  # largest window = N / 8
 surrogates_n: 100               # monofractal surrogates per record and kind
 surrogates_kinds: "fgn,phase,shuffle"  # fgn (Davies-Harte, H = h0 + 1), phase-randomised, shuffled
 surrogates_seed: 1              # seed of the surrogates (combined with the record id)
+# one-at-a-time variants of `make sensitivity` (off by default; docs/method.md §6): key=value, ...
+sensitivity_variants: "holder_s_lo=1.5,holder_s_lo=3,holder_fit_min=4,holder_fit_max_fraction=0.03125,holder_slope_bound=1,holder_slope_bound=4,holder_bin_width=0.01,holder_bin_width=0.04,holder_coi=2,holder_coi=4,clean_max_sd=2.5,clean_max_sd=4,clean_method=sd,clean_skip_seconds=0,clean_skip_seconds=120"
 
 # --- SCPG model (docs/method.md §3) -----------------------------------------------------
 scpg_seed: 2003                 # seed of the model ensembles

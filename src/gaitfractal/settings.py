@@ -19,6 +19,7 @@ class                  keys                               used by
 :class:`EnsembleSettings`   scpg_seed, scpg_n_seeds, scpg_strides_*   model ensembles
 :class:`SyntheticSettings`  synthetic_*                        model.synthetic
 :class:`FitSettings`        fit_*, reproduction_k              fit, report
+:class:`SensitivitySettings` sensitivity_*                    report.sensitivity
 =====================  =================================  =========================
 
 Examples
@@ -50,6 +51,7 @@ __all__ = [
     "FitSettings",
     "ModelSettings",
     "RecordSettings",
+    "SensitivitySettings",
     "SurrogateSettings",
     "SyntheticSettings",
 ]
@@ -409,5 +411,28 @@ class FitSettings(_Group):
         return out
 
 
+@dataclass(frozen=True)
+class SensitivitySettings(_Group):
+    """The one-at-a-time sensitivity analysis (``make sensitivity``; docs/method.md §6).
+
+    ``variants`` lists ``key=value`` items, each changing one estimator (``holder_*``) or
+    cleaning (``clean_*``, ``recorder_hz``) key from the run's value; they are parsed and
+    checked by :func:`gaitfractal.report.sensitivity.parse_variants`.
+    """
+
+    PREFIX: ClassVar[str] = "sensitivity_"
+
+    variants: tuple[str, ...] = (
+        "holder_s_lo=1.5", "holder_s_lo=3",
+        "holder_fit_min=4", "holder_fit_max_fraction=0.03125",
+        "holder_slope_bound=1", "holder_slope_bound=4",
+        "holder_bin_width=0.01", "holder_bin_width=0.04",
+        "holder_coi=2", "holder_coi=4",
+        "clean_max_sd=2.5", "clean_max_sd=4", "clean_method=sd",
+        "clean_skip_seconds=0", "clean_skip_seconds=120",
+    )
+
+
 _GROUPS = (DownloadSettings, RecordSettings, CleaningSettings, AnalysisSettings,
-           SurrogateSettings, ModelSettings, EnsembleSettings, SyntheticSettings, FitSettings)
+           SurrogateSettings, ModelSettings, EnsembleSettings, SyntheticSettings, FitSettings,
+           SensitivitySettings)

@@ -200,6 +200,10 @@ properties:
     minimum: 0
     default: 1
     description: Seed of the surrogates (combined with the record id).
+  sensitivity_variants:
+    type: string
+    default: "holder_s_lo=1.5,holder_s_lo=3,holder_fit_min=4,holder_fit_max_fraction=0.03125,holder_slope_bound=1,holder_slope_bound=4,holder_bin_width=0.01,holder_bin_width=0.04,holder_coi=2,holder_coi=4,clean_max_sd=2.5,clean_max_sd=4,clean_method=sd,clean_skip_seconds=0,clean_skip_seconds=120"
+    description: "Variants of the sensitivity target (make sensitivity), comma-separated key=value items, each changing one holder_*, clean_* or recorder_hz key from the run's value; empty for none."
   scpg_seed:
     type: integer
     minimum: 0

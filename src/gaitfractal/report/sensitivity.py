@@ -1,0 +1,503 @@
+"""One-at-a-time sensitivity of the results to the estimator and cleaning choices.
+
+The variants (:func:`parse_variants`, config ``sensitivity_variants``) each change one
+``holder_*``, ``clean_*`` or ``recorder_hz`` key from the run's configuration. For each,
+every record is read from its raw files and every saved series of the paper-setting model
+ensembles is taken as simulated, and both are processed again with the variant's settings
+(:func:`summarise_series`, the one path :func:`~gaitfractal.estimators.process`). The
+pure functions below then turn the per-series summaries into one tidy table
+(:func:`sensitivity_table`): per variant and condition the cohort mean of h0 and sigma and
+its shift from the default, beside the between-subject SE of the default; and per
+published number (Figures 3, 4, 5 data; 9, 10 model at the paper's settings) the
+reproduced value, its shift and every verdict column of
+:func:`~gaitfractal.report.reproduction.reproduction_table`, with the default's verdicts
+and whether any flipped (docs/method.md §6).
+
+What is not recomputed per variant: the surrogates (the single-subject figures keep the
+default run's fGn-surrogate SDs as their uncertainties), the figure subject (the default
+run's), and anything of the fit (the fitted-setting rows of the reproduction table would
+need a refit per variant and are left out).
+
+Examples
+--------
+>>> [v.name for v in parse_variants("holder_s_lo=3,clean_method=sd")]
+['default', 'holder_s_lo=3', 'clean_method=sd']
+>>> parse_variants("holder_s_l0=3")  # doctest: +ELLIPSIS
+Traceback (most recent call last):
+...
+ValueError: sensitivity variant 'holder_s_l0=3': unknown key 'holder_s_l0' (did you mean...
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, fields
+from typing import Any
+
+import numpy as np
+import pandas as pd
+from numpy.typing import ArrayLike
+
+from gaitfractal.conditions import PACES, WALKS, pace_rank, walk_name
+from gaitfractal.estimators.summary import process
+from gaitfractal.paper import FIGURES
+from gaitfractal.report.reproduction import reproduced_values, reproduction_table
+from gaitfractal.settings import AnalysisSettings, CleaningSettings, SensitivitySettings
+
+__all__ = [
+    "DEFAULT",
+    "VARIANT_KEYS",
+    "Variant",
+    "cohort_shifts",
+    "parse_variants",
+    "sensitivity_markdown",
+    "sensitivity_table",
+    "summarise_series",
+    "variant_reproduction",
+    "verdict_columns",
+    "verdict_shifts",
+    "walk_of",
+]
+
+#: Name of the variant that changes nothing (the run's own settings).
+DEFAULT = "default"
+
+#: Config keys a variant may change: those of the Hölder estimator (not DFA's: alpha is
+#: not recomputed) and of the cleaning (recorder_hz acts on the model series only).
+VARIANT_KEYS: tuple[str, ...] = tuple(
+    [AnalysisSettings.config_key(f.name) for f in fields(AnalysisSettings)
+     if AnalysisSettings.config_key(f.name).startswith("holder_")]
+    + [CleaningSettings.config_key(f.name) for f in fields(CleaningSettings)])
+
+#: Statistics of one series kept in a variant's summary table.
+SERIES_STATS = ("n_raw", "n_strides", "h0", "sigma", "h_mean", "h_sd", "n_h", "hbar")
+
+#: Per-condition statistics of :func:`cohort_shifts`.
+COHORT_QUANTITIES = ("h0", "sigma", "n_strides")
+
+#: Columns of :func:`sensitivity_table` before the verdict columns.
+TABLE_COLUMNS = ["variant", "key", "value", "statistic", "source", "setting", "figure",
+                 "pace", "walk", "quantity", "n", "estimate", "uncertainty",
+                 "default_estimate", "default_uncertainty", "shift", "shift_in_u", "paper"]
+
+
+@dataclass(frozen=True)
+class Variant:
+    """One setting of the sensitivity analysis: ``key`` set to ``value`` (text as given).
+
+    The default variant has ``key`` and ``value`` empty and changes nothing.
+    """
+
+    name: str
+    key: str = ""
+    value: str = ""
+
+    def config(self, base: Mapping[str, Any]) -> dict[str, Any]:
+        """The flat configuration of the variant: ``base`` with its one key changed (a
+        number given as text becomes a number, as on the command line)."""
+        return {**base, self.key: _literal(self.value)} if self.key else dict(base)
+
+    def settings(self, base: Mapping[str, Any]) -> tuple[CleaningSettings, AnalysisSettings]:
+        """The variant's cleaning and estimator settings (``recorder_hz`` not resolved:
+        pass the cleaning through :func:`gaitfractal.data.cleaning_for`)."""
+        cfg = self.config(base)
+        return CleaningSettings.from_config(cfg), AnalysisSettings.from_config(cfg)
+
+
+def _literal(text: str) -> int | float | str:
+    """``"3"`` -> 3, ``"1.5"`` -> 1.5, anything else stays text."""
+    for kind in (int, float):
+        try:
+            return kind(text)
+        except ValueError:
+            pass
+    return text
+
+
+def parse_variants(spec: str | Sequence[str] | None = None, *,
+                   base: Mapping[str, Any] | None = None) -> list[Variant]:
+    """The default variant followed by those of a ``key=value,...`` specification.
+
+    Parameters
+    ----------
+    spec : str or sequence of str, optional
+        Comma-separated ``key=value`` items (or a list of them); default: the
+        ``sensitivity_variants`` default of :class:`~gaitfractal.settings.SensitivitySettings`.
+    base : mapping, optional
+        The run's flat configuration: each variant must build valid settings from it.
+
+    Returns
+    -------
+    list of Variant
+        ``default`` first, then one per item, named ``key=value``.
+
+    Raises
+    ------
+    ValueError
+        An item that is not ``key=value``, a key no variant may change (named, with the
+        close ones and the allowed ones), a value its settings reject, or a duplicate.
+    """
+    if spec is None:
+        spec = SensitivitySettings().variants
+    items = spec.split(",") if isinstance(spec, str) else list(spec)
+    base = dict(base or {})
+    out = [Variant(DEFAULT)]
+    seen: dict[tuple[str, object], str] = {}
+    for raw in (i.strip() for i in items):
+        if not raw:
+            continue
+        key, sep, value = (s.strip() for s in raw.partition("="))
+        if not sep or not key or not value:
+            raise ValueError(f"sensitivity variant {raw!r} is not key=value")
+        if key not in VARIANT_KEYS:
+            close = difflib.get_close_matches(key, VARIANT_KEYS, n=1, cutoff=0.75)
+            hint = f" (did you mean {' or '.join(close)}?)" if close else ""
+            raise ValueError(f"sensitivity variant {raw!r}: unknown key {key!r}{hint}; a "
+                             f"variant may change one of {', '.join(VARIANT_KEYS)}")
+        variant = Variant(f"{key}={value}", key, value)
+        try:
+            cleaning, analysis = variant.settings(base)
+        except ValueError as err:
+            raise ValueError(f"sensitivity variant {raw!r}: {err}") from None
+        group = cleaning if key in CleaningSettings.subset({key: 0}) else analysis
+        name = next(f.name for f in fields(group) if group.config_key(f.name) == key)
+        coerced = getattr(group, name)
+        if (key, coerced) in seen:
+            raise ValueError(f"sensitivity variant {raw!r} repeats {seen[key, coerced]!r}")
+        seen[key, coerced] = raw
+        out.append(variant)
+    return out
+
+
+# --- per-series summaries of one variant ----------------------------------------------
+def summarise_series(series: Iterable[tuple[Mapping[str, Any], ArrayLike, ArrayLike | None,
+                                            bool]],
+                     cleaning: CleaningSettings, analysis: AnalysisSettings
+                     ) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Process every series of a variant as the pipeline does, without DFA.
+
+    Parameters
+    ----------
+    series : iterable of (meta, interval_s, time_s, simulated)
+        ``meta`` is copied into the series' row and must hold ``series`` (an id unique
+        among the series); ``time_s`` may be None; ``simulated`` marks a model series
+        (quantised at ``cleaning.recorder_hz`` first).
+    cleaning, analysis : CleaningSettings, AnalysisSettings
+        The variant's settings (``recorder_hz`` resolved).
+
+    Returns
+    -------
+    summary : DataFrame
+        One row per series: ``meta`` and :data:`SERIES_STATS`.
+    h : DataFrame
+        series, h: the local exponents of each series.
+    """
+    rows, frames = [], []
+    for meta, interval, time, simulated in series:
+        out = process(interval, cleaning, analysis, time_s=time, simulated=simulated,
+                      dfa=False)
+        rows.append({**meta, **{k: out.summary[k] for k in SERIES_STATS}})
+        frames.append(pd.DataFrame({"series": meta["series"], "h": out.result.h}))
+    h = (pd.concat(frames, ignore_index=True) if frames
+         else pd.DataFrame({"series": [], "h": []}))
+    return pd.DataFrame(rows), h
+
+
+def variant_reproduction(summary: pd.DataFrame, h: pd.DataFrame, records: pd.DataFrame,
+                         default_summary: pd.DataFrame, subject: str, *, bin_width: float,
+                         n_boot: int, rng: np.random.Generator, k: float) -> pd.DataFrame:
+    """The reproduction table of one variant: data figures and paper-setting model.
+
+    Parameters
+    ----------
+    summary, h : DataFrame
+        The variant's :func:`summarise_series` outputs: data rows (source "data",
+        series = record) and model rows (source "model", pace, walk, h0, sigma); without
+        model rows the model figures are left out.
+    records : DataFrame
+        The records table.
+    default_summary : DataFrame
+        The default run's Hölder summary (record, h0_fgn_sd, sigma_fgn_sd): the
+        single-subject figures' uncertainties are not recomputed per variant.
+    subject : str
+        The default run's figure subject.
+    bin_width : float
+        The variant's histogram bin.
+    n_boot, rng, k
+        As the run's reproduction table (the same stream gives common random numbers
+        across variants).
+
+    Returns
+    -------
+    DataFrame
+        :func:`~gaitfractal.report.reproduction.reproduction_table` of the variant.
+    """
+    data = set(summary.loc[summary.source == "data", "series"])
+    missing = sorted(set(records.record) - data)
+    if missing:
+        raise ValueError(f"no summary for records {missing}")
+    by = {s: g.h.to_numpy() for s, g in h.groupby("series", sort=False)}
+    h_by_record = {r: by.get(r, np.array([])) for r in records.record}
+    model = summary[summary.source == "model"]
+    ensembles = ({"paper": [model[model.pace == p] for p in PACES]} if len(model) else {})
+    values = reproduced_values(h_by_record, records, default_summary, subject, ensembles,
+                               bin_width=bin_width, n_boot=n_boot, rng=rng)
+    return reproduction_table(values, k=k)
+
+
+# --- aggregation ----------------------------------------------------------------------
+def _variant_columns(variants: Sequence[Variant]) -> pd.DataFrame:
+    return pd.DataFrame({"variant": [v.name for v in variants],
+                         "key": [v.key for v in variants],
+                         "value": [v.value for v in variants],
+                         "_order": range(len(variants))})
+
+
+def cohort_shifts(summaries: pd.DataFrame, variants: Sequence[Variant]) -> pd.DataFrame:
+    """Cohort means per condition of every variant, and their shifts from the default.
+
+    Parameters
+    ----------
+    summaries : DataFrame
+        Per-series rows of all variants: variant, source ("data" or "model"), pace,
+        walk and the :data:`COHORT_QUANTITIES` columns (NaN rows are ignored).
+    variants : sequence of Variant
+        In report order; must include the default.
+
+    Returns
+    -------
+    DataFrame
+        One row per variant, source, condition and quantity: n (series averaged),
+        estimate (their mean), uncertainty (SE of the mean, SD / sqrt(n): between
+        subjects for the data, between seeds for the model), default_estimate,
+        default_uncertainty, shift (estimate - default), shift_in_u (shift over the
+        default's SE).
+    """
+    if DEFAULT not in {v.name for v in variants}:
+        raise ValueError("the variants must include the default")
+    keys = ["variant", "source", "pace", "walk"]
+    rows = []
+    for (name, source, pace, walk), g in summaries.groupby(keys, sort=False):
+        for q in COHORT_QUANTITIES:
+            x = g[q].dropna().to_numpy(dtype=float)
+            n = x.size
+            rows.append({"variant": name, "source": source, "pace": pace, "walk": walk,
+                         "quantity": q, "n": n, "estimate": x.mean() if n else np.nan,
+                         "uncertainty": x.std(ddof=1) / np.sqrt(n) if n > 1 else np.nan})
+    table = pd.DataFrame(rows)
+    ref = table[table.variant == DEFAULT].drop(columns=["variant", "n"]).rename(
+        columns={"estimate": "default_estimate", "uncertainty": "default_uncertainty"})
+    table = table.merge(ref, on=["source", "pace", "walk", "quantity"], how="left")
+    table["shift"] = table.estimate - table.default_estimate
+    table["shift_in_u"] = table["shift"] / table.default_uncertainty
+    table["statistic"] = "cohort mean"
+    table["setting"] = np.where(table.source == "data", "data", "paper")
+    return table
+
+
+def verdict_columns(table: pd.DataFrame) -> list[str]:
+    """The verdict columns of a reproduction table: every column named ``verdict*``."""
+    return [c for c in table.columns if str(c).startswith("verdict")]
+
+
+def verdict_shifts(reproductions: Mapping[str, pd.DataFrame]) -> pd.DataFrame:
+    """Each variant's reproduced values and verdicts beside the default's.
+
+    Parameters
+    ----------
+    reproductions : mapping variant name -> DataFrame
+        :func:`variant_reproduction` of every variant, the default included. Whatever
+        verdict columns ``reproduction_table`` gives are carried: each as it is, as
+        ``default_<column>``, and ``flipped`` is True where any of them differs.
+
+    Returns
+    -------
+    DataFrame
+        One row per variant and published number: statistic ("Figure N"), source,
+        setting, figure, pace, walk, quantity, estimate, uncertainty, default_estimate,
+        default_uncertainty, shift, shift_in_u (over the default's uncertainty), paper,
+        the verdict columns, their defaults, flipped.
+    """
+    if DEFAULT not in reproductions:
+        raise ValueError("the reproductions must include the default")
+    ref = reproductions[DEFAULT]
+    verdicts = verdict_columns(ref)
+    on = [c for c in ("figure", "gait", "quantity", "setting") if c in ref.columns]
+    ref = ref[on + ["reproduced", "uncertainty"] + verdicts].rename(columns={
+        "reproduced": "default_estimate", "uncertainty": "default_uncertainty",
+        **{c: f"default_{c}" for c in verdicts}})
+    frames = []
+    for name, rep in reproductions.items():
+        t = rep.merge(ref, on=on, how="left").rename(columns={
+            "reproduced": "estimate", "gait": "pace"})
+        t.insert(0, "variant", name)
+        frames.append(t)
+    table = pd.concat(frames, ignore_index=True)
+    table["shift"] = table.estimate - table.default_estimate
+    table["shift_in_u"] = table["shift"] / table.default_uncertainty
+    table["statistic"] = [f"Figure {int(f)}" for f in table.figure]
+    table["source"] = np.where(table.setting == "data", "data", "model")
+    table["walk"] = [FIGURES[int(f)].condition_walk for f in table.figure]
+    flipped = np.zeros(len(table), dtype=bool)
+    for c in verdicts:
+        flipped |= (table[c].astype(str) != table[f"default_{c}"].astype(str)).to_numpy()
+    table["flipped"] = flipped
+    return table
+
+
+def sensitivity_table(variants: Sequence[Variant], cohort: pd.DataFrame,
+                      verdicts: pd.DataFrame | None = None) -> pd.DataFrame:
+    """The tidy sensitivity table: the cohort rows, then the published numbers' rows.
+
+    Parameters
+    ----------
+    variants : sequence of Variant
+        The report order; each row gets its variant's key and value.
+    cohort : DataFrame
+        :func:`cohort_shifts`.
+    verdicts : DataFrame, optional
+        :func:`verdict_shifts` (absent for a database without the paper's design).
+
+    Returns
+    -------
+    DataFrame
+        :data:`TABLE_COLUMNS`, then the verdict columns, their ``default_`` columns and
+        ``flipped`` when there are verdicts; sorted by variant, statistic, source, pace,
+        walk, quantity.
+    """
+    parts = [cohort] + ([verdicts] if verdicts is not None and len(verdicts) else [])
+    table = pd.concat(parts, ignore_index=True)
+    table = table.drop(columns=[c for c in ("key", "value") if c in table.columns]).merge(
+        _variant_columns(variants), on="variant", how="inner")
+    extra = []
+    if verdicts is not None and len(verdicts):
+        v = verdict_columns(verdicts)
+        extra = v + [f"default_{c}" for c in v] + ["flipped"]
+        table["flipped"] = table["flipped"].astype("boolean")
+    for c in TABLE_COLUMNS:
+        if c not in table.columns:
+            table[c] = np.nan
+    table = table.assign(
+        _s=[0 if s == "cohort mean" else 1 for s in table.statistic],
+        _src=[0 if s == "data" else 1 for s in table.source],
+        _f=table.figure.fillna(0),
+        _p=[pace_rank(p) if p in PACES else 9 for p in table.pace],
+        _w=[WALKS.index(w) if w in WALKS else 9 for w in table.walk],
+        _q=[("h0", "sigma", "n_strides").index(q) if q in ("h0", "sigma", "n_strides")
+            else 9 for q in table.quantity])
+    table = table.sort_values(["_order", "_s", "_src", "_f", "_w", "_p", "_q"])
+    return table[TABLE_COLUMNS + extra].reset_index(drop=True)
+
+
+# --- Markdown summary -----------------------------------------------------------------
+def _fmt(x: float, digits: int = 3) -> str:
+    return "n/a" if pd.isna(x) else f"{x:+.{digits}f}"
+
+
+def sensitivity_markdown(table: pd.DataFrame, *, database: str,
+                         notes: Sequence[str] = ()) -> str:
+    """A Markdown summary of :func:`sensitivity_table`.
+
+    Which variants move the data's cohort h0 or sigma by more than the default's
+    between-subject SE in some condition, the largest shifts, and which verdicts flip.
+    """
+    names = list(dict.fromkeys(table.variant))
+    variants = [n for n in names if n != DEFAULT]
+    cohort = table[(table.statistic == "cohort mean") & (table.source == "data")]
+    model = table[(table.statistic == "cohort mean") & (table.source == "model")]
+    figures = table[table.statistic != "cohort mean"]
+    verdicts = [c for c in verdict_columns(table)]
+    has_model, has_verdicts = len(model) > 0, len(figures) > 0 and bool(verdicts)
+    lines = [f"# Sensitivity to the estimator and cleaning choices: {database}", "",
+             f"{len(variants)} variants, each changing one key from the run's "
+             "configuration (docs/method.md §6). Shifts are of the cohort mean over "
+             "subjects (data) or seeds (paper-setting model) per condition, against the "
+             "default run's SE of that mean (between subjects, or between seeds).", ""]
+    header = "| variant | largest data h0 shift | largest data sigma shift | " \
+             "data conditions beyond 1 SE (h0 / sigma) | kept strides |"
+    sep = "|---|---|---|---|---|"
+    if has_model:
+        header += " largest model h0 / sigma shift |"
+        sep += "---|"
+    if has_verdicts:
+        header += " verdicts flipped |"
+        sep += "---|"
+    lines += [header, sep]
+    moved: dict[str, list[str]] = {"h0": [], "sigma": []}
+    for name in variants:
+        cells = [f"`{name}`"]
+        c = cohort[cohort.variant == name]
+        beyond = []
+        for q in ("h0", "sigma"):
+            cq = c[c.quantity == q]
+            if cq["shift"].notna().any():
+                i = cq["shift"].abs().idxmax()
+                r = cq.loc[i]
+                cells.append(f"{_fmt(r['shift'])} ({r.shift_in_u:+.1f} SE, "
+                             f"{r.pace}-{r.walk})")
+            else:
+                cells.append("n/a")
+            over = int((cq.shift_in_u.abs() > 1).sum())
+            beyond.append(f"{over}/{len(cq)}")
+            if over:
+                moved[q].append(name)
+        cells.append(" / ".join(beyond))
+        ns = c[c.quantity == "n_strides"]
+        cells.append(f"{ns['shift'].mean():+.0f} per record" if len(ns) else "n/a")
+        if has_model:
+            m = model[model.variant == name]
+            parts = []
+            for q in ("h0", "sigma"):
+                mq = m[m.quantity == q]
+                parts.append(_fmt(mq["shift"].abs().max()) if len(mq) else "n/a")
+            cells.append(" / ".join(parts) + " (abs)")
+        if has_verdicts:
+            f = figures[figures.variant == name]
+            cells.append(str(int(f.flipped.fillna(False).astype(bool).sum())))
+        lines.append("| " + " | ".join(cells) + " |")
+    lines.append("")
+    for q in ("h0", "sigma"):
+        what = ", ".join(f"`{n}`" for n in moved[q]) or "none"
+        lines.append(f"- Choices that move the data's cohort {q} by more than one SE in "
+                     f"at least one condition: {what}.")
+    if has_verdicts:
+        main = verdicts[0]
+        ref = figures[figures.variant == DEFAULT]
+        ok = ref[main].astype(str).str.startswith("reproduced").sum()
+        lines += ["", f"Default: {ok} of {len(ref)} published numbers reproduced "
+                  f"(`{main}`; Figures 3, 4, 5 data and 9, 10 model at the paper's "
+                  "settings; the fitted-setting rows need a refit per variant and are "
+                  "left out).", ""]
+        flips = figures[(figures.variant != DEFAULT) & figures.flipped.fillna(False)
+                        .astype(bool)]
+        if len(flips):
+            lines += ["Verdicts that flip:", "",
+                      "| variant | figure | gait | quantity | default | variant | "
+                      + " | ".join(f"`{c}`" for c in verdicts) + " |",
+                      "|---|---|---|---|---|---|" + "---|" * len(verdicts)]
+            for r in flips.itertuples(index=False):
+                rr = r._asdict()
+                cells = [f"`{r.variant}`", r.statistic, r.pace, str(r.quantity),
+                         f"{r.default_estimate:.3f}", f"{r.estimate:.3f}"]
+                cells += [f"{rr[f'default_{c}']} -> {rr[c]}"
+                          if str(rr[c]) != str(rr[f"default_{c}"]) else "same"
+                          for c in verdicts]
+                lines.append("| " + " | ".join(cells) + " |")
+        else:
+            lines.append("No verdict flips under any variant.")
+    else:
+        lines += ["", "No paper verdicts: this database has no pace design (the "
+                  "published numbers are of the paper's paced walks)."]
+    lines += ["", "Not recomputed per variant: the surrogates (Figures 3 and 5 keep the "
+              "default run's fGn-surrogate SDs), the figure subject, the DFA exponent and "
+              "the fit (so no fitted-setting rows)."]
+    lines += [f"- {n}" for n in notes]
+    return "\n".join(lines).rstrip() + "\n"
+
+
+def walk_of(metronome: object) -> str:
+    """Walk name of a records-table ``metronome`` value (bool or text)."""
+    if isinstance(metronome, str):
+        metronome = metronome.strip().lower() == "true"
+    return walk_name(bool(metronome))
