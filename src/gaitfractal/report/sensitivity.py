@@ -317,7 +317,8 @@ def verdict_shifts(reproductions: Mapping[str, pd.DataFrame]) -> pd.DataFrame:
         One row per variant and published number: statistic ("Figure N"), source,
         setting, figure, pace, walk, quantity, estimate, uncertainty, default_estimate,
         default_uncertainty, shift, shift_in_u (over the default's uncertainty), paper,
-        the verdict columns, their defaults, flipped.
+        d_over_u and default_d_over_u (|reproduced - paper| / uncertainty, what the
+        verdict compares with k), the verdict columns, their defaults, flipped.
     """
     if DEFAULT not in reproductions:
         raise ValueError("the reproductions must include the default")
@@ -336,6 +337,11 @@ def verdict_shifts(reproductions: Mapping[str, pd.DataFrame]) -> pd.DataFrame:
     table = pd.concat(frames, ignore_index=True)
     table["shift"] = table.estimate - table.default_estimate
     table["shift_in_u"] = table["shift"] / table.default_uncertainty
+    # |reproduced - paper| in units of the uncertainty, the number a verdict compares
+    # with k: a flip from near k to near k is marginal, one from far to near is not
+    table["d_over_u"] = (table.estimate - table.paper).abs() / table.uncertainty
+    table["default_d_over_u"] = ((table.default_estimate - table.paper).abs()
+                                 / table.default_uncertainty)
     table["statistic"] = [f"Figure {int(f)}" for f in table.figure]
     table["source"] = np.where(table.setting == "data", "data", "model")
     table["walk"] = [FIGURES[int(f)].condition_walk for f in table.figure]
@@ -362,9 +368,9 @@ def sensitivity_table(variants: Sequence[Variant], cohort: pd.DataFrame,
     Returns
     -------
     DataFrame
-        :data:`TABLE_COLUMNS`, then the verdict columns, their ``default_`` columns and
-        ``flipped`` when there are verdicts; sorted by variant, statistic, source, pace,
-        walk, quantity.
+        :data:`TABLE_COLUMNS`, then d_over_u, default_d_over_u, the verdict columns,
+        their ``default_`` columns and ``flipped`` when there are verdicts; sorted by
+        variant, statistic, source, figure, walk, pace, quantity.
     """
     parts = [cohort] + ([verdicts] if verdicts is not None and len(verdicts) else [])
     table = pd.concat(parts, ignore_index=True)
@@ -373,7 +379,8 @@ def sensitivity_table(variants: Sequence[Variant], cohort: pd.DataFrame,
     extra = []
     if verdicts is not None and len(verdicts):
         v = verdict_columns(verdicts)
-        extra = v + [f"default_{c}" for c in v] + ["flipped"]
+        extra = ["d_over_u", "default_d_over_u"] + v + [f"default_{c}" for c in v] + [
+            "flipped"]
         table["flipped"] = table["flipped"].astype("boolean")
     for c in TABLE_COLUMNS:
         if c not in table.columns:
@@ -391,6 +398,11 @@ def sensitivity_table(variants: Sequence[Variant], cohort: pd.DataFrame,
 
 
 # --- Markdown summary -----------------------------------------------------------------
+def _cell(text: object) -> str:
+    """Text for a Markdown table cell (verdicts such as "|d| <= 2 u" hold pipes)."""
+    return str(text).replace("|", "\\|")
+
+
 def _fmt(x: float, digits: int = 3) -> str:
     return "n/a" if pd.isna(x) else f"{x:+.{digits}f}"
 
@@ -415,10 +427,10 @@ def sensitivity_markdown(table: pd.DataFrame, *, database: str,
              "subjects (data) or seeds (paper-setting model) per condition, against the "
              "default run's SE of that mean (between subjects, or between seeds).", ""]
     header = "| variant | largest data h0 shift | largest data sigma shift | " \
-             "data conditions beyond 1 SE (h0 / sigma) | kept strides |"
+             "data conditions beyond 1 SE | kept strides (mean change per record) |"
     sep = "|---|---|---|---|---|"
     if has_model:
-        header += " largest model h0 / sigma shift |"
+        header += " largest model h0 / sigma shift (paper settings) |"
         sep += "---|"
     if has_verdicts:
         header += " verdicts flipped |"
@@ -439,19 +451,20 @@ def sensitivity_markdown(table: pd.DataFrame, *, database: str,
             else:
                 cells.append("n/a")
             over = int((cq.shift_in_u.abs() > 1).sum())
-            beyond.append(f"{over}/{len(cq)}")
+            beyond.append(f"{q} {over}/{len(cq)}")
             if over:
                 moved[q].append(name)
-        cells.append(" / ".join(beyond))
+        cells.append(", ".join(beyond))
         ns = c[c.quantity == "n_strides"]
-        cells.append(f"{ns['shift'].mean():+.0f} per record" if len(ns) else "n/a")
+        cells.append(f"{ns['shift'].mean():+.0f}" if len(ns) else "n/a")
         if has_model:
             m = model[model.variant == name]
             parts = []
             for q in ("h0", "sigma"):
-                mq = m[m.quantity == q]
-                parts.append(_fmt(mq["shift"].abs().max()) if len(mq) else "n/a")
-            cells.append(" / ".join(parts) + " (abs)")
+                mq = m[(m.quantity == q) & m["shift"].notna()]
+                parts.append(_fmt(mq.loc[mq["shift"].abs().idxmax(), "shift"]) if len(mq)
+                             else "n/a")
+            cells.append(" / ".join(parts))
         if has_verdicts:
             f = figures[figures.variant == name]
             cells.append(str(int(f.flipped.fillna(False).astype(bool).sum())))
@@ -472,15 +485,20 @@ def sensitivity_markdown(table: pd.DataFrame, *, database: str,
         flips = figures[(figures.variant != DEFAULT) & figures.flipped.fillna(False)
                         .astype(bool)]
         if len(flips):
-            lines += ["Verdicts that flip:", "",
+            lines += ["Verdicts that flip (|d|/u: the distance from the paper in units of "
+                      "the number's uncertainty u, which the verdict compares with "
+                      "`reproduction_k`; a flip between values close to k is marginal):",
+                      "",
                       "| variant | figure | gait | quantity | default | variant | "
+                      "\\|d\\|/u default -> variant | "
                       + " | ".join(f"`{c}`" for c in verdicts) + " |",
-                      "|---|---|---|---|---|---|" + "---|" * len(verdicts)]
+                      "|---|---|---|---|---|---|---|" + "---|" * len(verdicts)]
             for r in flips.itertuples(index=False):
                 rr = r._asdict()
                 cells = [f"`{r.variant}`", r.statistic, r.pace, str(r.quantity),
-                         f"{r.default_estimate:.3f}", f"{r.estimate:.3f}"]
-                cells += [f"{rr[f'default_{c}']} -> {rr[c]}"
+                         f"{r.default_estimate:.3f}", f"{r.estimate:.3f}",
+                         f"{r.default_d_over_u:.2f} -> {r.d_over_u:.2f}"]
+                cells += [_cell(f"{rr[f'default_{c}']} -> {rr[c]}")
                           if str(rr[c]) != str(rr[f"default_{c}"]) else "same"
                           for c in verdicts]
                 lines.append("| " + " | ".join(cells) + " |")
@@ -489,7 +507,8 @@ def sensitivity_markdown(table: pd.DataFrame, *, database: str,
     else:
         lines += ["", "No paper verdicts: this database has no pace design (the "
                   "published numbers are of the paper's paced walks)."]
-    lines += ["", "Not recomputed per variant: the surrogates (Figures 3 and 5 keep the "
+    lines += ["", "## Notes", "",
+              "- Not recomputed per variant: the surrogates (Figures 3 and 5 keep the "
               "default run's fGn-surrogate SDs), the figure subject, the DFA exponent and "
               "the fit (so no fitted-setting rows)."]
     lines += [f"- {n}" for n in notes]
