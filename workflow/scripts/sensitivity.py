@@ -37,8 +37,12 @@ if not worst < 1e-9:
     sys.exit(f"the default variant differs from tables/holder_summary.tsv by {worst:.3g}")
 notes = [f"Check: the default variant reproduces the run's per-record h0 and sigma "
          f"(tables/holder_summary.tsv) to {worst:.1e}."]
+if not snakemake.params.paced:
+    notes.append("This database has no pace design: all its records form one condition, "
+                 "labelled normal-free as in the records table; there are no model "
+                 "ensembles and no paper verdicts.")
 for name, rep in reps.items():
-    if "note" in rep.columns:
+    if "note" in rep.columns and snakemake.params.paced:
         notes.append(f"`{name}`: {rep.note.iloc[0]}.")
 dropped = summaries[summaries.h0.isna()] if "note" in summaries else summaries.iloc[:0]
 for r in dropped.itertuples(index=False):

@@ -51,7 +51,7 @@ def series():
             dropped.append((meta, str(err)))
             continue
         yield meta, interval, time, False
-    for path in inp.model:
+    for path in inp.get("model", []):
         table = read_table(path)
         pace = table.pace.iloc[0] if "pace" in table else Path(path).stem
         for (seed, walk), grp in table.groupby(["seed", "walk"], sort=False):

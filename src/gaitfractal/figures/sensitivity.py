@@ -119,6 +119,10 @@ def sensitivity_figure(table: pd.DataFrame, *, title: str = "", synthetic: bool 
         handles += [Line2D([], [], marker="o", ls="none", color="0.3", label="data"),
                     Line2D([], [], marker="o", ls="none", color="0.3", mfc="none",
                            label="model (paper settings)")]
+        if len(conds) == 1:  # one condition (no pace design): no pace or walk legend
+            pace, walk = conds[0]
+            handles = [Line2D([], [], marker=_WALK_MARKERS.get(walk, "o"), ls="none",
+                              color=COLORS[pace], label="all records")]
         handles.append(Patch(color="0.88", label="+-1 SE (default, between subjects)"))
         if not (cohort.source == "model").any():
             handles = [h for h in handles if h.get_label() != "model (paper settings)"]

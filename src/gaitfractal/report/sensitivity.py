@@ -507,10 +507,10 @@ def sensitivity_markdown(table: pd.DataFrame, *, database: str,
     else:
         lines += ["", "No paper verdicts: this database has no pace design (the "
                   "published numbers are of the paper's paced walks)."]
-    lines += ["", "## Notes", "",
-              "- Not recomputed per variant: the surrogates (Figures 3 and 5 keep the "
-              "default run's fGn-surrogate SDs), the figure subject, the DFA exponent and "
-              "the fit (so no fitted-setting rows)."]
+    kept = ("the surrogates (Figures 3 and 5 keep the default run's fGn-surrogate SDs), "
+            "the figure subject, the DFA exponent and the fit (so no fitted-setting rows)"
+            if has_verdicts else "the surrogates and the DFA exponent")
+    lines += ["", "## Notes", "", f"- Not recomputed per variant: {kept}."]
     lines += [f"- {n}" for n in notes]
     return "\n".join(lines).rstrip() + "\n"
 
