@@ -21,6 +21,7 @@ class                  keys                               used by
 :class:`FitSettings`        fit_*, reproduction_*              fit, report
 :class:`LyapunovSettings`   lyapunov_*                         model.lyapunov
 :class:`EstimatorCheckSettings`  check_fgn_*                  estimators.validation
+:class:`SensitivitySettings` sensitivity_*                    report.sensitivity
 =====================  =================================  =========================
 
 Examples
@@ -54,6 +55,7 @@ __all__ = [
     "LyapunovSettings",
     "ModelSettings",
     "RecordSettings",
+    "SensitivitySettings",
     "SurrogateSettings",
     "SyntheticSettings",
 ]
@@ -493,6 +495,28 @@ class EstimatorCheckSettings(_Group):
     seed: int = 2003
 
 
+@dataclass(frozen=True)
+class SensitivitySettings(_Group):
+    """The one-at-a-time sensitivity analysis (``make sensitivity``; docs/method.md §6).
+
+    ``variants`` lists ``key=value`` items, each changing one estimator (``holder_*``) or
+    cleaning (``clean_*``, ``recorder_hz``) key from the run's value; they are parsed and
+    checked by :func:`gaitfractal.report.sensitivity.parse_variants`.
+    """
+
+    PREFIX: ClassVar[str] = "sensitivity_"
+
+    variants: tuple[str, ...] = (
+        "holder_s_lo=1.5", "holder_s_lo=3",
+        "holder_fit_min=4", "holder_fit_max_fraction=0.03125",
+        "holder_slope_bound=1", "holder_slope_bound=4",
+        "holder_bin_width=0.01", "holder_bin_width=0.04",
+        "holder_coi=2", "holder_coi=4",
+        "clean_max_sd=2.5", "clean_max_sd=4", "clean_method=sd",
+        "clean_skip_seconds=0", "clean_skip_seconds=120",
+    )
+
+
 _GROUPS = (DownloadSettings, RecordSettings, CleaningSettings, AnalysisSettings,
            SurrogateSettings, ModelSettings, EnsembleSettings, SyntheticSettings, FitSettings,
-           LyapunovSettings, EstimatorCheckSettings)
+           LyapunovSettings, EstimatorCheckSettings, SensitivitySettings)

@@ -1,0 +1,90 @@
+# Optional stage: the one-at-a-time sensitivity of h0, sigma and the verdicts to the
+# estimator and cleaning choices (`snakemake sensitivity`, `make sensitivity`; off by
+# default). One job per variant of `sensitivity_variants`, then a table, a Markdown
+# summary and a figure per database (docs/method.md §6).
+
+
+include: "sensitivity_common.smk"
+
+
+rule sensitivity_variant:
+    input:
+        unpack(get_sensitivity_paced_input),
+        files=get_all_record_files,
+        records="results/{database}/tables/records.tsv",
+        default_summary="results/{database}/tables/holder_summary.tsv",
+    output:
+        summary="results/{database}/sensitivity/{variant}.tsv",
+        reproduction="results/{database}/sensitivity/{variant}-reproduction.tsv",
+    log:
+        "logs/sensitivity/{database}-{variant}.log",
+    params:
+        variant=variant_params,
+        base=variant_base,
+        records=RecordSettings.subset(config),
+        fit=FitSettings.subset(config),
+        paced=is_paced,
+    script:
+        "../scripts/sensitivity_variant.py"
+
+
+rule sensitivity_table:
+    input:
+        summaries=expand(
+            "results/{{database}}/sensitivity/{variant}.tsv",
+            variant=[v.name for v in SENSITIVITY_VARIANTS],
+        ),
+        reproductions=expand(
+            "results/{{database}}/sensitivity/{variant}-reproduction.tsv",
+            variant=[v.name for v in SENSITIVITY_VARIANTS],
+        ),
+        default_summary="results/{database}/tables/holder_summary.tsv",
+    output:
+        table=report(
+            "results/{database}/sensitivity/sensitivity.tsv",
+            caption="../report/sensitivity.rst",
+            category="6. Provenance",
+            subcategory="Sensitivity",
+            labels={"table": "sensitivity to the estimator and cleaning choices"},
+        ),
+        md=report(
+            "results/{database}/sensitivity/sensitivity.md",
+            caption="../report/sensitivity.rst",
+            category="6. Provenance",
+            subcategory="Sensitivity",
+            labels={"table": "sensitivity summary"},
+        ),
+    log:
+        "logs/sensitivity/{database}-table.log",
+    params:
+        variants=[
+            {"name": v.name, "key": v.key, "value": v.value}
+            for v in SENSITIVITY_VARIANTS
+        ],
+        paced=is_paced,
+    script:
+        "../scripts/sensitivity.py"
+
+
+rule sensitivity_figure:
+    input:
+        table="results/{database}/sensitivity/sensitivity.tsv",
+    output:
+        png=report(
+            "results/{database}/sensitivity/sensitivity.png",
+            caption="../report/sensitivity.rst",
+            category="6. Provenance",
+            subcategory="Sensitivity",
+            labels={"figure": "sensitivity to the estimator and cleaning choices"},
+        ),
+    log:
+        "logs/sensitivity/{database}-figure.log",
+    params:
+        synthetic=is_synthetic,
+    script:
+        "../scripts/fig_sensitivity.py"
+
+
+rule sensitivity:
+    input:
+        sensitivity_output(config["database"]),
