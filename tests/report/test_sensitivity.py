@@ -217,7 +217,8 @@ def test_variant_reproduction_on_a_small_design():
                 rec = f"{subject}-{pace}-{walk}"
                 records.append({"record": rec, "subject": subject, "pace": pace,
                                 "metronome": walk == "metronome"})
-                rows.append({"source": "data", "series": rec, "pace": pace, "walk": walk})
+                rows.append({"source": "data", "series": rec, "pace": pace, "walk": walk,
+                             "h0": rng.normal(0.0, 0.05), "sigma": 0.07})
                 frames.append(pd.DataFrame({"series": rec,
                                             "h": rng.normal(0.0, 0.07, 400)}))
     for pace in PACES:
@@ -231,8 +232,11 @@ def test_variant_reproduction_on_a_small_design():
                             "sigma_fgn_sd": 0.01})
     rep = variant_reproduction(pd.DataFrame(rows), pd.concat(frames), records, default, "2",
                                bin_width=0.02, n_boot=4, rng=np.random.default_rng(0), k=2)
-    assert set(rep.figure) == {3, 4, 5, 9, 10} and set(rep.setting) == {"data", "paper"}
-    assert len(rep) == 30 - 6 + 6  # Figures 3, 4, 5 (18) and 9, 10 at paper settings (12)
+    assert set(rep.figure) == {3, 4, 5, 9, 10}
+    assert set(rep.setting) == {"data", "all subjects", "paper"}
+    # Figures 3, 4, 5 (18), 3 and 5 over all subjects (12), 9 and 10 at paper settings (12)
+    assert len(rep) == 18 + 12 + 12
+    assert "joint_verdict" in rep.columns
     with pytest.raises(ValueError, match="no summary for records"):
         variant_reproduction(pd.DataFrame(rows[1:]), pd.concat(frames), records, default,
                              "2", bin_width=0.02, n_boot=4, rng=np.random.default_rng(0),

@@ -241,9 +241,13 @@ def variant_reproduction(summary: pd.DataFrame, h: pd.DataFrame, records: pd.Dat
     h_by_record = {r: by.get(r, np.array([])) for r in records.record}
     model = summary[summary.source == "model"]
     ensembles = ({"paper": [model[model.pace == p] for p in PACES]} if len(model) else {})
-    values = reproduced_values(h_by_record, records, default_summary, subject, ensembles,
-                               bin_width=bin_width, n_boot=n_boot, rng=rng)
-    return reproduction_table(values, k=k)
+    # the variant's own h0 and sigma per record, the default's estimator noise
+    own = summary.loc[summary.source == "data", ["series", "h0", "sigma"]].rename(
+        columns={"series": "record"})
+    noise = default_summary[["record", "h0_fgn_sd", "sigma_fgn_sd"]].merge(own, on="record")
+    values, joint = reproduced_values(h_by_record, records, noise, subject, ensembles,
+                                      bin_width=bin_width, n_boot=n_boot, rng=rng, k=k)
+    return reproduction_table(values, joint, k=k)
 
 
 # --- aggregation ----------------------------------------------------------------------
@@ -297,8 +301,10 @@ def cohort_shifts(summaries: pd.DataFrame, variants: Sequence[Variant]) -> pd.Da
 
 
 def verdict_columns(table: pd.DataFrame) -> list[str]:
-    """The verdict columns of a reproduction table: every column named ``verdict*``."""
-    return [c for c in table.columns if str(c).startswith("verdict")]
+    """The verdict columns of a reproduction table: every column named ``verdict*``, and
+    the joint verdict of each figure."""
+    return [c for c in table.columns
+            if str(c).startswith("verdict") or str(c) == "joint_verdict"]
 
 
 def verdict_shifts(reproductions: Mapping[str, pd.DataFrame]) -> pd.DataFrame:
@@ -343,7 +349,7 @@ def verdict_shifts(reproductions: Mapping[str, pd.DataFrame]) -> pd.DataFrame:
     table["default_d_over_u"] = ((table.default_estimate - table.paper).abs()
                                  / table.default_uncertainty)
     table["statistic"] = [f"Figure {int(f)}" for f in table.figure]
-    table["source"] = np.where(table.setting == "data", "data", "model")
+    table["source"] = np.where(table.setting.isin(["paper", "fitted"]), "model", "data")
     table["walk"] = [FIGURES[int(f)].condition_walk for f in table.figure]
     flipped = np.zeros(len(table), dtype=bool)
     for c in verdicts:
