@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from gaitfractal.conditions import pace_rank
 from gaitfractal.fit.effects import metronome_effect
 from gaitfractal.report.reproduction import SETTINGS
 
@@ -22,12 +23,12 @@ def _fmt(value: float, unc: float | None = None) -> str:
 def _reproduction_section(rep: pd.DataFrame) -> list[str]:
     lines = ["| figure | what | setting | gait | h0 paper | h0 here | σ paper | σ here | "
              "reproduced (h0, σ) |", "|---|---|---|---|---|---|---|---|---|"]
-    rep = rep.assign(_s=rep.setting.map(SETTINGS.index))
-    wide = rep.pivot_table(index=["figure", "what", "_s", "setting", "gait"],
+    rep = rep.assign(_s=rep.setting.map(SETTINGS.index), _g=rep.gait.map(pace_rank))
+    wide = rep.pivot_table(index=["figure", "_s", "_g", "what", "setting", "gait"],
                            columns="quantity",
                            values=["paper", "reproduced", "uncertainty", "verdict"],
-                           aggfunc="first", sort=False)
-    for (fig, what, _, setting, gait), r in wide.sort_index(level=[0, 2]).iterrows():
+                           aggfunc="first")
+    for (fig, _, _, what, setting, gait), r in wide.sort_index().iterrows():
         ok = ["yes" if str(r[("verdict", q)]).startswith("reproduced") else "no"
               for q in ("h0", "sigma")]
         lines.append(
