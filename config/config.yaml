@@ -117,3 +117,21 @@ check_fgn_H: "0.5,0.65,0.8,0.95"         # Hurst exponents of the fGn series
 check_fgn_lengths: "1000,2000,3000,4000" # series lengths N
 check_fgn_n: 100                         # series per (H, N)
 check_fgn_seed: 2003                     # seed of the series
+
+# --- multifractality check: wavelet leaders, MFDFA, Struzik (docs/method.md §5) -------
+mf_wavelet: "db3"  # Daubechies wavelet of the wavelet leaders (pywt name).
+mf_gamint: 1.0  # Fractional integration order of the leaders (>= 1 for noise-like series).
+mf_j1: 3  # Finest octave of the leader log-cumulant fit.
+mf_j2: 8  # Coarsest octave of the fit (lowered to the coarsest with mf_min_leaders leaders).
+mf_min_leaders: 8  # Fewest leaders an octave of the fit may have.
+mf_n_boot: 200  # Block-bootstrap replicates of the log-cumulants.
+mf_ci: 0.95  # Coverage of c2's interval.
+mf_q: "-3,-2,-1,1,2,3"  # MFDFA moments q (comma-separated, no 0); delta_h = h(min q) - h(max q).
+mf_mfdfa_order: 1  # MFDFA detrending order.
+mf_mfdfa_windows: 12  # Number of log-spaced MFDFA windows.
+mf_mfdfa_min_window: 16  # Smallest MFDFA window (strides).
+mf_mfdfa_max_window_fraction: 0.125  # Largest MFDFA window as a fraction of N.
+mf_n_surrogates: 50  # Surrogates per record and kind for c2, delta_h and sigma.
+mf_kinds: "fgn,phase,shuffle"  # Comma-separated surrogate kinds of the multifractality check.
+mf_seed: 1  # Seed of the multifractality check (combined with the record id).
+mf_alpha: 0.05  # Level of the per-record calls and Benjamini-Hochberg false discovery rate.

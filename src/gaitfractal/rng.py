@@ -35,6 +35,8 @@ STREAMS: dict[str, int | None] = {
     "synthetic": None,  # synthetic_seed: the synthetic cohort
     "lyapunov": 13,  # lyapunov_seed: initial states and frequencies of the chaos check
     "estimator_check": 14,  # check_fgn_seed: exact fGn series of the estimator check
+    "multifractal": 23,  # mf_seed, keyed by record: surrogates and bootstraps of the
+    # multifractality check (and, keyed by pace index, of the model ensembles' check)
 }
 
 

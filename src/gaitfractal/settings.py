@@ -21,6 +21,7 @@ class                  keys                               used by
 :class:`FitSettings`        fit_*, reproduction_*              fit, report
 :class:`LyapunovSettings`   lyapunov_*                         model.lyapunov
 :class:`EstimatorCheckSettings`  check_fgn_*                  estimators.validation
+:class:`MultifractalSettings`  mf_*                            estimators.multifractal
 =====================  =================================  =========================
 
 Examples
@@ -53,6 +54,7 @@ __all__ = [
     "FitSettings",
     "LyapunovSettings",
     "ModelSettings",
+    "MultifractalSettings",
     "RecordSettings",
     "SurrogateSettings",
     "SyntheticSettings",
@@ -484,6 +486,78 @@ class EstimatorCheckSettings(_Group):
     seed: int = 2003
 
 
+@dataclass(frozen=True)
+class MultifractalSettings(_Group):
+    """The three-estimator multifractality check (docs/method.md §5).
+
+    Attributes
+    ----------
+    wavelet : str
+        Daubechies wavelet of the leaders (pywt name, e.g. "db3").
+    gamint : float
+        Fractional integration order of the leaders (>= 1 for noise-like series).
+    j1, j2 : int
+        Octaves of the log-cumulant fit; j2 is lowered to the coarsest octave with at
+        least ``min_leaders`` leaders.
+    min_leaders : int
+        Fewest leaders an octave of the fit may have.
+    n_boot : int
+        Block-bootstrap replicates of the log-cumulants' intervals.
+    ci : float
+        Coverage of those intervals.
+    q : tuple of float
+        MFDFA moments; delta_h = h(min q) - h(max q).
+    mfdfa_order, mfdfa_windows, mfdfa_min_window, mfdfa_max_window_fraction
+        MFDFA detrending order, number of log-spaced windows, smallest window (strides),
+        largest window as a fraction of N.
+    n_surrogates : int
+        Surrogates per record and kind for the three statistics.
+    kinds : tuple of str
+        Surrogate kinds (fgn, phase, shuffle).
+    seed : int
+        Seed of the surrogates and bootstraps (stream ``multifractal``).
+    alpha : float
+        Level of the per-record calls and of the Benjamini-Hochberg false discovery rate.
+    """
+
+    PREFIX: ClassVar[str] = "mf_"
+
+    wavelet: str = "db3"
+    gamint: float = 1.0
+    j1: int = 3
+    j2: int = 8
+    min_leaders: int = 8
+    n_boot: int = 200
+    ci: float = 0.95
+    q: tuple[float, ...] = field(default=(-3.0, -2.0, -1.0, 1.0, 2.0, 3.0),
+                                 metadata={"item": float})
+    mfdfa_order: int = 1
+    mfdfa_windows: int = 12
+    mfdfa_min_window: int = 16
+    mfdfa_max_window_fraction: float = 1 / 8
+    n_surrogates: int = 50
+    kinds: tuple[str, ...] = ("fgn", "phase", "shuffle")
+    seed: int = 1
+    alpha: float = 0.05
+
+    def __post_init__(self) -> None:
+        if not 1 <= self.j1 < self.j2:
+            raise ValueError(f"need 1 <= mf_j1 < mf_j2, got {self.j1}, {self.j2}")
+        if len(self.q) < 2 or min(self.q) >= max(self.q):
+            raise ValueError(f"mf_q needs at least two distinct moments, got {self.q}")
+
+    def mfdfa_kwargs(self, n: int) -> dict[str, object]:
+        """Keyword arguments of ``mfdfa_exponents`` for a series of length n."""
+        return {"q": self.q, "order": self.mfdfa_order, "n_windows": self.mfdfa_windows,
+                "min_window": self.mfdfa_min_window,
+                "max_window": int(n * self.mfdfa_max_window_fraction)}
+
+    def leader_kwargs(self) -> dict[str, object]:
+        """Keyword arguments of ``log_cumulants`` (all but the bootstrap's)."""
+        return {"j1": self.j1, "j2": self.j2, "wavelet": self.wavelet,
+                "gamint": self.gamint, "min_leaders": self.min_leaders}
+
+
 _GROUPS = (DownloadSettings, RecordSettings, CleaningSettings, AnalysisSettings,
            SurrogateSettings, ModelSettings, EnsembleSettings, SyntheticSettings, FitSettings,
-           LyapunovSettings, EstimatorCheckSettings)
+           LyapunovSettings, EstimatorCheckSettings, MultifractalSettings)

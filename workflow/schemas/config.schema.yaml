@@ -493,4 +493,82 @@ properties:
     minimum: 0
     default: 2003
     description: Seed of the estimator check's fGn series.
+  mf_wavelet:
+    type: string
+    default: "db3"
+    description: Daubechies wavelet of the wavelet leaders (pywt name).
+  mf_gamint:
+    type: number
+    default: 1.0
+    description: Fractional integration order of the leaders (>= 1 for noise-like series).
+  mf_j1:
+    type: integer
+    minimum: 1
+    default: 3
+    description: Finest octave of the leader log-cumulant fit.
+  mf_j2:
+    type: integer
+    minimum: 1
+    default: 8
+    description: Coarsest octave of the fit (lowered to the coarsest with mf_min_leaders leaders).
+  mf_min_leaders:
+    type: integer
+    minimum: 1
+    default: 8
+    description: Fewest leaders an octave of the fit may have.
+  mf_n_boot:
+    type: integer
+    minimum: 1
+    default: 200
+    description: Block-bootstrap replicates of the log-cumulants.
+  mf_ci:
+    type: number
+    exclusiveMinimum: 0
+    exclusiveMaximum: 1
+    default: 0.95
+    description: Coverage of c2's interval.
+  mf_q:
+    type: string
+    default: "-3,-2,-1,1,2,3"
+    description: MFDFA moments q (comma-separated, no 0); delta_h = h(min q) - h(max q).
+  mf_mfdfa_order:
+    type: integer
+    minimum: 1
+    default: 1
+    description: MFDFA detrending order.
+  mf_mfdfa_windows:
+    type: integer
+    minimum: 1
+    default: 12
+    description: Number of log-spaced MFDFA windows.
+  mf_mfdfa_min_window:
+    type: integer
+    minimum: 1
+    default: 16
+    description: Smallest MFDFA window (strides).
+  mf_mfdfa_max_window_fraction:
+    type: number
+    default: 0.125
+    description: Largest MFDFA window as a fraction of N.
+  mf_n_surrogates:
+    type: integer
+    minimum: 1
+    default: 50
+    description: Surrogates per record and kind for c2, delta_h and sigma.
+  mf_kinds:
+    type: string
+    pattern: "^(fgn|phase|shuffle)(,(fgn|phase|shuffle))*$"
+    default: "fgn,phase,shuffle"
+    description: Comma-separated surrogate kinds of the multifractality check.
+  mf_seed:
+    type: integer
+    minimum: 0
+    default: 1
+    description: Seed of the multifractality check (combined with the record id).
+  mf_alpha:
+    type: number
+    exclusiveMinimum: 0
+    exclusiveMaximum: 1
+    default: 0.05
+    description: Level of the per-record calls and Benjamini-Hochberg false discovery rate.
 required: [database, database_version, physionet_base_url]

@@ -1,0 +1,123 @@
+"""Ground truth for the multifractality check (docs/method.md §5): exact fGn (monofractal)
+and a multifractal random walk of known intermittency, both of N = 3000 points.
+
+Each case draws N_SERIES series; the fractions are asserted, and printed with -s.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from gaitfractal.estimators import multifractal as mf
+from gaitfractal.estimators.surrogates import fgn_davies_harte
+from gaitfractal.settings import MultifractalSettings
+
+N = 3000
+N_SERIES = 24
+N_NULL = 40
+SETTINGS = MultifractalSettings(n_boot=200)
+#: "Delta h small": below this (the multifractal random walk below has mean ~0.3)
+DELTA_H_SMALL = 0.1
+#: intermittency and integral scale of the multifractal random walk: c2 = -LAM2
+LAM2, INTEGRAL_SCALE = 0.12, 256
+
+
+def _c2_with_interval(x, rng):
+    """c2, its interval (bootstrap floored by the fGn spread, as record_statistics does),
+    delta_h and the p-value of c2 against same-length fGn with H = c1."""
+    row = mf.multifractal_statistics(x, sigma=0.0, settings=SETTINGS, rng=rng)
+    octaves = (int(row["j1"]), int(row["j2"]))
+    hurst = float(np.clip(row["c1"], 0.05, 0.95))
+    null = mf.log_cumulants(np.column_stack([fgn_davies_harte(x.size, hurst, rng)
+                                             for _ in range(N_NULL)]),
+                            octaves=octaves, n_cumul=2).c[1]
+    lo, hi, _ = mf.c2_interval(row["c2"], row["c2_se"], float(np.std(null, ddof=1)))
+    p = (np.count_nonzero(null <= row["c2"]) + 1) / (N_NULL + 1)
+    return row["c2"], lo, hi, row["delta_h"], p
+
+
+@pytest.fixture(scope="module")
+def fgn_rows():
+    rng = np.random.default_rng(20260)
+    hursts = np.linspace(0.55, 0.95, N_SERIES)
+    return np.array([_c2_with_interval(fgn_davies_harte(N, float(h), rng), rng)
+                     for h in hursts])
+
+
+@pytest.fixture(scope="module")
+def mrw_rows():
+    rng = np.random.default_rng(20261)
+    return np.array([_c2_with_interval(
+        mf.mrw_increments(N, LAM2, rng, integral_scale=INTEGRAL_SCALE), rng)
+        for _ in range(N_SERIES)])
+
+
+def test_log_cumulants_equal_pymultifracs():
+    from pymultifracs import mfa, wavelet_analysis
+
+    x = np.column_stack([fgn_davies_harte(1500, 0.7, np.random.default_rng(k))
+                         for k in range(3)])
+    ours = mf.log_cumulants(x, j1=2, j2=6)
+    lead = wavelet_analysis(x, wt_name="db3").get_leaders(p_exp=np.inf, gamint=1)
+    theirs = mfa(lead, scaling_ranges=[ours.octaves], n_cumul=3, estimates="c", R=1)
+    np.testing.assert_allclose(ours.c, theirs.cumulants.log_cumulants.values[:, 0, :],
+                               rtol=1e-9, atol=1e-12)
+
+
+@pytest.mark.slow
+def test_fgn_is_monofractal(fgn_rows):
+    c2, lo, hi, dh, p = fgn_rows.T
+    covered = np.mean((lo <= 0) & (0 <= hi))
+    small = np.mean(dh < DELTA_H_SMALL)
+    print(f"\nfGn, {N_SERIES} series: c2 interval contains 0 in {covered:.2f}, "
+          f"delta_h < {DELTA_H_SMALL} in {small:.2f}, c2 below its fGn null in "
+          f"{np.mean(p < 0.05):.2f}; mean c2 {c2.mean():+.3f}")
+    assert covered >= 0.9
+    assert small >= 0.9
+
+
+@pytest.mark.slow
+def test_mrw_is_multifractal(mrw_rows):
+    c2, lo, hi, dh, p = mrw_rows.T
+    covered = np.mean((lo <= -LAM2) & (-LAM2 <= hi))
+    detected_null = np.mean(p < 0.05)
+    detected_ci = np.mean(hi < 0)
+    detected_dh = np.mean(dh >= DELTA_H_SMALL)
+    print(f"\nMRW lambda^2 = {LAM2}, {N_SERIES} series: c2 = {c2.mean():+.3f} "
+          f"(SD {c2.std():.3f}); interval contains -lambda^2 in {covered:.2f}; "
+          f"detected by c2 vs fGn in {detected_null:.2f}, by c2's interval in "
+          f"{detected_ci:.2f}, by delta_h >= {DELTA_H_SMALL} in {detected_dh:.2f}")
+    assert covered >= 0.9
+    assert max(detected_null, detected_dh) >= 0.9
+    assert abs(c2.mean() + LAM2) < 0.03
+
+
+def test_bh_calls_and_verdicts():
+    p = {f"p_{s}_{k}": [0.01, 0.02, 0.6, 0.01] for s in mf.DIRECTION
+         for k in ("fgn", "phase")}
+    p["p_c2_phase"] = [0.01, 0.2, 0.6, 0.01]
+    t = mf.bh_calls(pd.DataFrame({"pace": ["a", "a", "b", "b"], "c2_hi": [-1, 1, 1, -1],
+                                  **p}), ["fgn", "phase"])
+    assert t["mf_leaders_raw"].tolist() == [True, False, False, True]
+    assert t["mf_struzik"].tolist() == [True, True, False, True]
+    v = mf.cohort_verdicts(t, ["pace"]).set_index("pace")
+    assert v.loc["a", "frac_mfdfa"] == 1.0
+    assert v.loc["a", "agree"] == 0.5
+    assert v.loc["b", "verdict"] == "not multifractal"  # no estimator calls a majority
+    assert v.loc["a", "verdict"] == "estimators disagree"
+
+
+def test_null_direction():
+    null = {"fgn": {"c2": [0.0, 0.01, -0.01], "delta_h": [0.1, 0.1, 0.2],
+                    "sigma": [0.06, 0.06, 0.07]}}
+    t = mf.null_tests({"c2": 0.05, "delta_h": 0.5, "sigma": 0.01}, null)
+    assert t["p_c2_fgn"] == 1.0 and t["z_c2_fgn"] < 0
+    assert t["p_delta_h_fgn"] == 0.25 and t["z_delta_h_fgn"] > 0
+    assert t["p_sigma_fgn"] == 1.0
+
+
+def test_short_series_is_an_error():
+    with pytest.raises(ValueError, match="too short"):
+        mf.log_cumulants(np.random.default_rng(0).standard_normal(100), j1=3)
