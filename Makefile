@@ -15,7 +15,7 @@ TIMINGS := results/timings
 T0      := t0=$$(date +%s)
 TSAVE    = rc=$$?; mkdir -p $(TIMINGS); [ $$rc -ne 0 ] || echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/$(or $(TNAME),$@).s; exit $$rc
 
-.PHONY: all help reproduce demo test bench report refresh readme lint lock clean
+.PHONY: all help reproduce demo test bench report refresh readme lint lock clean multifractality
 
 all: reproduce
 
@@ -43,6 +43,11 @@ demo: $(STAMP)
 	@$(T0); $(SMK) --config database=synthetic $(CONFIG) && \
 	$(SMK) --report results/synthetic/report.html --config database=synthetic $(CONFIG); $(TSAVE)
 
+## The multifractality check (wavelet leaders, MFDFA, Struzik vs surrogates; pass CONFIG)
+multifractality: TNAME = multifractality-$(DB)
+multifractality: $(STAMP)
+	@$(T0); $(SMK) multifractality $(if $(CONFIG),--config $(CONFIG)); $(TSAVE)
+
 ## Re-read SHA256SUMS.txt and re-fetch only missing or changed files (pass the same CONFIG)
 refresh: $(STAMP)
 	$(SMK) refresh $(if $(CONFIG),--config $(CONFIG))
@@ -62,6 +67,10 @@ readme: $(STAMP)
 	  $(BIN)/gaitfractal readme README.md results/model/lyapunov.md --block chaos; fi
 	@if [ -f results/model/estimator_fgn.md ]; then \
 	  $(BIN)/gaitfractal readme README.md results/model/estimator_fgn.md --block estimator; fi
+	@{ for d in gait-maturation-db synthetic umwdb; do f=results/$$d/tables/multifractality.md; \
+	  [ -f $$f ] && { cat $$f; echo; }; done; true; } > results/multifractality.md
+	@if [ -s results/multifractality.md ]; then \
+	  $(BIN)/gaitfractal readme README.md results/multifractality.md --block multifractality; fi
 	@if [ -f results/bench/summary.md ]; then \
 	  $(BIN)/gaitfractal readme README.md results/bench/summary.md --block bench; fi
 	@mkdir -p $(TIMINGS); { echo "Wall times of the last runs in this clone ($$(nproc) cores):"; \

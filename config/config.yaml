@@ -123,7 +123,7 @@ mf_wavelet: "db3"  # Daubechies wavelet of the wavelet leaders (pywt name).
 mf_gamint: 1.0  # Fractional integration order of the leaders (>= 1 for noise-like series).
 mf_j1: 3  # Finest octave of the leader log-cumulant fit.
 mf_j2: 8  # Coarsest octave of the fit (lowered to the coarsest with mf_min_leaders leaders).
-mf_min_leaders: 8  # Fewest leaders an octave of the fit may have.
+mf_min_leaders: 6  # Fewest leaders an octave of the fit may have.
 mf_n_boot: 200  # Block-bootstrap replicates of the log-cumulants.
 mf_ci: 0.95  # Coverage of c2's interval.
 mf_q: "-3,-2,-1,1,2,3"  # MFDFA moments q (comma-separated, no 0); delta_h = h(min q) - h(max q).

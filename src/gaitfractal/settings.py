@@ -498,7 +498,7 @@ class MultifractalSettings(_Group):
         Fractional integration order of the leaders (>= 1 for noise-like series).
     j1, j2 : int
         Octaves of the log-cumulant fit; j2 is lowered to the coarsest octave with at
-        least ``min_leaders`` leaders.
+        least ``min_leaders`` leaders, then j1 if fewer than three octaves remain.
     min_leaders : int
         Fewest leaders an octave of the fit may have.
     n_boot : int
@@ -526,7 +526,7 @@ class MultifractalSettings(_Group):
     gamint: float = 1.0
     j1: int = 3
     j2: int = 8
-    min_leaders: int = 8
+    min_leaders: int = 6
     n_boot: int = 200
     ci: float = 0.95
     q: tuple[float, ...] = field(default=(-3.0, -2.0, -1.0, 1.0, 2.0, 3.0),

@@ -120,4 +120,7 @@ def test_null_direction():
 
 def test_short_series_is_an_error():
     with pytest.raises(ValueError, match="too short"):
-        mf.log_cumulants(np.random.default_rng(0).standard_normal(100), j1=3)
+        mf.log_cumulants(np.random.default_rng(0).standard_normal(40), j1=3)
+    short = mf.log_cumulants(np.random.default_rng(0).standard_normal(300), j1=3,
+                             min_leaders=6)
+    assert short.octaves[1] - short.octaves[0] == 2  # j1 lowered to keep three octaves

@@ -20,6 +20,7 @@ from gaitfractal.settings import (
     FitSettings,
     LyapunovSettings,
     ModelSettings,
+    MultifractalSettings,
     RecordSettings,
     SurrogateSettings,
     SyntheticSettings,
@@ -250,3 +251,29 @@ def get_ensemble_summaries(setting):
         )
 
     return inner
+
+
+# --- the multifractality check (workflow/rules/multifractal.smk) ---------------------------
+def multifractal_output(database):
+    """The outputs of the multifractality check of one database (target multifractality)."""
+    res = f"results/{database}"
+    return [
+        f"{res}/tables/multifractality.tsv",
+        f"{res}/tables/multifractality.md",
+        f"{res}/figures/multifractality.png",
+    ]
+
+
+def get_multifractal_inputs(wildcards):
+    """Per-record checks, the records table and, for a pace database, the model's check."""
+    out = {
+        "records": checkpoints.records.get(database=wildcards.database).output.records,
+        "rows": expand(
+            "results/{database}/multifractal/{record}.tsv",
+            database=wildcards.database,
+            record=get_records_table(wildcards).record,
+        ),
+    }
+    if preset(wildcards.database)["design"] == "pace":
+        out["model"] = f"results/{wildcards.database}/tables/multifractality_model.tsv"
+    return out

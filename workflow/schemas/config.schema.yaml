@@ -514,7 +514,7 @@ properties:
   mf_min_leaders:
     type: integer
     minimum: 1
-    default: 8
+    default: 6
     description: Fewest leaders an octave of the fit may have.
   mf_n_boot:
     type: integer

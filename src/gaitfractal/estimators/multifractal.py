@@ -130,18 +130,20 @@ def _slopes(js: NDArray, cum: NDArray) -> NDArray:
 
 
 def _octaves(logl: Mapping[int, NDArray], j1: int, j2: int, min_leaders: int) -> tuple[int, int]:
+    """Octaves of the fit: j1 .. the coarsest octave (<= j2) with ``min_leaders`` leaders;
+    when fewer than three remain, j1 is lowered (a short series) to keep three."""
     counts = {j: int(np.isfinite(v).sum(axis=0).min()) for j, v in logl.items()}
-    usable = [j for j in range(j1, j2 + 1) if counts.get(j, 0) >= min_leaders]
-    if len(usable) < 3 or usable != list(range(j1, usable[-1] + 1)):
+    top = max((j for j in range(1, j2 + 1) if counts.get(j, 0) >= min_leaders), default=0)
+    lo = min(j1, top - 2)
+    if lo < 1:
         raise ValueError(
-            f"series too short for wavelet leaders over octaves {j1}-{j2}: leaders per "
-            f"octave {counts}; at least three octaves from j1 = {j1} need "
-            f"{min_leaders} leaders each (lower mf_j1 or mf_min_leaders)")
-    return j1, usable[-1]
+            f"series too short for wavelet leaders: leaders per octave {counts}; a fit "
+            f"needs three octaves with {min_leaders} leaders each (lower mf_min_leaders)")
+    return lo, top
 
 
 def log_cumulants(x: ArrayLike, *, j1: int = 3, j2: int = 8, wavelet: str = "db3",
-                  gamint: float = 1.0, min_leaders: int = 8, n_cumul: int = 3,
+                  gamint: float = 1.0, min_leaders: int = 6, n_cumul: int = 3,
                   octaves: tuple[int, int] | None = None) -> LogCumulants:
     """Wavelet-leader log-cumulants c1..c3 of one series or of the columns of a matrix.
 
@@ -151,7 +153,8 @@ def log_cumulants(x: ArrayLike, *, j1: int = 3, j2: int = 8, wavelet: str = "db3
         The series (noises; ``gamint`` integrates them).
     j1, j2 : int
         Octaves of the fit; ``j2`` is lowered to the coarsest octave whose every series
-        has at least ``min_leaders`` leaders (at least three octaves must remain).
+        has at least ``min_leaders`` leaders, and j1 then lowered if fewer than three
+        octaves remain (the octaves used are returned).
     wavelet : str
         Daubechies wavelet (pywt name).
     gamint : float

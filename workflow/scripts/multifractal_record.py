@@ -1,0 +1,53 @@
+"""The multifractality check of one record: its raw intervals processed as every series is
+(estimators.process), then wavelet-leader c2, MFDFA delta_h and Struzik's sigma, each
+against the same fGn, phase-randomised and shuffled surrogates."""
+
+import sys
+import time
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import pandas as pd
+
+from gaitfractal import rng as streams
+from gaitfractal.data import DataError, cleaning_for, read_clean_record, read_manifest
+from gaitfractal.estimators import process
+from gaitfractal.estimators.multifractal import record_statistics
+from gaitfractal.io import write_table
+from gaitfractal.settings import (
+    AnalysisSettings,
+    CleaningSettings,
+    MultifractalSettings,
+    RecordSettings,
+)
+
+if TYPE_CHECKING:
+    from snakemake.script import snakemake
+
+sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
+
+t0 = time.perf_counter()
+p = snakemake.params
+record = snakemake.wildcards.record
+root = Path(f"data/raw/{snakemake.wildcards.database}/{snakemake.config['database_version']}")
+first = Path(snakemake.input.files[0]).relative_to(root).as_posix()
+cleaning = cleaning_for(snakemake.wildcards.database, CleaningSettings.from_config(p.cleaning))
+try:
+    time_s, interval, _, _ = read_clean_record(
+        root, first, settings=RecordSettings.from_config(p.records), cleaning=cleaning,
+        manifest=read_manifest(root / "MANIFEST.tsv"))
+except DataError as err:
+    print(f"error: {err}", file=sys.stderr)
+    sys.__stderr__.write(f"\nerror while reading record {record}:\n{err}\n")
+    sys.exit(1)
+analysis = AnalysisSettings.from_config(p.analysis)
+settings = MultifractalSettings.from_config(p.multifractal)
+out = process(interval, cleaning, analysis, time_s=time_s, dfa=False)
+rng = streams.generator(settings.seed, "multifractal", streams.record_key(record))
+row = record_statistics(out.kept, h0=out.summary["h0"], sigma=out.summary["sigma"], rng=rng,
+                        settings=settings, analysis=analysis)
+row = {**p.meta, "n_strides": out.summary["n_strides"], "h0": out.summary["h0"], **row,
+       "seconds": round(time.perf_counter() - t0, 2)}
+write_table(pd.DataFrame([row]), snakemake.output[0])
+print(f"{record}: c2 {row['c2']:+.3f} [{row['c2_lo']:+.3f}, {row['c2_hi']:+.3f}], delta_h "
+      f"{row['delta_h']:.3f}, sigma {row['sigma']:.3f}; {row['seconds']} s", file=sys.stderr)
