@@ -93,10 +93,11 @@ if snakemake.input.get("model"):
     frac = float((model.p_c2_phase < settings.alpha).mean())
     gap = float((model.c2 - model.c2_phase_mean).mean())
     comes = ("from multifractality (c2 below its phase surrogates in most series)"
-             if frac > 0.5 else "not from multifractality: c2 is no lower than that of "
-             "phase-randomised copies with the same spectrum, so the width reflects the "
-             "series' linear correlations and non-stationarity (the drifting frequency), "
-             "not a multiplicative cascade")
+             if frac > 0.5 else "not from multifractality: its c2 is no lower than that "
+             "of phase-randomised copies with the same spectrum (no multiplicative "
+             "cascade), so whatever makes σ exceed same-spectrum surrogates is something "
+             "else phase randomisation removes: non-stationarity (the drifting frequency, "
+             "pauses) or non-Gaussian values; this check does not separate those two")
     lines.append(
         f"- Model (paper settings, {len(model)} series): c2 = {model.c2.mean():+.3f} "
         f"(range {model.c2.min():+.3f} to {model.c2.max():+.3f}) vs "
@@ -137,14 +138,14 @@ with plt.style.context(STYLE):
     if groups:
         for cond, grp in tab.groupby(["pace", "metronome"], sort=False):
             mid = grp.index.to_numpy().mean()
-            axes[-1].annotate(f"{cond[0]}\n{'metr.' if cond[1] else 'free'}", (mid, 0),
-                              xycoords=("data", "axes fraction"), xytext=(0, -22),
-                              textcoords="offset points", ha="center", fontsize=7)
+            axes[-1].annotate(f"{cond[0]}-{'metronome' if cond[1] else 'free'}", (mid, 0.98),
+                              xycoords=("data", "axes fraction"), ha="center", va="top",
+                              fontsize=7, color="0.35")
             for ax in axes:
                 ax.axvline(grp.index.min() - 0.5, color="0.85", lw=0.6)
     axes[-1].set_xticks(xs)
     axes[-1].set_xticklabels(tab.record, rotation=90, fontsize=5)
-    axes[-1].set_xlabel("record" + (" (by condition)" if groups else ""), labelpad=18)
+    axes[-1].set_xlabel("record" + (" (by condition)" if groups else ""))
     title = f"{database}: three multifractality estimators against one surrogate null"
     fig.suptitle(SYNTHETIC_NOTE + "\n" + title if synthetic else title, fontsize=9)
     fig.tight_layout()
