@@ -43,11 +43,16 @@ demo: $(STAMP)
 	@$(T0); $(SMK) --config database=synthetic $(CONFIG) && \
 	$(SMK) --report results/synthetic/report.html --config database=synthetic $(CONFIG); $(TSAVE)
 
-.PHONY: sensitivity
+.PHONY: sensitivity multifractality
 ## One-at-a-time sensitivity of h0, sigma and verdicts to estimator and cleaning choices
 sensitivity: TNAME = sensitivity-$(DB)
 sensitivity: $(STAMP)
 	@$(T0); $(SMK) sensitivity $(if $(CONFIG),--config $(CONFIG)); $(TSAVE)
+
+## The multifractality check (wavelet leaders, MFDFA, Struzik vs surrogates; pass CONFIG)
+multifractality: TNAME = multifractality-$(DB)
+multifractality: $(STAMP)
+	@$(T0); $(SMK) multifractality $(if $(CONFIG),--config $(CONFIG)); $(TSAVE)
 
 ## Re-read SHA256SUMS.txt and re-fetch only missing or changed files (pass the same CONFIG)
 refresh: $(STAMP)
@@ -68,6 +73,10 @@ readme: $(STAMP)
 	  $(BIN)/gaitfractal readme README.md results/model/lyapunov.md --block chaos; fi
 	@if [ -f results/model/estimator_fgn.md ]; then \
 	  $(BIN)/gaitfractal readme README.md results/model/estimator_fgn.md --block estimator; fi
+	@{ for d in gait-maturation-db synthetic umwdb; do f=results/$$d/tables/multifractality.md; \
+	  [ -f $$f ] && { cat $$f; echo; }; done; true; } > results/multifractality.md
+	@if [ -s results/multifractality.md ]; then \
+	  $(BIN)/gaitfractal readme README.md results/multifractality.md --block multifractality; fi
 	@if [ -f results/bench/summary.md ]; then \
 	  $(BIN)/gaitfractal readme README.md results/bench/summary.md --block bench; fi
 	@f=$(firstword $(wildcard results/umwdb/tables/fit_shared.md results/synthetic/tables/fit_shared.md)); \
