@@ -92,3 +92,10 @@ reproduction_k: 2               # reproduced when |reproduced - paper| <= k * un
 fit_shared: false               # also fit gamma, r0n, B, C across all six conditions (slow, minutes)
 fit_shared_n_seeds: 8           # seeds per candidate in the shared-parameter fit
 fit_shared_maxfev: 40           # Nelder-Mead candidates of the shared-parameter fit
+fit_ci_inflation: 1             # factor on the log-A half-width of A_low..A_high (1 = bootstrap's); see make calibrate
+
+# --- calibration of the fit's intervals (make calibrate; docs/method.md §4) -------------
+calibration_cohorts: 50         # synthetic cohorts of known truth, each fitted as the data are
+calibration_seed: 2025          # seed of the cohorts (keyed by cohort index)
+calibration_band_min: 0.9       # acceptable coverage of the nominal 95 % intervals: from ...
+calibration_band_max: 0.99      # ... to

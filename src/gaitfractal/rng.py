@@ -33,6 +33,7 @@ STREAMS: dict[str, int | None] = {
     "ensemble": None,  # scpg_seed, keyed by pace index: model ensembles
     "surrogates": None,  # surrogates_seed, keyed by record: surrogate series
     "synthetic": None,  # synthetic_seed: the synthetic cohort
+    "calibration": 13,  # calibration_seed, keyed by cohort index: calibration cohorts and fits
 }
 
 

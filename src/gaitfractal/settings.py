@@ -19,6 +19,7 @@ class                  keys                               used by
 :class:`EnsembleSettings`   scpg_seed, scpg_n_seeds, scpg_strides_*   model ensembles
 :class:`SyntheticSettings`  synthetic_*                        model.synthetic
 :class:`FitSettings`        fit_*, reproduction_k              fit, report
+:class:`CalibrationSettings`  calibration_*                    fit.calibration
 =====================  =================================  =========================
 
 Examples
@@ -43,6 +44,7 @@ from gaitfractal.paper import PAPER_LENGTHS
 
 __all__ = [
     "AnalysisSettings",
+    "CalibrationSettings",
     "check_config",
     "CleaningSettings",
     "DownloadSettings",
@@ -398,6 +400,11 @@ class FitSettings(_Group):
     shared: bool = False
     shared_n_seeds: int = 8
     shared_maxfev: int = 40
+    ci_inflation: float = 1.0
+
+    def __post_init__(self) -> None:
+        if not self.ci_inflation > 0:
+            raise ValueError(f"fit_ci_inflation must be > 0, got {self.ci_inflation!r}")
 
     @classmethod
     def subset(cls, config: Mapping[str, Any], *, shared: bool = False) -> dict[str, Any]:
@@ -409,5 +416,30 @@ class FitSettings(_Group):
         return out
 
 
+@dataclass(frozen=True)
+class CalibrationSettings(_Group):
+    """Coverage of the fit's intervals on synthetic cohorts of known truth (docs/method.md §4).
+
+    Cohort k (0, 1, ..., ``cohorts - 1``) is a synthetic cohort as ``database=synthetic``
+    draws one (:class:`SyntheticSettings`' subjects, jitters and pauses), from the
+    ``"calibration"`` seed stream of ``seed`` keyed by k; ``band_min`` and ``band_max``
+    bound the acceptable coverage of the nominal 95 % intervals.
+    """
+
+    PREFIX: ClassVar[str] = "calibration_"
+
+    cohorts: int = 50
+    seed: int = 2025
+    band_min: float = 0.90
+    band_max: float = 0.99
+
+    def __post_init__(self) -> None:
+        if self.cohorts < 1 or self.seed < 0 or not 0 < self.band_min < self.band_max <= 1:
+            raise ValueError("need calibration_cohorts >= 1, calibration_seed >= 0 and "
+                             "0 < calibration_band_min < calibration_band_max <= 1, got "
+                             f"{self.cohorts}, {self.seed}, {self.band_min}, {self.band_max}")
+
+
 _GROUPS = (DownloadSettings, RecordSettings, CleaningSettings, AnalysisSettings,
-           SurrogateSettings, ModelSettings, EnsembleSettings, SyntheticSettings, FitSettings)
+           SurrogateSettings, ModelSettings, EnsembleSettings, SyntheticSettings, FitSettings,
+           CalibrationSettings)

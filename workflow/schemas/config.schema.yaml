@@ -390,4 +390,31 @@ properties:
     minimum: 1
     default: 40
     description: Nelder-Mead candidates of the shared-parameter fit.
+  fit_ci_inflation:
+    type: number
+    exclusiveMinimum: 0
+    default: 1
+    description: Factor on the log-A half-width of the fit's intervals (A_low, A_high), about their centre in log A; 1 = the bootstrap's percentile intervals. Set to the value make calibrate estimates (docs/method.md §4).
+  calibration_cohorts:
+    type: integer
+    minimum: 1
+    default: 50
+    description: Synthetic cohorts of known truth fitted by make calibrate (one job each; >= 50 for a coverage to the nearest few per cent).
+  calibration_seed:
+    type: integer
+    minimum: 0
+    default: 2025
+    description: Seed of the calibration cohorts (truth, series, pauses, and each cohort's fit seeds), keyed by the cohort index.
+  calibration_band_min:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 1
+    default: 0.9
+    description: Lowest acceptable coverage of the nominal fit_ci intervals in the calibration.
+  calibration_band_max:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 1
+    default: 0.99
+    description: Highest acceptable coverage of the nominal fit_ci intervals in the calibration.
 required: [database, database_version, physionet_base_url]

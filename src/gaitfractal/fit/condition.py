@@ -26,6 +26,7 @@ from gaitfractal.fit.curve import (
     at_boundary,
     curve_from,
     default_weights,
+    inflate_interval,
     interval,
     model_variance,
     observed_matrix,
@@ -521,9 +522,12 @@ def fit_data(observed: pd.DataFrame, settings: FitSettings, *,
 
     The simulation seeds and the bootstrap generator come from the ``"fit"`` seed stream
     of ``settings.seed`` (:mod:`gaitfractal.rng`); the A grid is
-    ``default_A_grid(A_min, A_max, A_per_octave)``.
+    ``default_A_grid(A_min, A_max, A_per_octave)``. The joint intervals (A_low, A_high)
+    are widened by ``settings.ci_inflation`` in log A (:func:`inflate_interval`; the
+    calibration's rule, docs/method.md §4); the conditions table gains a ``ci_inflation``
+    column. The subjects-only and seeds-only intervals stay as bootstrapped.
     """
-    return fit_cohort(
+    result = fit_cohort(
         observed, seeds=streams.seeds(settings.seed, "fit", settings.n_seeds),
         base_params=SCPGParams(**model.overrides()),
         A_grid=default_A_grid(settings.A_min, settings.A_max, settings.A_per_octave),
@@ -531,3 +535,17 @@ def fit_data(observed: pd.DataFrame, settings: FitSettings, *,
         n_boot=settings.n_boot, ci=settings.ci, subjects=settings.subjects,
         analysis=analysis, cleaning=cleaning, n_jobs=n_jobs,
         rng=streams.generator(settings.seed, "fit"), log=log)
+    return _inflated(result, settings.ci_inflation)
+
+
+def _inflated(result: CohortFit, factor: float) -> CohortFit:
+    """``result`` with its conditions' joint intervals widened by ``factor`` in log A."""
+    fits = {key: dataclasses.replace(f, **dict(zip(("A_low", "A_high"), inflate_interval(
+        f.A_low, f.A_high, factor), strict=True))) for key, f in result.fits.items()}
+    conditions = result.conditions.copy()
+    for col in ("A_low", "A_high"):
+        conditions[col] = [getattr(fits[(r.pace, bool(r.metronome))], col)
+                           for r in conditions.itertuples()]
+    conditions["ci_inflation"] = float(factor)
+    return dataclasses.replace(result, conditions=conditions, fits=fits,
+                               settings={**result.settings, "ci_inflation": float(factor)})

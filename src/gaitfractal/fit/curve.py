@@ -21,8 +21,9 @@ from scipy.optimize import minimize_scalar
 
 from gaitfractal.fit.table import FINE_POINTS, MIN_SEEDS, STATS
 
-__all__ = ["Curve", "TableArrays", "at_boundary", "curve_from", "default_weights", "interval",
-           "model_variance", "observed_matrix", "table_arrays", "weights_vector"]
+__all__ = ["Curve", "TableArrays", "at_boundary", "curve_from", "default_weights",
+           "inflate_interval", "interval", "model_variance", "observed_matrix", "table_arrays",
+           "weights_vector"]
 
 #: Relative tolerance (in log A) for calling a fit "at the grid's edge".
 _BOUNDARY_RTOL = 1e-6
@@ -133,6 +134,31 @@ def interval(log_values: NDArray, ci: float) -> tuple[float, float]:
         return float("nan"), float("nan")
     lo, hi = np.quantile(log_values, [(1 - ci) / 2, (1 + ci) / 2])
     return float(np.exp(lo)), float(np.exp(hi))
+
+
+def inflate_interval(low: float, high: float, factor: float) -> tuple[float, float]:
+    """Widen an interval of A by ``factor`` in log A, about its centre in log A.
+
+    The centre ``c = (ln low + ln high) / 2`` stays; the half-width in log A is
+    multiplied by ``factor`` (> 0; 1 returns the interval unchanged). This is the
+    widening rule of the calibration (docs/method.md §4, ``fit_ci_inflation``).
+
+    Examples
+    --------
+    >>> lo, hi = inflate_interval(1.0, 4.0, 1.5)
+    >>> round(lo, 6), round(hi, 6)
+    (0.707107, 5.656854)
+    >>> inflate_interval(1.0, 4.0, 1.0)
+    (1.0, 4.0)
+    """
+    if not (isinstance(factor, int | float) and math.isfinite(factor) and factor > 0):
+        raise ValueError(f"the inflation factor must be a finite number > 0, got {factor!r}")
+    if factor == 1 or not (math.isfinite(low) and math.isfinite(high)):
+        return float(low), float(high)
+    if not 0 < low <= high:
+        raise ValueError(f"need 0 < low <= high to inflate an interval of A, got {low}, {high}")
+    c, half = (math.log(low) + math.log(high)) / 2, (math.log(high) - math.log(low)) / 2
+    return math.exp(c - factor * half), math.exp(c + factor * half)
 
 
 def observed_matrix(observed: pd.DataFrame, stats: tuple[str, ...]) -> NDArray[np.float64]:
