@@ -15,7 +15,7 @@ TIMINGS := results/timings
 T0      := t0=$$(date +%s)
 TSAVE    = rc=$$?; mkdir -p $(TIMINGS); [ $$rc -ne 0 ] || echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/$(or $(TNAME),$@).s; exit $$rc
 
-.PHONY: all help reproduce demo test bench report refresh readme lint lock clean
+.PHONY: all help reproduce demo calibrate test bench report refresh readme lint lock clean
 
 all: reproduce
 
@@ -43,6 +43,10 @@ demo: $(STAMP)
 	@$(T0); $(SMK) --config database=synthetic $(CONFIG) && \
 	$(SMK) --report results/synthetic/report.html --config database=synthetic $(CONFIG); $(TSAVE)
 
+## Coverage of the fit's intervals on calibration_cohorts synthetic cohorts (slow; results/model/calibration/)
+calibrate: $(STAMP)
+	@$(T0); $(SMK) calibrate $(if $(CONFIG),--config $(CONFIG)); $(TSAVE)
+
 ## Re-read SHA256SUMS.txt and re-fetch only missing or changed files (pass the same CONFIG)
 refresh: $(STAMP)
 	$(SMK) refresh $(if $(CONFIG),--config $(CONFIG))
@@ -56,8 +60,10 @@ readme: $(STAMP)
 	$(BIN)/gaitfractal readme README.md $(firstword $(wildcard results/umwdb/tables/headline.md) results/synthetic/tables/headline.md)
 	@if [ -f results/gait-maturation-db/tables/headline.md ]; then \
 	  $(BIN)/gaitfractal readme README.md results/gait-maturation-db/tables/headline.md --block maturation; fi
+	@if [ -f results/model/calibration/calibration.md ]; then \
+	  $(BIN)/gaitfractal readme README.md results/model/calibration/calibration.md --block calibration; fi
 	@mkdir -p $(TIMINGS); { echo "Wall times of the last runs in this clone ($$(nproc) cores):"; \
-	  for f in install test demo $$(cd $(TIMINGS) && ls reproduce-*.s 2>/dev/null | sed 's/[.]s$$//'); do \
+	  for f in install test demo calibrate $$(cd $(TIMINGS) && ls reproduce-*.s 2>/dev/null | sed 's/[.]s$$//'); do \
 	  [ -f $(TIMINGS)/$$f.s ] && awk -v t=$$f '{d = t; sub(/^reproduce-/, "", d); \
 	  name = t == "install" ? "venv install" : t ~ /^reproduce-/ ? "make reproduce (database " d ")" : "make " t; \
 	  printf "- %s: %d min %02d s\n", name, $$1 / 60, $$1 % 60}' $(TIMINGS)/$$f.s; done; \

@@ -36,7 +36,8 @@ def calibration_figure(table: pd.DataFrame, rows: pd.DataFrame, *,
     fig : matplotlib Figure
         Left: coverage per condition (raw intervals; widened ones on the odd cohorts when
         the table has them) for A_condition and the subjects' geometric mean. Right:
-        ln(A_hat / A_condition) per cohort and condition with each interval, misses red.
+        ln(A_hat / A_condition) per cohort and condition with each raw interval (black
+        where it misses A_condition) and the median.
     """
     _check_columns(table, ("condition", "target", "intervals", "n", "coverage",
                            "coverage_low", "coverage_high"), "calibration_figure")
@@ -78,13 +79,13 @@ def calibration_figure(table: pd.DataFrame, rows: pd.DataFrame, *,
             miss = ~r["covered_condition"].astype(bool).to_numpy()
             color = COLORS.get(str(r["pace"].iloc[0]), "k")
             bx.vlines(xs[~miss], lo[~miss], hi[~miss], color=color, alpha=0.35, lw=1)
-            bx.vlines(xs[miss], lo[miss], hi[miss], color="#d62728", lw=1.2)
+            bx.vlines(xs[miss], lo[miss], hi[miss], color="k", lw=1.8)
             bx.plot(xs, y, ".", color=color, ms=3)
             bx.plot([i - 0.4, i + 0.4], [np.median(y)] * 2, color="k", lw=1.5)
         bx.axhline(0, color="0.4", ls="--", lw=1)
         bx.set_xticks(np.arange(len(conds)), conds, rotation=30, ha="right")
         bx.set_ylabel("ln(A_hat / A_condition)")
-        bx.set_title("Fitted A vs truth per cohort (bars: raw intervals; red: misses; "
-                     "black: median)", fontsize=9)
+        bx.set_title("Fitted A vs truth per cohort (bars: raw intervals, black where they "
+                     "miss; line: median)", fontsize=9)
         fig.tight_layout()
     return fig

@@ -538,7 +538,6 @@ def calibration_markdown(table: pd.DataFrame, *, cohorts: int, ci: float, factor
 
     conds = list(pd.unique(table["condition"]))
     ok = verdict(table, band=band, target="condition", intervals=kind)
-    ok_raw = verdict(table, band=band, target="condition", intervals="raw")
     n_score = int(table[(table.intervals == kind)].n.iloc[0]) if len(table) else 0
     lines = [f"Calibration of the fit's {ci:.0%} intervals of A on {cohorts} synthetic "
              "cohorts of known truth (`make calibrate`; docs/method.md §4). Coverage "
@@ -576,8 +575,17 @@ def calibration_markdown(table: pd.DataFrame, *, cohorts: int, ci: float, factor
         lines.append(f"**Verdict: calibrated** — every condition's coverage of A_condition "
                      f"lies in {band_s}.")
     else:
-        lines.append(f"**Verdict: not calibrated** — some condition's coverage of "
-                     f"A_condition lies outside {band_s}"
-                     + ("" if inflated or ok_raw else
-                        f"; set `fit_ci_inflation` to {estimated:.3g} and rerun") + ".")
+        sel = table[(table.target == "condition") & (table.intervals == kind)]
+        low = sel[sel.coverage < lo].condition.tolist()
+        high = sel[sel.coverage > hi].condition.tolist()
+        advice = ""
+        if low and not inflated and estimated > 1:
+            advice = f"; set `fit_ci_inflation` to {estimated:.3g} and rerun"
+        elif high and not low:
+            advice = "; the intervals are too wide there, which the widening rule cannot mend"
+        lines.append("**Verdict: not calibrated** — coverage of A_condition "
+                     + "; ".join(part for part in (
+                         f"below {lo:.2f} in {', '.join(low)}" if low else "",
+                         f"above {hi:.2f} in {', '.join(high)}" if high else "") if part)
+                     + advice + ".")
     return "\n".join(lines) + "\n"
