@@ -7,18 +7,13 @@ from gaitfractal.settings import CalibrationSettings
 CALIBRATION = "results/model/calibration"
 
 
-def calibration_fit_keys():
-    """The fit keys a calibration cohort depends on: not fit_seed (each cohort has its
-    own), fit_subjects (skipped), fit_ci_inflation (applied in the aggregate only) or
-    reproduction_k."""
-    unused = {"fit_seed", "fit_subjects", "fit_ci_inflation", "reproduction_k"}
-    return {k: v for k, v in FitSettings.subset(config).items() if k not in unused}
-
-
-def calibration_cohort_files(wildcards):
-    return expand(
-        "{d}/cohort-{k}.tsv", d=CALIBRATION, k=range(config["calibration_cohorts"])
-    )
+# The fit keys a calibration cohort depends on: not fit_seed (each cohort has its own),
+# fit_subjects (skipped), fit_ci_inflation (applied in the aggregate only), reproduction_k.
+CALIBRATION_FIT = {
+    k: v
+    for k, v in FitSettings.subset(config).items()
+    if k not in ("fit_seed", "fit_subjects", "fit_ci_inflation", "reproduction_k")
+}
 
 
 rule calibration_cohort:
@@ -36,7 +31,7 @@ rule calibration_cohort:
             for k, v in SyntheticSettings.subset(config).items()
             if k != "synthetic_seed"
         },
-        fit=calibration_fit_keys(),
+        fit=CALIBRATION_FIT,
         model=model_keys(),
         analysis=analysis_keys(),
         cleaning=CleaningSettings.subset(config),
@@ -47,7 +42,9 @@ rule calibration_cohort:
 
 rule calibration_coverage:
     input:
-        calibration_cohort_files,
+        expand(
+            "{d}/cohort-{k}.tsv", d=CALIBRATION, k=range(config["calibration_cohorts"])
+        ),
     output:
         table=report(
             f"{CALIBRATION}/coverage.tsv",
