@@ -57,7 +57,9 @@ def calibration_figure(table: pd.DataFrame, rows: pd.DataFrame, *,
             sel = table[(table.target == target) & (table.intervals == intervals)]
             sel = sel.set_index("condition").loc[conds]
             y = sel["coverage"].to_numpy(float)
-            err = np.vstack([y - sel["coverage_low"], sel["coverage_high"] - y])
+            # clipped: a Wilson bound can sit a rounding error inside the point at 0 or 1
+            err = np.clip(np.vstack([y - sel["coverage_low"], sel["coverage_high"] - y]),
+                          0, None)
             n = int(sel["n"].iloc[0])
             ax.errorbar(x + dx, y, yerr=err, fmt=markers[target], capsize=3,
                         mfc="white" if intervals == "inflated" else None,
