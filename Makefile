@@ -15,7 +15,7 @@ TIMINGS := results/timings
 T0      := t0=$$(date +%s)
 TSAVE    = rc=$$?; mkdir -p $(TIMINGS); [ $$rc -ne 0 ] || echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/$(or $(TNAME),$@).s; exit $$rc
 
-.PHONY: all help reproduce demo test bench report refresh readme lint lock clean
+.PHONY: all help reproduce demo calibrate test bench report refresh readme lint lock clean
 
 all: reproduce
 
@@ -54,6 +54,10 @@ multifractality: TNAME = multifractality-$(DB)
 multifractality: $(STAMP)
 	@$(T0); $(SMK) multifractality $(if $(CONFIG),--config $(CONFIG)); $(TSAVE)
 
+## Coverage of the fit's intervals on calibration_cohorts synthetic cohorts (slow; results/model/calibration/)
+calibrate: $(STAMP)
+	@$(T0); $(SMK) calibrate $(if $(CONFIG),--config $(CONFIG)); $(TSAVE)
+
 ## Re-read SHA256SUMS.txt and re-fetch only missing or changed files (pass the same CONFIG)
 refresh: $(STAMP)
 	$(SMK) refresh $(if $(CONFIG),--config $(CONFIG))
@@ -81,8 +85,10 @@ readme: $(STAMP)
 	  $(BIN)/gaitfractal readme README.md results/bench/summary.md --block bench; fi
 	@f=$(firstword $(wildcard results/umwdb/tables/fit_shared.md results/synthetic/tables/fit_shared.md)); \
 	  if [ -n "$$f" ]; then $(BIN)/gaitfractal readme README.md $$f --block shared_fit; fi
+	@if [ -f results/model/calibration/calibration.md ]; then \
+	  $(BIN)/gaitfractal readme README.md results/model/calibration/calibration.md --block calibration; fi
 	@mkdir -p $(TIMINGS); { echo "Wall times of the last runs in this clone ($$(nproc) cores):"; \
-	  for f in install test demo $$(cd $(TIMINGS) && ls reproduce-*.s 2>/dev/null | sed 's/[.]s$$//'); do \
+	  for f in install test demo calibrate $$(cd $(TIMINGS) && ls reproduce-*.s 2>/dev/null | sed 's/[.]s$$//'); do \
 	  [ -f $(TIMINGS)/$$f.s ] && awk -v t=$$f '{d = t; sub(/^reproduce-/, "", d); \
 	  name = t == "install" ? "venv install" : t ~ /^reproduce-/ ? "make reproduce (database " d ")" : "make " t; \
 	  printf "- %s: %d min %02d s\n", name, $$1 / 60, $$1 % 60}' $(TIMINGS)/$$f.s; done; \

@@ -21,6 +21,7 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/sensitivity.smk"
 include: "workflow/rules/multifractal.smk"
+include: "workflow/rules/calibrate.smk"
 
 
 rule all:
