@@ -35,7 +35,9 @@ def run_snakemake(workdir: Path, *config: str, targets: tuple[str, ...] = (),
 SMALL = ("surrogates_n=8", "scpg_n_seeds=3", "scpg_strides_slow=700", "scpg_strides_normal=700",
          "scpg_strides_fast=700", "fit_n_seeds=3", "fit_A_per_octave=1", "fit_refine=1",
          "fit_n_boot=20", "fit_paper_n_seeds=3", "fit_paper_gammas=0.01,0.02",
-         "check_fgn_n=3", "check_fgn_H=0.5,0.8", "check_fgn_lengths=512")
+         "check_fgn_n=3", "check_fgn_H=0.5,0.8", "check_fgn_lengths=512",
+         "lyapunov_A=1,4", "lyapunov_mu=1", "lyapunov_n_init=2", "lyapunov_duration=120",
+         "lyapunov_transient=20")
 
 
 def fixture_config(server) -> tuple[str, ...]:
@@ -65,8 +67,14 @@ def test_umwdb_like_end_to_end(umwdb_server, tmp_path):
     # every output of the run is keyed by its database (the paper-model fit by "model")
     assert sorted(p.name for p in (work / "results").iterdir()) == ["model", "umwdb"]
     reproduction = pd.read_csv(tables / "reproduction.tsv", sep="\t")
-    assert len(reproduction) == 18 + 12 + 12  # data, model at paper and at fitted settings
+    # data (18), Figures 3 and 5 over all subjects (12), model at paper and fitted (24)
+    assert len(reproduction) == 18 + 12 + 12 + 12
     assert reproduction.verdict.str.contains("reproduced").all()
+    # a joint verdict per figure of the data; 2 subjects and 3 seeds cannot estimate a
+    # 6 x 6 covariance, so the all-subjects and model rows have none here
+    data = reproduction.setting == "data"
+    assert reproduction.joint_verdict[data].str.contains("consistent").all()
+    assert (reproduction.joint_verdict[~data] == "no joint test").all()
     fit = pd.read_csv(tables / "fit_parameters.tsv", sep="\t")
     assert len(fit) == 6 and (fit.A_low <= fit.A).all() and (fit.A <= fit.A_high).all()
     summary = pd.read_csv(tables / "holder_summary.tsv", sep="\t")

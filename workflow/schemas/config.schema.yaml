@@ -321,12 +321,12 @@ properties:
     default: 3800
     description: Free-walk length of a simulated fast series.
   lyapunov_A:
-    type: string
+    type: [string, number]
     pattern: "^[0-9.]+(,[0-9.]+)*$"
     default: "0.25,0.5,1,2,4,8,16,32"
     description: Driver amplitudes A of the Lyapunov-exponent grid (comma-separated, >= 0), at each pace's f0.
   lyapunov_mu:
-    type: string
+    type: [string, number]
     pattern: "^[0-9.]+(,[0-9.]+)*$"
     default: "0.5,1,2"
     description: Van der Pol nonlinearities mu of the Lyapunov-exponent grid (comma-separated, >= 0).
