@@ -10,6 +10,11 @@ CONFIG ?=
 SMK    := $(BIN)/snakemake -j$(JOBS)
 # The database of a run (the report is written beside its results): from CONFIG, or umwdb
 DB     := $(or $(patsubst database=%,%,$(filter database=%,$(CONFIG))),umwdb)
+# The report covers the default targets plus the optional analyses already run for DB
+EXTRAS = $(strip $(if $(wildcard results/$(1)/tables/multifractality.tsv),multifractality) \
+  $(if $(wildcard results/$(1)/sensitivity/sensitivity.tsv),sensitivity) \
+  $(if $(wildcard results/model/calibration/coverage.tsv),calibrate))
+REPORT = $(SMK) --report results/$(1)/report.html all $(call EXTRAS,$(1))
 # Wall time of a target's recipe, written to results/timings/<name>.s for `make readme`
 TIMINGS := results/timings
 T0      := t0=$$(date +%s)
@@ -36,12 +41,12 @@ $(STAMP): environment.lock pyproject.toml
 reproduce: TNAME = reproduce-$(DB)
 reproduce: $(STAMP)
 	@$(T0); $(SMK) $(if $(CONFIG),--config $(CONFIG)) && \
-	$(SMK) --report results/$(DB)/report.html $(if $(CONFIG),--config $(CONFIG)); $(TSAVE)
+	$(call REPORT,$(DB)) $(if $(CONFIG),--config $(CONFIG)); $(TSAVE)
 
 ## The whole pipeline offline, on the synthetic cohort, then its report
 demo: $(STAMP)
 	@$(T0); $(SMK) --config database=synthetic $(CONFIG) && \
-	$(SMK) --report results/synthetic/report.html --config database=synthetic $(CONFIG); $(TSAVE)
+	$(call REPORT,synthetic) --config database=synthetic $(CONFIG); $(TSAVE)
 
 .PHONY: sensitivity multifractality
 ## One-at-a-time sensitivity of h0, sigma and verdicts to estimator and cleaning choices
@@ -52,7 +57,8 @@ sensitivity: $(STAMP)
 ## The multifractality check (wavelet leaders, MFDFA, Struzik vs surrogates; pass CONFIG)
 multifractality: TNAME = multifractality-$(DB)
 multifractality: $(STAMP)
-	@$(T0); $(SMK) multifractality $(if $(CONFIG),--config $(CONFIG)); $(TSAVE)
+	@$(T0); $(SMK) multifractality $(if $(CONFIG),--config $(CONFIG)) && \
+	$(call REPORT,$(DB)) multifractality $(if $(CONFIG),--config $(CONFIG)); $(TSAVE)
 
 ## Coverage of the fit's intervals on calibration_cohorts synthetic cohorts (slow; results/model/calibration/)
 calibrate: $(STAMP)
@@ -64,7 +70,7 @@ refresh: $(STAMP)
 
 ## The HTML report of a run, results/<database>/report.html (pass the same CONFIG)
 report: $(STAMP)
-	$(SMK) --report results/$(DB)/report.html $(if $(CONFIG),--config $(CONFIG))
+	$(call REPORT,$(DB)) $(if $(CONFIG),--config $(CONFIG))
 
 ## Paste the generated results into README.md (headlines, model findings, checks, bench)
 readme: $(STAMP)

@@ -43,10 +43,25 @@ rule multifractality_table:
     input:
         unpack(get_multifractal_inputs),
     output:
-        table="results/{database}/tables/multifractality.tsv",
-        verdicts="results/{database}/tables/multifractality_verdicts.tsv",
+        table=report(
+            "results/{database}/tables/multifractality.tsv",
+            caption="../report/multifractality.rst",
+            category="4. Checks",
+            labels={"table": "multifractality per record"},
+        ),
+        verdicts=report(
+            "results/{database}/tables/multifractality_verdicts.tsv",
+            caption="../report/multifractality.rst",
+            category="4. Checks",
+            labels={"table": "multifractality verdict per condition"},
+        ),
         md="results/{database}/tables/multifractality.md",
-        figure="results/{database}/figures/multifractality.png",
+        figure=report(
+            "results/{database}/figures/multifractality.png",
+            caption="../report/multifractality.rst",
+            category="4. Checks",
+            labels={"figure": "multifractality: three estimators against their nulls"},
+        ),
     log:
         "logs/multifractal/{database}-table.log",
     params:
