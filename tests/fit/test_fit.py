@@ -401,10 +401,11 @@ def gamma_observed() -> pd.DataFrame:
 def test_fit_shared_recovers_gamma_from_either_side(gamma_observed, start):
     """Ground truth for the global fit (A profiled out in each condition): starting 3x
     above or below the true gamma, the fit lands within 25 % of it and lowers the
-    objective by far."""
+    objective by far. The fit stops by its tolerance, not by the cap: with a cap of 12
+    calls the run from below stopped at gamma 0.0251, before converging."""
     gamma_true = GAMMA_TRUE
     res = fit_shared(gamma_observed, seeds=range(6), params=("gamma",),
-                     A_grid=[0.5, 1, 2, 4, 8, 16], maxfev=12, profile=(),
+                     A_grid=[0.5, 1, 2, 4, 8, 16], maxfev=30, profile=(),
                      base_params=dataclasses.replace(SCPGParams(), gamma=start),
                      rng=np.random.default_rng(0))
     assert abs(res.params["gamma"] / gamma_true - 1) < 0.25, res.params
