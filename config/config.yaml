@@ -146,7 +146,7 @@ mf_n_surrogates: 50  # Surrogates per record and kind for c2, delta_h and sigma.
 mf_kinds: "fgn,phase,shuffle"  # Comma-separated surrogate kinds of the multifractality check.
 mf_seed: 1  # Seed of the multifractality check (combined with the record id).
 mf_alpha: 0.05  # Level of the per-record calls and Benjamini-Hochberg false discovery rate.
-fit_ci_inflation: 1             # factor on the log-A half-width of A_low..A_high (1 = bootstrap's); see make calibrate
+fit_ci_inflation: 1.24          # widens A_low..A_high in log A about its centre: the factor make calibrate estimated (docs/method.md §4)
 
 # --- calibration of the fit's intervals (make calibrate; docs/method.md §4) -------------
 calibration_cohorts: 50         # synthetic cohorts of known truth, each fitted as the data are

@@ -286,3 +286,26 @@ def test_calibrate_target_dry_run(tmp_path):
     counts = {line.split()[0]: line.split()[1] for line in out.splitlines()
               if line.strip().startswith("calibration_cohort ")}
     assert counts.get("calibration_cohort") == "3"
+
+
+def test_over_coverage_within_its_wilson_interval_is_called_so():
+    from gaitfractal.fit.calibration import calibration_markdown
+
+    def table(covered, n=25):
+        cov = covered / n
+        lo, hi = (0.87, 1.0) if covered == n else (0.74, 0.93)
+        return pd.DataFrame({"condition": "slow-free", "target": ["condition", "gmean"],
+                             "intervals": "inflated", "cohorts": "odd", "n": n,
+                             "covered": covered, "coverage": cov, "coverage_low": lo,
+                             "coverage_high": hi, "mean_log_bias": 0.0,
+                             "median_log_bias": 0.0, "rel_bias": 0.0, "width": 1.5,
+                             "factor_needed": 0.9})
+
+    raw = table(44, 50).assign(intervals="raw", cohorts="all")
+    md = calibration_markdown(pd.concat([raw, table(25)]), cohorts=50, ci=0.95,
+                              factor=1.24, estimated=1.24)
+    assert "**Verdict: calibrated within sampling error**" in md
+    assert "above 0.99 in slow-free" in md and "steps of 1/25" in md
+    md = calibration_markdown(pd.concat([raw, table(21)]), cohorts=50, ci=0.95,
+                              factor=1.24, estimated=1.24)
+    assert "**Verdict: not calibrated**" in md and "below 0.90 in slow-free" in md

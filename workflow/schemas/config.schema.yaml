@@ -622,7 +622,7 @@ properties:
   fit_ci_inflation:
     type: number
     exclusiveMinimum: 0
-    default: 1
+    default: 1.24
     description: Factor on the log-A half-width of the fit's intervals (A_low, A_high), about their centre in log A; 1 = the bootstrap's percentile intervals. Set to the value make calibrate estimates (docs/method.md §4).
   calibration_cohorts:
     type: integer

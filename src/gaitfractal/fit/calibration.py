@@ -578,6 +578,16 @@ def calibration_markdown(table: pd.DataFrame, *, cohorts: int, ci: float, factor
         sel = table[(table.target == "condition") & (table.intervals == kind)]
         low = sel[sel.coverage < lo].condition.tolist()
         high = sel[sel.coverage > hi].condition.tolist()
+    if not ok and not low and (sel.coverage_low <= hi).all():
+        # no condition undercovers, and where a point estimate exceeds the band its Wilson
+        # interval still reaches into it: with n scored cohorts coverage moves in steps of
+        # 1 / n (24 / 25 = 0.96 and 25 / 25 = 1.00 are the values near the band's top), and
+        # a true 0.95 gives n of n with probability 0.95^n (0.28 for n = 25)
+        lines.append(f"**Verdict: calibrated within sampling error** — no condition's "
+                     f"coverage of A_condition is below {lo:.2f}; above {hi:.2f} in "
+                     f"{', '.join(high)}, where the Wilson interval still overlaps {band_s} "
+                     f"(coverage is measured in steps of 1/{n_score}).")
+    elif not ok:
         advice = ""
         if low and not inflated and estimated > 1:
             advice = f"; set `fit_ci_inflation` to {estimated:.3g} and rerun"
