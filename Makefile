@@ -15,7 +15,7 @@ TIMINGS := results/timings
 T0      := t0=$$(date +%s)
 TSAVE    = rc=$$?; mkdir -p $(TIMINGS); [ $$rc -ne 0 ] || echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/$(or $(TNAME),$@).s; exit $$rc
 
-.PHONY: all help reproduce demo test bench report refresh readme lint lock clean
+.PHONY: all help reproduce demo test test-slurm bench report refresh readme lint lock clean
 
 all: reproduce
 
@@ -70,10 +70,14 @@ readme: $(STAMP)
 	  $(BIN)/gaitfractal readme README.md results/model/estimator_fgn.md --block estimator; fi
 	@if [ -f results/bench/summary.md ]; then \
 	  $(BIN)/gaitfractal readme README.md results/bench/summary.md --block bench; fi
+	@if [ -f $(TIMINGS)/slurm.md ]; then \
+	  $(BIN)/gaitfractal readme README.md $(TIMINGS)/slurm.md --block slurm; fi
+	@if [ -f $(TIMINGS)/sweep.md ]; then \
+	  $(BIN)/gaitfractal readme README.md $(TIMINGS)/sweep.md --block sweep; fi
 	@f=$(firstword $(wildcard results/umwdb/tables/fit_shared.md results/synthetic/tables/fit_shared.md)); \
 	  if [ -n "$$f" ]; then $(BIN)/gaitfractal readme README.md $$f --block shared_fit; fi
 	@mkdir -p $(TIMINGS); { echo "Wall times of the last runs in this clone ($$(nproc) cores):"; \
-	  for f in install test demo $$(cd $(TIMINGS) && ls reproduce-*.s 2>/dev/null | sed 's/[.]s$$//'); do \
+	  for f in install test demo test-slurm $$(cd $(TIMINGS) && ls reproduce-*.s 2>/dev/null | sed 's/[.]s$$//'); do \
 	  [ -f $(TIMINGS)/$$f.s ] && awk -v t=$$f '{d = t; sub(/^reproduce-/, "", d); \
 	  name = t == "install" ? "venv install" : t ~ /^reproduce-/ ? "make reproduce (database " d ")" : "make " t; \
 	  printf "- %s: %d min %02d s\n", name, $$1 / 60, $$1 % 60}' $(TIMINGS)/$$f.s; done; \
@@ -83,6 +87,12 @@ readme: $(STAMP)
 ## The test suite (offline)
 test: $(STAMP)
 	@$(T0); $(BIN)/python -m pytest $(PYTEST_ARGS); $(TSAVE)
+
+## The demo through profiles/slurm on a local single-node SLURM, checked against a local run
+# (root; installs slurm-wlm and munge; skips saying why where it cannot; not part of
+# `make test`). Writes results/timings/{slurm,sweep}.md for `make readme`.
+test-slurm: $(STAMP)
+	@$(T0); BIN=$(CURDIR)/$(BIN) JOBS=$(JOBS) bash tests/slurm/test-slurm.sh; $(TSAVE)
 
 ## Speed benchmarks (ratios against references timed in the same run; results/bench/*.md)
 bench: $(STAMP)
@@ -105,4 +115,4 @@ lock:
 
 ## Remove results/*/, logs and Snakemake's state (downloads in data/ are kept)
 clean:
-	rm -rf results/*/ .snakemake logs
+	rm -rf results/*/ .snakemake logs .test-slurm

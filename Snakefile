@@ -26,3 +26,4 @@ rule all:
     default_target: True
     input:
         get_final_output,
+    localrule: True

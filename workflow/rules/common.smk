@@ -1,6 +1,7 @@
 # Configuration checks, database presets, the final targets and the input functions of
 # the other rules. Every data-dependent output is keyed by its database: the configured
 # `database` appears only in get_final_output, where the targets are chosen.
+import math
 from pathlib import Path
 
 import pandas as pd
@@ -254,3 +255,16 @@ def get_ensemble_summaries(setting):
         )
 
     return inner
+
+
+# --- cluster resources ------------------------------------------------------------------
+# holder_record's longest job in the demo (default surrogates_n = 100), in seconds; a
+# record's job time grows linearly with surrogates_n (workflow/rules/holder.smk).
+HOLDER_RECORD_MAX_SECONDS = 43
+
+
+def holder_runtime(wildcards):
+    """Runtime in minutes of one holder_record job at the configured surrogates_n: the
+    demo's longest x 3, scaled by surrogates_n / 100, at least 5."""
+    scale = max(1.0, config["surrogates_n"] / 100)
+    return max(5, math.ceil(3 * HOLDER_RECORD_MAX_SECONDS * scale / 60))

@@ -1,4 +1,11 @@
 # Stage 1: fetch the database, verified against its SHA256SUMS.txt.
+# Resources (threads; mem_mb; runtime in minutes) are sized from the demo, `snakemake
+# -j2 --config database=synthetic` on this project's 2-core machine under load, read
+# from the rules' benchmark files (logs/benchmarks/) with
+# tests/slurm/resources_table.py: mem_mb = max RSS x 2, rounded up to 100 MB (at least
+# 500); runtime = max wall time x 3, rounded up to whole minutes (at least 5). All three
+# rules stay on the submitting host (localrule): compute nodes often have no network,
+# and the synthetic mirror is small.
 
 
 rule download:
@@ -13,6 +20,13 @@ rule download:
         ),
     log:
         "logs/download/{database}-{version}.log",
+    benchmark:
+        "logs/benchmarks/download/{database}-{version}.tsv"
+    localrule: True
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=30,
     # The transport settings (URL or mirror, timeouts, retries) are read by the script
     # from the config, not passed as params: changing them must not rerun the analysis.
     script:
@@ -30,6 +44,13 @@ rule refresh:
         ),
     log:
         f"logs/download/{config['database']}-{VERSION}-refresh.log",
+    benchmark:
+        f"logs/benchmarks/download/{config['database']}-{VERSION}-refresh.tsv"
+    localrule: True
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=30,
     params:
         database=config["database"],
     script:
@@ -42,8 +63,15 @@ rule synthetic_mirror:
         sums="data/mirror/{database}/{version}/SHA256SUMS.txt",
     log:
         "logs/download/{database}-{version}-mirror.log",
+    benchmark:
+        "logs/benchmarks/download/{database}-{version}-mirror.tsv"
     wildcard_constraints:
         database="synthetic",
+    localrule: True
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         synthetic=SyntheticSettings.subset(config),
         model=model_keys(),

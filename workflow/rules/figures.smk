@@ -1,5 +1,11 @@
 # Stage 6: the paper's Figures 1-10 (which figure shows what: gaitfractal.paper.FIGURES)
 # and the check figures, all under results/{database}/figures/.
+# Resources (threads; mem_mb; runtime in minutes) are sized from the demo, `snakemake
+# -j2 --config database=synthetic` on this project's 2-core machine under load, read
+# from the rules' benchmark files (logs/benchmarks/) with
+# tests/slurm/resources_table.py: mem_mb = max RSS x 2, rounded up to 100 MB (at least
+# 500); runtime = max wall time x 3, rounded up to whole minutes (at least 5). All
+# figures form group `figures` (one SLURM job in profiles/slurm).
 
 
 rule fig_qc:
@@ -15,6 +21,14 @@ rule fig_qc:
         pdf="results/{database}/figures/qc.pdf",
     log:
         "logs/figures/{database}-qc.log",
+    benchmark:
+        "logs/benchmarks/figures/{database}-qc.tsv"
+    group:
+        "figures"
+    threads: 1
+    resources:
+        mem_mb=600,
+        runtime=5,
     params:
         synthetic=is_synthetic,
     script:
@@ -36,8 +50,16 @@ rule fig_strides:
         pdf="results/{database}/figures/fig{n}.pdf",
     log:
         "logs/figures/{database}-fig{n}.log",
+    benchmark:
+        "logs/benchmarks/figures/{database}-fig{n}.tsv"
     wildcard_constraints:
         n=figure_numbers("strides", "data"),
+    group:
+        "figures"
+    threads: 1
+    resources:
+        mem_mb=600,
+        runtime=5,
     params:
         synthetic=is_synthetic,
     script:
@@ -60,8 +82,16 @@ rule fig_holder_data:
         pdf="results/{database}/figures/fig{n}.pdf",
     log:
         "logs/figures/{database}-fig{n}.log",
+    benchmark:
+        "logs/benchmarks/figures/{database}-fig{n}.tsv"
     wildcard_constraints:
         n=figure_numbers("holder", "data"),
+    group:
+        "figures"
+    threads: 1
+    resources:
+        mem_mb=600,
+        runtime=5,
     params:
         bin_width=config["holder_bin_width"],
         synthetic=is_synthetic,
@@ -83,9 +113,17 @@ rule fig_model_strides:
         pdf="results/{database}/figures/fig{n}{suffix}.pdf",
     log:
         "logs/figures/{database}-fig{n}{suffix}.log",
+    benchmark:
+        "logs/benchmarks/figures/{database}-fig{n}{suffix}.tsv"
     wildcard_constraints:
         n=figure_numbers("strides", "model"),
         suffix="|_fitted",
+    group:
+        "figures"
+    threads: 1
+    resources:
+        mem_mb=600,
+        runtime=5,
     params:
         cleaning=CleaningSettings.subset(config),
     script:
@@ -106,9 +144,17 @@ rule fig_holder_model:
         pdf="results/{database}/figures/fig{n}{suffix}.pdf",
     log:
         "logs/figures/{database}-fig{n}{suffix}.log",
+    benchmark:
+        "logs/benchmarks/figures/{database}-fig{n}{suffix}.tsv"
     wildcard_constraints:
         n=figure_numbers("holder", "model"),
         suffix="|_fitted",
+    group:
+        "figures"
+    threads: 1
+    resources:
+        mem_mb=600,
+        runtime=5,
     params:
         bin_width=config["holder_bin_width"],
     script:
@@ -133,6 +179,14 @@ rule fig_checks:
         ),
     log:
         "logs/figures/{database}-checks.log",
+    benchmark:
+        "logs/benchmarks/figures/{database}-checks.tsv"
+    group:
+        "figures"
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
     params:
         synthetic=is_synthetic,
     script:
@@ -154,8 +208,16 @@ rule fig_covariate:
         trends="results/{database}/tables/age_trends.tsv",
     log:
         "logs/figures/{database}-age.log",
+    benchmark:
+        "logs/benchmarks/figures/{database}-age.tsv"
     wildcard_constraints:
         database=SINGLE_DATABASES,
+    group:
+        "figures"
+    threads: 1
+    resources:
+        mem_mb=600,
+        runtime=5,
     params:
         synthetic=is_synthetic,
     script:

@@ -1,6 +1,13 @@
 # Stage 5: fit the model to the data (A per condition, f0 from the data), fit gamma and
 # the chain's reading to the paper's own model figures (data-independent: results/model/),
 # and, optionally, the shared parameters.
+# Resources (threads; mem_mb; runtime in minutes) are sized from the demo, `snakemake
+# -j2 --config database=synthetic` on this project's 2-core machine under load, read
+# from the rules' benchmark files (logs/benchmarks/) with
+# tests/slurm/resources_table.py: mem_mb = max RSS x 2, rounded up to 100 MB (at least
+# 500); runtime = max wall time x 3, rounded up to whole minutes (at least 5). The fits
+# use 2 worker processes (threads: 2); fit_shared, off in the demo, was not measured:
+# its runtime is the fit's scaled by the candidates it evaluates.
 
 
 rule fit:
@@ -18,9 +25,14 @@ rule fit:
         effect="results/{database}/tables/metronome_effect.tsv",
     log:
         "logs/fit/{database}-fit.log",
+    benchmark:
+        "logs/benchmarks/fit/{database}-fit.tsv"
     wildcard_constraints:
         database=PACE_DATABASES,
     threads: 2
+    resources:
+        mem_mb=1500,
+        runtime=5,
     params:
         fit=FitSettings.subset(config),
         model=model_keys(),
@@ -42,7 +54,12 @@ rule fit_paper_model:
         summary="results/model/paper_model_summary.tsv",
     log:
         "logs/fit/paper_model.log",
+    benchmark:
+        "logs/benchmarks/fit/paper_model.tsv"
     threads: 2
+    resources:
+        mem_mb=1500,
+        runtime=6,
     params:
         fit=FitSettings.subset(config),
         model=model_keys(),
@@ -61,7 +78,13 @@ rule paper_model_md:
         "results/model/paper_model.md",
     log:
         "logs/fit/paper_model_md.log",
+    benchmark:
+        "logs/benchmarks/fit/paper_model_md.tsv"
     localrule: True
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
     script:
         "../scripts/paper_model_md.py"
 
@@ -89,9 +112,14 @@ rule fit_shared:
         ),
     log:
         "logs/fit/{database}-fit_shared.log",
+    benchmark:
+        "logs/benchmarks/fit/{database}-fit_shared.tsv"
     wildcard_constraints:
         database=PACE_DATABASES,
     threads: 2
+    resources:
+        mem_mb=2000,
+        runtime=240,
     params:
         fit=FitSettings.subset(config, shared=True),
         model=model_keys(),

@@ -1,5 +1,12 @@
 # Stage 3: local Hölder exponents of every cleaned record, the DFA cross-check and the
 # monofractal surrogate comparison.
+# Resources (threads; mem_mb; runtime in minutes) are sized from the demo, `snakemake
+# -j2 --config database=synthetic` on this project's 2-core machine under load, read
+# from the rules' benchmark files (logs/benchmarks/) with
+# tests/slurm/resources_table.py: mem_mb = max RSS x 2, rounded up to 100 MB (at least
+# 500); runtime = max wall time x 3, rounded up to whole minutes (at least 5).
+# holder_record scales with surrogates_n (holder_runtime in common.smk); its jobs form
+# group `holder` (profiles/slurm: 20 records a SLURM job).
 
 
 # Each record is read from its own raw files, verified against MANIFEST.tsv, and cleaned
@@ -12,6 +19,14 @@ rule holder_record:
         summary="results/{database}/holder/summary/{record}.tsv",
     log:
         "logs/holder/{database}-{record}.log",
+    benchmark:
+        "logs/benchmarks/holder/{database}-{record}.tsv"
+    group:
+        "holder"
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=holder_runtime,
     params:
         meta=get_record_meta,
         records=RecordSettings.subset(config),
@@ -35,6 +50,13 @@ rule holder_summary:
         ),
     log:
         "logs/holder/{database}-summary.log",
+    benchmark:
+        "logs/benchmarks/holder/{database}-summary.tsv"
+    localrule: True
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
     script:
         "../scripts/holder_summary.py"
 
@@ -58,6 +80,12 @@ rule estimator_check:
         markdown="results/model/estimator_fgn.md",
     log:
         "logs/holder/estimator_check.log",
+    benchmark:
+        "logs/benchmarks/holder/estimator_check.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=8,
     params:
         check=EstimatorCheckSettings.subset(config),
         analysis=analysis_keys(),

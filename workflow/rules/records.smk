@@ -1,4 +1,9 @@
 # Stage 2: parse, map, validate and clean every record into tidy tables.
+# Resources (threads; mem_mb; runtime in minutes) are sized from the demo, `snakemake
+# -j2 --config database=synthetic` on this project's 2-core machine under load, read
+# from the rules' benchmark files (logs/benchmarks/) with
+# tests/slurm/resources_table.py: mem_mb = max RSS x 2, rounded up to 100 MB (at least
+# 500); runtime = max wall time x 3, rounded up to whole minutes (at least 5).
 
 
 checkpoint records:
@@ -15,6 +20,12 @@ checkpoint records:
         qc="results/{database}/tables/qc.md",
     log:
         "logs/records/{database}.log",
+    benchmark:
+        "logs/benchmarks/records/{database}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         records=RecordSettings.subset(config),
         cleaning=CleaningSettings.subset(config),
@@ -30,8 +41,15 @@ rule figure_subject:
         "results/{database}/tables/figure_subject.tsv",
     log:
         "logs/records/{database}-figure_subject.log",
+    benchmark:
+        "logs/benchmarks/records/{database}-figure_subject.tsv"
     wildcard_constraints:
         database=PACE_DATABASES,
+    localrule: True
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
     params:
         requested=config["figure_subject"],
     script:

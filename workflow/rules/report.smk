@@ -1,5 +1,12 @@
 # Stage 6b: the paper-vs-reproduction table, the fit diagnostics, the headline summary
 # and the configuration of the run; then `snakemake --report results/{database}/report.html`.
+# Resources (threads; mem_mb; runtime in minutes) are sized from the demo, `snakemake
+# -j2 --config database=synthetic` on this project's 2-core machine under load, read
+# from the rules' benchmark files (logs/benchmarks/) with
+# tests/slurm/resources_table.py: mem_mb = max RSS x 2, rounded up to 100 MB (at least
+# 500); runtime = max wall time x 3, rounded up to whole minutes (at least 5). Table and
+# Markdown assembly stays on the submitting host; fit_diagnostics draws figures and
+# joins group `figures`.
 
 
 rule fit_diagnostics:
@@ -24,8 +31,16 @@ rule fit_diagnostics:
         ),
     log:
         "logs/report/{database}-fit_diagnostics.log",
+    benchmark:
+        "logs/benchmarks/report/{database}-fit_diagnostics.tsv"
     wildcard_constraints:
         database=PACE_DATABASES,
+    group:
+        "figures"
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
     params:
         synthetic=is_synthetic,
     script:
@@ -49,8 +64,15 @@ rule reproduction:
         ),
     log:
         "logs/report/{database}-reproduction.log",
+    benchmark:
+        "logs/benchmarks/report/{database}-reproduction.tsv"
     wildcard_constraints:
         database=PACE_DATABASES,
+    localrule: True
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
     params:
         bin_width=config["holder_bin_width"],
         fit=FitSettings.subset(config),
@@ -76,8 +98,15 @@ rule headline:
         ),
     log:
         "logs/report/{database}-headline.log",
+    benchmark:
+        "logs/benchmarks/report/{database}-headline.tsv"
     wildcard_constraints:
         database=PACE_DATABASES,
+    localrule: True
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
     script:
         "../scripts/headline.py"
 
@@ -96,8 +125,15 @@ rule headline_covariate:
         ),
     log:
         "logs/report/{database}-headline.log",
+    benchmark:
+        "logs/benchmarks/report/{database}-headline.tsv"
     wildcard_constraints:
         database=SINGLE_DATABASES,
+    localrule: True
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
     script:
         "../scripts/headline_covariate.py"
 
@@ -112,6 +148,13 @@ rule run_config:
         ),
     log:
         "logs/report/{database}-config.log",
+    benchmark:
+        "logs/benchmarks/report/{database}-config.tsv"
+    localrule: True
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
     params:
         config=run_config_keys(),
     script:

@@ -1,6 +1,12 @@
 # Stage 4: the SCPG model. Ensembles of the six conditions at the paper's settings
 # (results/{database}/scpg/paper/) and at the ones fitted to the database
 # (results/{database}/scpg/fitted/), each analysed like the real records.
+# Resources (threads; mem_mb; runtime in minutes) are sized from the demo, `snakemake
+# -j2 --config database=synthetic` on this project's 2-core machine under load, read
+# from the rules' benchmark files (logs/benchmarks/) with
+# tests/slurm/resources_table.py: mem_mb = max RSS x 2, rounded up to 100 MB (at least
+# 500); runtime = max wall time x 3, rounded up to whole minutes (at least 5). An
+# ensemble and its Hölder analysis form group `scpg`.
 
 
 rule scpg_ensemble:
@@ -10,8 +16,16 @@ rule scpg_ensemble:
         "results/{database}/scpg/{setting}/{pace}.tsv",
     log:
         "logs/scpg/{database}-{setting}-{pace}.log",
+    benchmark:
+        "logs/benchmarks/scpg/{database}-{setting}-{pace}.tsv"
     wildcard_constraints:
         database=PACE_DATABASES,
+    group:
+        "scpg"
+    threads: 1
+    resources:
+        mem_mb=600,
+        runtime=5,
     params:
         model=model_keys(),
         ensemble=EnsembleSettings.subset(config),
@@ -27,6 +41,14 @@ rule scpg_holder:
         summary="results/{database}/scpg/{setting}/{pace}-summary.tsv",
     log:
         "logs/scpg/{database}-{setting}-{pace}-holder.log",
+    benchmark:
+        "logs/benchmarks/scpg/{database}-{setting}-{pace}-holder.tsv"
+    group:
+        "scpg"
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
     params:
         analysis=analysis_keys(),
         cleaning=CleaningSettings.subset(config),
@@ -53,6 +75,12 @@ rule lyapunov:
         md="results/model/lyapunov.md",
     log:
         "logs/scpg/lyapunov.log",
+    benchmark:
+        "logs/benchmarks/scpg/lyapunov.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         model=model_keys(),
         lyapunov=LyapunovSettings.subset(config),

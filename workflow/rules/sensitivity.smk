@@ -2,6 +2,13 @@
 # estimator and cleaning choices (`snakemake sensitivity`, `make sensitivity`; off by
 # default). One job per variant of `sensitivity_variants`, then a table, a Markdown
 # summary and a figure per database (docs/method.md §6).
+# Resources (threads; mem_mb; runtime in minutes) are sized from the demo, `snakemake
+# -j2 --config database=synthetic` on this project's 2-core machine under load, read
+# from the rules' benchmark files (logs/benchmarks/) with
+# tests/slurm/resources_table.py: mem_mb = max RSS x 2, rounded up to 100 MB (at least
+# 500); runtime = max wall time x 3, rounded up to whole minutes (at least 5).
+# sensitivity_variant (off in the demo) re-analyses every record: sized as the holder
+# stage's total at the default surrogates_n; the table is a localrule.
 
 
 include: "sensitivity_common.smk"
@@ -18,6 +25,12 @@ rule sensitivity_variant:
         reproduction="results/{database}/sensitivity/{variant}-reproduction.tsv",
     log:
         "logs/sensitivity/{database}-{variant}.log",
+    benchmark:
+        "logs/benchmarks/sensitivity/{database}-{variant}.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=60,
     params:
         variant=variant_params,
         base=variant_base,
@@ -56,6 +69,13 @@ rule sensitivity_table:
         ),
     log:
         "logs/sensitivity/{database}-table.log",
+    benchmark:
+        "logs/benchmarks/sensitivity/{database}-table.tsv"
+    localrule: True
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
     params:
         variants=[
             {"name": v.name, "key": v.key, "value": v.value}
@@ -79,6 +99,14 @@ rule sensitivity_figure:
         ),
     log:
         "logs/sensitivity/{database}-figure.log",
+    benchmark:
+        "logs/benchmarks/sensitivity/{database}-figure.tsv"
+    group:
+        "figures"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
     params:
         synthetic=is_synthetic,
     script:
@@ -88,3 +116,4 @@ rule sensitivity_figure:
 rule sensitivity:
     input:
         sensitivity_output(config["database"]),
+    localrule: True

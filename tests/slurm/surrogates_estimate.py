@@ -1,0 +1,84 @@
+"""How long surrogates_n=N takes on the demo's umwdb-sized cohort: measured on a few
+records, extrapolated to all of them (part of `make test-slurm`).
+
+In WORK (a directory where the demo has run), reruns holder_record for the shortest, the
+median and the longest record with surrogates_n=N, one job at a time, reads each job's
+benchmark file, fits seconds = a * strides through the origin and sums it over every
+record of records.tsv. Writes a Markdown note (README block `sweep`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+
+def read_tsv(path: Path) -> list[dict[str, str]]:
+    with path.open() as fh:
+        return list(csv.DictReader(fh, delimiter="\t"))
+
+
+def fmt(s: float) -> str:
+    if s >= 3600:
+        return f"{s / 3600:.1f} h"
+    return f"{s / 60:.0f} min" if s >= 60 else f"{s:.0f} s"
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--work", type=Path, required=True)
+    ap.add_argument("--snakefile", type=Path, required=True)
+    ap.add_argument("--surrogates", type=int, default=1000)
+    ap.add_argument("--database", default="synthetic")
+    ap.add_argument("--group-size", type=int, default=20,
+                    help="holder group components of profiles/slurm")
+    ap.add_argument("--group-cores", type=int, default=2, help="cores of profiles/slurm")
+    ap.add_argument("--out", type=Path, required=True)
+    args = ap.parse_args(argv)
+    db = args.database
+    records = read_tsv(args.work / f"results/{db}/tables/records.tsv")
+    records.sort(key=lambda r: int(r["n_kept"]))
+    picked = [records[0], records[len(records) // 2], records[-1]]
+    targets = [f"results/{db}/holder/summary/{r['record']}.tsv" for r in picked]
+    cmd = [str(Path(sys.executable).with_name("snakemake")), "-s", str(args.snakefile),
+           "-j1", "--force", *targets, "--config", f"database={db}",
+           f"surrogates_n={args.surrogates}"]
+    subprocess.run(cmd, cwd=args.work, check=True, capture_output=True, text=True)
+    measured = []
+    for r in picked:
+        bench = args.work / f"logs/benchmarks/holder/{db}-{r['record']}.tsv"
+        measured.append((int(r["n_kept"]), float(read_tsv(bench)[0]["s"]), r["record"]))
+    # seconds per kept stride, least squares through the origin
+    a = sum(n * s for n, s, _ in measured) / sum(n * n for n, _, _ in measured)
+    total = a * sum(int(r["n_kept"]) for r in records)
+    longest = a * int(records[-1]["n_kept"])
+    n_groups = math.ceil(len(records) / args.group_size)
+    per_group = a * sum(int(r["n_kept"]) for r in records[-args.group_size:]) / args.group_cores
+    lines = [
+        f"`surrogates_n={args.surrogates}` (default 100) on the demo's umwdb-sized cohort "
+        f"({len(records)} records of {records[0]['n_kept']}-{records[-1]['n_kept']} kept "
+        f"strides), measured by `make test-slurm` on 3 records and extrapolated "
+        "linearly in strides:",
+        "",
+        "- measured, one job at a time: "
+        + "; ".join(f"{rec} ({n} strides) {s:.0f} s" for n, s, rec in measured),
+        f"- extrapolated: {fmt(total)} of job time for the {len(records)} records, so about "
+        f"{fmt(total / 2)} of wall time on 2 cores (the holder stage alone; the rest of the "
+        "demo does not depend on surrogates_n)",
+        f"- on a cluster (`profiles/slurm`, holder={args.group_size}, cores="
+        f"{args.group_cores}): {n_groups} group jobs of at most about {fmt(per_group)} "
+        f"each; with `--group-components holder=1` {len(records)} jobs of up to "
+        f"{fmt(longest)}, all at once if the queue allows",
+    ]
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

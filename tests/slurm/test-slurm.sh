@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# make test-slurm: the demo (database=synthetic) through profiles/slurm on a single-node
+# SLURM started by tests/slurm/local-slurm.sh, checked against a local `snakemake -j2` run
+# of the same checkout: the tables must be byte-identical (and the figures, which the
+# pipeline writes without timestamps). Writes results/timings/slurm.md for `make readme`.
+# Skips (exit 0, saying why) where SLURM cannot be installed or started.
+set -euo pipefail
+
+REPO=$(cd "$(dirname "$0")/../.." && pwd)
+BIN=${BIN:-$REPO/.venv/bin}
+WORK=${GAITFRACTAL_TEST_SLURM_DIR:-$REPO/.test-slurm}
+JOBS=${JOBS:-2}
+SUMMARY=$REPO/results/timings/slurm.md
+SLURM_SH=$REPO/tests/slurm/local-slurm.sh
+
+rc=0
+bash "$SLURM_SH" start || rc=$?
+if [ "$rc" -eq 77 ]; then
+  echo "test-slurm: SKIPPED (the reason is above); nothing was run" >&2
+  exit 0
+fi
+[ "$rc" -eq 0 ] || exit "$rc"
+[ -n "${GAITFRACTAL_KEEP_SLURM:-}" ] || trap 'bash "$SLURM_SH" stop' EXIT
+
+rm -rf "$WORK"
+mkdir -p "$WORK/local" "$WORK/slurm" "$WORK/profile"
+cp -r "$REPO/config" "$WORK/local/"
+cp -r "$REPO/config" "$WORK/slurm/"
+# profiles/slurm as a user would edit it: this cluster's partition, and no account (there
+# is no accounting here); every other setting is the profile's own.
+sed -e "s/EDIT-ME-partition/${GAITFRACTAL_SLURM_PARTITION:-debug}/" \
+    -e '/slurm_account/d' "$REPO/profiles/slurm/config.yaml" >"$WORK/profile/config.yaml"
+echo "slurm-no-account: true" >>"$WORK/profile/config.yaml"
+
+export PATH="$BIN:$PATH"
+commit=$(git -C "$REPO" describe --always --dirty 2>/dev/null || echo unknown)
+
+echo "test-slurm: local reference run ($WORK/local, -j$JOBS)" >&2
+t0=$(date +%s)
+(cd "$WORK/local" && snakemake -s "$REPO/Snakefile" -j"$JOBS" --config database=synthetic \
+  >snakemake.log 2>&1) || { tail -40 "$WORK/local/snakemake.log"; exit 1; }
+local_s=$(( $(date +%s) - t0 ))
+
+last_job=$(squeue -h --states=all -o %i | sort -n | tail -1)
+echo "test-slurm: SLURM run ($WORK/slurm, profiles/slurm; local run took ${local_s} s)" >&2
+t0=$(date +%s)
+(cd "$WORK/slurm" && snakemake -s "$REPO/Snakefile" --workflow-profile "$WORK/profile" \
+  --config database=synthetic >snakemake.log 2>&1) ||
+  { tail -60 "$WORK/slurm/snakemake.log"; exit 1; }
+slurm_s=$(( $(date +%s) - t0 ))
+scontrol show job -o >"$WORK/scontrol-jobs.txt"
+
+python "$REPO/tests/slurm/summarize.py" --work "$WORK" --after-job "${last_job:-0}" \
+  --local-seconds "$local_s" --slurm-seconds "$slurm_s" --commit "$commit" \
+  --out "$SUMMARY"
+
+echo "test-slurm: surrogates_n=1000 on 3 records of the local run, extrapolated" >&2
+python "$REPO/tests/slurm/surrogates_estimate.py" --work "$WORK/local" \
+  --snakefile "$REPO/Snakefile" --surrogates 1000 --out "$REPO/results/timings/sweep.md"
