@@ -80,7 +80,7 @@ def main(argv: list[str] | None = None) -> int:
     durations = sorted((seconds(j), j.get("Comment", j.get("JobName", "?"))) for j in jobs)
     log = (work / "slurm" / "snakemake.log").read_text()
     local_rules = len(re.findall(r"^localrule \w+:", log, flags=re.M))
-    groups = re.findall(r"^group job (\w+) \(jobs in lexicogr\. order\):", log, flags=re.M)
+    groups = re.findall(r"[Gg]roup job (\w+) \(jobs in lexicogr\. order\):", log)
     bench = benchmarks(work / "slurm")
     same_t, differ_t = compare(work, TABLES)
     same_f, differ_f = compare(work, FIGURES)

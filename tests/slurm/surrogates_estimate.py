@@ -1,10 +1,10 @@
 """How long surrogates_n=N takes on the demo's umwdb-sized cohort: measured on a few
 records, extrapolated to all of them (part of `make test-slurm`).
 
-In WORK (a directory where the demo has run), reruns holder_record for the shortest, the
-median and the longest record with surrogates_n=N, one job at a time, reads each job's
-benchmark file, fits seconds = a * strides through the origin and sums it over every
-record of records.tsv. Writes a Markdown note (README block `sweep`).
+In WORK (a directory where the demo has run), reruns holder_record for the shortest and
+the longest record with surrogates_n=N, side by side (-j2, as a local run has them),
+reads each job's benchmark file, fits seconds = a * strides through the origin and sums
+it over every record of records.tsv. Writes a Markdown note (README block `sweep`).
 """
 
 from __future__ import annotations
@@ -42,10 +42,10 @@ def main(argv: list[str] | None = None) -> int:
     db = args.database
     records = read_tsv(args.work / f"results/{db}/tables/records.tsv")
     records.sort(key=lambda r: int(r["n_kept"]))
-    picked = [records[0], records[len(records) // 2], records[-1]]
+    picked = [records[0], records[-1]]
     targets = [f"results/{db}/holder/summary/{r['record']}.tsv" for r in picked]
     cmd = [str(Path(sys.executable).with_name("snakemake")), "-s", str(args.snakefile),
-           "-j1", "--force", *targets, "--config", f"database={db}",
+           "-j2", "--force", *targets, "--config", f"database={db}",
            f"surrogates_n={args.surrogates}"]
     subprocess.run(cmd, cwd=args.work, check=True, capture_output=True, text=True)
     measured = []
@@ -57,22 +57,22 @@ def main(argv: list[str] | None = None) -> int:
     total = a * sum(int(r["n_kept"]) for r in records)
     longest = a * int(records[-1]["n_kept"])
     n_groups = math.ceil(len(records) / args.group_size)
-    per_group = a * sum(int(r["n_kept"]) for r in records[-args.group_size:]) / args.group_cores
     lines = [
         f"`surrogates_n={args.surrogates}` (default 100) on the demo's umwdb-sized cohort "
         f"({len(records)} records of {records[0]['n_kept']}-{records[-1]['n_kept']} kept "
-        f"strides), measured by `make test-slurm` on 3 records and extrapolated "
+        f"strides), measured by `make test-slurm` on {len(picked)} records and extrapolated "
         "linearly in strides:",
         "",
-        "- measured, one job at a time: "
+        "- measured, the two jobs side by side on 2 cores: "
         + "; ".join(f"{rec} ({n} strides) {s:.0f} s" for n, s, rec in measured),
         f"- extrapolated: {fmt(total)} of job time for the {len(records)} records, so about "
         f"{fmt(total / 2)} of wall time on 2 cores (the holder stage alone; the rest of the "
         "demo does not depend on surrogates_n)",
-        f"- on a cluster (`profiles/slurm`, holder={args.group_size}, cores="
-        f"{args.group_cores}): {n_groups} group jobs of at most about {fmt(per_group)} "
-        f"each; with `--group-components holder=1` {len(records)} jobs of up to "
-        f"{fmt(longest)}, all at once if the queue allows",
+        f"- on a cluster: with `--group-components holder=1`, {len(records)} jobs of up to "
+        f"{fmt(longest)} each, all at once if the queue allows; with the profile's "
+        f"`holder: {args.group_size}` ({n_groups} group jobs, but Snakemake 9.27.1 makes one "
+        f"of them here) about {fmt(total / args.group_cores)} for the single group job at "
+        f"`cores: {args.group_cores}`",
     ]
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text("\n".join(lines) + "\n")

@@ -54,6 +54,6 @@ python "$REPO/tests/slurm/summarize.py" --work "$WORK" --after-job "${last_job:-
   --local-seconds "$local_s" --slurm-seconds "$slurm_s" --commit "$commit" \
   --out "$SUMMARY"
 
-echo "test-slurm: surrogates_n=1000 on 3 records of the local run, extrapolated" >&2
+echo "test-slurm: surrogates_n=1000 on 2 records of the local run, extrapolated" >&2
 python "$REPO/tests/slurm/surrogates_estimate.py" --work "$WORK/local" \
   --snakefile "$REPO/Snakefile" --surrogates 1000 --out "$REPO/results/timings/sweep.md"

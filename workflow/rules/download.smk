@@ -1,11 +1,12 @@
 # Stage 1: fetch the database, verified against its SHA256SUMS.txt.
-# Resources (threads; mem_mb; runtime in minutes) are sized from the demo, `snakemake
-# -j2 --config database=synthetic` on this project's 2-core machine under load, read
-# from the rules' benchmark files (logs/benchmarks/) with
-# tests/slurm/resources_table.py: mem_mb = max RSS x 2, rounded up to 100 MB (at least
-# 500); runtime = max wall time x 3, rounded up to whole minutes (at least 5). All three
-# rules stay on the submitting host (localrule): compute nodes often have no network,
-# and the synthetic mirror is small.
+# Resources (threads; mem_mb; runtime in minutes) are sized from two runs of the demo,
+# `snakemake -j2 --config database=synthetic` on this project's 2-core machine under
+# load from other work: before this change from the job times of the Snakemake log and
+# the RSS sampled every second, after it from the rules' benchmark files
+# (logs/benchmarks/, summarised by tests/slurm/resources_table.py). mem_mb = the larger
+# max RSS x 2, rounded up to 100 MB (at least 500); runtime = the longer wall time x 3,
+# rounded up to whole minutes (at least 5). All three rules stay on the submitting host
+# (localrule): compute nodes often have no network, and the synthetic mirror is small.
 
 
 rule download:
@@ -70,7 +71,7 @@ rule synthetic_mirror:
     localrule: True
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     params:
         synthetic=SyntheticSettings.subset(config),

@@ -1,11 +1,13 @@
 # Stage 6: the paper's Figures 1-10 (which figure shows what: gaitfractal.paper.FIGURES)
 # and the check figures, all under results/{database}/figures/.
-# Resources (threads; mem_mb; runtime in minutes) are sized from the demo, `snakemake
-# -j2 --config database=synthetic` on this project's 2-core machine under load, read
-# from the rules' benchmark files (logs/benchmarks/) with
-# tests/slurm/resources_table.py: mem_mb = max RSS x 2, rounded up to 100 MB (at least
-# 500); runtime = max wall time x 3, rounded up to whole minutes (at least 5). All
-# figures form group `figures` (one SLURM job in profiles/slurm).
+# Resources (threads; mem_mb; runtime in minutes) are sized from two runs of the demo,
+# `snakemake -j2 --config database=synthetic` on this project's 2-core machine under
+# load from other work: before this change from the job times of the Snakemake log and
+# the RSS sampled every second, after it from the rules' benchmark files
+# (logs/benchmarks/, summarised by tests/slurm/resources_table.py). mem_mb = the larger
+# max RSS x 2, rounded up to 100 MB (at least 500); runtime = the longer wall time x 3,
+# rounded up to whole minutes (at least 5). All figures form group `figures` (one SLURM
+# job in profiles/slurm).
 
 
 rule fig_qc:

@@ -1,13 +1,16 @@
 # Stage 5: fit the model to the data (A per condition, f0 from the data), fit gamma and
 # the chain's reading to the paper's own model figures (data-independent: results/model/),
 # and, optionally, the shared parameters.
-# Resources (threads; mem_mb; runtime in minutes) are sized from the demo, `snakemake
-# -j2 --config database=synthetic` on this project's 2-core machine under load, read
-# from the rules' benchmark files (logs/benchmarks/) with
-# tests/slurm/resources_table.py: mem_mb = max RSS x 2, rounded up to 100 MB (at least
-# 500); runtime = max wall time x 3, rounded up to whole minutes (at least 5). The fits
-# use 2 worker processes (threads: 2); fit_shared, off in the demo, was not measured:
-# its runtime is the fit's scaled by the candidates it evaluates.
+# Resources (threads; mem_mb; runtime in minutes) are sized from two runs of the demo,
+# `snakemake -j2 --config database=synthetic` on this project's 2-core machine under
+# load from other work: before this change from the job times of the Snakemake log and
+# the RSS sampled every second, after it from the rules' benchmark files
+# (logs/benchmarks/, summarised by tests/slurm/resources_table.py). mem_mb = the larger
+# max RSS x 2, rounded up to 100 MB (at least 500); runtime = the longer wall time x 3,
+# rounded up to whole minutes (at least 5). The fits use 2 worker processes (threads:
+# 2); fit_shared, off in the demo, was not measured: its 2000 MB and 4 h are a guess (it
+# holds no more than the fit, and runs hundreds of candidates), to be replaced from its
+# benchmark file.
 
 
 rule fit:
@@ -31,7 +34,7 @@ rule fit:
         database=PACE_DATABASES,
     threads: 2
     resources:
-        mem_mb=1500,
+        mem_mb=1300,
         runtime=5,
     params:
         fit=FitSettings.subset(config),
@@ -58,7 +61,7 @@ rule fit_paper_model:
         "logs/benchmarks/fit/paper_model.tsv"
     threads: 2
     resources:
-        mem_mb=1500,
+        mem_mb=1300,
         runtime=6,
     params:
         fit=FitSettings.subset(config),

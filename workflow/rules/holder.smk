@@ -1,12 +1,14 @@
 # Stage 3: local Hölder exponents of every cleaned record, the DFA cross-check and the
 # monofractal surrogate comparison.
-# Resources (threads; mem_mb; runtime in minutes) are sized from the demo, `snakemake
-# -j2 --config database=synthetic` on this project's 2-core machine under load, read
-# from the rules' benchmark files (logs/benchmarks/) with
-# tests/slurm/resources_table.py: mem_mb = max RSS x 2, rounded up to 100 MB (at least
-# 500); runtime = max wall time x 3, rounded up to whole minutes (at least 5).
-# holder_record scales with surrogates_n (holder_runtime in common.smk); its jobs form
-# group `holder` (profiles/slurm: 20 records a SLURM job).
+# Resources (threads; mem_mb; runtime in minutes) are sized from two runs of the demo,
+# `snakemake -j2 --config database=synthetic` on this project's 2-core machine under
+# load from other work: before this change from the job times of the Snakemake log and
+# the RSS sampled every second, after it from the rules' benchmark files
+# (logs/benchmarks/, summarised by tests/slurm/resources_table.py). mem_mb = the larger
+# max RSS x 2, rounded up to 100 MB (at least 500); runtime = the longer wall time x 3,
+# rounded up to whole minutes (at least 5). holder_record scales with surrogates_n
+# (holder_runtime in common.smk); its jobs form group `holder` (profiles/slurm: 20
+# records a SLURM job).
 
 
 # Each record is read from its own raw files, verified against MANIFEST.tsv, and cleaned
@@ -84,7 +86,7 @@ rule estimator_check:
         "logs/benchmarks/holder/estimator_check.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=8,
     params:
         check=EstimatorCheckSettings.subset(config),

@@ -1,12 +1,13 @@
 # Stage 6b: the paper-vs-reproduction table, the fit diagnostics, the headline summary
 # and the configuration of the run; then `snakemake --report results/{database}/report.html`.
-# Resources (threads; mem_mb; runtime in minutes) are sized from the demo, `snakemake
-# -j2 --config database=synthetic` on this project's 2-core machine under load, read
-# from the rules' benchmark files (logs/benchmarks/) with
-# tests/slurm/resources_table.py: mem_mb = max RSS x 2, rounded up to 100 MB (at least
-# 500); runtime = max wall time x 3, rounded up to whole minutes (at least 5). Table and
-# Markdown assembly stays on the submitting host; fit_diagnostics draws figures and
-# joins group `figures`.
+# Resources (threads; mem_mb; runtime in minutes) are sized from two runs of the demo,
+# `snakemake -j2 --config database=synthetic` on this project's 2-core machine under
+# load from other work: before this change from the job times of the Snakemake log and
+# the RSS sampled every second, after it from the rules' benchmark files
+# (logs/benchmarks/, summarised by tests/slurm/resources_table.py). mem_mb = the larger
+# max RSS x 2, rounded up to 100 MB (at least 500); runtime = the longer wall time x 3,
+# rounded up to whole minutes (at least 5). Table and Markdown assembly stays on the
+# submitting host; fit_diagnostics draws figures and joins group `figures`.
 
 
 rule fit_diagnostics:

@@ -1,12 +1,14 @@
 # Stage 4: the SCPG model. Ensembles of the six conditions at the paper's settings
 # (results/{database}/scpg/paper/) and at the ones fitted to the database
 # (results/{database}/scpg/fitted/), each analysed like the real records.
-# Resources (threads; mem_mb; runtime in minutes) are sized from the demo, `snakemake
-# -j2 --config database=synthetic` on this project's 2-core machine under load, read
-# from the rules' benchmark files (logs/benchmarks/) with
-# tests/slurm/resources_table.py: mem_mb = max RSS x 2, rounded up to 100 MB (at least
-# 500); runtime = max wall time x 3, rounded up to whole minutes (at least 5). An
-# ensemble and its Hölder analysis form group `scpg`.
+# Resources (threads; mem_mb; runtime in minutes) are sized from two runs of the demo,
+# `snakemake -j2 --config database=synthetic` on this project's 2-core machine under
+# load from other work: before this change from the job times of the Snakemake log and
+# the RSS sampled every second, after it from the rules' benchmark files
+# (logs/benchmarks/, summarised by tests/slurm/resources_table.py). mem_mb = the larger
+# max RSS x 2, rounded up to 100 MB (at least 500); runtime = the longer wall time x 3,
+# rounded up to whole minutes (at least 5). An ensemble and its Hölder analysis form
+# group `scpg`.
 
 
 rule scpg_ensemble:
@@ -79,7 +81,7 @@ rule lyapunov:
         "logs/benchmarks/scpg/lyapunov.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=600,
         runtime=5,
     params:
         model=model_keys(),

@@ -2,13 +2,16 @@
 # estimator and cleaning choices (`snakemake sensitivity`, `make sensitivity`; off by
 # default). One job per variant of `sensitivity_variants`, then a table, a Markdown
 # summary and a figure per database (docs/method.md §6).
-# Resources (threads; mem_mb; runtime in minutes) are sized from the demo, `snakemake
-# -j2 --config database=synthetic` on this project's 2-core machine under load, read
-# from the rules' benchmark files (logs/benchmarks/) with
-# tests/slurm/resources_table.py: mem_mb = max RSS x 2, rounded up to 100 MB (at least
-# 500); runtime = max wall time x 3, rounded up to whole minutes (at least 5).
-# sensitivity_variant (off in the demo) re-analyses every record: sized as the holder
-# stage's total at the default surrogates_n; the table is a localrule.
+# Resources (threads; mem_mb; runtime in minutes) are sized from two runs of the demo,
+# `snakemake -j2 --config database=synthetic` on this project's 2-core machine under
+# load from other work: before this change from the job times of the Snakemake log and
+# the RSS sampled every second, after it from the rules' benchmark files
+# (logs/benchmarks/, summarised by tests/slurm/resources_table.py). mem_mb = the larger
+# max RSS x 2, rounded up to 100 MB (at least 500); runtime = the longer wall time x 3,
+# rounded up to whole minutes (at least 5). sensitivity_variant (off in the demo)
+# re-analyses every record: not measured: 1000 MB, and the holder stage's summed job
+# time in the slower demo run (1524 s) x 3, rounded up to 80 min; the table is a
+# localrule.
 
 
 include: "sensitivity_common.smk"
@@ -29,8 +32,8 @@ rule sensitivity_variant:
         "logs/benchmarks/sensitivity/{database}-{variant}.tsv"
     threads: 1
     resources:
-        mem_mb=2000,
-        runtime=60,
+        mem_mb=1000,
+        runtime=80,
     params:
         variant=variant_params,
         base=variant_base,
