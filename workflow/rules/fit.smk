@@ -1,6 +1,16 @@
 # Stage 5: fit the model to the data (A per condition, f0 from the data), fit gamma and
 # the chain's reading to the paper's own model figures (data-independent: results/model/),
 # and, optionally, the shared parameters.
+# Resources (threads; mem_mb; runtime in minutes) are sized from two runs of the demo,
+# `snakemake -j2 --config database=synthetic` on this project's 2-core machine under
+# load from other work: before this change from the job times of the Snakemake log and
+# the RSS sampled every second, after it from the rules' benchmark files
+# (logs/benchmarks/, summarised by tests/slurm/resources_table.py). mem_mb = the larger
+# max RSS x 2, rounded up to 100 MB (at least 500); runtime = the longer wall time x 3,
+# rounded up to whole minutes (at least 5). The fits use 2 worker processes (threads:
+# 2); fit_shared, off in the demo, was not measured: its 2000 MB and 4 h are a guess (it
+# holds no more than the fit, and runs hundreds of candidates), to be replaced from its
+# benchmark file.
 
 
 rule fit:
@@ -18,9 +28,14 @@ rule fit:
         effect="results/{database}/tables/metronome_effect.tsv",
     log:
         "logs/fit/{database}-fit.log",
+    benchmark:
+        "logs/benchmarks/fit/{database}-fit.tsv"
     wildcard_constraints:
         database=PACE_DATABASES,
     threads: 2
+    resources:
+        mem_mb=1300,
+        runtime=5,
     params:
         fit=FitSettings.subset(config),
         model=model_keys(),
@@ -42,7 +57,12 @@ rule fit_paper_model:
         summary="results/model/paper_model_summary.tsv",
     log:
         "logs/fit/paper_model.log",
+    benchmark:
+        "logs/benchmarks/fit/paper_model.tsv"
     threads: 2
+    resources:
+        mem_mb=1300,
+        runtime=6,
     params:
         fit=FitSettings.subset(config),
         model=model_keys(),
@@ -61,7 +81,13 @@ rule paper_model_md:
         "results/model/paper_model.md",
     log:
         "logs/fit/paper_model_md.log",
+    benchmark:
+        "logs/benchmarks/fit/paper_model_md.tsv"
     localrule: True
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
     script:
         "../scripts/paper_model_md.py"
 
@@ -89,9 +115,14 @@ rule fit_shared:
         ),
     log:
         "logs/fit/{database}-fit_shared.log",
+    benchmark:
+        "logs/benchmarks/fit/{database}-fit_shared.tsv"
     wildcard_constraints:
         database=PACE_DATABASES,
     threads: 2
+    resources:
+        mem_mb=2000,
+        runtime=240,
     params:
         fit=FitSettings.subset(config, shared=True),
         model=model_keys(),
