@@ -45,8 +45,8 @@ rule refresh:
         ),
     log:
         f"logs/download/{config['database']}-{VERSION}-refresh.log",
-    benchmark:
-        f"logs/benchmarks/download/{config['database']}-{VERSION}-refresh.tsv"
+    # no benchmark file: it would count as this rule's output, and refresh must run
+    # every time it is asked for
     localrule: True
     threads: 1
     resources:
