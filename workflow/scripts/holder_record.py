@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING
 import pandas as pd
 
 from gaitfractal import rng as streams
-from gaitfractal.data import DataError, cleaning_for, read_clean_record, read_manifest
+from gaitfractal.data import DataError, read_job_record
 from gaitfractal.estimators import process, surrogate_summary
 from gaitfractal.io import write_table
 from gaitfractal.settings import (
@@ -26,12 +26,11 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 p = snakemake.params
 record = snakemake.wildcards.record
 root = Path(f"data/raw/{snakemake.wildcards.database}/{snakemake.config['database_version']}")
-first = Path(snakemake.input.files[0]).relative_to(root).as_posix()
-cleaning = cleaning_for(snakemake.wildcards.database, CleaningSettings.from_config(p.cleaning))
 try:
-    time, interval, _, _ = read_clean_record(
-        root, first, settings=RecordSettings.from_config(p.records), cleaning=cleaning,
-        manifest=read_manifest(root / "MANIFEST.tsv"))
+    time, interval, cleaning = read_job_record(
+        root, snakemake.input.files, database=snakemake.wildcards.database,
+        settings=RecordSettings.from_config(p.records),
+        cleaning=CleaningSettings.from_config(p.cleaning))
 except DataError as err:
     print(f"error: {err}", file=sys.stderr)
     sys.__stderr__.write(f"\nerror while reading record {record}:\n{err}\n")

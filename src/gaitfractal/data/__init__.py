@@ -52,6 +52,7 @@ from gaitfractal.data.tables import (
     pattern_for,
     qc_report,
     read_clean_record,
+    read_job_record,
     record_series,
     verify_files,
 )
@@ -88,6 +89,7 @@ __all__ = [
     "qc_report",
     "read_manifest",
     "read_clean_record",
+    "read_job_record",
     "read_record",
     "record_files",
     "record_series",

@@ -15,14 +15,14 @@ from numpy.typing import NDArray
 
 from gaitfractal.conditions import pace_rank
 from gaitfractal.data.cleaning import PLAUSIBLE_S, clean_series, implausible
-from gaitfractal.data.databases import preset
+from gaitfractal.data.databases import cleaning_for, preset
 from gaitfractal.data.formats import DataError, read_record, record_files
 from gaitfractal.data.mapping import MappingError, check_mapping, discover_records
-from gaitfractal.data.physionet import sha256_file
+from gaitfractal.data.physionet import read_manifest, sha256_file
 from gaitfractal.settings import CleaningSettings, RecordSettings
 
 __all__ = ["build_tables", "expected_for", "pattern_for", "qc_report", "read_clean_record",
-           "record_series", "verify_files"]
+           "read_job_record", "record_series", "verify_files"]
 
 
 def pattern_for(database: str, settings: RecordSettings) -> str:
@@ -96,6 +96,44 @@ def read_clean_record(root: str | Path, file: str, *,
         raise DataError(f"{file}: only {kept} strides left after cleaning, "
                         f"fewer than min_strides={settings.min_strides}")
     return time, interval, reasons, fmt
+
+
+def read_job_record(root: str | Path, files: Sequence[str | Path], *, database: str,
+                    settings: RecordSettings = RecordSettings(),
+                    cleaning: CleaningSettings = CleaningSettings(),
+                    ) -> tuple[NDArray, NDArray, CleaningSettings]:
+    """A record as a per-record job reads it: its raw files, verified and read.
+
+    Parameters
+    ----------
+    root : path
+        The database's download folder (``data/raw/<database>/<version>``), with its
+        MANIFEST.tsv.
+    files : sequence of path
+        The record's files (the first is read; e.g. a WFDB header or a text file).
+    database : str
+        Selects the preset recorder rate when ``cleaning.recorder_hz`` is 0.
+    settings, cleaning : RecordSettings, CleaningSettings
+        As configured.
+
+    Returns
+    -------
+    time_s, interval_s : ndarray
+        The raw record (process it with :func:`gaitfractal.estimators.process`).
+    cleaning : CleaningSettings
+        The cleaning settings with the database's recorder rate.
+
+    Raises
+    ------
+    DataError
+        A file that fails its sha256 check, cannot be read, or is too short.
+    """
+    root = Path(root)
+    cleaning = cleaning_for(database, cleaning)
+    first = Path(files[0]).relative_to(root).as_posix()
+    time, interval, _, _ = read_clean_record(root, first, settings=settings, cleaning=cleaning,
+                                             manifest=read_manifest(root / "MANIFEST.tsv"))
+    return time, interval, cleaning
 
 
 def build_tables(root: str | Path, paths: Sequence[str], *, database: str,
