@@ -33,7 +33,7 @@ rows = calibration_cohort(
     analysis=AnalysisSettings.from_config(p.analysis), cleaning=cleaning,
     records=RecordSettings.from_config(p.records), n_jobs=snakemake.threads,
     log=lambda line: print(line, file=sys.stderr, flush=True))
-write_table(rows.assign(seconds=round(time.perf_counter() - start, 1)), snakemake.output[0])
+write_table(rows, snakemake.output[0])  # the wall time goes to the log only
 print(f"cohort {k}: {time.perf_counter() - start:.1f} s", file=sys.stderr)
 print(rows[["condition", "A_hat", "A_low", "A_high", "A_condition", "covered_condition"]]
       .to_string(), file=sys.stderr)

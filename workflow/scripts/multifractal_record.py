@@ -45,8 +45,9 @@ out = process(interval, cleaning, analysis, time_s=time_s, dfa=False)
 rng = streams.generator(settings.seed, "multifractal", streams.record_key(record))
 row = record_statistics(out.kept, h0=out.summary["h0"], sigma=out.summary["sigma"], rng=rng,
                         settings=settings, analysis=analysis)
-row = {**p.meta, "n_strides": out.summary["n_strides"], "h0": out.summary["h0"], **row,
-       "seconds": round(time.perf_counter() - t0, 2)}
+# no wall time in the table (outputs are byte-identical for one configuration): the log has it
+row = {**p.meta, "n_strides": out.summary["n_strides"], "h0": out.summary["h0"], **row}
 write_table(pd.DataFrame([row]), snakemake.output[0])
 print(f"{record}: c2 {row['c2']:+.3f} [{row['c2_lo']:+.3f}, {row['c2_hi']:+.3f}], delta_h "
-      f"{row['delta_h']:.3f}, sigma {row['sigma']:.3f}; {row['seconds']} s", file=sys.stderr)
+      f"{row['delta_h']:.3f}, sigma {row['sigma']:.3f}; {time.perf_counter() - t0:.2f} s",
+      file=sys.stderr)
