@@ -12,6 +12,7 @@ class                  keys                               used by
 =====================  =================================  =========================
 :class:`DownloadSettings`   physionet_base_url, mirror, download_*   data.physionet
 :class:`RecordSettings`     record_pattern, ..., min_strides     data.records
+:class:`SampleSettings`     samples, data_dir, band_*          data.samples
 :class:`CleaningSettings`   clean_*                            data.records
 :class:`AnalysisSettings`   holder_*, dfa_*                    estimators
 :class:`SurrogateSettings`  surrogates_*                       estimators.summary
@@ -60,6 +61,7 @@ __all__ = [
     "ModelSettings",
     "MultifractalSettings",
     "RecordSettings",
+    "SampleSettings",
     "SensitivitySettings",
     "SurrogateSettings",
     "SyntheticSettings",
@@ -78,7 +80,8 @@ def _coerce(default: Any, value: Any, item: type | None) -> Any:
         return bool(value)
     if isinstance(default, tuple):
         if isinstance(value, str):
-            parts = value.split(",")
+            # "" is an empty list of numbers (a list of strings keeps its one empty item)
+            parts = value.split(",") if value.strip() or item in (None, str) else []
         else:  # a list, or one number (``--config key=3000`` arrives as an int)
             parts = list(value) if isinstance(value, list | tuple) else [value]
         return tuple((item or str)(p.strip() if isinstance(p, str) else p) for p in parts)
@@ -227,6 +230,39 @@ class RecordSettings(_Group):
     def length_ratio(self) -> tuple[float, float]:
         """(min, max) length of a metronome walk relative to the free walk."""
         return (self.ratio_min, self.ratio_max)
+
+
+@dataclass(frozen=True)
+class SampleSettings(_Group):
+    """Which records a run analyses, and the design's covariate bands (docs/method.md §1).
+
+    ``samples`` names a hand-written sample sheet (empty: the database preset generates
+    one into ``results/<database>/samples.tsv``); ``data_dir`` is the folder its paths are
+    relative to (empty: the database's download folder; required for ``database: local``).
+    ``band_covariate`` (empty: the preset's, e.g. ``age_years`` for the children; ``none``:
+    no bands) splits every group into bands with edges ``band_edges`` (empty: ``band_count``
+    bands of about equal size).
+
+    Examples
+    --------
+    >>> SampleSettings.from_config({"band_edges": "3,6,9,15"}).band_edges
+    (3.0, 6.0, 9.0, 15.0)
+    """
+
+    KEYS: ClassVar[dict[str, str]] = {"samples": "samples", "data_dir": "data_dir"}
+    PREFIX: ClassVar[str] = ""
+
+    samples: str = ""
+    data_dir: str = ""
+    band_covariate: str = ""
+    band_edges: tuple[float, ...] = field(default=(), metadata={"item": float})
+    band_count: int = 3
+
+    def __post_init__(self) -> None:
+        if self.band_count < 1:
+            raise ValueError(f"band_count must be >= 1, got {self.band_count}")
+        if any(b <= a for a, b in zip(self.band_edges, self.band_edges[1:], strict=False)):
+            raise ValueError(f"band_edges must increase, got {','.join(map(str, self.band_edges))}")
 
 
 @dataclass(frozen=True)
@@ -623,7 +659,7 @@ class CalibrationSettings(_Group):
                              f"{self.cohorts}, {self.seed}, {self.band_min}, {self.band_max}")
 
 
-_GROUPS = (DownloadSettings, RecordSettings, CleaningSettings, AnalysisSettings,
+_GROUPS = (DownloadSettings, RecordSettings, SampleSettings, CleaningSettings, AnalysisSettings,
            SurrogateSettings, ModelSettings, EnsembleSettings, SyntheticSettings, FitSettings,
            LyapunovSettings, EstimatorCheckSettings, SensitivitySettings,
            MultifractalSettings, CalibrationSettings)

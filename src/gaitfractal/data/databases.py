@@ -36,12 +36,14 @@ _PACE_PATTERN = (r"^(?P<subject>\d+)[-_.]?(?P<metronome>metronome|met|m)?[-_.]?"
 #: the synthetic mirror's generator rounds its heel strikes to the same grid).
 DATABASES: dict[str, dict[str, object]] = {
     "umwdb": {"record_pattern": _PACE_PATTERN, "design": "pace", "expected_records": 60,
-              "synthetic": False, "recorder_hz": 300.0},
+              "synthetic": False, "recorder_hz": 300.0, "group": "young men"},
     "synthetic": {"record_pattern": _PACE_PATTERN, "design": "pace", "expected_records": 60,
-                  "synthetic": True, "truth": "truth.tsv", "recorder_hz": 300.0},
+                  "synthetic": True, "truth": "truth.tsv", "recorder_hz": 300.0,
+                  "group": "synthetic"},
     "gait-maturation-db": {"record_pattern": r"^(?P<subject>\d+)-(?P<age_months>\d+)\.txt$",
                            "design": "single", "expected_records": 50, "synthetic": False,
-                           "covariate": "age_months", "recorder_hz": 300.0},
+                           "covariate": "age_years", "recorder_hz": 300.0,
+                           "group": "children"},
 }
 
 

@@ -20,10 +20,13 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["TEXT_SUFFIXES", "TIME_TOLERANCE", "DataError", "parse_stride_text", "read_record",
+__all__ = ["FORMATS", "TEXT_SUFFIXES", "TIME_TOLERANCE", "DataError", "parse_stride_text",
+           "read_record",
            "record_files", "validate_series"]
 
 TEXT_SUFFIXES = (".txt", ".csv", ".tsv", ".dat", "")
+#: Stride file formats a sample sheet may name (its ``format`` column; empty = detect).
+FORMATS = ("text", "wfdb")
 #: Default agreement (s) between a two-column file's times and its intervals.
 TIME_TOLERANCE = 0.01
 
@@ -168,9 +171,10 @@ def _read_wfdb(stem: Path, annotation: str) -> tuple[NDArray, NDArray]:
 
 
 def read_record(path: str | Path, *, header_lines: int = 0, wfdb_annotation: str = "str",
-                min_strides: int = 1, tolerance: float = TIME_TOLERANCE
+                min_strides: int = 1, tolerance: float = TIME_TOLERANCE, fmt: str = ""
                 ) -> tuple[NDArray[np.float64], NDArray[np.float64], str]:
-    """Read one record file, detecting its format.
+    """Read one record file, detecting its format unless ``fmt`` (one of :data:`FORMATS`)
+    names it.
 
     Returns
     -------
@@ -178,6 +182,10 @@ def read_record(path: str | Path, *, header_lines: int = 0, wfdb_annotation: str
     format : {"text-2col", "text-1col", "wfdb"}
     """
     path = Path(path)
+    if fmt and fmt not in FORMATS:
+        raise DataError(f"{path}: unknown format {fmt!r}; known: {', '.join(FORMATS)}")
+    if fmt == "wfdb" and path.suffix != ".hea":
+        raise DataError(f"{path}: format wfdb needs the record's .hea header as its path")
     if path.suffix == ".hea":
         time, interval = _read_wfdb(path.with_suffix(""), wfdb_annotation)
         fmt = "wfdb"

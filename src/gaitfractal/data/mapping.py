@@ -17,10 +17,11 @@ from pathlib import Path
 import pandas as pd
 
 from gaitfractal.conditions import PACE_CODES, PACES, record_id, walk_name
-from gaitfractal.data.databases import DESIGNS
+from gaitfractal.data.databases import DESIGNS, preset
 from gaitfractal.data.formats import TEXT_SUFFIXES
+from gaitfractal.data.samples import SHEET_COLUMNS
 
-__all__ = ["MappingError", "RecordInfo", "check_mapping", "discover_records"]
+__all__ = ["MappingError", "RecordInfo", "check_mapping", "discover_records", "preset_sheet"]
 
 
 class MappingError(ValueError):
@@ -161,3 +162,49 @@ def check_mapping(records: pd.DataFrame, *, length_ratio: tuple[float, float] = 
                 "free and metronome swapped?")
     return problems
 
+
+
+def _number(value: str) -> object:
+    try:
+        return int(value)
+    except ValueError:
+        try:
+            return float(value)
+        except ValueError:
+            return value
+
+
+def preset_sheet(paths: Sequence[str], *, database: str, pattern: str,
+                 expected_records: int | None = None) -> pd.DataFrame:
+    """The sample sheet a built-in database's preset guesses from its file names.
+
+    Parameters
+    ----------
+    paths : sequence of str
+        Every file of the database (from its MANIFEST.tsv).
+    database : str
+        A built-in database: its preset gives the design and the group of its subjects.
+    pattern, expected_records
+        As :func:`discover_records` (the configured ones, or the preset's).
+
+    Returns
+    -------
+    DataFrame
+        The :data:`~gaitfractal.data.samples.SHEET_COLUMNS`, then the pattern's other
+        named groups as covariates (an ``age_months`` group also gives ``age_years``).
+    """
+    p = preset(database)
+    infos = discover_records(paths, pattern=pattern, design=str(p["design"]),
+                             expected_records=expected_records)
+    rows = []
+    for info in infos:
+        extra: dict[str, object] = {k: _number(v) for k, v in info.extra.items()}
+        if "age_months" in extra:
+            extra["age_years"] = round(float(extra["age_months"]) / 12, 2)
+        rows.append({"record": info.record, "path": info.path, "subject": info.subject,
+                     "group": str(p["group"]),
+                     "pace": info.pace if p["design"] == "pace" else "",
+                     "metronome": info.metronome,
+                     "format": "wfdb" if info.format == "wfdb" else "", **extra})
+    sheet = pd.DataFrame(rows)
+    return sheet[[*SHEET_COLUMNS, *[c for c in sheet.columns if c not in SHEET_COLUMNS]]]
