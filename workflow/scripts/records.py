@@ -1,38 +1,41 @@
-"""Build the tidy stride and record tables and the QC report of one database."""
+"""Build the tidy stride and record tables and the QC report of one database, from its
+sample sheet (results/{database}/samples.tsv)."""
 
 import sys
-from pathlib import Path
 from typing import TYPE_CHECKING
 
 from gaitfractal.data import (
     DataError,
     MappingError,
+    SheetError,
     build_tables,
     cleaning_for,
     qc_report,
     read_manifest,
+    read_sheet,
 )
 from gaitfractal.io import write_table, write_text
-from gaitfractal.settings import CleaningSettings, RecordSettings
+from gaitfractal.settings import CleaningSettings, RecordSettings, SampleSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
+database = snakemake.wildcards.database
 settings = RecordSettings.from_config(snakemake.params.records)
-cleaning = cleaning_for(snakemake.wildcards.database,
-                        CleaningSettings.from_config(snakemake.params.cleaning))
-manifest = read_manifest(snakemake.input.manifest)
+cleaning = cleaning_for(database, CleaningSettings.from_config(snakemake.params.cleaning))
+# a download's files are verified against the sha256 its MANIFEST recorded; a local
+# sheet's files are read where they are, their sha256 kept in the records table
+manifest = read_manifest(snakemake.input.manifest) if snakemake.input.get("manifest") else None
 try:
-    # every file is verified against the sha256 its download recorded, then parsed
+    sheet = read_sheet(snakemake.input.sheet, data_dir=snakemake.params.data_dir)
     strides, records, problems = build_tables(
-        Path(snakemake.input.manifest).parent, sorted(manifest),
-        database=snakemake.wildcards.database, settings=settings, cleaning=cleaning,
-        manifest=manifest)
-except (DataError, MappingError) as err:
+        snakemake.params.data_dir, sheet, database=database, settings=settings,
+        cleaning=cleaning, manifest=manifest,
+        bands=SampleSettings.from_config(snakemake.params.bands))
+except (DataError, MappingError, SheetError, ValueError) as err:
     print(f"error: {err}", file=sys.stderr)
-    database = snakemake.wildcards.database
     sys.__stderr__.write(f"\nerror while reading the records of {database}:\n{err}\n")
     sys.exit(1)
 for line in problems:

@@ -4,7 +4,9 @@
   (HTTP or a local mirror), with a refresh that re-fetches only what changed;
 - :mod:`~gaitfractal.data.databases`: the built-in databases' presets;
 - :mod:`~gaitfractal.data.formats`: read two-column, one-column and WFDB stride files;
-- :mod:`~gaitfractal.data.mapping`: map files to (subject, pace, metronome), check it;
+- :mod:`~gaitfractal.data.samples`: the sample sheet (one row per record) and its design;
+- :mod:`~gaitfractal.data.mapping`: a preset's guess of the sheet from file names, and its
+  content checks;
 - :mod:`~gaitfractal.data.cleaning`: the recorder's quantisation and the cleaning rule;
 - :mod:`~gaitfractal.data.tables`: the tidy stride and record tables, and the QC report.
 
@@ -21,6 +23,7 @@ from gaitfractal.data.cleaning import (
 from gaitfractal.data.databases import (
     DATABASES,
     DESIGNS,
+    LOCAL,
     cleaning_for,
     databases_with_design,
     preset,
@@ -33,7 +36,22 @@ from gaitfractal.data.formats import (
     record_files,
     validate_series,
 )
-from gaitfractal.data.mapping import MappingError, RecordInfo, check_mapping, discover_records
+from gaitfractal.data.mapping import (
+    MappingError,
+    RecordInfo,
+    check_mapping,
+    discover_records,
+    preset_sheet,
+)
+from gaitfractal.data.samples import (
+    SHEET_COLUMNS,
+    Design,
+    SheetError,
+    format_sheet,
+    parse_sheet,
+    read_sheet,
+    sheet_design,
+)
 from gaitfractal.data.physionet import (
     ChecksumError,
     DownloadError,
@@ -48,17 +66,30 @@ from gaitfractal.data.physionet import (
 )
 from gaitfractal.data.tables import (
     build_tables,
+    design_bands,
     expected_for,
     pattern_for,
     qc_report,
     read_clean_record,
     read_job_record,
     record_series,
+    sheet_for,
     verify_files,
 )
 
 __all__ = [
     "DATABASES",
+    "LOCAL",
+    "SHEET_COLUMNS",
+    "Design",
+    "SheetError",
+    "design_bands",
+    "format_sheet",
+    "parse_sheet",
+    "preset_sheet",
+    "read_sheet",
+    "sheet_design",
+    "sheet_for",
     "PLAUSIBLE_S",
     "TIME_TOLERANCE",
     "DESIGNS",

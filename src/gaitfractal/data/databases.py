@@ -19,7 +19,7 @@ import dataclasses
 
 from gaitfractal.settings import CleaningSettings
 
-__all__ = ["DATABASES", "DESIGNS", "cleaning_for", "databases_with_design", "preset"]
+__all__ = ["DATABASES", "DESIGNS", "LOCAL", "cleaning_for", "databases_with_design", "preset"]
 
 #: Designs a database can have.
 DESIGNS = ("pace", "single")
@@ -47,10 +47,23 @@ DATABASES: dict[str, dict[str, object]] = {
 }
 
 
+#: The database name of a hand-written sample sheet (config keys samples and data_dir): its
+#: files are read where they are, nothing is downloaded, the design comes from the sheet.
+LOCAL = "local"
+# no pattern, no expected count; a recorder rate of 0 (no quantisation of simulated series)
+# unless recorder_hz is configured
+_LOCAL_PRESET: dict[str, object] = {"record_pattern": "", "design": "", "expected_records": 0,
+                                    "synthetic": False, "recorder_hz": 0.0, "group": ""}
+
+
 def preset(database: str) -> dict[str, object]:
-    """The preset of a built-in database; ValueError naming the known ones otherwise."""
+    """The preset of a built-in database (or of ``local``); ValueError naming the known ones
+    otherwise."""
+    if database == LOCAL:
+        return _LOCAL_PRESET
     if database not in DATABASES:
-        raise ValueError(f"unknown database {database!r}; choose one of {sorted(DATABASES)}")
+        raise ValueError(f"unknown database {database!r}; choose one of "
+                         f"{sorted(DATABASES) + [LOCAL]}")
     return DATABASES[database]
 
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pandas as pd
@@ -15,14 +16,21 @@ from numpy.typing import NDArray
 
 from gaitfractal.conditions import pace_rank
 from gaitfractal.data.cleaning import PLAUSIBLE_S, clean_series, implausible
-from gaitfractal.data.databases import cleaning_for, preset
+from gaitfractal.data.databases import DATABASES, LOCAL, cleaning_for, preset
 from gaitfractal.data.formats import DataError, read_record, record_files
-from gaitfractal.data.mapping import MappingError, check_mapping, discover_records
+from gaitfractal.data.mapping import MappingError, check_mapping, preset_sheet
 from gaitfractal.data.physionet import read_manifest, sha256_file
-from gaitfractal.settings import CleaningSettings, RecordSettings
+from gaitfractal.data.samples import (
+    SHEET_COLUMNS,
+    band_labels,
+    condition_labels,
+    covariate_bands,
+    sheet_design,
+)
+from gaitfractal.settings import CleaningSettings, RecordSettings, SampleSettings
 
-__all__ = ["build_tables", "expected_for", "pattern_for", "qc_report", "read_clean_record",
-           "read_job_record", "record_series", "verify_files"]
+__all__ = ["build_tables", "design_bands", "expected_for", "pattern_for", "qc_report",
+           "read_clean_record", "read_job_record", "record_series", "sheet_for", "verify_files"]
 
 
 def pattern_for(database: str, settings: RecordSettings) -> str:
@@ -70,7 +78,7 @@ def read_clean_record(root: str | Path, file: str, *,
                       settings: RecordSettings = RecordSettings(),
                       cleaning: CleaningSettings = CleaningSettings(),
                       manifest: Mapping[str, Mapping[str, str]] | None = None,
-                      ) -> tuple[NDArray, NDArray, NDArray, str]:
+                      fmt: str = "") -> tuple[NDArray, NDArray, NDArray, str]:
     """Read one record as the records table does, and label its strides.
 
     With ``manifest``, its files are first verified (:func:`verify_files`).
@@ -84,12 +92,12 @@ def read_clean_record(root: str | Path, file: str, *,
         As :func:`~gaitfractal.data.read_record` detected it.
     """
     if manifest is not None:
-        kind = "wfdb" if file.endswith(".hea") else "text"
+        kind = fmt or ("wfdb" if file.endswith(".hea") else "text")
         verify_files(root, record_files(file, kind, settings.wfdb_annotation), manifest)
     time, interval, fmt = read_record(Path(root) / file, header_lines=settings.header_lines,
-                                    wfdb_annotation=settings.wfdb_annotation,
-                                    min_strides=settings.min_strides,
-                                    tolerance=settings.time_tolerance)
+                                      wfdb_annotation=settings.wfdb_annotation,
+                                      min_strides=settings.min_strides,
+                                      tolerance=settings.time_tolerance, fmt=fmt)
     _, reasons = clean_series(interval, cleaning, time_s=time)
     kept = int((reasons == "kept").sum())
     if kept < settings.min_strides:
@@ -100,21 +108,24 @@ def read_clean_record(root: str | Path, file: str, *,
 
 def read_job_record(root: str | Path, files: Sequence[str | Path], *, database: str,
                     settings: RecordSettings = RecordSettings(),
-                    cleaning: CleaningSettings = CleaningSettings(),
+                    cleaning: CleaningSettings = CleaningSettings(), fmt: str = "",
                     ) -> tuple[NDArray, NDArray, CleaningSettings]:
     """A record as a per-record job reads it: its raw files, verified and read.
 
     Parameters
     ----------
     root : path
-        The database's download folder (``data/raw/<database>/<version>``), with its
-        MANIFEST.tsv.
+        The data directory: a download folder (``data/raw/<database>/<version>``, with
+        its MANIFEST.tsv, against which the files are verified), or a ``local`` sheet's
+        ``data_dir``.
     files : sequence of path
         The record's files (the first is read; e.g. a WFDB header or a text file).
     database : str
         Selects the preset recorder rate when ``cleaning.recorder_hz`` is 0.
     settings, cleaning : RecordSettings, CleaningSettings
         As configured.
+    fmt : str
+        The sheet's format of the record ("" to detect it).
 
     Returns
     -------
@@ -131,88 +142,140 @@ def read_job_record(root: str | Path, files: Sequence[str | Path], *, database: 
     root = Path(root)
     cleaning = cleaning_for(database, cleaning)
     first = Path(files[0]).relative_to(root).as_posix()
+    manifest = None if database == LOCAL else read_manifest(root / "MANIFEST.tsv")
     time, interval, _, _ = read_clean_record(root, first, settings=settings, cleaning=cleaning,
-                                             manifest=read_manifest(root / "MANIFEST.tsv"))
+                                             manifest=manifest, fmt=fmt)
     return time, interval, cleaning
 
 
-def build_tables(root: str | Path, paths: Sequence[str], *, database: str,
+def build_tables(root: str | Path, sheet: pd.DataFrame, *, database: str,
                  settings: RecordSettings = RecordSettings(),
                  cleaning: CleaningSettings = CleaningSettings(),
                  manifest: Mapping[str, Mapping[str, str]] | None = None,
+                 bands: SampleSettings | None = None,
                  ) -> tuple[pd.DataFrame, pd.DataFrame, list[str]]:
-    """Read, map, validate and clean every record of a downloaded database.
+    """Read, validate and clean every record of a sample sheet.
 
     Parameters
     ----------
     root : path
-        The database's directory (the files of ``paths`` are relative to it).
-    paths : sequence of str
-        Every file of the database, from its index or MANIFEST.tsv.
+        The data directory (the sheet's paths are relative to it).
+    sheet : DataFrame
+        The sample sheet (:func:`~gaitfractal.data.samples.parse_sheet`, or the one a
+        preset generates, :func:`~gaitfractal.data.mapping.preset_sheet`).
     database : str
-        A built-in database (its preset fills ``settings.pattern`` and
-        ``settings.expected_records`` when they are empty or 0).
+        The database (``local`` for a hand-written sheet): names the records' rows.
     settings : RecordSettings
-        Mapping and parsing settings.
+        Parsing settings, and what an inconsistent pace mapping does.
     cleaning : CleaningSettings
         The cleaning rule.
     manifest : mapping, optional
-        MANIFEST.tsv rows: every record's files are verified against them before parsing.
+        MANIFEST.tsv rows of a download: every record's files are verified against them
+        before parsing (a local sheet's files get their sha256 in the records table).
+    bands : SampleSettings, optional
+        The covariate bands of the design (:func:`design_bands`).
 
     Returns
     -------
     strides : DataFrame
-        One row per raw stride: database, record, subject, pace, metronome, stride,
-        time_s, interval_s, kept, reason.
+        One row per raw stride: database, record, subject, group, pace, metronome,
+        condition, stride, time_s, interval_s, kept, reason.
     records : DataFrame
-        One row per record: file, format, n_raw, n_kept, n_warmup, n_outlier,
-        duration_s, mean_s, sd_s, cv (of the kept strides), plus pattern extras.
+        One row per record: database, record, subject, group, pace, metronome, condition,
+        [band,] file, format, n_raw, n_kept, n_warmup, n_outlier, n_short, n_long,
+        duration_s, mean_s, sd_s, cv (of the kept strides), the sheet's covariates.
+        A record without a pace walks at its own, ``normal``, pace.
     problems : list of str
-        Mapping inconsistencies (raised as MappingError when ``mapping_check="error"``).
+        Content inconsistencies of a pace design (raised as MappingError when
+        ``mapping_check="error"``).
     """
     if settings.mapping_check not in ("error", "warn"):
         raise ValueError("mapping_check must be 'error' or 'warn', got "
                          f"{settings.mapping_check!r}")
-    design = str(preset(database)["design"])
-    infos = discover_records(paths, pattern=pattern_for(database, settings), design=design,
-                             expected_records=expected_for(database, settings))
+    design = sheet_design(sheet)
+    covariates = [c for c in sheet.columns if c not in SHEET_COLUMNS]
     stride_frames, rows = [], []
-    for info in infos:
-        time, interval, reasons, fmt = read_clean_record(root, info.path, settings=settings,
-                                                         cleaning=cleaning, manifest=manifest)
+    for row_in in sheet.to_dict("records"):
+        info = SimpleNamespace(**{c: row_in[c] for c in SHEET_COLUMNS})
+        time, interval, reasons, fmt = read_clean_record(
+            root, info.path, settings=settings, cleaning=cleaning, manifest=manifest,
+            fmt=info.format)
         kept = reasons == "kept"
         n_short, n_long = implausible(interval)
+        pace = info.pace or "normal"
+        ids = {"database": database, "record": info.record, "subject": str(info.subject),
+               "group": info.group, "pace": pace, "metronome": bool(info.metronome)}
         stride_frames.append(pd.DataFrame({
-            "database": database, "record": info.record, "subject": info.subject,
-            "pace": info.pace, "metronome": info.metronome, "stride": np.arange(time.size),
-            "time_s": time, "interval_s": interval, "kept": kept, "reason": reasons}))
+            **ids, "stride": np.arange(time.size), "time_s": time, "interval_s": interval,
+            "kept": kept, "reason": reasons}))
         k = interval[kept]
-        rows.append({"database": database, "record": info.record, "subject": info.subject,
-                     "pace": info.pace, "metronome": info.metronome, "file": info.path,
-                     "format": fmt, "n_raw": time.size, "n_kept": int(kept.sum()),
-                     "n_warmup": int((reasons == "warmup").sum()),
-                     "n_outlier": int((reasons == "outlier").sum()),
-                     "n_short": n_short, "n_long": n_long,
-                     "duration_s": float(time[-1] - time[0] + interval[0]),
-                     "mean_s": float(k.mean()), "sd_s": float(k.std(ddof=1)),
-                     "cv": float(k.std(ddof=1) / k.mean()), **info.extra})
+        row = {**ids, "file": info.path, "format": fmt, "n_raw": time.size,
+               "n_kept": int(kept.sum()), "n_warmup": int((reasons == "warmup").sum()),
+               "n_outlier": int((reasons == "outlier").sum()),
+               "n_short": n_short, "n_long": n_long,
+               "duration_s": float(time[-1] - time[0] + interval[0]),
+               "mean_s": float(k.mean()), "sd_s": float(k.std(ddof=1)),
+               "cv": float(k.std(ddof=1) / k.mean()),
+               **{c: row_in[c] for c in covariates}}
+        if manifest is None:
+            row["sha256"] = sha256_file(Path(root) / info.path)
+        rows.append(row)
     records = pd.DataFrame(rows)
-    records = records.assign(_s=pd.to_numeric(records.subject, errors="coerce"),
+    records = records.assign(_g=records.group.map({g: i for i, g in enumerate(design.groups)}),
+                             _s=pd.to_numeric(records.subject, errors="coerce"),
                              _p=records.pace.map(pace_rank))
-    records = records.sort_values(["metronome", "_s", "subject", "_p"]).drop(columns=["_s", "_p"])
-    records = records.reset_index(drop=True)
+    records = records.sort_values(["_g", "metronome", "_s", "subject", "_p"], kind="stable")
+    records = records.drop(columns=["_g", "_s", "_p"]).reset_index(drop=True)
+    covariate = (str(preset(database).get("covariate", "")) if database in DATABASES else "")
+    records = design_bands(records, bands, design=design.kind, covariate=covariate)
+    labels = condition_labels(records, design.kind)
+    records.insert(records.columns.get_loc("metronome") + 1, "condition", labels)
     strides = pd.concat(stride_frames, ignore_index=True)
+    strides.insert(strides.columns.get_loc("metronome") + 1, "condition",
+                   strides["record"].map(dict(zip(records.record, labels, strict=True))))
     strides["record"] = pd.Categorical(strides["record"], categories=records["record"])
     strides = strides.sort_values(["record", "stride"]).reset_index(drop=True)
     strides["record"] = strides["record"].astype(str)
     problems = (check_mapping(records, length_ratio=settings.length_ratio)
-                if design == "pace" else [])
+                if design.kind == "pace" else [])
     if problems and settings.mapping_check == "error":
         raise MappingError(
             "the file-to-condition mapping disagrees with the content:\n  "
             + "\n  ".join(problems)
             + "\nFix record_pattern, or set mapping_check=warn if the data really are so.")
     return strides, records, problems
+
+
+def design_bands(records: pd.DataFrame, bands: SampleSettings | None, *, design: str,
+                 covariate: str = "") -> pd.DataFrame:
+    """Add the covariate band of each record (column ``band``) where the design has bands.
+
+    Bands apply outside the pace design, when ``bands.band_covariate`` names a column of
+    the records (``covariate``, the preset's, when it is empty; ``none``: no bands): edges
+    ``bands.band_edges``, or ``bands.band_count`` bands of about equal numbers of
+    subjects (the quantiles of the subjects' covariate).
+    """
+    if bands is None or design == "pace" or bands.band_covariate == "none":
+        return records
+    covariate = bands.band_covariate or covariate
+    if not covariate:
+        return records
+    if covariate not in records.columns:
+        raise DataError(f"band_covariate={covariate!r} is not a column of the sample sheet "
+                        "; set band_covariate to a numeric covariate column of the sheet, "
+                        "or to none")
+    per_subject = records.groupby("subject", sort=False)[covariate].first()
+    edges = covariate_bands(per_subject, bands.band_edges, n_bands=bands.band_count)
+    name = covariate.removesuffix("_years").removesuffix("_months")
+    out = records.copy()
+    out["band"] = band_labels(out[covariate], edges, name=name)
+    return out
+
+
+def sheet_for(database: str, paths: Sequence[str], settings: RecordSettings) -> pd.DataFrame:
+    """The sheet a built-in database's preset generates from its files' names."""
+    return preset_sheet(paths, database=database, pattern=pattern_for(database, settings),
+                        expected_records=expected_for(database, settings))
 
 
 def qc_report(records: pd.DataFrame, problems: Sequence[str], *,
@@ -229,9 +292,17 @@ def qc_report(records: pd.DataFrame, problems: Sequence[str], *,
         f"{cleaning.max_dev:g} spreads ({cleaning.method}) from the median.",
         "", "## Mapping check", "",
     ]
-    lines += [f"- {p}" for p in problems] or ["Consistent: per subject, mean stride slow > "
-                                              "normal > fast, and metronome walks are about "
-                                              "half as long as free walks."]
+    design = sheet_design(records).kind
+    if design == "pace":
+        lines += [f"- {p}" for p in problems] or [
+            "Consistent: per subject, mean stride slow > normal > fast, and metronome walks "
+            "are about half as long as free walks."]
+    else:
+        lines += [f"- {p}" for p in problems] or [f"Design {design!r}: no pace ordering to check."]
+    counts = records.groupby("condition", sort=False).agg(
+        records=("record", "size"), subjects=("subject", "nunique"))
+    lines += ["", "## Conditions", "", "| condition | records | subjects |", "|---|---|---|"]
+    lines += [f"| {c} | {r.records} | {r.subjects} |" for c, r in counts.iterrows()]
     odd = records[(records.n_short > 0) | (records.n_long > 0)]
     lines += ["", "## Implausible intervals", "",
               f"Intervals shorter than {PLAUSIBLE_S[0]:g} s (double detections) or longer "
@@ -245,8 +316,9 @@ def qc_report(records: pd.DataFrame, problems: Sequence[str], *,
               f"| {r.n_outlier} | {r.mean_s:.3f} | {r.cv:.3f} |" for r in records.itertuples()]
     used = {**{type(settings).config_key(k): v for k, v in settings.as_dict().items()},
             **{type(cleaning).config_key(k): v for k, v in cleaning.as_dict().items()},
-            "record_pattern": pattern_for(database, settings),
-            "expected_records": expected_for(database, settings),
-            "design": preset(database)["design"]}
+            "design": design}
+    if database in DATABASES:
+        used.update({"record_pattern": pattern_for(database, settings),
+                     "expected_records": expected_for(database, settings)})
     lines += ["", "## Settings", ""] + [f"- {k}: `{v}`" for k, v in sorted(used.items())]
     return "\n".join(lines) + "\n"

@@ -9,6 +9,8 @@
   to its statistics, and the surrogate row of a record;
 - :mod:`~gaitfractal.estimators.cohort`: per-condition histograms, subject bootstraps,
   ensembles, covariate trends;
+- :mod:`~gaitfractal.estimators.groups`: any design's conditions summarised over subjects,
+  and every pair of conditions compared;
 - :mod:`~gaitfractal.estimators.validation`: the estimators on exact fGn of known H.
 
 All functions are pure: arrays and tables in, arrays and tables out.
@@ -23,6 +25,12 @@ from gaitfractal.estimators.cohort import (
     ensemble_histograms,
 )
 from gaitfractal.estimators.dfa import dfa_alpha, dfa_windows
+from gaitfractal.estimators.groups import (
+    GROUP_STATS,
+    condition_summary,
+    group_differences,
+    subject_means,
+)
 from gaitfractal.estimators.histogram import (
     GaussianFit,
     cohort_histogram,
@@ -58,6 +66,10 @@ from gaitfractal.estimators.surrogates import (
 from gaitfractal.estimators.validation import fgn_check, fgn_check_markdown
 
 __all__ = [
+    "GROUP_STATS",
+    "condition_summary",
+    "group_differences",
+    "subject_means",
     "HURST_CLIP",
     "KINDS",
     "STATISTICS",
