@@ -1,5 +1,5 @@
 # gaitfractal: West & Scafetta (2003), "A nonlinear dynamical model of human gait".
-# Data flow: download -> records -> holder / scpg -> fit -> figures -> report.
+# Data flow: download -> samples -> records -> holder / scpg -> fit -> figures -> report.
 from snakemake.utils import min_version
 
 min_version("9.0")
@@ -16,6 +16,7 @@ include: "workflow/rules/download.smk"
 include: "workflow/rules/records.smk"
 include: "workflow/rules/holder.smk"
 include: "workflow/rules/scpg.smk"
+include: "workflow/rules/groups.smk"
 include: "workflow/rules/fit.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/report.smk"

@@ -3,7 +3,7 @@
 # The schema (workflow/schemas/config.schema.yaml) describes and checks each key.
 
 # --- data source -------------------------------------------------------------------
-database: umwdb                 # umwdb (the paper's data), gait-maturation-db, synthetic
+database: umwdb                 # umwdb (the paper's data), gait-maturation-db, synthetic, local
 database_version: "1.0.0"       # PhysioNet version directory
 physionet_base_url: https://physionet.org/files
 mirror: ""                      # local directory laid out as <mirror>/<database>/<version>/
@@ -12,6 +12,18 @@ download_retries: 3             # retries per request (connection errors, 5xx, t
 download_backoff: 0.5           # backoff factor, seconds (waits 0.5, 1, 2, ...)
 download_deadline: 0            # seconds allowed for one file however it trickles; 0 = 10 x timeout
 download_retry_after_max: 60    # longest wait a server's Retry-After may impose, seconds
+
+# --- the sample sheet and the design (docs/method.md §1) -------------------------------
+samples: ""                     # sample sheet (TSV: record, path, subject, group[, pace, metronome,
+                                # format, covariates]); "" = the preset's, written to results/<db>/samples.tsv
+data_dir: ""                    # folder the sheet's paths are relative to (database=local only)
+band_covariate: ""              # covariate splitting groups into bands; "" = preset's (children: age_years); none
+band_edges: ""                  # band edges, e.g. "3,6,9,14"; "" = band_count bands of about equal size
+band_count: 3
+groups_n_boot: 2000             # bootstrap over subjects of the per-condition summaries
+groups_ci: 0.95                 # their interval level
+groups_seed: 24                 # their seed
+groups_alpha: 0.05              # level at which the headline lists a difference between conditions
 
 # --- records: mapping files to conditions, and cleaning ------------------------------
 record_pattern: ""              # regex with named groups subject, pace[, metronome]; "" = database preset

@@ -33,6 +33,7 @@ STREAMS: dict[str, int | None] = {
     "ensemble": None,  # scpg_seed, keyed by pace index: model ensembles
     "surrogates": None,  # surrogates_seed, keyed by record: surrogate series
     "synthetic": None,  # synthetic_seed: the synthetic cohort
+    "groups": None,  # groups_seed: bootstrap over subjects of the condition summaries
     "lyapunov": 15,  # lyapunov_seed: initial states and frequencies of the chaos check
     "estimator_check": 14,  # check_fgn_seed: exact fGn series of the estimator check
     "multifractal": 23,  # mf_seed, keyed by record: surrogates and bootstraps of the

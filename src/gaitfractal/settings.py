@@ -13,6 +13,7 @@ class                  keys                               used by
 :class:`DownloadSettings`   physionet_base_url, mirror, download_*   data.physionet
 :class:`RecordSettings`     record_pattern, ..., min_strides     data.records
 :class:`SampleSettings`     samples, data_dir, band_*          data.samples
+:class:`GroupSettings`      groups_*                           estimators.groups
 :class:`CleaningSettings`   clean_*                            data.records
 :class:`AnalysisSettings`   holder_*, dfa_*                    estimators
 :class:`SurrogateSettings`  surrogates_*                       estimators.summary
@@ -57,6 +58,7 @@ __all__ = [
     "EnsembleSettings",
     "EstimatorCheckSettings",
     "FitSettings",
+    "GroupSettings",
     "LyapunovSettings",
     "ModelSettings",
     "MultifractalSettings",
@@ -263,6 +265,18 @@ class SampleSettings(_Group):
             raise ValueError(f"band_count must be >= 1, got {self.band_count}")
         if any(b <= a for a, b in zip(self.band_edges, self.band_edges[1:], strict=False)):
             raise ValueError(f"band_edges must increase, got {','.join(map(str, self.band_edges))}")
+
+
+@dataclass(frozen=True)
+class GroupSettings(_Group):
+    """The per-condition summaries and comparisons over subjects (docs/method.md §2)."""
+
+    PREFIX: ClassVar[str] = "groups_"
+
+    n_boot: int = 2000
+    ci: float = 0.95
+    seed: int = 24
+    alpha: float = 0.05
 
 
 @dataclass(frozen=True)
@@ -659,7 +673,7 @@ class CalibrationSettings(_Group):
                              f"{self.cohorts}, {self.seed}, {self.band_min}, {self.band_max}")
 
 
-_GROUPS = (DownloadSettings, RecordSettings, SampleSettings, CleaningSettings, AnalysisSettings,
-           SurrogateSettings, ModelSettings, EnsembleSettings, SyntheticSettings, FitSettings,
+_GROUPS = (DownloadSettings, RecordSettings, SampleSettings, GroupSettings, CleaningSettings,
+           AnalysisSettings, SurrogateSettings, ModelSettings, EnsembleSettings, SyntheticSettings, FitSettings,
            LyapunovSettings, EstimatorCheckSettings, SensitivitySettings,
            MultifractalSettings, CalibrationSettings)

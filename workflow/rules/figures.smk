@@ -195,7 +195,7 @@ rule fig_checks:
         "../scripts/fig_checks.py"
 
 
-# Databases of one walk per subject: exponents against the preset's covariate (age).
+# Databases with a continuous covariate (the children's age): exponents against it.
 rule fig_covariate:
     input:
         summary="results/{database}/tables/holder_summary.tsv",
@@ -213,7 +213,7 @@ rule fig_covariate:
     benchmark:
         "logs/benchmarks/figures/{database}-age.tsv"
     wildcard_constraints:
-        database=SINGLE_DATABASES,
+        database=COVARIATE_DATABASES,
     group:
         "figures"
     threads: 1

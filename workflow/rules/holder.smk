@@ -31,6 +31,8 @@ rule holder_record:
         runtime=holder_runtime,
     params:
         meta=get_record_meta,
+        root=lambda wildcards: data_root(wildcards.database),
+        fmt=get_record_format,
         records=RecordSettings.subset(config),
         cleaning=CleaningSettings.subset(config),
         analysis=analysis_keys(),

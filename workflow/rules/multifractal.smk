@@ -13,6 +13,8 @@ rule multifractal_record:
         "logs/multifractal/{database}-{record}.log",
     params:
         meta=get_record_meta,
+        root=lambda wildcards: data_root(wildcards.database),
+        fmt=get_record_format,
         records=RecordSettings.subset(config),
         cleaning=CleaningSettings.subset(config),
         analysis=analysis_keys(),

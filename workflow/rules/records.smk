@@ -8,9 +8,40 @@
 # rounded up to whole minutes (at least 5).
 
 
+# The run's sample sheet: a preset guesses it from the downloaded file names (copy it,
+# edit it and pass it back with --config samples=... when the guess is wrong); a
+# configured sheet (samples=..., always for database=local) is checked and copied.
+rule samples:
+    input:
+        unpack(get_samples_input),
+    output:
+        sheet=report(
+            "results/{database}/samples.tsv",
+            caption="../report/samples.rst",
+            category="5. Data",
+            labels={"table": "sample sheet"},
+        ),
+    log:
+        "logs/records/{database}-samples.log",
+    benchmark:
+        "logs/benchmarks/records/{database}-samples.tsv"
+    localrule: True
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        samples=configured_samples,
+        data_dir=lambda wildcards: data_root(wildcards.database),
+        schema=SAMPLES_SCHEMA,
+        records=RecordSettings.subset(config),
+    script:
+        "../scripts/samples.py"
+
+
 checkpoint records:
     input:
-        manifest=f"data/raw/{{database}}/{VERSION}/MANIFEST.tsv",
+        unpack(get_records_input),
     output:
         strides="results/{database}/tables/strides.tsv",
         records=report(
@@ -29,8 +60,10 @@ checkpoint records:
         mem_mb=500,
         runtime=5,
     params:
+        data_dir=lambda wildcards: data_root(wildcards.database),
         records=RecordSettings.subset(config),
         cleaning=CleaningSettings.subset(config),
+        bands=SampleSettings.subset(config),
     script:
         "../scripts/records.py"
 

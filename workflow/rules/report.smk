@@ -112,33 +112,6 @@ rule headline:
         "../scripts/headline.py"
 
 
-rule headline_covariate:
-    input:
-        summary="results/{database}/tables/holder_summary.tsv",
-        trends="results/{database}/tables/age_trends.tsv",
-        records="results/{database}/tables/records.tsv",
-    output:
-        report(
-            "results/{database}/tables/headline.md",
-            caption="../report/headline_maturation.rst",
-            category="1. Results",
-            labels={"table": "headline summary"},
-        ),
-    log:
-        "logs/report/{database}-headline.log",
-    benchmark:
-        "logs/benchmarks/report/{database}-headline.tsv"
-    wildcard_constraints:
-        database=SINGLE_DATABASES,
-    localrule: True
-    threads: 1
-    resources:
-        mem_mb=500,
-        runtime=5,
-    script:
-        "../scripts/headline_covariate.py"
-
-
 rule run_config:
     output:
         report(

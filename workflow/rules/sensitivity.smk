@@ -40,6 +40,7 @@ rule sensitivity_variant:
         records=RecordSettings.subset(config),
         fit=FitSettings.subset(config),
         paced=is_paced,
+        root=lambda wildcards: data_root(wildcards.database),
     script:
         "../scripts/sensitivity_variant.py"
 

@@ -25,7 +25,7 @@ wildcard_constraints:
 
 
 def is_paced(wildcards):
-    return preset(wildcards.database)["design"] == "pace"
+    return design_of(wildcards.database) == "pace"
 
 
 def get_all_record_files(wildcards):
@@ -33,7 +33,7 @@ def get_all_record_files(wildcards):
     files = []
     for row in get_records_table(wildcards).itertuples():
         files += record_files(row.file, row.format, config["wfdb_annotation"])
-    return [f"data/raw/{wildcards.database}/{VERSION}/{f}" for f in files]
+    return [f"{data_root(wildcards.database)}/{f}" for f in files]
 
 
 def get_sensitivity_paced_input(wildcards):

@@ -5,9 +5,9 @@ additionalProperties: false
 properties:
   database:
     type: string
-    enum: [umwdb, gait-maturation-db, synthetic]
+    enum: [umwdb, gait-maturation-db, synthetic, local]
     default: umwdb
-    description: PhysioNet database to analyse; synthetic is the offline stand-in for umwdb.
+    description: PhysioNet database to analyse; synthetic is the offline stand-in for umwdb; local reads your own stride files through a sample sheet (samples, data_dir).
   database_version:
     type: string
     pattern: "^[0-9]+\\.[0-9]+\\.[0-9]+$"
@@ -48,6 +48,49 @@ properties:
     minimum: 0
     default: 60
     description: Longest wait in seconds that a server's Retry-After header may impose before a retry (longer requests are capped, and logged).
+  samples:
+    type: string
+    default: ""
+    description: Sample sheet (tab-separated; record, path, subject, group[, pace, metronome, format, covariates]; docs/method.md §1); empty for the database preset's own, written to results/<database>/samples.tsv.
+  data_dir:
+    type: string
+    default: ""
+    description: Folder the sample sheet's paths are relative to; only with database=local.
+  band_covariate:
+    type: string
+    default: ""
+    description: Numeric covariate of the sheet that splits each group into bands (conditions); empty for the preset's (age_years for gait-maturation-db), none for no bands.
+  band_edges:
+    type: [string, number]
+    default: ""
+    description: Comma-separated band edges of band_covariate, e.g. "3,6,9,14"; empty for band_count bands of about equal size.
+  band_count:
+    type: integer
+    minimum: 1
+    default: 3
+    description: Number of covariate bands when band_edges is empty.
+  groups_n_boot:
+    type: integer
+    minimum: 2
+    default: 2000
+    description: Bootstrap replicates over subjects of the per-condition summaries and comparisons.
+  groups_ci:
+    type: number
+    exclusiveMinimum: 0
+    exclusiveMaximum: 1
+    default: 0.95
+    description: Level of the per-condition and comparison intervals.
+  groups_seed:
+    type: integer
+    minimum: 0
+    default: 24
+    description: Seed of the bootstrap over subjects of the per-condition summaries.
+  groups_alpha:
+    type: number
+    exclusiveMinimum: 0
+    exclusiveMaximum: 1
+    default: 0.05
+    description: Level at which a difference between conditions is listed in the headline.
   record_pattern:
     type: string
     default: ""

@@ -29,12 +29,12 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 t0 = time.perf_counter()
 p = snakemake.params
 record = snakemake.wildcards.record
-root = Path(f"data/raw/{snakemake.wildcards.database}/{snakemake.config['database_version']}")
+root = Path(p.root)
 try:
     time_s, interval, cleaning = read_job_record(
         root, snakemake.input.files, database=snakemake.wildcards.database,
         settings=RecordSettings.from_config(p.records),
-        cleaning=CleaningSettings.from_config(p.cleaning))
+        cleaning=CleaningSettings.from_config(p.cleaning), fmt=p.fmt)
 except DataError as err:
     print(f"error: {err}", file=sys.stderr)
     sys.__stderr__.write(f"\nerror while reading record {record}:\n{err}\n")

@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING
 import pandas as pd
 
 from gaitfractal import rng as streams
-from gaitfractal.data import DataError, cleaning_for, read_clean_record, read_manifest
+from gaitfractal.data import LOCAL, DataError, cleaning_for, read_clean_record, read_manifest
 from gaitfractal.io import read_table, write_table
 from gaitfractal.report.sensitivity import (
     Variant,
@@ -31,8 +31,9 @@ database = snakemake.wildcards.database
 variant = Variant(**p.variant)
 cleaning, analysis = variant.settings(p.base)
 cleaning = cleaning_for(database, cleaning)
-root = Path(f"data/raw/{database}/{snakemake.config['database_version']}")
-manifest = read_manifest(root / "MANIFEST.tsv")
+root = Path(p.root)
+# a download's files are verified against its MANIFEST; a local sheet's are read as they are
+manifest = None if database == LOCAL else read_manifest(root / "MANIFEST.tsv")
 records = read_table(inp.records)
 settings = RecordSettings.from_config(p.records)
 dropped = []

@@ -29,6 +29,7 @@ from gaitfractal.data.databases import (
     preset,
 )
 from gaitfractal.data.formats import (
+    FORMATS,
     TIME_TOLERANCE,
     DataError,
     parse_stride_text,
@@ -65,8 +66,10 @@ from gaitfractal.data.physionet import (
     sha256_file,
 )
 from gaitfractal.data.tables import (
+    RECORD_COLUMNS,
     build_tables,
     design_bands,
+    record_covariates,
     expected_for,
     pattern_for,
     qc_report,
@@ -79,7 +82,10 @@ from gaitfractal.data.tables import (
 
 __all__ = [
     "DATABASES",
+    "FORMATS",
     "LOCAL",
+    "RECORD_COLUMNS",
+    "record_covariates",
     "SHEET_COLUMNS",
     "Design",
     "SheetError",

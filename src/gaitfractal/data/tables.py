@@ -29,8 +29,25 @@ from gaitfractal.data.samples import (
 )
 from gaitfractal.settings import CleaningSettings, RecordSettings, SampleSettings
 
-__all__ = ["build_tables", "design_bands", "expected_for", "pattern_for", "qc_report",
+__all__ = ["RECORD_COLUMNS", "build_tables", "record_covariates", "design_bands", "expected_for", "pattern_for", "qc_report",
            "read_clean_record", "read_job_record", "record_series", "sheet_for", "verify_files"]
+
+
+#: The records table's own columns (the others are the sample sheet's covariates).
+RECORD_COLUMNS = ("database", "record", "subject", "group", "pace", "metronome", "condition",
+                  "band", "file", "format", "n_raw", "n_kept", "n_warmup", "n_outlier",
+                  "n_short", "n_long", "duration_s", "mean_s", "sd_s", "cv", "sha256")
+
+
+def record_covariates(records: pd.DataFrame) -> list[str]:
+    """The covariate columns of a records table (from the sample sheet), in its order.
+
+    Examples
+    --------
+    >>> record_covariates(pd.DataFrame(columns=["record", "group", "age_years", "cv"]))
+    ['age_years']
+    """
+    return [c for c in records.columns if c not in RECORD_COLUMNS]
 
 
 def pattern_for(database: str, settings: RecordSettings) -> str:

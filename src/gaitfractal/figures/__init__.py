@@ -5,7 +5,9 @@
 - :mod:`~gaitfractal.figures.checks`: QC, the width test against surrogates, DFA against
   Hölder, exponents against a covariate, the oscillator's Lyapunov exponent;
 - :mod:`~gaitfractal.figures.fit`: observed against simulated statistics, per-subject A,
-  the shared fit's profile.
+  the shared fit's profile;
+- :mod:`~gaitfractal.figures.groups`: any design's conditions compared, and the model's
+  parameters fitted per condition.
 
 Plot functions draw on an ``ax`` (created when None) and return it; figure functions
 compose them. Nothing here reads or writes files: the workflow scripts save the figures
@@ -26,6 +28,7 @@ from gaitfractal.figures.fit import (
     shared_profile_figure,
     subject_A_figure,
 )
+from gaitfractal.figures.groups import STAT_LABELS, fit_groups_figure, group_figure
 from gaitfractal.figures.paper import (
     holder_histogram_figure,
     plot_holder_histogram,
@@ -37,7 +40,10 @@ __all__ = [
     "COLORS",
     "MARKERS",
     "STYLE",
+    "STAT_LABELS",
     "SYNTHETIC_NOTE",
+    "fit_groups_figure",
+    "group_figure",
     "dfa_holder_figure",
     "estimator_fgn_figure",
     "fit_diagnostics_figure",

@@ -2,9 +2,11 @@
 
 - :mod:`~gaitfractal.report.reproduction`: the paper-vs-reproduction table and the
   choice of the single-subject figures' subject;
-- :mod:`~gaitfractal.report.headline`: the headline summary pasted into the README.
+- :mod:`~gaitfractal.report.headline`: the headline summary pasted into the README;
+- :mod:`~gaitfractal.report.groups`: the headline of a groups or covariate-band design.
 """
 
+from gaitfractal.report.groups import fit_section, groups_markdown, parameter_verdict
 from gaitfractal.report.headline import (
     chaos_markdown,
     headline_markdown,
@@ -19,6 +21,9 @@ from gaitfractal.report.reproduction import (
 
 __all__ = [
     "chaos_markdown",
+    "fit_section",
+    "groups_markdown",
+    "parameter_verdict",
     "choose_figure_subject",
     "headline_markdown",
     "maturation_markdown",

@@ -1,0 +1,140 @@
+"""The headline of a cohort outside the paper's design: its conditions, their differences,
+and the model fitted per condition, as Markdown (for the report and the README).
+
+The verdict on a fitted parameter across conditions (:func:`parameter_verdict`) is
+deliberately conservative: a change is claimed only where two conditions' intervals do
+not overlap (docs/method.md §4).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from itertools import combinations
+
+import numpy as np
+import pandas as pd
+
+__all__ = ["fit_section", "groups_markdown", "parameter_verdict"]
+
+_NAMES = {"h0": "Hölder h0", "sigma": "Hölder width σ", "alpha": "DFA α", "cv": "stride CV",
+          "mean_s": "mean stride (s)"}
+_PARAM_NAMES = {"A": "A (driver amplitude)", "r0n": "r0n (correlation range of the neural "
+                "centres)", "C": "C (walker step)"}
+
+
+def _ci(row, col: str, fmt: str = ".3f") -> str:
+    return f"{row[col]:{fmt}} [{row[f'{col}_low']:{fmt}}, {row[f'{col}_high']:{fmt}}]"
+
+
+def parameter_verdict(fits: pd.DataFrame, param: str) -> str:
+    """One sentence: does a fitted parameter differ between conditions?
+
+    Conditions whose intervals are disjoint differ; the sentence names the pairs and the
+    direction, or says that the data cannot tell.
+
+    Examples
+    --------
+    >>> f = pd.DataFrame({"condition": ["young", "old"], "A": [2.0, 6.0],
+    ...                   "A_low": [1.5, 4.0], "A_high": [3.0, 9.0]})
+    >>> parameter_verdict(f, "A")
+    'A: higher in old (6 [4, 9]) than in young (2 [1.5, 3]).'
+    >>> f.loc[1, "A_low"] = 2.5
+    >>> parameter_verdict(f, "A")
+    'A: the data cannot tell the conditions apart (every pair of 95 % intervals overlaps).'
+    """
+    rows = list(fits.itertuples(index=False))
+    claims = []
+    for a, b in combinations(rows, 2):
+        va, vb = getattr(a, param), getattr(b, param)
+        la, ha = getattr(a, f"{param}_low"), getattr(a, f"{param}_high")
+        lb, hb = getattr(b, f"{param}_low"), getattr(b, f"{param}_high")
+        if not all(np.isfinite([va, vb, la, ha, lb, hb])):
+            continue
+        if ha < lb or hb < la:
+            hi, lo = (b, a) if vb > va else (a, b)
+            claims.append(f"higher in {hi.condition} ({getattr(hi, param):.3g} "
+                          f"[{getattr(hi, f'{param}_low'):.3g}, {getattr(hi, f'{param}_high'):.3g}])"
+                          f" than in {lo.condition} ({getattr(lo, param):.3g} "
+                          f"[{getattr(lo, f'{param}_low'):.3g}, {getattr(lo, f'{param}_high'):.3g}])")
+    if not claims:
+        return (f"{param}: the data cannot tell the conditions apart (every pair of 95 % "
+                "intervals overlaps).")
+    return f"{param}: " + "; ".join(claims) + "."
+
+
+def fit_section(fits: pd.DataFrame, params: Sequence[str], *,
+                covariate: str | None = None) -> list[str]:
+    """The fitted parameters per condition as a Markdown table, then one verdict per
+    parameter (:func:`parameter_verdict`)."""
+    head = ["condition", "subjects", "f0 (Hz)"] + (
+        [f"median {covariate}"] if covariate else []) + [
+        f"{p} [95 % interval]" for p in params] + ["objective"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for _, r in fits.iterrows():
+        cells = [str(r.condition), str(int(r.n_subjects)), f"{r.f0:.3f}"]
+        if covariate:
+            cells.append(f"{r[covariate]:.1f}")
+        cells += [_ci(r, p, ".3g") + (" (grid edge)" if p in str(r.get("at_boundary", ""))
+                                      else "") for p in params]
+        cells.append(f"{r.objective:.2f}")
+        lines.append("| " + " | ".join(cells) + " |")
+    lines += [""] + [f"- {parameter_verdict(fits, p)}" for p in params]
+    return lines
+
+
+def groups_markdown(conditions: pd.DataFrame, comparison: pd.DataFrame,
+                    fits: pd.DataFrame | None, records: pd.DataFrame, *, database: str,
+                    params: Sequence[str] = ("A",), covariate: str | None = None,
+                    alpha: float = 0.05, real: bool = True) -> str:
+    """Render the results of a groups (or covariate-band) design.
+
+    Parameters
+    ----------
+    conditions : DataFrame
+        conditions.tsv (:func:`~gaitfractal.estimators.condition_summary`).
+    comparison : DataFrame
+        group_comparison.tsv (:func:`~gaitfractal.estimators.group_differences`).
+    fits : DataFrame or None
+        The fit's conditions table (fit_parameters.tsv), with ``covariate`` when given.
+    records : DataFrame
+        records.tsv.
+    database : str
+    params : sequence of str
+        The fitted parameters.
+    covariate : str, optional
+        The band covariate (its per-condition median is a column of ``fits``).
+    alpha : float
+        Level at which a difference is listed.
+    real : bool
+        False for a synthetic cohort (said in the first line).
+    """
+    kind = "real data" if real else "synthetic data"
+    lines = [f"Data: `{database}` ({kind}), {records.subject.nunique()} subjects in "
+             f"{len(conditions)} conditions, {records.n_raw.sum()} strides, "
+             f"{records.n_kept.sum()} kept after cleaning.", "",
+             "| condition | subjects | " + " | ".join(
+                 _NAMES[s] for s in ("h0", "sigma", "alpha", "cv")) + " |",
+             "|---|---|---|---|---|---|"]
+    for _, r in conditions.iterrows():
+        lines.append(f"| {r.condition} | {int(r.n_subjects)} | "
+                     + " | ".join(_ci(r, s) for s in ("h0", "sigma", "alpha", "cv")) + " |")
+    lines += ["", "Means over subjects, 95 % bootstrap intervals over subjects."]
+    kinds = [c.removeprefix("n_wider_") for c in conditions.columns if c.startswith("n_wider_")]
+    if kinds:
+        wider = ", ".join(f"{k} {int(conditions[f'n_wider_{k}'].sum())}" for k in kinds)
+        lines.append(f"Records whose local-exponent histogram is wider than their monofractal "
+                     f"surrogates' (p < 0.05), of {int(conditions.n_records.sum())}: {wider}.")
+    sig = comparison[comparison.p_boot < alpha] if len(comparison) else comparison
+    lines += ["", f"Differences between conditions with bootstrap p < {alpha:g} (of "
+              f"{len(comparison)} pairs x statistics; not corrected for multiplicity):"]
+    if len(sig):
+        lines += [f"- {_NAMES.get(r.stat, r.stat)}: {r.condition_b} − {r.condition_a} = "
+                  f"{r['diff']:+.3f} [{r.diff_low:+.3f}, {r.diff_high:+.3f}]"
+                  f" (p = {r.p_boot:.3f})" for _, r in sig.iterrows()]
+    else:
+        lines.append("- none.")
+    if fits is not None and len(fits):
+        lines += ["", f"The SCPG model fitted per condition ({', '.join(params)}; f0 from "
+                  "each condition's mean stride, r0 = r0n at the condition's own pace):", ""]
+        lines += fit_section(fits, params, covariate=covariate)
+    return "\n".join(lines) + "\n"

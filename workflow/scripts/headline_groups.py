@@ -1,0 +1,26 @@
+"""Headline summary of a groups or covariate-band design (and the children's exponents
+against age)."""
+
+import sys
+from typing import TYPE_CHECKING
+
+from gaitfractal.io import read_table, write_text
+from gaitfractal.report import groups_markdown, maturation_markdown
+from gaitfractal.settings import FitSettings, GroupSettings
+
+if TYPE_CHECKING:
+    from snakemake.script import snakemake
+
+sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
+
+inp, p = snakemake.input, snakemake.params
+records = read_table(inp.records)
+text = groups_markdown(read_table(inp.conditions), read_table(inp.comparison),
+                       read_table(inp.fit), records, database=snakemake.wildcards.database,
+                       params=FitSettings.from_config(p.fit).params,
+                       covariate=p.covariate or None,
+                       alpha=GroupSettings.from_config(p.groups).alpha, real=not p.synthetic)
+if inp.get("trends"):
+    text = maturation_markdown(read_table(inp.summary), read_table(inp.trends), records) + (
+        "\n" + text)
+write_text(snakemake.output[0], text)
