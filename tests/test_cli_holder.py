@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from gaitfractal.cli import main, repository_config
-from gaitfractal.data import build_tables, clean_reasons, record_series
+from gaitfractal.data import build_tables, clean_reasons, record_series, sheet_for
 from gaitfractal.estimators import fgn_davies_harte, summarise
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, RecordSettings
 
@@ -56,9 +56,10 @@ def test_cleans_and_analyses_like_the_pipeline(tmp_path, strides, capsys):
 def test_agrees_with_the_pipeline_on_a_real_childrens_record(shared_physionet, capsys):
     """1-40.txt: the pipeline's tables and summary against the command, same config."""
     root = shared_physionet / "gait-maturation-db" / "1.0.0"
-    strides, records, _ = build_tables(root, ["data/1-40.txt"],
-                                       database="gait-maturation-db",
-                                       settings=RecordSettings(expected_records=1))
+    settings = RecordSettings(expected_records=1)
+    strides, records, _ = build_tables(
+        root, sheet_for("gait-maturation-db", ["data/1-40.txt"], settings),
+        database="gait-maturation-db", settings=settings)
     _, pipeline = summarise(record_series(strides, "1-40"), AnalysisSettings())
     out = run_json(capsys, str(root / "data" / "1-40.txt"))
     assert out["n_kept"] == records.n_kept.iloc[0] == pipeline["n_strides"]

@@ -11,6 +11,7 @@ from gaitfractal.data import (
     DataError,
     MappingError,
     build_tables,
+    sheet_for,
     check_mapping,
     clean_reasons,
     discover_records,
@@ -30,7 +31,8 @@ UMW = DATABASES["umwdb"]
 def umwdb_tables(base, **kw):
     paths = [e.path for e in parse_sha256sums((base / "SHA256SUMS.txt").read_text())]
     settings = RecordSettings(expected_records=12, min_strides=50, **kw)
-    return build_tables(base, paths, database="umwdb", settings=settings)
+    return build_tables(base, sheet_for("umwdb", paths, settings), database="umwdb",
+                        settings=settings)
 
 
 def test_two_column_text():
@@ -149,8 +151,12 @@ def test_build_tables_on_umwdb_like_tree(tmp_path):
     assert len(strides) == records.n_raw.sum()
     assert (records.n_outlier[~records.metronome] >= 3).all()
     assert (strides.reason[strides.interval_s == 4.5] == "outlier").sum() == 18
-    assert list(strides.columns) == ["database", "record", "subject", "pace", "metronome",
-                                     "stride", "time_s", "interval_s", "kept", "reason"]
+    assert list(strides.columns) == ["database", "record", "subject", "group", "pace",
+                                     "metronome", "condition", "stride", "time_s",
+                                     "interval_s", "kept", "reason"]
+    assert set(records.group) == {"young men"}
+    assert (records.condition == [f"{p}-{'metronome' if m else 'free'}" for p, m in
+                                  zip(records.pace, records.metronome, strict=True)]).all()
     assert strides.kept.sum() == records.n_kept.sum()
     report = qc_report(records, problems, settings=RecordSettings(expected_records=12),
                        cleaning=CleaningSettings(skip_seconds=30.0))
@@ -225,8 +231,9 @@ def test_raw_files_are_verified_against_the_manifest(tmp_path):
     paths = sorted(manifest)
     with pytest.raises(DataError, match=r"data/1n.txt: its content differs from the sha256 "
                                         r"recorded in MANIFEST.tsv.*make refresh"):
-        build_tables(base, paths, database="umwdb", manifest=manifest,
-                     settings=RecordSettings(expected_records=12, min_strides=50))
+        settings = RecordSettings(expected_records=12, min_strides=50)
+        build_tables(base, sheet_for("umwdb", paths, settings), database="umwdb",
+                     manifest=manifest, settings=settings)
     with pytest.raises(DataError, match="2ms.str: not in MANIFEST.tsv"):
         read_clean_record(base, "data/2ms.hea", manifest={"data/2ms.hea": manifest[
             "data/2ms.hea"]})

@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from gaitfractal.data import build_tables, parse_stride_text
+from gaitfractal.data import build_tables, parse_stride_text, sheet_for
 from gaitfractal.model import (
     cohort_truth,
     inner_frequencies,
@@ -221,9 +221,10 @@ def test_rendered_cohort_maps_and_cleans_like_umwdb(tmp_path):
         (tmp_path / "data").mkdir(exist_ok=True)
         (tmp_path / rel).write_text(render_two_column(series[row.record], rng, pauses=3))
         paths.append(rel)
+    settings = RecordSettings(expected_records=12, min_strides=50)
     strides, records, problems = build_tables(
-        tmp_path, paths + ["README.txt"], database="synthetic",
-        settings=RecordSettings(expected_records=12, min_strides=50))
+        tmp_path, sheet_for("synthetic", paths + ["README.txt"], settings),
+        database="synthetic", settings=settings)
     assert problems == []
     assert sorted(records.record) == sorted(truth.record)
     merged = records.merge(truth[["record", "subject", "pace", "metronome"]], on="record",

@@ -164,6 +164,14 @@ def get_download_input(wildcards):
     return []
 
 
+def get_fit_input(wildcards):
+    """The Hölder summary, and a synthetic cohort's MANIFEST (its truth file is beside it)."""
+    out = {"summary": f"results/{wildcards.database}/tables/holder_summary.tsv"}
+    if preset(wildcards.database)["synthetic"]:
+        out["manifest"] = f"data/raw/{wildcards.database}/{VERSION}/MANIFEST.tsv"
+    return out
+
+
 def truth_file(wildcards):
     """The file of a synthetic cohort's true parameters, beside its MANIFEST ("" if none)."""
     return preset(wildcards.database).get("truth", "")

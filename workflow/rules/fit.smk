@@ -15,8 +15,7 @@
 
 rule fit:
     input:
-        summary="results/{database}/tables/holder_summary.tsv",
-        manifest=f"data/raw/{{database}}/{VERSION}/MANIFEST.tsv",
+        unpack(get_fit_input),
     output:
         conditions=report(
             "results/{database}/tables/fit_parameters.tsv",
@@ -95,8 +94,7 @@ rule paper_model_md:
 # Optional (fit_shared=true): the shared parameters gamma, r0n, B, C across all conditions.
 rule fit_shared:
     input:
-        summary="results/{database}/tables/holder_summary.tsv",
-        manifest=f"data/raw/{{database}}/{VERSION}/MANIFEST.tsv",
+        unpack(get_fit_input),
     output:
         params=report(
             "results/{database}/tables/fit_shared.tsv",
