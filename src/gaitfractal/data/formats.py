@@ -1,4 +1,5 @@
-"""Reading stride files: two-column text, one-column text and WFDB stride annotations.
+"""Reading stride files: two-column text, one-column text, WFDB stride annotations and
+gaitndd's 13-column ``.ts`` files.
 
 A record is one walk of one subject: a series of heel-strike times and stride intervals
 (seconds). Files come as
@@ -6,7 +7,11 @@ A record is one walk of one subject: a series of heel-strike times and stride in
 - two-column text: time of the heel strike that ends the stride, stride interval;
 - one-column text: stride intervals (times are their cumulative sum);
 - WFDB: a header (``.hea``) with a stride annotation file (``.str`` by default), one
-  annotation per heel strike; read with :mod:`wfdb`.
+  annotation per heel strike; read with :mod:`wfdb`;
+- ``ndd``: PhysioNet gaitndd's ``.ts`` files, one stride per line in the 13 columns of
+  :data:`NDD_COLUMNS` (elapsed time, then left and right stride, swing, stance and double
+  support intervals); the left foot's stride interval is read, timed by the first column
+  (:func:`parse_ndd_text`).
 
 The format is detected per file (docs/method.md §1). Every reader validates what it read
 and raises :class:`DataError` naming the file, the line and the fix.
@@ -20,13 +25,25 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["FORMATS", "TEXT_SUFFIXES", "TIME_TOLERANCE", "DataError", "parse_stride_text",
-           "read_record",
-           "record_files", "validate_series"]
+__all__ = ["FORMATS", "NDD_COLUMNS", "NDD_SIDES", "NDD_SUFFIX", "TEXT_SUFFIXES",
+           "TIME_TOLERANCE", "DataError", "parse_ndd_text", "parse_stride_text",
+           "read_record", "record_files", "validate_series"]
 
 TEXT_SUFFIXES = (".txt", ".csv", ".tsv", ".dat", "")
 #: Stride file formats a sample sheet may name (its ``format`` column; empty = detect).
-FORMATS = ("text", "wfdb")
+FORMATS = ("text", "wfdb", "ndd")
+#: Suffix of gaitndd's stride files (read as format ``ndd`` unless the sheet says otherwise).
+NDD_SUFFIX = ".ts"
+#: The columns of a gaitndd ``.ts`` file, in order, as PhysioNet's description lists them.
+NDD_COLUMNS = ("elapsed time (s)", "left stride interval (s)", "right stride interval (s)",
+               "left swing interval (s)", "right swing interval (s)",
+               "left swing interval (% of stride)", "right swing interval (% of stride)",
+               "left stance interval (s)", "right stance interval (s)",
+               "left stance interval (% of stride)", "right stance interval (% of stride)",
+               "double support interval (s)", "double support interval (% of stride)")
+#: Which foot's stride interval an ``ndd`` file gives, and its column (0-based): the left
+#: one by default, the foot whose heel strikes the elapsed time follows.
+NDD_SIDES = {"left": 1, "right": 2}
 #: Default agreement (s) between a two-column file's times and its intervals.
 TIME_TOLERANCE = 0.01
 
@@ -115,6 +132,98 @@ def parse_stride_text(text: str, *, source: str, header_lines: int = 0,
     return time, interval
 
 
+def parse_ndd_text(text: str, *, source: str, header_lines: int = 0,
+                   tolerance: float = TIME_TOLERANCE, side: str = "left"
+                   ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Parse a gaitndd ``.ts`` file: 13 numeric columns per stride (:data:`NDD_COLUMNS`).
+
+    Parameters
+    ----------
+    text : str
+        File content; fields separated by whitespace or tabs (commas and semicolons are
+        accepted too); blank lines and lines starting with ``#`` are ignored.
+    source : str
+        File name for error messages.
+    header_lines : int
+        Leading lines to skip (none in the documented layout).
+    tolerance : float
+        Each elapsed time must follow the previous one by the row's *left* stride
+        interval, within this many seconds: the check that the columns are the
+        documented ones, whichever foot is read.
+    side : {"left", "right"}
+        Whose stride interval is returned (:data:`NDD_SIDES`). The times are the elapsed
+        times of the rows either way.
+
+    Returns
+    -------
+    time_s, interval_s : ndarray, shape (n,)
+        Elapsed time at the end of each stride, and the chosen foot's stride interval (s).
+
+    Raises
+    ------
+    DataError
+        Naming the file and line of a line without 13 numeric fields, a NaN, a
+        non-positive interval, times that do not increase, or times that disagree with
+        the left stride intervals.
+
+    Examples
+    --------
+    >>> row = "\\t".join(["{:.4f}"] * 13)
+    >>> lines = [row.format(t, x, x + 0.01, *[0.4] * 10) for t, x in
+    ...          [(1.2, 1.2), (2.3, 1.1), (3.5, 1.2)]]
+    >>> t, x = parse_ndd_text("\\n".join(lines), source="als1.ts")
+    >>> x.tolist(), t.tolist()
+    ([1.2, 1.1, 1.2], [1.2, 2.3, 3.5])
+    >>> parse_ndd_text("1.0\\t1.0\\n", source="y1-23-si.txt")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    gaitfractal.data.formats.DataError: y1-23-si.txt, line 1: 2 fields; a gaitndd .ts ...
+    """
+    if side not in NDD_SIDES:
+        raise ValueError(f"side must be one of {sorted(NDD_SIDES)}, got {side!r}")
+    text = text.removeprefix("\ufeff")
+    rows, lines = [], []
+    for lineno, line in enumerate(text.splitlines(), start=1):
+        stripped = line.strip()
+        if lineno <= header_lines or not stripped or stripped.startswith("#"):
+            continue
+        fields = re.split(r"[\s,;]+", stripped)
+        if len(fields) != len(NDD_COLUMNS):
+            raise DataError(f"{source}, line {lineno}: {len(fields)} fields; a gaitndd .ts "
+                            f"line has {len(NDD_COLUMNS)} (elapsed time, left/right stride, "
+                            "swing and stance intervals, double support); is this file "
+                            "another database's?")
+        try:
+            values = [float(f) for f in fields]
+        except ValueError:
+            raise DataError(f"{source}, line {lineno}: non-numeric field in {line!r}; fix or "
+                            "remove the line (or set text_header_lines if the file has a "
+                            "header)") from None
+        if not all(np.isfinite(values)):
+            raise DataError(f"{source}, line {lineno}: NaN or infinite value in {line!r}")
+        rows.append(values)
+        lines.append(lineno)
+    if not rows:
+        raise DataError(f"{source}: no stride data found")
+    arr = np.asarray(rows, dtype=float)
+    time, left = arr[:, 0], arr[:, NDD_SIDES["left"]]
+    interval = arr[:, NDD_SIDES[side]]
+    where = np.asarray(lines)
+    validate_series(time, left, source=source, lines=where)
+    validate_series(time, interval, source=source, lines=where)
+    gap = np.abs(np.diff(time) - left[1:])
+    bad = np.flatnonzero(gap > tolerance)
+    if bad.size:
+        i = bad[0] + 1
+        raise DataError(
+            f"{source}, line {lines[i]}: the elapsed time {time[i]:g} s is "
+            f"{time[i] - time[i - 1]:g} s after the previous line's, but the left stride "
+            f"interval (column 2) is {left[i]:g} s (they differ by more than "
+            f"time_tolerance={tolerance:g} s): the columns are not the documented ones, or "
+            "strides are missing; fix the file, or raise time_tolerance")
+    return time, interval
+
+
 def _text_columns(text: str, header_lines: int) -> int:
     for line in text.splitlines()[header_lines:]:
         if line.strip() and not line.lstrip().startswith("#"):
@@ -171,21 +280,36 @@ def _read_wfdb(stem: Path, annotation: str) -> tuple[NDArray, NDArray]:
 
 
 def read_record(path: str | Path, *, header_lines: int = 0, wfdb_annotation: str = "str",
-                min_strides: int = 1, tolerance: float = TIME_TOLERANCE, fmt: str = ""
+                min_strides: int = 1, tolerance: float = TIME_TOLERANCE, fmt: str = "",
+                ndd_side: str = "left"
                 ) -> tuple[NDArray[np.float64], NDArray[np.float64], str]:
     """Read one record file, detecting its format unless ``fmt`` (one of :data:`FORMATS`)
     names it.
 
+    Detection: a ``.hea`` path is a WFDB record; a ``.ts`` path (:data:`NDD_SUFFIX`), or a
+    text file whose first data line has the 13 fields of :data:`NDD_COLUMNS`, is a
+    gaitndd file (``ndd``, the ``ndd_side`` foot's stride interval); any other text file
+    has one or two columns.
+
     Returns
     -------
     time_s, interval_s : ndarray
-    format : {"text-2col", "text-1col", "wfdb"}
+    format : {"text-2col", "text-1col", "wfdb", "ndd"}
+
+    Raises
+    ------
+    DataError
+        An unknown format, a path that cannot hold the named format, or a file the
+        reader refuses (naming the file, the line and the fix).
     """
     path = Path(path)
     if fmt and fmt not in FORMATS:
         raise DataError(f"{path}: unknown format {fmt!r}; known: {', '.join(FORMATS)}")
     if fmt == "wfdb" and path.suffix != ".hea":
         raise DataError(f"{path}: format wfdb needs the record's .hea header as its path")
+    if fmt in ("text", "ndd") and path.suffix == ".hea":
+        raise DataError(f"{path}: a WFDB header cannot be read as format {fmt}; give the "
+                        "stride text file as the path, or format wfdb")
     if path.suffix == ".hea":
         time, interval = _read_wfdb(path.with_suffix(""), wfdb_annotation)
         fmt = "wfdb"
@@ -195,9 +319,17 @@ def read_record(path: str | Path, *, header_lines: int = 0, wfdb_annotation: str
         except UnicodeDecodeError as err:
             raise DataError(f"{path}: not a text file ({err}); is it a WFDB record without "
                             "its .hea header?") from err
-        time, interval = parse_stride_text(text, source=str(path), header_lines=header_lines,
-                                           tolerance=tolerance)
-        fmt = f"text-{_text_columns(text, header_lines)}col"
+        if not fmt:
+            ndd = (path.suffix == NDD_SUFFIX
+                   or _text_columns(text, header_lines) == len(NDD_COLUMNS))
+            fmt = "ndd" if ndd else "text"
+        if fmt == "ndd":
+            time, interval = parse_ndd_text(text, source=str(path), header_lines=header_lines,
+                                            tolerance=tolerance, side=ndd_side)
+        else:
+            time, interval = parse_stride_text(text, source=str(path),
+                                               header_lines=header_lines, tolerance=tolerance)
+            fmt = f"text-{_text_columns(text, header_lines)}col"
     validate_series(time, interval, source=str(path), min_strides=min_strides)
     return time, interval, fmt
 
