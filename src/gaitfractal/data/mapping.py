@@ -157,9 +157,10 @@ def discover_records(paths: Sequence[str], *, pattern: str, design: str,
         subject = groups["subject"].lstrip("0") or "0"
         key = (subject, pace, metronome)
         if key in seen:
-            raise _error(f"{rel} and {seen[key]} both map to subject {subject}, {pace}, "
-                         f"{walk_name(metronome)}; make record_pattern more specific",
-                         database)
+            what = (f"subject {subject}, {pace}, {walk_name(metronome)}" if design == "pace"
+                    else f"subject {subject} (one record per subject)")
+            raise _error(f"{rel} and {seen[key]} both map to {what}; make record_pattern "
+                         "more specific", database)
         seen[key] = rel
         extra = {k: v for k, v in groups.items() if k not in ("subject", "pace", "metronome")}
         record = record_id(subject, pace, metronome) if design == "pace" else p.stem
