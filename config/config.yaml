@@ -3,7 +3,8 @@
 # The schema (workflow/schemas/config.schema.yaml) describes and checks each key.
 
 # --- data source -------------------------------------------------------------------
-database: umwdb                 # umwdb (the paper's data), gait-maturation-db, synthetic
+database: umwdb                 # umwdb (the paper's data), gait-maturation-db, gaitdb,
+                                # gaitndd, synthetic
 database_version: "1.0.0"       # PhysioNet version directory
 physionet_base_url: https://physionet.org/files
 mirror: ""                      # local directory laid out as <mirror>/<database>/<version>/

@@ -5,9 +5,12 @@ additionalProperties: false
 properties:
   database:
     type: string
-    enum: [umwdb, gait-maturation-db, synthetic]
+    enum: [umwdb, gait-maturation-db, gaitdb, gaitndd, synthetic]
     default: umwdb
-    description: PhysioNet database to analyse; synthetic is the offline stand-in for umwdb.
+    description: PhysioNet database to analyse (umwdb, the paper's; gait-maturation-db, the
+      children; gaitdb, young, old and Parkinson's subjects; gaitndd, controls and
+      Parkinson's, Huntington's and ALS patients); synthetic is the offline stand-in for
+      umwdb.
   database_version:
     type: string
     pattern: "^[0-9]+\\.[0-9]+\\.[0-9]+$"
