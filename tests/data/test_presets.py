@@ -347,3 +347,17 @@ def test_two_names_for_one_subject_stop_the_mapping():
                                            r"subject y1 \(one record per subject\)") as err:
         sheet_of("gaitdb", ["y1-23-si.txt", "y1-76-si.txt"], expected_records=None)
     assert ends_with_advice(err, "gaitdb")
+
+
+def test_lost_covariates_and_unknown_codes_are_named():
+    records = pd.DataFrame({"record": ["y1-23-si"], "file": ["y1-23-si.txt"],
+                            "format": ["text-2col"], "subject": ["y1"], "group": ["young"],
+                            "mean_s": [1.0], "cv": [0.03], "duration_s": [900.0]})
+    problems = check_content("gaitdb", records)
+    assert ("no age_years column, but gaitdb's young and old names give ages: the "
+            "covariates were lost on the way") in problems
+    with pytest.raises(MappingError, match=r"x1-si.txt: group code 'x' is not one of y, o, "
+                                           r"pd") as err:
+        sheet_of("gaitdb", ["x1-si.txt"], expected_records=None,
+                 pattern=r"^(?P<subject>(?P<group>[a-z]+)\d+)-si\.txt$")
+    assert ends_with_advice(err, "gaitdb")

@@ -21,7 +21,6 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
 from gaitfractal.conditions import PACE_CODES, PACES, record_id, walk_name
@@ -317,7 +316,7 @@ def preset_sheet(paths: Sequence[str], *, database: str, pattern: str,
                      "group": group,
                      "pace": info.pace if p["design"] == "pace" else "",
                      "metronome": info.metronome, "format": fmt, **extra})
-    sheet = pd.DataFrame(rows)
+    sheet = pd.DataFrame(rows, columns=None if rows else list(SHEET_COLUMNS))
     if groups:
         problems += _layout_problems(database, sheet, file_column="path")
         if problems:
@@ -351,9 +350,13 @@ def _layout_problems(database: str, table: pd.DataFrame, *, file_column: str) ->
         mine = table[table["group"] == label]
         problems.append(f"{_files(mine, file_column)}: group {label!r} is not one of "
                         f"{database}'s groups ({', '.join(by_label)})")
-    ages = (table["age_years"] if "age_years" in table.columns
-            else pd.Series(np.nan, index=table.index))
-    for row, age in zip(table.itertuples(), ages, strict=True):
+    if "age_years" not in table.columns:
+        aged = [g.label for g in by_label.values() if g.age_years is not None]
+        if aged:
+            problems.append(f"no age_years column, but {database}'s {' and '.join(aged)} "
+                            "names give ages: the covariates were lost on the way")
+        return problems
+    for row, age in zip(table.itertuples(), table["age_years"], strict=True):
         spec = by_label.get(row.group)
         if spec is None:
             continue
