@@ -11,10 +11,12 @@ from __future__ import annotations
 
 import re
 import shutil
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 from physionet_layouts import (
     GAITDB_AGES,
     build_gaitdb_like,
@@ -43,6 +45,7 @@ from gaitfractal.data.tables import verify_files
 from gaitfractal.settings import CleaningSettings, RecordSettings
 
 BUILDERS = {"gaitdb": build_gaitdb_like, "gaitndd": build_gaitndd_like}
+SAMPLES_SCHEMA = Path(__file__).resolve().parents[2] / "workflow/schemas/samples.schema.yaml"
 
 
 def sheet_of(database, paths, **kw):
@@ -95,8 +98,10 @@ def test_gaitdb_sheet_maps_every_file_to_its_subject_group_and_age(tmp_path):
     assert list(sheet.subject[:5]) == ["y1", "y2", "y3", "y4", "y5"]
     assert list(dict.fromkeys(sheet.group)) == [GROUP_LABELS["young"], GROUP_LABELS["old"],
                                                 GROUP_LABELS["parkinson"]]
-    # the sheet round-trips through the sample-sheet reader, and is a groups design
-    again = parse_sheet(format_sheet(sheet), source="samples.tsv")
+    # the sheet round-trips through the sample-sheet reader and its schema, and is a
+    # groups design
+    schema = yaml.safe_load(SAMPLES_SCHEMA.read_text())
+    again = parse_sheet(format_sheet(sheet), source="samples.tsv", schema=schema)
     assert again.age_years.tolist()[:5] == [float(a) for a in GAITDB_AGES["y"]]
     assert sheet_design(again).kind == "groups"
 
@@ -121,6 +126,9 @@ def test_gaitndd_sheet_and_records(tmp_path):
     assert all(p.endswith(".ts") for p in sheet.path) and set(sheet.format) == {"ndd"}
     assert {r.subject: r.group for r in sheet.itertuples()} == {
         name: group_spec("gaitndd", code).label for name, code in gaitndd_names().items()}
+    schema = yaml.safe_load(SAMPLES_SCHEMA.read_text())
+    again = parse_sheet(format_sheet(sheet), source="samples.tsv", schema=schema)
+    assert sheet_design(again).groups == ("control", "PD", "HD", "ALS")
     records = records_table(base, sheet)
     assert set(records.format) == {"ndd"}
     for r in records.itertuples():
