@@ -362,8 +362,9 @@ def test_lost_covariates_and_unknown_codes_are_named():
                             "format": ["text-2col"], "subject": ["y1"], "group": ["young"],
                             "mean_s": [1.0], "cv": [0.03], "duration_s": [900.0]})
     problems = check_content("gaitdb", records)
-    assert ("no age_years column, but gaitdb's young and old names give ages: the "
-            "covariates were lost on the way") in problems
+    assert ("no age_years column, but gaitdb's young and old names give ages (a "
+            "record_pattern without an age_years group, or covariates lost on the way)"
+            ) in problems
     with pytest.raises(MappingError, match=r"x1-si.txt: group code 'x' is not one of y, o, "
                                            r"pd") as err:
         sheet_of("gaitdb", ["x1-si.txt"], expected_records=None,

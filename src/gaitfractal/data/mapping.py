@@ -354,7 +354,8 @@ def _layout_problems(database: str, table: pd.DataFrame, *, file_column: str) ->
         aged = [g.label for g in by_label.values() if g.age_years is not None]
         if aged:
             problems.append(f"no age_years column, but {database}'s {' and '.join(aged)} "
-                            "names give ages: the covariates were lost on the way")
+                            "names give ages (a record_pattern without an age_years group, "
+                            "or covariates lost on the way)")
         return problems
     for row, age in zip(table.itertuples(), table["age_years"], strict=True):
         spec = by_label.get(row.group)
