@@ -64,6 +64,7 @@ checkpoint records:
         records=RecordSettings.subset(config),
         cleaning=CleaningSettings.subset(config),
         bands=SampleSettings.subset(config),
+        samples=configured_samples,
     script:
         "../scripts/records.py"
 

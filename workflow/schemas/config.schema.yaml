@@ -5,9 +5,12 @@ additionalProperties: false
 properties:
   database:
     type: string
-    enum: [umwdb, gait-maturation-db, synthetic, local]
+    enum: [umwdb, gait-maturation-db, gaitdb, gaitndd, synthetic, local]
     default: umwdb
-    description: PhysioNet database to analyse; synthetic is the offline stand-in for umwdb; local reads your own stride files through a sample sheet (samples, data_dir).
+    description: PhysioNet database to analyse (umwdb, the paper's; gait-maturation-db, the
+      children; gaitdb, young, old and Parkinson's subjects; gaitndd, controls and
+      Parkinson's, Huntington's and ALS patients); synthetic is the offline stand-in for
+      umwdb; local reads your own stride files through a sample sheet (samples, data_dir).
   database_version:
     type: string
     pattern: "^[0-9]+\\.[0-9]+\\.[0-9]+$"

@@ -33,7 +33,8 @@ try:
     strides, records, problems = build_tables(
         snakemake.params.data_dir, sheet, database=database, settings=settings,
         cleaning=cleaning, manifest=manifest,
-        bands=SampleSettings.from_config(snakemake.params.bands))
+        bands=SampleSettings.from_config(snakemake.params.bands),
+        preset_checks=not snakemake.params.samples)
 except (DataError, MappingError, SheetError, ValueError) as err:
     print(f"error: {err}", file=sys.stderr)
     sys.__stderr__.write(f"\nerror while reading the records of {database}:\n{err}\n")

@@ -8,7 +8,9 @@ from typing import TYPE_CHECKING
 from gaitfractal.data import (
     MappingError,
     SheetError,
+    draft_sheet,
     format_sheet,
+    pattern_for,
     read_manifest,
     read_sheet,
     sheet_for,
@@ -30,6 +32,12 @@ try:
         paths = sorted(read_manifest(snakemake.input.manifest))
         sheet = sheet_for(database, paths, RecordSettings.from_config(p.records))
 except (MappingError, SheetError) as err:
+    if not p.samples:
+        # a draft of every stride file, for the user to complete (not an output of the
+        # rule, so that it stays when the rule fails)
+        settings = RecordSettings.from_config(p.records)
+        draft = draft_sheet(paths, database=database, pattern=pattern_for(database, settings))
+        write_text(Path(snakemake.output.sheet).with_suffix(".draft.tsv"), format_sheet(draft))
     print(f"error: {err}", file=sys.stderr)
     sys.__stderr__.write(f"\nerror while making the sample sheet of {database}:\n{err}\n")
     sys.exit(1)

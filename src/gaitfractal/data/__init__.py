@@ -40,9 +40,13 @@ from gaitfractal.data.formats import (
 from gaitfractal.data.mapping import (
     MappingError,
     RecordInfo,
+    check_content,
     check_mapping,
+    content_error,
     discover_records,
+    draft_sheet,
     preset_sheet,
+    sheet_advice,
 )
 from gaitfractal.data.samples import (
     SHEET_COLUMNS,
@@ -93,6 +97,10 @@ __all__ = [
     "format_sheet",
     "parse_sheet",
     "preset_sheet",
+    "check_content",
+    "content_error",
+    "draft_sheet",
+    "sheet_advice",
     "read_sheet",
     "sheet_design",
     "sheet_for",

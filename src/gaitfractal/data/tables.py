@@ -18,7 +18,13 @@ from gaitfractal.conditions import pace_rank
 from gaitfractal.data.cleaning import PLAUSIBLE_S, clean_series, implausible
 from gaitfractal.data.databases import DATABASES, LOCAL, cleaning_for, preset
 from gaitfractal.data.formats import DataError, read_record, record_files
-from gaitfractal.data.mapping import MappingError, check_mapping, preset_sheet
+from gaitfractal.data.mapping import (
+    MappingError,
+    check_content,
+    check_mapping,
+    content_error,
+    preset_sheet,
+)
 from gaitfractal.data.physionet import read_manifest, sha256_file
 from gaitfractal.data.samples import (
     SHEET_COLUMNS,
@@ -169,7 +175,7 @@ def build_tables(root: str | Path, sheet: pd.DataFrame, *, database: str,
                  settings: RecordSettings = RecordSettings(),
                  cleaning: CleaningSettings = CleaningSettings(),
                  manifest: Mapping[str, Mapping[str, str]] | None = None,
-                 bands: SampleSettings | None = None,
+                 bands: SampleSettings | None = None, preset_checks: bool = False,
                  ) -> tuple[pd.DataFrame, pd.DataFrame, list[str]]:
     """Read, validate and clean every record of a sample sheet.
 
@@ -191,6 +197,11 @@ def build_tables(root: str | Path, sheet: pd.DataFrame, *, database: str,
         before parsing (a local sheet's files get their sha256 in the records table).
     bands : SampleSettings, optional
         The covariate bands of the design (:func:`design_bands`).
+    preset_checks : bool
+        The sheet is a built-in database's own guess (:func:`sheet_for`): check the
+        records against its documented layout (:func:`~gaitfractal.data.mapping.
+        check_content`). Otherwise a pace design's paces are still checked against the
+        mean strides (:func:`~gaitfractal.data.mapping.check_mapping`).
 
     Returns
     -------
@@ -203,8 +214,7 @@ def build_tables(root: str | Path, sheet: pd.DataFrame, *, database: str,
         duration_s, mean_s, sd_s, cv (of the kept strides), the sheet's covariates.
         A record without a pace walks at its own, ``normal``, pace.
     problems : list of str
-        Content inconsistencies of a pace design (raised as MappingError when
-        ``mapping_check="error"``).
+        Content inconsistencies (raised as MappingError when ``mapping_check="error"``).
     """
     if settings.mapping_check not in ("error", "warn"):
         raise ValueError("mapping_check must be 'error' or 'warn', got "
@@ -253,13 +263,19 @@ def build_tables(root: str | Path, sheet: pd.DataFrame, *, database: str,
     strides["record"] = pd.Categorical(strides["record"], categories=records["record"])
     strides = strides.sort_values(["record", "stride"]).reset_index(drop=True)
     strides["record"] = strides["record"].astype(str)
-    problems = (check_mapping(records, length_ratio=settings.length_ratio)
-                if design.kind == "pace" else [])
+    if preset_checks and database in DATABASES:
+        problems = check_content(database, records, settings)
+    elif design.kind == "pace":
+        problems = check_mapping(records, length_ratio=settings.length_ratio)
+    else:
+        problems = []
     if problems and settings.mapping_check == "error":
+        if preset_checks and database in DATABASES:
+            raise content_error(database, problems)
         raise MappingError(
-            "the file-to-condition mapping disagrees with the content:\n  "
+            "the sheet's paces and walks disagree with the files' content:\n  "
             + "\n  ".join(problems)
-            + "\nFix record_pattern, or set mapping_check=warn if the data really are so.")
+            + "\nFix the sheet, or set mapping_check=warn if the data really are so.")
     return strides, records, problems
 
 
