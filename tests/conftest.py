@@ -242,3 +242,38 @@ def served_maturation(http_root, shared_physionet, server):
     shutil.copytree(shared_physionet / "gait-maturation-db",
                     http_root / "gait-maturation-db")
     return server
+
+
+def build_local_cohort(root: Path, *, per_group: int = 4, n: int = 450, seed: int = 11
+                       ) -> Path:
+    """A lab's own stride files under ``root`` (names no preset knows) and a hand-written
+    sample sheet beside them; returns the sheet's path.
+
+    Two groups of ``per_group`` subjects, one walk each: "PD" (weakly correlated, more
+    variable strides) and "control"; files in nested folders as two-column tab text,
+    two-column comma text or one-column text. The sheet has covariates age_years and sex.
+    """
+    rng = np.random.default_rng(seed)
+    lines = ["record\tpath\tsubject\tgroup\tage_years\tsex"]
+    for g, (group, folder, a, cv) in enumerate((("PD", "patients/visit1", 0.5, 0.05),
+                                                ("control", "controls", 0.95, 0.025))):
+        for k in range(1, per_group + 1):
+            x = np.round(ar1_strides(rng, n, 1.05 + 0.02 * k, cv=cv, a=a), 4)
+            t = np.round(np.cumsum(x), 4)
+            style = k % 3
+            name = {0: f"{group}_{k:02d}_walk.csv", 1: f"s{k}-{group.lower()}.txt",
+                    2: f"{group.lower()}{k}.dat"}[style]
+            path = root / folder / name
+            path.parent.mkdir(parents=True, exist_ok=True)
+            if style == 0:
+                path.write_text("".join(f"{u:.4f},{v:.4f}\n" for u, v in zip(t, x, strict=True)))
+            elif style == 1:
+                path.write_text("".join(f"{u:.4f}\t{v:.4f}\n" for u, v in zip(t, x, strict=True)))
+            else:
+                path.write_text("".join(f"{v:.4f}\n" for v in x))
+            subject = f"{group[0].lower()}{k}"
+            lines.append(f"{subject}-walk\t{folder}/{name}\t{subject}\t{group}\t"
+                         f"{60 + 3 * k + 5 * g}\t{'FM'[k % 2]}")
+    sheet = root.parent / "samples.tsv"
+    sheet.write_text("\n".join(lines) + "\n")
+    return sheet
