@@ -122,6 +122,15 @@ fit_shared_profile_points: 6    # profile points on each side of the estimate
 fit_shared_profile_span: 0.3    # half-width of the profile grid, in log parameter
 fit_shared_profile_refit: true  # re-minimise the other parameters at each point (false: conditional)
 fit_shared_profile_maxfev: 20   # Nelder-Mead calls per profile point
+# fitting more than A per condition (docs/method.md §4, "Fitting more than A"): the
+# simulated method of moments on a product grid A x r0n [x C], common random numbers
+fit_params: "A"                 # fitted parameters: "A" (the fit above), "A,r0n" or "A,r0n,C"
+fit_r0n_min: 2                  # r0n grid: log-spaced from fit_r0n_min ...
+fit_r0n_max: 200                # ... to fit_r0n_max (nodes; the paper's r0n is 25),
+fit_r0n_points: 7               # ... this many values
+fit_C_min: 5                    # C grid: log-spaced from fit_C_min ...
+fit_C_max: 100                  # ... to fit_C_max (nodes; the paper's C is 25),
+fit_C_points: 5                 # ... this many values
 
 # --- the estimator on exact fGn of known H (data-independent; docs/method.md §2) -------
 check_fgn_H: "0.5,0.65,0.8,0.95"         # Hurst exponents of the fGn series

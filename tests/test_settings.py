@@ -92,7 +92,7 @@ def test_every_config_key_belongs_to_one_settings_group():
     groups = [g for g in (getattr(mod, name) for name in mod.__all__) if isinstance(g, type)]
     owners: dict[str, list[str]] = {}
     for group in groups:
-        keys = (group.subset(config, shared=True) if group is FitSettings
+        keys = (group.subset(config, shared=True, surface=True) if group is FitSettings
                 else group.subset(config))
         for key in keys:
             owners.setdefault(key, []).append(group.__name__)

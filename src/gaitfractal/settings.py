@@ -48,6 +48,7 @@ from gaitfractal.model.scpg import SCPGParams
 from gaitfractal.paper import PAPER_LENGTHS
 
 __all__ = [
+    "FIT_PARAM_SETS",
     "AnalysisSettings",
     "CalibrationSettings",
     "check_config",
@@ -63,11 +64,46 @@ __all__ = [
     "SensitivitySettings",
     "SurrogateSettings",
     "SyntheticSettings",
+    "parse_fit_params",
 ]
 
 
 #: The model's defaults (the paper's settings, and the choices of docs/method.md §3).
 _MODEL = SCPGParams()
+
+#: The parameter sets a fit may estimate (config ``fit_params``): A alone, or A with the
+#: chain's correlation range r0n, or with r0n and the walker's step C (docs/method.md §4).
+FIT_PARAM_SETS = ("A", "A,r0n", "A,r0n,C")
+
+
+def parse_fit_params(value: object, key: str = "fit_params") -> tuple[str, ...]:
+    """The fitted parameters named by ``value``: a comma-separated string or a sequence.
+
+    The allowed sets are :data:`FIT_PARAM_SETS` (A always first, then r0n, then C);
+    anything else raises a ValueError naming ``key`` and the allowed values.
+
+    Examples
+    --------
+    >>> parse_fit_params("A, r0n")
+    ('A', 'r0n')
+    >>> parse_fit_params(("A",))
+    ('A',)
+    >>> parse_fit_params("r0n,A")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: fit_params='r0n,A' is not allowed; choose one of 'A', 'A,r0n', 'A,r0n,C' ...
+    """
+    if isinstance(value, str):
+        names = tuple(part.strip() for part in value.split(","))
+    elif isinstance(value, list | tuple):
+        names = tuple(str(part).strip() for part in value)
+    else:
+        names = ()
+    if ",".join(names) not in FIT_PARAM_SETS:
+        allowed = ", ".join(repr(v) for v in FIT_PARAM_SETS)
+        raise ValueError(f"{key}={value!r} is not allowed; choose one of {allowed} "
+                         "(A always first, then r0n, then C)")
+    return names
 
 
 def _coerce(default: Any, value: Any, item: type | None) -> Any:
@@ -435,18 +471,49 @@ class FitSettings(_Group):
     shared_profile_refit: bool = True
     shared_profile_maxfev: int = 20
     ci_inflation: float = 1.0
+    params: str = "A"
+    r0n_min: float = 2.0
+    r0n_max: float = 200.0
+    r0n_points: int = 7
+    C_min: float = 5.0
+    C_max: float = 100.0
+    C_points: int = 5
+
+    #: Keys that matter only when more than A is fitted (``fit_params`` other than "A").
+    SURFACE_KEYS: ClassVar[tuple[str, ...]] = (
+        "fit_params", "fit_r0n_min", "fit_r0n_max", "fit_r0n_points", "fit_C_min",
+        "fit_C_max", "fit_C_points")
 
     def __post_init__(self) -> None:
         if not self.ci_inflation > 0:
             raise ValueError(f"fit_ci_inflation must be > 0, got {self.ci_inflation!r}")
+        parse_fit_params(self.params)
+        for name in ("r0n", "C"):
+            lo, hi, n = (getattr(self, f"{name}_{end}") for end in ("min", "max", "points"))
+            if not (0 < lo < hi and hi < float("inf")) or n < 2:
+                raise ValueError(f"need 0 < fit_{name}_min < fit_{name}_max and "
+                                 f"fit_{name}_points >= 2, got {lo}, {hi}, {n}")
+
+    @property
+    def fitted(self) -> tuple[str, ...]:
+        """The fitted parameters, e.g. ``("A", "r0n")`` (from ``fit_params``)."""
+        return parse_fit_params(self.params)
 
     @classmethod
-    def subset(cls, config: Mapping[str, Any], *, shared: bool = False) -> dict[str, Any]:
+    def subset(cls, config: Mapping[str, Any], *, shared: bool = False,
+               surface: bool | None = None) -> dict[str, Any]:
         """The fit keys; the ``fit_shared*`` keys only when ``shared`` (so that switching
-        the optional shared fit on reruns nothing else)."""
+        the optional shared fit on reruns nothing else), and the keys of the
+        multi-parameter fit (:attr:`SURFACE_KEYS`) only when ``surface``; by default
+        (None) when the configuration fits more than A, so that with ``fit_params`` = A
+        their values rerun nothing."""
         out = super().subset(config)
         if not shared:
             out = {k: v for k, v in out.items() if not k.startswith("fit_shared")}
+        if surface is None:
+            surface = parse_fit_params(config.get("fit_params", "A")) != ("A",)
+        if not surface:
+            out = {k: v for k, v in out.items() if k not in cls.SURFACE_KEYS}
         return out
 
 

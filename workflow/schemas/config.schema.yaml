@@ -521,6 +521,41 @@ properties:
     minimum: 1
     default: 20
     description: Nelder-Mead calls allowed per profile point.
+  fit_params:
+    type: string
+    enum: ["A", "A,r0n", "A,r0n,C"]
+    default: "A"
+    description: Parameters fitted per condition; "A" is the one-dimensional fit of A, "A,r0n" and "A,r0n,C" fit them jointly on a product grid (docs/method.md §4, Fitting more than A).
+  fit_r0n_min:
+    type: number
+    exclusiveMinimum: 0
+    default: 2
+    description: Lowest r0n (nodes) of the grid of the multi-parameter fit.
+  fit_r0n_max:
+    type: number
+    exclusiveMinimum: 0
+    default: 200
+    description: Highest r0n (nodes) of the grid of the multi-parameter fit.
+  fit_r0n_points:
+    type: integer
+    minimum: 2
+    default: 7
+    description: Log-spaced r0n values of the grid, fit_r0n_min to fit_r0n_max.
+  fit_C_min:
+    type: number
+    exclusiveMinimum: 0
+    default: 5
+    description: Lowest walker step C (nodes) of the grid of the three-parameter fit.
+  fit_C_max:
+    type: number
+    exclusiveMinimum: 0
+    default: 100
+    description: Highest walker step C (nodes) of the grid of the three-parameter fit.
+  fit_C_points:
+    type: integer
+    minimum: 2
+    default: 5
+    description: Log-spaced C values of the grid, fit_C_min to fit_C_max.
   check_fgn_H:
     type: [string, number]
     pattern: "^0?[.][0-9]+(,0?[.][0-9]+)*$"

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
@@ -21,19 +20,26 @@ from numpy.typing import ArrayLike, NDArray
 from gaitfractal import rng as streams
 from gaitfractal._progress import Progress
 from gaitfractal._validation import check_fraction, check_int, check_rng, check_seeds
-from gaitfractal.conditions import sort_conditions, walk_name
 from gaitfractal.fit.curve import (
     at_boundary,
     curve_from,
     default_weights,
-    inflate_interval,
     interval,
     model_variance,
     observed_matrix,
     table_arrays,
     weights_vector,
 )
+from gaitfractal.fit.design import (
+    DEFAULT_BY,
+    ConditionData,
+    check_by,
+    leading_columns,
+    paper_A,
+    split_conditions,
+)
 from gaitfractal.fit.results import CohortFit, FitResult
+from gaitfractal.fit.surface import fit_surface_cohort, settings_grids
 from gaitfractal.fit.table import (
     DEFAULT_STATS,
     MIN_SEEDS,
@@ -44,10 +50,10 @@ from gaitfractal.fit.table import (
     simulation_table,
 )
 from gaitfractal.model.scpg import SCPGParams
-from gaitfractal.paper import PAPER_A
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
 
 __all__ = [
+    "DEFAULT_BY",
     "ConditionData",
     "fit_cohort",
     "fit_condition",
@@ -317,85 +323,6 @@ def fit_subjects(
     return pd.DataFrame(rows)
 
 
-def _prepare_observed(observed: pd.DataFrame, stats: tuple[str, ...]) -> pd.DataFrame:
-    if not isinstance(observed, pd.DataFrame):
-        raise ValueError(f"observed must be a DataFrame, got {type(observed).__name__}.")
-    if observed.empty:
-        raise ValueError(
-            "observed is empty; pass one row per (subject, pace, metronome) with columns "
-            f"subject, pace, metronome, n_strides, mean_s, {', '.join(stats)}."
-        )
-    obs = observed.copy()
-    need = ["subject", "pace", "metronome", "n_strides", "mean_s", *stats]
-    missing = [c for c in need if c not in obs.columns]
-    if missing:
-        raise ValueError(f"observed lacks columns {missing}; required: {need}.")
-    if obs.duplicated(["subject", "pace", "metronome"]).any():
-        raise ValueError("observed has duplicate (subject, pace, metronome) rows; keep one each.")
-    met = obs["metronome"]
-    if not (met.dtype == bool or met.isin([0, 1]).all()):
-        raise ValueError(
-            f"observed.metronome must be boolean (or 0/1), got values {sorted(set(met))[:4]}; "
-            "convert it, e.g. observed.metronome == 'metronome'."
-        )
-    obs["metronome"] = met.astype(bool)
-    return obs
-
-
-@dataclass(frozen=True, eq=False)
-class ConditionData:
-    """The observed side of one condition, and the model set up to match it.
-
-    Attributes
-    ----------
-    pace, metronome
-        The condition.
-    observed : DataFrame
-        Its rows of the observed table (one per subject, sorted by subject).
-    params : SCPGParams
-        The shared parameters with f0 = 1 / (mean over subjects of the mean stride).
-    lengths : tuple of int
-        One series length per seed: the subjects' raw lengths in turn (simulated series
-        are cleaned as the records were, so they start at the records' raw length).
-    """
-
-    pace: str
-    metronome: bool
-    observed: pd.DataFrame
-    params: SCPGParams
-    lengths: tuple[int, ...]
-
-    @property
-    def f0(self) -> float:
-        return self.params.f0
-
-
-def split_conditions(observed: pd.DataFrame, stats: Sequence[str], base: SCPGParams,
-                     n_seeds: int) -> list[ConditionData]:
-    """Check the observed table and split it by condition, in the paper's order.
-
-    Per condition, f0 = 1 / (mean over subjects of the mean stride) and the seeds' series
-    lengths cycle through the subjects' lengths (seed i gets the length of subject
-    i mod n_subjects), so the ensemble has the cohort's mix of lengths. The lengths are
-    the raw ones (``n_raw``, before cleaning) where the table has them, since every
-    simulated series is cleaned as the records were; else ``n_strides``.
-    """
-    if not isinstance(base, SCPGParams):
-        raise ValueError(f"base_params must be an SCPGParams, got {type(base).__name__}.")
-    obs = _prepare_observed(observed, check_stats(stats))
-    out = []
-    for pace, met in sort_conditions(obs.groupby(["pace", "metronome"]).groups):
-        grp = obs[(obs.pace == pace) & (obs.metronome == met)].sort_values("subject")
-        means = grp["mean_s"].to_numpy(dtype=float)
-        if not np.all(np.isfinite(means)) or np.any(means <= 0):
-            raise ValueError("observed mean stride must be finite and positive.")
-        lengths = grp["n_raw" if "n_raw" in grp.columns else "n_strides"].to_numpy()
-        cyc = tuple(int(lengths[i % lengths.size]) for i in range(n_seeds))
-        out.append(ConditionData(pace, bool(met), grp,
-                                 dataclasses.replace(base, f0=1.0 / float(means.mean())), cyc))
-    return out
-
-
 def fit_cohort(
     observed: pd.DataFrame,
     *,
@@ -410,6 +337,7 @@ def fit_cohort(
     subjects: bool = True,
     analysis: AnalysisSettings = AnalysisSettings(),
     cleaning: CleaningSettings = CleaningSettings(),
+    by: Sequence[str] = DEFAULT_BY,
     n_jobs: int = 1,
     rng: np.random.Generator,
     log: Callable[[str], None] | None = None,
@@ -419,9 +347,9 @@ def fit_cohort(
     Parameters
     ----------
     observed : DataFrame
-        One row per (subject, pace, metronome) of the cleaned data: subject, pace,
-        metronome (bool), n_strides, mean (mean stride in s; ``mean_s`` is accepted) and
-        the ``stats`` columns (e.g. from :func:`series_statistics`).
+        One row per (subject, condition) of the cleaned data: subject, the ``by``
+        columns (by default pace and metronome, a bool), n_strides, mean_s (mean stride
+        in s) and the ``stats`` columns (e.g. from :func:`series_statistics`).
     seeds : sequence of int
         Seeds of the simulations (>= 2; use >= 20). The same seeds serve every condition.
     base_params : SCPGParams, optional
@@ -443,6 +371,9 @@ def fit_cohort(
         Estimator settings of the simulated series: those of the data.
     cleaning : CleaningSettings
         The data's recorder rate and cleaning rule, applied to every simulated series.
+    by : sequence of str, default ("pace", "metronome")
+        The observed table's columns whose values define a condition
+        (:func:`split_conditions`), e.g. ``("condition",)`` for named groups.
     n_jobs : int, default 1
         Worker processes for the simulations.
     rng : numpy.random.Generator
@@ -453,12 +384,18 @@ def fit_cohort(
     Returns
     -------
     CohortFit
+        ``fits`` is keyed by the tuple of by-values ((pace, metronome) by default). The
+        conditions and subjects tables start with the columns naming the condition: pace
+        and metronome for the paper's design (``conditions`` then has ``paper_A``), else
+        a ``condition`` label (the by-values joined) and the ``by`` columns.
 
     Notes
     -----
     Per condition: f0 = 1 / (mean over subjects of the mean stride); the seeds' series
-    lengths cycle through the subjects' lengths. The coarse table is fitted without
-    bootstrap, refined around that fit, and the merged table is fitted with bootstrap.
+    lengths cycle through the subjects' lengths. Without ``pace`` in ``by`` every
+    condition walks at its own self-selected pace: f0n = f0, so r0 = r0n. The coarse
+    table is fitted without bootstrap, refined around that fit, and the merged table is
+    fitted with bootstrap.
     """
     st = check_stats(stats)
     seed_list = check_seeds(seeds, MIN_SEEDS)
@@ -467,15 +404,16 @@ def fit_cohort(
     grid = default_A_grid() if A_grid is None else check_grid(A_grid)
     if grid.size < 2:
         raise ValueError("A_grid needs at least 2 values to interpolate.")
-    conds = split_conditions(observed, st, base, len(seed_list))
+    by = check_by(by)
+    conds = split_conditions(observed, st, base, len(seed_list), by=by)
     children = rng.spawn(len(conds))
     progress = Progress(len(conds), "fit (conditions)", log)
 
-    fits: dict[tuple[str, bool], FitResult] = {}
+    fits: dict[tuple, FitResult] = {}
     cond_rows, subj_tables, tables = [], [], []
     kw = {"analysis": analysis, "cleaning": cleaning, "n_jobs": n_jobs}
     for cond, child in zip(conds, children, strict=True):
-        pace, met, grp, f0 = cond.pace, cond.metronome, cond.observed, cond.f0
+        grp, f0, lead = cond.observed, cond.f0, leading_columns(cond)
         params, lengths = cond.params, cond.lengths
         table = simulation_table(params, grid, lengths, seed_list, **kw)
         if refine:
@@ -488,29 +426,28 @@ def fit_cohort(
                 table = table.reset_index(drop=True)
         fit = fit_condition(grp, table, stats=st, sim_noise=sim_noise, n_boot=n_boot, ci=ci,
                             rng=child)
-        fits[(pace, met)] = fit
-        cond_rows.append({"pace": pace, "metronome": met, "f0": f0,
-                          "paper_A": PAPER_A.get((pace, met), float("nan")), **fit.as_row()})
+        fits[cond.key] = fit
+        pa = paper_A(cond)
+        cond_rows.append({**lead, "f0": f0, **({} if pa is None else {"paper_A": pa}),
+                          **fit.as_row()})
         if subjects:
             sub = fit_subjects(grp, table, stats=st, n_boot=n_boot, ci=ci, rng=child)
-            sub.insert(0, "metronome", met)
-            sub.insert(0, "pace", pace)
+            for name, value in reversed(lead.items()):
+                sub.insert(0, name, value)
             subj_tables.append(sub)
-        tables.append(table.assign(pace=pace, metronome=met, f0=f0))
-        progress.step(detail=f"{pace}-{walk_name(met)}: A = {fit.A:.3g}")
+        tables.append(table.assign(**lead, f0=f0))
+        progress.step(detail=f"{cond.label}: A = {fit.A:.3g}")
 
     table_all = pd.concat(tables, ignore_index=True)
     settings = {"A_grid": [float(a) for a in grid], "seeds": list(seed_list), "stats": list(st),
                 "refine": refine, "sim_noise": sim_noise, "n_boot": n_boot, "ci": ci,
                 "analysis": analysis.as_dict(), "cleaning": cleaning.as_dict(),
-                "base_params": dataclasses.asdict(base)}
+                "base_params": dataclasses.asdict(base), "by": list(by), "params": ["A"]}
     return CohortFit(
         conditions=pd.DataFrame(cond_rows),
         subjects=pd.concat(subj_tables, ignore_index=True) if subj_tables else pd.DataFrame(),
         table=table_all, fits=fits, n_evaluations=len(table_all), settings=settings,
     )
-
-
 
 
 def data_f0n(observed: pd.DataFrame) -> float:
@@ -530,46 +467,66 @@ def data_f0n(observed: pd.DataFrame) -> float:
     return 1.0 / float(rows["mean_s"].mean())
 
 
-def model_base(observed: pd.DataFrame, model: ModelSettings) -> SCPGParams:
+def model_base(observed: pd.DataFrame, model: ModelSettings,
+               by: Sequence[str] = DEFAULT_BY) -> SCPGParams:
     """The shared parameters of a fit to ``observed``: the model settings, with f0n from
-    the data when ``model.f0n_from_data``."""
+    the data when ``model.f0n_from_data``. Without ``pace`` in ``by`` each condition gets
+    f0n = its own f0 (:func:`split_conditions`), so f0n is not read from the data."""
     base = SCPGParams(**model.overrides())
-    return dataclasses.replace(base, f0n=data_f0n(observed)) if model.f0n_from_data else base
+    if model.f0n_from_data and "pace" in check_by(by):
+        return dataclasses.replace(base, f0n=data_f0n(observed))
+    return base
 
 
 def fit_data(observed: pd.DataFrame, settings: FitSettings, *,
              model: ModelSettings = ModelSettings(),
              analysis: AnalysisSettings = AnalysisSettings(),
-             cleaning: CleaningSettings = CleaningSettings(), n_jobs: int = 1,
+             cleaning: CleaningSettings = CleaningSettings(),
+             by: Sequence[str] = DEFAULT_BY, n_jobs: int = 1,
              log: Callable[[str], None] | None = None) -> CohortFit:
-    """:func:`fit_cohort` as the pipeline runs it: everything from the settings.
+    """:func:`fit_cohort` (or, when ``settings.params`` fits more than A,
+    :func:`~gaitfractal.fit.surface.fit_surface_cohort`) as the pipeline runs it:
+    everything from the settings.
 
     The simulation seeds and the bootstrap generator come from the ``"fit"`` seed stream
     of ``settings.seed`` (:mod:`gaitfractal.rng`); the A grid is
-    ``default_A_grid(A_min, A_max, A_per_octave)``. The joint intervals (A_low, A_high)
-    are widened by ``settings.ci_inflation`` in log A (:func:`inflate_interval`; the
-    calibration's rule, docs/method.md §4); the conditions table gains a ``ci_inflation``
-    column. The subjects-only and seeds-only intervals stay as bootstrapped.
+    ``default_A_grid(A_min, A_max, A_per_octave)``, the r0n and C grids (multi-parameter
+    fit) log-spaced from ``settings`` (:func:`~gaitfractal.fit.surface.settings_grids`).
+    ``by`` names the observed table's columns that define a condition (default pace and
+    metronome). The joint intervals (A_low, A_high, and those of r0n and C when fitted)
+    are widened by ``settings.ci_inflation`` in log parameter
+    (:func:`~gaitfractal.fit.curve.inflate_interval`; the calibration's rule,
+    docs/method.md §4); the conditions table gains a ``ci_inflation`` column. The
+    subjects-only and seeds-only intervals stay as bootstrapped.
     """
-    result = fit_cohort(
-        observed, seeds=streams.seeds(settings.seed, "fit", settings.n_seeds),
-        base_params=model_base(observed, model),
-        A_grid=default_A_grid(settings.A_min, settings.A_max, settings.A_per_octave),
-        stats=settings.stats, refine=settings.refine, sim_noise=settings.sim_noise,
-        n_boot=settings.n_boot, ci=settings.ci, subjects=settings.subjects,
-        analysis=analysis, cleaning=cleaning, n_jobs=n_jobs,
-        rng=streams.generator(settings.seed, "fit"), log=log)
+    params = settings.fitted
+    common = {"seeds": streams.seeds(settings.seed, "fit", settings.n_seeds),
+              "base_params": model_base(observed, model, by), "stats": settings.stats,
+              "refine": settings.refine, "sim_noise": settings.sim_noise,
+              "n_boot": settings.n_boot, "ci": settings.ci, "subjects": settings.subjects,
+              "analysis": analysis, "cleaning": cleaning, "by": by, "n_jobs": n_jobs,
+              "rng": streams.generator(settings.seed, "fit"), "log": log}
+    if params == ("A",):
+        result = fit_cohort(observed, A_grid=default_A_grid(
+            settings.A_min, settings.A_max, settings.A_per_octave), **common)
+    else:
+        result = fit_surface_cohort(observed, params=params, grids=settings_grids(settings),
+                                    **common)
     return _inflated(result, settings.ci_inflation)
 
 
 def _inflated(result: CohortFit, factor: float) -> CohortFit:
-    """``result`` with its conditions' joint intervals widened by ``factor`` in log A."""
-    fits = {key: dataclasses.replace(f, **dict(zip(("A_low", "A_high"), inflate_interval(
-        f.A_low, f.A_high, factor), strict=True))) for key, f in result.fits.items()}
+    """``result`` with its conditions' joint intervals widened by ``factor`` in log
+    parameter (every fitted parameter's), whatever the grouping ``by``."""
+    fits = {key: f.inflated(factor) for key, f in result.fits.items()}
     conditions = result.conditions.copy()
-    for col in ("A_low", "A_high"):
-        conditions[col] = [getattr(fits[(r.pace, bool(r.metronome))], col)
-                           for r in conditions.itertuples()]
+    if len(conditions) != len(fits):
+        raise ValueError(f"the conditions table has {len(conditions)} rows for {len(fits)} "
+                         "fits; pass a CohortFit as fit_cohort returns it.")
+    # the rows are in the order of the fits (both are built in one loop over conditions)
+    for name in result.settings.get("params", ["A"]):
+        for col in (f"{name}_low", f"{name}_high"):
+            conditions[col] = [f.interval(name)[col.endswith("high")] for f in fits.values()]
     conditions["ci_inflation"] = float(factor)
     return dataclasses.replace(result, conditions=conditions, fits=fits,
                                settings={**result.settings, "ci_inflation": float(factor)})

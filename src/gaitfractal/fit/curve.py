@@ -194,8 +194,14 @@ def weights_vector(weights: Mapping[str, float], stats: tuple[str, ...]) -> NDAr
 
 
 def model_variance(arr: TableArrays) -> NDArray:
-    """Median over the grid of the between-seed variance of one series' statistic."""
-    return np.median(np.var(arr.Y, axis=1, ddof=1), axis=0)
+    """Median over the grid of the between-seed variance of one series' statistic.
+
+    ``arr.Y`` has the seeds on its second-last axis and the statistics on its last: one
+    grid axis for a :class:`TableArrays`, several for a surface fit's arrays (the median
+    is then over every node).
+    """
+    var = np.var(arr.Y, axis=-2, ddof=1)
+    return np.median(var.reshape(-1, var.shape[-1]), axis=0)
 
 
 def default_weights(X: NDArray, boot_obs: NDArray, arr: TableArrays, st: tuple[str, ...],

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -10,8 +11,10 @@ import pandas as pd
 from numpy.typing import NDArray
 
 from gaitfractal.conditions import walk_name
+from gaitfractal.fit.curve import inflate_interval
 
-__all__ = ["CohortFit", "FitResult", "PaperModelFit", "SharedFit", "cohort_tables"]
+__all__ = ["CohortFit", "FitResult", "PaperModelFit", "SharedFit", "SurfaceFit",
+           "cohort_tables"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -87,6 +90,137 @@ class FitResult:
             row[f"w_{k}"] = self.weights[k]
         return row
 
+    @property
+    def params(self) -> tuple[str, ...]:
+        """The fitted parameters: A alone."""
+        return ("A",)
+
+    def interval(self, name: str = "A") -> tuple[float, float]:
+        """The joint interval (low, high) of a fitted parameter (only ``"A"`` here)."""
+        if name != "A":
+            raise ValueError(f"this fit has only A, not {name!r}")
+        return (self.A_low, self.A_high)
+
+    def inflated(self, factor: float) -> FitResult:
+        """The fit with its joint interval widened by ``factor`` in log A
+        (:func:`~gaitfractal.fit.curve.inflate_interval`)."""
+        low, high = inflate_interval(self.A_low, self.A_high, factor)
+        return dataclasses.replace(self, A_low=low, A_high=high)
+
+
+@dataclass(frozen=True, eq=False)
+class SurfaceFit:
+    """Joint fit of several parameters (A, r0n [, C]) for one condition or subject.
+
+    Attributes
+    ----------
+    params : tuple of str
+        The fitted parameters, in order (``("A", "r0n")`` or ``("A", "r0n", "C")``).
+    estimate : dict
+        name -> fitted value.
+    low, high : dict
+        name -> percentile interval (level ``ci``) from the bootstrap resampling subjects
+        and seeds together; NaN when ``n_boot == 0``.
+    subjects_interval, seeds_interval : dict
+        name -> (low, high) resampling only subjects, or only seeds.
+    objective : float
+        Weighted squared distance D at the fit.
+    n_evaluations : int
+        Simulated series (grid node x seed rows) behind the fit.
+    stats : tuple of str
+    observed, simulated, weights : dict
+        Per statistic: the cohort value, the interpolated simulated mean at the fit, w_k.
+    at_boundary : dict
+        name -> ``"lower"``, ``"upper"`` or ``""``: whether the fit sits at an end of
+        that parameter's grid.
+    n_subjects, n_seeds : int
+    grids : dict
+        name -> the grid values used (after dropping failed ones).
+    ci : float
+    boot : NDArray, shape (n_boot, n_params)
+        The joint bootstrap replicates (parameter values, columns in ``params`` order).
+    weight_source : str
+        As in :class:`FitResult`.
+    """
+
+    params: tuple[str, ...]
+    estimate: dict[str, float]
+    low: dict[str, float]
+    high: dict[str, float]
+    subjects_interval: dict[str, tuple[float, float]]
+    seeds_interval: dict[str, tuple[float, float]]
+    objective: float
+    n_evaluations: int
+    stats: tuple[str, ...]
+    observed: dict[str, float]
+    simulated: dict[str, float]
+    weights: dict[str, float]
+    at_boundary: dict[str, str]
+    n_subjects: int
+    n_seeds: int
+    grids: dict[str, tuple[float, ...]]
+    ci: float
+    boot: NDArray[np.float64] = field(repr=False)
+    weight_source: str = "bootstrap"
+
+    @property
+    def A(self) -> float:
+        return self.estimate["A"]
+
+    @property
+    def A_low(self) -> float:
+        return self.low["A"]
+
+    @property
+    def A_high(self) -> float:
+        return self.high["A"]
+
+    @property
+    def boundary(self) -> str:
+        """The parameters at a grid end, e.g. ``"A:lower,r0n:upper"`` (``""``: none)."""
+        return ",".join(f"{p}:{self.at_boundary[p]}" for p in self.params
+                        if self.at_boundary[p])
+
+    def interval(self, name: str = "A") -> tuple[float, float]:
+        """The joint interval (low, high) of a fitted parameter."""
+        if name not in self.params:
+            raise ValueError(f"{name!r} was not fitted; the fitted parameters are "
+                             f"{self.params}")
+        return (self.low[name], self.high[name])
+
+    def inflated(self, factor: float) -> SurfaceFit:
+        """The fit with every parameter's joint interval widened by ``factor`` in log
+        parameter (:func:`~gaitfractal.fit.curve.inflate_interval`)."""
+        widened = {p: inflate_interval(self.low[p], self.high[p], factor) for p in self.params}
+        return dataclasses.replace(self, low={p: v[0] for p, v in widened.items()},
+                                   high={p: v[1] for p, v in widened.items()})
+
+    def as_row(self) -> dict[str, Any]:
+        """Flat dict for a results table: per parameter p the columns p, p_low, p_high
+        (joint), then p_subjects_low/high and p_seeds_low/high, the objective,
+        at_boundary (all flagged parameters) and at_boundary_<p>, counts, and
+        obs_<stat>, sim_<stat>, w_<stat>."""
+        row: dict[str, Any] = {}
+        for p in self.params:
+            row.update({p: self.estimate[p], f"{p}_low": self.low[p], f"{p}_high": self.high[p]})
+        for p in self.params:
+            row.update({f"{p}_subjects_low": self.subjects_interval[p][0],
+                        f"{p}_subjects_high": self.subjects_interval[p][1],
+                        f"{p}_seeds_low": self.seeds_interval[p][0],
+                        f"{p}_seeds_high": self.seeds_interval[p][1]})
+        row.update({"objective": self.objective, "at_boundary": self.boundary})
+        row.update({f"at_boundary_{p}": self.at_boundary[p] for p in self.params})
+        row.update({"n_subjects": self.n_subjects, "n_seeds": self.n_seeds,
+                    "n_grid": int(np.prod([len(self.grids[p]) for p in self.params]))})
+        row.update({f"n_grid_{p}": len(self.grids[p]) for p in self.params})
+        row.update({"n_evaluations": self.n_evaluations, "weight_source": self.weight_source,
+                    "ci": self.ci})
+        for k in self.stats:
+            row[f"obs_{k}"] = self.observed[k]
+            row[f"sim_{k}"] = self.simulated[k]
+            row[f"w_{k}"] = self.weights[k]
+        return row
+
 
 @dataclass(frozen=True, eq=False)
 class CohortFit:
@@ -95,24 +229,29 @@ class CohortFit:
     Attributes
     ----------
     conditions : DataFrame
-        One row per condition: pace, metronome, f0, paper_A and the columns of
-        :meth:`FitResult.as_row`.
+        One row per condition: the columns naming it (pace, metronome for the paper's
+        design; else a ``condition`` label and the ``by`` columns), f0, paper_A (paper's
+        design only), f0n (multi-parameter fits) and the columns of
+        :meth:`FitResult.as_row` or :meth:`SurfaceFit.as_row`.
     subjects : DataFrame
-        One row per (condition, subject), from :func:`fit_subjects` (empty if not run).
+        One row per (condition, subject), from :func:`fit_subjects` (empty if not run),
+        led by the same naming columns.
     table : DataFrame
-        All simulation tables, with pace, metronome and f0 columns.
+        All simulation tables, with the naming columns and f0.
     fits : dict
-        (pace, metronome) -> FitResult.
+        The tuple of by-values ((pace, metronome) by default) -> FitResult (A alone) or
+        SurfaceFit (several parameters).
     n_evaluations : int
         Simulated series in total.
     settings : dict
-        The settings used (grid, seeds, stats, refinement, base parameters).
+        The settings used (grid, seeds, stats, refinement, base parameters, ``by``, the
+        fitted ``params``).
     """
 
     conditions: pd.DataFrame
     subjects: pd.DataFrame
     table: pd.DataFrame
-    fits: dict[tuple[str, bool], FitResult]
+    fits: dict[tuple[Any, ...], FitResult | SurfaceFit]
     n_evaluations: int
     settings: dict[str, Any]
 
@@ -213,27 +352,38 @@ def cohort_tables(result: CohortFit, truth: pd.DataFrame | None = None
     ----------
     result : CohortFit
     truth : DataFrame, optional
-        The true parameters of a synthetic cohort (``truth.tsv``: subject, pace,
-        metronome, A, A_condition, f0). When given, the condition table gains
-        ``A_true`` (the cohort-level A), ``A_true_subject_mean`` and ``f0_true``, and the
-        subject table ``A_true``.
+        The true parameters of a synthetic cohort (``truth.tsv``: subject, the fit's
+        ``by`` columns, A, A_condition, f0, and optionally r0n, C). When given, the
+        condition table gains ``A_true`` (the cohort-level A), ``A_true_subject_mean``
+        and ``f0_true`` (and ``<p>_true``, the subjects' mean, for every other fitted
+        parameter p the truth has), and the subject table ``A_true``.
 
     Returns
     -------
     conditions, subjects : DataFrame
-        ``result.conditions`` with a leading ``condition`` label (``"slow-free"``), and
-        ``result.subjects``.
+        ``result.conditions`` with a leading ``condition`` label (``"slow-free"`` for the
+        paper's design, which the fit leaves to this function; other groupings carry it
+        already), and ``result.subjects``.
     """
+    by = list(result.settings.get("by", ("pace", "metronome")))
     conditions = result.conditions.copy()
-    conditions.insert(0, "condition", [f"{r.pace}-{walk_name(r.metronome)}"
-                                       for r in conditions.itertuples()])
+    if "condition" not in conditions.columns:
+        conditions.insert(0, "condition", [f"{r.pace}-{walk_name(r.metronome)}"
+                                           for r in conditions.itertuples()])
     subjects = result.subjects.copy()
     if truth is not None:
-        per_cond = truth.groupby(["pace", "metronome"]).agg(
+        missing = [c for c in (*by, "subject", "A", "A_condition", "f0")
+                   if c not in truth.columns]
+        if missing:
+            raise ValueError(f"truth lacks columns {missing}; it needs subject, the fit's "
+                             "grouping columns and A, A_condition, f0.")
+        extra = {f"{p}_true": (p, "mean") for p in result.settings.get("params", ["A"])
+                 if p != "A" and p in truth.columns}
+        per_cond = truth.groupby(by).agg(
             A_true=("A_condition", "first"), A_true_subject_mean=("A", "mean"),
-            f0_true=("f0", "mean")).reset_index()
-        conditions = conditions.merge(per_cond, on=["pace", "metronome"], how="left")
+            f0_true=("f0", "mean"), **extra).reset_index()
+        conditions = conditions.merge(per_cond, on=by, how="left")
         if len(subjects):
-            subjects = subjects.merge(truth[["subject", "pace", "metronome", "A"]].rename(
-                columns={"A": "A_true"}), on=["subject", "pace", "metronome"], how="left")
+            subjects = subjects.merge(truth[["subject", *by, "A"]].rename(
+                columns={"A": "A_true"}), on=["subject", *by], how="left")
     return conditions, subjects
