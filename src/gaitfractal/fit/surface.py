@@ -6,8 +6,9 @@ optionally, the walker's step C), by the same method (docs/method.md §4, "Fitti
 than A"):
 
 * :func:`surface_table` simulates every node of the product grid for every seed with
-  common random numbers: it calls :func:`~gaitfractal.fit.table.simulation_table` once
-  per (r0n, C) combination with the same seeds, so a seed's chain innovations and walker
+  common random numbers: per (r0n, C) combination it is the
+  :func:`~gaitfractal.fit.table.simulation_table` of those values with the same seeds
+  (its jobs, all combinations run in one pool), so a seed's chain innovations and walker
   steps are shared by every node (r0n only filters the same innovations, C only scales
   the same steps, A only changes the deterministic oscillator);
 * :class:`Surface` interpolates each statistic's seed mean over the log-parameter grid
@@ -46,7 +47,6 @@ import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 from scipy.interpolate import PchipInterpolator
-from scipy.optimize import minimize
 
 from gaitfractal._progress import Progress
 from gaitfractal._validation import check_fraction, check_int, check_rng, check_seeds
@@ -75,7 +75,9 @@ from gaitfractal.fit.table import (
     check_stats,
     default_A_grid,
     refine_grid,
-    simulation_table,
+    rows_table,
+    run_seed_jobs,
+    seed_jobs,
 )
 from gaitfractal.model.scpg import SCPGParams
 from gaitfractal.settings import (
@@ -109,8 +111,10 @@ SURFACE_PARAMS: tuple[str, ...] = tuple(FIT_PARAM_SETS[-1].split(","))
 #: the same on every axis, are the most that fit, at most FINE_POINTS).
 SURFACE_FINE_BUDGET = 40_000
 
-#: Nelder-Mead polish: tolerances in log parameter and objective, and calls per parameter.
-_POLISH = {"xatol": 1e-7, "fatol": 1e-10, "maxfev_per_param": 200}
+#: Polish of a fine-grid minimum (:meth:`Surface._polish`): points per side of the local
+#: grid (the step shrinks by this factor), the final step in log parameter, and at most
+#: this many local grids.
+_POLISH = {"zoom": 8, "xatol": 1e-7, "max_iter": 60}
 
 
 def check_params(params: str | Sequence[str]) -> tuple[str, ...]:
@@ -206,14 +210,16 @@ def surface_table(
         raise ValueError(f"base_params must be an SCPGParams, got {type(base_params).__name__}.")
     checked = _checked_grids(grids)
     names = tuple(checked)
-    parts = []
-    for combo in itertools.product(*(checked[p] for p in names[1:])):
-        values = {p: float(v) for p, v in zip(names[1:], combo, strict=True)}
-        table = simulation_table(dataclasses.replace(base_params, **values), checked["A"],
-                                 n_strides, seeds, analysis=analysis, cleaning=cleaning,
-                                 n_jobs=n_jobs)
-        parts.append(table.assign(**values))
-    table = pd.concat(parts, ignore_index=True)
+    n_jobs = check_int("n_jobs", n_jobs)
+    combos = [{p: float(v) for p, v in zip(names[1:], combo, strict=True)}
+              for combo in itertools.product(*(checked[p] for p in names[1:]))]
+    # simulation_table's jobs for every (r0n, C) combination, run in one pool
+    jobs = [seed_jobs(dataclasses.replace(base_params, **values), checked["A"], n_strides,
+                      seeds, analysis, cleaning) for values in combos]
+    rows = run_seed_jobs([job for part in jobs for job in part], n_jobs)
+    n_rows = len(rows) // len(combos)
+    table = pd.concat([rows_table(rows[i * n_rows:(i + 1) * n_rows]).assign(**values)
+                       for i, values in enumerate(combos)], ignore_index=True)
     table = table[["A", *names[1:], "seed", "n_strides", *STATS, "ok"]]
     return table.sort_values([*names, "seed"], kind="stable").reset_index(drop=True)
 
@@ -334,7 +340,7 @@ class Surface:
     >>> x = np.array([np.log(3.0), np.log(30.0)])
     >>> bool(np.allclose(s(x), np.log(3.0) + 2 * np.log(30.0)))
     True
-    >>> ux, d = s.minimise(np.array([1.0, 1.0]) * s(x), np.ones(2))
+    >>> ux, d = s.minimise(s(x), np.ones(2))
     >>> bool(np.allclose(s(ux), s(x)) and d < 1e-12)
     True
     """
@@ -344,27 +350,30 @@ class Surface:
         self.ndim = len(self.u)
         self.lower = np.array([a[0] for a in self.u])
         self.upper = np.array([a[-1] for a in self.u])
-        self._means = means
         self._first = PchipInterpolator(self.u[0], means, axis=0, extrapolate=False)
         intervals = [a.size - 1 for a in self.u]
         m = FINE_POINTS
         while m > 1 and math.prod(n * m + 1 for n in intervals) > SURFACE_FINE_BUDGET:
             m -= 1
         self.fine = tuple(_fine_axis(a, m) for a in self.u)
-        v = self._first(self.fine[0])
-        for j in range(1, self.ndim):
-            v = PchipInterpolator(self.u[j], v, axis=j, extrapolate=False)(self.fine[j])
+        v = self.grid_values(self.fine)
         self.fine_shape = v.shape[:-1]
         self.fine_values = v.reshape(-1, v.shape[-1])
-        self._step = np.array([f[1] - f[0] for f in self.fine])
+        self._step = np.array([(a[-1] - a[0]) / (a.size - 1) / m for a in self.u])
+
+    def grid_values(self, points: Sequence[ArrayLike]) -> NDArray[np.float64]:
+        """The interpolated means on the product of ``points`` (one 1-D array of u per
+        axis, inside the grid): shape (*lengths, n_stats)."""
+        v = self._first(np.asarray(points[0], dtype=float))
+        for j in range(1, self.ndim):
+            v = PchipInterpolator(self.u[j], v, axis=j, extrapolate=False)(
+                np.asarray(points[j], dtype=float))
+        return v
 
     def __call__(self, u: ArrayLike) -> NDArray[np.float64]:
         """The interpolated means (n_stats,) at one point u (one log value per axis)."""
         x = np.asarray(u, dtype=float)
-        v = self._first(x[0])
-        for j in range(1, self.ndim):
-            v = PchipInterpolator(self.u[j], v, axis=0, extrapolate=False)(x[j])
-        return v
+        return self.grid_values([x[j:j + 1] for j in range(self.ndim)]).reshape(-1)
 
     def fine_point(self, i: int) -> NDArray[np.float64]:
         """The u of fine-grid node i (flat index)."""
@@ -385,31 +394,34 @@ class Surface:
             t = targets[start:start + 64]
             # D up to the per-target constant sum_k w_k t_k^2, which does not move the argmin
             d = sq[:, None] - 2.0 * (self.fine_values @ (w[:, None] * t.T))
-            idx = np.argmin(d, axis=0)
-            for r, i in enumerate(idx):
+            for r, i in enumerate(np.argmin(d, axis=0)):
                 d_i = float(((self.fine_values[i] - t[r]) ** 2) @ w)
                 out[start + r] = self._polish(self.fine_point(int(i)), d_i, t[r], w)[0]
         return out
 
     def _polish(self, u0: NDArray, d0: float, target: NDArray,
                 w: NDArray) -> tuple[NDArray[np.float64], float]:
-        def obj(u: NDArray) -> float:
-            return float(((self(np.clip(u, self.lower, self.upper)) - target) ** 2) @ w)
-
-        simplex = [u0]
-        for j in range(self.ndim):
-            v = u0.copy()
-            v[j] = u0[j] + self._step[j] if u0[j] + self._step[j] <= self.upper[j] else (
-                u0[j] - self._step[j])
-            simplex.append(v)
-        res = minimize(obj, u0, method="Nelder-Mead",
-                       bounds=list(zip(self.lower, self.upper, strict=True)),
-                       options={"initial_simplex": np.array(simplex),
-                                "xatol": _POLISH["xatol"], "fatol": _POLISH["fatol"],
-                                "maxfev": _POLISH["maxfev_per_param"] * self.ndim})
-        if res.fun < d0:
-            return np.clip(res.x, self.lower, self.upper), float(res.fun)
-        return u0, d0
+        """Bounded pattern search from the best fine-grid node: the objective on a local
+        product grid of +-1 step (2 ZOOM + 1 points per axis, clipped to the box); the
+        centre moves to its best point, and the step shrinks by ZOOM once that point is
+        inside the local grid (it keeps its size while the search walks along a valley)."""
+        best, best_d, step = u0.copy(), d0, self._step.copy()
+        offsets = np.linspace(-1.0, 1.0, 2 * _POLISH["zoom"] + 1)
+        for _ in range(_POLISH["max_iter"]):
+            local = [np.unique(np.clip(best[j] + step[j] * offsets, self.lower[j],
+                                       self.upper[j])) for j in range(self.ndim)]
+            d = ((self.grid_values(local) - target) ** 2) @ w
+            idx = np.unravel_index(int(np.argmin(d)), d.shape)
+            if d[idx] < best_d:
+                best = np.array([pts[k] for pts, k in zip(local, idx, strict=True)])
+                best_d = float(d[idx])
+            inside = [0 < k < len(pts) - 1 or pts[k] in (lo, hi)
+                      for pts, k, lo, hi in zip(local, idx, self.lower, self.upper, strict=True)]
+            if all(inside):
+                step = step / _POLISH["zoom"]
+                if np.all(step < _POLISH["xatol"]):
+                    break
+        return best, best_d
 
 
 def surface_from(arr: SurfaceArrays, seed_idx: NDArray | None = None) -> Surface:

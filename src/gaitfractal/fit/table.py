@@ -224,6 +224,15 @@ def simulation_table(
     Row (A, s) holds the statistics of ``simulate(replace(base_params, A=A), n, s)``:
     :func:`~gaitfractal.model.simulate` draws its frequencies in the same way.
     """
+    jobs = seed_jobs(base_params, A_grid, n_strides, seeds, analysis, cleaning)
+    return rows_table(run_seed_jobs(jobs, check_int("n_jobs", n_jobs)))
+
+
+def seed_jobs(base_params: SCPGParams, A_grid: ArrayLike, n_strides: int | Sequence[int],
+              seeds: Sequence[int], analysis: AnalysisSettings,
+              cleaning: CleaningSettings) -> list[tuple]:
+    """The checked jobs of :func:`simulation_table`, one per seed (for :func:`run_jobs`
+    with the seed worker); a caller may pool the jobs of several tables in one run."""
     if not isinstance(base_params, SCPGParams):
         raise ValueError(
             f"base_params must be an SCPGParams, got {type(base_params).__name__}; "
@@ -232,12 +241,21 @@ def simulation_table(
     grid = check_grid(A_grid)
     seed_list = check_seeds(seeds)
     lengths = check_lengths(n_strides, len(seed_list))
-    n_jobs = check_int("n_jobs", n_jobs)
-    jobs = [(base_params, tuple(grid), n, s, analysis, cleaning)
+    return [(base_params, tuple(grid), n, s, analysis, cleaning)
             for s, n in zip(seed_list, lengths, strict=True)]
-    rows = run_jobs(_seed_rows, jobs, n_jobs)
+
+
+def rows_table(rows: list[dict[str, Any]]) -> pd.DataFrame:
+    """The rows of :func:`seed_jobs`' jobs as a :func:`simulation_table` (sorted by A,
+    then seed)."""
     table = pd.DataFrame(rows, columns=["A", "seed", "n_strides", *STATS, "ok"])
     return table.sort_values(["A", "seed"], kind="stable").reset_index(drop=True)
+
+
+def run_seed_jobs(jobs: list[tuple], n_jobs: int) -> list[dict[str, Any]]:
+    """The rows of :func:`seed_jobs`' jobs, in job order (worker processes when
+    n_jobs > 1): each seed draws its inner frequencies once and they drive every A."""
+    return run_jobs(_seed_rows, jobs, n_jobs)
 
 
 def refine_grid(
