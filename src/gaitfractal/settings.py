@@ -101,7 +101,8 @@ def parse_fit_params(value: object, key: str = "fit_params") -> tuple[str, ...]:
         names = ()
     if ",".join(names) not in FIT_PARAM_SETS:
         allowed = ", ".join(repr(v) for v in FIT_PARAM_SETS)
-        raise ValueError(f"{key}={value!r} is not allowed; choose one of {allowed} "
+        shown = value if isinstance(value, str) or not names else ",".join(names)
+        raise ValueError(f"{key}={shown!r} is not allowed; choose one of {allowed} "
                          "(A always first, then r0n, then C)")
     return names
 
