@@ -342,22 +342,29 @@ def test_fit_surface_cohort_on_the_paper_design():
 
 # --------------------------------------------------------------------------- recovery
 
-#: The small settings of this test (benchmarks/study_fit_surface.py --small runs them).
+#: The small settings of this test (benchmarks/study_fit_surface.py --small runs them),
+#: with the shipped widening of the intervals (config fit_ci_inflation).
 SMALL = FitSettings(params="A,r0n", n_seeds=12, A_min=0.5, A_max=16.0, A_per_octave=1,
                     refine=1, n_boot=100, r0n_min=3.0, r0n_max=200.0, r0n_points=5,
-                    subjects=False, seed=31)
+                    subjects=False, seed=31, ci_inflation=1.24)
 TRUTHS = {"low": (2.0, 10.0), "high": (6.0, 60.0)}
-#: Largest |ln(estimate / truth)| accepted, per parameter and group (see the docstring).
-TOLERANCE = {"low": {"A": math.nan, "r0n": math.nan}, "high": {"A": math.nan, "r0n": math.nan}}
+#: Largest |ln(estimate / truth)| accepted: the largest of 40 replicates of the study,
+#: rounded up to 0.05 (the low group's A, weakly identified, reached the grid's lower end).
+TOLERANCE = {"low": {"A": 1.40, "r0n": 1.00}, "high": {"A": 0.70, "r0n": 0.40}}
 
 
 @pytest.mark.slow
 def test_recovers_A_and_r0n_of_two_groups():
     """Ground truth: two groups of 10 subjects x 500 strides (children-like), each
-    subject simulated from its own seed with known (A, r0n), fitted with
-    by=("condition",). Tolerances from the recovery study (benchmarks/
-    study_fit_surface.py --small, 40 replicates at these settings; docs/method.md §4):
-    TODO."""
+    subject simulated from its own seed with known (A, r0n) and its own pace (3 % SD),
+    processed as a 300 Hz record, fitted with by=("condition",) at SMALL.
+
+    What the recovery study (benchmarks/study_fit_surface.py --small, 40 replicates at
+    these settings; docs/method.md §4) measured, and this draw must meet:
+    |ln(estimate / truth)| within TOLERANCE (the largest of the 40); the true values inside
+    the intervals widened by 1.24 (all four covered in 36 of 40 replicates); the group
+    with the larger truth has the larger A and r0n, and the two groups' r0n intervals are
+    disjoint (40 of 40)."""
     obs = group_observed(TRUTHS, 10, 500, seed=2718)
     res = fit_data(obs, SMALL, cleaning=RECORDER, by=("condition",), n_jobs=2)
     c = res.conditions.set_index("condition")
@@ -366,3 +373,6 @@ def test_recovers_A_and_r0n_of_two_groups():
         for p, t in zip(("A", "r0n"), truth, strict=True):
             assert abs(math.log(c.loc[name, p] / t)) <= TOLERANCE[name][p], report
             assert c.loc[name, f"{p}_low"] <= t <= c.loc[name, f"{p}_high"], report
+    assert c.loc["high", "A"] > c.loc["low", "A"] and c.loc["high", "r0n"] > c.loc["low", "r0n"]
+    assert c.loc["high", "r0n_low"] > c.loc["low", "r0n_high"], report
+    assert (c.ci_inflation == 1.24).all()

@@ -13,9 +13,20 @@ The expensive step is simulating and analysing series. :func:`simulation_table`
 seed, the statistics of one simulated series. Everything else is arithmetic on that table
 (:mod:`~gaitfractal.fit.curve`): :func:`fit_condition` (cohort fit), :func:`fit_subjects`
 (one fit per subject), and their bootstrap replicates over subjects and over seeds.
-:func:`fit_cohort` runs the six conditions (coarse grid, local refinement, fits;
-:mod:`~gaitfractal.fit.condition`). :func:`paper_model_table` / :func:`fit_paper_model`
-fit the paper's own model figures (9, 10; :mod:`~gaitfractal.fit.paper_model`);
+:func:`fit_cohort` runs every condition (coarse grid, local refinement, fits;
+:mod:`~gaitfractal.fit.condition`). A condition is a group of the observed table's rows
+sharing the values of the columns ``by``: the paper's six (pace, metronome) conditions by
+default, or any grouping, e.g. ``by=("condition",)`` for named groups or age bands
+(:mod:`~gaitfractal.fit.design`: :func:`split_conditions`; without ``pace`` in ``by`` a
+group walks at its own pace, so f0n = f0 and r0 = r0n).
+:func:`fit_surface_cohort` (:mod:`~gaitfractal.fit.surface`) fits more than A: A with the
+chain's correlation range r0n, and optionally the walker's step C, on a product grid
+(:func:`surface_table`, common random numbers across every node), interpolated by
+tensor-product PCHIP in the log parameters (:class:`Surface`), with the same objective,
+weights and bootstraps (:func:`fit_surface`, :func:`fit_surface_subjects`); ``fit_data``
+chooses it when ``fit_params`` is "A,r0n" or "A,r0n,C".
+:func:`paper_model_table` / :func:`fit_paper_model` fit the paper's own model figures
+(9, 10; :mod:`~gaitfractal.fit.paper_model`);
 :func:`fit_shared` is the optional global fit of (gamma, r0n, B, C;
 :mod:`~gaitfractal.fit.shared`). Results are frozen objects
 (:mod:`~gaitfractal.fit.results`); :func:`metronome_effect` tests the metronome's effect
@@ -30,7 +41,9 @@ drawn once per seed and reused (through
 :func:`~gaitfractal.model.simulate_from_frequencies`) for every A. A changes only the
 deterministic oscillator, so each seed's statistics are a smooth-ish function of A and
 the objective does not jitter between candidate values. The same seed list is used for
-every condition and every candidate of the shared parameters.
+every condition and every candidate of the shared parameters, and for every node of a
+surface fit's grid: a seed's draws are the same whatever r0n and C, which only filter
+the same chain innovations and scale the same walker steps.
 
 Aggregation (the same on both sides)
 ------------------------------------
@@ -66,6 +79,7 @@ Per-subject fits use a parametric bootstrap (see :func:`fit_subjects`).
 """
 
 from gaitfractal.fit.condition import (
+    DEFAULT_BY,
     ConditionData,
     fit_cohort,
     fit_condition,
@@ -87,6 +101,7 @@ from gaitfractal.fit.results import (
     FitResult,
     PaperModelFit,
     SharedFit,
+    SurfaceFit,
     cohort_tables,
 )
 from gaitfractal.fit.shared import (
@@ -97,6 +112,15 @@ from gaitfractal.fit.shared import (
     profile_interval,
     shared_summary,
     shared_tables,
+)
+from gaitfractal.fit.surface import (
+    SURFACE_PARAMS,
+    Surface,
+    fit_surface,
+    fit_surface_cohort,
+    fit_surface_subjects,
+    settings_grids,
+    surface_table,
 )
 from gaitfractal.fit.table import (
     DEFAULT_STATS,
@@ -112,6 +136,7 @@ from gaitfractal.fit.table import (
 
 __all__ = [
     "CHI2_1_95",
+    "DEFAULT_BY",
     "DEFAULT_STATS",
     "FINE_POINTS",
     "MIN_SEEDS",
@@ -119,11 +144,14 @@ __all__ = [
     "SHARED_COLUMNS",
     "SHARED_PARAMS",
     "STATS",
+    "SURFACE_PARAMS",
     "CohortFit",
     "ConditionData",
     "FitResult",
     "PaperModelFit",
     "SharedFit",
+    "Surface",
+    "SurfaceFit",
     "cohort_tables",
     "default_A_grid",
     "fit_cohort",
@@ -135,14 +163,19 @@ __all__ = [
     "fit_shared",
     "fit_shared_data",
     "fit_subjects",
+    "fit_surface",
+    "fit_surface_cohort",
+    "fit_surface_subjects",
     "objective_curve",
     "paper_model_table",
     "profile_interval",
     "refine_grid",
     "series_statistics",
+    "settings_grids",
     "shared_summary",
     "shared_tables",
     "simulated_means",
     "simulation_table",
     "split_conditions",
+    "surface_table",
 ]
