@@ -137,7 +137,8 @@ fit_shared_profile_refit: true  # re-minimise the other parameters at each point
 fit_shared_profile_maxfev: 20   # Nelder-Mead calls per profile point
 # fitting more than A per condition (docs/method.md §4, "Fitting more than A"): the
 # simulated method of moments on a product grid A x r0n [x C], common random numbers
-fit_params: "A"                 # fitted parameters: "A" (the fit above), "A,r0n" or "A,r0n,C"
+fit_params: ""                  # fitted parameters: "A" (the fit above), "A,r0n" or "A,r0n,C";
+                                # "" = the design's: A (paces), A,r0n (groups, covariate bands)
 fit_r0n_min: 2                  # r0n grid: log-spaced from fit_r0n_min ...
 fit_r0n_max: 200                # ... to fit_r0n_max (nodes; the paper's r0n is 25),
 fit_r0n_points: 7               # ... this many values

@@ -174,9 +174,9 @@ def test_children_database_from_local_server(served_maturation, http_root, tmp_p
     # another database's targets, without --config database=: its own preset applies
     targets = tuple(f"results/gait-maturation-db/{t}" for t in (
         "tables/headline.md", "figures/age.png", "figures/dfa_vs_holder.png",
-        "figures/surrogates.png", "figures/qc.png"))
-    proc = run_snakemake(work, f"physionet_base_url={served_maturation.url}",
-                         targets=targets)
+        "figures/surrogates.png", "figures/qc.png", "figures/fit_groups.png"))
+    proc = run_snakemake(work, f"physionet_base_url={served_maturation.url}", *SMALL,
+                         "groups_n_boot=200", "fit_r0n_points=3", targets=targets)
     assert proc.returncode == 0, proc.stderr[-3000:]
     # the children's run keeps the other database's results as they were
     assert (work / target).read_bytes() == before
@@ -190,6 +190,16 @@ def test_children_database_from_local_server(served_maturation, http_root, tmp_p
     assert len(strides) == 24148 and strides.record.nunique() == 50
     assert strides.kept.dtype == bool and 0 < (~strides.kept).sum() < 24148 * 0.2
     assert (work / "results" / "gait-maturation-db" / "figures" / "qc.png").is_file()
+    # three age bands of about equal size, the model fitted in each (A and r0n)
+    tables = work / "results" / "gait-maturation-db" / "tables"
+    records = pd.read_csv(tables / "records.tsv", sep="\t")
+    assert records.band.nunique() == 3 and records.band.value_counts().min() >= 16
+    assert (records.condition == records.band).all()
+    fit = pd.read_csv(tables / "fit_parameters.tsv", sep="\t")
+    assert fit.condition.tolist() == list(dict.fromkeys(records.band))
+    assert {"A", "A_low", "A_high", "r0n", "r0n_low", "r0n_high", "age_years"} <= set(fit.columns)
+    assert fit.age_years.is_monotonic_increasing
+    assert "r0n:" in (tables / "headline.md").read_text()
 
 
 @pytest.mark.parametrize("config, message", [

@@ -522,7 +522,7 @@ class FitSettings(_Group):
     shared_profile_refit: bool = True
     shared_profile_maxfev: int = 20
     ci_inflation: float = 1.0
-    params: str = "A"
+    params: str = ""
     r0n_min: float = 2.0
     r0n_max: float = 200.0
     r0n_points: int = 7
@@ -538,7 +538,8 @@ class FitSettings(_Group):
     def __post_init__(self) -> None:
         if not self.ci_inflation > 0:
             raise ValueError(f"fit_ci_inflation must be > 0, got {self.ci_inflation!r}")
-        parse_fit_params(self.params)
+        if self.params:  # "" = the design's default (fitted_for)
+            parse_fit_params(self.params)
         for name in ("r0n", "C"):
             lo, hi, n = (getattr(self, f"{name}_{end}") for end in ("min", "max", "points"))
             if not (0 < lo < hi and hi < float("inf")) or n < 2:
@@ -547,8 +548,23 @@ class FitSettings(_Group):
 
     @property
     def fitted(self) -> tuple[str, ...]:
-        """The fitted parameters, e.g. ``("A", "r0n")`` (from ``fit_params``)."""
-        return parse_fit_params(self.params)
+        """The fitted parameters of the paper's pace design (``fit_params``; "" = A)."""
+        return self.fitted_for("pace")
+
+    def fitted_for(self, design: str) -> tuple[str, ...]:
+        """The fitted parameters of a design: ``fit_params``, or where it is "" the
+        design's default, A for the paper's pace design and A and r0n for groups and
+        covariate bands (their question is what differs between groups, and r0n is the
+        paper's candidate; docs/method.md §4).
+
+        Examples
+        --------
+        >>> FitSettings().fitted_for("groups"), FitSettings(params="A").fitted_for("groups")
+        (('A', 'r0n'), ('A',))
+        """
+        if self.params:
+            return parse_fit_params(self.params)
+        return ("A",) if design == "pace" else ("A", "r0n")
 
     @classmethod
     def subset(cls, config: Mapping[str, Any], *, shared: bool = False,
@@ -562,7 +578,7 @@ class FitSettings(_Group):
         if not shared:
             out = {k: v for k, v in out.items() if not k.startswith("fit_shared")}
         if surface is None:
-            surface = parse_fit_params(config.get("fit_params", "A")) != ("A",)
+            surface = parse_fit_params(config.get("fit_params") or "A") != ("A",)
         if not surface:
             out = {k: v for k, v in out.items() if k not in cls.SURFACE_KEYS}
         return out

@@ -89,7 +89,8 @@ def test_fit_params_are_validated_naming_the_key_and_the_allowed_sets():
     assert FitSettings().fitted == ("A",)
     assert FitSettings.from_config({"fit_params": "A,r0n"}).fitted == ("A", "r0n")
     assert FitSettings(params="A, r0n, C").fitted == ("A", "r0n", "C")
-    for bad in ("r0n", "r0n,A", "A,C", "A,r0n,C,gamma", "", "a"):
+    assert FitSettings().fitted_for("groups") == ("A", "r0n")  # "" = the design's default
+    for bad in ("r0n", "r0n,A", "A,C", "A,r0n,C,gamma", ",", "a"):
         with pytest.raises(ValueError, match=r"fit_params=.*choose one of 'A', 'A,r0n', "
                                              r"'A,r0n,C' \(A always first"):
             FitSettings.from_config({"fit_params": bad})

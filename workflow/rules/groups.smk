@@ -66,7 +66,7 @@ rule fit_groups:
         mem_mb=1300,
         runtime=20,
     params:
-        fit=FitSettings.subset(config),
+        fit=FitSettings.subset(config, surface=True),
         model=model_keys(),
         analysis=analysis_keys(),
         cleaning=CleaningSettings.subset(config),
@@ -99,7 +99,7 @@ rule fig_fit_groups:
         mem_mb=500,
         runtime=5,
     params:
-        fit=FitSettings.subset(config),
+        fit=FitSettings.subset(config, surface=True),
         covariate=band_covariate,
         synthetic=is_synthetic,
     script:
@@ -128,7 +128,7 @@ rule headline_groups:
         mem_mb=500,
         runtime=5,
     params:
-        fit=FitSettings.subset(config),
+        fit=FitSettings.subset(config, surface=True),
         groups=GroupSettings.subset(config),
         covariate=band_covariate,
         synthetic=is_synthetic,

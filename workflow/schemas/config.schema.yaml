@@ -569,9 +569,9 @@ properties:
     description: Nelder-Mead calls allowed per profile point.
   fit_params:
     type: string
-    enum: ["A", "A,r0n", "A,r0n,C"]
-    default: "A"
-    description: Parameters fitted per condition; "A" is the one-dimensional fit of A, "A,r0n" and "A,r0n,C" fit them jointly on a product grid (docs/method.md §4, Fitting more than A).
+    enum: ["", "A", "A,r0n", "A,r0n,C"]
+    default: ""
+    description: Parameters fitted per condition; "" is the design's default (A for the paper's pace design, A,r0n for groups and covariate bands); "A" is the one-dimensional fit of A, "A,r0n" and "A,r0n,C" fit them jointly on a product grid (docs/method.md §4, Fitting more than A).
   fit_r0n_min:
     type: number
     exclusiveMinimum: 0

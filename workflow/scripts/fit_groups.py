@@ -1,6 +1,7 @@
 """Fit the SCPG model per condition of a groups or covariate-band design (fit_params: A;
 A and r0n; or A, r0n and C), each condition at its own pace."""
 
+import dataclasses
 import sys
 import time
 from typing import TYPE_CHECKING
@@ -17,6 +18,8 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 p = snakemake.params
 settings = FitSettings.from_config(p.fit)
+# the design's parameters (fit_params, or A and r0n where it is empty)
+settings = dataclasses.replace(settings, params=",".join(settings.fitted_for("groups")))
 cleaning = cleaning_for(snakemake.wildcards.database, CleaningSettings.from_config(p.cleaning))
 observed = read_table(snakemake.input.summary)
 start = time.perf_counter()

@@ -17,7 +17,7 @@ inp, p = snakemake.input, snakemake.params
 records = read_table(inp.records)
 text = groups_markdown(read_table(inp.conditions), read_table(inp.comparison),
                        read_table(inp.fit), records, database=snakemake.wildcards.database,
-                       params=FitSettings.from_config(p.fit).params,
+                       params=FitSettings.from_config(p.fit).fitted_for("groups"),
                        covariate=p.covariate or None,
                        alpha=GroupSettings.from_config(p.groups).alpha, real=not p.synthetic)
 if inp.get("trends"):

@@ -248,13 +248,17 @@ def build_tables(root: str | Path, sheet: pd.DataFrame, *, database: str,
             row["sha256"] = sha256_file(Path(root) / info.path)
         rows.append(row)
     records = pd.DataFrame(rows)
-    records = records.assign(_g=records.group.map({g: i for i, g in enumerate(design.groups)}),
-                             _s=pd.to_numeric(records.subject, errors="coerce"),
-                             _p=records.pace.map(pace_rank))
-    records = records.sort_values(["_g", "metronome", "_s", "subject", "_p"], kind="stable")
-    records = records.drop(columns=["_g", "_s", "_p"]).reset_index(drop=True)
     covariate = (str(preset(database).get("covariate", "")) if database in DATABASES else "")
     records = design_bands(records, bands, design=design.kind, covariate=covariate)
+    # groups in the sheet's order, bands from the lowest, then walk, subject, pace
+    band = (records.groupby("band")[bands.band_covariate or covariate].transform("min")
+            if "band" in records else 0)
+    records = records.assign(_g=records.group.map({g: i for i, g in enumerate(design.groups)}),
+                             _b=band, _s=pd.to_numeric(records.subject, errors="coerce"),
+                             _p=records.pace.map(pace_rank))
+    records = records.sort_values(["_g", "_b", "metronome", "_s", "subject", "_p"],
+                                  kind="stable")
+    records = records.drop(columns=["_g", "_b", "_s", "_p"]).reset_index(drop=True)
     labels = condition_labels(records, design.kind)
     records.insert(records.columns.get_loc("metronome") + 1, "condition", labels)
     strides = pd.concat(stride_frames, ignore_index=True)
