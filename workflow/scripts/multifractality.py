@@ -33,13 +33,15 @@ kinds = list(settings.kinds)
 records = read_table(snakemake.input.records)
 rows = pd.concat([read_table(f) for f in snakemake.input.rows], ignore_index=True)
 covariate = preset(database).get("covariate")
-meta = ["record", "subject", "pace", "metronome"] + ([covariate] if covariate else [])
-rows = rows.drop(columns=[c for c in ("subject", "pace", "metronome", "database")
-                          if c in rows], errors="ignore")
+meta = ["record", "subject", "group", "pace", "metronome", "condition"] + (
+    [covariate] if covariate else [])
+rows = rows.drop(columns=[c for c in ("subject", "group", "pace", "metronome", "condition",
+                                     "band", "database") if c in rows], errors="ignore")
 table = records[[c for c in meta if c in records]].merge(rows, on="record", how="left",
                                                          validate="1:1")
 table = bh_calls(table, kinds, alpha=settings.alpha)
-first = ["record", "subject", "pace", "metronome", *([covariate] if covariate else []),
+first = ["record", "subject", "group", "pace", "metronome", "condition",
+         *([covariate] if covariate else []),
          "n_strides", "h0", "c1", "c2", "c2_lo", "c2_hi", "c2_sd", "c3", "delta_h", "sigma"]
 tests = [f"{zp}_{stat}_{k}" for stat in DIRECTION for k in kinds for zp in ("z", "p")]
 calls = [f"{c}_{e}" for e in ESTIMATORS for c in ("p", "q")] + [
@@ -49,8 +51,14 @@ rest = [c for c in table.columns if c not in first + tests + calls]
 table = table[first + tests + calls + rest]
 write_table(table, snakemake.output.table)
 
-groups = ["pace", "metronome"] if preset(database)["design"] == "pace" else []
+# verdicts per condition of the design (paces and walks; groups; bands), or overall
+paced = records.condition.nunique() > 1 and set(records.pace) != {"normal"}
+groups = (["pace", "metronome"] if paced
+          else ["condition"] if records.condition.nunique() > 1 else [])
 verdicts = cohort_verdicts(table, groups)
+if groups == ["condition"]:  # in the design's order (groups as in the sheet, bands by age)
+    order = [c for c in dict.fromkeys(records.condition) if c in set(verdicts.condition)]
+    verdicts = verdicts.set_index("condition").loc[order].reset_index()
 names = {"leaders": "wavelet-leader c2", "mfdfa": "MFDFA Δh", "struzik": "Struzik σ"}
 null_names = {"fgn": "fGn", "phase": "phase-randomised", "shuffle": "shuffled"}
 synthetic = bool(preset(database)["synthetic"])
@@ -70,7 +78,9 @@ lines.append("| condition | n | c2 mean [mean interval] | leaders c2 | MFDFA Δh
              "all three agree | verdict (after BH) |")
 lines.append("|---|---|---|---|---|---|---|---|")
 for _, v in verdicts.iterrows():
-    if groups:
+    if groups == ["condition"]:
+        cond, sel = v["condition"], table.condition == v["condition"]
+    elif groups:
         cond = f"{v['pace']}-{'metronome' if v['metronome'] else 'free'}"
         sel = (table.pace == v["pace"]) & (table.metronome == v["metronome"])
     else:
