@@ -355,12 +355,13 @@ def covariate_bands(values: pd.Series | Sequence[float], edges: Sequence[float] 
     """Band edges of a continuous covariate: the given ``edges``, or quantiles.
 
     Without ``edges``, ``n_bands`` bands of about equal size (the covariate's quantiles),
-    from its minimum to its maximum. Given edges must be increasing and cover every value.
+    from its minimum to its maximum, to 2 decimals. Given edges must be increasing and
+    cover every value.
 
     Examples
     --------
     >>> covariate_bands([3, 4, 5, 6, 7, 8, 9, 10, 11], n_bands=3)
-    (3.0, 5.6667, 8.3333, 11.0)
+    (3.0, 5.67, 8.33, 11.0)
     >>> covariate_bands([3, 12], edges=(0, 6, 15))
     (0.0, 6.0, 15.0)
     """
@@ -378,8 +379,10 @@ def covariate_bands(values: pd.Series | Sequence[float], edges: Sequence[float] 
         return tuple(float(v) for v in e)
     if n_bands < 1:
         raise ValueError(f"n_bands must be >= 1, got {n_bands}")
-    q = np.quantile(x, np.linspace(0, 1, n_bands + 1))
-    return tuple(round(float(v), 4) for v in q)
+    # quantiles to 2 decimals, the ends rounded outwards so that every value is covered
+    q = np.round(np.quantile(x, np.linspace(0, 1, n_bands + 1)), 2)
+    q[0], q[-1] = np.floor(x.min() * 100) / 100, np.ceil(x.max() * 100) / 100
+    return tuple(float(v) for v in q)
 
 
 def band_labels(values: pd.Series | Sequence[float], edges: Sequence[float], *,

@@ -14,7 +14,7 @@ from itertools import combinations
 import numpy as np
 import pandas as pd
 
-__all__ = ["fit_section", "groups_markdown", "parameter_verdict"]
+__all__ = ["fit_section", "groups_markdown", "misfit_line", "parameter_verdict"]
 
 _NAMES = {"h0": "Hölder h0", "sigma": "Hölder width σ", "alpha": "DFA α", "cv": "stride CV",
           "mean_s": "mean stride (s)"}
@@ -78,8 +78,33 @@ def fit_section(fits: pd.DataFrame, params: Sequence[str], *,
                                       else "") for p in params]
         cells.append(f"{r.objective:.2f}")
         lines.append("| " + " | ".join(cells) + " |")
-    lines += [""] + [f"- {parameter_verdict(fits, p)}" for p in params]
+    lines += ["", misfit_line(fits)]
+    if not covariate:
+        lines += [""] + [f"- {parameter_verdict(fits, p)}" for p in params]
     return lines
+
+
+def misfit_line(fits: pd.DataFrame) -> str:
+    """Per condition, the matched statistic the fitted model misses most (in units of its
+    uncertainty, ``|obs - sim| * sqrt(w)``).
+
+    Examples
+    --------
+    >>> f = pd.DataFrame({"condition": ["a"], "obs_cv": [0.05], "sim_cv": [0.02],
+    ...                   "w_cv": [10000.0], "obs_h0": [0.1], "sim_h0": [0.1], "w_h0": [1.0]})
+    >>> misfit_line(f)
+    'Largest misfit of the fitted model per condition: a: stride CV 0.050 observed, 0.020 simulated (3.0 uncertainties).'
+    """
+    stats = [c.removeprefix("obs_") for c in fits.columns if c.startswith("obs_")
+             and f"sim_{c.removeprefix('obs_')}" in fits and f"w_{c.removeprefix('obs_')}" in fits]
+    parts = []
+    for _, r in fits.iterrows():
+        z = {s: abs(r[f"obs_{s}"] - r[f"sim_{s}"]) * np.sqrt(r[f"w_{s}"]) for s in stats}
+        worst = max(z, key=z.get)
+        parts.append(f"{r.condition}: {_NAMES.get(worst, worst)} {r[f'obs_{worst}']:.3f} "
+                     f"observed, {r[f'sim_{worst}']:.3f} simulated ({z[worst]:.1f} "
+                     "uncertainties)")
+    return "Largest misfit of the fitted model per condition: " + "; ".join(parts) + "."
 
 
 def groups_markdown(conditions: pd.DataFrame, comparison: pd.DataFrame,
@@ -137,4 +162,8 @@ def groups_markdown(conditions: pd.DataFrame, comparison: pd.DataFrame,
         lines += ["", f"The SCPG model fitted per condition ({', '.join(params)}; f0 from "
                   "each condition's mean stride, r0 = r0n at the condition's own pace):", ""]
         lines += fit_section(fits, params, covariate=covariate)
+        if covariate:
+            said = "; ".join(parameter_verdict(fits, p).rstrip(".") for p in params)
+            lines += ["", f"**What the model says changes with {covariate}:** {said} (a "
+                      "change is claimed only where two bands' 95 % intervals are disjoint)."]
     return "\n".join(lines) + "\n"
