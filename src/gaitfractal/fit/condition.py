@@ -4,8 +4,11 @@
 seeds of a condition's :func:`~gaitfractal.fit.table.simulation_table`;
 :func:`fit_subjects` fits each subject alone against the same table; :func:`fit_cohort`
 runs every condition of a cohort (coarse grid, local refinement, fit with bootstrap
-intervals), and :func:`fit_data` is the pipeline's call of it from the settings
-(docs/method.md §4).
+intervals), and :func:`fit_data` is the pipeline's call of it, or of the multi-parameter
+:func:`~gaitfractal.fit.surface.fit_surface_cohort`, from the settings (docs/method.md
+§4). The conditions are the groups of the observed table by the columns ``by``
+(:func:`~gaitfractal.fit.design.split_conditions`, re-exported here with
+:class:`~gaitfractal.fit.design.ConditionData`).
 """
 
 from __future__ import annotations
