@@ -5,8 +5,9 @@ from __future__ import annotations
 
 import pandas as pd
 import pytest
-from conftest import build_local_cohort
 from test_workflow import SMALL, run_snakemake
+
+from conftest import build_local_cohort
 
 BASE = ("database=local", "min_strides=50", "groups_n_boot=200", *SMALL)
 LOCAL = (*BASE, "fit_params=A,r0n", "fit_r0n_points=3")

@@ -758,6 +758,7 @@ class CalibrationSettings(_Group):
 
 
 _GROUPS = (DownloadSettings, RecordSettings, SampleSettings, GroupSettings, CleaningSettings,
-           AnalysisSettings, SurrogateSettings, ModelSettings, EnsembleSettings, SyntheticSettings, FitSettings,
+           AnalysisSettings, SurrogateSettings, ModelSettings, EnsembleSettings,
+           SyntheticSettings, FitSettings,
            LyapunovSettings, EstimatorCheckSettings, SensitivitySettings,
            MultifractalSettings, CalibrationSettings)

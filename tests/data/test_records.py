@@ -11,7 +11,6 @@ from gaitfractal.data import (
     DataError,
     MappingError,
     build_tables,
-    sheet_for,
     check_mapping,
     clean_reasons,
     discover_records,
@@ -20,6 +19,7 @@ from gaitfractal.data import (
     qc_report,
     read_clean_record,
     read_record,
+    sheet_for,
 )
 from gaitfractal.settings import CleaningSettings, RecordSettings
 

@@ -116,7 +116,9 @@ def design_of(database):
 
 ALL_DATABASES = [*DATABASES, LOCAL]
 PACE_DATABASES = "|".join(d for d in ALL_DATABASES if design_of(d) == "pace")
-GROUP_DATABASES = "|".join(d for d in ALL_DATABASES if design_of(d) in ("groups", "single"))
+GROUP_DATABASES = "|".join(
+    d for d in ALL_DATABASES if design_of(d) in ("groups", "single")
+)
 # databases whose sheet has a continuous covariate: exponents against it (children's age)
 COVARIATE_DATABASES = "|".join(
     d for d in DATABASES if design_of(d) != "pace" and preset(d).get("covariate")
@@ -252,7 +254,9 @@ def band_covariate(wildcards):
     preset's (the children's age)."""
     if config["band_covariate"] == "none":
         return ""
-    return config["band_covariate"] or str(preset(wildcards.database).get("covariate", ""))
+    return config["band_covariate"] or str(
+        preset(wildcards.database).get("covariate", "")
+    )
 
 
 def get_headline_groups_input(wildcards):
@@ -305,7 +309,15 @@ def get_record_files(wildcards):
 
 
 # the columns of a record that travel with its per-record results
-RECORD_META = ("database", "record", "subject", "group", "pace", "metronome", "condition")
+RECORD_META = (
+    "database",
+    "record",
+    "subject",
+    "group",
+    "pace",
+    "metronome",
+    "condition",
+)
 
 
 def get_record_meta(wildcards):

@@ -16,6 +16,6 @@ p = snakemake.params
 fits = read_table(snakemake.input.fit)
 covariate = p.covariate or None
 label = {"age_years": "age (years): median of the band's children"}.get(covariate, covariate)
-save_figure(fit_groups_figure(fits, FitSettings.from_config(p.fit).fitted_for("groups"), covariate=covariate,
-                              covariate_label=label, synthetic=p.synthetic),
-            snakemake.output[0])
+params = FitSettings.from_config(p.fit).fitted_for("groups")
+save_figure(fit_groups_figure(fits, params, covariate=covariate, covariate_label=label,
+                              synthetic=p.synthetic), snakemake.output[0])

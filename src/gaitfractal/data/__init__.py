@@ -48,15 +48,6 @@ from gaitfractal.data.mapping import (
     preset_sheet,
     sheet_advice,
 )
-from gaitfractal.data.samples import (
-    SHEET_COLUMNS,
-    Design,
-    SheetError,
-    format_sheet,
-    parse_sheet,
-    read_sheet,
-    sheet_design,
-)
 from gaitfractal.data.physionet import (
     ChecksumError,
     DownloadError,
@@ -69,16 +60,25 @@ from gaitfractal.data.physionet import (
     read_manifest,
     sha256_file,
 )
+from gaitfractal.data.samples import (
+    SHEET_COLUMNS,
+    Design,
+    SheetError,
+    format_sheet,
+    parse_sheet,
+    read_sheet,
+    sheet_design,
+)
 from gaitfractal.data.tables import (
     RECORD_COLUMNS,
     build_tables,
     design_bands,
-    record_covariates,
     expected_for,
     pattern_for,
     qc_report,
     read_clean_record,
     read_job_record,
+    record_covariates,
     record_series,
     sheet_for,
     verify_files,

@@ -35,8 +35,9 @@ from gaitfractal.data.samples import (
 )
 from gaitfractal.settings import CleaningSettings, RecordSettings, SampleSettings
 
-__all__ = ["RECORD_COLUMNS", "build_tables", "record_covariates", "design_bands", "expected_for", "pattern_for", "qc_report",
-           "read_clean_record", "read_job_record", "record_series", "sheet_for", "verify_files"]
+__all__ = ["RECORD_COLUMNS", "build_tables", "design_bands", "expected_for", "pattern_for",
+           "qc_report", "read_clean_record", "read_job_record", "record_covariates",
+           "record_series", "sheet_for", "verify_files"]
 
 
 #: The records table's own columns (the others are the sample sheet's covariates).

@@ -26,6 +26,11 @@ def _ci(row, col: str, fmt: str = ".3f") -> str:
     return f"{row[col]:{fmt}} [{row[f'{col}_low']:{fmt}}, {row[f'{col}_high']:{fmt}}]"
 
 
+def _value(row, param: str) -> str:
+    return (f"{getattr(row, param):.3g} [{getattr(row, f'{param}_low'):.3g}, "
+            f"{getattr(row, f'{param}_high'):.3g}]")
+
+
 def parameter_verdict(fits: pd.DataFrame, param: str) -> str:
     """One sentence: does a fitted parameter differ between conditions?
 
@@ -52,10 +57,8 @@ def parameter_verdict(fits: pd.DataFrame, param: str) -> str:
             continue
         if ha < lb or hb < la:
             hi, lo = (b, a) if vb > va else (a, b)
-            claims.append(f"higher in {hi.condition} ({getattr(hi, param):.3g} "
-                          f"[{getattr(hi, f'{param}_low'):.3g}, {getattr(hi, f'{param}_high'):.3g}])"
-                          f" than in {lo.condition} ({getattr(lo, param):.3g} "
-                          f"[{getattr(lo, f'{param}_low'):.3g}, {getattr(lo, f'{param}_high'):.3g}])")
+            claims.append(f"higher in {hi.condition} ({_value(hi, param)}) than in "
+                          f"{lo.condition} ({_value(lo, param)})")
     if not claims:
         return (f"{param}: the data cannot tell the conditions apart (every pair of 95 % "
                 "intervals overlaps).")
@@ -92,8 +95,8 @@ def misfit_line(fits: pd.DataFrame) -> str:
     --------
     >>> f = pd.DataFrame({"condition": ["a"], "obs_cv": [0.05], "sim_cv": [0.02],
     ...                   "w_cv": [10000.0], "obs_h0": [0.1], "sim_h0": [0.1], "w_h0": [1.0]})
-    >>> misfit_line(f)
-    'Largest misfit of the fitted model per condition: a: stride CV 0.050 observed, 0.020 simulated (3.0 uncertainties).'
+    >>> misfit_line(f).split(": ", 1)[1]
+    'a: stride CV 0.050 observed, 0.020 simulated (3.0 uncertainties).'
     """
     stats = [c.removeprefix("obs_") for c in fits.columns if c.startswith("obs_")
              and f"sim_{c.removeprefix('obs_')}" in fits and f"w_{c.removeprefix('obs_')}" in fits]
