@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import matplotlib.pyplot as plt
+import matplotlib.ticker as mticker
 import numpy as np
 import pandas as pd
 
@@ -24,6 +25,17 @@ STAT_LABELS = {"h0": "Hölder h0", "sigma": "Hölder width σ", "alpha": "DFA α
                "r0n": "correlation range r0n", "C": "walker step C"}
 
 _PALETTE = ("#1b6ca8", "#c0392b", "#2a9d3f", "#8e44ad", "#d35400", "#16a085", "#7f8c8d")
+
+
+def _wrap(label: str) -> str:
+    """A long condition label on two lines, split at its first space.
+
+    Examples
+    --------
+    >>> _wrap("age 3.3-6.7").splitlines(), _wrap("PD")
+    (['age', '3.3-6.7'], 'PD')
+    """
+    return label.replace(" ", "\n", 1) if len(label) > 8 else label
 
 
 def group_figure(per_subject: pd.DataFrame, summary: pd.DataFrame,
@@ -68,7 +80,7 @@ def group_figure(per_subject: pd.DataFrame, summary: pd.DataFrame,
     with plt.style.context(STYLE):
         ncol = min(len(stats), 4)
         nrow = int(np.ceil(len(stats) / ncol))
-        width = max(3.0, 0.55 * len(conds) + 1.6)
+        width = max(3.0, 0.9 * len(conds) + 1.2)
         fig, axes = plt.subplots(nrow, ncol, figsize=(width * ncol, 3.4 * nrow + 0.6),
                                  squeeze=False)
         for ax, stat in zip(axes.ravel(), stats, strict=False):
@@ -82,7 +94,7 @@ def group_figure(per_subject: pd.DataFrame, summary: pd.DataFrame,
                                                     [row[f"{stat}_high"] - row[stat]]],
                             marker="s", ms=6, color="k", capsize=4, lw=1.4, zorder=3)
             ax.set_xticks(range(len(conds)))
-            ax.set_xticklabels([f"{c}\n(n = {n})" for c, n in
+            ax.set_xticklabels([f"{_wrap(c)}\n(n = {n})" for c, n in
                                 zip(conds, summary["n_subjects"], strict=True)],
                                rotation=30 if len(conds) > 4 else 0, fontsize=8)
             ax.set_ylabel(STAT_LABELS.get(stat, stat))
@@ -146,17 +158,23 @@ def fit_groups_figure(fits: pd.DataFrame, params: Sequence[str] = ("A",), *,
                             mec="#c0392b", label="at the grid's edge")
                     ax.legend(fontsize=7, loc="best")
             ax.set_yscale("log")
+            ax.yaxis.set_major_formatter(mticker.FormatStrFormatter("%g"))
+            ax.yaxis.set_minor_formatter(mticker.FormatStrFormatter("%g"))
+            ax.tick_params(axis="y", which="minor", labelsize=7)
             ax.set_ylabel(STAT_LABELS.get(p, p))
             if covariate is not None:
                 ax.set_xlabel(covariate_label or covariate)
-                for xi, label in zip(x, fits["condition"], strict=True):
-                    ax.annotate(label, (xi, 1.0), xycoords=("data", "axes fraction"),
-                                xytext=(0, -2), textcoords="offset points", ha="center",
-                                va="top", fontsize=7, color="0.4")
+                for xi, lo_i, label in zip(x, lo, fits["condition"], strict=True):
+                    ax.annotate(_wrap(label), (xi, lo_i), xytext=(0, -4),
+                                textcoords="offset points", ha="center", va="top",
+                                fontsize=7, color="0.4")
+                pad = 0.12 * max(float(np.ptp(x)), 1.0)
+                ax.set_xlim(x.min() - pad, x.max() + pad)
+                ax.set_ylim(bottom=lo.min() / 1.6)
             else:
                 ax.set_xticks(x)
-                ax.set_xticklabels(fits["condition"], rotation=30 if len(x) > 4 else 0,
-                                   fontsize=8)
+                ax.set_xticklabels([_wrap(c) for c in fits["condition"]],
+                                   rotation=30 if len(x) > 4 else 0, fontsize=8)
                 ax.set_xlim(-0.6, len(x) - 0.4)
         fig.suptitle(title or "SCPG parameters fitted per condition (95 % intervals)",
                      y=0.97 if synthetic else 0.99)
