@@ -119,9 +119,9 @@ PACE_DATABASES = "|".join(d for d in ALL_DATABASES if design_of(d) == "pace")
 GROUP_DATABASES = "|".join(
     d for d in ALL_DATABASES if design_of(d) in ("groups", "single")
 )
-# databases whose sheet has a continuous covariate: exponents against it (children's age)
+# databases whose preset bands a covariate (the children by age): exponents against it
 COVARIATE_DATABASES = "|".join(
-    d for d in DATABASES if design_of(d) != "pace" and preset(d).get("covariate")
+    d for d in DATABASES if design_of(d) != "pace" and preset(d).get("bands")
 )
 
 
@@ -255,7 +255,7 @@ def band_covariate(wildcards):
     if config["band_covariate"] == "none":
         return ""
     return config["band_covariate"] or str(
-        preset(wildcards.database).get("covariate", "")
+        preset(wildcards.database).get("bands", "")
     )
 
 

@@ -249,7 +249,7 @@ def build_tables(root: str | Path, sheet: pd.DataFrame, *, database: str,
             row["sha256"] = sha256_file(Path(root) / info.path)
         rows.append(row)
     records = pd.DataFrame(rows)
-    covariate = (str(preset(database).get("covariate", "")) if database in DATABASES else "")
+    covariate = (str(preset(database).get("bands", "")) if database in DATABASES else "")
     records = design_bands(records, bands, design=design.kind, covariate=covariate)
     # groups in the sheet's order, bands from the lowest, then walk, subject, pace
     band = (records.groupby("band")[bands.band_covariate or covariate].transform("min")
