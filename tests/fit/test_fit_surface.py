@@ -104,6 +104,26 @@ def test_fit_params_are_validated_naming_the_key_and_the_allowed_sets():
     assert_allclose(grids["A"], default_A_grid())
 
 
+def test_the_shipped_config_checks_the_new_keys_in_one_line_each():
+    import yaml
+
+    from gaitfractal.settings import check_config
+
+    from conftest import REPO
+
+    config = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
+    schema = yaml.safe_load((REPO / "workflow" / "schemas" / "config.schema.yaml").read_text())
+    assert FitSettings.from_config(config).fitted == ("A",)
+    assert settings_grids(FitSettings.from_config({**config, "fit_params": "A,r0n"}))[
+        "r0n"].size == 7
+    bad = check_config({**config, "fit_params": "r0n,A"}, schema)
+    assert len(bad) == 1 and bad[0].startswith("config key fit_params='r0n,A': must be one "
+                                               "of ['A', 'A,r0n', 'A,r0n,C']")
+    bad = check_config({**config, "fit_r0n_min": 300}, schema)
+    assert bad == ["need 0 < fit_r0n_min < fit_r0n_max and fit_r0n_points >= 2, got 300.0, "
+                   "200.0, 7"]
+
+
 def test_subset_passes_the_surface_keys_only_when_more_than_A_is_fitted():
     config = {"fit_seed": 1, "fit_params": "A", "fit_r0n_min": 3, "fit_C_points": 4}
     assert FitSettings.subset(config) == {"fit_seed": 1}
