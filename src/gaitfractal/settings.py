@@ -435,7 +435,17 @@ class SyntheticSettings(_Group):
 
 @dataclass(frozen=True)
 class FitSettings(_Group):
-    """The simulation-based fits (docs/method.md §4) and the reproduction verdict."""
+    """The simulation-based fits (docs/method.md §4) and the reproduction verdict.
+
+    ``params`` (config ``fit_params``) names the parameters fitted per condition, one of
+    :data:`FIT_PARAM_SETS`; with more than A the r0n and C grids are log-spaced from
+    ``r0n_min`` to ``r0n_max`` in ``r0n_points`` values, and likewise for C (§4.1).
+
+    Examples
+    --------
+    >>> FitSettings.from_config({"fit_params": "A,r0n", "fit_r0n_points": 5}).fitted
+    ('A', 'r0n')
+    """
 
     PREFIX: ClassVar[str] = "fit_"
     KEYS: ClassVar[dict[str, str]] = {"reproduction_k": "reproduction_k",
