@@ -108,6 +108,17 @@ class FitResult:
         return dataclasses.replace(self, A_low=low, A_high=high)
 
 
+def boundary_text(flags: dict[str, str]) -> str:
+    """The flagged parameters of a multi-parameter fit as one cell, in order.
+
+    Examples
+    --------
+    >>> boundary_text({"A": "lower", "r0n": "", "C": "upper"})
+    'A:lower,C:upper'
+    """
+    return ",".join(f"{p}:{f}" for p, f in flags.items() if f)
+
+
 @dataclass(frozen=True, eq=False)
 class SurfaceFit:
     """Joint fit of several parameters (A, r0n [, C]) for one condition or subject.
@@ -178,8 +189,7 @@ class SurfaceFit:
     @property
     def boundary(self) -> str:
         """The parameters at a grid end, e.g. ``"A:lower,r0n:upper"`` (``""``: none)."""
-        return ",".join(f"{p}:{self.at_boundary[p]}" for p in self.params
-                        if self.at_boundary[p])
+        return boundary_text({p: self.at_boundary[p] for p in self.params})
 
     def interval(self, name: str = "A") -> tuple[float, float]:
         """The joint interval (low, high) of a fitted parameter."""

@@ -16,7 +16,8 @@ than A"):
   fit's interpolant along A), never extrapolating;
 * :func:`fit_surface` minimises the 1-D fit's weighted objective
   ``D = sum_k w_k (obs_k - sim_k)^2`` (same weights) on a fine grid of the interpolant,
-  polished by bounded Nelder-Mead in log parameters, and bootstraps subjects, seeds and
+  polished by a bounded pattern search in log parameters (:meth:`Surface.minimise`; it
+  finds Nelder-Mead's minimum at a tenth of the cost), and bootstraps subjects, seeds and
   both for percentile intervals of every parameter; :func:`fit_surface_subjects` fits
   each subject on the same surface with the 1-D fit's parametric bootstrap;
 * :func:`fit_surface_cohort` runs every condition (coarse grid, refinement in A around
@@ -65,7 +66,7 @@ from gaitfractal.fit.design import (
     paper_A,
     split_conditions,
 )
-from gaitfractal.fit.results import CohortFit, SurfaceFit
+from gaitfractal.fit.results import CohortFit, SurfaceFit, boundary_text
 from gaitfractal.fit.table import (
     DEFAULT_STATS,
     FINE_POINTS,
@@ -482,9 +483,10 @@ def fit_surface(
     -----
     The minimum of D over the grid box is found on a fine grid of the interpolated
     surface (the same number of points per grid interval on every axis, as many as
-    :data:`SURFACE_FINE_BUDGET` nodes allow, at most FINE_POINTS) and polished by
-    Nelder-Mead bounded to the box. Bootstrap replicates keep the weights fixed and refit
-    with resampled subjects, resampled seeds, or both (the reported ``low, high``).
+    :data:`SURFACE_FINE_BUDGET` nodes allow, at most FINE_POINTS) and polished by a
+    pattern search bounded to the box (:meth:`Surface._polish`). Bootstrap replicates
+    keep the weights fixed and refit with resampled subjects, resampled seeds, or both
+    (the reported ``low, high``).
     """
     st, n_boot, ci, rng, X, arr = _fit_inputs(observed, table, params, stats, n_boot, ci, rng)
     names = arr.params
@@ -522,10 +524,6 @@ def fit_surface(
         grids={p: tuple(float(v) for v in a) for p, a in zip(names, arr.axes, strict=True)},
         ci=ci, boot=np.exp(u_both), weight_source=source,
     )
-
-
-def _boundary_text(flags: dict[str, str]) -> str:
-    return ",".join(f"{p}:{f}" for p, f in flags.items() if f)
 
 
 def fit_surface_subjects(
@@ -615,7 +613,7 @@ def fit_surface_subjects(
         for j, p in enumerate(names):
             row.update({p: float(np.exp(u_hat[j])), f"{p}_low": ints[p][0],
                         f"{p}_high": ints[p][1]})
-        row.update({"objective": d_hat, "at_boundary": _boundary_text(flags)})
+        row.update({"objective": d_hat, "at_boundary": boundary_text(flags)})
         row.update({f"at_boundary_{p}": f for p, f in flags.items()})
         sim = surf(u_hat)
         for k, name in enumerate(st):
