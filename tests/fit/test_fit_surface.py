@@ -105,6 +105,26 @@ def test_fit_params_are_validated_naming_the_key_and_the_allowed_sets():
     assert_allclose(grids["A"], default_A_grid())
 
 
+def test_the_shipped_config_checks_the_new_keys_in_one_line_each():
+    import yaml
+
+    from gaitfractal.settings import check_config
+
+    from conftest import REPO
+
+    config = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
+    schema = yaml.safe_load((REPO / "workflow" / "schemas" / "config.schema.yaml").read_text())
+    assert FitSettings.from_config(config).fitted == ("A",)
+    assert settings_grids(FitSettings.from_config({**config, "fit_params": "A,r0n"}))[
+        "r0n"].size == 7
+    bad = check_config({**config, "fit_params": "r0n,A"}, schema)
+    assert len(bad) == 1 and bad[0].startswith("config key fit_params='r0n,A': must be one "
+                                               "of ['A', 'A,r0n', 'A,r0n,C']")
+    bad = check_config({**config, "fit_r0n_min": 300}, schema)
+    assert bad == ["need 0 < fit_r0n_min < fit_r0n_max and fit_r0n_points >= 2, got 300.0, "
+                   "200.0, 7"]
+
+
 def test_subset_passes_the_surface_keys_only_when_more_than_A_is_fitted():
     config = {"fit_seed": 1, "fit_params": "A", "fit_r0n_min": 3, "fit_C_points": 4}
     assert FitSettings.subset(config) == {"fit_seed": 1}
@@ -303,11 +323,18 @@ def paced_observed() -> pd.DataFrame:
 def test_fit_params_A_is_the_one_parameter_fit():
     """fit_data with fit_params = A is fit_cohort from the settings' seed streams, widened
     by ci_inflation (the 1-D path before the multi-parameter fit existed); the keys of the
-    multi-parameter fit change nothing then, and by = (pace, metronome) is the default."""
+    multi-parameter fit change nothing then, and by = (pace, metronome) is the default.
+    The numbers are those the code before the multi-parameter fit (commit 7d92a46) gave."""
     obs = paced_observed()
     settings = FitSettings(n_seeds=2, A_min=0.5, A_max=8.0, A_per_octave=1, refine=1,
                            n_boot=10, ci_inflation=1.24)
     res = fit_data(obs, settings, cleaning=RECORDER)
+    before = {"A": [0.5, 7.221285283405691], "A_low": [0.4634127849734096, 6.75472244642475],
+              "A_high": [1.0162220322567743, 7.477338626577374]}
+    for col, values in before.items():
+        assert res.conditions[col].tolist() == pytest.approx(values, rel=1e-12, abs=0)
+    assert res.subjects.A.tolist() == pytest.approx(
+        [0.9162452395013775, 0.5, 6.844896001217018, 7.52337164600126], rel=1e-12, abs=0)
     old = fit_cohort(obs, seeds=streams.seeds(7, "fit", 2), A_grid=default_A_grid(0.5, 8.0, 1),
                      refine=1, n_boot=10, cleaning=RECORDER, rng=streams.generator(7, "fit"))
     old = _inflated(old, 1.24)
