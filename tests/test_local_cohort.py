@@ -43,7 +43,7 @@ def test_local_cohort_end_to_end(tmp_path):
     assert (row.condition_a, row.condition_b, bool(row.paired)) == ("PD", "control", False)
     assert row.diff_low <= row["diff"] <= row.diff_high
     fit = pd.read_csv(res / "tables" / "fit_parameters.tsv", sep="\t")
-    assert fit.condition.tolist() == ["PD", "control"]
+    assert fit.condition.tolist() == ["PD", "control"] == fit.group.tolist()
     for p in ("A", "r0n"):
         assert ((fit[f"{p}_low"] <= fit[p]) & (fit[p] <= fit[f"{p}_high"])).all(), fit
     for name in ("groups.png", "fit_groups.png", "qc.png", "surrogates.png"):

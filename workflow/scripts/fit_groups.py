@@ -29,6 +29,13 @@ result = fit_data(observed, settings, model=ModelSettings.from_config(p.model),
                   log=lambda line: print(line, file=sys.stderr, flush=True))
 elapsed = time.perf_counter() - start
 conditions, subjects = cohort_tables(result)
+# the sheet's group (and band) of each condition, beside its label
+for col in ("band", "group"):
+    if col in observed.columns:
+        labels = observed.groupby("condition", sort=False)[col].first()
+        for table in (conditions, subjects):
+            if len(table):
+                table.insert(1, col, table["condition"].map(labels))
 if p.covariate:
     # a band's place on the covariate's axis: the median over its subjects
     median = (observed.groupby(["condition", "subject"], sort=False)[p.covariate].first()
