@@ -119,7 +119,7 @@ def test_the_shipped_config_checks_the_new_keys_in_one_line_each():
         "r0n"].size == 7
     bad = check_config({**config, "fit_params": "r0n,A"}, schema)
     assert len(bad) == 1 and bad[0].startswith("config key fit_params='r0n,A': must be one "
-                                               "of ['A', 'A,r0n', 'A,r0n,C']")
+                                               "of ['', 'A', 'A,r0n', 'A,r0n,C']")
     bad = check_config({**config, "fit_r0n_min": 300}, schema)
     assert bad == ["need 0 < fit_r0n_min < fit_r0n_max and fit_r0n_points >= 2, got 300.0, "
                    "200.0, 7"]
