@@ -254,9 +254,7 @@ def band_covariate(wildcards):
     preset's (the children's age)."""
     if config["band_covariate"] == "none":
         return ""
-    return config["band_covariate"] or str(
-        preset(wildcards.database).get("bands", "")
-    )
+    return config["band_covariate"] or str(preset(wildcards.database).get("bands", ""))
 
 
 def get_headline_groups_input(wildcards):
