@@ -20,6 +20,7 @@ and raises :class:`DataError` naming the file, the line and the fix.
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -81,44 +82,27 @@ def parse_stride_text(text: str, *, source: str, header_lines: int = 0,
     DataError
         Naming the file and line of a non-numeric field, a wrong field count, or a NaN.
     """
-    text = text.removeprefix("\ufeff")
-    rows: list[list[float]] = []
-    lines: list[int] = []
-    ncol = None
-    for lineno, line in enumerate(text.splitlines(), start=1):
-        if lineno <= header_lines:
-            continue
-        stripped = line.strip()
-        if not stripped or stripped.startswith("#"):
-            continue
-        fields = re.split(r"[\s,;]+", stripped)
-        try:
-            values = [float(f) for f in fields]
-        except ValueError:
-            raise DataError(f"{source}, line {lineno}: non-numeric field in {line!r}; "
-                            "fix or remove the line (or set text_header_lines if the file "
-                            "has a header)") from None
-        if ncol is None:
-            ncol = len(values)
-            if ncol not in (1, 2):
-                raise DataError(f"{source}, line {lineno}: {ncol} columns; expected 1 "
+    first: list[int] = []
+
+    def columns(lineno: int, n: int) -> None:
+        if not first:
+            first.append(n)
+            if n not in (1, 2):
+                raise DataError(f"{source}, line {lineno}: {n} columns; expected 1 "
                                 "(interval) or 2 (time, interval)")
-        elif len(values) != ncol:
-            raise DataError(f"{source}, line {lineno}: {len(values)} fields, but the file "
-                            f"started with {ncol}")
-        if not all(np.isfinite(values)):
-            raise DataError(f"{source}, line {lineno}: NaN or infinite value in {line!r}")
-        rows.append(values)
-        lines.append(lineno)
-    if not rows:
-        raise DataError(f"{source}: no stride data found")
-    arr = np.asarray(rows, dtype=float)
+        elif n != first[0]:
+            raise DataError(f"{source}, line {lineno}: {n} fields, but the file "
+                            f"started with {first[0]}")
+
+    arr, lines = _numeric_lines(text, source=source, header_lines=header_lines,
+                                check_fields=columns)
+    ncol = arr.shape[1]
     if ncol == 1:
         interval = arr[:, 0]
         time = np.cumsum(interval)
     else:
         time, interval = arr[:, 0], arr[:, 1]
-    validate_series(time, interval, source=source, lines=np.asarray(lines))
+    validate_series(time, interval, source=source, lines=lines)
     if ncol == 2:
         gap = np.abs(np.diff(time) - interval[1:])
         bad = np.flatnonzero(gap > tolerance)
@@ -181,36 +165,20 @@ def parse_ndd_text(text: str, *, source: str, header_lines: int = 0,
     """
     if side not in NDD_SIDES:
         raise ValueError(f"side must be one of {sorted(NDD_SIDES)}, got {side!r}")
-    text = text.removeprefix("\ufeff")
-    rows, lines = [], []
-    for lineno, line in enumerate(text.splitlines(), start=1):
-        stripped = line.strip()
-        if lineno <= header_lines or not stripped or stripped.startswith("#"):
-            continue
-        fields = re.split(r"[\s,;]+", stripped)
-        if len(fields) != len(NDD_COLUMNS):
-            raise DataError(f"{source}, line {lineno}: {len(fields)} fields; a gaitndd .ts "
-                            f"line has {len(NDD_COLUMNS)} (elapsed time, left/right stride, "
-                            "swing and stance intervals, double support); is this file "
-                            "another database's?")
-        try:
-            values = [float(f) for f in fields]
-        except ValueError:
-            raise DataError(f"{source}, line {lineno}: non-numeric field in {line!r}; fix or "
-                            "remove the line (or set text_header_lines if the file has a "
-                            "header)") from None
-        if not all(np.isfinite(values)):
-            raise DataError(f"{source}, line {lineno}: NaN or infinite value in {line!r}")
-        rows.append(values)
-        lines.append(lineno)
-    if not rows:
-        raise DataError(f"{source}: no stride data found")
-    arr = np.asarray(rows, dtype=float)
+
+    def thirteen(lineno: int, n: int) -> None:
+        if n != len(NDD_COLUMNS):
+            raise DataError(f"{source}, line {lineno}: {n} fields; a gaitndd .ts line has "
+                            f"{len(NDD_COLUMNS)} (elapsed time, left/right stride, swing "
+                            "and stance intervals, double support); is this file another "
+                            "database's?")
+
+    arr, lines = _numeric_lines(text, source=source, header_lines=header_lines,
+                                check_fields=thirteen)
     time, left = arr[:, 0], arr[:, NDD_SIDES["left"]]
     interval = arr[:, NDD_SIDES[side]]
-    where = np.asarray(lines)
-    validate_series(time, left, source=source, lines=where)
-    validate_series(time, interval, source=source, lines=where)
+    validate_series(time, left, source=source, lines=lines)
+    validate_series(time, interval, source=source, lines=lines)
     gap = np.abs(np.diff(time) - left[1:])
     bad = np.flatnonzero(gap > tolerance)
     if bad.size:
@@ -222,6 +190,38 @@ def parse_ndd_text(text: str, *, source: str, header_lines: int = 0,
             f"time_tolerance={tolerance:g} s): the columns are not the documented ones, or "
             "strides are missing; fix the file, or raise time_tolerance")
     return time, interval
+
+
+def _numeric_lines(text: str, *, source: str, header_lines: int,
+                   check_fields: Callable[[int, int], None]
+                   ) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """The numeric rows of a stride text and their line numbers.
+
+    Lines within ``header_lines``, blank lines and ``#`` lines are skipped; fields are
+    separated by whitespace, commas or semicolons; ``check_fields(lineno, n_fields)``
+    refuses a line with the wrong number of fields. A UTF-8 byte-order mark is dropped.
+    """
+    rows: list[list[float]] = []
+    lines: list[int] = []
+    for lineno, line in enumerate(text.removeprefix("\ufeff").splitlines(), start=1):
+        stripped = line.strip()
+        if lineno <= header_lines or not stripped or stripped.startswith("#"):
+            continue
+        fields = re.split(r"[\s,;]+", stripped)
+        try:
+            values = [float(f) for f in fields]
+        except ValueError:
+            raise DataError(f"{source}, line {lineno}: non-numeric field in {line!r}; "
+                            "fix or remove the line (or set text_header_lines if the file "
+                            "has a header)") from None
+        check_fields(lineno, len(values))
+        if not all(np.isfinite(values)):
+            raise DataError(f"{source}, line {lineno}: NaN or infinite value in {line!r}")
+        rows.append(values)
+        lines.append(lineno)
+    if not rows:
+        raise DataError(f"{source}: no stride data found")
+    return np.asarray(rows, dtype=float), np.asarray(lines)
 
 
 def _text_columns(text: str, header_lines: int) -> int:

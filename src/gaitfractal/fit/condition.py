@@ -21,7 +21,6 @@ import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 
 from gaitfractal import rng as streams
-from gaitfractal._progress import Progress
 from gaitfractal._validation import check_fraction, check_int, check_rng, check_seeds
 from gaitfractal.fit.curve import (
     at_boundary,
@@ -37,8 +36,7 @@ from gaitfractal.fit.design import (
     DEFAULT_BY,
     ConditionData,
     check_by,
-    leading_columns,
-    paper_A,
+    fit_conditions,
     split_conditions,
 )
 from gaitfractal.fit.results import CohortFit, FitResult
@@ -49,7 +47,6 @@ from gaitfractal.fit.table import (
     check_grid,
     check_stats,
     default_A_grid,
-    refine_grid,
     simulation_table,
 )
 from gaitfractal.model.scpg import SCPGParams
@@ -409,48 +406,23 @@ def fit_cohort(
         raise ValueError("A_grid needs at least 2 values to interpolate.")
     by = check_by(by)
     conds = split_conditions(observed, st, base, len(seed_list), by=by)
-    children = rng.spawn(len(conds))
-    progress = Progress(len(conds), "fit (conditions)", log)
-
-    fits: dict[tuple, FitResult] = {}
-    cond_rows, subj_tables, tables = [], [], []
     kw = {"analysis": analysis, "cleaning": cleaning, "n_jobs": n_jobs}
-    for cond, child in zip(conds, children, strict=True):
-        grp, f0, lead = cond.observed, cond.f0, leading_columns(cond)
-        params, lengths = cond.params, cond.lengths
-        table = simulation_table(params, grid, lengths, seed_list, **kw)
-        if refine:
-            coarse = fit_condition(grp, table, stats=st, sim_noise=sim_noise, n_boot=0,
-                                   rng=child)
-            extra = refine_grid(table, coarse.A, points_per_interval=refine)
-            if extra.size:
-                more = simulation_table(params, extra, lengths, seed_list, **kw)
-                table = pd.concat([table, more]).sort_values(["A", "seed"], kind="stable")
-                table = table.reset_index(drop=True)
-        fit = fit_condition(grp, table, stats=st, sim_noise=sim_noise, n_boot=n_boot, ci=ci,
-                            rng=child)
-        fits[cond.key] = fit
-        pa = paper_A(cond)
-        cond_rows.append({**lead, "f0": f0, **({} if pa is None else {"paper_A": pa}),
-                          **fit.as_row()})
-        if subjects:
-            sub = fit_subjects(grp, table, stats=st, n_boot=n_boot, ci=ci, rng=child)
-            for name, value in reversed(lead.items()):
-                sub.insert(0, name, value)
-            subj_tables.append(sub)
-        tables.append(table.assign(**lead, f0=f0))
-        progress.step(detail=f"{cond.label}: A = {fit.A:.3g}")
+    fits, conditions, subjects_table, table_all = fit_conditions(
+        conds, rng=rng, refine=refine, sort_by=("A", "seed"), log=log,
+        simulate=lambda cond, A: simulation_table(cond.params, grid if A is None else A,
+                                                  cond.lengths, seed_list, **kw),
+        fit=lambda grp, table, n_boot=n_boot, rng=None: fit_condition(
+            grp, table, stats=st, sim_noise=sim_noise, n_boot=n_boot, ci=ci, rng=rng),
+        fit_subjects=(lambda grp, table, rng: fit_subjects(
+            grp, table, stats=st, n_boot=n_boot, ci=ci, rng=rng)) if subjects else None,
+        detail=lambda cond, fit: f"{cond.label}: A = {fit.A:.3g}")
 
-    table_all = pd.concat(tables, ignore_index=True)
     settings = {"A_grid": [float(a) for a in grid], "seeds": list(seed_list), "stats": list(st),
                 "refine": refine, "sim_noise": sim_noise, "n_boot": n_boot, "ci": ci,
                 "analysis": analysis.as_dict(), "cleaning": cleaning.as_dict(),
                 "base_params": dataclasses.asdict(base), "by": list(by), "params": ["A"]}
-    return CohortFit(
-        conditions=pd.DataFrame(cond_rows),
-        subjects=pd.concat(subj_tables, ignore_index=True) if subj_tables else pd.DataFrame(),
-        table=table_all, fits=fits, n_evaluations=len(table_all), settings=settings,
-    )
+    return CohortFit(conditions=conditions, subjects=subjects_table, table=table_all,
+                     fits=fits, n_evaluations=len(table_all), settings=settings)
 
 
 def data_f0n(observed: pd.DataFrame) -> float:

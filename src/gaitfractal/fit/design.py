@@ -21,15 +21,16 @@ True
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 import pandas as pd
 
+from gaitfractal._progress import Progress
 from gaitfractal.conditions import sort_conditions, walk_name
-from gaitfractal.fit.table import check_stats
+from gaitfractal.fit.table import check_stats, refine_grid
 from gaitfractal.model.scpg import SCPGParams
 from gaitfractal.paper import PAPER_A
 
@@ -231,3 +232,83 @@ def split_conditions(observed: pd.DataFrame, stats: Sequence[str], base: SCPGPar
         out.append(ConditionData(values.get("pace"), values.get("metronome"), grp, params, cyc,
                                  key=tuple(values.values()), by=cols))
     return out
+
+
+def fit_conditions(
+    conds: Sequence[ConditionData],
+    *,
+    simulate: Callable[[ConditionData, Any], pd.DataFrame],
+    fit: Callable[..., Any],
+    fit_subjects: Callable[..., pd.DataFrame] | None,
+    refine: int,
+    sort_by: Sequence[str],
+    rng: np.random.Generator,
+    row: Callable[[ConditionData], dict[str, Any]] = lambda cond: {},
+    detail: Callable[[ConditionData, Any], str] = lambda cond, fit: cond.label,
+    log: Callable[[str], None] | None = None,
+) -> tuple[dict[tuple, Any], pd.DataFrame, pd.DataFrame, pd.DataFrame]:
+    """Fit every condition in turn: coarse table, refinement in A, fit, subjects.
+
+    The driver of :func:`~gaitfractal.fit.fit_cohort` (A alone) and
+    :func:`~gaitfractal.fit.surface.fit_surface_cohort` (A with r0n and C).
+
+    Parameters
+    ----------
+    conds : sequence of ConditionData
+        From :func:`split_conditions`.
+    simulate : callable
+        ``simulate(cond, A_values)``: the simulation table of a condition, on the coarse
+        grid when ``A_values`` is None, else on those values of A (the refinement).
+    fit : callable
+        ``fit(observed, table, n_boot=..., rng=...)`` (``n_boot=0``: the coarse fit;
+        otherwise the configured number); returns a result with ``A`` and ``as_row()``.
+    fit_subjects : callable or None
+        ``fit_subjects(observed, table, rng=...)``: the per-subject table; None skips it.
+    refine : int
+        Points added per grid interval next to the coarse fit (0: none).
+    sort_by : sequence of str
+        Sort order of a refined table (the grid's parameters, then seed).
+    rng : numpy.random.Generator
+        One child generator per condition (``rng.spawn``) drives its fits in order.
+    row : callable
+        Extra columns of a condition's row, after f0 (e.g. f0n).
+    detail : callable
+        ``detail(cond, result)``: the progress line's text.
+    log : callable, optional
+
+    Returns
+    -------
+    fits : dict
+        By-values -> result.
+    conditions, subjects, table : DataFrame
+        One row per condition (naming columns, f0, ``row``, paper_A where it applies,
+        the result's row); the per-subject fits with the naming columns first; every
+        condition's simulation table with its naming columns and f0.
+    """
+    children = rng.spawn(len(conds))
+    progress = Progress(len(conds), "fit (conditions)", log)
+    fits: dict[tuple, Any] = {}
+    cond_rows, subj_tables, tables = [], [], []
+    for cond, child in zip(conds, children, strict=True):
+        grp, lead = cond.observed, leading_columns(cond)
+        table = simulate(cond, None)
+        if refine:
+            coarse = fit(grp, table, n_boot=0, rng=child)
+            extra = refine_grid(table, coarse.A, points_per_interval=refine)
+            if extra.size:
+                table = pd.concat([table, simulate(cond, extra)])
+                table = table.sort_values(list(sort_by), kind="stable").reset_index(drop=True)
+        result = fit(grp, table, rng=child)
+        fits[cond.key] = result
+        pa = paper_A(cond)
+        cond_rows.append({**lead, "f0": cond.f0, **row(cond),
+                          **({} if pa is None else {"paper_A": pa}), **result.as_row()})
+        if fit_subjects is not None:
+            sub = fit_subjects(grp, table, rng=child)
+            for name, value in reversed(lead.items()):
+                sub.insert(0, name, value)
+            subj_tables.append(sub)
+        tables.append(table.assign(**lead, f0=cond.f0))
+        progress.step(detail=detail(cond, result))
+    subjects = pd.concat(subj_tables, ignore_index=True) if subj_tables else pd.DataFrame()
+    return fits, pd.DataFrame(cond_rows), subjects, pd.concat(tables, ignore_index=True)

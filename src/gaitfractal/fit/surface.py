@@ -39,7 +39,6 @@ Examples
 from __future__ import annotations
 
 import dataclasses
-import itertools
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
@@ -49,7 +48,6 @@ import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 from scipy.interpolate import PchipInterpolator
 
-from gaitfractal._progress import Progress
 from gaitfractal._validation import check_fraction, check_int, check_rng, check_seeds
 from gaitfractal.fit.curve import (
     at_boundary,
@@ -62,8 +60,7 @@ from gaitfractal.fit.curve import (
 from gaitfractal.fit.design import (
     DEFAULT_BY,
     check_by,
-    leading_columns,
-    paper_A,
+    fit_conditions,
     split_conditions,
 )
 from gaitfractal.fit.results import CohortFit, SurfaceFit, boundary_text
@@ -72,21 +69,19 @@ from gaitfractal.fit.table import (
     FINE_POINTS,
     MIN_SEEDS,
     STATS,
-    check_grid,
+    SURFACE_PARAMS,
+    check_grids,
+    check_params,
     check_stats,
-    default_A_grid,
-    refine_grid,
-    rows_table,
-    run_seed_jobs,
-    seed_jobs,
+    log_grid,
+    settings_grids,
+    surface_table,
 )
 from gaitfractal.model.scpg import SCPGParams
 from gaitfractal.settings import (
-    FIT_PARAM_SETS,
     AnalysisSettings,
     CleaningSettings,
     FitSettings,
-    parse_fit_params,
 )
 
 __all__ = [
@@ -105,9 +100,6 @@ __all__ = [
     "surface_table",
 ]
 
-#: Every parameter a surface fit may estimate, in the order of its grid axes.
-SURFACE_PARAMS: tuple[str, ...] = tuple(FIT_PARAM_SETS[-1].split(","))
-
 #: Most nodes of the fine grid searched before the polish (the points per grid interval,
 #: the same on every axis, are the most that fit, at most FINE_POINTS).
 SURFACE_FINE_BUDGET = 40_000
@@ -116,113 +108,6 @@ SURFACE_FINE_BUDGET = 40_000
 #: grid (the step shrinks by this factor), the final step in log parameter, and at most
 #: this many local grids.
 _POLISH = {"zoom": 8, "xatol": 1e-7, "max_iter": 60}
-
-
-def check_params(params: str | Sequence[str]) -> tuple[str, ...]:
-    """The fitted parameters as a tuple, checked against the allowed sets.
-
-    Examples
-    --------
-    >>> check_params(["A", "r0n", "C"])
-    ('A', 'r0n', 'C')
-    """
-    return parse_fit_params(params if isinstance(params, str) else tuple(params), key="params")
-
-
-def log_grid(lo: float, hi: float, points: int) -> NDArray[np.float64]:
-    """``points`` log-spaced values from ``lo`` to ``hi`` (both included).
-
-    Examples
-    --------
-    >>> log_grid(5, 80, 5)
-    array([ 5., 10., 20., 40., 80.])
-    """
-    check_int("points", points, minimum=2)
-    if not (0 < lo < hi and math.isfinite(hi)):
-        raise ValueError(f"need 0 < lo < hi, got lo={lo!r}, hi={hi!r}.")
-    return np.geomspace(float(lo), float(hi), int(points))
-
-
-def settings_grids(settings: FitSettings) -> dict[str, NDArray[np.float64]]:
-    """The coarse grids of the fitted parameters (``settings.params``) from the settings:
-    A from :func:`default_A_grid`, r0n and C from :func:`log_grid`.
-
-    Examples
-    --------
-    >>> g = settings_grids(FitSettings(params="A,r0n"))
-    >>> sorted(g), g["A"].size, g["r0n"].size
-    (['A', 'r0n'], 15, 7)
-    """
-    grids = {"A": default_A_grid(settings.A_min, settings.A_max, settings.A_per_octave)}
-    for name in settings.fitted[1:]:
-        grids[name] = log_grid(getattr(settings, f"{name}_min"),
-                               getattr(settings, f"{name}_max"),
-                               getattr(settings, f"{name}_points"))
-    return grids
-
-
-def _checked_grids(grids: Mapping[str, ArrayLike]) -> dict[str, NDArray[np.float64]]:
-    if not isinstance(grids, Mapping):
-        raise ValueError(f"grids must map parameter names to grids, got {type(grids).__name__}.")
-    names = check_params(tuple(grids))
-    return {p: check_grid(grids[p], f"{p} grid") for p in names}
-
-
-def surface_table(
-    base_params: SCPGParams,
-    grids: Mapping[str, ArrayLike],
-    n_strides: int | Sequence[int],
-    seeds: Sequence[int],
-    *,
-    analysis: AnalysisSettings = AnalysisSettings(),
-    cleaning: CleaningSettings = CleaningSettings(),
-    n_jobs: int = 1,
-) -> pd.DataFrame:
-    """Statistics of simulated series for every node of a product grid and every seed.
-
-    Parameters
-    ----------
-    base_params : SCPGParams
-        Model parameters of the condition (f0, f0n, gamma, ...); its values of the
-        gridded parameters are ignored.
-    grids : mapping
-        Parameter -> grid (positive, strictly increasing), with the keys in the order of
-        :data:`SURFACE_PARAMS`: ``{"A": ..., "r0n": ...}`` or with ``"C"`` too.
-    n_strides : int or sequence of int
-        As in :func:`~gaitfractal.fit.table.simulation_table`.
-    seeds : sequence of int
-        The same seeds serve every node (common random numbers).
-    analysis, cleaning, n_jobs
-        As in :func:`~gaitfractal.fit.table.simulation_table`.
-
-    Returns
-    -------
-    DataFrame
-        One row per (node, seed), sorted by the parameters (in order) then seed: the
-        parameter columns, seed, n_strides, the statistics, ok.
-
-    Examples
-    --------
-    >>> t = surface_table(SCPGParams(), {"A": [1.0, 4.0], "r0n": [10.0, 40.0]}, 300, [0, 1])
-    >>> list(t.columns[:4]), len(t), bool(t.ok.all())
-    (['A', 'r0n', 'seed', 'n_strides'], 8, True)
-    """
-    if not isinstance(base_params, SCPGParams):
-        raise ValueError(f"base_params must be an SCPGParams, got {type(base_params).__name__}.")
-    checked = _checked_grids(grids)
-    names = tuple(checked)
-    n_jobs = check_int("n_jobs", n_jobs)
-    combos = [{p: float(v) for p, v in zip(names[1:], combo, strict=True)}
-              for combo in itertools.product(*(checked[p] for p in names[1:]))]
-    # simulation_table's jobs for every (r0n, C) combination, run in one pool
-    jobs = [seed_jobs(dataclasses.replace(base_params, **values), checked["A"], n_strides,
-                      seeds, analysis, cleaning) for values in combos]
-    rows = run_seed_jobs([job for part in jobs for job in part], n_jobs)
-    n_rows = len(rows) // len(combos)
-    table = pd.concat([rows_table(rows[i * n_rows:(i + 1) * n_rows]).assign(**values)
-                       for i, values in enumerate(combos)], ignore_index=True)
-    table = table[["A", *names[1:], "seed", "n_strides", *STATS, "ok"]]
-    return table.sort_values([*names, "seed"], kind="stable").reset_index(drop=True)
 
 
 @dataclass(frozen=True)
@@ -685,7 +570,7 @@ def fit_surface_cohort(
     base = SCPGParams() if base_params is None else base_params
     if grids is None:
         grids = settings_grids(FitSettings(params=",".join(names)))
-    checked = _checked_grids(grids)
+    checked = check_grids(grids)
     if tuple(checked) != names:
         raise ValueError(f"grids must have one grid per fitted parameter {names}, in that "
                          f"order; got {tuple(checked)}.")
@@ -694,46 +579,25 @@ def fit_surface_cohort(
         raise ValueError(f"the grids of {short} need at least 2 values to interpolate.")
     by = check_by(by)
     conds = split_conditions(observed, st, base, len(seed_list), by=by)
-    children = rng.spawn(len(conds))
-    progress = Progress(len(conds), "fit (conditions)", log)
-
-    fits: dict[tuple, SurfaceFit] = {}
-    cond_rows, subj_tables, tables = [], [], []
     kw = {"analysis": analysis, "cleaning": cleaning, "n_jobs": n_jobs}
     fit_kw = {"params": names, "stats": st, "ci": ci}
-    for cond, child in zip(conds, children, strict=True):
-        grp, lead = cond.observed, leading_columns(cond)
-        table = surface_table(cond.params, checked, cond.lengths, seed_list, **kw)
-        if refine:
-            coarse = fit_surface(grp, table, **fit_kw, sim_noise=sim_noise, n_boot=0, rng=child)
-            extra = refine_grid(table, coarse.A, points_per_interval=refine)
-            if extra.size:
-                more = surface_table(cond.params, {**checked, "A": extra}, cond.lengths,
-                                     seed_list, **kw)
-                table = pd.concat([table, more]).sort_values([*names, "seed"], kind="stable")
-                table = table.reset_index(drop=True)
-        fit = fit_surface(grp, table, **fit_kw, sim_noise=sim_noise, n_boot=n_boot, rng=child)
-        fits[cond.key] = fit
-        pa = paper_A(cond)
-        cond_rows.append({**lead, "f0": cond.f0, "f0n": cond.params.f0n,
-                          **({} if pa is None else {"paper_A": pa}), **fit.as_row()})
-        if subjects:
-            sub = fit_surface_subjects(grp, table, **fit_kw, n_boot=n_boot, rng=child)
-            for name, value in reversed(lead.items()):
-                sub.insert(0, name, value)
-            subj_tables.append(sub)
-        tables.append(table.assign(**lead, f0=cond.f0))
-        progress.step(detail=f"{cond.label}: " + ", ".join(
+    fits, conditions, subjects_table, table_all = fit_conditions(
+        conds, rng=rng, refine=refine, sort_by=(*names, "seed"), log=log,
+        simulate=lambda cond, A: surface_table(
+            cond.params, checked if A is None else {**checked, "A": A}, cond.lengths,
+            seed_list, **kw),
+        fit=lambda grp, table, n_boot=n_boot, rng=None: fit_surface(
+            grp, table, **fit_kw, sim_noise=sim_noise, n_boot=n_boot, rng=rng),
+        fit_subjects=(lambda grp, table, rng: fit_surface_subjects(
+            grp, table, **fit_kw, n_boot=n_boot, rng=rng)) if subjects else None,
+        row=lambda cond: {"f0n": cond.params.f0n},
+        detail=lambda cond, fit: f"{cond.label}: " + ", ".join(
             f"{p} = {fit.estimate[p]:.3g}" for p in names))
 
-    table_all = pd.concat(tables, ignore_index=True)
     settings = {"grids": {p: [float(v) for v in g] for p, g in checked.items()},
                 "seeds": list(seed_list), "stats": list(st), "refine": refine,
                 "sim_noise": sim_noise, "n_boot": n_boot, "ci": ci,
                 "analysis": analysis.as_dict(), "cleaning": cleaning.as_dict(),
                 "base_params": dataclasses.asdict(base), "by": list(by), "params": list(names)}
-    return CohortFit(
-        conditions=pd.DataFrame(cond_rows),
-        subjects=pd.concat(subj_tables, ignore_index=True) if subj_tables else pd.DataFrame(),
-        table=table_all, fits=fits, n_evaluations=len(table_all), settings=settings,
-    )
+    return CohortFit(conditions=conditions, subjects=subjects_table, table=table_all,
+                     fits=fits, n_evaluations=len(table_all), settings=settings)
