@@ -107,7 +107,7 @@ readme: $(STAMP)
 
 ## The test suite (offline)
 test: $(STAMP)
-	@$(T0); $(BIN)/python -m pytest $(PYTEST_ARGS); $(TSAVE)
+	@$(T0); $(BIN)/python -m pytest -n $(JOBS) $(PYTEST_ARGS); $(TSAVE)
 
 ## The demo through profiles/slurm on a local single-node SLURM, checked against a local run
 # (root; installs slurm-wlm and munge; skips saying why where it cannot; not part of

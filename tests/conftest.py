@@ -26,6 +26,17 @@ def pytest_configure(config):
     os.environ.setdefault("MPLBACKEND", "Agg")
 
 
+def pytest_collection_modifyitems(config, items):
+    """Run the end-to-end Snakemake tests first, then the other slow ones: ``make test``
+    spreads the tests over the cores (pytest-xdist), and a long test handed out last
+    would run alone at the end."""
+    def rank(item):
+        return (item.get_closest_marker("workflow") is None,
+                item.get_closest_marker("slow") is None)
+
+    items.sort(key=rank)  # stable: the order within each rank is kept
+
+
 @pytest.fixture(scope="session")
 def shared_physionet() -> Path:
     """The read-only real PhysioNet files (``files/<db>/<version>``); skip when absent."""
@@ -201,7 +212,9 @@ class LocalServer:
         self.httpd.faults, self.httpd.hits, self.httpd.request_headers = {}, {}, {}
         self.root = root
         self.url = f"http://127.0.0.1:{self.httpd.server_address[1]}"
-        self.thread = threading.Thread(target=self.httpd.serve_forever, daemon=True)
+        # a short poll interval: shutdown() waits for it, at every test's teardown
+        self.thread = threading.Thread(target=self.httpd.serve_forever, args=(0.02,),
+                                       daemon=True)
         self.thread.start()
 
     @property

@@ -8,10 +8,11 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import REPO, build_umwdb_like
+from conftest import REPO, build_umwdb_like, write_sha256sums
 
 pytestmark = [pytest.mark.workflow, pytest.mark.slow]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
@@ -83,7 +84,8 @@ def test_umwdb_like_end_to_end(umwdb_server, tmp_path):
                            sep="\t")
     assert manifest.source_url.str.startswith(umwdb_server.url).all()
 
-    # a second run from scratch gives byte-identical tables and figures
+    # a second run from scratch (of these outputs alone) gives byte-identical tables and
+    # figures
     digests = {p: hashlib.sha256((work / p).read_bytes()).hexdigest()
                for p in ("results/umwdb/tables/strides.tsv", "results/umwdb/tables/records.tsv",
                          "results/umwdb/figures/fig01.pdf", "results/umwdb/figures/fig02.png",
@@ -93,33 +95,43 @@ def test_umwdb_like_end_to_end(umwdb_server, tmp_path):
                          "results/umwdb/figures/fig09.png", "results/umwdb/figures/fig04.pdf",
                          "results/model/paper_model_fit.tsv")}
     shutil.rmtree(work / "results")
-    assert run_snakemake(work, *fixture_config(umwdb_server)).returncode == 0
+    assert run_snakemake(work, *fixture_config(umwdb_server), targets=tuple(digests)
+                         ).returncode == 0
     for p, d in digests.items():
         assert hashlib.sha256((work / p).read_bytes()).hexdigest() == d, p
+    # and with these in place nothing they depend on is left to do
+    proc = run_snakemake(work, *fixture_config(umwdb_server), targets=tuple(digests),
+                         extra=("-n",))
+    assert "Nothing to be done" in proc.stdout + proc.stderr
+
+
+def test_refresh_refetches_what_changed_and_reruns_its_record(umwdb_server, tmp_path):
+    work = tmp_path / "work"
+    # the per-record stage is enough to see what reruns
+    summary = ("results/umwdb/tables/holder_summary.tsv",)
+    proc = run_snakemake(work, *fixture_config(umwdb_server), targets=summary)
+    assert proc.returncode == 0, proc.stderr[-3000:]
 
     # refresh with nothing changed: no file refetched, nothing downstream reruns
     proc = run_snakemake(work, *fixture_config(umwdb_server), targets=("refresh",))
     assert proc.returncode == 0 and "0 fetched" in proc.stdout, proc.stderr[-2000:]
-    proc = run_snakemake(work, *fixture_config(umwdb_server), extra=("-n",))
+    proc = run_snakemake(work, *fixture_config(umwdb_server), targets=summary, extra=("-n",))
     assert "Nothing to be done" in proc.stdout + proc.stderr
     # transport settings are not part of any result: changing them reruns nothing
     proc = run_snakemake(work, *fixture_config(umwdb_server), "download_timeout=7",
-                         "download_retries=2", extra=("-n",))
+                         "download_retries=2", targets=summary, extra=("-n",))
     assert "Nothing to be done" in proc.stdout + proc.stderr, proc.stdout[-2000:]
 
     # one upstream file changes: refresh fetches it alone, and only its record reruns
     summaries = sorted((work / "results" / "umwdb" / "holder" / "summary").glob("*.tsv"))
     before = {p.name: p.stat().st_mtime_ns for p in summaries}
     src = umwdb_server.root / "umwdb" / "1.0.0"
-    from conftest import write_sha256sums
-
     text = (src / "data" / "2n.txt").read_text()
     last = float(text.splitlines()[-1].split()[0])
     (src / "data" / "2n.txt").write_text(text + f"{last + 1.1:.4f}\t1.1000\n")
     write_sha256sums(src)
     proc = run_snakemake(work, *fixture_config(umwdb_server), targets=("refresh",))
     assert "1 fetched" in proc.stdout and "data/2n.txt" in proc.stdout, proc.stdout
-    summary = ("results/umwdb/tables/holder_summary.tsv",)  # the per-record stage is enough
     proc = run_snakemake(work, *fixture_config(umwdb_server), targets=summary)
     assert proc.returncode == 0, proc.stderr[-3000:]
     rerun = sorted(p.name for p in summaries if p.stat().st_mtime_ns != before[p.name])
@@ -154,8 +166,10 @@ def test_invalid_config_stops_before_any_job(tmp_path):
 
 
 def test_unreachable_physionet_fails_fast_with_advice(tmp_path):
+    # the records' target: the jobs that do not need the data (the estimator's check) would
+    # run to their end first
     proc = run_snakemake(tmp_path / "work", "physionet_base_url=http://127.0.0.1:9",
-                         "download_retries=0")
+                         "download_retries=0", targets=("results/umwdb/tables/records.tsv",))
     assert proc.returncode != 0
     out = proc.stdout + proc.stderr
     assert "could not reach http://127.0.0.1:9/umwdb/1.0.0/SHA256SUMS.txt" in out
@@ -193,7 +207,13 @@ def test_children_database_from_local_server(served_maturation, http_root, tmp_p
     # three age bands of about equal size, the model fitted in each (A and r0n)
     tables = work / "results" / "gait-maturation-db" / "tables"
     records = pd.read_csv(tables / "records.tsv", sep="\t")
-    assert records.band.nunique() == 3 and records.band.value_counts().min() >= 16
+    # (ties in age put 18, 15 and 17 of the 50 records in the bands)
+    assert records.band.nunique() == 3 and records.band.value_counts().min() >= 50 // 3 - 2
+    edges = np.quantile(records.age_years, [1 / 3, 2 / 3])
+    for band, ages in records.groupby("band", sort=False).age_years:
+        lo, hi = (float(v) for v in band.split()[-1].split("-"))
+        assert lo <= ages.min() and ages.max() <= hi, band
+        assert any(abs(e - hi) < 0.01 for e in edges) or abs(hi - records.age_years.max()) < 0.01
     assert (records.condition == records.band).all()
     fit = pd.read_csv(tables / "fit_parameters.tsv", sep="\t")
     assert fit.condition.tolist() == list(dict.fromkeys(records.band))

@@ -24,6 +24,10 @@ conditions), :mod:`gaitfractal.paper` (the paper's facts and its figure catalogu
 :mod:`gaitfractal.settings` (one settings object per config group),
 :mod:`gaitfractal.rng` (named seed streams), :mod:`gaitfractal.io` (tables and figures
 on disk) and a private ``_validation`` module.
+
+Imports: scipy.stats, scipy.signal and numba are imported inside the few functions that
+use them. Every Snakemake job is a new Python process that imports the package, and these
+three took about 1.5 s of each job's start, most of the time of a small job.
 """
 
 __version__ = "0.2.0"

@@ -35,7 +35,6 @@ import numpy as np
 import pandas as pd
 from MFDFA import MFDFA
 from numpy.typing import ArrayLike, NDArray
-from scipy.stats import false_discovery_control
 
 from gaitfractal._validation import as_series, check_int, check_rng
 from gaitfractal.estimators.dfa import dfa_windows
@@ -529,6 +528,8 @@ def bh_calls(table: pd.DataFrame, kinds: Sequence[str], *,
     >>> bh_calls(t, ["phase"])["mf_leaders"].tolist()
     [True, False, True]
     """
+    from scipy.stats import false_discovery_control  # deferred (package docstring)
+
     out = table.copy()
     for est, stat in ESTIMATORS.items():
         p = out[[f"p_{stat}_{k}" for k in kinds]].max(axis=1).to_numpy(dtype=float)

@@ -37,7 +37,6 @@ from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
 import pandas as pd
-from scipy.stats import norm
 
 from gaitfractal import rng as streams
 from gaitfractal._validation import check_int
@@ -309,6 +308,8 @@ def wilson_interval(successes: int, n: int, level: float = 0.95) -> tuple[float,
         raise ValueError(f"level must lie in (0, 1), got {level!r}")
     if n == 0:
         return float("nan"), float("nan")
+    from scipy.stats import norm  # deferred (package docstring)
+
     z = float(norm.ppf((1 + level) / 2))
     p = successes / n
     centre = (p + z * z / (2 * n)) / (1 + z * z / n)

@@ -61,7 +61,6 @@ import numpy as np
 import pandas as pd
 from numba import njit
 from numpy.typing import ArrayLike
-from scipy import stats
 
 from gaitfractal import rng as streams
 from gaitfractal._validation import is_real
@@ -513,6 +512,8 @@ def summarize_runs(values: ArrayLike, ci: float = 0.95) -> dict[str, float]:
     mean = float(x.mean())
     sd = float(x.std(ddof=1))
     se = sd / math.sqrt(x.size)
+    from scipy import stats  # deferred (package docstring)
+
     half = float(stats.t.ppf(0.5 + ci / 2, x.size - 1)) * se
     return {"mean": mean, "sd": sd, "se": se, "low": mean - half, "high": mean + half,
             "n": int(x.size)}

@@ -44,11 +44,9 @@ from typing import Literal
 import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike, NDArray
-from scipy.signal import lfilter
 
 from gaitfractal._validation import as_rng, is_real
 from gaitfractal.conditions import WALKS, Condition, check_pace, is_metronome
-from gaitfractal.model import _vdp
 from gaitfractal.paper import F0_NORMAL, PACE_F0, PAPER_A
 
 __all__ = [
@@ -322,6 +320,8 @@ def ar1_chain(params: SCPGParams, rng: np.random.Generator) -> NDArray[np.float6
         innov, sd0 = 1.0, 1.0 / math.sqrt(1.0 - a * a)
     e = z * innov
     e[0] = z[0] * sd0 if params.chain_start == "stationary" else 0.0
+    from scipy.signal import lfilter  # deferred (package docstring)
+
     x = lfilter([1.0], [1.0, -a], e)
     return params.f0 + params.gamma * x
 
@@ -384,6 +384,8 @@ def random_walk_indices(
         raise ValueError(f"start must be a node, 'random' or None, got {start!r}")
     if not 0 <= g0 < length:
         raise ValueError(f"start must be a node in [0, {length}), got {start!r}")
+    from gaitfractal.model import _vdp  # deferred: numba (package docstring)
+
     return _vdp.walk_indices(steps, g0, length, boundary == "periodic")
 
 
@@ -483,6 +485,8 @@ def vdp_stride_intervals(
         raise ValueError(f"y0 must be finite, got {y0!r}")
     if not max_cycle_periods > 0:
         raise ValueError(f"max_cycle_periods must be > 0, got {max_cycle_periods!r}")
+    from gaitfractal.model import _vdp  # deferred: numba (package docstring)
+
     out, n_done, status, _ = _vdp.integrate_cycles(
         freqs, float(f0), float(A), float(mu), float(p), x_init, v_init, float(dt),
         float(max_cycle_periods),

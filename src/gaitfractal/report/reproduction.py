@@ -15,8 +15,6 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike, NDArray
-from scipy.stats import chi2
-from scipy.stats import f as f_dist
 
 from gaitfractal.conditions import CONDITIONS, PACES, pace_rank
 from gaitfractal.estimators.cohort import cohort_bootstrap_draws, condition_histograms
@@ -98,6 +96,8 @@ def joint_chi2(difference: ArrayLike, cov: ArrayLike) -> tuple[float, int, float
         raise ValueError(f"need p differences and a finite p x p covariance, got shapes "
                          f"{d.shape} and {cov.shape}")
     stat = float(d @ np.linalg.pinv(cov) @ d)
+    from scipy.stats import chi2  # deferred (package docstring)
+
     return stat, int(d.size), float(chi2.sf(stat, d.size))
 
 
@@ -133,6 +133,8 @@ def joint_predictive(samples: ArrayLike, target: ArrayLike) -> tuple[float, int,
     d = t - x.mean(axis=0)
     t2 = n / (n + 1) * float(d @ np.linalg.pinv(np.cov(x, rowvar=False)) @ d)
     stat = t2 * (n - p) / (p * (n - 1))
+    from scipy.stats import f as f_dist  # deferred (package docstring)
+
     return stat, p, n - p, float(f_dist.sf(stat, p, n - p))
 
 
