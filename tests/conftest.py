@@ -28,8 +28,8 @@ def pytest_configure(config):
 
 def pytest_collection_modifyitems(config, items):
     """Run the end-to-end Snakemake tests first, then the other slow ones: ``make test``
-    spreads the tests over the cores (pytest-xdist), and a long test handed out last
-    would run alone at the end."""
+    hands the tests out one at a time to a process per core (pytest-xdist), and a long
+    test handed out last would run alone at the end."""
     def rank(item):
         return (item.get_closest_marker("workflow") is None,
                 item.get_closest_marker("slow") is None)
