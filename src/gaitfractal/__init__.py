@@ -23,7 +23,8 @@ They rest on a small typed core: :mod:`gaitfractal.conditions` (paces, walks,
 conditions), :mod:`gaitfractal.paper` (the paper's facts and its figure catalogue),
 :mod:`gaitfractal.settings` (one settings object per config group),
 :mod:`gaitfractal.rng` (named seed streams), :mod:`gaitfractal.io` (tables and figures
-on disk) and a private ``_validation`` module.
+on disk) and two private modules, ``_validation`` (argument checks) and ``_config``
+(flat config keys to typed settings fields).
 
 Imports: scipy.stats, scipy.signal and numba are imported inside the few functions that
 use them. Every Snakemake job is a new Python process that imports the package, and these

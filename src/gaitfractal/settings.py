@@ -25,7 +25,6 @@ class                  keys                               used by
 :class:`EstimatorCheckSettings`  check_fgn_*                  estimators.validation
 :class:`SensitivitySettings` sensitivity_*                    report.sensitivity
 :class:`MultifractalSettings`  mf_*                            estimators.multifractal
-:class:`FitSettings`        fit_*, reproduction_k              fit, report
 :class:`CalibrationSettings`  calibration_*                    fit.calibration
 =====================  =================================  =========================
 
@@ -41,11 +40,12 @@ Examples
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Mapping
-from dataclasses import asdict, dataclass, field, fields
+from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
+from gaitfractal import _config
+from gaitfractal._config import ConfigGroup
 from gaitfractal.model.scpg import SCPGParams
 from gaitfractal.paper import PAPER_LENGTHS
 
@@ -111,119 +111,21 @@ def parse_fit_params(value: object, key: str = "fit_params") -> tuple[str, ...]:
     return names
 
 
-def _coerce(default: Any, value: Any, item: type | None) -> Any:
-    """Convert a config value to the type of the field's default."""
-    if isinstance(default, bool):
-        if isinstance(value, str):
-            return value.strip().lower() == "true"
-        return bool(value)
-    if isinstance(default, tuple):
-        if isinstance(value, str):
-            # "" is an empty list of numbers (a list of strings keeps its one empty item)
-            parts = value.split(",") if value.strip() or item in (None, str) else []
-        else:  # a list, or one number (``--config key=3000`` arrives as an int)
-            parts = list(value) if isinstance(value, list | tuple) else [value]
-        return tuple((item or str)(p.strip() if isinstance(p, str) else p) for p in parts)
-    if default is None:
-        return value
-    return type(default)(value)
-
-
-def _show(default: Any) -> str:
-    return ",".join(map(str, default)) if isinstance(default, tuple) else repr(default)
-
-
 def check_config(config: Mapping[str, Any], schema: Mapping[str, Any]) -> list[str]:
-    """One line per problem of a flat configuration against its JSON schema.
-
-    Unknown keys get a "did you mean" from the known ones; a bad value names its key, the
-    value, what is allowed and the key's description. Every settings group is also built,
-    so a list key that does not parse is named too.
+    """One line per problem of a flat configuration: against its JSON schema, then by
+    building every settings group of this module (:func:`gaitfractal._config.check_config`).
 
     Examples
     --------
-    >>> schema = {"type": "object", "additionalProperties": False,
-    ...           "properties": {"holder_s_lo": {"type": "number", "minimum": 1}}}
-    >>> check_config({"holder_s_l0": 2}, schema)
-    ["unknown config key 'holder_s_l0' (did you mean holder_s_lo?)"]
-    >>> check_config({"holder_s_lo": 0.5}, schema)[0].startswith("config key holder_s_lo=0.5")
-    True
+    >>> schema = {"type": "object", "properties": {"fit_stats": {"type": "string"}}}
+    >>> check_config({"fit_stats": "h0,cv"}, schema)
+    []
     """
-    import difflib
-
-    import jsonschema
-
-    known = schema.get("properties", {})
-    problems = []
-    for key in sorted(set(config) - set(known)):
-        close = difflib.get_close_matches(key, list(known), n=3, cutoff=0.6)
-        hint = f" (did you mean {' or '.join(close)}?)" if close else (
-            "; the keys are described in workflow/schemas/config.schema.yaml")
-        problems.append(f"unknown config key {key!r}{hint}")
-    validator = jsonschema.Draft202012Validator({**schema, "additionalProperties": True})
-    for err in sorted(validator.iter_errors(dict(config)), key=lambda e: list(e.path)):
-        key = err.path[0] if err.path else None
-        if key is None:
-            problems.append(f"config: {err.message}")
-            continue
-        desc = known.get(key, {}).get("description", "")
-        allowed = known.get(key, {}).get("enum")
-        what = f"must be one of {allowed}" if allowed else err.message.removeprefix(
-            f"{config[key]!r} ")
-        problems.append(f"config key {key}={config[key]!r}: {what}"
-                        + (f" ({desc})" if desc else ""))
-    if not problems:
-        for group in _GROUPS:
-            try:
-                group.from_config(config)
-            except ValueError as err:
-                problems.append(str(err))
-    return problems
-
-
-class _Group:
-    """Mixin: a frozen dataclass whose fields map to flat config keys."""
-
-    #: Prefix of the config keys (``holder_`` for field ``s_lo`` -> ``holder_s_lo``).
-    PREFIX: ClassVar[str] = ""
-    #: Fields whose config key does not follow the prefix rule.
-    KEYS: ClassVar[dict[str, str]] = {}
-
-    @classmethod
-    def config_key(cls, name: str) -> str:
-        """The flat config key of field ``name``."""
-        return cls.KEYS.get(name, cls.PREFIX + name)
-
-    @classmethod
-    def from_config(cls, config: Mapping[str, Any]):
-        """Build from flat keys; a key that is absent keeps the field's default."""
-        values = {}
-        for f in fields(cls):  # type: ignore[arg-type]
-            key = cls.config_key(f.name)
-            if key in config:
-                default = f.default if f.default is not dataclasses.MISSING else f.default_factory()
-                try:
-                    values[f.name] = _coerce(default, config[key], f.metadata.get("item"))
-                except (TypeError, ValueError):
-                    item = f.metadata.get("item")
-                    kind = (f"a comma-separated list of {(item or str).__name__} values"
-                            if isinstance(default, tuple) else type(default).__name__)
-                    raise ValueError(f"config key {key}={config[key]!r} is not {kind} "
-                                     f"(default: {_show(default)})") from None
-        return cls(**values)
-
-    @classmethod
-    def subset(cls, config: Mapping[str, Any]) -> dict[str, Any]:
-        """The group's keys of ``config`` (what a rule passes as its param)."""
-        keys = [cls.config_key(f.name) for f in fields(cls)]  # type: ignore[arg-type]
-        return {k: config[k] for k in keys if k in config}
-
-    def as_dict(self) -> dict[str, Any]:
-        return asdict(self)  # type: ignore[call-overload]
+    return _config.check_config(config, schema, _GROUPS)
 
 
 @dataclass(frozen=True)
-class DownloadSettings(_Group):
+class DownloadSettings(ConfigGroup):
     """Where and how files are fetched (docs/method.md §1)."""
 
     KEYS: ClassVar[dict[str, str]] = {"base_url": "physionet_base_url", "mirror": "mirror",
@@ -241,7 +143,7 @@ class DownloadSettings(_Group):
 
 
 @dataclass(frozen=True)
-class RecordSettings(_Group):
+class RecordSettings(ConfigGroup):
     """How files map to records and are parsed (docs/method.md §1).
 
     ``record_pattern`` and ``expected_records`` left empty / 0 take the database preset.
@@ -272,7 +174,7 @@ class RecordSettings(_Group):
 
 
 @dataclass(frozen=True)
-class SampleSettings(_Group):
+class SampleSettings(ConfigGroup):
     """Which records a run analyses, and the design's covariate bands (docs/method.md §1).
 
     ``samples`` names a hand-written sample sheet (empty: the database preset generates
@@ -305,7 +207,7 @@ class SampleSettings(_Group):
 
 
 @dataclass(frozen=True)
-class GroupSettings(_Group):
+class GroupSettings(ConfigGroup):
     """The per-condition summaries and comparisons over subjects (docs/method.md §2)."""
 
     PREFIX: ClassVar[str] = "groups_"
@@ -317,7 +219,7 @@ class GroupSettings(_Group):
 
 
 @dataclass(frozen=True)
-class CleaningSettings(_Group):
+class CleaningSettings(ConfigGroup):
     """How a stride series is observed before it is analysed (docs/method.md §1).
 
     Real records and simulated series pass the same steps: a simulated series is first
@@ -344,7 +246,7 @@ class CleaningSettings(_Group):
 
 
 @dataclass(frozen=True)
-class AnalysisSettings(_Group):
+class AnalysisSettings(ConfigGroup):
     """Estimator settings (docs/method.md §2); scale limits relative to the length N.
 
     Attributes
@@ -404,7 +306,7 @@ class AnalysisSettings(_Group):
 
 
 @dataclass(frozen=True)
-class SurrogateSettings(_Group):
+class SurrogateSettings(ConfigGroup):
     """The monofractal null of the width test (docs/method.md §5)."""
 
     PREFIX: ClassVar[str] = "surrogates_"
@@ -415,7 +317,7 @@ class SurrogateSettings(_Group):
 
 
 @dataclass(frozen=True)
-class ModelSettings(_Group):
+class ModelSettings(ConfigGroup):
     """The shared SCPG parameters and model choices (config ``scpg_<field>``;
     docs/method.md §3).
 
@@ -453,7 +355,7 @@ class ModelSettings(_Group):
 
 
 @dataclass(frozen=True)
-class EnsembleSettings(_Group):
+class EnsembleSettings(ConfigGroup):
     """Model ensembles: seed, realisations per condition, free-walk lengths per pace."""
 
     PREFIX: ClassVar[str] = "scpg_"
@@ -471,7 +373,7 @@ class EnsembleSettings(_Group):
 
 
 @dataclass(frozen=True)
-class SyntheticSettings(_Group):
+class SyntheticSettings(ConfigGroup):
     """The synthetic stand-in cohort of ``make demo`` (docs/method.md §1)."""
 
     PREFIX: ClassVar[str] = "synthetic_"
@@ -484,7 +386,7 @@ class SyntheticSettings(_Group):
 
 
 @dataclass(frozen=True)
-class FitSettings(_Group):
+class FitSettings(ConfigGroup):
     """The simulation-based fits (docs/method.md §4) and the reproduction verdict.
 
     ``params`` (config ``fit_params``) names the parameters fitted per condition, one of
@@ -595,7 +497,7 @@ class FitSettings(_Group):
 
 
 @dataclass(frozen=True)
-class LyapunovSettings(_Group):
+class LyapunovSettings(ConfigGroup):
     """The chaos check: Lyapunov exponents of the forced oscillator (docs/method.md §3).
 
     The grid is paces x A x mu x {deterministic, stochastic}; the other model parameters
@@ -625,7 +527,7 @@ class LyapunovSettings(_Group):
 
 
 @dataclass(frozen=True)
-class EstimatorCheckSettings(_Group):
+class EstimatorCheckSettings(ConfigGroup):
     """The estimator on exact fGn of known H (docs/method.md §2).
 
     Attributes
@@ -650,7 +552,7 @@ class EstimatorCheckSettings(_Group):
 
 
 @dataclass(frozen=True)
-class SensitivitySettings(_Group):
+class SensitivitySettings(ConfigGroup):
     """The one-at-a-time sensitivity analysis (``make sensitivity``; docs/method.md §6).
 
     ``variants`` lists ``key=value`` items, each changing one estimator (``holder_*``) or
@@ -672,7 +574,7 @@ class SensitivitySettings(_Group):
 
 
 @dataclass(frozen=True)
-class MultifractalSettings(_Group):
+class MultifractalSettings(ConfigGroup):
     """The three-estimator multifractality check (docs/method.md §5).
 
     Attributes
@@ -744,7 +646,7 @@ class MultifractalSettings(_Group):
 
 
 @dataclass(frozen=True)
-class CalibrationSettings(_Group):
+class CalibrationSettings(ConfigGroup):
     """Coverage of the fit's intervals on synthetic cohorts of known truth (docs/method.md §4).
 
     Cohort k (0, 1, ..., ``cohorts - 1``) is a synthetic cohort as ``database=synthetic``

@@ -104,10 +104,8 @@ def parse_stride_text(text: str, *, source: str, header_lines: int = 0,
         time, interval = arr[:, 0], arr[:, 1]
     validate_series(time, interval, source=source, lines=lines)
     if ncol == 2:
-        gap = np.abs(np.diff(time) - interval[1:])
-        bad = np.flatnonzero(gap > tolerance)
-        if bad.size:
-            i = bad[0] + 1
+        i = _first_gap(time, interval, tolerance)
+        if i is not None:
             raise DataError(
                 f"{source}, line {lines[i]}: the time {time[i]:g} s is {time[i] - time[i - 1]:g} "
                 f"s after the previous heel strike, but the stride interval is "
@@ -179,10 +177,8 @@ def parse_ndd_text(text: str, *, source: str, header_lines: int = 0,
     interval = arr[:, NDD_SIDES[side]]
     validate_series(time, left, source=source, lines=lines)
     validate_series(time, interval, source=source, lines=lines)
-    gap = np.abs(np.diff(time) - left[1:])
-    bad = np.flatnonzero(gap > tolerance)
-    if bad.size:
-        i = bad[0] + 1
+    i = _first_gap(time, left, tolerance)
+    if i is not None:
         raise DataError(
             f"{source}, line {lines[i]}: the elapsed time {time[i]:g} s is "
             f"{time[i] - time[i - 1]:g} s after the previous line's, but the left stride "
@@ -190,6 +186,13 @@ def parse_ndd_text(text: str, *, source: str, header_lines: int = 0,
             f"time_tolerance={tolerance:g} s): the columns are not the documented ones, or "
             "strides are missing; fix the file, or raise time_tolerance")
     return time, interval
+
+
+def _first_gap(time: NDArray, interval: NDArray, tolerance: float) -> int | None:
+    """The first row whose time is not the previous row's plus its interval (within
+    ``tolerance`` s), or None."""
+    bad = np.flatnonzero(np.abs(np.diff(time) - interval[1:]) > tolerance)
+    return int(bad[0]) + 1 if bad.size else None
 
 
 def _numeric_lines(text: str, *, source: str, header_lines: int,

@@ -21,14 +21,16 @@ import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 
 from gaitfractal import rng as streams
-from gaitfractal._validation import check_fraction, check_int, check_rng, check_seeds
+from gaitfractal._validation import check_rng, check_seeds
 from gaitfractal.fit.curve import (
     at_boundary,
     curve_from,
     default_weights,
+    fit_inputs,
     interval,
-    model_variance,
     observed_matrix,
+    stat_dict,
+    subject_weights,
     table_arrays,
     weights_vector,
 )
@@ -134,20 +136,6 @@ def objective_curve(
     return ((sim - target) ** 2) @ w
 
 
-def _stat_dict(stats: tuple[str, ...], values: ArrayLike) -> dict[str, float]:
-    return {k: float(v) for k, v in zip(stats, np.asarray(values, dtype=float), strict=True)}
-
-
-def _fit_inputs(observed: pd.DataFrame, table: pd.DataFrame, stats: Sequence[str],
-                n_boot: int, ci: float, rng: np.random.Generator) -> tuple:
-    """The checked arguments of a fit against one table: stats, n_boot, ci, rng, the
-    observed matrix (subjects x stats) and the table's arrays."""
-    st = check_stats(stats)
-    return (st, check_int("n_boot", n_boot, minimum=0, hint="e.g. 200"),
-            check_fraction("ci", ci), check_rng(rng), observed_matrix(observed, st),
-            table_arrays(table, st))
-
-
 def fit_condition(
     observed: pd.DataFrame,
     table: pd.DataFrame,
@@ -195,7 +183,8 @@ def fit_condition(
     grid. Bootstrap replicates keep the weights fixed and refit with resampled subjects,
     resampled seeds, or both.
     """
-    st, n_boot, ci, rng, X, arr = _fit_inputs(observed, table, stats, n_boot, ci, rng)
+    st, n_boot, ci, rng, X = fit_inputs(observed, stats, n_boot, ci, rng)
+    arr = table_arrays(table, st)
     n_subj, n_seeds = X.shape[0], arr.seeds.size
     subj_idx = rng.integers(0, n_subj, size=(n_boot, n_subj))
     seed_idx = rng.integers(0, n_seeds, size=(n_boot, n_seeds))
@@ -222,8 +211,8 @@ def fit_condition(
     return FitResult(
         A=float(np.exp(u_hat)), A_low=A_low, A_high=A_high, objective=d_hat,
         n_evaluations=int(arr.grid.size * n_seeds), stats=st,
-        observed=_stat_dict(st, target), simulated=_stat_dict(st, curve(u_hat)),
-        weights=_stat_dict(st, w), A_subjects=interval(u_subj, ci),
+        observed=stat_dict(st, target), simulated=stat_dict(st, curve(u_hat)),
+        weights=stat_dict(st, w), A_subjects=interval(u_subj, ci),
         A_seeds=interval(u_seed, ci), at_boundary=at_boundary(u_hat, arr.grid),
         n_subjects=n_subj, n_seeds=int(n_seeds), grid=tuple(float(a) for a in arr.grid),
         ci=ci, boot_A=np.exp(u_both), weight_source=source,
@@ -280,24 +269,15 @@ def fit_subjects(
     from the ensemble mean, at the grid value nearest the subject's fit (the sampling
     noise of one series under the model).
     """
-    st, n_boot, ci, rng, X, arr = _fit_inputs(observed, table, stats, n_boot, ci, rng)
+    st, n_boot, ci, rng, X = fit_inputs(observed, stats, n_boot, ci, rng)
+    arr = table_arrays(table, st)
     n_subj, n_seeds = X.shape[0], arr.seeds.size
     if subject_col in observed.columns:
         subjects = observed[subject_col].tolist()
     else:
         subjects = list(range(n_subj))
 
-    if weights is not None:
-        w = weights_vector(weights, st)
-    else:
-        var = np.var(X, axis=0, ddof=1) if n_subj >= 2 else np.full(len(st), np.nan)
-        bad = ~(np.isfinite(var) & (var > 0))
-        model = model_variance(arr)
-        var = np.where(bad, model, var) + model / n_seeds
-        if np.any(~(var > 0)):
-            raise ValueError("cannot weight a stat with zero variance in data and model; "
-                             "drop it from stats or pass weights.")
-        w = 1.0 / var
+    w = subject_weights(X, arr, st, weights)
 
     curve = curve_from(arr)
     u_grid = np.log(arr.grid)

@@ -10,16 +10,17 @@ seeds (a curve from a subset of the table's seeds) or resampled targets.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 from scipy.interpolate import PchipInterpolator
 from scipy.optimize import minimize_scalar
 
-from gaitfractal.fit.table import FINE_POINTS, MIN_SEEDS, STATS
+from gaitfractal._validation import check_fraction, check_int, check_rng
+from gaitfractal.fit.table import FINE_POINTS, MIN_SEEDS, STATS, check_stats
 
 __all__ = ["Curve", "TableArrays", "at_boundary", "curve_from", "default_weights",
            "inflate_interval", "interval", "model_variance", "observed_matrix", "table_arrays",
@@ -183,6 +184,20 @@ def observed_matrix(observed: pd.DataFrame, stats: tuple[str, ...]) -> NDArray[n
     return X
 
 
+def fit_inputs(observed: pd.DataFrame, stats: Sequence[str], n_boot: int, ci: float,
+               rng: np.random.Generator) -> tuple:
+    """The checked arguments shared by the fits against a simulation table: stats,
+    n_boot, ci, rng and the observed matrix (subjects x stats)."""
+    st = check_stats(stats)
+    return (st, check_int("n_boot", n_boot, minimum=0, hint="e.g. 200"),
+            check_fraction("ci", ci), check_rng(rng), observed_matrix(observed, st))
+
+
+def stat_dict(stats: tuple[str, ...], values: ArrayLike) -> dict[str, float]:
+    """Statistic name -> value, as a fit result reports them."""
+    return {k: float(v) for k, v in zip(stats, np.asarray(values, dtype=float), strict=True)}
+
+
 def weights_vector(weights: Mapping[str, float], stats: tuple[str, ...]) -> NDArray:
     missing = [k for k in stats if k not in weights]
     if missing:
@@ -203,6 +218,29 @@ def model_variance(arr: TableArrays) -> NDArray:
     var = np.var(arr.Y, axis=-2, ddof=1)
     return np.median(var.reshape(-1, var.shape[-1]), axis=0)
 
+
+
+def subject_weights(X: NDArray, arr: TableArrays, stats: tuple[str, ...],
+                    weights: Mapping[str, float] | None) -> NDArray:
+    """The weights of the per-subject fits: the given ones, else 1 / (variance of ONE
+    series' statistic + Var_seeds / n_seeds).
+
+    ``arr`` is a 1-D fit's :class:`TableArrays` or a surface fit's arrays (the same ``Y``
+    and ``seeds``). The first term is the between-subject variance (ddof=1) of ``X``
+    (subjects x stats),
+    or the model's between-seed variance (:func:`model_variance`) for one subject or a
+    zero variance; the second is the noise of the simulated mean.
+    """
+    if weights is not None:
+        return weights_vector(weights, stats)
+    var = np.var(X, axis=0, ddof=1) if X.shape[0] >= 2 else np.full(len(stats), np.nan)
+    bad = ~(np.isfinite(var) & (var > 0))
+    model = model_variance(arr)
+    var = np.where(bad, model, var) + model / arr.seeds.size
+    if np.any(~(var > 0)):
+        raise ValueError("cannot weight a stat with zero variance in data and model; "
+                         "drop it from stats or pass weights.")
+    return 1.0 / var
 
 def default_weights(X: NDArray, boot_obs: NDArray, arr: TableArrays, st: tuple[str, ...],
                      sim_noise: bool) -> tuple[NDArray, str]:

@@ -30,7 +30,7 @@ import pandas as pd
 
 from gaitfractal._progress import Progress
 from gaitfractal.conditions import sort_conditions, walk_name
-from gaitfractal.fit.table import check_stats, refine_grid
+from gaitfractal.fit.table import check_base_params, check_stats, refine_grid
 from gaitfractal.model.scpg import SCPGParams
 from gaitfractal.paper import PAPER_A
 
@@ -206,8 +206,7 @@ def split_conditions(observed: pd.DataFrame, stats: Sequence[str], base: SCPGPar
     Without ``pace`` in ``by`` a condition walks at its own self-selected pace, so its
     f0n is set to its f0 and r0 = r0n (the r0 law's detuning term vanishes).
     """
-    if not isinstance(base, SCPGParams):
-        raise ValueError(f"base_params must be an SCPGParams, got {type(base).__name__}.")
+    check_base_params(base)
     cols = check_by(by)
     obs = _prepare_observed(observed, check_stats(stats), cols)
     if cols == DEFAULT_BY:

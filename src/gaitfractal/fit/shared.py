@@ -30,6 +30,7 @@ from gaitfractal.fit.table import (
     DEFAULT_STATS,
     MIN_SEEDS,
     SHARED_PARAMS,
+    check_base_params,
     check_grid,
     check_stats,
     default_A_grid,
@@ -265,8 +266,7 @@ def fit_shared(
     to_profile = tuple(p for p in ((profile,) if isinstance(profile, str) else profile)
                        if p in names)
     base = SCPGParams() if base_params is None else base_params
-    if not isinstance(base, SCPGParams):
-        raise ValueError(f"base_params must be an SCPGParams, got {type(base).__name__}.")
+    check_base_params(base)
     x0 = np.array([getattr(base, p) for p in names], dtype=float)
     if np.any(x0 <= 0):
         raise ValueError(f"starting values of {names} must be > 0 (log scale), got {x0}.")

@@ -48,13 +48,14 @@ import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 from scipy.interpolate import PchipInterpolator
 
-from gaitfractal._validation import check_fraction, check_int, check_rng, check_seeds
+from gaitfractal._validation import check_int, check_rng, check_seeds
 from gaitfractal.fit.curve import (
     at_boundary,
     default_weights,
+    fit_inputs,
     interval,
-    model_variance,
-    observed_matrix,
+    stat_dict,
+    subject_weights,
     weights_vector,
 )
 from gaitfractal.fit.design import (
@@ -316,20 +317,9 @@ def surface_from(arr: SurfaceArrays, seed_idx: NDArray | None = None) -> Surface
     return Surface(tuple(np.log(a) for a in arr.axes), Y.mean(axis=-2))
 
 
-def _fit_inputs(observed, table, params, stats, n_boot, ci, rng) -> tuple:
-    st = check_stats(stats)
-    return (st, check_int("n_boot", n_boot, minimum=0, hint="e.g. 200"),
-            check_fraction("ci", ci), check_rng(rng), observed_matrix(observed, st),
-            surface_arrays(table, st, params))
-
-
 def _intervals(log_values: NDArray, names: tuple[str, ...],
                ci: float) -> dict[str, tuple[float, float]]:
     return {p: interval(log_values[:, j], ci) for j, p in enumerate(names)}
-
-
-def _stat_dict(stats: tuple[str, ...], values: ArrayLike) -> dict[str, float]:
-    return {k: float(v) for k, v in zip(stats, np.asarray(values, dtype=float), strict=True)}
 
 
 def fit_surface(
@@ -373,7 +363,8 @@ def fit_surface(
     keep the weights fixed and refit with resampled subjects, resampled seeds, or both
     (the reported ``low, high``).
     """
-    st, n_boot, ci, rng, X, arr = _fit_inputs(observed, table, params, stats, n_boot, ci, rng)
+    st, n_boot, ci, rng, X = fit_inputs(observed, stats, n_boot, ci, rng)
+    arr = surface_arrays(table, st, params)
     names = arr.params
     n_subj, n_seeds = X.shape[0], arr.seeds.size
     subj_idx = rng.integers(0, n_subj, size=(n_boot, n_subj))
@@ -402,8 +393,8 @@ def fit_surface(
         subjects_interval=_intervals(u_subj, names, ci),
         seeds_interval=_intervals(u_seed, names, ci), objective=d_hat,
         n_evaluations=int(math.prod(arr.shape) * n_seeds), stats=st,
-        observed=_stat_dict(st, target), simulated=_stat_dict(st, surf(u_hat)),
-        weights=_stat_dict(st, w),
+        observed=stat_dict(st, target), simulated=stat_dict(st, surf(u_hat)),
+        weights=stat_dict(st, w),
         at_boundary={p: at_boundary(u_hat[j], arr.axes[j]) for j, p in enumerate(names)},
         n_subjects=n_subj, n_seeds=int(n_seeds),
         grids={p: tuple(float(v) for v in a) for p, a in zip(names, arr.axes, strict=True)},
@@ -460,22 +451,13 @@ def fit_surface_subjects(
     the subject's fit. One subject's ~500 strides identify (A, r0n) far less well than a
     cohort: expect wide intervals and many fits at a grid end.
     """
-    st, n_boot, ci, rng, X, arr = _fit_inputs(observed, table, params, stats, n_boot, ci, rng)
+    st, n_boot, ci, rng, X = fit_inputs(observed, stats, n_boot, ci, rng)
+    arr = surface_arrays(table, st, params)
     names = arr.params
     n_subj, n_seeds = X.shape[0], arr.seeds.size
     subjects = (observed[subject_col].tolist() if subject_col in observed.columns
                 else list(range(n_subj)))
-    if weights is not None:
-        w = weights_vector(weights, st)
-    else:
-        var = np.var(X, axis=0, ddof=1) if n_subj >= 2 else np.full(len(st), np.nan)
-        bad = ~(np.isfinite(var) & (var > 0))
-        model = model_variance(arr)
-        var = np.where(bad, model, var) + model / n_seeds
-        if np.any(~(var > 0)):
-            raise ValueError("cannot weight a stat with zero variance in data and model; "
-                             "drop it from stats or pass weights.")
-        w = 1.0 / var
+    w = subject_weights(X, arr, st, weights)
 
     surf = surface_from(arr)
     resid = arr.Y - arr.Y.mean(axis=-2, keepdims=True)  # (*grid, n_seeds, n_stats)

@@ -243,16 +243,20 @@ def simulation_table(
     return rows_table(run_seed_jobs(jobs, check_int("n_jobs", n_jobs)))
 
 
-def seed_jobs(base_params: SCPGParams, A_grid: ArrayLike, n_strides: int | Sequence[int],
-              seeds: Sequence[int], analysis: AnalysisSettings,
-              cleaning: CleaningSettings) -> list[tuple]:
-    """The checked jobs of :func:`simulation_table`, one per seed (for :func:`run_jobs`
-    with the seed worker); a caller may pool the jobs of several tables in one run."""
+def check_base_params(base_params: SCPGParams) -> None:
     if not isinstance(base_params, SCPGParams):
         raise ValueError(
             f"base_params must be an SCPGParams, got {type(base_params).__name__}; "
             "use e.g. scpg.paper_params(pace, metronome)."
         )
+
+
+def seed_jobs(base_params: SCPGParams, A_grid: ArrayLike, n_strides: int | Sequence[int],
+              seeds: Sequence[int], analysis: AnalysisSettings,
+              cleaning: CleaningSettings) -> list[tuple]:
+    """The checked jobs of :func:`simulation_table`, one per seed (for :func:`run_jobs`
+    with the seed worker); a caller may pool the jobs of several tables in one run."""
+    check_base_params(base_params)
     grid = check_grid(A_grid)
     seed_list = check_seeds(seeds)
     lengths = check_lengths(n_strides, len(seed_list))
@@ -319,6 +323,7 @@ def refine_grid(
 
 #: Every parameter a surface fit may estimate, in the order of its grid axes.
 SURFACE_PARAMS: tuple[str, ...] = tuple(FIT_PARAM_SETS[-1].split(","))
+
 
 def check_params(params: str | Sequence[str]) -> tuple[str, ...]:
     """The fitted parameters as a tuple, checked against the allowed sets.
@@ -409,8 +414,7 @@ def surface_table(
     >>> list(t.columns[:4]), len(t), bool(t.ok.all())
     (['A', 'r0n', 'seed', 'n_strides'], 8, True)
     """
-    if not isinstance(base_params, SCPGParams):
-        raise ValueError(f"base_params must be an SCPGParams, got {type(base_params).__name__}.")
+    check_base_params(base_params)
     checked = check_grids(grids)
     names = tuple(checked)
     n_jobs = check_int("n_jobs", n_jobs)
