@@ -9,8 +9,8 @@ import matplotlib
 matplotlib.use("Agg")
 import pandas as pd  # noqa: E402
 
-from gaitfractal.figures import holder_histogram_figure  # noqa: E402
-from gaitfractal.io import read_table, save_figure, write_table  # noqa: E402
+from gaitfractal.figures import holder_histogram_figure, save_figure  # noqa: E402
+from gaitfractal.io import read_table, write_table  # noqa: E402
 
 
 def panels():

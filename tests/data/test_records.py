@@ -16,11 +16,11 @@ from gaitfractal.data import (
     discover_records,
     parse_sha256sums,
     parse_stride_text,
-    qc_report,
     read_clean_record,
     read_record,
     sheet_for,
 )
+from gaitfractal.report.qc import qc_report
 from gaitfractal.settings import CleaningSettings, RecordSettings
 
 from conftest import build_umwdb_like

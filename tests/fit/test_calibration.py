@@ -19,7 +19,6 @@ from gaitfractal.fit import fit_data
 from gaitfractal.fit.calibration import (
     COLUMNS,
     calibration_cohort,
-    calibration_markdown,
     calibration_table,
     cohort_observed,
     coverage,
@@ -31,6 +30,7 @@ from gaitfractal.fit.calibration import (
     wilson_interval,
 )
 from gaitfractal.paper import PAPER_A
+from gaitfractal.report.calibration import calibration_markdown
 from gaitfractal.settings import (
     CalibrationSettings,
     CleaningSettings,
@@ -289,8 +289,6 @@ def test_calibrate_target_dry_run(tmp_path):
 
 
 def test_over_coverage_within_its_wilson_interval_is_called_so():
-    from gaitfractal.fit.calibration import calibration_markdown
-
     def table(covered, n=25):
         cov = covered / n
         lo, hi = (0.87, 1.0) if covered == n else (0.74, 0.93)

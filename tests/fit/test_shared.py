@@ -16,10 +16,10 @@ from gaitfractal.fit import (
     fit_shared,
     profile_interval,
     series_statistics,
-    shared_summary,
     shared_tables,
 )
 from gaitfractal.model import SCPGParams, paper_params, simulate
+from gaitfractal.report.shared_fit import shared_summary
 from gaitfractal.settings import AnalysisSettings
 
 GAMMA_TRUE = 0.02

@@ -6,14 +6,17 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from gaitfractal.figures import lyapunov_figure
+from gaitfractal.io import read_table, write_table
+from gaitfractal.model import SCPGParams, _vdp, inner_frequencies, paper_params
 from gaitfractal.model import lyapunov as ly
 from gaitfractal.model.lyapunov import (
     lyapunov_exponents,
     lyapunov_grid,
     lyapunov_runs,
-    summarize_runs,
+    summarise_runs,
 )
-from gaitfractal.model.scpg import SCPGParams, inner_frequencies, paper_params
+from gaitfractal.report import chaos_markdown
 
 
 def test_unforced_limit_cycle_has_a_zero_exponent():
@@ -42,7 +45,7 @@ def test_known_chaotic_forced_van_der_pol_is_positive():
     lam = [lyapunov_exponents(0.1, 1.2, mu=8.53, f_inner=1 / (2 * math.pi), y0=y,
                               duration=5000.0, transient=200.0, dt=0.002).lambda1
            for y in ((0.1, 0.0), (1.0, 1.0), (-1.0, 0.5))]
-    s = summarize_runs(lam)
+    s = summarise_runs(lam)
     assert s["low"] > 0
 
 
@@ -52,7 +55,7 @@ def test_paper_normal_setting_is_entrained(forcing, metronome):
     params = paper_params("normal", metronome)
     runs = lyapunov_runs(params, forcing, list(range(1, 9)), duration=1000.0,
                          transient=100.0)
-    s = summarize_runs([r.lambda1 for r in runs])
+    s = summarise_runs([r.lambda1 for r in runs])
     assert s["high"] < 0
     for r in runs:  # one stride per driver period
         assert r.mean_cycle_s == pytest.approx(1 / params.f0, rel=0.02)
@@ -79,10 +82,10 @@ def test_tangent_matches_finite_differences_across_frequency_switches():
     w0, eps = 2 * math.pi * params.f0, 1e-6
 
     def run(x0, v0):
-        s1, _, _, n, _, status, x, v, t = ly._spectrum(
+        s1, _, _, n, _, status, x, v, t = _vdp.tangent_spectrum(
             freqs, True, params.f0, params.A, 1.0, 1.0, 1.0, x0, v0, params.dt, 30.0, 0.0,
             50)
-        assert status == ly._STATUS_OK
+        assert status == _vdp.STATUS_OK
         return s1, n, np.array([x, v]), t
 
     s1, n, end, t = run(0.3, 1.0)
@@ -95,8 +98,8 @@ def test_tangent_matches_finite_differences_across_frequency_switches():
     delta = end2 - end - (t2 - t) * np.array([end[1], acc])
     assert math.log(np.hypot(*delta) / eps) == pytest.approx(s1, abs=1e-4)
     # and the frequencies matter: the same start with constant f0 grows differently
-    s1_const = ly._spectrum(freqs[:1], False, params.f0, params.A, 1.0, 1.0, 1.0, 0.3,
-                            1.0, params.dt, 30.0, 0.0, 50)[0]
+    s1_const = _vdp.tangent_spectrum(freqs[:1], False, params.f0, params.A, 1.0, 1.0, 1.0,
+                                     0.3, 1.0, params.dt, 30.0, 0.0, 50)[0]
     assert abs(s1_const - s1) > 0.05
 
 
@@ -116,8 +119,8 @@ def test_grid_is_reproducible_and_tidy():
     assert set(a.paper[a.mu == 0.5]) == {""}
 
 
-def test_summarize_runs_t_interval():
-    s = summarize_runs([0.0, 1.0, 2.0, 3.0])
+def test_summarise_runs_t_interval():
+    s = summarise_runs([0.0, 1.0, 2.0, 3.0])
     assert s["mean"] == 1.5 and s["n"] == 4
     assert s["se"] == pytest.approx(s["sd"] / 2)
     assert s["high"] - s["mean"] == pytest.approx(3.182446 * s["se"], rel=1e-6)
@@ -142,7 +145,7 @@ def test_bad_run_inputs():
     with pytest.raises(ValueError, match="A must be >= 0"):
         lyapunov_exponents(1.0, -0.5)
     with pytest.raises(ValueError, match="at least 2 independent runs"):
-        summarize_runs([1.0])
+        summarise_runs([1.0])
     with pytest.raises(ValueError, match="too coarse"):
         lyapunov_exponents(1.0, 1.0, dt=0.05)
     with pytest.raises(RuntimeError, match="ran out"):
@@ -150,10 +153,6 @@ def test_bad_run_inputs():
 
 
 def test_chaos_markdown_and_figure_from_a_table(tmp_path):
-    from gaitfractal.figures import lyapunov_figure
-    from gaitfractal.io import read_table, write_table
-    from gaitfractal.report import chaos_markdown
-
     t = lyapunov_grid([1.0, 4.0], [1.0], paces=["normal"], n_init=2, duration=120.0,
                       transient=20.0)
     write_table(t, tmp_path / "l.tsv")

@@ -1,4 +1,4 @@
-"""Tests of the SCPG model (gaitfractal.scpg): accuracy, statistics, reproducibility."""
+"""Tests of the SCPG model (gaitfractal.model): accuracy, statistics, reproducibility."""
 
 from __future__ import annotations
 
@@ -8,6 +8,7 @@ import math
 import numpy as np
 import pytest
 
+from gaitfractal import model
 from gaitfractal.model import (
     SCPGParams,
     ar1_chain,
@@ -15,7 +16,6 @@ from gaitfractal.model import (
     paper_params,
     random_walk_indices,
     reference_stride_intervals,
-    scpg,
     simulate,
     simulate_from_frequencies,
     vdp_stride_intervals,
@@ -312,8 +312,11 @@ def test_free_and_metronome_share_frequencies():
 
 
 def test_module_exports():
-    for name in scpg.__all__:
-        assert hasattr(scpg, name)
+    for name in model.__all__:
+        assert hasattr(model, name)
+    assert sorted(dir(model)) == sorted(set(dir(model)))
+    with pytest.raises(AttributeError, match="no attribute 'nonexistent'"):
+        model.nonexistent  # noqa: B018
 
 
 @pytest.mark.parametrize("pace", ["slow", "normal", "fast"])

@@ -5,8 +5,8 @@ import sys
 from typing import TYPE_CHECKING
 
 from gaitfractal.estimators.validation import fgn_check, fgn_check_markdown
-from gaitfractal.figures import estimator_fgn_figure
-from gaitfractal.io import save_figure, write_table, write_text
+from gaitfractal.figures import estimator_fgn_figure, save_figure
+from gaitfractal.io import write_table, write_text
 from gaitfractal.rng import generator
 from gaitfractal.settings import AnalysisSettings, EstimatorCheckSettings
 

@@ -3,8 +3,8 @@
 import sys
 from typing import TYPE_CHECKING
 
-from gaitfractal.figures.calibration import calibration_figure
-from gaitfractal.io import read_table, save_figure
+from gaitfractal.figures import calibration_figure, save_figure
+from gaitfractal.io import read_table
 from gaitfractal.settings import CalibrationSettings
 
 if TYPE_CHECKING:

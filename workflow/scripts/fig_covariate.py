@@ -4,8 +4,8 @@ import sys
 from typing import TYPE_CHECKING
 
 from gaitfractal.estimators import covariate_trends
-from gaitfractal.figures import maturation_figure
-from gaitfractal.io import read_table, save_figure, write_table
+from gaitfractal.figures import maturation_figure, save_figure
+from gaitfractal.io import read_table, write_table
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake

@@ -3,8 +3,8 @@
 import sys
 from typing import TYPE_CHECKING
 
-from gaitfractal.figures import fit_groups_figure
-from gaitfractal.io import read_table, save_figure
+from gaitfractal.figures import fit_groups_figure, save_figure
+from gaitfractal.io import read_table
 from gaitfractal.settings import FitSettings
 
 if TYPE_CHECKING:

@@ -4,8 +4,8 @@ import sys
 from typing import TYPE_CHECKING
 
 from gaitfractal.estimators import condition_histograms
-from gaitfractal.figures import holder_histogram_figure
-from gaitfractal.io import read_table, save_figure
+from gaitfractal.figures import holder_histogram_figure, save_figure
+from gaitfractal.io import read_table
 from gaitfractal.paper import FIGURES
 
 if TYPE_CHECKING:

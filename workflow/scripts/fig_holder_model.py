@@ -5,8 +5,8 @@ from typing import TYPE_CHECKING
 
 from gaitfractal.conditions import PACES
 from gaitfractal.estimators import ensemble_histograms
-from gaitfractal.figures import holder_histogram_figure
-from gaitfractal.io import read_table, save_figure
+from gaitfractal.figures import holder_histogram_figure, save_figure
+from gaitfractal.io import read_table
 from gaitfractal.paper import FIGURES
 
 if TYPE_CHECKING:

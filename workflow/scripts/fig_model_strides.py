@@ -7,8 +7,8 @@ from typing import TYPE_CHECKING
 
 from gaitfractal.conditions import PACES
 from gaitfractal.data import clean_series, cleaning_for
-from gaitfractal.figures import stride_series_figure
-from gaitfractal.io import read_table, save_figure
+from gaitfractal.figures import save_figure, stride_series_figure
+from gaitfractal.io import read_table
 from gaitfractal.paper import FIGURES
 from gaitfractal.settings import CleaningSettings
 

@@ -3,8 +3,8 @@
 import sys
 from typing import TYPE_CHECKING
 
-from gaitfractal.figures import qc_figure
-from gaitfractal.io import read_table, save_figure
+from gaitfractal.figures import qc_figure, save_figure
+from gaitfractal.io import read_table
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake

@@ -4,8 +4,8 @@ condition against the default's SE, and the verdicts that flip."""
 import sys
 from typing import TYPE_CHECKING
 
-from gaitfractal.figures.sensitivity import sensitivity_figure
-from gaitfractal.io import read_table, save_figure
+from gaitfractal.figures import save_figure, sensitivity_figure
+from gaitfractal.io import read_table
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake

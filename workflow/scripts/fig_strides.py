@@ -3,8 +3,8 @@
 import sys
 from typing import TYPE_CHECKING
 
-from gaitfractal.figures import stride_series_figure
-from gaitfractal.io import read_table, save_figure
+from gaitfractal.figures import save_figure, stride_series_figure
+from gaitfractal.io import read_table
 from gaitfractal.paper import FIGURES
 
 if TYPE_CHECKING:

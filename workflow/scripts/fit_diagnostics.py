@@ -6,8 +6,8 @@ from typing import TYPE_CHECKING
 import pandas as pd
 
 from gaitfractal.estimators import diagnostics_table
-from gaitfractal.figures import fit_diagnostics_figure, subject_A_figure
-from gaitfractal.io import read_table, save_figure, write_table
+from gaitfractal.figures import fit_diagnostics_figure, save_figure, subject_A_figure
+from gaitfractal.io import read_table, write_table
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake

@@ -11,8 +11,8 @@ from gaitfractal.estimators import (
     group_differences,
     subject_means,
 )
-from gaitfractal.figures import group_figure
-from gaitfractal.io import read_table, save_figure, write_table
+from gaitfractal.figures import group_figure, save_figure
+from gaitfractal.io import read_table, write_table
 from gaitfractal.settings import GroupSettings
 
 if TYPE_CHECKING:

@@ -5,8 +5,8 @@ import sys
 import time
 from typing import TYPE_CHECKING
 
-from gaitfractal.figures import lyapunov_figure
-from gaitfractal.io import save_figure, write_table, write_text
+from gaitfractal.figures import lyapunov_figure, save_figure
+from gaitfractal.io import write_table, write_text
 from gaitfractal.model import SCPGParams
 from gaitfractal.model.lyapunov import lyapunov_grid
 from gaitfractal.report import chaos_markdown

@@ -18,8 +18,8 @@ from gaitfractal.estimators.multifractal import (  # noqa: E402
     bh_calls,
     cohort_verdicts,
 )
-from gaitfractal.figures._style import STYLE, SYNTHETIC_NOTE  # noqa: E402
-from gaitfractal.io import read_table, save_figure, write_table, write_text  # noqa: E402
+from gaitfractal.figures import STYLE, SYNTHETIC_NOTE, save_figure  # noqa: E402
+from gaitfractal.io import read_table, write_table, write_text  # noqa: E402
 from gaitfractal.settings import MultifractalSettings  # noqa: E402
 
 if TYPE_CHECKING:

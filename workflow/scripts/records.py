@@ -10,11 +10,11 @@ from gaitfractal.data import (
     SheetError,
     build_tables,
     cleaning_for,
-    qc_report,
     read_manifest,
     read_sheet,
 )
 from gaitfractal.io import write_table, write_text
+from gaitfractal.report.qc import qc_report
 from gaitfractal.settings import CleaningSettings, RecordSettings, SampleSettings
 
 if TYPE_CHECKING:

@@ -1,7 +1,7 @@
 """The tidy tables of a database: one row per stride, one row per record, and QC.
 
 :func:`build_tables` reads, maps, validates and cleans every record of a downloaded
-database; :func:`qc_report` renders what the cleaning removed.
+database; :func:`gaitfractal.report.qc.qc_report` renders what the cleaning removed.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ import pandas as pd
 from numpy.typing import NDArray
 
 from gaitfractal.conditions import pace_rank
-from gaitfractal.data.cleaning import PLAUSIBLE_S, clean_series, implausible
+from gaitfractal.data.cleaning import clean_series, implausible
 from gaitfractal.data.databases import DATABASES, LOCAL, cleaning_for, preset
 from gaitfractal.data.formats import DataError, read_record, record_files
 from gaitfractal.data.mapping import (
@@ -36,7 +36,7 @@ from gaitfractal.data.samples import (
 from gaitfractal.settings import CleaningSettings, RecordSettings, SampleSettings
 
 __all__ = ["RECORD_COLUMNS", "build_tables", "design_bands", "expected_for", "pattern_for",
-           "qc_report", "read_clean_record", "read_job_record", "record_covariates",
+           "read_clean_record", "read_job_record", "record_covariates",
            "record_series", "sheet_for", "verify_files"]
 
 
@@ -314,49 +314,3 @@ def sheet_for(database: str, paths: Sequence[str], settings: RecordSettings) -> 
     """The sheet a built-in database's preset generates from its files' names."""
     return preset_sheet(paths, database=database, pattern=pattern_for(database, settings),
                         expected_records=expected_for(database, settings))
-
-
-def qc_report(records: pd.DataFrame, problems: Sequence[str], *,
-              settings: RecordSettings = RecordSettings(),
-              cleaning: CleaningSettings = CleaningSettings()) -> str:
-    """Render a Markdown QC report of the records table: what cleaning removed, and why."""
-    database = records["database"].iloc[0]
-    tot = records[["n_raw", "n_kept", "n_warmup", "n_outlier"]].sum()
-    lines = [
-        f"# QC report: {database}", "",
-        f"{len(records)} records, {tot.n_raw} raw strides, {tot.n_kept} kept "
-        f"({100 * tot.n_kept / tot.n_raw:.1f} %): {tot.n_warmup} in the first "
-        f"{cleaning.skip_seconds:g} s, {tot.n_outlier} outliers farther than "
-        f"{cleaning.max_dev:g} spreads ({cleaning.method}) from the median.",
-        "", "## Mapping check", "",
-    ]
-    design = sheet_design(records).kind
-    if design == "pace":
-        lines += [f"- {p}" for p in problems] or [
-            "Consistent: per subject, mean stride slow > normal > fast, and metronome walks "
-            "are about half as long as free walks."]
-    else:
-        lines += [f"- {p}" for p in problems] or [f"Design {design!r}: no pace ordering to check."]
-    counts = records.groupby("condition", sort=False).agg(
-        records=("record", "size"), subjects=("subject", "nunique"))
-    lines += ["", "## Conditions", "", "| condition | records | subjects |", "|---|---|---|"]
-    lines += [f"| {c} | {r.records} | {r.subjects} |" for c, r in counts.iterrows()]
-    odd = records[(records.n_short > 0) | (records.n_long > 0)]
-    lines += ["", "## Implausible intervals", "",
-              f"Intervals shorter than {PLAUSIBLE_S[0]:g} s (double detections) or longer "
-              f"than {PLAUSIBLE_S[1]:g} s (pauses, turns), before cleaning:", ""]
-    lines += [f"- {r.record} ({r.file}): {r.n_short} short, {r.n_long} long"
-              for r in odd.itertuples()] or ["None."]
-    lines += ["", "## Records", "",
-              "| record | file | format | raw | kept | warm-up | outliers | mean (s) | CV |",
-              "|---|---|---|---|---|---|---|---|---|"]
-    lines += [f"| {r.record} | {r.file} | {r.format} | {r.n_raw} | {r.n_kept} | {r.n_warmup} "
-              f"| {r.n_outlier} | {r.mean_s:.3f} | {r.cv:.3f} |" for r in records.itertuples()]
-    used = {**{type(settings).config_key(k): v for k, v in settings.as_dict().items()},
-            **{type(cleaning).config_key(k): v for k, v in cleaning.as_dict().items()},
-            "design": design}
-    if database in DATABASES:
-        used.update({"record_pattern": pattern_for(database, settings),
-                     "expected_records": expected_for(database, settings)})
-    lines += ["", "## Settings", ""] + [f"- {k}: `{v}`" for k, v in sorted(used.items())]
-    return "\n".join(lines) + "\n"

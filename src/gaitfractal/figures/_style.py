@@ -1,4 +1,4 @@
-"""The figures' shared style: markers, colours, rc settings, stamps and small checks.
+"""The figures' shared style: markers, colours, rc settings, stamps, saving and checks.
 
 Private to :mod:`gaitfractal.figures`. The paper's histogram figures mark slow walking
 with a star, normal with a triangle and fast with a circle.
@@ -6,18 +6,21 @@ with a star, normal with a triangle and fast with a circle.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from numpy.typing import ArrayLike  # noqa: E402
 
 from gaitfractal.conditions import PACES, check_pace  # noqa: E402
+from gaitfractal.io import atomic_path  # noqa: E402
 
-__all__ = ["COLORS", "MARKERS", "STYLE", "SYNTHETIC_NOTE"]
+__all__ = ["COLORS", "MARKERS", "STYLE", "SYNTHETIC_NOTE", "save_figure"]
 
 #: Markers of the paper's histogram figures.
 MARKERS = {"slow": "*", "normal": "^", "fast": "o"}
@@ -31,6 +34,24 @@ STYLE = str(Path(__file__).with_name("gaitfractal.mplstyle"))
 
 
 SYNTHETIC_NOTE = "SYNTHETIC DATA (model-generated stand-in, not PhysioNet umwdb)"
+
+
+def save_figure(fig, path: str | os.PathLike) -> None:
+    """Save a matplotlib figure atomically, in the project's style, without timestamps.
+
+    The style file (:data:`STYLE`) is applied at save time too, so its ``savefig.dpi``
+    and font types (TrueType in PDF) take effect; the format follows the file's suffix.
+    The file is written beside its target and moved into place
+    (:func:`gaitfractal.io.atomic_path`), so an interrupted run leaves no partial figure.
+    """
+    path = Path(path)
+    fmt = path.suffix.lstrip(".")
+    metadata = {"pdf": {"CreationDate": None, "ModDate": None, "Producer": None},
+                "png": {"Software": None}, "svg": {"Date": None}}.get(fmt, {})
+    tmp = atomic_path(path)
+    with plt.style.context(STYLE):
+        fig.savefig(tmp, format=fmt, metadata=metadata)
+    os.replace(tmp, path)
 
 
 #: Marker sizes that make the three paper markers look equally large.

@@ -110,7 +110,6 @@ from gaitfractal.fit.shared import (
     fit_shared,
     fit_shared_data,
     profile_interval,
-    shared_summary,
     shared_tables,
 )
 from gaitfractal.fit.surface import (
@@ -172,7 +171,6 @@ __all__ = [
     "refine_grid",
     "series_statistics",
     "settings_grids",
-    "shared_summary",
     "shared_tables",
     "simulated_means",
     "simulation_table",

@@ -51,7 +51,7 @@ from gaitfractal.fit.table import (
     default_A_grid,
     simulation_table,
 )
-from gaitfractal.model.scpg import SCPGParams
+from gaitfractal.model import SCPGParams
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
 
 __all__ = [

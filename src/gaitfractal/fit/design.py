@@ -31,7 +31,7 @@ import pandas as pd
 from gaitfractal._progress import Progress
 from gaitfractal.conditions import sort_conditions, walk_name
 from gaitfractal.fit.table import check_base_params, check_stats, refine_grid
-from gaitfractal.model.scpg import SCPGParams
+from gaitfractal.model import SCPGParams
 from gaitfractal.paper import PAPER_A
 
 __all__ = ["DEFAULT_BY", "ConditionData", "check_by", "leading_columns", "split_conditions"]

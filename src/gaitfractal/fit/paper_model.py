@@ -30,7 +30,7 @@ from gaitfractal.fit.table import (
     run_jobs,
     series_statistics,
 )
-from gaitfractal.model.scpg import paired_series, paper_params
+from gaitfractal.model import paired_series, paper_params
 from gaitfractal.paper import PAPER_A, PAPER_LENGTHS, figures_of
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
 

@@ -78,7 +78,7 @@ from gaitfractal.fit.table import (
     settings_grids,
     surface_table,
 )
-from gaitfractal.model.scpg import SCPGParams
+from gaitfractal.model import SCPGParams
 from gaitfractal.settings import (
     AnalysisSettings,
     CleaningSettings,

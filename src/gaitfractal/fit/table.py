@@ -26,7 +26,7 @@ from numpy.typing import ArrayLike, NDArray
 from gaitfractal._progress import Progress
 from gaitfractal._validation import check_int, check_seeds
 from gaitfractal.estimators.summary import process
-from gaitfractal.model.scpg import SCPGParams, inner_frequencies, simulate_from_frequencies
+from gaitfractal.model import SCPGParams, inner_frequencies, simulate_from_frequencies
 from gaitfractal.settings import (
     FIT_PARAM_SETS,
     AnalysisSettings,

@@ -1,6 +1,6 @@
-"""Numba kernels of the SCPG model (private; see :mod:`gaitfractal.model.scpg`).
+"""Numba kernels of the SCPG model (private; see :mod:`gaitfractal.model`).
 
-Two kernels live here:
+Three kernels live here:
 
 ``integrate_cycles``
     Fixed-step RK4 integration of the forced Van der Pol oscillator
@@ -9,11 +9,24 @@ Two kernels live here:
 
     cycle by cycle, where a cycle runs from one upward zero crossing of x to
     the next and the inner frequency f_j is switched exactly at the crossing.
+``tangent_spectrum``
+    The same oscillator integrated with its variational (tangent) equations, for
+    the Lyapunov exponents of :mod:`gaitfractal.model.lyapunov`: RK4 of the state
+    and two tangent vectors, re-orthonormalised periodically, with the crossings
+    located by the stride kernel's :func:`_locate_crossing`.
 ``walk_indices``
     Integer random walk on a finite chain with reflecting or periodic ends.
 
-Both take and return plain arrays and scalars; argument checking is done by the
-public wrappers in :mod:`gaitfractal.model.scpg`.
+They take and return plain arrays and scalars; argument checking is done by the
+public wrappers (:func:`gaitfractal.model.vdp_stride_intervals`,
+:func:`gaitfractal.model.lyapunov.lyapunov_exponents`,
+:func:`gaitfractal.model.random_walk_indices`).
+
+The tangent step keeps its own grouping of the acceleration,
+``drive - w2 x - mu (c3 x^2 - p^2) x'`` (``c3`` = 0: the linear test oscillator), and
+evaluates the driver by libm at every stage, while the stride kernel groups it as
+``(drive - w2 x) - (mu x') (x^2 - p^2)``, contracts to FMA and runs the driver by angle
+addition: the two agree to rounding, and each keeps the last bits it always had.
 """
 
 from __future__ import annotations
@@ -23,10 +36,13 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["integrate_cycles", "walk_indices", "STATUS_OK", "STATUS_NO_CROSSING"]
+__all__ = ["integrate_cycles", "tangent_spectrum", "walk_indices", "STATUS_OK",
+           "STATUS_NO_CROSSING", "STATUS_EXHAUSTED"]
 
 STATUS_OK = 0
 STATUS_NO_CROSSING = 1
+#: ``tangent_spectrum``: the inner frequencies ran out before the end of the window.
+STATUS_EXHAUSTED = 1
 
 #: Resynchronise the driver's sin/cos recurrence with libm every this many steps.
 _RESYNC_STEPS = 128
@@ -258,6 +274,158 @@ def integrate_cycles(freqs, f0, amp, mu, p, x_init, v_init, dt, max_cycle_period
         s = s1
         c = c1
         m += 1
+
+
+# --------------------------------------------------------------------------------------
+@njit(cache=True, inline="always")
+def _tangent_rhs(x, v, drive, w2, mu, c3, p2):
+    """Acceleration and the Jacobian's second row (d/dx, d/dv of the acceleration)."""
+    damp = mu * (c3 * x * x - p2)
+    return drive - w2 * x - damp * v, -w2 - 2.0 * mu * c3 * x * v, -damp
+
+
+@njit(cache=True)
+def _tangent_step(x, v, a1, b1, a2, b2, t, h, w0, amp, w2, mu, c3, p2):
+    """One RK4 step of size h of the state and two tangent vectors (a, b)."""
+    d0 = amp * math.sin(w0 * t)
+    dm = amp * math.sin(w0 * (t + 0.5 * h))
+    d1 = amp * math.sin(w0 * (t + h))
+    hh = 0.5 * h
+    # stage 1
+    k1v, jx, jv = _tangent_rhs(x, v, d0, w2, mu, c3, p2)
+    k1x = v
+    k1a1, k1b1 = b1, jx * a1 + jv * b1
+    k1a2, k1b2 = b2, jx * a2 + jv * b2
+    # stage 2
+    xs, vs = x + hh * k1x, v + hh * k1v
+    s_a1, s_b1, s_a2, s_b2 = a1 + hh * k1a1, b1 + hh * k1b1, a2 + hh * k1a2, b2 + hh * k1b2
+    k2v, jx, jv = _tangent_rhs(xs, vs, dm, w2, mu, c3, p2)
+    k2x = vs
+    k2a1, k2b1 = s_b1, jx * s_a1 + jv * s_b1
+    k2a2, k2b2 = s_b2, jx * s_a2 + jv * s_b2
+    # stage 3
+    xs, vs = x + hh * k2x, v + hh * k2v
+    s_a1, s_b1, s_a2, s_b2 = a1 + hh * k2a1, b1 + hh * k2b1, a2 + hh * k2a2, b2 + hh * k2b2
+    k3v, jx, jv = _tangent_rhs(xs, vs, dm, w2, mu, c3, p2)
+    k3x = vs
+    k3a1, k3b1 = s_b1, jx * s_a1 + jv * s_b1
+    k3a2, k3b2 = s_b2, jx * s_a2 + jv * s_b2
+    # stage 4
+    xs, vs = x + h * k3x, v + h * k3v
+    s_a1, s_b1, s_a2, s_b2 = a1 + h * k3a1, b1 + h * k3b1, a2 + h * k3a2, b2 + h * k3b2
+    k4v, jx, jv = _tangent_rhs(xs, vs, d1, w2, mu, c3, p2)
+    k4x = vs
+    k4a1, k4b1 = s_b1, jx * s_a1 + jv * s_b1
+    k4a2, k4b2 = s_b2, jx * s_a2 + jv * s_b2
+    g = h / 6.0
+    return (x + g * (k1x + 2.0 * k2x + 2.0 * k3x + k4x),
+            v + g * (k1v + 2.0 * k2v + 2.0 * k3v + k4v),
+            a1 + g * (k1a1 + 2.0 * k2a1 + 2.0 * k3a1 + k4a1),
+            b1 + g * (k1b1 + 2.0 * k2b1 + 2.0 * k3b1 + k4b1),
+            a2 + g * (k1a2 + 2.0 * k2a2 + 2.0 * k3a2 + k4a2),
+            b2 + g * (k1b2 + 2.0 * k2b2 + 2.0 * k3b2 + k4b2))
+
+
+@njit(cache=True, inline="always")
+def _orthonormalise(a1, b1, a2, b2):
+    """Gram-Schmidt of two tangent vectors: the unit vectors and the two stretch factors."""
+    r1 = math.hypot(a1, b1)
+    a1 /= r1
+    b1 /= r1
+    d = a2 * a1 + b2 * b1
+    a2 -= d * a1
+    b2 -= d * b1
+    r2 = math.hypot(a2, b2)
+    return a1, b1, a2 / r2, b2 / r2, r1, r2
+
+
+@njit(cache=True)
+def tangent_spectrum(freqs, switch, f0, amp, mu, c3, p2, x, v, dt, t_end, t_transient,
+                     renorm_steps):
+    """Both Lyapunov exponents' log sums over [t_start, t_final].
+
+    ``switch``: take a new frequency at every upward crossing after the first (located,
+    restart from the crossing, as :func:`integrate_cycles`); else ``freqs[0]``
+    throughout on a fixed step grid. ``c3`` multiplies x^2 in the damping (1 for Van der
+    Pol; 0 gives the linear oscillator of the tests, deterministic only).
+
+    Returns (sum log r1, sum log r2, window (s), upward crossings in the window,
+    integral of the divergence over the window, status, final x, final x', final t).
+    """
+    two_pi = 2.0 * math.pi
+    w0 = two_pi * f0
+    n = freqs.shape[0]
+    k = 0
+    w2 = (two_pi * freqs[0]) ** 2
+    a1, b1, a2, b2 = 1.0, 0.0, 0.0, 1.0
+    s1 = 0.0
+    s2 = 0.0
+    div = 0.0
+    measuring = t_transient <= 0.0
+    t_start = 0.0
+    n_cross = 0
+    seen_first = False
+    t_base = 0.0
+    m = 0
+    since = 0
+    t = 0.0
+    while True:
+        t = t_base + m * dt
+        if not measuring and t >= t_transient:
+            # start of the window: discard the growth so far
+            a1, b1, a2, b2, r1, r2 = _orthonormalise(a1, b1, a2, b2)
+            measuring = True
+            t_start = t
+            since = 0
+        if t >= t_end:
+            break
+        xn, vn, a1n, b1n, a2n, b2n = _tangent_step(x, v, a1, b1, a2, b2, t, dt, w0, amp,
+                                                   w2, mu, c3, p2)
+        if x < 0.0 and xn >= 0.0:
+            if measuring:
+                n_cross += 1
+            if switch:
+                tau, vc = _locate_crossing(x, v, xn, vn, t, dt, w0, amp, w2, mu, p2)
+                xn, vn, a1n, b1n, a2n, b2n = _tangent_step(x, v, a1, b1, a2, b2, t, tau,
+                                                           w0, amp, w2, mu, c3, p2)
+                if measuring:
+                    div -= 0.5 * tau * mu * ((c3 * x * x - p2) + (-p2))
+                x = 0.0
+                v = vc
+                a1, b1, a2, b2 = a1n, b1n, a2n, b2n
+                t_base = t + tau
+                m = 0
+                if seen_first:
+                    k += 1
+                    if k >= n:
+                        return (s1, s2, t_base - t_start, n_cross, div,
+                                STATUS_EXHAUSTED, x, v, t_base)
+                    w2 = (two_pi * freqs[k]) ** 2
+                seen_first = True
+                since += 1
+                if since >= renorm_steps:
+                    since = 0
+                    a1, b1, a2, b2, r1, r2 = _orthonormalise(a1, b1, a2, b2)
+                    if measuring:
+                        s1 += math.log(r1)
+                        s2 += math.log(r2)
+                continue
+        if measuring:
+            div -= 0.5 * dt * mu * ((c3 * x * x - p2) + (c3 * xn * xn - p2))
+        x, v, a1, b1, a2, b2 = xn, vn, a1n, b1n, a2n, b2n
+        m += 1
+        since += 1
+        if since >= renorm_steps:
+            since = 0
+            a1, b1, a2, b2, r1, r2 = _orthonormalise(a1, b1, a2, b2)
+            if measuring:
+                s1 += math.log(r1)
+                s2 += math.log(r2)
+    # the growth since the last renormalisation
+    a1, b1, a2, b2, r1, r2 = _orthonormalise(a1, b1, a2, b2)
+    s1 += math.log(r1)
+    s2 += math.log(r2)
+    return s1, s2, t - t_start, n_cross, div, STATUS_OK, x, v, t
 
 
 @njit(cache=True)

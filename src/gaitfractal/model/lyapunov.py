@@ -8,7 +8,7 @@ chaotic? The answer is the sign of its largest Lyapunov exponent, the mean expon
 rate (1/s) at which nearby trajectories separate. This module computes both exponents of
 the (x, x') plane, for deterministic forcing (every inner frequency equal to f0, i.e.
 gamma = 0) and for the SCPG model's stochastic inner frequencies (a new f_j takes over at
-each upward zero crossing of x, as in :func:`gaitfractal.model.scpg.vdp_stride_intervals`).
+each upward zero crossing of x, as in :func:`gaitfractal.model.vdp_stride_intervals`).
 
 Method
 ------
@@ -59,19 +59,16 @@ from numbers import Integral
 
 import numpy as np
 import pandas as pd
-from numba import njit
 from numpy.typing import ArrayLike
+from scipy import stats
 
 from gaitfractal import rng as streams
 from gaitfractal._validation import is_real
-from gaitfractal.conditions import check_pace
+from gaitfractal.conditions import PACES, WALKS, check_pace, is_metronome
 from gaitfractal.model import _vdp
-from gaitfractal.model.scpg import (
-    MIN_STEPS_PER_PERIOD,
-    SCPGParams,
-    inner_frequencies,
-    vdp_stride_intervals,
-)
+from gaitfractal.model._chain import inner_frequencies
+from gaitfractal.model._oscillator import vdp_stride_intervals
+from gaitfractal.model.scpg import MIN_STEPS_PER_PERIOD, SCPGParams
 from gaitfractal.paper import PACE_F0, PAPER_A
 
 __all__ = [
@@ -81,186 +78,11 @@ __all__ = [
     "lyapunov_exponents",
     "lyapunov_grid",
     "lyapunov_runs",
-    "summarize_runs",
+    "summarise_runs",
 ]
 
 #: The two kinds of inner frequencies: constant f0 (gamma = 0), or the SCPG chain's.
 FORCINGS = ("deterministic", "stochastic")
-
-_STATUS_OK = 0
-_STATUS_EXHAUSTED = 1
-
-
-# --------------------------------------------------------------------------------------
-# numba kernels
-# --------------------------------------------------------------------------------------
-@njit(cache=True, inline="always")
-def _rhs(x, v, drive, w2, mu, c3, p2):
-    """Acceleration and the Jacobian's second row (d/dx, d/dv of the acceleration)."""
-    damp = mu * (c3 * x * x - p2)
-    return drive - w2 * x - damp * v, -w2 - 2.0 * mu * c3 * x * v, -damp
-
-
-@njit(cache=True)
-def _step(x, v, a1, b1, a2, b2, t, h, w0, amp, w2, mu, c3, p2):
-    """One RK4 step of size h of the state and two tangent vectors (a, b)."""
-    d0 = amp * math.sin(w0 * t)
-    dm = amp * math.sin(w0 * (t + 0.5 * h))
-    d1 = amp * math.sin(w0 * (t + h))
-    hh = 0.5 * h
-    # stage 1
-    k1v, jx, jv = _rhs(x, v, d0, w2, mu, c3, p2)
-    k1x = v
-    k1a1, k1b1 = b1, jx * a1 + jv * b1
-    k1a2, k1b2 = b2, jx * a2 + jv * b2
-    # stage 2
-    xs, vs = x + hh * k1x, v + hh * k1v
-    s_a1, s_b1, s_a2, s_b2 = a1 + hh * k1a1, b1 + hh * k1b1, a2 + hh * k1a2, b2 + hh * k1b2
-    k2v, jx, jv = _rhs(xs, vs, dm, w2, mu, c3, p2)
-    k2x = vs
-    k2a1, k2b1 = s_b1, jx * s_a1 + jv * s_b1
-    k2a2, k2b2 = s_b2, jx * s_a2 + jv * s_b2
-    # stage 3
-    xs, vs = x + hh * k2x, v + hh * k2v
-    s_a1, s_b1, s_a2, s_b2 = a1 + hh * k2a1, b1 + hh * k2b1, a2 + hh * k2a2, b2 + hh * k2b2
-    k3v, jx, jv = _rhs(xs, vs, dm, w2, mu, c3, p2)
-    k3x = vs
-    k3a1, k3b1 = s_b1, jx * s_a1 + jv * s_b1
-    k3a2, k3b2 = s_b2, jx * s_a2 + jv * s_b2
-    # stage 4
-    xs, vs = x + h * k3x, v + h * k3v
-    s_a1, s_b1, s_a2, s_b2 = a1 + h * k3a1, b1 + h * k3b1, a2 + h * k3a2, b2 + h * k3b2
-    k4v, jx, jv = _rhs(xs, vs, d1, w2, mu, c3, p2)
-    k4x = vs
-    k4a1, k4b1 = s_b1, jx * s_a1 + jv * s_b1
-    k4a2, k4b2 = s_b2, jx * s_a2 + jv * s_b2
-    g = h / 6.0
-    return (x + g * (k1x + 2.0 * k2x + 2.0 * k3x + k4x),
-            v + g * (k1v + 2.0 * k2v + 2.0 * k3v + k4v),
-            a1 + g * (k1a1 + 2.0 * k2a1 + 2.0 * k3a1 + k4a1),
-            b1 + g * (k1b1 + 2.0 * k2b1 + 2.0 * k3b1 + k4b1),
-            a2 + g * (k1a2 + 2.0 * k2a2 + 2.0 * k3a2 + k4a2),
-            b2 + g * (k1b2 + 2.0 * k2b2 + 2.0 * k3b2 + k4b2))
-
-
-@njit(cache=True)
-def _spectrum(freqs, switch, f0, amp, mu, c3, p2, x, v, dt, t_end, t_transient,
-              renorm_steps):
-    """Both Lyapunov exponents' log sums over [t_start, t_final].
-
-    ``switch``: take a new frequency at every upward crossing after the first (located,
-    restart from the crossing, as ``_vdp.integrate_cycles``); else ``freqs[0]``
-    throughout on a fixed step grid. ``c3`` multiplies x^2 in the damping (1 for Van der
-    Pol; 0 gives the linear oscillator of the tests, deterministic only).
-
-    Returns (sum log r1, sum log r2, window (s), upward crossings in the window,
-    integral of the divergence over the window, status, final x, final x', final t).
-    """
-    two_pi = 2.0 * math.pi
-    w0 = two_pi * f0
-    n = freqs.shape[0]
-    k = 0
-    w2 = (two_pi * freqs[0]) ** 2
-    a1, b1, a2, b2 = 1.0, 0.0, 0.0, 1.0
-    s1 = 0.0
-    s2 = 0.0
-    div = 0.0
-    measuring = t_transient <= 0.0
-    t_start = 0.0
-    n_cross = 0
-    seen_first = False
-    t_base = 0.0
-    m = 0
-    since = 0
-    t = 0.0
-    while True:
-        t = t_base + m * dt
-        if not measuring and t >= t_transient:
-            # start of the window: discard the growth so far
-            r1 = math.hypot(a1, b1)
-            a1 /= r1
-            b1 /= r1
-            d = a2 * a1 + b2 * b1
-            a2 -= d * a1
-            b2 -= d * b1
-            r2 = math.hypot(a2, b2)
-            a2 /= r2
-            b2 /= r2
-            measuring = True
-            t_start = t
-            since = 0
-        if t >= t_end:
-            break
-        xn, vn, a1n, b1n, a2n, b2n = _step(x, v, a1, b1, a2, b2, t, dt, w0, amp, w2,
-                                           mu, c3, p2)
-        if x < 0.0 and xn >= 0.0:
-            if measuring:
-                n_cross += 1
-            if switch:
-                tau, vc = _vdp._locate_crossing(x, v, xn, vn, t, dt, w0, amp, w2, mu, p2)
-                xn, vn, a1n, b1n, a2n, b2n = _step(x, v, a1, b1, a2, b2, t, tau, w0,
-                                                   amp, w2, mu, c3, p2)
-                if measuring:
-                    div -= 0.5 * tau * mu * ((c3 * x * x - p2) + (-p2))
-                x = 0.0
-                v = vc
-                a1, b1, a2, b2 = a1n, b1n, a2n, b2n
-                t_base = t + tau
-                m = 0
-                if seen_first:
-                    k += 1
-                    if k >= n:
-                        return (s1, s2, t_base - t_start, n_cross, div,
-                                _STATUS_EXHAUSTED, x, v, t_base)
-                    w2 = (two_pi * freqs[k]) ** 2
-                seen_first = True
-                since += 1
-                if since >= renorm_steps:
-                    since = 0
-                    r1 = math.hypot(a1, b1)
-                    a1 /= r1
-                    b1 /= r1
-                    d = a2 * a1 + b2 * b1
-                    a2 -= d * a1
-                    b2 -= d * b1
-                    r2 = math.hypot(a2, b2)
-                    a2 /= r2
-                    b2 /= r2
-                    if measuring:
-                        s1 += math.log(r1)
-                        s2 += math.log(r2)
-                continue
-        if measuring:
-            div -= 0.5 * dt * mu * ((c3 * x * x - p2) + (c3 * xn * xn - p2))
-        x, v, a1, b1, a2, b2 = xn, vn, a1n, b1n, a2n, b2n
-        m += 1
-        since += 1
-        if since >= renorm_steps:
-            since = 0
-            r1 = math.hypot(a1, b1)
-            a1 /= r1
-            b1 /= r1
-            d = a2 * a1 + b2 * b1
-            a2 -= d * a1
-            b2 -= d * b1
-            r2 = math.hypot(a2, b2)
-            a2 /= r2
-            b2 /= r2
-            if measuring:
-                s1 += math.log(r1)
-                s2 += math.log(r2)
-    # the growth since the last renormalisation
-    r1 = math.hypot(a1, b1)
-    a1 /= r1
-    b1 /= r1
-    d = a2 * a1 + b2 * b1
-    a2 -= d * a1
-    b2 -= d * b1
-    r2 = math.hypot(a2, b2)
-    s1 += math.log(r1)
-    s2 += math.log(r2)
-    return s1, s2, t - t_start, n_cross, div, _STATUS_OK, x, v, t
-
 
 # --------------------------------------------------------------------------------------
 # one run
@@ -351,7 +173,7 @@ def lyapunov_exponents(
         Van der Pol nonlinearity (>= 0) and amplitude parameter.
     inner_freqs : array_like, optional
         Inner frequencies f_j (Hz, > 0), switched at the upward crossings of x as in
-        :func:`~gaitfractal.model.scpg.vdp_stride_intervals` (``inner_freqs[0]`` also
+        :func:`~gaitfractal.model.vdp_stride_intervals` (``inner_freqs[0]`` also
         before the first crossing); it must outlast ``duration``. None: deterministic
         forcing, f_j = ``f_inner`` throughout.
     f_inner : float, optional
@@ -421,9 +243,9 @@ def lyapunov_exponents(
     c3, p2 = 1.0, p * p
     if _linear_damping is not None:  # damping mu (c3 x^2 - p2) = c
         mu, c3, p2 = 1.0, 0.0, -_check_real("_linear_damping", _linear_damping)
-    s1, s2, window, n_cross, div, status, *_ = _spectrum(
+    s1, s2, window, n_cross, div, status, *_ = _vdp.tangent_spectrum(
         freqs, switch, f0, A, mu, c3, p2, x0, v0, dt, duration, transient, renorm_steps)
-    if status != _STATUS_OK:
+    if status != _vdp.STATUS_OK:
         raise RuntimeError(f"inner_freqs ({freqs.size} values) ran out after "
                            f"{window + transient:.1f} s of the {duration} s; pass more")
     return LyapunovRun(s1 / window, s2 / window, div / window, window, int(n_cross))
@@ -457,7 +279,7 @@ def lyapunov_runs(
 
     Run k draws, from ``numpy.random.default_rng(seeds[k])``, its initial state (two
     uniforms: x and x' / (2 pi f0) on [-2, 2]) and then, with stochastic forcing, its
-    inner frequencies (:func:`~gaitfractal.model.scpg.inner_frequencies`).
+    inner frequencies (:func:`~gaitfractal.model.inner_frequencies`).
 
     Examples
     --------
@@ -483,7 +305,7 @@ def lyapunov_runs(
     return out
 
 
-def summarize_runs(values: ArrayLike, ci: float = 0.95) -> dict[str, float]:
+def summarise_runs(values: ArrayLike, ci: float = 0.95) -> dict[str, float]:
     """Mean, SD, standard error and Student-t interval of the mean of independent runs.
 
     Parameters
@@ -499,7 +321,7 @@ def summarize_runs(values: ArrayLike, ci: float = 0.95) -> dict[str, float]:
 
     Examples
     --------
-    >>> s = summarize_runs([1.0, 2.0, 3.0])
+    >>> s = summarise_runs([1.0, 2.0, 3.0])
     >>> s["mean"], s["sd"], round(s["se"], 4), round(s["high"] - s["mean"], 3)
     (2.0, 1.0, 0.5774, 2.484)
     """
@@ -512,8 +334,6 @@ def summarize_runs(values: ArrayLike, ci: float = 0.95) -> dict[str, float]:
     mean = float(x.mean())
     sd = float(x.std(ddof=1))
     se = sd / math.sqrt(x.size)
-    from scipy import stats  # deferred (package docstring)
-
     half = float(stats.t.ppf(0.5 + ci / 2, x.size - 1)) * se
     return {"mean": mean, "sd": sd, "se": se, "low": mean - half, "high": mean + half,
             "n": int(x.size)}
@@ -532,7 +352,7 @@ def lyapunov_grid(
     A: ArrayLike,
     mu: ArrayLike,
     *,
-    paces: Sequence[str] = ("slow", "normal", "fast"),
+    paces: Sequence[str] = PACES,
     forcings: Sequence[str] = FORCINGS,
     base: SCPGParams | None = None,
     n_init: int = 8,
@@ -619,8 +439,8 @@ def lyapunov_grid(
                     params = dataclasses.replace(base, f0=PACE_F0[pace], A=a, mu=mu_value)
                     runs = lyapunov_runs(params, forcing, seeds, duration=duration,
                                          transient=transient, renorm_steps=renorm_steps)
-                    lam = summarize_runs([r.lambda1 for r in runs], ci)
-                    cyc = summarize_runs([r.lambda1_per_cycle for r in runs], ci)
+                    lam = summarise_runs([r.lambda1 for r in runs], ci)
+                    cyc = summarise_runs([r.lambda1_per_cycle for r in runs], ci)
                     sign = ("positive" if lam["low"] > resolution else
                             "negative" if lam["high"] < -resolution else "zero")
                     rows.append({
@@ -648,9 +468,9 @@ def _paper_label(pace: str, A: float, params: SCPGParams) -> str:
     """The paper's condition at (pace, A) when mu = p = 1, else ""."""
     if params.mu != 1.0 or params.p != 1.0:
         return ""
-    for metronome in (False, True):
-        if PAPER_A[(pace, metronome)] == A:
-            return f"{pace} {'metronome' if metronome else 'free'}"
+    for walk in WALKS:
+        if PAPER_A[(pace, is_metronome(walk))] == A:
+            return f"{pace} {walk}"
     return ""
 
 

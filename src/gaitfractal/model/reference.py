@@ -1,7 +1,7 @@
 """Adaptive reference integrator of the forced Van der Pol oscillator (tests, benchmarks).
 
 :func:`reference_stride_intervals` solves the same model as
-:func:`gaitfractal.model.scpg.vdp_stride_intervals` with ``scipy.integrate.solve_ivp``
+:func:`gaitfractal.model.vdp_stride_intervals` with ``scipy.integrate.solve_ivp``
 (DOP853) and event location, about a thousand times more slowly; the fixed-step RK4
 kernel is checked against it (docs/method.md §3).
 """
@@ -12,8 +12,10 @@ import math
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+from scipy.integrate import solve_ivp
 
-from gaitfractal.model.scpg import DEFAULT_MAX_CYCLE_PERIODS, _as_freqs
+from gaitfractal.model._oscillator import _as_freqs
+from gaitfractal.model.scpg import DEFAULT_MAX_CYCLE_PERIODS
 
 __all__ = ["reference_stride_intervals"]
 
@@ -43,8 +45,6 @@ def reference_stride_intervals(
     NDArray[float64], shape (n,)
         Cycle durations (s).
     """
-    from scipy.integrate import solve_ivp
-
     freqs = _as_freqs(inner_freqs)
     w0 = 2.0 * math.pi * f0
     p2 = p * p

@@ -9,44 +9,47 @@ The model has two parts.
 
 1. A *stochastic CPG*: a chain of inner ("virtual") frequencies
    ``f_i = f0 + gamma X_i``, i = 0 .. chain_length - 1, with X an AR(1) process,
-   ``a = exp(-1 / r0)`` and ``r0 = r0n [1 + B (f0 - f0n)^2]`` (:func:`ar1_chain`),
-   read by a Gaussian random walker ``g(j + 1) = g(j) + round(C xi_j)``
-   (:func:`random_walk_indices`), giving the frequency of cycle j,
-   ``f_{g(j)}`` (:func:`inner_frequencies`).
+   ``a = exp(-1 / r0)`` and ``r0 = r0n [1 + B (f0 - f0n)^2]``
+   (:func:`~gaitfractal.model.ar1_chain`), read by a Gaussian random walker
+   ``g(j + 1) = g(j) + round(C xi_j)`` (:func:`~gaitfractal.model.random_walk_indices`),
+   giving the frequency of cycle j,
+   ``f_{g(j)}`` (:func:`~gaitfractal.model.inner_frequencies`).
 2. A *hard-wired CPG*: the forced Van der Pol oscillator
 
        x'' + mu (x^2 - p^2) x' + (2 pi f_j)^2 x = A sin(2 pi f0 t),
 
    whose cycles (upward zero crossing of x to the next one) are the stride
    intervals; the inner frequency switches exactly at each crossing and the
-   driver runs on in absolute time (:func:`vdp_stride_intervals`).
+   driver runs on in absolute time (:func:`~gaitfractal.model.vdp_stride_intervals`).
 
-:func:`simulate` chains the two. The paper's metronome runs reuse the free
-runs' frequency series with a larger A: :func:`paired_series` draws the frequencies
-once and drives each walk type with its own A. The adaptive reference integrator is in
-:mod:`gaitfractal.model.reference`.
+:func:`~gaitfractal.model.simulate` chains the two. The paper's metronome runs reuse the
+free runs' frequency series with a larger A: :func:`~gaitfractal.model.paired_series`
+draws the frequencies once and drives each walk type with its own A.
 
-Random draws (stable; a seed reproduces a run): :func:`inner_frequencies` first
-draws the chain (``chain_length`` standard normals: one for X_0, then the
-innovations), then the walker (``n - 1`` standard normals), all with
-``rng.standard_normal``. The oscillator itself is deterministic.
+This module holds the model's parameters (:class:`SCPGParams`, :func:`paper_params` and
+the vocabularies of their choices); the stochastic CPG is in ``model._chain``, the
+oscillator in ``model._oscillator`` (over the numba kernels of ``model._vdp``), the
+paired realisations and ensembles in ``model._ensemble``, the adaptive reference
+integrator in :mod:`gaitfractal.model.reference`; use them through
+:mod:`gaitfractal.model`.
+
+Random draws (stable; a seed reproduces a run):
+:func:`~gaitfractal.model.inner_frequencies` first draws the chain (``chain_length``
+standard normals: one for X_0, then the innovations), then the walker (``n - 1``
+standard normals), all with ``rng.standard_normal``. The oscillator itself is deterministic.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import math
-from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from numbers import Integral
 from typing import Literal
 
 import numpy as np
-import pandas as pd
-from numpy.typing import ArrayLike, NDArray
 
-from gaitfractal._validation import as_rng, is_real
-from gaitfractal.conditions import WALKS, Condition, check_pace, is_metronome
+from gaitfractal._validation import is_real
+from gaitfractal.conditions import check_pace
 from gaitfractal.paper import F0_NORMAL, PACE_F0, PAPER_A
 
 __all__ = [
@@ -57,16 +60,7 @@ __all__ = [
     "DEFAULT_DT",
     "MIN_STEPS_PER_PERIOD",
     "SCPGParams",
-    "ar1_chain",
-    "inner_frequencies",
-    "ensemble_setup",
-    "paired_ensemble",
-    "paired_series",
     "paper_params",
-    "random_walk_indices",
-    "simulate",
-    "simulate_from_frequencies",
-    "vdp_stride_intervals",
 ]
 
 #: Default RK4 step (s), about 200 steps per stride. With located crossings it
@@ -286,409 +280,3 @@ def paper_params(pace: str, metronome: bool, **overrides: object) -> SCPGParams:
     kwargs: dict[str, object] = {"f0": PACE_F0[pace], "A": PAPER_A[(pace, bool(metronome))]}
     kwargs.update(overrides)
     return SCPGParams(**kwargs)  # type: ignore[arg-type]
-
-
-def ar1_chain(params: SCPGParams, rng: np.random.Generator) -> NDArray[np.float64]:
-    """Chain of inner frequencies ``f_i = f0 + gamma X_i`` with X an AR(1) process.
-
-    Parameters
-    ----------
-    params : SCPGParams
-        Uses f0, gamma, chain_length, standardize and a = exp(-1/r0).
-    rng : numpy.random.Generator
-        Source of ``chain_length`` standard normals (one call).
-
-    Returns
-    -------
-    NDArray[float64], shape (chain_length,)
-        Frequencies in Hz, indexed by node.
-
-    Notes
-    -----
-    ``X_0`` is drawn from the stationary distribution (or is 0 with
-    ``chain_start="zero"``; the draw is made either way), then
-    ``X_i = a X_{i-1} + s eps_i``. With ``standardize=True``, ``s = sqrt(1 - a^2)``
-    and Var X = 1; with ``standardize=False`` (the paper's literal wording),
-    ``s = 1`` and Var X = 1 / (1 - a^2). Either way the autocorrelation is
-    ``a^r = exp(-r / r0)``.
-    """
-    a = params.a
-    z = rng.standard_normal(params.chain_length)
-    if params.standardize:
-        innov, sd0 = math.sqrt(1.0 - a * a), 1.0
-    else:
-        innov, sd0 = 1.0, 1.0 / math.sqrt(1.0 - a * a)
-    e = z * innov
-    e[0] = z[0] * sd0 if params.chain_start == "stationary" else 0.0
-    from scipy.signal import lfilter  # deferred (package docstring)
-
-    x = lfilter([1.0], [1.0, -a], e)
-    return params.f0 + params.gamma * x
-
-
-def random_walk_indices(
-    n: int,
-    chain_length: int,
-    C: float,
-    rng: np.random.Generator,
-    *,
-    boundary: Literal["reflect", "periodic"] = "reflect",
-    start: int | Literal["random"] | None = None,
-) -> NDArray[np.int64]:
-    """Positions g(0..n-1) of the Gaussian random walker on the chain.
-
-    Parameters
-    ----------
-    n : int
-        Number of positions (>= 1).
-    chain_length : int
-        Number of nodes (>= 2); positions lie in [0, chain_length).
-    C : float
-        Step standard deviation (nodes, > 0): ``g(j+1) = g(j) + round(C xi_j)``.
-    rng : numpy.random.Generator
-        Source of ``n - 1`` standard normals (one call).
-    boundary : {"reflect", "periodic"}
-        "reflect": mirror walls half a node outside the ends (-1 -> 0,
-        chain_length -> chain_length - 1), folded repeatedly so steps longer
-        than the chain are exact. This keeps the transition matrix symmetric,
-        so every node is equally likely in the long run. "periodic": modulo
-        chain_length.
-
-    start : int or "random", optional
-        g(0): a node of the chain, ``"random"`` (drawn uniformly with
-        ``rng.integers``, after the steps), or by default mid-chain, ``chain_length // 2``.
-
-    Returns
-    -------
-    NDArray[int64], shape (n,)
-    """
-    if not isinstance(n, Integral) or isinstance(n, bool) or n < 1:
-        raise ValueError(f"n must be an integer >= 1, got {n!r}")
-    if not isinstance(chain_length, Integral) or isinstance(chain_length, bool):
-        raise ValueError(f"chain_length must be an integer, got {chain_length!r}")
-    if chain_length < 2:
-        raise ValueError(f"chain_length must be >= 2 nodes, got {chain_length}")
-    if not is_real(C) or not math.isfinite(C) or C <= 0:
-        raise ValueError(f"C must be a finite number > 0 (step SD in nodes), got {C!r}")
-    if boundary not in BOUNDARIES:
-        raise ValueError(f"boundary must be one of {BOUNDARIES}, got {boundary!r}")
-    steps = np.rint(C * rng.standard_normal(int(n) - 1)).astype(np.int64)
-    length = int(chain_length)
-    if start is None:
-        g0 = length // 2
-    elif isinstance(start, str) and start == "random":
-        g0 = int(rng.integers(length))
-    elif isinstance(start, Integral) and not isinstance(start, bool):
-        g0 = int(start)
-    else:
-        raise ValueError(f"start must be a node, 'random' or None, got {start!r}")
-    if not 0 <= g0 < length:
-        raise ValueError(f"start must be a node in [0, {length}), got {start!r}")
-    from gaitfractal.model import _vdp  # deferred: numba (package docstring)
-
-    return _vdp.walk_indices(steps, g0, length, boundary == "periodic")
-
-
-def inner_frequencies(params: SCPGParams, n: int, rng: np.random.Generator) -> NDArray[np.float64]:
-    """Inner frequency of each of n cycles: the chain read by the walker.
-
-    Draws the chain (:func:`ar1_chain`) first, then the walker's steps
-    (:func:`random_walk_indices`, step SD :attr:`SCPGParams.step_sd`), then, with
-    ``walker_start="random"``, its start; returns ``f_{g(j)}``, j = 0 .. n-1 (Hz).
-    """
-    chain = ar1_chain(params, rng)
-    start = "random" if params.walker_start == "random" else None
-    idx = random_walk_indices(n, params.chain_length, params.step_sd, rng,
-                              boundary=params.boundary, start=start)
-    return chain[idx]
-
-
-def _as_freqs(inner_freqs: ArrayLike) -> NDArray[np.float64]:
-    freqs = np.ascontiguousarray(np.asarray(inner_freqs, dtype=np.float64))
-    if freqs.ndim != 1 or freqs.size < 1:
-        raise ValueError(
-            f"inner_freqs must be a non-empty 1-D array, got shape {np.shape(inner_freqs)}"
-        )
-    if not np.all(np.isfinite(freqs)) or np.any(freqs <= 0):
-        raise ValueError("inner_freqs must be finite and > 0 Hz")
-    return freqs
-
-
-def vdp_stride_intervals(
-    inner_freqs: ArrayLike,
-    f0: float,
-    A: float,
-    *,
-    mu: float = 1.0,
-    p: float = 1.0,
-    y0: tuple[float, float] = (1e-3, 0.0),
-    dt: float = DEFAULT_DT,
-    max_cycle_periods: float = DEFAULT_MAX_CYCLE_PERIODS,
-) -> NDArray[np.float64]:
-    """Cycle durations of the forced Van der Pol oscillator, one per inner frequency.
-
-    Integrates ``x'' + mu (x^2 - p^2) x' + (2 pi f_j)^2 x = A sin(2 pi f0 t)``
-    from t = 0 in state ``y0 = (x, x')`` with fixed-step RK4 (numba).
-
-    Parameters
-    ----------
-    inner_freqs : array_like, shape (n,)
-        Inner frequency f_j of cycle j (Hz, > 0). ``inner_freqs[0]`` is also
-        used before the first crossing.
-    f0 : float
-        Driver frequency (Hz, > 0).
-    A : float
-        Driver amplitude (>= 0).
-    mu, p : float
-        Van der Pol nonlinearity and amplitude parameter (finite).
-    y0 : (float, float)
-        Initial state (x, x') at t = 0.
-    dt : float
-        RK4 step (s); needs ``dt * max(f0, max f_j) <= 1 / MIN_STEPS_PER_PERIOD``.
-    max_cycle_periods : float
-        Raise if a cycle (or the wait for the first crossing) lasts longer than
-        this many inner periods 1 / f_j.
-
-    Returns
-    -------
-    NDArray[float64], shape (n,)
-        Duration of cycle j (s), in order.
-
-    Raises
-    ------
-    RuntimeError
-        If the oscillator stops crossing zero upward.
-
-    Notes
-    -----
-    The first upward zero crossing of x after t = 0 starts cycle 0 (a crossing
-    exactly at t = 0 is not counted); cycle j runs with ``inner_freqs[j]`` and
-    ends at the next upward crossing, where the next frequency takes over. The
-    driver phase runs in absolute time and is never reset. In the step that
-    contains a crossing, the crossing time is estimated from the cubic Hermite
-    interpolant of x (x and x' at both ends) and refined by safeguarded Newton
-    iterations on a partial RK4 step from the step start; the integration then
-    restarts from that partial-step state (x set to 0) with the new frequency.
-    """
-    freqs = _as_freqs(inner_freqs)
-    for name, value in (("f0", f0), ("A", A), ("mu", mu), ("p", p), ("dt", dt)):
-        if not is_real(value) or not math.isfinite(value):
-            raise ValueError(f"{name} must be a finite real number, got {value!r}")
-    if f0 <= 0:
-        raise ValueError(f"f0 must be > 0 Hz, got {f0}")
-    if A < 0:
-        raise ValueError(f"A must be >= 0 (driver amplitude), got {A}")
-    f_hi = max(float(f0), float(freqs.max()))
-    _check_dt(float(dt), f_hi, "max(f0, inner_freqs)")
-    x_init, v_init = (float(v) for v in y0)
-    if not (math.isfinite(x_init) and math.isfinite(v_init)):
-        raise ValueError(f"y0 must be finite, got {y0!r}")
-    if not max_cycle_periods > 0:
-        raise ValueError(f"max_cycle_periods must be > 0, got {max_cycle_periods!r}")
-    from gaitfractal.model import _vdp  # deferred: numba (package docstring)
-
-    out, n_done, status, _ = _vdp.integrate_cycles(
-        freqs, float(f0), float(A), float(mu), float(p), x_init, v_init, float(dt),
-        float(max_cycle_periods),
-    )
-    if status != _vdp.STATUS_OK:
-        where = "before the first crossing" if n_done == 0 else f"in cycle {n_done}"
-        raise RuntimeError(
-            f"the Van der Pol oscillator did not cross zero upward within "
-            f"{max_cycle_periods} inner periods {where} (f0={f0}, A={A}, mu={mu}, p={p}); "
-            "check the parameters or raise max_cycle_periods"
-        )
-    return out
-
-
-def simulate_from_frequencies(inner_freqs: ArrayLike, params: SCPGParams) -> NDArray[np.float64]:
-    """Stride intervals driven by a given inner-frequency series.
-
-    Parameters
-    ----------
-    inner_freqs : array_like, shape (m,)
-        Inner frequencies (Hz), e.g. from :func:`inner_frequencies`; m must
-        exceed ``params.transient``.
-    params : SCPGParams
-        Uses f0, A, mu, p, dt and transient (the stochastic fields are ignored).
-
-    Returns
-    -------
-    NDArray[float64], shape (m - params.transient,)
-        Stride intervals (s) after dropping the first ``params.transient`` cycles.
-
-    Notes
-    -----
-    The paper's free and metronome runs share a frequency series: call this
-    twice with the same ``inner_freqs`` and ``dataclasses.replace(params, A=...)``
-    (e.g. A = 1 then 4 at the normal pace).
-    """
-    freqs = _as_freqs(inner_freqs)
-    if freqs.size <= params.transient:
-        raise ValueError(
-            f"inner_freqs has {freqs.size} values but transient={params.transient}; "
-            "pass more than transient frequencies"
-        )
-    out = vdp_stride_intervals(freqs, params.f0, params.A, mu=params.mu, p=params.p,
-                               y0=(params.x_init, params.v_init), dt=params.dt)
-    return out[params.transient:]
-
-
-def simulate(
-    params: SCPGParams, n_strides: int, seed_or_rng: int | np.random.Generator
-) -> NDArray[np.float64]:
-    """Stride intervals of the full SCPG model.
-
-    Parameters
-    ----------
-    params : SCPGParams
-    n_strides : int
-        Number of stride intervals returned (>= 1).
-    seed_or_rng : int or numpy.random.Generator
-        An int is passed to ``numpy.random.default_rng``.
-
-    Returns
-    -------
-    NDArray[float64], shape (n_strides,)
-        Stride intervals (s), after ``params.transient`` discarded cycles.
-
-    Notes
-    -----
-    Draws ``n_strides + transient`` inner frequencies with
-    :func:`inner_frequencies` (chain, then walker) and integrates them with
-    :func:`simulate_from_frequencies`.
-
-    Examples
-    --------
-    >>> t = simulate(paper_params("normal", False), 100, 1)
-    >>> t.shape
-    (100,)
-    """
-    if not isinstance(n_strides, Integral) or isinstance(n_strides, bool) or n_strides < 1:
-        raise ValueError(f"n_strides must be an integer >= 1, got {n_strides!r}")
-    rng = as_rng(seed_or_rng)
-    freqs = inner_frequencies(params, int(n_strides) + params.transient, rng)
-    return simulate_from_frequencies(freqs, params)
-
-
-def paired_series(
-    base: SCPGParams,
-    A: Mapping[str, float],
-    lengths: Mapping[str, int],
-    rng: np.random.Generator,
-    *,
-    strict: bool = True,
-) -> dict[str, NDArray[np.float64] | None]:
-    """One realisation of several walk types that share one inner-frequency series.
-
-    The paper's metronome runs reuse the free runs' frequencies with a larger A: one
-    series of inner frequencies, long enough for the longest walk, is drawn from ``rng``
-    (:func:`inner_frequencies`) and drives every walk type with its own amplitude; a
-    shorter walk uses the start of the series.
-
-    Parameters
-    ----------
-    base : SCPGParams
-        The pace's parameters (its A is ignored).
-    A : mapping walk -> float
-        Forcing amplitude per walk type, e.g. ``{"free": 1.0, "metronome": 4.0}``.
-    lengths : mapping walk -> int
-        Strides per walk type (after the transient).
-    rng : numpy.random.Generator
-        Source of the frequency series (one draw of chain and walker).
-    strict : bool, default True
-        False: a walk whose simulation fails (inner frequencies <= 0 or too fast for the
-        RK4 step, or an oscillator that stops) maps to None instead of raising.
-
-    Returns
-    -------
-    dict walk -> NDArray[float64] or None
-        Stride intervals (s), in the order of ``A``.
-
-    Examples
-    --------
-    >>> out = paired_series(paper_params("normal", False), {"free": 1.0, "metronome": 4.0},
-    ...                     {"free": 200, "metronome": 100}, np.random.default_rng(0))
-    >>> [x.size for x in out.values()]
-    [200, 100]
-    """
-    if set(A) != set(lengths):
-        raise ValueError(f"A and lengths must name the same walks, got {sorted(A)} and "
-                         f"{sorted(lengths)}")
-    n_max = max(int(n) for n in lengths.values())
-    freqs = inner_frequencies(base, n_max + base.transient, rng)
-    out: dict[str, NDArray[np.float64] | None] = {}
-    for walk, a in A.items():
-        params = dataclasses.replace(base, A=float(a))
-        try:
-            out[walk] = simulate_from_frequencies(
-                freqs[: int(lengths[walk]) + base.transient], params)
-        except (ValueError, RuntimeError):
-            if strict:
-                raise
-            out[walk] = None
-    return out
-
-
-def paired_ensemble(
-    base: SCPGParams,
-    A: Mapping[str, float],
-    lengths: Mapping[str, int],
-    seeds: Sequence[int],
-) -> dict[tuple[int, str], NDArray[np.float64]]:
-    """:func:`paired_series` for each seed (``numpy.random.default_rng(seed)``).
-
-    Returns
-    -------
-    dict (seed, walk) -> NDArray[float64]
-        Stride intervals (s).
-    """
-    out = {}
-    for seed in seeds:
-        walks = paired_series(base, A, lengths, np.random.default_rng(seed))
-        out.update({(int(seed), walk): x for walk, x in walks.items()})
-    return out
-
-
-def ensemble_setup(pace: str, overrides: Mapping[str, object] | None = None,
-                   fitted: pd.DataFrame | None = None, *, f0n_from_data: bool = False
-                   ) -> tuple[SCPGParams, dict[str, float]]:
-    """The parameters and amplitudes of one pace's model ensemble.
-
-    Parameters
-    ----------
-    pace : {"slow", "normal", "fast"}
-    overrides : mapping, optional
-        Shared :class:`SCPGParams` fields (e.g. ``ModelSettings.overrides()``).
-    fitted : DataFrame, optional
-        A fit table (columns condition, A, f0; e.g. ``fit_parameters.tsv``). When given,
-        the ensemble uses the fitted A of the free and metronome walks and the free
-        walk's f0; otherwise the paper's f0 and A.
-    f0n_from_data : bool
-        With ``fitted``: f0n is the fitted normal free walk's f0 (as the fit used it).
-
-    Returns
-    -------
-    base : SCPGParams
-        The pace's parameters (its A is the free walk's).
-    A : dict walk -> float
-        Forcing amplitude per walk type.
-
-    Examples
-    --------
-    >>> base, A = ensemble_setup("normal")
-    >>> A
-    {'free': 1.0, 'metronome': 4.0}
-    """
-    check_pace(pace)
-    conditions = {walk: Condition(pace, is_metronome(walk)) for walk in WALKS}
-    overrides = dict(overrides or {})
-    if fitted is None:
-        A = {walk: PAPER_A[c.key] for walk, c in conditions.items()}
-    else:
-        table = fitted.set_index("condition")
-        A = {walk: float(table.loc[c.label, "A"]) for walk, c in conditions.items()}
-        overrides["f0"] = float(table.loc[conditions["free"].label, "f0"])
-        if f0n_from_data:
-            overrides["f0n"] = float(table.loc[Condition("normal", False).label, "f0"])
-    return paper_params(pace, False, **overrides), A

@@ -16,7 +16,9 @@ import pandas as pd
 from numpy.typing import NDArray
 
 from gaitfractal.conditions import PACES, WALKS, is_metronome, record_id
-from gaitfractal.model.scpg import paired_series, paper_params
+from gaitfractal.data.cleaning import quantise
+from gaitfractal.model._ensemble import paired_series
+from gaitfractal.model.scpg import paper_params
 from gaitfractal.paper import PACE_F0, PAPER_A, PAPER_LENGTHS
 
 __all__ = ["cohort_truth", "render_two_column", "simulate_cohort", "synthetic_file"]
@@ -115,9 +117,6 @@ def render_two_column(intervals: NDArray[np.float64], rng: np.random.Generator, 
     >>> text.split()[:4]
     ['1.0033', '1.0033', '2.0033', '1.0000']
     """
-    # imported here: gaitfractal.data needs the settings, whose defaults come from the model
-    from gaitfractal.data.cleaning import quantise
-
     x = np.asarray(intervals, dtype=float).copy()
     if pauses:
         where = rng.choice(np.arange(100, x.size), size=pauses, replace=False)

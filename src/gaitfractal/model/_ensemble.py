@@ -1,0 +1,148 @@
+"""Paired realisations of the SCPG model and its ensembles (private; use
+:mod:`gaitfractal.model`).
+
+The paper's metronome runs reuse the free runs' frequency series with a larger A:
+:func:`paired_series` draws the frequencies once and drives each walk type with its own
+A; :func:`paired_ensemble` does so per seed, and :func:`ensemble_setup` gives one pace's
+parameters and amplitudes (the paper's, or fitted ones).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+import pandas as pd
+from numpy.typing import NDArray
+
+from gaitfractal.conditions import WALKS, Condition, check_pace, is_metronome
+from gaitfractal.model._chain import inner_frequencies
+from gaitfractal.model._oscillator import simulate_from_frequencies
+from gaitfractal.model.scpg import SCPGParams, paper_params
+from gaitfractal.paper import PAPER_A
+
+__all__ = ["ensemble_setup", "paired_ensemble", "paired_series"]
+
+
+def paired_series(
+    base: SCPGParams,
+    A: Mapping[str, float],
+    lengths: Mapping[str, int],
+    rng: np.random.Generator,
+    *,
+    strict: bool = True,
+) -> dict[str, NDArray[np.float64] | None]:
+    """One realisation of several walk types that share one inner-frequency series.
+
+    The paper's metronome runs reuse the free runs' frequencies with a larger A: one
+    series of inner frequencies, long enough for the longest walk, is drawn from ``rng``
+    (:func:`inner_frequencies`) and drives every walk type with its own amplitude; a
+    shorter walk uses the start of the series.
+
+    Parameters
+    ----------
+    base : SCPGParams
+        The pace's parameters (its A is ignored).
+    A : mapping walk -> float
+        Forcing amplitude per walk type, e.g. ``{"free": 1.0, "metronome": 4.0}``.
+    lengths : mapping walk -> int
+        Strides per walk type (after the transient).
+    rng : numpy.random.Generator
+        Source of the frequency series (one draw of chain and walker).
+    strict : bool, default True
+        False: a walk whose simulation fails (inner frequencies <= 0 or too fast for the
+        RK4 step, or an oscillator that stops) maps to None instead of raising.
+
+    Returns
+    -------
+    dict walk -> NDArray[float64] or None
+        Stride intervals (s), in the order of ``A``.
+
+    Examples
+    --------
+    >>> out = paired_series(paper_params("normal", False), {"free": 1.0, "metronome": 4.0},
+    ...                     {"free": 200, "metronome": 100}, np.random.default_rng(0))
+    >>> [x.size for x in out.values()]
+    [200, 100]
+    """
+    if set(A) != set(lengths):
+        raise ValueError(f"A and lengths must name the same walks, got {sorted(A)} and "
+                         f"{sorted(lengths)}")
+    n_max = max(int(n) for n in lengths.values())
+    freqs = inner_frequencies(base, n_max + base.transient, rng)
+    out: dict[str, NDArray[np.float64] | None] = {}
+    for walk, a in A.items():
+        params = dataclasses.replace(base, A=float(a))
+        try:
+            out[walk] = simulate_from_frequencies(
+                freqs[: int(lengths[walk]) + base.transient], params)
+        except (ValueError, RuntimeError):
+            if strict:
+                raise
+            out[walk] = None
+    return out
+
+
+def paired_ensemble(
+    base: SCPGParams,
+    A: Mapping[str, float],
+    lengths: Mapping[str, int],
+    seeds: Sequence[int],
+) -> dict[tuple[int, str], NDArray[np.float64]]:
+    """:func:`paired_series` for each seed (``numpy.random.default_rng(seed)``).
+
+    Returns
+    -------
+    dict (seed, walk) -> NDArray[float64]
+        Stride intervals (s).
+    """
+    out = {}
+    for seed in seeds:
+        walks = paired_series(base, A, lengths, np.random.default_rng(seed))
+        out.update({(int(seed), walk): x for walk, x in walks.items()})
+    return out
+
+
+def ensemble_setup(pace: str, overrides: Mapping[str, object] | None = None,
+                   fitted: pd.DataFrame | None = None, *, f0n_from_data: bool = False
+                   ) -> tuple[SCPGParams, dict[str, float]]:
+    """The parameters and amplitudes of one pace's model ensemble.
+
+    Parameters
+    ----------
+    pace : {"slow", "normal", "fast"}
+    overrides : mapping, optional
+        Shared :class:`SCPGParams` fields (e.g. ``ModelSettings.overrides()``).
+    fitted : DataFrame, optional
+        A fit table (columns condition, A, f0; e.g. ``fit_parameters.tsv``). When given,
+        the ensemble uses the fitted A of the free and metronome walks and the free
+        walk's f0; otherwise the paper's f0 and A.
+    f0n_from_data : bool
+        With ``fitted``: f0n is the fitted normal free walk's f0 (as the fit used it).
+
+    Returns
+    -------
+    base : SCPGParams
+        The pace's parameters (its A is the free walk's).
+    A : dict walk -> float
+        Forcing amplitude per walk type.
+
+    Examples
+    --------
+    >>> base, A = ensemble_setup("normal")
+    >>> A
+    {'free': 1.0, 'metronome': 4.0}
+    """
+    check_pace(pace)
+    conditions = {walk: Condition(pace, is_metronome(walk)) for walk in WALKS}
+    overrides = dict(overrides or {})
+    if fitted is None:
+        A = {walk: PAPER_A[c.key] for walk, c in conditions.items()}
+    else:
+        table = fitted.set_index("condition")
+        A = {walk: float(table.loc[c.label, "A"]) for walk, c in conditions.items()}
+        overrides["f0"] = float(table.loc[conditions["free"].label, "f0"])
+        if f0n_from_data:
+            overrides["f0n"] = float(table.loc[Condition("normal", False).label, "f0"])
+    return paper_params(pace, False, **overrides), A
