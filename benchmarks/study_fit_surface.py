@@ -30,8 +30,7 @@ import numpy as np
 import pandas as pd
 
 from gaitfractal.estimators import process
-from gaitfractal.fit import fit_data
-from gaitfractal.fit.curve import inflate_interval
+from gaitfractal.fit import fit_data, inflate_interval
 from gaitfractal.model import SCPGParams, simulate
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings
 

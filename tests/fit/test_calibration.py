@@ -1,4 +1,4 @@
-"""Tests of gaitfractal.fit.calibration: the machinery on tiny cohorts, the coverage
+"""Tests of gaitfractal.fit._calibration: the machinery on tiny cohorts, the coverage
 arithmetic on hand-made tables, the widening rule and its split, and bad inputs."""
 
 from __future__ import annotations
@@ -15,20 +15,21 @@ import pytest
 from numpy.testing import assert_allclose
 
 from gaitfractal import rng as streams
-from gaitfractal.fit import fit_data
-from gaitfractal.fit.calibration import (
-    COLUMNS,
+from gaitfractal.fit import (
+    CALIBRATION_COLUMNS,
     calibration_cohort,
     calibration_table,
     cohort_observed,
     coverage,
     estimate_inflation,
+    fit_data,
     inflate_interval,
     score_fit,
     split_of,
     verdict,
     wilson_interval,
 )
+from gaitfractal.model import cohort_truth
 from gaitfractal.paper import PAPER_A
 from gaitfractal.report.calibration import calibration_markdown
 from gaitfractal.settings import (
@@ -59,7 +60,7 @@ def cohort1() -> pd.DataFrame:
 
 
 def test_cohort_table_columns_and_truth(cohort1):
-    assert list(cohort1.columns) == list(COLUMNS)
+    assert list(cohort1.columns) == list(CALIBRATION_COLUMNS)
     assert cohort1.condition.tolist() == ["slow-free", "normal-free", "fast-free",
                                           "slow-metronome", "normal-metronome",
                                           "fast-metronome"]
@@ -95,7 +96,6 @@ def test_observed_table_is_the_holder_summary_of_the_records():
     assert set(free.n_raw) == {400, 450, 500}
     assert (observed.n_strides < observed.n_raw).all()
     # the truth is cohort_truth drawn first from the "calibration" stream of cohort 0
-    from gaitfractal.model import cohort_truth
     again = cohort_truth(2, streams.generator(CAL.seed, "calibration", 0, 0),
                          overrides=TINY["model"].overrides())
     pd.testing.assert_frame_equal(again, truth)

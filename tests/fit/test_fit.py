@@ -30,9 +30,10 @@ from gaitfractal.fit import (
     simulated_means,
     simulation_table,
 )
+from gaitfractal.fit._per_condition import data_f0n, model_base
 from gaitfractal.model import SCPGParams, paper_params, simulate
 from gaitfractal.paper import PACE_F0, PAPER_A, PUBLISHED
-from gaitfractal.settings import AnalysisSettings, CleaningSettings
+from gaitfractal.settings import AnalysisSettings, CleaningSettings, ModelSettings
 
 # statistic k of the toy tables = INTERCEPT[k] + SLOPE[k] * ln A  (+ zero-mean seed noise)
 INTERCEPT = {"h0": -0.2, "sigma": 0.08, "cv": 0.02, "alpha": 0.8, "mean_s": 1.1}
@@ -491,9 +492,6 @@ def test_recovery_outputs(recovered):
 
 
 def test_f0n_from_data_takes_the_normal_free_walks():
-    from gaitfractal.fit.condition import data_f0n, model_base
-    from gaitfractal.settings import ModelSettings
-
     obs = pd.DataFrame({"subject": ["1", "2", "1", "2"], "pace": ["normal"] * 2 + ["slow"] * 2,
                         "metronome": [False, False, False, False],
                         "mean_s": [1.0, 1.25, 1.4, 1.5]})

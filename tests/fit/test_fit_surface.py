@@ -1,4 +1,4 @@
-"""Tests of the multi-parameter fit (gaitfractal.fit.surface), of fitting conditions
+"""Tests of the multi-parameter fit (gaitfractal.fit._surface), of fitting conditions
 defined by any grouping (``by``), and of the ``fit_params`` keys: exact toy surfaces
 first, then ground-truth recovery of (A, r0n) from simulated groups."""
 
@@ -10,6 +10,7 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 from numpy.testing import assert_allclose
 
 from gaitfractal import rng as streams
@@ -26,8 +27,8 @@ from gaitfractal.fit import (
     simulation_table,
     split_conditions,
 )
-from gaitfractal.fit.condition import _inflated
-from gaitfractal.fit.surface import (
+from gaitfractal.fit._per_condition import _inflated
+from gaitfractal.fit._surface import (
     fit_surface,
     fit_surface_cohort,
     fit_surface_subjects,
@@ -36,7 +37,9 @@ from gaitfractal.fit.surface import (
     surface_table,
 )
 from gaitfractal.model import SCPGParams, paper_params, simulate
-from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings
+from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, check_config
+
+from conftest import REPO
 
 # statistic k of the toy surfaces = INTERCEPT[k] + SA[k] ln A + SR[k] ln r0n + SC[k] ln C
 INTERCEPT = {"h0": -0.2, "sigma": 0.08, "cv": 0.02, "alpha": 0.8, "mean_s": 1.1}
@@ -106,12 +109,6 @@ def test_fit_params_are_validated_naming_the_key_and_the_allowed_sets():
 
 
 def test_the_shipped_config_checks_the_new_keys_in_one_line_each():
-    import yaml
-
-    from gaitfractal.settings import check_config
-
-    from conftest import REPO
-
     config = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
     schema = yaml.safe_load((REPO / "workflow" / "schemas" / "config.schema.yaml").read_text())
     assert FitSettings.from_config(config).fitted == ("A",)

@@ -5,7 +5,7 @@ import time
 from typing import TYPE_CHECKING
 
 from gaitfractal.data import cleaning_for
-from gaitfractal.fit.calibration import calibration_cohort
+from gaitfractal.fit import calibration_cohort
 from gaitfractal.io import write_table
 from gaitfractal.settings import (
     AnalysisSettings,

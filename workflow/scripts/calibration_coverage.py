@@ -5,7 +5,7 @@ from typing import TYPE_CHECKING
 
 import pandas as pd
 
-from gaitfractal.fit.calibration import calibration_table, estimate_inflation
+from gaitfractal.fit import calibration_table, estimate_inflation
 from gaitfractal.io import read_table, write_table, write_text
 from gaitfractal.report.calibration import calibration_markdown
 from gaitfractal.settings import CalibrationSettings

@@ -21,7 +21,7 @@ def calibration_figure(table: pd.DataFrame, rows: pd.DataFrame, *,
     Parameters
     ----------
     table : DataFrame
-        :func:`~gaitfractal.fit.calibration.calibration_table` (condition, target,
+        :func:`~gaitfractal.fit.calibration_table` (condition, target,
         intervals, n, coverage, coverage_low, coverage_high).
     rows : DataFrame
         The calibration rows (condition, pace, A_hat, A_low, A_high, A_condition,

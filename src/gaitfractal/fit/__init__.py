@@ -9,28 +9,28 @@ of simulated series of the same lengths.
 Architecture
 ------------
 The expensive step is simulating and analysing series. :func:`simulation_table`
-(:mod:`~gaitfractal.fit.table`) does it once per condition: for each A on a grid and each
+(``fit._table``) does it once per condition: for each A on a grid and each
 seed, the statistics of one simulated series. Everything else is arithmetic on that table
-(:mod:`~gaitfractal.fit.curve`): :func:`fit_condition` (cohort fit), :func:`fit_subjects`
+(``fit._curve``): :func:`fit_condition` (cohort fit), :func:`fit_subjects`
 (one fit per subject), and their bootstrap replicates over subjects and over seeds.
 :func:`fit_cohort` runs every condition (coarse grid, local refinement, fits;
-:mod:`~gaitfractal.fit.condition`). A condition is a group of the observed table's rows
+``fit._per_condition``). A condition is a group of the observed table's rows
 sharing the values of the columns ``by``: the paper's six (pace, metronome) conditions by
 default, or any grouping, e.g. ``by=("condition",)`` for named groups or age bands
-(:mod:`~gaitfractal.fit.design`: :func:`split_conditions`; without ``pace`` in ``by`` a
+(``fit._design``: :func:`split_conditions`; without ``pace`` in ``by`` a
 group walks at its own pace, so f0n = f0 and r0 = r0n).
-:func:`fit_surface_cohort` (:mod:`~gaitfractal.fit.surface`) fits more than A: A with the
+:func:`fit_surface_cohort` (``fit._surface``) fits more than A: A with the
 chain's correlation range r0n, and optionally the walker's step C, on a product grid
 (:func:`surface_table`, common random numbers across every node), interpolated by
 tensor-product PCHIP in the log parameters (:class:`Surface`), with the same objective,
 weights and bootstraps (:func:`fit_surface`, :func:`fit_surface_subjects`); ``fit_data``
 chooses it when ``fit_params`` is "A,r0n" or "A,r0n,C".
 :func:`paper_model_table` / :func:`fit_paper_model` fit the paper's own model figures
-(9, 10; :mod:`~gaitfractal.fit.paper_model`);
+(9, 10; ``fit._paper_model``);
 :func:`fit_shared` is the optional global fit of (gamma, r0n, B, C;
-:mod:`~gaitfractal.fit.shared`). Results are frozen objects
-(:mod:`~gaitfractal.fit.results`); :func:`metronome_effect` tests the metronome's effect
-on the per-subject fits with one difference per subject (:mod:`~gaitfractal.fit.effects`).
+``fit._shared``). Results are frozen objects
+(``fit._results``); :func:`metronome_effect` tests the metronome's effect
+on the per-subject fits with one difference per subject (``fit._effects``).
 The ``fit_data``, ``fit_paper`` and
 ``fit_shared_data`` functions run them from the settings, as the pipeline does.
 
@@ -76,64 +76,82 @@ Uncertainty
 Percentile intervals from bootstrap replicates: resampling subjects (observed side),
 resampling seeds (simulated side), and both at once (the reported ``A_low, A_high``).
 Per-subject fits use a parametric bootstrap (see :func:`fit_subjects`).
+
+Calibration
+-----------
+:func:`calibration_cohort` draws, processes and fits one synthetic cohort of known truth
+as the pipeline would; :func:`coverage`, :func:`estimate_inflation`,
+:func:`calibration_table` and :func:`verdict` score the intervals over many cohorts and
+estimate the widening factor ``fit_ci_inflation`` (:func:`inflate_interval`;
+``fit._calibration``; the Markdown is :mod:`gaitfractal.report.calibration`'s).
+
+Names are imported from their (private) modules on first use (PEP 562), so
+``import gaitfractal.fit`` is cheap.
 """
 
-from gaitfractal.fit.condition import (
-    DEFAULT_BY,
-    ConditionData,
-    fit_cohort,
-    fit_condition,
-    fit_data,
-    fit_subjects,
-    objective_curve,
-    simulated_means,
-    split_conditions,
-)
-from gaitfractal.fit.effects import metronome_effect
-from gaitfractal.fit.paper_model import (
-    PAPER_MODEL_LENGTHS,
-    fit_paper,
-    fit_paper_model,
-    paper_model_table,
-)
-from gaitfractal.fit.results import (
-    CohortFit,
-    FitResult,
-    PaperModelFit,
-    SharedFit,
-    SurfaceFit,
-    cohort_tables,
-)
-from gaitfractal.fit.shared import (
-    CHI2_1_95,
-    SHARED_COLUMNS,
-    fit_shared,
-    fit_shared_data,
-    profile_interval,
-    shared_tables,
-)
-from gaitfractal.fit.surface import (
-    SURFACE_PARAMS,
-    Surface,
-    fit_surface,
-    fit_surface_cohort,
-    fit_surface_subjects,
-    settings_grids,
-    surface_table,
-)
-from gaitfractal.fit.table import (
-    DEFAULT_STATS,
-    FINE_POINTS,
-    MIN_SEEDS,
-    SHARED_PARAMS,
-    STATS,
-    default_A_grid,
-    refine_grid,
-    series_statistics,
-    simulation_table,
-)
+import importlib
+
+#: Public name -> the module that defines it (imported on first use).
+_EXPORTS = {
+    "fit_cohort": "._per_condition",
+    "fit_condition": "._per_condition",
+    "fit_data": "._per_condition",
+    "fit_subjects": "._per_condition",
+    "objective_curve": "._per_condition",
+    "simulated_means": "._per_condition",
+    "DEFAULT_BY": "._design",
+    "ConditionData": "._design",
+    "split_conditions": "._design",
+    "metronome_effect": "._effects",
+    "PAPER_MODEL_LENGTHS": "._paper_model",
+    "fit_paper": "._paper_model",
+    "fit_paper_model": "._paper_model",
+    "paper_model_table": "._paper_model",
+    "CohortFit": "._results",
+    "FitResult": "._results",
+    "PaperModelFit": "._results",
+    "SharedFit": "._results",
+    "SurfaceFit": "._results",
+    "cohort_tables": "._results",
+    "CHI2_1_95": "._shared",
+    "SHARED_COLUMNS": "._shared",
+    "fit_shared": "._shared",
+    "fit_shared_data": "._shared",
+    "profile_interval": "._shared",
+    "shared_tables": "._shared",
+    "SURFACE_PARAMS": "._surface",
+    "Surface": "._surface",
+    "fit_surface": "._surface",
+    "fit_surface_cohort": "._surface",
+    "fit_surface_subjects": "._surface",
+    "settings_grids": "._surface",
+    "surface_table": "._surface",
+    "DEFAULT_STATS": "._table",
+    "FINE_POINTS": "._table",
+    "MIN_SEEDS": "._table",
+    "SHARED_PARAMS": "._table",
+    "STATS": "._table",
+    "default_A_grid": "._table",
+    "refine_grid": "._table",
+    "series_statistics": "._table",
+    "simulation_table": "._table",
+    "inflate_interval": "._curve",
+    "CALIBRATION_COLUMNS": "._calibration",
+    "CALIBRATION_TARGETS": "._calibration",
+    "calibration_cohort": "._calibration",
+    "calibration_table": "._calibration",
+    "cohort_observed": "._calibration",
+    "coverage": "._calibration",
+    "estimate_inflation": "._calibration",
+    "score_fit": "._calibration",
+    "split_of": "._calibration",
+    "verdict": "._calibration",
+    "wilson_interval": "._calibration",
+}
 
 __all__ = [
+    "CALIBRATION_COLUMNS",
+    "CALIBRATION_TARGETS",
     "CHI2_1_95",
     "DEFAULT_BY",
     "DEFAULT_STATS",
@@ -144,19 +162,18 @@ __all__ = [
     "SHARED_PARAMS",
     "STATS",
     "SURFACE_PARAMS",
+    "calibration_cohort",
+    "calibration_table",
+    "cohort_observed",
+    "cohort_tables",
     "CohortFit",
     "ConditionData",
-    "FitResult",
-    "PaperModelFit",
-    "SharedFit",
-    "Surface",
-    "SurfaceFit",
-    "cohort_tables",
+    "coverage",
     "default_A_grid",
+    "estimate_inflation",
     "fit_cohort",
     "fit_condition",
     "fit_data",
-    "metronome_effect",
     "fit_paper",
     "fit_paper_model",
     "fit_shared",
@@ -165,15 +182,41 @@ __all__ = [
     "fit_surface",
     "fit_surface_cohort",
     "fit_surface_subjects",
+    "FitResult",
+    "inflate_interval",
+    "metronome_effect",
     "objective_curve",
     "paper_model_table",
+    "PaperModelFit",
     "profile_interval",
     "refine_grid",
+    "score_fit",
     "series_statistics",
     "settings_grids",
     "shared_tables",
+    "SharedFit",
     "simulated_means",
     "simulation_table",
     "split_conditions",
+    "split_of",
+    "Surface",
     "surface_table",
+    "SurfaceFit",
+    "verdict",
+    "wilson_interval",
 ]
+
+def __getattr__(name: str) -> object:
+    """Import a public name's module on first use (PEP 562), so that importing the
+    package costs only what a caller uses."""
+    try:
+        module = _EXPORTS[name]
+    except KeyError:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
+    value = getattr(importlib.import_module(module, __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *__all__})

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from gaitfractal.fit.calibration import verdict
+from gaitfractal.fit import verdict
 
 __all__ = ["calibration_markdown"]
 

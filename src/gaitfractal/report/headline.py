@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 
 from gaitfractal.conditions import pace_rank
-from gaitfractal.fit.effects import metronome_effect
+from gaitfractal.fit import metronome_effect
 from gaitfractal.report.reproduction import SETTINGS
 
 __all__ = ["chaos_markdown", "headline_markdown", "maturation_markdown",

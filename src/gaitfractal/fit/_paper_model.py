@@ -21,9 +21,9 @@ from gaitfractal import rng as streams
 from gaitfractal._progress import Progress
 from gaitfractal._validation import check_fraction, check_int, check_rng, check_seeds
 from gaitfractal.conditions import PACES, WALKS, is_metronome, sort_conditions
-from gaitfractal.fit.curve import at_boundary, curve_from, interval, model_variance, table_arrays
-from gaitfractal.fit.results import PaperModelFit
-from gaitfractal.fit.table import (
+from gaitfractal.fit._curve import at_boundary, curve_from, interval, model_variance, table_arrays
+from gaitfractal.fit._results import PaperModelFit
+from gaitfractal.fit._table import (
     check_grid,
     check_lengths,
     check_stats,
@@ -92,7 +92,7 @@ def paper_model_table(
     base_params : mapping, optional
         Other SCPGParams fields (f0 and A are the paper's per condition).
     analysis, cleaning, n_jobs
-        As in :func:`~gaitfractal.fit.table.simulation_table`.
+        As in :func:`~gaitfractal.fit.simulation_table`.
     log : callable, optional
         Receives a progress line (with an estimate of the time left) per seed.
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
+from scipy.stats import binomtest, t, wilcoxon
 
 __all__ = ["metronome_effect"]
 
@@ -52,7 +53,6 @@ def metronome_effect(subjects: pd.DataFrame, *, ci: float = 0.95) -> pd.DataFram
     if True not in wide.columns or False not in wide.columns or wide.empty:
         raise ValueError("no subject has both a free and a metronome fit at one pace")
     log_ratio = np.log(wide[True] / wide[False]).groupby(level="subject").mean()
-    from scipy.stats import binomtest, t, wilcoxon  # deferred (package docstring)
 
     d = log_ratio.to_numpy(dtype=float)
     n = d.size

@@ -1,13 +1,13 @@
 """Fitting more than A: the simulated method of moments on a product grid A x r0n [x C].
 
-The one-parameter fit (:mod:`~gaitfractal.fit.condition`) holds r0n and C at their
+The one-parameter fit (``fit._per_condition``) holds r0n and C at their
 ``scpg_*`` values. Here A is fitted jointly with the chain's correlation range r0n (and,
 optionally, the walker's step C), by the same method (docs/method.md §4, "Fitting more
 than A"):
 
 * :func:`surface_table` simulates every node of the product grid for every seed with
   common random numbers: per (r0n, C) combination it is the
-  :func:`~gaitfractal.fit.table.simulation_table` of those values with the same seeds
+  :func:`~gaitfractal.fit.simulation_table` of those values with the same seeds
   (its jobs, all combinations run in one pool), so a seed's chain innovations and walker
   steps are shared by every node (r0n only filters the same innovations, C only scales
   the same steps, A only changes the deterministic oscillator);
@@ -49,7 +49,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.interpolate import PchipInterpolator
 
 from gaitfractal._validation import check_int, check_rng, check_seeds
-from gaitfractal.fit.curve import (
+from gaitfractal.fit._curve import (
     at_boundary,
     default_weights,
     fit_inputs,
@@ -58,14 +58,14 @@ from gaitfractal.fit.curve import (
     subject_weights,
     weights_vector,
 )
-from gaitfractal.fit.design import (
+from gaitfractal.fit._design import (
     DEFAULT_BY,
     check_by,
     fit_conditions,
     split_conditions,
 )
-from gaitfractal.fit.results import CohortFit, SurfaceFit, boundary_text
-from gaitfractal.fit.table import (
+from gaitfractal.fit._results import CohortFit, SurfaceFit, boundary_text
+from gaitfractal.fit._table import (
     DEFAULT_STATS,
     FINE_POINTS,
     MIN_SEEDS,

@@ -30,7 +30,7 @@ import pandas as pd
 
 from gaitfractal._progress import Progress
 from gaitfractal.conditions import sort_conditions, walk_name
-from gaitfractal.fit.table import check_base_params, check_stats, refine_grid
+from gaitfractal.fit._table import check_base_params, check_stats, refine_grid
 from gaitfractal.model import SCPGParams
 from gaitfractal.paper import PAPER_A
 
@@ -249,7 +249,7 @@ def fit_conditions(
     """Fit every condition in turn: coarse table, refinement in A, fit, subjects.
 
     The driver of :func:`~gaitfractal.fit.fit_cohort` (A alone) and
-    :func:`~gaitfractal.fit.surface.fit_surface_cohort` (A with r0n and C).
+    :func:`~gaitfractal.fit.fit_surface_cohort` (A with r0n and C).
 
     Parameters
     ----------

@@ -11,7 +11,7 @@ import pandas as pd
 from numpy.typing import NDArray
 
 from gaitfractal.conditions import walk_name
-from gaitfractal.fit.curve import inflate_interval
+from gaitfractal.fit._curve import inflate_interval
 
 __all__ = ["CohortFit", "FitResult", "PaperModelFit", "SharedFit", "SurfaceFit",
            "cohort_tables"]
@@ -103,7 +103,7 @@ class FitResult:
 
     def inflated(self, factor: float) -> FitResult:
         """The fit with its joint interval widened by ``factor`` in log A
-        (:func:`~gaitfractal.fit.curve.inflate_interval`)."""
+        (:func:`~gaitfractal.fit.inflate_interval`)."""
         low, high = inflate_interval(self.A_low, self.A_high, factor)
         return dataclasses.replace(self, A_low=low, A_high=high)
 
@@ -200,7 +200,7 @@ class SurfaceFit:
 
     def inflated(self, factor: float) -> SurfaceFit:
         """The fit with every parameter's joint interval widened by ``factor`` in log
-        parameter (:func:`~gaitfractal.fit.curve.inflate_interval`)."""
+        parameter (:func:`~gaitfractal.fit.inflate_interval`)."""
         widened = {p: inflate_interval(self.low[p], self.high[p], factor) for p in self.params}
         return dataclasses.replace(self, low={p: v[0] for p, v in widened.items()},
                                    high={p: v[1] for p, v in widened.items()})

@@ -396,11 +396,11 @@ def surface_table(
         Parameter -> grid (positive, strictly increasing), with the keys in the order of
         :data:`SURFACE_PARAMS`: ``{"A": ..., "r0n": ...}`` or with ``"C"`` too.
     n_strides : int or sequence of int
-        As in :func:`~gaitfractal.fit.table.simulation_table`.
+        As in :func:`~gaitfractal.fit.simulation_table`.
     seeds : sequence of int
         The same seeds serve every node (common random numbers).
     analysis, cleaning, n_jobs
-        As in :func:`~gaitfractal.fit.table.simulation_table`.
+        As in :func:`~gaitfractal.fit.simulation_table`.
 
     Returns
     -------

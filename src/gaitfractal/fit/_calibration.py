@@ -37,12 +37,16 @@ from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
 import pandas as pd
+from scipy.stats import norm
 
 from gaitfractal import rng as streams
 from gaitfractal._validation import check_int
 from gaitfractal.conditions import sort_conditions, walk_name
-from gaitfractal.fit.condition import fit_data
-from gaitfractal.fit.curve import inflate_interval
+from gaitfractal.data import DataError, parse_stride_text, validate_series
+from gaitfractal.estimators import process
+from gaitfractal.fit._curve import inflate_interval
+from gaitfractal.fit._per_condition import fit_data
+from gaitfractal.model import cohort_truth, render_two_column, simulate_cohort
 from gaitfractal.paper import PAPER_LENGTHS
 from gaitfractal.settings import (
     AnalysisSettings,
@@ -54,16 +58,16 @@ from gaitfractal.settings import (
     SyntheticSettings,
 )
 
-__all__ = ["COLUMNS", "TARGETS", "calibration_cohort",
+__all__ = ["CALIBRATION_COLUMNS", "CALIBRATION_TARGETS", "calibration_cohort",
            "calibration_table", "cohort_observed", "coverage", "estimate_inflation",
            "inflate_interval", "score_fit", "split_of", "verdict", "wilson_interval"]
 
 #: Coverage targets -> the truth column of a calibration row.
-TARGETS: dict[str, str] = {"condition": "A_condition", "gmean": "A_subject_gmean",
+CALIBRATION_TARGETS: dict[str, str] = {"condition": "A_condition", "gmean": "A_subject_gmean",
                            "mean": "A_subject_mean"}
 
 #: Columns of :func:`calibration_cohort` / :func:`score_fit`, in order.
-COLUMNS = ("k", "split", "condition", "pace", "metronome", "A_hat", "A_low", "A_high",
+CALIBRATION_COLUMNS = ("k", "split", "condition", "pace", "metronome", "A_hat", "A_low", "A_high",
            "A_condition", "A_subject_gmean", "A_subject_mean", "covered_condition",
            "covered_gmean", "covered_mean", "log_error", "log_error_gmean", "log_centre",
            "log_half_width", "at_boundary", "n_subjects", "fit_seed")
@@ -118,11 +122,6 @@ def cohort_observed(k: int, calibration: CalibrationSettings, *,
         and the statistics of :func:`~gaitfractal.estimators.process` (n_strides, n_raw,
         mean_s, h0, sigma, cv, alpha, ...).
     """
-    # imported here: gaitfractal.data and the model import the settings (as in synthetic)
-    from gaitfractal.data import DataError, parse_stride_text, validate_series
-    from gaitfractal.estimators import process
-    from gaitfractal.model import cohort_truth, render_two_column, simulate_cohort
-
     k = check_int("k", k, minimum=0)
     if not isinstance(calibration, CalibrationSettings):
         raise ValueError(f"calibration must be a CalibrationSettings, got "
@@ -175,7 +174,7 @@ def score_fit(k: int, conditions: pd.DataFrame, truth: pd.DataFrame, *,
     Returns
     -------
     DataFrame
-        Columns :data:`COLUMNS`; ``covered_<target>`` is A_low <= truth <= A_high,
+        Columns :data:`CALIBRATION_COLUMNS`; ``covered_<target>`` is A_low <= truth <= A_high,
         ``log_error`` = ln A_hat - ln A_condition, ``log_error_gmean`` the same against
         the geometric mean, ``log_centre`` and ``log_half_width`` the interval's centre
         and half-width in ln A.
@@ -226,7 +225,7 @@ def score_fit(k: int, conditions: pd.DataFrame, truth: pd.DataFrame, *,
                     "n_subjects": int(getattr(c, "n_subjects", -1)), "fit_seed": int(fit_seed)})
         rows.append(row)
     order = {cond: i for i, cond in enumerate(sort_conditions(per.index))}
-    out = pd.DataFrame(rows, columns=list(COLUMNS))
+    out = pd.DataFrame(rows, columns=list(CALIBRATION_COLUMNS))
     return out.iloc[np.argsort([order[(p, m)] for p, m in zip(out.pace, out.metronome,
                                                                strict=True)], kind="stable")
                     ].reset_index(drop=True)
@@ -264,7 +263,7 @@ def calibration_cohort(k: int, calibration: CalibrationSettings, *,
     Returns
     -------
     DataFrame
-        :func:`score_fit` of the cohort (columns :data:`COLUMNS`).
+        :func:`score_fit` of the cohort (columns :data:`CALIBRATION_COLUMNS`).
 
     Examples
     --------
@@ -276,7 +275,7 @@ def calibration_cohort(k: int, calibration: CalibrationSettings, *,
     ...             model=ModelSettings(chain_length=2000),
     ...             lengths={"slow": 400, "normal": 450, "fast": 500})
     >>> rows = calibration_cohort(3, CalibrationSettings(), **tiny)
-    >>> rows.condition.tolist()[:2], rows.split.iloc[0], len(rows.columns) == len(COLUMNS)
+    >>> rows.condition.tolist()[:2], rows.split.iloc[0], list(rows) == list(CALIBRATION_COLUMNS)
     (['slow-free', 'normal-free'], 'score', True)
     """
     truth, observed = cohort_observed(k, calibration, synthetic=synthetic, model=model,
@@ -308,8 +307,6 @@ def wilson_interval(successes: int, n: int, level: float = 0.95) -> tuple[float,
         raise ValueError(f"level must lie in (0, 1), got {level!r}")
     if n == 0:
         return float("nan"), float("nan")
-    from scipy.stats import norm  # deferred (package docstring)
-
     z = float(norm.ppf((1 + level) / 2))
     p = successes / n
     centre = (p + z * z / (2 * n)) / (1 + z * z / n)
@@ -318,12 +315,12 @@ def wilson_interval(successes: int, n: int, level: float = 0.95) -> tuple[float,
 
 
 def _check_rows(rows: pd.DataFrame, target: str) -> pd.DataFrame:
-    if target not in TARGETS:
-        raise ValueError(f"unknown target {target!r}; choose from {sorted(TARGETS)}")
+    if target not in CALIBRATION_TARGETS:
+        raise ValueError(f"unknown target {target!r}; choose from {sorted(CALIBRATION_TARGETS)}")
     if not isinstance(rows, pd.DataFrame) or rows.empty:
         raise ValueError("rows must be a non-empty DataFrame of calibration rows "
                          "(calibration_cohort)")
-    need = {"k", "condition", "A_hat", "A_low", "A_high", TARGETS[target]}
+    need = {"k", "condition", "A_hat", "A_low", "A_high", CALIBRATION_TARGETS[target]}
     missing = sorted(need - set(rows.columns))
     if missing:
         raise ValueError(f"calibration rows lack columns {missing}")
@@ -336,7 +333,7 @@ def _needed(rows: pd.DataFrame, target: str) -> np.ndarray:
     """Per row: the smallest factor on the log half-width whose interval covers the target."""
     lo, hi = np.log(rows["A_low"].to_numpy(float)), np.log(rows["A_high"].to_numpy(float))
     centre, half = (lo + hi) / 2, (hi - lo) / 2
-    dist = np.abs(np.log(rows[TARGETS[target]].to_numpy(float)) - centre)
+    dist = np.abs(np.log(rows[CALIBRATION_TARGETS[target]].to_numpy(float)) - centre)
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(half > 0, dist / half, np.where(dist == 0, 0.0, np.inf))
 
@@ -350,7 +347,7 @@ def coverage(rows: pd.DataFrame, *, target: str = "condition", factor: float = 1
     rows : DataFrame
         Calibration rows (:func:`calibration_cohort`), one per (k, condition).
     target : {"condition", "gmean", "mean"}
-        What the intervals should cover (:data:`TARGETS`).
+        What the intervals should cover (:data:`CALIBRATION_TARGETS`).
     factor : float, default 1
         Inflation of the intervals' log half-width (:func:`inflate_interval`); 1 scores
         the intervals as fitted.
@@ -387,7 +384,7 @@ def coverage(rows: pd.DataFrame, *, target: str = "condition", factor: float = 1
         r = rows[sel]
         covered = int(np.sum(need[sel] <= factor * (1 + 1e-12)))
         n = int(sel.sum())
-        truth = r[TARGETS[target]].to_numpy(float)
+        truth = r[CALIBRATION_TARGETS[target]].to_numpy(float)
         a = r["A_hat"].to_numpy(float)
         err = np.log(a / truth)
         lo, hi = zip(*(inflate_interval(float(x), float(y), float(factor))

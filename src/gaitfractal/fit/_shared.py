@@ -23,10 +23,10 @@ from scipy.optimize import minimize
 from gaitfractal import rng as streams
 from gaitfractal._progress import Progress
 from gaitfractal._validation import check_int, check_rng, check_seeds
-from gaitfractal.fit.condition import model_base, split_conditions
-from gaitfractal.fit.curve import at_boundary, curve_from, observed_matrix, table_arrays
-from gaitfractal.fit.results import SharedFit
-from gaitfractal.fit.table import (
+from gaitfractal.fit._curve import at_boundary, curve_from, observed_matrix, table_arrays
+from gaitfractal.fit._per_condition import model_base, split_conditions
+from gaitfractal.fit._results import SharedFit
+from gaitfractal.fit._table import (
     DEFAULT_STATS,
     MIN_SEEDS,
     SHARED_PARAMS,
@@ -224,7 +224,7 @@ def fit_shared(
     n_boot_weights : int, default 200
         Bootstrap replicates for the (fixed) weights of each condition.
     analysis, cleaning, n_jobs
-        As in :func:`~gaitfractal.fit.table.simulation_table`.
+        As in :func:`~gaitfractal.fit.simulation_table`.
     rng : numpy.random.Generator
         Drives the weight bootstrap only.
     log : callable, optional

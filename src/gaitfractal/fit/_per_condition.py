@@ -1,14 +1,14 @@
 """Fitting the forcing amplitude A per condition (and per subject) to observed statistics.
 
 :func:`fit_condition` matches the cohort mean of the observed statistics to the mean over
-seeds of a condition's :func:`~gaitfractal.fit.table.simulation_table`;
+seeds of a condition's :func:`~gaitfractal.fit.simulation_table`;
 :func:`fit_subjects` fits each subject alone against the same table; :func:`fit_cohort`
 runs every condition of a cohort (coarse grid, local refinement, fit with bootstrap
 intervals), and :func:`fit_data` is the pipeline's call of it, or of the multi-parameter
-:func:`~gaitfractal.fit.surface.fit_surface_cohort`, from the settings (docs/method.md
+:func:`~gaitfractal.fit.fit_surface_cohort`, from the settings (docs/method.md
 §4). The conditions are the groups of the observed table by the columns ``by``
-(:func:`~gaitfractal.fit.design.split_conditions`, re-exported here with
-:class:`~gaitfractal.fit.design.ConditionData`).
+(:func:`~gaitfractal.fit.split_conditions`, re-exported here with
+:class:`~gaitfractal.fit.ConditionData`).
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from gaitfractal import rng as streams
 from gaitfractal._validation import check_rng, check_seeds
-from gaitfractal.fit.curve import (
+from gaitfractal.fit._curve import (
     at_boundary,
     curve_from,
     default_weights,
@@ -34,16 +34,16 @@ from gaitfractal.fit.curve import (
     table_arrays,
     weights_vector,
 )
-from gaitfractal.fit.design import (
+from gaitfractal.fit._design import (
     DEFAULT_BY,
     ConditionData,
     check_by,
     fit_conditions,
     split_conditions,
 )
-from gaitfractal.fit.results import CohortFit, FitResult
-from gaitfractal.fit.surface import fit_surface_cohort, settings_grids
-from gaitfractal.fit.table import (
+from gaitfractal.fit._results import CohortFit, FitResult
+from gaitfractal.fit._surface import fit_surface_cohort, settings_grids
+from gaitfractal.fit._table import (
     DEFAULT_STATS,
     MIN_SEEDS,
     check_grid,
@@ -440,17 +440,17 @@ def fit_data(observed: pd.DataFrame, settings: FitSettings, *,
              by: Sequence[str] = DEFAULT_BY, n_jobs: int = 1,
              log: Callable[[str], None] | None = None) -> CohortFit:
     """:func:`fit_cohort` (or, when ``settings.params`` fits more than A,
-    :func:`~gaitfractal.fit.surface.fit_surface_cohort`) as the pipeline runs it:
+    :func:`~gaitfractal.fit.fit_surface_cohort`) as the pipeline runs it:
     everything from the settings.
 
     The simulation seeds and the bootstrap generator come from the ``"fit"`` seed stream
     of ``settings.seed`` (:mod:`gaitfractal.rng`); the A grid is
     ``default_A_grid(A_min, A_max, A_per_octave)``, the r0n and C grids (multi-parameter
-    fit) log-spaced from ``settings`` (:func:`~gaitfractal.fit.surface.settings_grids`).
+    fit) log-spaced from ``settings`` (:func:`~gaitfractal.fit.settings_grids`).
     ``by`` names the observed table's columns that define a condition (default pace and
     metronome). The joint intervals (A_low, A_high, and those of r0n and C when fitted)
     are widened by ``settings.ci_inflation`` in log parameter
-    (:func:`~gaitfractal.fit.curve.inflate_interval`; the calibration's rule,
+    (:func:`~gaitfractal.fit.inflate_interval`; the calibration's rule,
     docs/method.md §4); the conditions table gains a ``ci_inflation`` column. The
     subjects-only and seeds-only intervals stay as bootstrapped.
     """
