@@ -1,29 +1,43 @@
 """Command-line interface: ``gaitfractal <command> ...``.
 
 Each subcommand is registered by an ``_add_<name>(subparsers)`` function that builds its
-parser and sets ``func`` to a handler ``(args) -> int``. To add a command, write such a
-pair and append the adder to ``_COMMANDS``.
+parser and sets ``func`` to the name of a handler ``(args) -> int``: a function of this
+module, or one of ``gaitfractal._commands`` listed in ``_LAZY_HANDLERS`` (a handler that
+needs the data readers or the estimators lives there, so that ``gaitfractal --help``
+stays fast). To add a command, write such a pair and append the adder to ``_COMMANDS``.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
+import importlib
 import math
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
+import yaml
 from numpy.typing import NDArray
 
-if TYPE_CHECKING:
-    from gaitfractal.settings import RecordSettings
+from gaitfractal import __version__
+from gaitfractal.settings import DownloadSettings
 
 __all__ = ["build_parser", "main", "read_column"]
 
 PROG = "gaitfractal"
+
+#: Handlers defined in ``gaitfractal._commands``, imported when their command runs
+#: (:func:`__getattr__`): they need the data readers and the estimators, which
+#: ``gaitfractal --help`` should not load.
+_LAZY_HANDLERS = ("run_fetch", "run_holder")
+
+
+def __getattr__(name: str) -> object:
+    """The stage-dependent command handlers, imported on first use (PEP 562)."""
+    if name not in _LAZY_HANDLERS:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(importlib.import_module("gaitfractal._commands"), name)
 
 
 class InputFileError(ValueError):
@@ -82,8 +96,6 @@ def repository_config() -> Path | None:
 
 def _load_config(path: str | None) -> tuple[dict, str]:
     """The flat config of ``--config FILE``, else the repository's, else the defaults."""
-    import yaml
-
     chosen = Path(path) if path else repository_config()
     if chosen is None:
         return {}, "built-in defaults (no config/config.yaml found)"
@@ -130,87 +142,13 @@ def _add_holder(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--bin-width", type=float, default=None, metavar="W",
                    help="histogram bin of the Gaussian fit (default: holder_bin_width)")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
-    p.set_defaults(func=_run_holder)
-
-
-def _read_strides(args: argparse.Namespace, records: RecordSettings
-                  ) -> tuple[NDArray[np.float64], NDArray[np.float64], str]:
-    from gaitfractal.data import read_record
-
-    if args.column is not None:
-        x = read_column(args.file, args.column)
-        return np.cumsum(x), x, f"text, column {args.column}"
-    path = Path(args.file)
-    if not path.is_file():
-        raise InputFileError(f"{path}: cannot read file: no such file")
-    return read_record(path, header_lines=records.header_lines,
-                       wfdb_annotation=records.wfdb_annotation)
-
-
-def _run_holder(args: argparse.Namespace) -> int:
-    import dataclasses
-
-    from gaitfractal.data import DataError
-    from gaitfractal.estimators import process, summarise
-    from gaitfractal.settings import AnalysisSettings, CleaningSettings, RecordSettings
-
-    try:
-        config, source = _load_config(args.config)
-        records = RecordSettings.from_config(config)
-        cleaning = CleaningSettings.from_config(config)
-        analysis = AnalysisSettings.from_config(config)
-        overrides = {k: v for k, v in (("s_lo", args.s_lo), ("voices", args.voices),
-                                       ("bin_width", args.bin_width)) if v is not None}
-        analysis = dataclasses.replace(analysis, **overrides)
-        time, interval, fmt = _read_strides(args, records)
-        if args.no_clean:
-            reasons = np.full(interval.shape, "kept")
-            kept = interval
-            result, summary = summarise(kept, analysis)
-        else:
-            out = process(interval, cleaning, analysis, time_s=time)
-            kept, reasons, result, summary = out.kept, out.reasons, out.result, out.summary
-    except (ValueError, RuntimeError) as exc:  # InputFileError, DataError, too short, ...
-        known = isinstance(exc, InputFileError | DataError)
-        print(f"{PROG} holder: error: {exc if known else f'{args.file}: {exc}'}",
-              file=sys.stderr)
-        return 2
-    out = {
-        "file": str(args.file),
-        "format": fmt,
-        "config": source,
-        "n_raw": int(interval.size),
-        "n_kept": int(kept.size),
-        "n_warmup": int((reasons == "warmup").sum()),
-        "n_outlier": int((reasons == "outlier").sum()),
-        **summary,
-        "s_lo": result.s_lo,
-        "voices": result.voices,
-        "bin_width": analysis.bin_width,
-    }
-    if args.json:
-        print(json.dumps(out, indent=2))
-        return 0
-    if args.no_clean:
-        print("cleaning: off (--no-clean); every stride analysed", file=sys.stderr)
-    else:
-        print(f"cleaning ({cleaning.method}, first {cleaning.skip_seconds:g} s, "
-              f"{cleaning.max_dev:g} spreads): kept {out['n_kept']} of {out['n_raw']} "
-              f"strides ({out['n_warmup']} warm-up, {out['n_outlier']} outliers)",
-              file=sys.stderr)
-    width = max(len(k) for k in out)
-    for key, value in out.items():
-        text = f"{value:.4f}" if isinstance(value, float) else str(value)
-        print(f"{key:<{width}}  {text}")
-    return 0
+    p.set_defaults(func="run_holder")
 
 
 # --------------------------------------------------------------------------------------
 # fetch
 # --------------------------------------------------------------------------------------
 def _add_fetch(subparsers: argparse._SubParsersAction) -> None:
-    from gaitfractal.settings import DownloadSettings
-
     d = DownloadSettings()
     sp = subparsers.add_parser(
         "fetch", help="download (or refresh) a PhysioNet database, sha256-verified",
@@ -231,22 +169,7 @@ def _add_fetch(subparsers: argparse._SubParsersAction) -> None:
                     help="retries per request (connection errors, HTTP 429/5xx, truncation)")
     sp.add_argument("--timeout", type=float, default=d.timeout,
                     help="seconds allowed per connection and per read")
-    sp.set_defaults(func=_run_fetch)
-
-
-def _run_fetch(args: argparse.Namespace) -> int:
-    from gaitfractal.data.physionet import DownloadError, fetch_database
-
-    try:
-        report = fetch_database(args.dest, database=args.database, version=args.db_version,
-                                base_url=args.base_url, mirror=args.mirror,
-                                retries=args.retries, timeout=args.timeout,
-                                log=lambda line: print(line, file=sys.stderr))
-    except (DownloadError, ValueError) as err:
-        print(f"{PROG} fetch: error: {err}", file=sys.stderr)
-        return 1
-    print(report.summary())
-    return 0
+    sp.set_defaults(func="run_fetch")
 
 
 # --------------------------------------------------------------------------------------
@@ -266,7 +189,7 @@ def _add_readme(subparsers: argparse._SubParsersAction) -> None:
     sp.add_argument("headline", type=Path)
     sp.add_argument("--block", default="results",
                     help="name of the marked block to replace (default: results)")
-    sp.set_defaults(func=_run_readme)
+    sp.set_defaults(func="_run_readme")
 
 
 def _run_readme(args: argparse.Namespace) -> int:
@@ -297,8 +220,6 @@ _COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [_add_holder, _a
 
 def build_parser() -> argparse.ArgumentParser:
     """The ``gaitfractal`` argument parser with all registered subcommands."""
-    from gaitfractal import __version__
-
     parser = argparse.ArgumentParser(
         prog=PROG, description="Fractal analysis of gait stride-interval series."
     )
@@ -316,7 +237,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         args = parser.parse_args(argv)
     except SystemExit as exc:  # --help, --version, usage errors
         return exc.code if isinstance(exc.code, int) else 1
-    return int(args.func(args))
+    # a handler is named: those of gaitfractal._commands load only when they run
+    return int(getattr(sys.modules[__name__], args.func)(args))
 
 
 if __name__ == "__main__":  # pragma: no cover
