@@ -15,6 +15,10 @@ EXTRAS = $(strip $(if $(wildcard results/$(1)/tables/multifractality.tsv),multif
   $(if $(wildcard results/$(1)/sensitivity/sensitivity.tsv),sensitivity) \
   $(if $(wildcard results/model/calibration/coverage.tsv),calibrate))
 REPORT = $(SMK) --report results/$(1)/report.html all $(call EXTRAS,$(1))
+# Where `make readme` pastes the generated blocks (gaitfractal readme FILE BLOCKFILE --block NAME)
+PASTE      = $(BIN)/gaitfractal readme
+RESULTS_MD := docs/results.md
+CLUSTER_MD := docs/cluster.md
 # Wall time of a target's recipe, written to results/timings/<name>.s for `make readme`
 TIMINGS := results/timings
 T0      := t0=$$(date +%s)
@@ -36,6 +40,10 @@ $(STAMP): environment.lock pyproject.toml
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e . ; \
 	mkdir -p $(TIMINGS); echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/install.s
 	@touch $(STAMP)
+
+.PHONY: venv
+## The environment alone: .venv from environment.lock (hash-checked), the package editable
+venv: $(STAMP)
 
 ## The paper, from PhysioNet (needs network, or CONFIG="mirror=DIR"), then its report
 reproduce: TNAME = reproduce-$(DB)
@@ -72,38 +80,38 @@ refresh: $(STAMP)
 report: $(STAMP)
 	$(call REPORT,$(DB)) $(if $(CONFIG),--config $(CONFIG))
 
-## Paste the generated results into README.md (headlines, model findings, checks, bench)
+## Paste the last runs' numbers into docs/results.md (and cluster.md; timings: README.md)
 readme: $(STAMP)
-	$(BIN)/gaitfractal readme README.md $(firstword $(wildcard results/umwdb/tables/headline.md) results/synthetic/tables/headline.md)
+	$(PASTE) $(RESULTS_MD) $(firstword $(wildcard results/umwdb/tables/headline.md) results/synthetic/tables/headline.md)
 	@if [ -f results/gait-maturation-db/tables/headline.md ]; then \
-	  $(BIN)/gaitfractal readme README.md results/gait-maturation-db/tables/headline.md --block maturation; fi
+	  $(PASTE) $(RESULTS_MD) results/gait-maturation-db/tables/headline.md --block maturation; fi
 	@if [ -f results/model/paper_model.md ]; then \
-	  $(BIN)/gaitfractal readme README.md results/model/paper_model.md --block paper_model; fi
+	  $(PASTE) $(RESULTS_MD) results/model/paper_model.md --block paper_model; fi
 	@if [ -f results/model/lyapunov.md ]; then \
-	  $(BIN)/gaitfractal readme README.md results/model/lyapunov.md --block chaos; fi
+	  $(PASTE) $(RESULTS_MD) results/model/lyapunov.md --block chaos; fi
 	@if [ -f results/model/estimator_fgn.md ]; then \
-	  $(BIN)/gaitfractal readme README.md results/model/estimator_fgn.md --block estimator; fi
+	  $(PASTE) $(RESULTS_MD) results/model/estimator_fgn.md --block estimator; fi
 	@{ for d in gait-maturation-db synthetic umwdb; do f=results/$$d/tables/multifractality.md; \
 	  [ -f $$f ] && { cat $$f; echo; }; done; true; } > results/multifractality.md
 	@if [ -s results/multifractality.md ]; then \
-	  $(BIN)/gaitfractal readme README.md results/multifractality.md --block multifractality; fi
+	  $(PASTE) $(RESULTS_MD) results/multifractality.md --block multifractality; fi
 	@if [ -f results/bench/summary.md ]; then \
-	  $(BIN)/gaitfractal readme README.md results/bench/summary.md --block bench; fi
+	  $(PASTE) $(RESULTS_MD) results/bench/summary.md --block bench; fi
 	@if [ -f $(TIMINGS)/slurm.md ]; then \
-	  $(BIN)/gaitfractal readme README.md $(TIMINGS)/slurm.md --block slurm; fi
+	  $(PASTE) $(CLUSTER_MD) $(TIMINGS)/slurm.md --block slurm; fi
 	@if [ -f $(TIMINGS)/sweep.md ]; then \
-	  $(BIN)/gaitfractal readme README.md $(TIMINGS)/sweep.md --block sweep; fi
+	  $(PASTE) $(CLUSTER_MD) $(TIMINGS)/sweep.md --block sweep; fi
 	@f=$(firstword $(wildcard results/umwdb/tables/fit_shared.md results/synthetic/tables/fit_shared.md)); \
-	  if [ -n "$$f" ]; then $(BIN)/gaitfractal readme README.md $$f --block shared_fit; fi
+	  if [ -n "$$f" ]; then $(PASTE) $(RESULTS_MD) $$f --block shared_fit; fi
 	@if [ -f results/model/calibration/calibration.md ]; then \
-	  $(BIN)/gaitfractal readme README.md results/model/calibration/calibration.md --block calibration; fi
+	  $(PASTE) $(RESULTS_MD) results/model/calibration/calibration.md --block calibration; fi
 	@mkdir -p $(TIMINGS); { echo "Wall times of the last runs in this clone ($$(nproc) cores):"; \
 	  for f in install test demo calibrate test-slurm $$(cd $(TIMINGS) && ls reproduce-*.s 2>/dev/null | sed 's/[.]s$$//'); do \
 	  [ -f $(TIMINGS)/$$f.s ] && awk -v t=$$f '{d = t; sub(/^reproduce-/, "", d); \
 	  name = t == "install" ? "venv install" : t ~ /^reproduce-/ ? "make reproduce (database " d ")" : "make " t; \
 	  printf "- %s: %d min %02d s\n", name, $$1 / 60, $$1 % 60}' $(TIMINGS)/$$f.s; done; \
 	  true; } > $(TIMINGS)/timings.md
-	$(BIN)/gaitfractal readme README.md $(TIMINGS)/timings.md --block timings
+	$(PASTE) README.md $(TIMINGS)/timings.md --block timings
 
 ## The test suite (offline; a process per core)
 test: $(STAMP)
