@@ -3,7 +3,7 @@
 #   snakemake --workflow-profile profiles/slurm --config database=...
 # (--workflow-profile replaces profiles/default/ rather than being merged with it).
 # Edit the two EDIT-ME values below (or delete the account line where the cluster has no
-# accounts) before the first run. README, "Running on a cluster", has the job sizes.
+# accounts) before the first run. docs/cluster.md has the job sizes.
 executor: slurm
 # at most this many SLURM jobs queued or running at once
 jobs: 50
