@@ -47,7 +47,10 @@ TINY = {"synthetic": SyntheticSettings(subjects=2, pauses=1),
         "fit": FitSettings(n_seeds=2, A_min=0.5, A_max=16, A_per_octave=1, refine=0,
                            n_boot=10),
         "model": ModelSettings(chain_length=2000),
+        "cleaning": CleaningSettings(recorder_hz=300.0),
         "lengths": {"slow": 400, "normal": 450, "fast": 500}}
+#: The configured coverage band (calibration_band_min, _max).
+BAND = (CalibrationSettings().band_min, CalibrationSettings().band_max)
 CAL = CalibrationSettings(seed=5)
 
 
@@ -87,7 +90,8 @@ def test_same_seed_same_table_other_cohort_other_table(cohort1):
 
 def test_observed_table_is_the_holder_summary_of_the_records():
     truth, observed = cohort_observed(0, CAL, synthetic=TINY["synthetic"],
-                                      model=TINY["model"], lengths=TINY["lengths"])
+                                      model=TINY["model"], cleaning=TINY["cleaning"],
+                                      lengths=TINY["lengths"])
     assert len(truth) == len(observed) == 12
     assert {"subject", "pace", "metronome", "n_strides", "n_raw", "mean_s", "h0", "sigma",
             "cv", "alpha"} <= set(observed.columns)
@@ -96,14 +100,16 @@ def test_observed_table_is_the_holder_summary_of_the_records():
     assert set(free.n_raw) == {400, 450, 500}
     assert (observed.n_strides < observed.n_raw).all()
     # the truth is cohort_truth drawn first from the "calibration" stream of cohort 0
+    synthetic = TINY["synthetic"]
     again = cohort_truth(2, streams.generator(CAL.seed, "calibration", 0, 0),
+                         jitter_A=synthetic.jitter_A, jitter_f0=synthetic.jitter_f0,
                          overrides=TINY["model"].overrides())
     pd.testing.assert_frame_equal(again, truth)
 
 
 def test_fit_data_applies_the_inflation_in_log_A():
     _, observed = cohort_observed(0, CAL, synthetic=TINY["synthetic"], model=TINY["model"],
-                                  lengths=TINY["lengths"])
+                                  cleaning=TINY["cleaning"], lengths=TINY["lengths"])
     kw = {"model": TINY["model"], "cleaning": CleaningSettings(recorder_hz=300.0)}
     raw = fit_data(observed, TINY["fit"], **kw).conditions
     wide = fit_data(observed, FitSettings(**{**TINY["fit"].as_dict(), "ci_inflation": 2.0}),
@@ -204,13 +210,13 @@ def test_calibration_table_scores_the_widened_intervals_on_the_odd_cohorts():
     # odd slow-free rows need 1 and 3: one of two covered at factor 2
     assert wide.loc["slow-free", "coverage"] == 0.5
     assert calibration_table(hand_rows()).intervals.unique().tolist() == ["raw"]
-    assert not verdict(t)
-    assert verdict(t.assign(coverage=0.95))
+    assert not verdict(t, band=BAND)
+    assert verdict(t.assign(coverage=0.95), band=BAND)
 
 
 def test_markdown_states_the_rule_and_the_verdict():
     t = calibration_table(hand_rows(), factor=2.0)
-    md = calibration_markdown(t, cohorts=5, ci=0.95, factor=2.0, estimated=2.0)
+    md = calibration_markdown(t, cohorts=5, ci=0.95, factor=2.0, estimated=2.0, band=BAND)
     assert "`fit_ci_inflation` = 2" in md and "odd cohorts" in md
     assert "**Verdict: not calibrated**" in md
     assert md.count("\n| ") == 3  # header and two conditions
@@ -244,7 +250,7 @@ def test_bad_inputs_raise_value_error():
     with pytest.raises(ValueError, match="recorder_hz"):
         cohort_observed(0, CAL, cleaning=CleaningSettings())
     with pytest.raises(ValueError, match="CalibrationSettings"):
-        cohort_observed(0, {"seed": 1})
+        cohort_observed(0, {"seed": 1}, cleaning=TINY["cleaning"])
     with pytest.raises(ValueError, match="calibration_cohorts"):
         CalibrationSettings(cohorts=0)
     with pytest.raises(ValueError, match="calibration_cohorts"):
@@ -301,9 +307,9 @@ def test_over_coverage_within_its_wilson_interval_is_called_so():
 
     raw = table(44, 50).assign(intervals="raw", cohorts="all")
     md = calibration_markdown(pd.concat([raw, table(25)]), cohorts=50, ci=0.95,
-                              factor=1.24, estimated=1.24)
+                              factor=1.24, estimated=1.24, band=BAND)
     assert "**Verdict: calibrated within sampling error**" in md
     assert "above 0.99 in slow-free" in md and "steps of 1/25" in md
     md = calibration_markdown(pd.concat([raw, table(21)]), cohorts=50, ci=0.95,
-                              factor=1.24, estimated=1.24)
+                              factor=1.24, estimated=1.24, band=BAND)
     assert "**Verdict: not calibrated**" in md and "below 0.90 in slow-free" in md

@@ -104,7 +104,8 @@ def test_tangent_matches_finite_differences_across_frequency_switches():
 
 
 def test_grid_is_reproducible_and_tidy():
-    kw = {"paces": ["normal"], "n_init": 2, "duration": 120.0, "transient": 20.0}
+    kw = {"paces": ["normal"], "n_init": 2, "duration": 120.0, "transient": 20.0,
+          "memory_after": 100, "resolution": 0.002}
     a = lyapunov_grid([1.0, 4.0], [0.5, 1.0], seed=3, **kw)
     b = lyapunov_grid([1.0, 4.0], [0.5, 1.0], seed=3, **kw)
     pd.testing.assert_frame_equal(a, b)
@@ -136,25 +137,26 @@ def test_summarise_runs_t_interval():
     ({"paces": ["jogging"]}, "pace"),
 ])
 def test_bad_grid_inputs(kwargs, match):
-    args = {"A": [1.0], "mu": [1.0], "duration": 100.0, "transient": 10.0, **kwargs}
+    args = {"A": [1.0], "mu": [1.0], "n_init": 8, "duration": 100.0, "transient": 10.0,
+            "seed": 0, "memory_after": 100, "resolution": 0.002, **kwargs}
     with pytest.raises(ValueError, match=match):
         lyapunov_grid(args.pop("A"), args.pop("mu"), **args)
 
 
 def test_bad_run_inputs():
     with pytest.raises(ValueError, match="A must be >= 0"):
-        lyapunov_exponents(1.0, -0.5)
+        lyapunov_exponents(1.0, -0.5, duration=600.0, transient=100.0)
     with pytest.raises(ValueError, match="at least 2 independent runs"):
         summarise_runs([1.0])
     with pytest.raises(ValueError, match="too coarse"):
-        lyapunov_exponents(1.0, 1.0, dt=0.05)
+        lyapunov_exponents(1.0, 1.0, dt=0.05, duration=600.0, transient=100.0)
     with pytest.raises(RuntimeError, match="ran out"):
         lyapunov_exponents(1.0, 1.0, inner_freqs=[1.0] * 10, duration=100.0, transient=1.0)
 
 
 def test_chaos_markdown_and_figure_from_a_table(tmp_path):
     t = lyapunov_grid([1.0, 4.0], [1.0], paces=["normal"], n_init=2, duration=120.0,
-                      transient=20.0)
+                      transient=20.0, seed=0, memory_after=100, resolution=0.002)
     write_table(t, tmp_path / "l.tsv")
     back = read_table(tmp_path / "l.tsv")  # the empty "paper" labels come back as NaN
     md = chaos_markdown(back, transient_cycles=50)

@@ -21,9 +21,11 @@ from gaitfractal.model import (
     synthetic_file,
 )
 from gaitfractal.paper import PACE_F0, PAPER_A, PAPER_LENGTHS
-from gaitfractal.settings import RecordSettings
+from gaitfractal.settings import RecordSettings, SyntheticSettings
 
 PACES = ("slow", "normal", "fast")
+#: The configured jitters (synthetic_jitter_*), which cohort_truth takes explicitly.
+JITTER = {"jitter_A": SyntheticSettings().jitter_A, "jitter_f0": SyntheticSettings().jitter_f0}
 SHORT = {"slow": 241, "normal": 260, "fast": 283}  # odd lengths: metronome = floor(n / 2)
 
 
@@ -31,7 +33,7 @@ SHORT = {"slow": 241, "normal": 260, "fast": 283}  # odd lengths: metronome = fl
 # cohort_truth
 # --------------------------------------------------------------------------------------
 def test_cohort_truth_rows_and_paper_amplitudes():
-    truth = cohort_truth(3, np.random.default_rng(0))
+    truth = cohort_truth(3, np.random.default_rng(0), **JITTER)
     assert len(truth) == 18
     assert not truth.duplicated(["subject", "pace", "metronome"]).any()
     assert sorted(set(truth.subject)) == ["1", "2", "3"]
@@ -55,7 +57,7 @@ def test_cohort_truth_without_jitter_is_the_paper():
 
 
 def test_cohort_truth_free_and_metronome_share_f0():
-    truth = cohort_truth(4, np.random.default_rng(2))
+    truth = cohort_truth(4, np.random.default_rng(2), **JITTER)
     per = truth.groupby(["subject", "pace"]).f0
     assert (per.nunique() == 1).all()
     # but subjects differ, and so do the amplitudes of the two walks
@@ -73,8 +75,9 @@ def test_cohort_truth_jitter_sizes():
 
 
 def test_cohort_truth_overrides_and_determinism():
-    a = cohort_truth(2, np.random.default_rng(4), overrides={"gamma": 0.03, "C": 10.0})
-    b = cohort_truth(2, np.random.default_rng(4), overrides={"gamma": 0.03, "C": 10.0})
+    over = {"gamma": 0.03, "C": 10.0}
+    a = cohort_truth(2, np.random.default_rng(4), overrides=over, **JITTER)
+    b = cohort_truth(2, np.random.default_rng(4), overrides=over, **JITTER)
     pd.testing.assert_frame_equal(a, b)
     assert set(a.gamma) == {0.03} and set(a.C) == {10.0}
     # overrides do not replace the per-subject f0 and A
@@ -93,7 +96,7 @@ def test_cohort_truth_rejects_bad_arguments(args):
 # simulate_cohort
 # --------------------------------------------------------------------------------------
 def test_simulate_cohort_lengths():
-    truth = cohort_truth(2, np.random.default_rng(5))
+    truth = cohort_truth(2, np.random.default_rng(5), **JITTER)
     series = simulate_cohort(truth, np.random.default_rng(6), lengths=SHORT)
     assert set(series) == set(truth.record)
     for row in truth.itertuples():
@@ -106,7 +109,7 @@ def test_simulate_cohort_lengths():
 
 
 def test_simulate_cohort_default_lengths_are_the_papers():
-    truth = cohort_truth(1, np.random.default_rng(7))
+    truth = cohort_truth(1, np.random.default_rng(7), **JITTER)
     series = simulate_cohort(truth, np.random.default_rng(8))
     assert PAPER_LENGTHS == {"slow": 2500, "normal": 3300, "fast": 3800}
     for row in truth.itertuples():
@@ -115,7 +118,7 @@ def test_simulate_cohort_default_lengths_are_the_papers():
 
 
 def test_simulate_cohort_free_and_metronome_share_frequencies():
-    truth = cohort_truth(2, np.random.default_rng(9))
+    truth = cohort_truth(2, np.random.default_rng(9), **JITTER)
     # metronome A set to the free A: the metronome walk must be the free walk's first half
     free_A = truth[~truth.metronome].set_index(["subject", "pace"]).A
     same = truth.assign(A=[free_A[(s, p)] for s, p in zip(truth.subject, truth.pace,
@@ -133,7 +136,7 @@ def test_simulate_cohort_free_and_metronome_share_frequencies():
 
 
 def test_simulate_cohort_equals_scpg_with_the_same_rng_state():
-    truth = cohort_truth(2, np.random.default_rng(11), overrides={"gamma": 0.03})
+    truth = cohort_truth(2, np.random.default_rng(11), overrides={"gamma": 0.03}, **JITTER)
     series = simulate_cohort(truth, np.random.default_rng(12), lengths=SHORT)
     rng = np.random.default_rng(12)
     for subject in ("1", "2"):  # one frequency series per subject and pace, in table order
@@ -192,10 +195,11 @@ def test_render_times_heel_strikes_on_the_recorder_grid(intervals):
 
 def test_render_without_pauses_and_pause_range(intervals):
     _, x = parse_stride_text(render_two_column(intervals, np.random.default_rng(15),
-                                               pauses=0), source="r.txt")
+                                               pauses=0, rate_hz=300.0), source="r.txt")
     np.testing.assert_allclose(x, intervals, rtol=0, atol=1 / 300 + 1e-4)
     _, x = parse_stride_text(render_two_column(intervals, np.random.default_rng(15),
-                                               pauses=6, pause_s=(20.0, 21.0)), source="r.txt")
+                                               pauses=6, pause_s=(20.0, 21.0),
+                                               rate_hz=300.0), source="r.txt")
     pauses = x[x > 2]
     assert pauses.size == 6 and np.all((pauses >= 20.0) & (pauses <= 21.0))
     assert np.all(np.flatnonzero(x > 2) >= 100)
@@ -203,7 +207,7 @@ def test_render_without_pauses_and_pause_range(intervals):
 
 def test_render_does_not_modify_its_input(intervals):
     before = intervals.copy()
-    render_two_column(intervals, np.random.default_rng(16), pauses=3)
+    render_two_column(intervals, np.random.default_rng(16), pauses=3, rate_hz=300.0)
     np.testing.assert_array_equal(intervals, before)
 
 
@@ -212,14 +216,15 @@ def test_render_does_not_modify_its_input(intervals):
 # --------------------------------------------------------------------------------------
 def test_rendered_cohort_maps_and_cleans_like_umwdb(tmp_path):
     rng = np.random.default_rng(17)
-    truth = cohort_truth(2, rng)
+    truth = cohort_truth(2, rng, **JITTER)
     lengths = {"slow": 300, "normal": 340, "fast": 380}
     series = simulate_cohort(truth, rng, lengths=lengths)
     paths = []
     for row in truth.itertuples():
         rel = synthetic_file(row.subject, row.pace, row.metronome)
         (tmp_path / "data").mkdir(exist_ok=True)
-        (tmp_path / rel).write_text(render_two_column(series[row.record], rng, pauses=3))
+        (tmp_path / rel).write_text(render_two_column(series[row.record], rng, pauses=3,
+                                                      rate_hz=300.0))
         paths.append(rel)
     settings = RecordSettings(expected_records=12, min_strides=50)
     strides, records, problems = build_tables(

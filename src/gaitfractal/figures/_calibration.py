@@ -15,7 +15,7 @@ _TARGET_LABELS = {"condition": "A_condition", "gmean": "subjects' geometric mean
 
 
 def calibration_figure(table: pd.DataFrame, rows: pd.DataFrame, *,
-                       band: tuple[float, float] = (0.90, 0.99), nominal: float = 0.95):
+                       band: tuple[float, float], nominal: float = 0.95):
     """Coverage per condition with its binomial interval, and the fitted A against truth.
 
     Parameters

@@ -83,7 +83,8 @@ Calibration
 as the pipeline would; :func:`coverage`, :func:`estimate_inflation`,
 :func:`calibration_table` and :func:`verdict` score the intervals over many cohorts and
 estimate the widening factor ``fit_ci_inflation`` (:func:`inflate_interval`;
-``fit._calibration``; the Markdown is :mod:`gaitfractal.report.calibration`'s).
+``fit._calibration`` and ``fit._coverage``; the Markdown is
+:mod:`gaitfractal.report.calibration`'s).
 
 Names are imported from their (private) modules on first use (PEP 562), so
 ``import gaitfractal.fit`` is cheap.
@@ -137,16 +138,16 @@ _EXPORTS = {
     "simulation_table": "._table",
     "inflate_interval": "._curve",
     "CALIBRATION_COLUMNS": "._calibration",
-    "CALIBRATION_TARGETS": "._calibration",
+    "CALIBRATION_TARGETS": "._coverage",
     "calibration_cohort": "._calibration",
-    "calibration_table": "._calibration",
+    "calibration_table": "._coverage",
     "cohort_observed": "._calibration",
-    "coverage": "._calibration",
-    "estimate_inflation": "._calibration",
+    "coverage": "._coverage",
+    "estimate_inflation": "._coverage",
     "score_fit": "._calibration",
-    "split_of": "._calibration",
-    "verdict": "._calibration",
-    "wilson_interval": "._calibration",
+    "split_of": "._coverage",
+    "verdict": "._coverage",
+    "wilson_interval": "._coverage",
 }
 
 __all__ = [

@@ -68,7 +68,7 @@ from gaitfractal.conditions import PACES, WALKS, check_pace, is_metronome
 from gaitfractal.model import _vdp
 from gaitfractal.model._chain import inner_frequencies
 from gaitfractal.model._oscillator import vdp_stride_intervals
-from gaitfractal.model.scpg import MIN_STEPS_PER_PERIOD, SCPGParams
+from gaitfractal.model.scpg import DEFAULT_DT, MIN_STEPS_PER_PERIOD, SCPGParams
 from gaitfractal.paper import PACE_F0, PAPER_A
 
 __all__ = [
@@ -155,9 +155,9 @@ def lyapunov_exponents(
     inner_freqs: ArrayLike | None = None,
     f_inner: float | None = None,
     y0: tuple[float, float] = (1e-3, 0.0),
-    duration: float = 600.0,
-    transient: float = 100.0,
-    dt: float = 0.005,
+    duration: float,
+    transient: float,
+    dt: float = DEFAULT_DT,
     renorm_steps: int = 200,
     _linear_damping: float | None = None,
 ) -> LyapunovRun:
@@ -270,8 +270,8 @@ def lyapunov_runs(
     forcing: str,
     seeds: Sequence[int],
     *,
-    duration: float = 600.0,
-    transient: float = 100.0,
+    duration: float,
+    transient: float,
     renorm_steps: int = 200,
 ) -> list[LyapunovRun]:
     """One :class:`LyapunovRun` per seed, at ``params`` (f0, A, mu, p, dt; stochastic:
@@ -352,19 +352,23 @@ def lyapunov_grid(
     A: ArrayLike,
     mu: ArrayLike,
     *,
+    n_init: int,
+    duration: float,
+    transient: float,
+    seed: int,
+    memory_after: int,
+    resolution: float,
     paces: Sequence[str] = PACES,
     forcings: Sequence[str] = FORCINGS,
     base: SCPGParams | None = None,
-    n_init: int = 8,
-    duration: float = 600.0,
-    transient: float = 100.0,
-    seed: int = 0,
     renorm_steps: int = 200,
     ci: float = 0.95,
-    memory_after: int = 100,
-    resolution: float = 0.002,
 ) -> pd.DataFrame:
     """The largest Lyapunov exponent over a grid of paces x A x mu x forcings.
+
+    The configured arguments (A, mu, n_init, duration, transient, seed, memory_after,
+    resolution: config ``lyapunov_*``) have no defaults here: pass
+    ``**LyapunovSettings(...).grid_kwargs()``, as the pipeline does.
 
     Parameters
     ----------
@@ -412,7 +416,8 @@ def lyapunov_grid(
     Examples
     --------
     >>> t = lyapunov_grid([4.0], [1.0], paces=["normal"], forcings=["deterministic"],
-    ...                   n_init=2, duration=100.0, transient=20.0)
+    ...                   n_init=2, duration=100.0, transient=20.0, seed=0,
+    ...                   memory_after=100, resolution=0.002)
     >>> t[["forcing", "A", "paper", "sign"]].to_dict("records")
     [{'forcing': 'deterministic', 'A': 4.0, 'paper': 'normal metronome', 'sign': 'negative'}]
     """
@@ -478,7 +483,7 @@ def initial_state_memory(
     params: SCPGParams,
     seeds: Sequence[int],
     *,
-    after: int = 100,
+    after: int,
     y0: tuple[tuple[float, float], tuple[float, float]] = ((1e-3, 0.0), (1.5, -2.0)),
     window: int = 10,
 ) -> float:

@@ -24,8 +24,8 @@ from gaitfractal.paper import PACE_F0, PAPER_A, PAPER_LENGTHS
 __all__ = ["cohort_truth", "render_two_column", "simulate_cohort", "synthetic_file"]
 
 
-def cohort_truth(n_subjects: int, rng: np.random.Generator, *, jitter_A: float = 0.15,
-                 jitter_f0: float = 0.03, overrides: dict | None = None) -> pd.DataFrame:
+def cohort_truth(n_subjects: int, rng: np.random.Generator, *, jitter_A: float,
+                 jitter_f0: float, overrides: dict | None = None) -> pd.DataFrame:
     """Draw each subject's true parameters for the six conditions.
 
     Parameters
@@ -101,8 +101,8 @@ def synthetic_file(subject: str, pace: str, metronome: bool) -> str:
 
 
 def render_two_column(intervals: NDArray[np.float64], rng: np.random.Generator, *,
-                      pauses: int = 3, pause_s: tuple[float, float] = (3.0, 8.0),
-                      rate_hz: float = 300.0) -> str:
+                      pauses: int, rate_hz: float,
+                      pause_s: tuple[float, float] = (3.0, 8.0)) -> str:
     """Render a stride series as umwdb-like two-column text with a few artefacts.
 
     ``pauses`` strides (after the first 100) are replaced by pauses of ``pause_s``
@@ -113,7 +113,8 @@ def render_two_column(intervals: NDArray[np.float64], rng: np.random.Generator, 
 
     Examples
     --------
-    >>> text = render_two_column(np.full(200, 1.0021), np.random.default_rng(0), pauses=0)
+    >>> text = render_two_column(np.full(200, 1.0021), np.random.default_rng(0), pauses=0,
+    ...                          rate_hz=300.0)
     >>> text.split()[:4]
     ['1.0033', '1.0033', '2.0033', '1.0000']
     """

@@ -15,7 +15,7 @@ __all__ = ["calibration_markdown"]
 
 
 def calibration_markdown(table: pd.DataFrame, *, cohorts: int, ci: float, factor: float,
-                         estimated: float, band: tuple[float, float] = (0.90, 0.99)) -> str:
+                         estimated: float, band: tuple[float, float]) -> str:
     """The Markdown block of the calibration (README block ``calibration``).
 
     Parameters
@@ -31,7 +31,7 @@ def calibration_markdown(table: pd.DataFrame, *, cohorts: int, ci: float, factor
     estimated : float
         :func:`~gaitfractal.fit.estimate_inflation` on the estimation half.
     band : (float, float)
-        Acceptable coverage.
+        Acceptable coverage (config ``calibration_band_min``, ``_max``).
 
     Examples
     --------
@@ -40,7 +40,8 @@ def calibration_markdown(table: pd.DataFrame, *, cohorts: int, ci: float, factor
     ...                   "coverage": 0.94, "coverage_low": 0.84, "coverage_high": 0.98,
     ...                   "mean_log_bias": 0.01, "median_log_bias": 0.0, "rel_bias": 0.02,
     ...                   "width": 1.5, "factor_needed": 0.9})
-    >>> md = calibration_markdown(t, cohorts=50, ci=0.95, factor=1.0, estimated=1.0)
+    >>> md = calibration_markdown(t, cohorts=50, ci=0.95, factor=1.0, estimated=1.0,
+    ...                           band=(0.90, 0.99))
     >>> "| slow-free | 0.94 [0.84, 0.98] | 0.94 [0.84, 0.98] | +0.0 % | 1.50 |" in md
     True
     >>> "**Verdict: calibrated**" in md

@@ -232,7 +232,7 @@ def chaos_markdown(table: pd.DataFrame, *, transient_cycles: int | None = None) 
     --------
     >>> from gaitfractal.model.lyapunov import lyapunov_grid
     >>> t = lyapunov_grid([1.0], [1.0], paces=["normal"], n_init=2, duration=100.0,
-    ...                   transient=20.0)
+    ...                   transient=20.0, seed=0, memory_after=100, resolution=0.002)
     >>> print(chaos_markdown(t).splitlines()[0])
     - **The forced Van der Pol oscillator is not chaotic anywhere on the grid.** ...
     """
