@@ -26,9 +26,11 @@ conditions), :mod:`gaitfractal.paper` (the paper's facts and its figure catalogu
 on disk) and two private modules, ``_validation`` (argument checks) and ``_config``
 (flat config keys to typed settings fields).
 
-Imports: scipy.stats, scipy.signal and numba are imported inside the few functions that
-use them. Every Snakemake job is a new Python process that imports the package, and these
-three took about 1.5 s of each job's start, most of the time of a small job.
+Imports: every Snakemake job is a new Python process that imports the package, so the
+stage packages (:mod:`~gaitfractal.model`, :mod:`~gaitfractal.fit`,
+:mod:`~gaitfractal.figures`) import a public name's module only on its first use
+(PEP 562) and each module imports what it needs (numba, scipy) at its top: a job pays
+only for the modules it uses, and no import hides in a function.
 """
 
 __version__ = "0.2.0"

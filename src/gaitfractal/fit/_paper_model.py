@@ -24,6 +24,7 @@ from gaitfractal.conditions import PACES, WALKS, is_metronome, sort_conditions
 from gaitfractal.fit._curve import at_boundary, curve_from, interval, model_variance, table_arrays
 from gaitfractal.fit._results import PaperModelFit
 from gaitfractal.fit._table import (
+    _DEFAULTS,
     check_grid,
     check_lengths,
     check_stats,
@@ -141,8 +142,8 @@ def fit_paper_model(
     target: Mapping[tuple[str, bool], tuple[float, float]] | None = None,
     quantities: Sequence[str] = ("h0", "sigma"),
     paper_gamma: float = 0.02,
-    n_boot: int = 200,
-    ci: float = 0.95,
+    n_boot: int = _DEFAULTS.n_boot,
+    ci: float = _DEFAULTS.ci,
     rng: np.random.Generator,
 ) -> PaperModelFit:
     """Fit gamma, per reading of X, to the paper's model figures (h0 and sigma).

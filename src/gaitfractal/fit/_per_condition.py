@@ -44,6 +44,7 @@ from gaitfractal.fit._design import (
 from gaitfractal.fit._results import CohortFit, FitResult
 from gaitfractal.fit._surface import fit_surface_cohort, settings_grids
 from gaitfractal.fit._table import (
+    _DEFAULTS,
     DEFAULT_STATS,
     MIN_SEEDS,
     check_grid,
@@ -142,9 +143,9 @@ def fit_condition(
     *,
     stats: Sequence[str] = DEFAULT_STATS,
     weights: Mapping[str, float] | None = None,
-    sim_noise: bool = True,
-    n_boot: int = 200,
-    ci: float = 0.95,
+    sim_noise: bool = _DEFAULTS.sim_noise,
+    n_boot: int = _DEFAULTS.n_boot,
+    ci: float = _DEFAULTS.ci,
     rng: np.random.Generator,
 ) -> FitResult:
     """Fit A of one condition: cohort mean statistics against the simulated means.
@@ -226,8 +227,8 @@ def fit_subjects(
     stats: Sequence[str] = DEFAULT_STATS,
     weights: Mapping[str, float] | None = None,
     subject_col: str = "subject",
-    n_boot: int = 200,
-    ci: float = 0.95,
+    n_boot: int = _DEFAULTS.n_boot,
+    ci: float = _DEFAULTS.ci,
     rng: np.random.Generator,
 ) -> pd.DataFrame:
     """Fit A for each subject separately, against the condition's simulation table.
@@ -310,11 +311,11 @@ def fit_cohort(
     base_params: SCPGParams | None = None,
     A_grid: ArrayLike | None = None,
     stats: Sequence[str] = DEFAULT_STATS,
-    refine: int = 2,
-    sim_noise: bool = True,
-    n_boot: int = 200,
-    ci: float = 0.95,
-    subjects: bool = True,
+    refine: int = _DEFAULTS.refine,
+    sim_noise: bool = _DEFAULTS.sim_noise,
+    n_boot: int = _DEFAULTS.n_boot,
+    ci: float = _DEFAULTS.ci,
+    subjects: bool = _DEFAULTS.subjects,
     analysis: AnalysisSettings = AnalysisSettings(),
     cleaning: CleaningSettings = CleaningSettings(),
     by: Sequence[str] = DEFAULT_BY,

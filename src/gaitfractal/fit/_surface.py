@@ -66,6 +66,7 @@ from gaitfractal.fit._design import (
 )
 from gaitfractal.fit._results import CohortFit, SurfaceFit, boundary_text
 from gaitfractal.fit._table import (
+    _DEFAULTS,
     DEFAULT_STATS,
     FINE_POINTS,
     MIN_SEEDS,
@@ -329,9 +330,9 @@ def fit_surface(
     params: str | Sequence[str] = ("A", "r0n"),
     stats: Sequence[str] = DEFAULT_STATS,
     weights: Mapping[str, float] | None = None,
-    sim_noise: bool = True,
-    n_boot: int = 200,
-    ci: float = 0.95,
+    sim_noise: bool = _DEFAULTS.sim_noise,
+    n_boot: int = _DEFAULTS.n_boot,
+    ci: float = _DEFAULTS.ci,
     rng: np.random.Generator,
 ) -> SurfaceFit:
     """Fit several parameters of one condition: cohort mean statistics against the
@@ -410,8 +411,8 @@ def fit_surface_subjects(
     stats: Sequence[str] = DEFAULT_STATS,
     weights: Mapping[str, float] | None = None,
     subject_col: str = "subject",
-    n_boot: int = 200,
-    ci: float = 0.95,
+    n_boot: int = _DEFAULTS.n_boot,
+    ci: float = _DEFAULTS.ci,
     rng: np.random.Generator,
 ) -> pd.DataFrame:
     """Fit every parameter for each subject separately, on the condition's surface.
@@ -498,11 +499,11 @@ def fit_surface_cohort(
     grids: Mapping[str, ArrayLike] | None = None,
     base_params: SCPGParams | None = None,
     stats: Sequence[str] = DEFAULT_STATS,
-    refine: int = 2,
-    sim_noise: bool = True,
-    n_boot: int = 200,
-    ci: float = 0.95,
-    subjects: bool = True,
+    refine: int = _DEFAULTS.refine,
+    sim_noise: bool = _DEFAULTS.sim_noise,
+    n_boot: int = _DEFAULTS.n_boot,
+    ci: float = _DEFAULTS.ci,
+    subjects: bool = _DEFAULTS.subjects,
     analysis: AnalysisSettings = AnalysisSettings(),
     cleaning: CleaningSettings = CleaningSettings(),
     by: Sequence[str] = DEFAULT_BY,

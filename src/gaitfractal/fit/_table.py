@@ -56,8 +56,12 @@ __all__ = [
 STATS = ("h0", "sigma", "cv", "alpha", "mean_s")
 
 
-#: Statistics matched by default.
-DEFAULT_STATS = ("h0", "sigma", "cv", "alpha")
+#: The configured fit settings (config ``fit_*``): the one source of the keyword defaults
+#: of this package's functions, so that no signature repeats a configured value.
+_DEFAULTS = FitSettings()
+
+#: Statistics matched by default (``fit_stats``).
+DEFAULT_STATS = _DEFAULTS.stats
 
 
 #: Fewest seeds a fit accepts (a seed bootstrap needs two); use >= 20 for real fits.
@@ -128,7 +132,8 @@ def check_lengths(n_strides: int | Sequence[int], n_seeds: int) -> tuple[int, ..
 
 
 
-def default_A_grid(lo: float = 0.25, hi: float = 32.0, per_octave: int = 2) -> NDArray:
+def default_A_grid(lo: float = _DEFAULTS.A_min, hi: float = _DEFAULTS.A_max,
+                   per_octave: int = _DEFAULTS.A_per_octave) -> NDArray:
     """Log-spaced A grid ``lo * 2**(k / per_octave)`` up to ``hi`` (default 15 values).
 
     Examples

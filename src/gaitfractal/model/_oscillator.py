@@ -17,13 +17,16 @@ from gaitfractal._validation import as_rng, is_real
 from gaitfractal.model import _vdp
 from gaitfractal.model._chain import inner_frequencies
 from gaitfractal.model.scpg import (
-    DEFAULT_DT,
     DEFAULT_MAX_CYCLE_PERIODS,
     SCPGParams,
     _check_dt,
 )
 
 __all__ = ["simulate", "simulate_from_frequencies", "vdp_stride_intervals"]
+
+#: The model's configured defaults (``scpg_*``): the one source of this module's keyword
+#: defaults.
+_MODEL = SCPGParams()
 
 
 def _as_freqs(inner_freqs: ArrayLike) -> NDArray[np.float64]:
@@ -42,10 +45,10 @@ def vdp_stride_intervals(
     f0: float,
     A: float,
     *,
-    mu: float = 1.0,
-    p: float = 1.0,
-    y0: tuple[float, float] = (1e-3, 0.0),
-    dt: float = DEFAULT_DT,
+    mu: float = _MODEL.mu,
+    p: float = _MODEL.p,
+    y0: tuple[float, float] = (_MODEL.x_init, _MODEL.v_init),
+    dt: float = _MODEL.dt,
     max_cycle_periods: float = DEFAULT_MAX_CYCLE_PERIODS,
 ) -> NDArray[np.float64]:
     """Cycle durations of the forced Van der Pol oscillator, one per inner frequency.

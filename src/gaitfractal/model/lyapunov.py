@@ -55,7 +55,6 @@ import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from numbers import Integral
 
 import numpy as np
 import pandas as pd
@@ -63,12 +62,12 @@ from numpy.typing import ArrayLike
 from scipy import stats
 
 from gaitfractal import rng as streams
-from gaitfractal._validation import is_real
+from gaitfractal._validation import check_int, is_real
 from gaitfractal.conditions import PACES, WALKS, check_pace, is_metronome
 from gaitfractal.model import _vdp
 from gaitfractal.model._chain import inner_frequencies
 from gaitfractal.model._oscillator import vdp_stride_intervals
-from gaitfractal.model.scpg import DEFAULT_DT, MIN_STEPS_PER_PERIOD, SCPGParams
+from gaitfractal.model.scpg import MIN_STEPS_PER_PERIOD, SCPGParams
 from gaitfractal.paper import PACE_F0, PAPER_A
 
 __all__ = [
@@ -80,6 +79,10 @@ __all__ = [
     "lyapunov_runs",
     "summarise_runs",
 ]
+
+#: The model's configured defaults (``scpg_*``): the one source of this module's keyword
+#: defaults.
+_MODEL = SCPGParams()
 
 #: The two kinds of inner frequencies: constant f0 (gamma = 0), or the SCPG chain's.
 FORCINGS = ("deterministic", "stochastic")
@@ -131,12 +134,6 @@ def _check_real(name: str, value: object, *, low: float | None = None,
     return value
 
 
-def _check_int(name: str, value: object, low: int) -> int:
-    if not isinstance(value, Integral) or isinstance(value, bool) or value < low:
-        raise ValueError(f"{name} must be an integer >= {low}, got {value!r}")
-    return int(value)
-
-
 def _check_times(duration: float, transient: float) -> tuple[float, float]:
     duration = _check_real("duration", duration, low=0.0, strict=True)
     transient = _check_real("transient", transient, low=0.0)
@@ -150,14 +147,14 @@ def lyapunov_exponents(
     f0: float,
     A: float,
     *,
-    mu: float = 1.0,
-    p: float = 1.0,
+    mu: float = _MODEL.mu,
+    p: float = _MODEL.p,
     inner_freqs: ArrayLike | None = None,
     f_inner: float | None = None,
-    y0: tuple[float, float] = (1e-3, 0.0),
+    y0: tuple[float, float] = (_MODEL.x_init, _MODEL.v_init),
     duration: float,
     transient: float,
-    dt: float = DEFAULT_DT,
+    dt: float = _MODEL.dt,
     renorm_steps: int = 200,
     _linear_damping: float | None = None,
 ) -> LyapunovRun:
@@ -215,7 +212,7 @@ def lyapunov_exponents(
     p = _check_real("p", p)
     dt = _check_real("dt", dt, low=0.0, strict=True)
     duration, transient = _check_times(duration, transient)
-    renorm_steps = _check_int("renorm_steps", renorm_steps, 1)
+    renorm_steps = check_int("renorm_steps", renorm_steps, minimum=1)
     x0, v0 = (float(c) for c in y0)
     if not (math.isfinite(x0) and math.isfinite(v0)):
         raise ValueError(f"y0 must be finite, got {y0!r}")
@@ -430,9 +427,9 @@ def lyapunov_grid(
     for forcing in forcings:
         if forcing not in FORCINGS:
             raise ValueError(f"forcing must be one of {FORCINGS}, got {forcing!r}")
-    n_init = _check_int("n_init", n_init, 2)
+    n_init = check_int("n_init", n_init, minimum=2)
     duration, transient = _check_times(duration, transient)
-    memory_after = _check_int("memory_after", memory_after, 0)
+    memory_after = check_int("memory_after", memory_after, minimum=0)
     resolution = _check_real("resolution", resolution, low=0.0)
     base = base or SCPGParams()
     seeds = streams.seeds(seed, "lyapunov", n_init)
@@ -500,8 +497,8 @@ def initial_state_memory(
     >>> 1e-6 < d < 1e-2
     True
     """
-    after = _check_int("after", after, 0)
-    window = _check_int("window", window, 1)
+    after = check_int("after", after, minimum=0)
+    window = check_int("window", window, minimum=1)
     if len(seeds) < 1:
         raise ValueError("seeds must not be empty")
     diffs = []

@@ -15,9 +15,13 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.integrate import solve_ivp
 
 from gaitfractal.model._oscillator import _as_freqs
-from gaitfractal.model.scpg import DEFAULT_MAX_CYCLE_PERIODS
+from gaitfractal.model.scpg import DEFAULT_MAX_CYCLE_PERIODS, SCPGParams
 
 __all__ = ["reference_stride_intervals"]
+
+#: The model's configured defaults (``scpg_*``): the one source of this module's keyword
+#: defaults.
+_MODEL = SCPGParams()
 
 
 def reference_stride_intervals(
@@ -25,9 +29,9 @@ def reference_stride_intervals(
     f0: float,
     A: float,
     *,
-    mu: float = 1.0,
-    p: float = 1.0,
-    y0: tuple[float, float] = (1e-3, 0.0),
+    mu: float = _MODEL.mu,
+    p: float = _MODEL.p,
+    y0: tuple[float, float] = (_MODEL.x_init, _MODEL.v_init),
     rtol: float = 1e-10,
     atol: float = 1e-12,
 ) -> NDArray[np.float64]:
