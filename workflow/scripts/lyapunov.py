@@ -7,8 +7,7 @@ from typing import TYPE_CHECKING
 
 from gaitfractal.figures import lyapunov_figure, save_figure
 from gaitfractal.io import write_table, write_text
-from gaitfractal.model import SCPGParams
-from gaitfractal.model.lyapunov import lyapunov_grid
+from gaitfractal.model import SCPGParams, lyapunov_grid
 from gaitfractal.report import chaos_markdown
 from gaitfractal.settings import LyapunovSettings, ModelSettings
 

@@ -356,7 +356,7 @@ def lyapunov_figure(table: pd.DataFrame):
     Parameters
     ----------
     table : pandas.DataFrame
-        The grid of :func:`gaitfractal.model.lyapunov.lyapunov_grid`: columns pace,
+        The grid of :func:`gaitfractal.model.lyapunov_grid`: columns pace,
         forcing, A, mu, paper, lambda_mean, lambda_low, lambda_high, resolution.
 
     Returns
