@@ -81,7 +81,7 @@ def test_dfa_kwargs():
 
 def test_every_config_key_belongs_to_one_settings_group():
     """config.yaml and the settings classes agree: no key is read by two groups, and every
-    key but the database choice is read by some group."""
+    key is read by some group."""
     import yaml
 
     from gaitfractal import settings as mod
@@ -98,8 +98,25 @@ def test_every_config_key_belongs_to_one_settings_group():
             owners.setdefault(key, []).append(group.__name__)
     for key, names in owners.items():
         assert len(names) == 1, (key, names)
-    unowned = set(config) - set(owners) - {"database", "figure_subject"}
+    unowned = set(config) - set(owners)
     assert not unowned, unowned
+
+
+def test_every_field_is_named_as_its_config_key():
+    """A field's key is the group's prefix plus its name, or (marked ``unprefixed``) its
+    name alone; no other mapping exists."""
+    from dataclasses import fields
+
+    from gaitfractal import settings as mod
+
+    for group in mod._GROUPS:
+        assert not hasattr(group, "KEYS"), group
+        for f in fields(group):
+            key = group.config_key(f.name)
+            marked = f.metadata.get("unprefixed", False)
+            assert key == (f.name if marked else group.PREFIX + f.name), (group, f.name)
+            if marked:
+                assert group.PREFIX and not f.name.startswith(group.PREFIX), (group, f.name)
 
 
 def test_list_keys_parse_from_comma_strings():
@@ -120,9 +137,9 @@ def test_fit_subset_leaves_out_the_shared_fit_unless_asked():
 def test_groups_read_their_renamed_keys():
     r = RecordSettings.from_config({"record_pattern": "x", "mapping_length_ratio_min": 0.2,
                                     "text_header_lines": 1})
-    assert (r.pattern, r.ratio_min, r.header_lines) == ("x", 0.2, 1)
+    assert (r.record_pattern, r.mapping_length_ratio_min, r.text_header_lines) == ("x", 0.2, 1)
     assert r.length_ratio == (0.2, 0.75)
-    assert CleaningSettings.from_config({"clean_max_sd": 4}).max_dev == 4.0
+    assert CleaningSettings.from_config({"clean_max_sd": 4}).max_sd == 4.0
     m = ModelSettings.from_config({"scpg_gamma": 0.03, "scpg_standardize": "false"})
     assert m.overrides()["gamma"] == 0.03 and m.standardize is False
     e = EnsembleSettings.from_config({"scpg_strides_fast": 1000})

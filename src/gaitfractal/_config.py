@@ -2,7 +2,8 @@
 
 A settings group (:class:`gaitfractal.settings.AnalysisSettings`, ...) is a frozen
 dataclass deriving from :class:`ConfigGroup`: each field maps to one flat config key (the
-group's prefix plus the field's name, unless ``KEYS`` says otherwise), and a value from
+group's prefix plus the field's name, or the field's name alone for a field marked
+``unprefixed`` in its metadata (:func:`setting`)), and a value from
 YAML or from ``--config key=value`` is converted to the type of the field's default
 (:func:`coerce`). :func:`check_config` lists a configuration's problems against its JSON
 schema and its groups. The groups themselves are in :mod:`gaitfractal.settings`.
@@ -15,7 +16,27 @@ from collections.abc import Mapping, Sequence
 from dataclasses import asdict, fields
 from typing import Any, ClassVar
 
-__all__ = ["ConfigGroup", "check_config", "coerce", "show_default"]
+__all__ = ["ConfigGroup", "check_config", "coerce", "setting", "show_default"]
+
+
+def setting(default: Any, *, unprefixed: bool = False, item: type | None = None) -> Any:
+    """A settings field with its default and what the configuration needs to know of it.
+
+    ``unprefixed``: the field's config key is its name alone, not the group's prefix plus
+    its name (``recorder_hz`` among the ``clean_*`` keys); ``item``: the type of a list's
+    items.
+
+    Examples
+    --------
+    >>> setting(3, unprefixed=True).metadata["unprefixed"]
+    True
+    """
+    metadata: dict[str, Any] = {}
+    if unprefixed:
+        metadata["unprefixed"] = True
+    if item is not None:
+        metadata["item"] = item
+    return dataclasses.field(default=default, metadata=metadata)
 
 
 def coerce(default: Any, value: Any, item: type | None) -> Any:
@@ -51,15 +72,16 @@ def show_default(default: Any) -> str:
 class ConfigGroup:
     """Mixin: a frozen dataclass whose fields map to flat config keys."""
 
-    #: Prefix of the config keys (``holder_`` for field ``s_lo`` -> ``holder_s_lo``).
+    #: Prefix of the config keys (``holder_`` for field ``s_lo`` -> ``holder_s_lo``); a
+    #: field marked ``unprefixed`` (:func:`setting`) has its name as its key.
     PREFIX: ClassVar[str] = ""
-    #: Fields whose config key does not follow the prefix rule.
-    KEYS: ClassVar[dict[str, str]] = {}
 
     @classmethod
     def config_key(cls, name: str) -> str:
-        """The flat config key of field ``name``."""
-        return cls.KEYS.get(name, cls.PREFIX + name)
+        """The flat config key of field ``name``: the prefix plus the name, or the name
+        alone for an ``unprefixed`` field."""
+        f = {f.name: f for f in fields(cls)}[name]  # type: ignore[arg-type]
+        return name if f.metadata.get("unprefixed") else cls.PREFIX + name
 
     @classmethod
     def from_config(cls, config: Mapping[str, Any]):

@@ -143,7 +143,7 @@ def _read_strides(args: argparse.Namespace, records: RecordSettings
     path = Path(args.file)
     if not path.is_file():
         raise InputFileError(f"{path}: cannot read file: no such file")
-    return read_record(path, header_lines=records.header_lines,
+    return read_record(path, header_lines=records.text_header_lines,
                        wfdb_annotation=records.wfdb_annotation)
 
 
@@ -195,7 +195,7 @@ def _run_holder(args: argparse.Namespace) -> int:
         print("cleaning: off (--no-clean); every stride analysed", file=sys.stderr)
     else:
         print(f"cleaning ({cleaning.method}, first {cleaning.skip_seconds:g} s, "
-              f"{cleaning.max_dev:g} spreads): kept {out['n_kept']} of {out['n_raw']} "
+              f"{cleaning.max_sd:g} spreads): kept {out['n_kept']} of {out['n_raw']} "
               f"strides ({out['n_warmup']} warm-up, {out['n_outlier']} outliers)",
               file=sys.stderr)
     width = max(len(k) for k in out)
@@ -221,9 +221,9 @@ def _add_fetch(subparsers: argparse._SubParsersAction) -> None:
         formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     sp.add_argument("database", help="PhysioNet database, e.g. umwdb or gait-maturation-db")
     sp.add_argument("dest", help="target directory (created if needed)")
-    sp.add_argument("--db-version", default=d.version, metavar="VERSION",
+    sp.add_argument("--db-version", default=d.database_version, metavar="VERSION",
                     help="version directory of the database")
-    sp.add_argument("--base-url", default=d.base_url, help="PhysioNet's file root")
+    sp.add_argument("--base-url", default=d.physionet_base_url, help="PhysioNet's file root")
     sp.add_argument("--mirror", default=None, metavar="DIR",
                     help="read from a local copy laid out as DIR/DATABASE/VERSION/ "
                          "instead of the network")

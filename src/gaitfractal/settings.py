@@ -7,26 +7,27 @@ flat mapping (missing keys keep their defaults) and :meth:`subset` picks its key
 configuration, which is what a Snakemake rule passes as a param, so that changing an
 unrelated key reruns nothing.
 
-=====================  =================================  =========================
-class                  keys                               used by
-=====================  =================================  =========================
-:class:`DownloadSettings`   physionet_base_url, mirror, download_*   data.physionet
-:class:`RecordSettings`     record_pattern, ..., min_strides     data.records
-:class:`SampleSettings`     samples, data_dir, band_*          data.samples
-:class:`GroupSettings`      groups_*                           estimators.groups
-:class:`CleaningSettings`   clean_*                            data.records
-:class:`AnalysisSettings`   holder_*, dfa_*                    estimators
-:class:`SurrogateSettings`  surrogates_*                       estimators.summary
-:class:`ModelSettings`      scpg_* (model parameters)          model
-:class:`EnsembleSettings`   scpg_seed, scpg_n_seeds, scpg_strides_*   model ensembles
-:class:`SyntheticSettings`  synthetic_*                        model.synthetic
-:class:`FitSettings`        fit_*, reproduction_*              fit, report
-:class:`LyapunovSettings`   lyapunov_*                         model.lyapunov
-:class:`EstimatorCheckSettings`  check_fgn_*                  estimators.validation
-:class:`SensitivitySettings` sensitivity_*                    report.sensitivity
-:class:`MultifractalSettings`  mf_*                            estimators.multifractal
-:class:`CalibrationSettings`  calibration_*                    fit.calibration
-=====================  =================================  =========================
+==============================  ========================================  ====================
+class                           keys                                      used by
+==============================  ========================================  ====================
+:class:`DownloadSettings`       database, database_version, mirror, ...   data.physionet
+:class:`RecordSettings`         record_pattern, ..., min_strides          data.mapping, data.tables
+:class:`SampleSettings`         samples, data_dir, band_*                 data.samples, data.tables
+:class:`GroupSettings`          groups_*                                  estimators.groups
+:class:`CleaningSettings`       clean_*, recorder_hz                      data.cleaning
+:class:`AnalysisSettings`       holder_*, dfa_*                           estimators
+:class:`SurrogateSettings`      surrogates_*                              estimators.summary
+:class:`ModelSettings`          scpg_* (model parameters)                 model
+:class:`EnsembleSettings`       scpg_seed, scpg_n_seeds, scpg_strides_*   model ensembles
+:class:`SyntheticSettings`      synthetic_*                               model.synthetic
+:class:`FigureSettings`         figure_subject                            report.reproduction
+:class:`FitSettings`            fit_*, reproduction_*                     fit, report
+:class:`LyapunovSettings`       lyapunov_*                                model.lyapunov
+:class:`EstimatorCheckSettings` check_fgn_*                               estimators.validation
+:class:`SensitivitySettings`    sensitivity_*                             report.sensitivity
+:class:`MultifractalSettings`   mf_*                                      estimators.multifractal
+:class:`CalibrationSettings`    calibration_*                             fit.calibration
+==============================  ========================================  ====================
 
 Examples
 --------
@@ -45,7 +46,7 @@ from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 from gaitfractal import _config
-from gaitfractal._config import ConfigGroup
+from gaitfractal._config import ConfigGroup, setting
 from gaitfractal.model.scpg import SCPGParams
 from gaitfractal.paper import PAPER_LENGTHS
 
@@ -58,6 +59,7 @@ __all__ = [
     "DownloadSettings",
     "EnsembleSettings",
     "EstimatorCheckSettings",
+    "FigureSettings",
     "FitSettings",
     "GroupSettings",
     "LyapunovSettings",
@@ -128,13 +130,12 @@ def check_config(config: Mapping[str, Any], schema: Mapping[str, Any]) -> list[s
 class DownloadSettings(ConfigGroup):
     """Where and how files are fetched (docs/method.md §1)."""
 
-    KEYS: ClassVar[dict[str, str]] = {"base_url": "physionet_base_url", "mirror": "mirror",
-                                      "version": "database_version"}
     PREFIX: ClassVar[str] = "download_"
 
-    base_url: str = "https://physionet.org/files"
-    mirror: str = ""
-    version: str = "1.0.0"
+    database: str = setting("umwdb", unprefixed=True)
+    database_version: str = setting("1.0.0", unprefixed=True)
+    physionet_base_url: str = setting("https://physionet.org/files", unprefixed=True)
+    mirror: str = setting("", unprefixed=True)
     timeout: float = 30.0
     retries: int = 3
     backoff: float = 0.5
@@ -149,28 +150,22 @@ class RecordSettings(ConfigGroup):
     ``record_pattern`` and ``expected_records`` left empty / 0 take the database preset.
     """
 
-    KEYS: ClassVar[dict[str, str]] = {
-        "pattern": "record_pattern", "expected_records": "expected_records",
-        "header_lines": "text_header_lines", "wfdb_annotation": "wfdb_annotation",
-        "mapping_check": "mapping_check", "ratio_min": "mapping_length_ratio_min",
-        "ratio_max": "mapping_length_ratio_max", "min_strides": "min_strides",
-        "time_tolerance": "time_tolerance",
-    }
+    PREFIX: ClassVar[str] = ""
 
-    pattern: str = ""
+    record_pattern: str = ""
     expected_records: int = 0
-    header_lines: int = 0
+    text_header_lines: int = 0
     wfdb_annotation: str = "str"
     mapping_check: str = "error"
-    ratio_min: float = 0.3
-    ratio_max: float = 0.75
+    mapping_length_ratio_min: float = 0.3
+    mapping_length_ratio_max: float = 0.75
     min_strides: int = 100
     time_tolerance: float = 0.01
 
     @property
     def length_ratio(self) -> tuple[float, float]:
         """(min, max) length of a metronome walk relative to the free walk."""
-        return (self.ratio_min, self.ratio_max)
+        return (self.mapping_length_ratio_min, self.mapping_length_ratio_max)
 
 
 @dataclass(frozen=True)
@@ -190,7 +185,6 @@ class SampleSettings(ConfigGroup):
     (3.0, 6.0, 9.0, 15.0)
     """
 
-    KEYS: ClassVar[dict[str, str]] = {"samples": "samples", "data_dir": "data_dir"}
     PREFIX: ClassVar[str] = ""
 
     samples: str = ""
@@ -229,19 +223,18 @@ class CleaningSettings(ConfigGroup):
     """
 
     PREFIX: ClassVar[str] = "clean_"
-    KEYS: ClassVar[dict[str, str]] = {"max_dev": "clean_max_sd", "recorder_hz": "recorder_hz"}
 
     skip_seconds: float = 60.0
-    max_dev: float = 3.0
+    max_sd: float = 3.0
     method: str = "mad"
-    recorder_hz: float = 0.0
+    recorder_hz: float = setting(0.0, unprefixed=True)
 
     def __post_init__(self) -> None:
         if self.method not in ("mad", "sd"):
             raise ValueError(f"clean_method must be 'mad' or 'sd', got {self.method!r}")
-        if self.skip_seconds < 0 or self.max_dev <= 0 or self.recorder_hz < 0:
+        if self.skip_seconds < 0 or self.max_sd <= 0 or self.recorder_hz < 0:
             raise ValueError("need clean_skip_seconds >= 0, clean_max_sd > 0 and "
-                             f"recorder_hz >= 0, got {self.skip_seconds}, {self.max_dev}, "
+                             f"recorder_hz >= 0, got {self.skip_seconds}, {self.max_sd}, "
                              f"{self.recorder_hz}")
 
 
@@ -272,9 +265,6 @@ class AnalysisSettings(ConfigGroup):
     """
 
     PREFIX: ClassVar[str] = "holder_"
-    KEYS: ClassVar[dict[str, str]] = {k: k for k in ("dfa_order", "dfa_windows",
-                                                     "dfa_min_window",
-                                                     "dfa_max_window_fraction")}
 
     s_lo: float = 2.0
     voices: int = 8
@@ -284,10 +274,10 @@ class AnalysisSettings(ConfigGroup):
     slope_bound: float = 2.0
     coi: float = 3.0
     bin_width: float = 0.02
-    dfa_order: int = 1
-    dfa_windows: int = 16
-    dfa_min_window: int = 10
-    dfa_max_window_fraction: float = 1 / 8
+    dfa_order: int = setting(1, unprefixed=True)
+    dfa_windows: int = setting(16, unprefixed=True)
+    dfa_min_window: int = setting(10, unprefixed=True)
+    dfa_max_window_fraction: float = setting(1 / 8, unprefixed=True)
 
     def holder_kwargs(self, n: int) -> dict[str, object]:
         """Keyword arguments of ``local_holder_exponents`` for a series of length n."""
@@ -386,6 +376,15 @@ class SyntheticSettings(ConfigGroup):
 
 
 @dataclass(frozen=True)
+class FigureSettings(ConfigGroup):
+    """Which subject the single-subject figures (1, 2, 3 and 5) show (docs/method.md §6)."""
+
+    PREFIX: ClassVar[str] = "figure_"
+
+    subject: str = "auto"
+
+
+@dataclass(frozen=True)
 class FitSettings(ConfigGroup):
     """The simulation-based fits (docs/method.md §4) and the reproduction verdict.
 
@@ -400,9 +399,6 @@ class FitSettings(ConfigGroup):
     """
 
     PREFIX: ClassVar[str] = "fit_"
-    KEYS: ClassVar[dict[str, str]] = {"reproduction_k": "reproduction_k",
-                                      "reproduction_alpha": "reproduction_alpha",
-                                      "shared": "fit_shared"}
 
     seed: int = 7
     n_seeds: int = 20
@@ -419,8 +415,8 @@ class FitSettings(ConfigGroup):
         default=(0.005, 0.0075, 0.01, 0.015, 0.02, 0.03, 0.04, 0.06),
         metadata={"item": float})
     paper_n_seeds: int = 20
-    reproduction_k: float = 2.0
-    reproduction_alpha: float = 0.05
+    reproduction_k: float = setting(2.0, unprefixed=True)
+    reproduction_alpha: float = setting(0.05, unprefixed=True)
     shared: bool = False
     shared_n_seeds: int = 8
     shared_start: tuple[str, ...] = ()
@@ -671,6 +667,6 @@ class CalibrationSettings(ConfigGroup):
 
 _GROUPS = (DownloadSettings, RecordSettings, SampleSettings, GroupSettings, CleaningSettings,
            AnalysisSettings, SurrogateSettings, ModelSettings, EnsembleSettings,
-           SyntheticSettings, FitSettings,
+           SyntheticSettings, FigureSettings, FitSettings,
            LyapunovSettings, EstimatorCheckSettings, SensitivitySettings,
            MultifractalSettings, CalibrationSettings)

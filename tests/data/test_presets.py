@@ -345,7 +345,7 @@ def test_content_check_of_the_pace_presets_is_the_mapping_check():
         "subject": ["1"] * 2, "pace": ["normal"] * 2, "metronome": [False, True],
         "record": ["a", "b"], "file": ["1n.txt", "1mn.txt"], "mean_s": [1.1, 1.1],
         "n_raw": [1000, 1000]})
-    settings = RecordSettings(ratio_min=0.3, ratio_max=0.75)
+    settings = RecordSettings(mapping_length_ratio_min=0.3, mapping_length_ratio_max=0.75)
     assert check_content("umwdb", records, settings) == check_mapping(records) != []
     assert check_content("gait-maturation-db", records) == []
 

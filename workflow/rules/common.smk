@@ -151,7 +151,7 @@ def run_config_keys():
     """The configuration recorded with the results: all but the transport settings
     (where the files came from is in MANIFEST.tsv; how they were fetched changes no
     result, so changing it must rerun nothing)."""
-    transport = set(DownloadSettings.subset(config)) - {"database_version"}
+    transport = set(DownloadSettings.subset(config)) - {"database", "database_version"}
     return {k: v for k, v in config.items() if k not in transport}
 
 

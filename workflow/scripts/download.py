@@ -18,8 +18,9 @@ s = DownloadSettings.from_config(snakemake.config)
 # a synthetic cohort is always read from the mirror the pipeline generated
 mirror = "data/mirror" if preset(database)["synthetic"] else s.mirror
 try:
-    report = fetch_database(f"data/raw/{database}/{s.version}", database=database,
-                            version=s.version, base_url=s.base_url, mirror=mirror or None,
+    report = fetch_database(f"data/raw/{database}/{s.database_version}", database=database,
+                            version=s.database_version, base_url=s.physionet_base_url,
+                            mirror=mirror or None,
                             timeout=s.timeout, retries=s.retries, backoff=s.backoff,
                             deadline=s.deadline, retry_after_max=s.retry_after_max,
                             log=lambda line: print(line, file=sys.stderr))

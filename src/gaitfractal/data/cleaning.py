@@ -151,5 +151,5 @@ def clean_series(interval_s: ArrayLike, cleaning: CleaningSettings = CleaningSet
         interval = np.asarray(interval_s, dtype=float)
         time = np.cumsum(interval) if time_s is None else np.asarray(time_s, dtype=float)
     reasons = clean_reasons(time, interval, skip_seconds=cleaning.skip_seconds,
-                            max_dev=cleaning.max_dev, method=cleaning.method)
+                            max_dev=cleaning.max_sd, method=cleaning.method)
     return interval[reasons == "kept"], reasons

@@ -59,7 +59,7 @@ def record_covariates(records: pd.DataFrame) -> list[str]:
 
 def pattern_for(database: str, settings: RecordSettings) -> str:
     """The record pattern in force: the configured one, or the database preset's."""
-    return settings.pattern or str(preset(database)["record_pattern"])
+    return settings.record_pattern or str(preset(database)["record_pattern"])
 
 
 def expected_for(database: str, settings: RecordSettings) -> int:
@@ -118,7 +118,7 @@ def read_clean_record(root: str | Path, file: str, *,
     if manifest is not None:
         kind = fmt or ("wfdb" if file.endswith(".hea") else "text")
         verify_files(root, record_files(file, kind, settings.wfdb_annotation), manifest)
-    time, interval, fmt = read_record(Path(root) / file, header_lines=settings.header_lines,
+    time, interval, fmt = read_record(Path(root) / file, header_lines=settings.text_header_lines,
                                       wfdb_annotation=settings.wfdb_annotation,
                                       min_strides=settings.min_strides,
                                       tolerance=settings.time_tolerance, fmt=fmt)
@@ -327,7 +327,7 @@ def qc_report(records: pd.DataFrame, problems: Sequence[str], *,
         f"{len(records)} records, {tot.n_raw} raw strides, {tot.n_kept} kept "
         f"({100 * tot.n_kept / tot.n_raw:.1f} %): {tot.n_warmup} in the first "
         f"{cleaning.skip_seconds:g} s, {tot.n_outlier} outliers farther than "
-        f"{cleaning.max_dev:g} spreads ({cleaning.method}) from the median.",
+        f"{cleaning.max_sd:g} spreads ({cleaning.method}) from the median.",
         "", "## Mapping check", "",
     ]
     design = sheet_design(records).kind

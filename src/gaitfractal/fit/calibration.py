@@ -140,7 +140,7 @@ def cohort_observed(k: int, calibration: CalibrationSettings, *,
                                  rate_hz=cleaning.recorder_hz)
         source = f"calibration cohort {k}, record {row.record}"
         time, interval = parse_stride_text(text, source=source,
-                                           header_lines=records.header_lines,
+                                           header_lines=records.text_header_lines,
                                            tolerance=records.time_tolerance)
         validate_series(time, interval, source=source, min_strides=records.min_strides)
         out = process(interval, cleaning, analysis, time_s=time)
