@@ -20,7 +20,7 @@ TIMINGS := results/timings
 T0      := t0=$$(date +%s)
 TSAVE    = rc=$$?; mkdir -p $(TIMINGS); [ $$rc -ne 0 ] || echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/$(or $(TNAME),$@).s; exit $$rc
 
-.PHONY: all help reproduce demo calibrate test test-slurm bench report refresh readme lint lock clean
+.PHONY: all help reproduce demo calibrate test test-slurm bench report refresh readme config lint lock clean
 
 all: reproduce
 
@@ -71,6 +71,10 @@ refresh: $(STAMP)
 ## The HTML report of a run, results/<database>/report.html (pass the same CONFIG)
 report: $(STAMP)
 	$(call REPORT,$(DB)) $(if $(CONFIG),--config $(CONFIG))
+
+## Write the config schema and config/config.yaml from the settings (src/gaitfractal/settings.py)
+config: $(STAMP)
+	$(BIN)/python -m gaitfractal._config_files
 
 ## Paste the generated results into README.md (headlines, model findings, checks, bench)
 readme: $(STAMP)

@@ -109,7 +109,7 @@ def test_every_field_is_named_as_its_config_key():
 
     from gaitfractal import settings as mod
 
-    for group in mod._GROUPS:
+    for group in mod.GROUPS:
         assert not hasattr(group, "KEYS"), group
         for f in fields(group):
             key = group.config_key(f.name)
@@ -170,3 +170,111 @@ def test_check_config_on_the_shipped_config_and_its_schema():
     assert any(p.startswith("config key database='x': must be one of") for p in problems)
     assert any(p.startswith("config key fit_ci=2:") for p in problems)
     assert len(problems) == 3  # one line each; fit_stats is fine
+
+
+# --------------------------------------------------------------------------------------
+# One source: config.yaml, the schema and the dataclasses agree on every key
+# --------------------------------------------------------------------------------------
+def _shipped():
+    import yaml
+
+    from conftest import REPO
+
+    config = yaml.safe_load((REPO / "config" / "config.yaml").read_text(encoding="utf-8"))
+    schema = yaml.safe_load((REPO / "workflow" / "schemas" / "config.schema.yaml")
+                            .read_text(encoding="utf-8"))
+    return config, schema
+
+
+def test_committed_schema_and_config_are_what_make_config_renders():
+    from gaitfractal._config_files import rendered
+
+    from conftest import REPO
+
+    for path, text in rendered().items():
+        assert (REPO / path).read_text(encoding="utf-8") == text, (
+            f"{path} is not what `make config` renders from src/gaitfractal/settings.py")
+
+
+def _disagreements(config, schema) -> list[str]:
+    """Every disagreement among config.yaml, the schema and the dataclasses: the same keys
+    everywhere, and for each key the same default (in value and YAML type), range, enum,
+    pattern and description."""
+    from dataclasses import fields
+
+    import jsonschema
+
+    from gaitfractal._config import coerce, yaml_default
+    from gaitfractal.settings import GROUPS
+
+    props = schema["properties"]
+    rows = {g.config_key(f.name): (g, f) for g in GROUPS for f in fields(g)}
+    out = []
+    if len(rows) != sum(len(fields(g)) for g in GROUPS):
+        out.append("a key is read by two fields")
+    if not set(config) == set(props) == set(rows):
+        out.append(f"keys differ: {sorted(set(config) ^ set(props))} "
+                   f"{sorted(set(props) ^ set(rows))}")
+    bounds = {"minimum": "minimum", "maximum": "maximum",
+              "exclusive_minimum": "exclusiveMinimum", "exclusive_maximum": "exclusiveMaximum"}
+    for key, (_, f) in rows.items():
+        if key not in config or key not in props:
+            continue
+        prop, value, item = props[key], config[key], f.metadata.get("item")
+        md = f.metadata
+        checks = {
+            "config = schema default": (type(value) is type(prop.get("default"))
+                                        and value == prop.get("default")),
+            "config = dataclass default": (value == yaml_default(f)
+                                           and coerce(f.default, value, item) == f.default),
+            "range": all(prop.get(w) == md.get(n) for n, w in bounds.items()),
+            "enum": prop.get("enum") == (list(md["enum"]) if "enum" in md else None),
+            "pattern": prop.get("pattern") == md.get("pattern"),
+            "description": prop.get("description") == md["description"],
+            "required": (key in schema.get("required", [])) == bool(md.get("required")),
+        }
+        out += [f"{key}: {what}" for what, ok in checks.items() if not ok]
+    out += [f"config.yaml against the schema: {e.message}"
+            for e in jsonschema.Draft202012Validator(schema).iter_errors(config)]
+    return out
+
+
+def test_every_key_agrees_among_config_schema_and_dataclasses():
+    """Read back from the YAML files, not from the renderer."""
+    from gaitfractal.settings import GROUPS
+
+    config, schema = _shipped()
+    assert _disagreements(config, schema) == []
+    for group in GROUPS:
+        assert group.from_config(config) == group(), group
+
+
+def test_the_default_of_the_calibrated_interval_inflation_is_the_calibrated_one():
+    from gaitfractal.settings import FitSettings
+
+    config, schema = _shipped()
+    assert FitSettings().ci_inflation == config["fit_ci_inflation"] == 1.24
+    assert schema["properties"]["fit_ci_inflation"]["default"] == 1.24
+
+
+@pytest.mark.parametrize("change", ["config value", "config type", "schema default",
+                                    "schema range", "schema enum", "missing key"])
+def test_the_agreement_check_fails_on_any_disagreement(change):
+    import copy
+
+    config, schema = _shipped()
+    config, schema = dict(config), copy.deepcopy(schema)
+    props = schema["properties"]
+    if change == "config value":
+        config["fit_ci_inflation"] = 1.0
+    elif change == "config type":
+        config["holder_s_lo"] = 2.0
+    elif change == "schema default":
+        props["fit_seed"]["default"] = 8
+    elif change == "schema range":
+        props["fit_seed"]["minimum"] = 1
+    elif change == "schema enum":
+        props["scpg_boundary"]["enum"] = ["reflect"]
+    else:
+        del config["mf_seed"]
+    assert _disagreements(config, schema)

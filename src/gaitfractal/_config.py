@@ -12,30 +12,75 @@ schema and its groups. The groups themselves are in :mod:`gaitfractal.settings`.
 from __future__ import annotations
 
 import dataclasses
+import json
+import textwrap
 from collections.abc import Mapping, Sequence
-from dataclasses import asdict, fields
+from dataclasses import Field, asdict, fields
 from typing import Any, ClassVar
 
-__all__ = ["ConfigGroup", "check_config", "coerce", "setting", "show_default"]
+import yaml
+
+__all__ = ["ConfigGroup", "check_config", "coerce", "config_fields", "config_schema",
+           "render_config", "render_schema", "setting", "show_default", "yaml_default"]
 
 
-def setting(default: Any, *, unprefixed: bool = False, item: type | None = None) -> Any:
-    """A settings field with its default and what the configuration needs to know of it.
+def setting(default: Any, *, description: str, comment: str = "", section: str = "",
+            unprefixed: bool = False, item: type | None = None,
+            minimum: float | None = None, maximum: float | None = None,
+            exclusive_minimum: float | None = None, exclusive_maximum: float | None = None,
+            enum: Sequence[str] | None = None, pattern: str | None = None,
+            literal: str | None = None, required: bool = False) -> Any:
+    """A settings field: its default and all the configuration says of it.
 
-    ``unprefixed``: the field's config key is its name alone, not the group's prefix plus
-    its name (``recorder_hz`` among the ``clean_*`` keys); ``item``: the type of a list's
-    items.
+    The schema (``workflow/schemas/config.schema.yaml``) and ``config/config.yaml`` are
+    rendered from these (:func:`config_schema`, :func:`render_config`).
+
+    Parameters
+    ----------
+    default
+        The default value (its type is the field's: :func:`coerce`).
+    description : str
+        What the key means (the schema's description).
+    comment : str
+        The key's comment in config.yaml (empty: the description).
+    section : str
+        The config.yaml section the key sits in (empty: the group's ``SECTION``).
+    unprefixed : bool
+        The field's config key is its name alone, not the group's prefix plus its name
+        (``recorder_hz`` among the ``clean_*`` keys).
+    item : type
+        The type of a list's items.
+    minimum, maximum, exclusive_minimum, exclusive_maximum : float
+        The allowed range (inclusive or exclusive bounds).
+    enum : sequence of str
+        The allowed values (a vocabulary of :mod:`gaitfractal.vocabulary`).
+    pattern : str
+        A regex the value (a string) must match.
+    literal : str
+        The default as config.yaml spells it, where that is not the canonical rendering
+        of :func:`yaml_default` (``1.0`` for a float that would read ``1``).
+    required : bool
+        The schema requires the key.
 
     Examples
     --------
-    >>> setting(3, unprefixed=True).metadata["unprefixed"]
-    True
+    >>> f = setting(3, description="A count.", minimum=1, unprefixed=True)
+    >>> f.metadata["unprefixed"], f.metadata["minimum"]
+    (True, 1)
     """
-    metadata: dict[str, Any] = {}
+    metadata: dict[str, Any] = {"description": description}
+    for name, value in (("comment", comment), ("section", section), ("item", item),
+                        ("minimum", minimum), ("maximum", maximum),
+                        ("exclusive_minimum", exclusive_minimum),
+                        ("exclusive_maximum", exclusive_maximum),
+                        ("enum", None if enum is None else tuple(enum)), ("pattern", pattern),
+                        ("literal", literal)):
+        if value is not None and value != "":
+            metadata[name] = value
     if unprefixed:
         metadata["unprefixed"] = True
-    if item is not None:
-        metadata["item"] = item
+    if required:
+        metadata["required"] = True
     return dataclasses.field(default=default, metadata=metadata)
 
 
@@ -45,8 +90,12 @@ def coerce(default: Any, value: Any, item: type | None) -> Any:
 
     Examples
     --------
+    An empty string is an empty list.
+
     >>> coerce(0.5, "3", None), coerce(False, "True", None), coerce((), "1, 2", int)
     (3.0, True, (1, 2))
+    >>> coerce((), "", str)
+    ()
     """
     if isinstance(default, bool):
         if isinstance(value, str):
@@ -54,8 +103,7 @@ def coerce(default: Any, value: Any, item: type | None) -> Any:
         return bool(value)
     if isinstance(default, tuple):
         if isinstance(value, str):
-            # "" is an empty list of numbers (a list of strings keeps its one empty item)
-            parts = value.split(",") if value.strip() or item in (None, str) else []
+            parts = value.split(",") if value.strip() else []
         else:  # a list, or one number (``--config key=3000`` arrives as an int)
             parts = list(value) if isinstance(value, list | tuple) else [value]
         return tuple((item or str)(p.strip() if isinstance(p, str) else p) for p in parts)
@@ -75,6 +123,8 @@ class ConfigGroup:
     #: Prefix of the config keys (``holder_`` for field ``s_lo`` -> ``holder_s_lo``); a
     #: field marked ``unprefixed`` (:func:`setting`) has its name as its key.
     PREFIX: ClassVar[str] = ""
+    #: The config.yaml section of the group's keys (a field's ``section`` overrides it).
+    SECTION: ClassVar[str] = ""
 
     @classmethod
     def config_key(cls, name: str) -> str:
@@ -109,6 +159,124 @@ class ConfigGroup:
 
     def as_dict(self) -> dict[str, Any]:
         return asdict(self)  # type: ignore[call-overload]
+
+
+# --- the schema and config.yaml, rendered from the groups ------------------------------
+#: Where the rendered files live, relative to the repository (``make config`` writes them).
+SCHEMA_PATH = "workflow/schemas/config.schema.yaml"
+CONFIG_PATH = "config/config.yaml"
+_JSON_TYPES = {bool: "boolean", int: "integer", float: "number", str: "string"}
+
+
+def config_fields(groups: Sequence[type[ConfigGroup]]
+                  ) -> list[tuple[str, str, type[ConfigGroup], Field]]:
+    """(section, key, group, field) of every key, in the rendered files' order: sections
+    in the order they first appear among the groups' fields, keys in field order within
+    a section."""
+    rows = [(f.metadata.get("section") or g.SECTION, g.config_key(f.name), g, f)
+            for g in groups for f in fields(g)]  # type: ignore[arg-type]
+    order = list(dict.fromkeys(r[0] for r in rows))
+    return sorted(rows, key=lambda r: order.index(r[0]))
+
+
+def yaml_default(f: Field) -> Any:
+    """A field's default as config.yaml and the schema hold it: a list as its
+    comma-separated string, a float of integral value as an int (``30`` for 30.0) unless
+    the field's ``literal`` spells it otherwise.
+
+    Examples
+    --------
+    >>> yaml_default(setting((0.25, 1.0), description="", item=float))
+    '0.25,1'
+    >>> yaml_default(setting(30.0, description="")), yaml_default(setting(0.5, description=""))
+    (30, 0.5)
+    """
+    if "literal" in f.metadata:
+        return yaml.safe_load(f.metadata["literal"])
+    d = f.default
+    if isinstance(d, tuple):
+        return ",".join(_number(x) if isinstance(x, float) else str(x) for x in d)
+    if isinstance(d, float) and d.is_integer():
+        return int(d)
+    return d
+
+
+def _number(x: float) -> str:
+    return str(int(x)) if x.is_integer() else repr(x)
+
+
+def key_schema(f: Field) -> dict[str, Any]:
+    """The JSON schema of one field's key."""
+    md, d = f.metadata, f.default
+    if isinstance(d, tuple):
+        item = md.get("item", str)
+        kind: Any = "string" if item is str else ["string", _JSON_TYPES[item]]
+    else:
+        kind = _JSON_TYPES[type(d)]
+    out: dict[str, Any] = {"type": kind}
+    for name, word in (("enum", "enum"), ("pattern", "pattern"), ("minimum", "minimum"),
+                       ("maximum", "maximum"), ("exclusive_minimum", "exclusiveMinimum"),
+                       ("exclusive_maximum", "exclusiveMaximum")):
+        if name in md:
+            out[word] = list(md[name]) if name == "enum" else md[name]
+    out["default"] = yaml_default(f)
+    out["description"] = md["description"]
+    return out
+
+
+def config_schema(groups: Sequence[type[ConfigGroup]]) -> dict[str, Any]:
+    """The JSON schema of the flat configuration (``workflow/schemas/config.schema.yaml``)."""
+    rows = config_fields(groups)
+    return {"$schema": "https://json-schema.org/draft/2020-12/schema",
+            "description": "gaitfractal configuration (config/config.yaml); every key is flat.",
+            "type": "object", "additionalProperties": False,
+            "properties": {key: key_schema(f) for _, key, _, f in rows},
+            "required": [key for _, key, _, f in rows if f.metadata.get("required")]}
+
+
+def render_schema(groups: Sequence[type[ConfigGroup]]) -> str:
+    """The text of ``workflow/schemas/config.schema.yaml``."""
+    head = ("# Generated by `make config` from the settings dataclasses "
+            "(src/gaitfractal/settings.py):\n# edit those, not this file.\n")
+    return head + yaml.safe_dump(config_schema(groups), sort_keys=False, allow_unicode=True,
+                                 width=92)
+
+
+def _scalar(value: Any) -> str:
+    """One YAML scalar, as config.yaml spells it."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int | float):
+        return str(value)
+    plain = yaml.safe_dump(value, allow_unicode=True, width=10_000).removesuffix("\n...\n")
+    plain = plain.strip()
+    return plain if yaml.safe_load(plain) == value and not plain.startswith(("'", '"')) else (
+        json.dumps(value, ensure_ascii=False))
+
+
+def render_config(groups: Sequence[type[ConfigGroup]], header: str = "") -> str:
+    """The text of ``config/config.yaml``: ``header``, then every key with its default
+    and its comment, under its section's heading."""
+    width, column = 100, 32
+    lines = header.rstrip("\n").splitlines() if header else []
+    section = None
+    for sec, key, _, f in config_fields(groups):
+        if sec != section:
+            section = sec
+            title = textwrap.wrap(sec, width - 10)
+            first = f"# --- {title[0]} "
+            lines += ["", first + "-" * max(3, width - 12 - len(first))]
+            lines += [f"# {t}" for t in title[1:]]
+        text = f"{key}: {f.metadata.get('literal') or _scalar(yaml_default(f))}"
+        comment = f.metadata.get("comment") or f.metadata["description"]
+        at = max(column, len(text) + 2)
+        if at > width - 30:  # a long value: its comment goes above it
+            lines += [f"# {t}" for t in textwrap.wrap(comment, width - 2)] + [text]
+            continue
+        parts = textwrap.wrap(comment, width - at - 2)
+        lines.append(text.ljust(at) + "# " + parts[0])
+        lines += [" " * at + "# " + t for t in parts[1:]]
+    return "\n".join(lines) + "\n"
 
 
 def check_config(config: Mapping[str, Any], schema: Mapping[str, Any],

@@ -42,16 +42,31 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from gaitfractal import _config
 from gaitfractal._config import ConfigGroup, setting
-from gaitfractal.model.scpg import SCPGParams
-from gaitfractal.paper import PAPER_LENGTHS
+from gaitfractal.paper import F0_NORMAL, PAPER_LENGTHS
+from gaitfractal.vocabulary import (
+    BOUNDARIES,
+    C_READINGS,
+    CHAIN_STARTS,
+    CLEAN_METHODS,
+    DATABASE_CHOICES,
+    FIT_PARAM_SETS,
+    FIT_STATS,
+    MAPPING_CHECKS,
+    NUMBER,
+    SHARED_PARAMS,
+    SURROGATE_KINDS,
+    WALKER_STARTS,
+    list_pattern,
+)
 
 __all__ = [
     "FIT_PARAM_SETS",
+    "GROUPS",
     "AnalysisSettings",
     "CalibrationSettings",
     "check_config",
@@ -74,12 +89,11 @@ __all__ = [
 ]
 
 
-#: The model's defaults (the paper's settings, and the choices of docs/method.md §3).
-_MODEL = SCPGParams()
 
-#: The parameter sets a fit may estimate (config ``fit_params``): A alone, or A with the
-#: chain's correlation range r0n, or with r0n and the walker's step C (docs/method.md §4).
-FIT_PARAM_SETS = ("A", "A,r0n", "A,r0n,C")
+#: Config sections of the model's choices that the paper leaves open, and of the fit of
+#: more than A (fields of ModelSettings and FitSettings).
+_MODEL_CHOICES = "SCPG model: choices the paper leaves open (docs/method.md §3)"
+_SURFACE = "fitting more than A per condition (simulated method of moments; docs/method.md §4.1)"
 
 
 def parse_fit_params(value: object, key: str = "fit_params") -> tuple[str, ...]:
@@ -123,7 +137,7 @@ def check_config(config: Mapping[str, Any], schema: Mapping[str, Any]) -> list[s
     >>> check_config({"fit_stats": "h0,cv"}, schema)
     []
     """
-    return _config.check_config(config, schema, _GROUPS)
+    return _config.check_config(config, schema, GROUPS)
 
 
 @dataclass(frozen=True)
@@ -131,16 +145,51 @@ class DownloadSettings(ConfigGroup):
     """Where and how files are fetched (docs/method.md §1)."""
 
     PREFIX: ClassVar[str] = "download_"
+    SECTION: ClassVar[str] = "data source"
 
-    database: str = setting("umwdb", unprefixed=True)
-    database_version: str = setting("1.0.0", unprefixed=True)
-    physionet_base_url: str = setting("https://physionet.org/files", unprefixed=True)
-    mirror: str = setting("", unprefixed=True)
-    timeout: float = 30.0
-    retries: int = 3
-    backoff: float = 0.5
-    deadline: float = 0.0
-    retry_after_max: float = 60.0
+    database: str = setting(
+        "umwdb", unprefixed=True, enum=DATABASE_CHOICES, required=True,
+        description=("PhysioNet database to analyse (umwdb, the paper's; gait-maturation-db, "
+                     "the children; gaitdb, young, old and Parkinson's subjects; gaitndd, "
+                     "controls and Parkinson's, Huntington's and ALS patients); synthetic is "
+                     "the offline stand-in for umwdb; local reads your own stride files "
+                     "through a sample sheet (samples, data_dir)."),
+        comment=("umwdb (the paper's data), gait-maturation-db, gaitdb, gaitndd, synthetic, "
+                 "local (your own files: samples, data_dir)"))
+    database_version: str = setting(
+        "1.0.0", unprefixed=True, pattern=r"^[0-9]+\.[0-9]+\.[0-9]+$", required=True,
+        description="PhysioNet version directory of the database.",
+        comment="PhysioNet version directory")
+    physionet_base_url: str = setting(
+        "https://physionet.org/files", unprefixed=True, pattern="^https?://", required=True,
+        description="Root URL under which <database>/<version>/ lives.")
+    mirror: str = setting(
+        "", unprefixed=True,
+        description=("Local directory laid out as <mirror>/<database>/<version>/; empty to use "
+                     "HTTP."),
+        comment="local directory laid out as <mirror>/<database>/<version>/")
+    timeout: float = setting(
+        30.0, exclusive_minimum=0,
+        description="Seconds allowed per connection and per read.",
+        comment="seconds, per connection and per read")
+    retries: int = setting(
+        3, minimum=0, maximum=10,
+        description="Retries per request (connection errors, HTTP 429/5xx, truncated bodies).",
+        comment="retries per request (connection errors, 5xx, truncation)")
+    backoff: float = setting(
+        0.5, minimum=0,
+        description="Backoff factor in seconds between retries (doubling).",
+        comment="backoff factor, seconds (waits 0.5, 1, 2, ...)")
+    deadline: float = setting(
+        0.0, minimum=0,
+        description=("Seconds allowed for the whole transfer of one file, however steadily a "
+                     "server trickles it; 0 for 10 times download_timeout."),
+        comment="seconds allowed for one file however it trickles; 0 = 10 x timeout")
+    retry_after_max: float = setting(
+        60.0, minimum=0,
+        description=("Longest wait in seconds that a server's Retry-After header may impose "
+                     "before a retry (longer requests are capped, and logged)."),
+        comment="longest wait a server's Retry-After may impose, seconds")
 
 
 @dataclass(frozen=True)
@@ -151,16 +200,48 @@ class RecordSettings(ConfigGroup):
     """
 
     PREFIX: ClassVar[str] = ""
+    SECTION: ClassVar[str] = "records: mapping files to conditions, and cleaning"
 
-    record_pattern: str = ""
-    expected_records: int = 0
-    text_header_lines: int = 0
-    wfdb_annotation: str = "str"
-    mapping_check: str = "error"
-    mapping_length_ratio_min: float = 0.3
-    mapping_length_ratio_max: float = 0.75
-    min_strides: int = 100
-    time_tolerance: float = 0.01
+    record_pattern: str = setting(
+        "",
+        description=("Regex with named groups subject, pace and optionally metronome, searched "
+                     "in each file name; empty for the database preset."),
+        comment="regex with named groups subject, pace[, metronome]; \"\" = database preset")
+    expected_records: int = setting(
+        0, minimum=0,
+        description="Number of records the pattern must match; 0 for the database preset.",
+        comment="number of records the pattern must match; 0 = database preset")
+    text_header_lines: int = setting(
+        0, minimum=0,
+        description="Header lines to skip in text stride files.",
+        comment="header lines to skip in text stride files")
+    wfdb_annotation: str = setting(
+        "str", pattern="^[A-Za-z0-9_]+$",
+        description="Extension of WFDB stride annotation files.",
+        comment="extension of WFDB stride annotation files")
+    mapping_check: str = setting(
+        "error", enum=MAPPING_CHECKS,
+        description=("Whether a mapping that disagrees with the content stops the run or is "
+                     "only reported."),
+        comment="error | warn: what an inconsistent mapping does")
+    mapping_length_ratio_min: float = setting(
+        0.3, exclusive_minimum=0,
+        description="Lowest accepted ratio of metronome to free walk length (strides).",
+        comment="metronome walk / free walk length (strides), lower bound")
+    mapping_length_ratio_max: float = setting(
+        0.75, exclusive_minimum=0,
+        description="Highest accepted ratio of metronome to free walk length (strides).",
+        comment="... upper bound")
+    min_strides: int = setting(
+        100, minimum=1,
+        description="A record with fewer raw, or kept, strides is an error.",
+        comment="a record with fewer raw or kept strides is an error")
+    time_tolerance: float = setting(
+        0.01, exclusive_minimum=0,
+        description=("Seconds by which a two-column file's heel-strike times may differ from "
+                     "the running sum of its intervals before the file is refused (PhysioNet's "
+                     "files agree to 1e-4 s)."),
+        comment="s: two-column files' times must follow their intervals this closely")
 
     @property
     def length_ratio(self) -> tuple[float, float]:
@@ -186,12 +267,34 @@ class SampleSettings(ConfigGroup):
     """
 
     PREFIX: ClassVar[str] = ""
+    SECTION: ClassVar[str] = "the sample sheet and the design (docs/method.md §1)"
 
-    samples: str = ""
-    data_dir: str = ""
-    band_covariate: str = ""
-    band_edges: tuple[float, ...] = field(default=(), metadata={"item": float})
-    band_count: int = 3
+    samples: str = setting(
+        "",
+        description=("Sample sheet (tab-separated; record, path, subject, group[, pace, "
+                     "metronome, format, covariates]; docs/method.md §1); empty for the "
+                     "database preset's own, written to results/<database>/samples.tsv."),
+        comment=("sample sheet (TSV: record, path, subject, group[, pace, metronome, format, "
+                 "covariates]); \"\" = the preset's, written to results/<db>/samples.tsv"))
+    data_dir: str = setting(
+        "",
+        description="Folder the sample sheet's paths are relative to; only with database=local.",
+        comment="folder the sheet's paths are relative to (database=local only)")
+    band_covariate: str = setting(
+        "",
+        description=("Numeric covariate of the sheet that splits each group into bands "
+                     "(conditions); empty for the preset's (age_years for gait-maturation-db), "
+                     "none for no bands."),
+        comment=("covariate splitting groups into bands; \"\" = preset's (children: "
+                 "age_years); none"))
+    band_edges: tuple[float, ...] = setting(
+        (), item=float,
+        description=("Comma-separated band edges of band_covariate, e.g. \"3,6,9,14\"; empty "
+                     "for band_count bands of about equal size."),
+        comment="band edges, e.g. \"3,6,9,14\"; \"\" = band_count bands of about equal size")
+    band_count: int = setting(
+        3, minimum=1,
+        description="Number of covariate bands when band_edges is empty.")
 
     def __post_init__(self) -> None:
         if self.band_count < 1:
@@ -205,11 +308,25 @@ class GroupSettings(ConfigGroup):
     """The per-condition summaries and comparisons over subjects (docs/method.md §2)."""
 
     PREFIX: ClassVar[str] = "groups_"
+    SECTION: ClassVar[str] = "the sample sheet and the design (docs/method.md §1)"
 
-    n_boot: int = 2000
-    ci: float = 0.95
-    seed: int = 24
-    alpha: float = 0.05
+    n_boot: int = setting(
+        2000, minimum=2,
+        description=("Bootstrap replicates over subjects of the per-condition summaries and "
+                     "comparisons."),
+        comment="bootstrap over subjects of the per-condition summaries")
+    ci: float = setting(
+        0.95, exclusive_minimum=0, exclusive_maximum=1,
+        description="Level of the per-condition and comparison intervals.",
+        comment="their interval level")
+    seed: int = setting(
+        24, minimum=0,
+        description="Seed of the bootstrap over subjects of the per-condition summaries.",
+        comment="their seed")
+    alpha: float = setting(
+        0.05, exclusive_minimum=0, exclusive_maximum=1,
+        description="Level at which a difference between conditions is listed in the headline.",
+        comment="level at which the headline lists a difference between conditions")
 
 
 @dataclass(frozen=True)
@@ -223,15 +340,33 @@ class CleaningSettings(ConfigGroup):
     """
 
     PREFIX: ClassVar[str] = "clean_"
+    SECTION: ClassVar[str] = "records: mapping files to conditions, and cleaning"
 
-    skip_seconds: float = 60.0
-    max_sd: float = 3.0
-    method: str = "mad"
-    recorder_hz: float = setting(0.0, unprefixed=True)
+    skip_seconds: float = setting(
+        60.0, minimum=0,
+        description="Strides ending in the first this many seconds of a walk are dropped.",
+        comment="drop strides in the first seconds of a walk")
+    max_sd: float = setting(
+        3.0, exclusive_minimum=0,
+        description="Strides farther than this many spreads from the median are dropped.",
+        comment="drop strides farther than this many spreads from the median")
+    method: str = setting(
+        "mad", enum=CLEAN_METHODS,
+        description="Spread used by the outlier rule, scaled MAD (robust) or standard deviation.",
+        comment="mad (1.4826 * median absolute deviation) | sd")
+    recorder_hz: float = setting(
+        0.0, unprefixed=True, minimum=0,
+        description=("Sampling rate (Hz) of the recorder that timed the heel strikes; "
+                     "simulated series are quantised to it before they are cleaned and "
+                     "analysed, as the records were (docs/method.md §1); 0 takes the database "
+                     "preset (300 Hz for PhysioNet's and the synthetic databases)."),
+        comment=("Hz at which the recorder timed heel strikes; model series are quantised to "
+                 "it before cleaning; 0 = database preset (300)"))
 
     def __post_init__(self) -> None:
-        if self.method not in ("mad", "sd"):
-            raise ValueError(f"clean_method must be 'mad' or 'sd', got {self.method!r}")
+        if self.method not in CLEAN_METHODS:
+            raise ValueError(f"clean_method must be {' or '.join(map(repr, CLEAN_METHODS))}, "
+                             f"got {self.method!r}")
         if self.skip_seconds < 0 or self.max_sd <= 0 or self.recorder_hz < 0:
             raise ValueError("need clean_skip_seconds >= 0, clean_max_sd > 0 and "
                              f"recorder_hz >= 0, got {self.skip_seconds}, {self.max_sd}, "
@@ -265,19 +400,58 @@ class AnalysisSettings(ConfigGroup):
     """
 
     PREFIX: ClassVar[str] = "holder_"
+    SECTION: ClassVar[str] = (
+        "local Hölder exponents (Struzik's mean-field estimator; docs/method.md §2)")
 
-    s_lo: float = 2.0
-    voices: int = 8
-    s_max_fraction: float = 1 / 16
-    fit_min: float = 0.0
-    fit_max_fraction: float = 0.0
-    slope_bound: float = 2.0
-    coi: float = 3.0
-    bin_width: float = 0.02
-    dfa_order: int = setting(1, unprefixed=True)
-    dfa_windows: int = setting(16, unprefixed=True)
-    dfa_min_window: int = setting(10, unprefixed=True)
-    dfa_max_window_fraction: float = setting(1 / 8, unprefixed=True)
+    s_lo: float = setting(
+        2.0, minimum=1,
+        description="Small scale (samples) at which local exponents are read.",
+        comment="small scale (samples) at which local exponents are read")
+    voices: int = setting(
+        8, minimum=1, maximum=64,
+        description="Scales per octave.",
+        comment="scales per octave")
+    s_max_fraction: float = setting(
+        1 / 16, maximum=0.5, exclusive_minimum=0,
+        description="Largest scale as a fraction of the series length.",
+        comment="largest scale = N / 16")
+    fit_min: float = setting(
+        0.0, minimum=0,
+        description="Start of the mean-field fit range in samples; 0 for s_lo.",
+        comment="mean-field fit range start (samples); 0 = s_lo")
+    fit_max_fraction: float = setting(
+        0.0, minimum=0, maximum=0.5,
+        description=("End of the mean-field fit range as a fraction of the length; 0 for the "
+                     "largest scale."),
+        comment="mean-field fit range end as a fraction of N; 0 = largest scale")
+    slope_bound: float = setting(
+        2.0, exclusive_minimum=0,
+        description="Bound on |d ln|W| / d ln s| between linked maxima.",
+        comment="bound on |d ln|W| / d ln s| between linked maxima")
+    coi: float = setting(
+        3.0, minimum=0,
+        description="Cone-of-influence factor.",
+        comment="cone of influence: drop maxima within coi * s of an end")
+    bin_width: float = setting(
+        0.02, maximum=0.5, exclusive_minimum=0,
+        description="Histogram bin width of the Gaussian fit.",
+        comment="histogram bin of the Gaussian fit")
+    dfa_order: int = setting(
+        1, unprefixed=True, minimum=1, maximum=3,
+        description="DFA detrending order.",
+        comment="DFA cross-check: detrending order")
+    dfa_windows: int = setting(
+        16, unprefixed=True, minimum=4,
+        description="Number of log-spaced DFA windows.",
+        comment="number of log-spaced windows")
+    dfa_min_window: int = setting(
+        10, unprefixed=True, minimum=4,
+        description="Smallest DFA window (strides).",
+        comment="smallest window (strides)")
+    dfa_max_window_fraction: float = setting(
+        1 / 8, unprefixed=True, maximum=0.25, exclusive_minimum=0,
+        description="Largest DFA window as a fraction of the length.",
+        comment="largest window = N / 8")
 
     def holder_kwargs(self, n: int) -> dict[str, object]:
         """Keyword arguments of ``local_holder_exponents`` for a series of length n."""
@@ -300,10 +474,21 @@ class SurrogateSettings(ConfigGroup):
     """The monofractal null of the width test (docs/method.md §5)."""
 
     PREFIX: ClassVar[str] = "surrogates_"
+    SECTION: ClassVar[str] = (
+        "local Hölder exponents (Struzik's mean-field estimator; docs/method.md §2)")
 
-    n: int = 100
-    kinds: tuple[str, ...] = ("fgn", "phase", "shuffle")
-    seed: int = 1
+    n: int = setting(
+        100, minimum=2,
+        description="Monofractal surrogates per record and kind.",
+        comment="monofractal surrogates per record and kind")
+    kinds: tuple[str, ...] = setting(
+        ("fgn", "phase", "shuffle"), pattern=list_pattern(SURROGATE_KINDS),
+        description="Comma-separated surrogate kinds.",
+        comment="fgn (Davies-Harte, H = h0 + 1), phase-randomised, shuffled")
+    seed: int = setting(
+        1, minimum=0,
+        description="Seed of the surrogates (combined with the record id).",
+        comment="seed of the surrogates (combined with the record id)")
 
 
 @dataclass(frozen=True)
@@ -318,25 +503,86 @@ class ModelSettings(ConfigGroup):
     """
 
     PREFIX: ClassVar[str] = "scpg_"
+    SECTION: ClassVar[str] = "SCPG model (docs/method.md §3)"
 
-    f0n: float = _MODEL.f0n
-    f0n_from_data: bool = False
-    gamma: float = _MODEL.gamma
-    r0n: float = _MODEL.r0n
-    B: float = _MODEL.B
-    C: float = _MODEL.C
-    mu: float = _MODEL.mu
-    p: float = _MODEL.p
-    chain_length: int = _MODEL.chain_length
-    boundary: str = _MODEL.boundary
-    standardize: bool = _MODEL.standardize
-    transient: int = _MODEL.transient
-    dt: float = _MODEL.dt
-    x_init: float = _MODEL.x_init
-    v_init: float = _MODEL.v_init
-    walker_start: str = _MODEL.walker_start
-    chain_start: str = _MODEL.chain_start
-    C_reading: str = _MODEL.C_reading
+    f0n: float = setting(
+        F0_NORMAL, exclusive_minimum=0, section=_MODEL_CHOICES,
+        description=("Normal-pace frequency f0n (Hz) of r0 = r0n [1 + B (f0 - f0n)^2]; the "
+                     "paper's 1/1.1 Hz (docs/method.md §3)."),
+        comment="normal-pace frequency of the r0 law (Hz; the paper's 1/1.1)")
+    f0n_from_data: bool = setting(
+        False, section=_MODEL_CHOICES,
+        description=("The fit and the fitted ensembles take f0n from the data (1 / mean stride "
+                     "of the normal free walks) instead of scpg_f0n."),
+        comment="true: the fit and fitted ensembles take f0n from the data")
+    gamma: float = setting(
+        0.02, minimum=0,
+        description="Frequency scale gamma of the AR(1) chain (Hz).",
+        comment="frequency scale of the AR(1) chain")
+    r0n: float = setting(
+        25.0, exclusive_minimum=0,
+        description="Correlation range r0 at normal pace.",
+        comment="correlation range at normal pace")
+    B: float = setting(
+        50.0, minimum=0,
+        description="Pace dependence B of the correlation range.",
+        comment="r0 = r0n [1 + B (f0 - f0n)^2]")
+    C: float = setting(
+        25.0, exclusive_minimum=0,
+        description="SD of the random walker's steps.",
+        comment="SD of the random walker's steps")
+    mu: float = setting(
+        1.0, minimum=0,
+        description="Van der Pol nonlinearity mu.",
+        comment="Van der Pol nonlinearity")
+    p: float = setting(
+        1.0, exclusive_minimum=0,
+        description="Van der Pol amplitude p.",
+        comment="Van der Pol amplitude")
+    chain_length: int = setting(
+        20000, minimum=2,
+        description="Nodes of the frequency chain.",
+        comment="nodes of the frequency chain")
+    boundary: str = setting(
+        "reflect", enum=BOUNDARIES,
+        description="Ends of the chain.",
+        comment="reflect | periodic ends of the chain")
+    standardize: bool = setting(
+        True,
+        description="Standardised AR(1) chain (Var X = 1) or the literal unit-innovation reading.",
+        comment="true: Var X = 1; false: literal unit innovations")
+    transient: int = setting(
+        250, minimum=0,
+        description=("Cycles dropped at the start of a simulation, so that the oscillator "
+                     "forgets its initial state (about 5 e-folding times at the normal free "
+                     "setting, docs/method.md §3)."),
+        comment="cycles dropped at the start")
+    dt: float = setting(
+        0.005, maximum=0.02, exclusive_minimum=0,
+        description="RK4 step (s).",
+        comment="RK4 step (s)")
+    x_init: float = setting(
+        0.001, section=_MODEL_CHOICES,
+        description="Initial position x(0) of the Van der Pol oscillator (the paper gives none).",
+        comment="initial state of the oscillator: x(0) ...")
+    v_init: float = setting(
+        0.0, section=_MODEL_CHOICES, literal="0.0",
+        description="Initial velocity x'(0) of the Van der Pol oscillator.",
+        comment="... and x'(0)")
+    walker_start: str = setting(
+        "middle", enum=WALKER_STARTS, section=_MODEL_CHOICES,
+        description="First node of the random walker, mid-chain or drawn uniformly.",
+        comment="middle | random: the walker's first node")
+    chain_start: str = setting(
+        "stationary", enum=CHAIN_STARTS, section=_MODEL_CHOICES,
+        description="X_0 of the AR(1) chain, from its stationary distribution or 0.",
+        comment="stationary | zero: how X_0 of the AR(1) chain is drawn")
+    C_reading: str = setting(
+        "sd", enum=C_READINGS, section=_MODEL_CHOICES,
+        description=("What the paper's \"Gaussian distribution of width C\" of the walker's "
+                     "steps is, its standard deviation, full width at half maximum or "
+                     "variance."),
+        comment="sd | fwhm | variance: what the walker's \"width C\" is")
 
     def overrides(self) -> dict[str, Any]:
         """Field -> value, for ``SCPGParams(**...)`` (all but ``f0n_from_data``, which
@@ -349,12 +595,26 @@ class EnsembleSettings(ConfigGroup):
     """Model ensembles: seed, realisations per condition, free-walk lengths per pace."""
 
     PREFIX: ClassVar[str] = "scpg_"
+    SECTION: ClassVar[str] = "SCPG model (docs/method.md §3)"
 
-    seed: int = 2003
-    n_seeds: int = 20
-    strides_slow: int = PAPER_LENGTHS["slow"]
-    strides_normal: int = PAPER_LENGTHS["normal"]
-    strides_fast: int = PAPER_LENGTHS["fast"]
+    seed: int = setting(
+        2003, minimum=0,
+        description="Seed of the model ensembles.",
+        comment="seed of the model ensembles")
+    n_seeds: int = setting(
+        20, minimum=1,
+        description="Realisations per condition.",
+        comment="realisations per condition")
+    strides_slow: int = setting(
+        PAPER_LENGTHS["slow"], minimum=200,
+        description="Free-walk length (strides) of a simulated slow series; metronome is half.",
+        comment="free-walk length (strides) of a simulated series; metronome = half")
+    strides_normal: int = setting(
+        PAPER_LENGTHS["normal"], minimum=200,
+        description="Free-walk length of a simulated normal series.")
+    strides_fast: int = setting(
+        PAPER_LENGTHS["fast"], minimum=200,
+        description="Free-walk length of a simulated fast series.")
 
     def lengths(self, pace: str) -> dict[str, int]:
         """walk -> strides of a simulated series at ``pace`` (metronome: half)."""
@@ -367,12 +627,28 @@ class SyntheticSettings(ConfigGroup):
     """The synthetic stand-in cohort of ``make demo`` (docs/method.md §1)."""
 
     PREFIX: ClassVar[str] = "synthetic_"
+    SECTION: ClassVar[str] = "synthetic cohort (database=synthetic, make demo)"
 
-    seed: int = 20031
-    subjects: int = 10
-    jitter_A: float = 0.15
-    jitter_f0: float = 0.03
-    pauses: int = 3
+    seed: int = setting(
+        20031, minimum=0,
+        description="Seed of the synthetic cohort.",
+        comment="seed of the synthetic cohort")
+    subjects: int = setting(
+        10, minimum=1, maximum=99,
+        description="Subjects of the synthetic cohort.",
+        comment="subjects (each walks the six conditions)")
+    jitter_A: float = setting(
+        0.15, minimum=0,
+        description="SD of the log-normal per-subject factor on A.",
+        comment="SD of the log-normal per-subject factor on A")
+    jitter_f0: float = setting(
+        0.03, minimum=0, maximum=0.2,
+        description="Relative SD of a subject's pace frequency.",
+        comment="relative SD of a subject's pace frequency")
+    pauses: int = setting(
+        3, minimum=0,
+        description="Pauses inserted per synthetic record.",
+        comment="pauses (turns, stops) inserted per record, cleaned away later")
 
 
 @dataclass(frozen=True)
@@ -380,8 +656,13 @@ class FigureSettings(ConfigGroup):
     """Which subject the single-subject figures (1, 2, 3 and 5) show (docs/method.md §6)."""
 
     PREFIX: ClassVar[str] = "figure_"
+    SECTION: ClassVar[str] = "figures"
 
-    subject: str = "auto"
+    subject: str = setting(
+        "auto",
+        description=("Subject shown in Figures 1-3 and 5, or auto for the one closest to the "
+                     "paper's single-subject values."),
+        comment="subject shown in Figures 1-3 and 5; auto = closest to the paper")
 
 
 @dataclass(frozen=True)
@@ -399,44 +680,167 @@ class FitSettings(ConfigGroup):
     """
 
     PREFIX: ClassVar[str] = "fit_"
+    SECTION: ClassVar[str] = (
+        "fit of the model to the data (simulation-based; common random numbers)")
 
-    seed: int = 7
-    n_seeds: int = 20
-    A_min: float = 0.25
-    A_max: float = 32.0
-    A_per_octave: int = 2
-    refine: int = 2
-    stats: tuple[str, ...] = ("h0", "sigma", "cv", "alpha")
-    sim_noise: bool = True
-    n_boot: int = 200
-    ci: float = 0.95
-    subjects: bool = True
-    paper_gammas: tuple[float, ...] = field(
-        default=(0.005, 0.0075, 0.01, 0.015, 0.02, 0.03, 0.04, 0.06),
-        metadata={"item": float})
-    paper_n_seeds: int = 20
-    reproduction_k: float = setting(2.0, unprefixed=True)
-    reproduction_alpha: float = setting(0.05, unprefixed=True)
-    shared: bool = False
-    shared_n_seeds: int = 8
-    shared_start: tuple[str, ...] = ()
-    shared_xatol: float = 0.01
-    shared_fatol: float = 0.5
-    shared_maxfev: int = 400
-    shared_restarts: int = 1
-    shared_profile: tuple[str, ...] = ("gamma",)
-    shared_profile_points: int = 6
-    shared_profile_span: float = 0.3
-    shared_profile_refit: bool = True
-    shared_profile_maxfev: int = 20
-    ci_inflation: float = 1.0
-    params: str = ""
-    r0n_min: float = 2.0
-    r0n_max: float = 200.0
-    r0n_points: int = 7
-    C_min: float = 5.0
-    C_max: float = 100.0
-    C_points: int = 5
+    seed: int = setting(
+        7, minimum=0,
+        description="Seed of the fit's simulations and bootstraps.",
+        comment="seed of the fit's simulations and bootstraps")
+    n_seeds: int = setting(
+        20, minimum=2,
+        description="Simulated series per candidate A.",
+        comment="simulated series per candidate A (>= 20 recommended)")
+    A_min: float = setting(
+        0.25, exclusive_minimum=0,
+        description="Lowest A of the coarse grid.",
+        comment="coarse A grid: log-spaced from fit_A_min ...")
+    A_max: float = setting(
+        32.0, exclusive_minimum=0,
+        description="Highest A of the coarse grid.",
+        comment="... to fit_A_max,")
+    A_per_octave: int = setting(
+        2, minimum=1,
+        description="Grid points per octave of A.",
+        comment="... this many points per octave")
+    refine: int = setting(
+        2, minimum=0,
+        description="Points added per grid interval next to the coarse fit.",
+        comment="points added per grid interval next to the coarse fit")
+    stats: tuple[str, ...] = setting(
+        ("h0", "sigma", "cv", "alpha"), pattern=list_pattern(FIT_STATS),
+        description="Statistics matched, comma-separated.",
+        comment="statistics matched (comma-separated)")
+    sim_noise: bool = setting(
+        True,
+        description="Add the between-seed variance of the simulated means to the weights.",
+        comment="add the between-seed variance to the weights")
+    n_boot: int = setting(
+        200, minimum=10,
+        description="Bootstrap replicates.",
+        comment="bootstrap replicates (subjects and seeds)")
+    ci: float = setting(
+        0.95, exclusive_minimum=0, exclusive_maximum=1,
+        description="Interval level.",
+        comment="interval level")
+    subjects: bool = setting(
+        True,
+        description="Also fit each subject's A per condition.",
+        comment="also fit every subject's A per condition")
+    paper_gammas: tuple[float, ...] = setting(
+        (0.005, 0.0075, 0.01, 0.015, 0.02, 0.03, 0.04, 0.06), item=float,
+        pattern="^[0-9.]+(,[0-9.]+)*$",
+        description="Gamma grid of the paper-model fit.",
+        comment="gamma grid of the paper-model fit")
+    paper_n_seeds: int = setting(
+        20, minimum=2,
+        description="Seeds per gamma in the paper-model fit.",
+        comment="seeds per gamma in the paper-model fit")
+    reproduction_k: float = setting(
+        2.0, unprefixed=True, exclusive_minimum=0,
+        description="A published value counts as reproduced when within k uncertainties.",
+        comment="reproduced when |reproduced - paper| <= k * uncertainty")
+    reproduction_alpha: float = setting(
+        0.05, unprefixed=True, exclusive_minimum=0, exclusive_maximum=1,
+        description=("Level of the joint test of each figure's numbers (docs/method.md §7); a "
+                     "figure whose numbers give p below it is called inconsistent with the "
+                     "paper."),
+        comment="joint test per figure: inconsistent when p < alpha")
+    shared: bool = setting(
+        False,
+        description=("Also fit the shared parameters gamma, r0n, B and C across all six "
+                     "conditions (slow)."),
+        comment="also fit gamma, r0n, B, C across all six conditions (slow, minutes)")
+    shared_n_seeds: int = setting(
+        8, minimum=2,
+        description="Seeds per candidate in the shared-parameter fit.",
+        comment="seeds per candidate in the shared-parameter fit")
+    shared_start: tuple[str, ...] = setting(
+        (), pattern=list_pattern(SHARED_PARAMS, value=NUMBER, empty=True),
+        description=("Start values of the shared-parameter fit overriding scpg_*, e.g. "
+                     "gamma=0.035,r0n=15,B=80,C=40."),
+        comment="start values overriding scpg_*, e.g. \"gamma=0.035,r0n=15,B=80,C=40\"")
+    shared_xatol: float = setting(
+        0.01, exclusive_minimum=0,
+        description=("The shared-parameter fit converges when every simplex vertex is within "
+                     "this of the best one in every log parameter..."),
+        comment="Nelder-Mead stops when its simplex spans < this in every log parameter")
+    shared_fatol: float = setting(
+        0.5, exclusive_minimum=0,
+        description="... and within this in objective (sum of squared z-scores).",
+        comment="... and < this in objective (sum of squared z)")
+    shared_maxfev: int = setting(
+        400, minimum=1,
+        description=("Safety cap on objective calls of the shared-parameter fit, restarts "
+                     "included (reaching it means not converged)."),
+        comment="safety cap on objective calls of the shared-parameter fit")
+    shared_restarts: int = setting(
+        1, minimum=0,
+        description=("Fresh Nelder-Mead runs from the best point after convergence (the "
+                     "objective is jagged at small scales)."),
+        comment="fresh Nelder-Mead runs from the best point once converged")
+    shared_profile: tuple[str, ...] = setting(
+        ("gamma",), pattern=list_pattern(SHARED_PARAMS, empty=True),
+        description=("Fitted shared parameters profiled for a 95 % likelihood-ratio interval "
+                     "(comma-separated; empty for none)."),
+        comment="parameters profiled for a 95 % interval (comma-separated; \"\" none)")
+    shared_profile_points: int = setting(
+        6, minimum=1,
+        description=("Profile points on each side of the estimate (a side stops at the first "
+                     "point above the 3.84 rise)."),
+        comment="profile points on each side of the estimate")
+    shared_profile_span: float = setting(
+        0.3, exclusive_minimum=0,
+        description="Half-width of the profile grid in log parameter.",
+        comment="half-width of the profile grid, in log parameter")
+    shared_profile_refit: bool = setting(
+        True,
+        description=("Re-minimise the other fitted parameters at each profile point (false "
+                     "gives a cheaper conditional interval)."),
+        comment="re-minimise the other parameters at each point (false: conditional)")
+    shared_profile_maxfev: int = setting(
+        20, minimum=1,
+        description="Nelder-Mead calls allowed per profile point.",
+        comment="Nelder-Mead calls per profile point")
+    ci_inflation: float = setting(
+        1.24, exclusive_minimum=0,
+        description=("Factor on the log-A half-width of the fit's intervals (A_low, A_high), "
+                     "about their centre in log A; 1 = the bootstrap's percentile intervals. "
+                     "Set to the value make calibrate estimates (docs/method.md §4)."),
+        comment=("widens A_low..A_high in log A about its centre: the factor make calibrate "
+                 "estimated (docs/method.md §4)"))
+    params: str = setting(
+        "", enum=("", *FIT_PARAM_SETS), section=_SURFACE,
+        description=("Parameters fitted per condition; \"\" is the design's default (A for the "
+                     "paper's pace design, A,r0n for groups and covariate bands); \"A\" is the "
+                     "one-dimensional fit of A, \"A,r0n\" and \"A,r0n,C\" fit them jointly on "
+                     "a product grid (docs/method.md §4, Fitting more than A)."),
+        comment=("fitted parameters: \"A\" (the fit above), \"A,r0n\" or \"A,r0n,C\"; \"\" = "
+                 "the design's: A (paces), A,r0n (groups, covariate bands)"))
+    r0n_min: float = setting(
+        2.0, exclusive_minimum=0, section=_SURFACE,
+        description="Lowest r0n (nodes) of the grid of the multi-parameter fit.",
+        comment="r0n grid: log-spaced from fit_r0n_min ...")
+    r0n_max: float = setting(
+        200.0, exclusive_minimum=0, section=_SURFACE,
+        description="Highest r0n (nodes) of the grid of the multi-parameter fit.",
+        comment="... to fit_r0n_max (nodes; the paper's r0n is 25),")
+    r0n_points: int = setting(
+        7, minimum=2, section=_SURFACE,
+        description="Log-spaced r0n values of the grid, fit_r0n_min to fit_r0n_max.",
+        comment="... this many values")
+    C_min: float = setting(
+        5.0, exclusive_minimum=0, section=_SURFACE,
+        description="Lowest walker step C (nodes) of the grid of the three-parameter fit.",
+        comment="C grid: log-spaced from fit_C_min ...")
+    C_max: float = setting(
+        100.0, exclusive_minimum=0, section=_SURFACE,
+        description="Highest walker step C (nodes) of the grid of the three-parameter fit.",
+        comment="... to fit_C_max (nodes; the paper's C is 25),")
+    C_points: int = setting(
+        5, minimum=2, section=_SURFACE,
+        description="Log-spaced C values of the grid, fit_C_min to fit_C_max.",
+        comment="... this many values")
 
     #: Keys that matter only when more than A is fitted (``fit_params`` other than "A").
     SURFACE_KEYS: ClassVar[tuple[str, ...]] = (
@@ -506,16 +910,48 @@ class LyapunovSettings(ConfigGroup):
     """
 
     PREFIX: ClassVar[str] = "lyapunov_"
+    SECTION: ClassVar[str] = (
+        "chaos check: Lyapunov exponents of the forced oscillator (docs/method.md §3)")
 
-    A: tuple[float, ...] = field(default=(0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0),
-                                 metadata={"item": float})
-    mu: tuple[float, ...] = field(default=(0.5, 1.0, 2.0), metadata={"item": float})
-    n_init: int = 8
-    duration: float = 1000.0
-    transient: float = 200.0
-    seed: int = 51917
-    resolution: float = 0.002
-    memory_after: int = 100
+    A: tuple[float, ...] = setting(
+        (0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0), item=float, pattern="^[0-9.]+(,[0-9.]+)*$",
+        description=("Driver amplitudes A of the Lyapunov-exponent grid (comma-separated, >= "
+                     "0), at each pace's f0."),
+        comment="driver amplitudes of the grid (at each pace's f0)")
+    mu: tuple[float, ...] = setting(
+        (0.5, 1.0, 2.0), item=float, pattern="^[0-9.]+(,[0-9.]+)*$",
+        description=("Van der Pol nonlinearities mu of the Lyapunov-exponent grid "
+                     "(comma-separated, >= 0)."),
+        comment="Van der Pol nonlinearities of the grid")
+    n_init: int = setting(
+        8, minimum=2,
+        description=("Independent runs per grid cell (initial states; with stochastic forcing "
+                     "also frequency series); the uncertainty is over these."),
+        comment="independent runs per cell (initial states, frequency series)")
+    duration: float = setting(
+        1000.0, exclusive_minimum=0,
+        description="Seconds integrated per Lyapunov run, transient included.",
+        comment="seconds integrated per run ...")
+    transient: float = setting(
+        200.0, minimum=0,
+        description=("Seconds discarded at the start of each Lyapunov run; must be below "
+                     "lyapunov_duration."),
+        comment="... of which the first are discarded")
+    seed: int = setting(
+        51917, minimum=0,
+        description=("Seed of the Lyapunov runs' initial states and inner frequencies (seed "
+                     "stream \"lyapunov\")."),
+        comment="seed of the runs' initial states and frequencies")
+    resolution: float = setting(
+        0.002, minimum=0,
+        description=("Largest exponents within this distance of 0 (1/s) count as zero (a "
+                     "neutral direction's finite-time exponent decays only as 1/duration)."),
+        comment="|exponent| (1/s) below which it counts as zero")
+    memory_after: int = setting(
+        100, minimum=0,
+        description=("Cycles after which the memory of the initial state (mean |difference| of "
+                     "strides from two starts) is measured."),
+        comment="cycles after which the initial state's memory is measured")
 
     def grid_kwargs(self) -> dict[str, Any]:
         """Keyword arguments of ``model.lyapunov.lyapunov_grid`` (all but ``base``)."""
@@ -539,12 +975,26 @@ class EstimatorCheckSettings(ConfigGroup):
     """
 
     PREFIX: ClassVar[str] = "check_fgn_"
+    SECTION: ClassVar[str] = (
+        "the estimator on exact fGn of known H (data-independent; docs/method.md §2)")
 
-    H: tuple[float, ...] = field(default=(0.5, 0.65, 0.8, 0.95), metadata={"item": float})
-    lengths: tuple[int, ...] = field(default=(1000, 2000, 3000, 4000),
-                                     metadata={"item": int})
-    n: int = 100
-    seed: int = 2003
+    H: tuple[float, ...] = setting(
+        (0.5, 0.65, 0.8, 0.95), item=float, pattern="^0?[.][0-9]+(,0?[.][0-9]+)*$",
+        description=("Hurst exponents (comma-separated, each 0 < H < 1) of the exact fGn "
+                     "series on which the estimator check runs the Hölder and DFA estimators."),
+        comment="Hurst exponents of the fGn series")
+    lengths: tuple[int, ...] = setting(
+        (1000, 2000, 3000, 4000), item=int, pattern="^[0-9]+(,[0-9]+)*$",
+        description="Series lengths N (comma-separated, each >= 256) of the estimator check.",
+        comment="series lengths N")
+    n: int = setting(
+        100, minimum=2,
+        description="Exact fGn series per (H, N) in the estimator check.",
+        comment="series per (H, N)")
+    seed: int = setting(
+        2003, minimum=0,
+        description="Seed of the estimator check's fGn series.",
+        comment="seed of the series")
 
 
 @dataclass(frozen=True)
@@ -557,8 +1007,11 @@ class SensitivitySettings(ConfigGroup):
     """
 
     PREFIX: ClassVar[str] = "sensitivity_"
+    SECTION: ClassVar[str] = (
+        "one-at-a-time variants of `make sensitivity` (off by default; docs/method.md §6)")
 
-    variants: tuple[str, ...] = (
+    variants: tuple[str, ...] = setting(
+        (
         "holder_s_lo=1.5", "holder_s_lo=3",
         "holder_fit_min=4", "holder_fit_max_fraction=0.03125",
         "holder_slope_bound=1", "holder_slope_bound=4",
@@ -566,7 +1019,10 @@ class SensitivitySettings(ConfigGroup):
         "holder_coi=2", "holder_coi=4",
         "clean_max_sd=2.5", "clean_max_sd=4", "clean_method=sd",
         "clean_skip_seconds=0", "clean_skip_seconds=120",
-    )
+    ),
+        description=("Variants of the sensitivity target (make sensitivity), comma-separated "
+                     "key=value items, each changing one holder_*, clean_* or recorder_hz key "
+                     "from the run's value; empty for none."))
 
 
 @dataclass(frozen=True)
@@ -604,24 +1060,58 @@ class MultifractalSettings(ConfigGroup):
     """
 
     PREFIX: ClassVar[str] = "mf_"
+    SECTION: ClassVar[str] = (
+        "multifractality check: wavelet leaders, MFDFA, Struzik (docs/method.md §5)")
 
-    wavelet: str = "db3"
-    gamint: float = 1.0
-    j1: int = 3
-    j2: int = 8
-    min_leaders: int = 6
-    n_boot: int = 200
-    ci: float = 0.95
-    q: tuple[float, ...] = field(default=(-3.0, -2.0, -1.0, 1.0, 2.0, 3.0),
-                                 metadata={"item": float})
-    mfdfa_order: int = 1
-    mfdfa_windows: int = 12
-    mfdfa_min_window: int = 16
-    mfdfa_max_window_fraction: float = 1 / 8
-    n_surrogates: int = 50
-    kinds: tuple[str, ...] = ("fgn", "phase", "shuffle")
-    seed: int = 1
-    alpha: float = 0.05
+    wavelet: str = setting(
+        "db3",
+        description="Daubechies wavelet of the wavelet leaders (pywt name).")
+    gamint: float = setting(
+        1.0, literal="1.0",
+        description="Fractional integration order of the leaders (>= 1 for noise-like series).")
+    j1: int = setting(
+        3, minimum=1,
+        description="Finest octave of the leader log-cumulant fit.")
+    j2: int = setting(
+        8, minimum=1,
+        description=("Coarsest octave of the fit (lowered to the coarsest with mf_min_leaders "
+                     "leaders)."))
+    min_leaders: int = setting(
+        6, minimum=1,
+        description="Fewest leaders an octave of the fit may have.")
+    n_boot: int = setting(
+        200, minimum=1,
+        description="Block-bootstrap replicates of the log-cumulants.")
+    ci: float = setting(
+        0.95, exclusive_minimum=0, exclusive_maximum=1,
+        description="Coverage of c2's interval.")
+    q: tuple[float, ...] = setting(
+        (-3.0, -2.0, -1.0, 1.0, 2.0, 3.0), item=float,
+        description="MFDFA moments q (comma-separated, no 0); delta_h = h(min q) - h(max q).")
+    mfdfa_order: int = setting(
+        1, minimum=1,
+        description="MFDFA detrending order.")
+    mfdfa_windows: int = setting(
+        12, minimum=1,
+        description="Number of log-spaced MFDFA windows.")
+    mfdfa_min_window: int = setting(
+        16, minimum=1,
+        description="Smallest MFDFA window (strides).")
+    mfdfa_max_window_fraction: float = setting(
+        1 / 8,
+        description="Largest MFDFA window as a fraction of N.")
+    n_surrogates: int = setting(
+        50, minimum=1,
+        description="Surrogates per record and kind for c2, delta_h and sigma.")
+    kinds: tuple[str, ...] = setting(
+        ("fgn", "phase", "shuffle"), pattern=list_pattern(SURROGATE_KINDS),
+        description="Comma-separated surrogate kinds of the multifractality check.")
+    seed: int = setting(
+        1, minimum=0,
+        description="Seed of the multifractality check (combined with the record id).")
+    alpha: float = setting(
+        0.05, exclusive_minimum=0, exclusive_maximum=1,
+        description="Level of the per-record calls and Benjamini-Hochberg false discovery rate.")
 
     def __post_init__(self) -> None:
         if not 1 <= self.j1 < self.j2:
@@ -652,11 +1142,29 @@ class CalibrationSettings(ConfigGroup):
     """
 
     PREFIX: ClassVar[str] = "calibration_"
+    SECTION: ClassVar[str] = (
+        "calibration of the fit's intervals (make calibrate; docs/method.md §4)")
 
-    cohorts: int = 50
-    seed: int = 2025
-    band_min: float = 0.90
-    band_max: float = 0.99
+    cohorts: int = setting(
+        50, minimum=1,
+        description=("Synthetic cohorts of known truth fitted by make calibrate (one job each; "
+                     ">= 50 for a coverage to the nearest few per cent)."),
+        comment="synthetic cohorts of known truth, each fitted as the data are")
+    seed: int = setting(
+        2025, minimum=0,
+        description=("Seed of the calibration cohorts (truth, series, pauses, and each "
+                     "cohort's fit seeds), keyed by the cohort index."),
+        comment="seed of the cohorts (keyed by cohort index)")
+    band_min: float = setting(
+        0.90, maximum=1, exclusive_minimum=0,
+        description=("Lowest acceptable coverage of the nominal fit_ci intervals in the "
+                     "calibration."),
+        comment="acceptable coverage of the nominal 95 % intervals: from ...")
+    band_max: float = setting(
+        0.99, maximum=1, exclusive_minimum=0,
+        description=("Highest acceptable coverage of the nominal fit_ci intervals in the "
+                     "calibration."),
+        comment="... to")
 
     def __post_init__(self) -> None:
         if self.cohorts < 1 or self.seed < 0 or not 0 < self.band_min < self.band_max <= 1:
@@ -665,8 +1173,9 @@ class CalibrationSettings(ConfigGroup):
                              f"{self.cohorts}, {self.seed}, {self.band_min}, {self.band_max}")
 
 
-_GROUPS = (DownloadSettings, RecordSettings, SampleSettings, GroupSettings, CleaningSettings,
-           AnalysisSettings, SurrogateSettings, ModelSettings, EnsembleSettings,
-           SyntheticSettings, FigureSettings, FitSettings,
-           LyapunovSettings, EstimatorCheckSettings, SensitivitySettings,
-           MultifractalSettings, CalibrationSettings)
+#: Every settings group, in the order of config/config.yaml's sections.
+GROUPS: tuple[type[ConfigGroup], ...] = (
+    DownloadSettings, SampleSettings, GroupSettings, RecordSettings, CleaningSettings,
+    FigureSettings, AnalysisSettings, SurrogateSettings, SensitivitySettings,
+    EnsembleSettings, ModelSettings, LyapunovSettings, SyntheticSettings, FitSettings,
+    EstimatorCheckSettings, MultifractalSettings, CalibrationSettings)

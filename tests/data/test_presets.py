@@ -28,7 +28,7 @@ from physionet_layouts import (
 )
 
 from gaitfractal.data.cleaning import clean_series
-from gaitfractal.data.databases import DATABASES, GROUP_LABELS, group_spec, preset
+from gaitfractal.data.databases import DATABASES, GROUP_LABELS, LOCAL, group_spec, preset
 from gaitfractal.data.formats import NDD_COLUMNS, DataError, parse_ndd_text, read_record
 from gaitfractal.data.mapping import (
     MappingError,
@@ -370,3 +370,10 @@ def test_lost_covariates_and_unknown_codes_are_named():
         sheet_of("gaitdb", ["x1-si.txt"], expected_records=None,
                  pattern=r"^(?P<subject>(?P<group>[a-z]+)\d+)-si\.txt$")
     assert ends_with_advice(err, "gaitdb")
+
+
+def test_the_presets_are_the_vocabulary_s_databases():
+    from gaitfractal.vocabulary import DATABASE_CHOICES, DATABASE_NAMES
+
+    assert sorted(DATABASES) == sorted(DATABASE_NAMES)
+    assert DATABASE_CHOICES == (*DATABASE_NAMES, LOCAL)

@@ -12,6 +12,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from gaitfractal.settings import CleaningSettings
+from gaitfractal.vocabulary import CLEAN_METHODS
 
 __all__ = ["PLAUSIBLE_S", "clean_reasons", "clean_series", "implausible", "quantise"]
 
@@ -56,8 +57,9 @@ def clean_reasons(time_s: ArrayLike, interval_s: ArrayLike, *, skip_seconds: flo
     ndarray of str, shape (n,)
     """
     time_s, interval_s = np.asarray(time_s, float), np.asarray(interval_s, float)
-    if method not in ("mad", "sd"):
-        raise ValueError(f"clean_method must be 'mad' or 'sd', got {method!r}")
+    if method not in CLEAN_METHODS:
+        raise ValueError(f"clean_method must be {' or '.join(map(repr, CLEAN_METHODS))}, "
+                         f"got {method!r}")
     if skip_seconds < 0 or max_dev <= 0:
         raise ValueError(f"need clean_skip_seconds >= 0 and clean_max_sd > 0, got "
                          f"{skip_seconds}, {max_dev}")

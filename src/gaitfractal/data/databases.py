@@ -30,6 +30,7 @@ from dataclasses import dataclass
 
 from gaitfractal.data.samples import DESIGN_KINDS
 from gaitfractal.settings import CleaningSettings
+from gaitfractal.vocabulary import LOCAL
 
 __all__ = ["DATABASES", "DESIGNS", "GROUP_LABELS", "LOCAL", "GroupSpec", "cleaning_for",
            "databases_with_design", "group_spec", "preset"]
@@ -164,9 +165,8 @@ DATABASES: dict[str, dict[str, object]] = {
 }
 
 
-#: The database name of a hand-written sample sheet (config keys samples and data_dir): its
-#: files are read where they are, nothing is downloaded, the design comes from the sheet.
-LOCAL = "local"
+# LOCAL (vocabulary) names a hand-written sample sheet (config keys samples and data_dir): its
+# files are read where they are, nothing is downloaded, the design comes from the sheet.
 # no pattern, no expected count; a recorder rate of 0 (no quantisation of simulated series)
 # unless recorder_hz is configured
 _LOCAL_PRESET: dict[str, object] = {"record_pattern": "", "design": "", "expected_records": 0,

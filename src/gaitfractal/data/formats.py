@@ -26,13 +26,13 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from gaitfractal.vocabulary import FORMATS
+
 __all__ = ["FORMATS", "NDD_COLUMNS", "NDD_SIDES", "NDD_SUFFIX", "TEXT_SUFFIXES",
            "TIME_TOLERANCE", "DataError", "parse_ndd_text", "parse_stride_text",
            "read_record", "record_files", "validate_series"]
 
 TEXT_SUFFIXES = (".txt", ".csv", ".tsv", ".dat", "")
-#: Stride file formats a sample sheet may name (its ``format`` column; empty = detect).
-FORMATS = ("text", "wfdb", "ndd")
 #: Suffix of gaitndd's stride files (read as format ``ndd`` unless the sheet says otherwise).
 NDD_SUFFIX = ".ts"
 #: The columns of a gaitndd ``.ts`` file, in order, as PhysioNet's description lists them.

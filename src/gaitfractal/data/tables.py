@@ -34,6 +34,7 @@ from gaitfractal.data.samples import (
     sheet_design,
 )
 from gaitfractal.settings import CleaningSettings, RecordSettings, SampleSettings
+from gaitfractal.vocabulary import MAPPING_CHECKS
 
 __all__ = ["RECORD_COLUMNS", "build_tables", "design_bands", "expected_for", "pattern_for",
            "qc_report", "read_clean_record", "read_job_record", "record_covariates",
@@ -217,9 +218,9 @@ def build_tables(root: str | Path, sheet: pd.DataFrame, *, database: str,
     problems : list of str
         Content inconsistencies (raised as MappingError when ``mapping_check="error"``).
     """
-    if settings.mapping_check not in ("error", "warn"):
-        raise ValueError("mapping_check must be 'error' or 'warn', got "
-                         f"{settings.mapping_check!r}")
+    if settings.mapping_check not in MAPPING_CHECKS:
+        raise ValueError(f"mapping_check must be {' or '.join(map(repr, MAPPING_CHECKS))}, "
+                         f"got {settings.mapping_check!r}")
     design = sheet_design(sheet)
     covariates = [c for c in sheet.columns if c not in SHEET_COLUMNS]
     stride_frames, rows = [], []

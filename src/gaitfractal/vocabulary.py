@@ -1,0 +1,93 @@
+"""The words a setting may take: one home for every vocabulary of the configuration.
+
+The settings dataclasses (:mod:`gaitfractal.settings`) take their enums and list patterns
+from here, and so do the stages that check or branch on the same words (the model's
+boundary and start conditions, the readers' formats, the surrogate kinds, ...). The
+experimental design's words (paces, walks, conditions) are in :mod:`gaitfractal.conditions`.
+
+Examples
+--------
+>>> DATABASE_CHOICES[-1]
+'local'
+>>> list_pattern(SURROGATE_KINDS)
+'^(fgn|phase|shuffle)(,(fgn|phase|shuffle))*$'
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+__all__ = [
+    "BOUNDARIES",
+    "C_READINGS",
+    "CHAIN_STARTS",
+    "CLEAN_METHODS",
+    "DATABASE_CHOICES",
+    "DATABASE_NAMES",
+    "FIT_PARAM_SETS",
+    "FIT_STATS",
+    "FORMATS",
+    "LOCAL",
+    "MAPPING_CHECKS",
+    "NUMBER",
+    "SHARED_PARAMS",
+    "SURROGATE_KINDS",
+    "WALKER_STARTS",
+    "list_pattern",
+]
+
+#: The built-in databases (config ``database``): PhysioNet's umwdb (the paper's data),
+#: gait-maturation-db (the children), gaitdb and gaitndd, and the synthetic stand-in for
+#: umwdb. Their presets are in :mod:`gaitfractal.data.databases`.
+DATABASE_NAMES = ("umwdb", "gait-maturation-db", "gaitdb", "gaitndd", "synthetic")
+#: The database name of a hand-written sample sheet (config keys samples and data_dir).
+LOCAL = "local"
+#: Every value of config ``database``.
+DATABASE_CHOICES = (*DATABASE_NAMES, LOCAL)
+
+#: Stride file formats a sample sheet may name (its ``format`` column; empty = detect).
+FORMATS = ("text", "wfdb", "ndd")
+#: What a mapping that disagrees with the files' content does (config ``mapping_check``).
+MAPPING_CHECKS = ("error", "warn")
+#: The spread of the outlier rule: scaled median absolute deviation, or SD (``clean_method``).
+CLEAN_METHODS = ("mad", "sd")
+#: Monofractal surrogates: fGn of the record's H, phase-randomised, shuffled.
+SURROGATE_KINDS = ("fgn", "phase", "shuffle")
+
+#: Walker boundary conditions of the SCPG model's chain (``scpg_boundary``).
+BOUNDARIES = ("reflect", "periodic")
+#: Where the walker starts: mid-chain (the paper's reading) or at a uniformly drawn node.
+WALKER_STARTS = ("middle", "random")
+#: How X_0 is drawn: from the AR(1) chain's stationary distribution, or X_0 = 0.
+CHAIN_STARTS = ("stationary", "zero")
+#: Readings of the walker's "Gaussian distribution of width C": C is its standard
+#: deviation, its full width at half maximum, or its variance (docs/method.md §3).
+C_READINGS = ("sd", "fwhm", "variance")
+
+#: The statistics a fit may match (config ``fit_stats``).
+FIT_STATS = ("h0", "sigma", "cv", "alpha")
+#: The parameter sets a fit may estimate (config ``fit_params``): A alone, or A with the
+#: chain's correlation range r0n, or with r0n and the walker's step C (docs/method.md §4).
+FIT_PARAM_SETS = ("A", "A,r0n", "A,r0n,C")
+#: The SCPG parameters the shared-parameter fit may fit, start from and profile.
+SHARED_PARAMS = ("gamma", "r0n", "B", "C")
+
+#: A number as a ``name=value`` list item may spell it.
+NUMBER = "[0-9.eE+-]+"
+
+
+def list_pattern(words: Sequence[str], *, value: str = "", empty: bool = False) -> str:
+    """The regex of a comma-separated list of ``words`` (each followed by ``=value`` when
+    ``value`` is a pattern); ``empty``: the empty string matches too.
+
+    Examples
+    --------
+    >>> list_pattern(("a", "b"), empty=True)
+    '^((a|b)(,(a|b))*)?$'
+    >>> list_pattern(("x",), value=NUMBER)
+    '^(x)=[0-9.eE+-]+(,(x)=[0-9.eE+-]+)*$'
+    """
+    item = "(" + "|".join(re.escape(w) for w in words) + ")" + (f"={value}" if value else "")
+    body = f"{item}(,{item})*"
+    return f"^({body})?$" if empty else f"^{body}$"
