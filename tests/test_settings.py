@@ -278,3 +278,30 @@ def test_the_agreement_check_fails_on_any_disagreement(change):
     else:
         del config["mf_seed"]
     assert _disagreements(config, schema)
+
+
+def test_the_core_imports_no_stage():
+    """settings, and the rest of the core, load no stage: the model's defaults come from
+    the settings, not the other way round."""
+    import subprocess
+    import sys
+
+    core = ("settings", "_config", "_config_files", "vocabulary", "conditions", "paper",
+            "rng", "_validation")
+    code = ("import sys\n"
+            + "".join(f"import gaitfractal.{m}\n" for m in core)
+            + "import gaitfractal.data\n"
+            "stages = ('estimators', 'model', 'fit', 'figures', 'report')\n"
+            "print(sorted(m for m in sys.modules if m.split('.')[1:2] and "
+            "m.split('.')[0] == 'gaitfractal' and m.split('.')[1] in stages))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout.strip()
+    assert out == "[]", out
+
+
+def test_the_model_takes_its_defaults_from_the_settings():
+    from gaitfractal.model.scpg import SCPGParams
+
+    params = SCPGParams()
+    for name, value in ModelSettings().overrides().items():
+        assert getattr(params, name) == value, name

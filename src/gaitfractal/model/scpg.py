@@ -47,7 +47,9 @@ from numpy.typing import ArrayLike, NDArray
 
 from gaitfractal._validation import as_rng, is_real
 from gaitfractal.conditions import WALKS, Condition, check_pace, is_metronome
-from gaitfractal.paper import F0_NORMAL, PACE_F0, PAPER_A
+from gaitfractal.paper import PACE_F0, PAPER_A
+from gaitfractal.settings import ModelSettings
+from gaitfractal.vocabulary import BOUNDARIES, C_READINGS, CHAIN_STARTS, WALKER_STARTS
 
 __all__ = [
     "BOUNDARIES",
@@ -69,23 +71,19 @@ __all__ = [
     "vdp_stride_intervals",
 ]
 
+#: The model's defaults: the paper's settings and the choices of docs/method.md §3, kept
+#: with the configuration's (config ``scpg_*``).
+_DEFAULTS = ModelSettings()
 #: Default RK4 step (s), about 200 steps per stride. With located crossings it
 #: reproduces an adaptive DOP853 reference (rtol 1e-10) to about 2e-8 s per
 #: stride at the paper's settings (3e-7 s with standardize=False), far inside
 #: the 1e-5 s target; the error scales as dt^4 (see tests/test_scpg.py).
-DEFAULT_DT = 0.005
+DEFAULT_DT = _DEFAULTS.dt
 #: The RK4 step must resolve both the driver and the inner oscillation:
 #: ``dt * max(f0, f_j) <= 1 / MIN_STEPS_PER_PERIOD``.
 MIN_STEPS_PER_PERIOD = 100
-#: Accepted walker boundary conditions.
-BOUNDARIES = ("reflect", "periodic")
-#: Where the walker starts: mid-chain (the paper's reading) or at a uniformly drawn node.
-WALKER_STARTS = ("middle", "random")
-#: How X_0 is drawn: from the AR(1) chain's stationary distribution, or X_0 = 0.
-CHAIN_STARTS = ("stationary", "zero")
-#: Readings of the walker's "Gaussian distribution of width C": C is its standard
-#: deviation, its full width at half maximum, or its variance (docs/method.md §3).
-C_READINGS = ("sd", "fwhm", "variance")
+# The accepted boundary conditions, walker and chain starts and readings of C are
+# gaitfractal.vocabulary's BOUNDARIES, WALKER_STARTS, CHAIN_STARTS and C_READINGS.
 #: Default limit on a single cycle, in inner periods 1 / f_j, before giving up.
 DEFAULT_MAX_CYCLE_PERIODS = 50.0
 
@@ -156,23 +154,23 @@ class SCPGParams:
 
     f0: float = PACE_F0["normal"]
     A: float = 1.0
-    f0n: float = F0_NORMAL
-    r0n: float = 25.0
-    B: float = 50.0
-    gamma: float = 0.02
-    C: float = 25.0
-    mu: float = 1.0
-    p: float = 1.0
-    chain_length: int = 20000
-    boundary: Literal["reflect", "periodic"] = "reflect"
-    standardize: bool = True
-    transient: int = 250
+    f0n: float = _DEFAULTS.f0n
+    r0n: float = _DEFAULTS.r0n
+    B: float = _DEFAULTS.B
+    gamma: float = _DEFAULTS.gamma
+    C: float = _DEFAULTS.C
+    mu: float = _DEFAULTS.mu
+    p: float = _DEFAULTS.p
+    chain_length: int = _DEFAULTS.chain_length
+    boundary: Literal["reflect", "periodic"] = _DEFAULTS.boundary  # type: ignore[assignment]
+    standardize: bool = _DEFAULTS.standardize
+    transient: int = _DEFAULTS.transient
     dt: float = DEFAULT_DT
-    x_init: float = 1e-3
-    v_init: float = 0.0
-    walker_start: Literal["middle", "random"] = "middle"
-    chain_start: Literal["stationary", "zero"] = "stationary"
-    C_reading: Literal["sd", "fwhm", "variance"] = "sd"
+    x_init: float = _DEFAULTS.x_init
+    v_init: float = _DEFAULTS.v_init
+    walker_start: Literal["middle", "random"] = _DEFAULTS.walker_start  # type: ignore[assignment]
+    chain_start: Literal["stationary", "zero"] = _DEFAULTS.chain_start  # type: ignore[assignment]
+    C_reading: Literal["sd", "fwhm", "variance"] = _DEFAULTS.C_reading  # type: ignore[assignment]
 
     def __post_init__(self) -> None:
         real_fields = ("f0", "A", "f0n", "r0n", "B", "gamma", "C", "mu", "p", "dt", "x_init",
