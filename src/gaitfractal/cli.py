@@ -143,8 +143,7 @@ def _read_strides(args: argparse.Namespace, records: RecordSettings
     path = Path(args.file)
     if not path.is_file():
         raise InputFileError(f"{path}: cannot read file: no such file")
-    return read_record(path, header_lines=records.text_header_lines,
-                       wfdb_annotation=records.wfdb_annotation)
+    return read_record(path, records)
 
 
 def _run_holder(args: argparse.Namespace) -> int:
@@ -236,11 +235,13 @@ def _add_fetch(subparsers: argparse._SubParsersAction) -> None:
 
 def _run_fetch(args: argparse.Namespace) -> int:
     from gaitfractal.data.physionet import DownloadError, fetch_database
+    from gaitfractal.settings import DownloadSettings
 
     try:
-        report = fetch_database(args.dest, database=args.database, version=args.db_version,
-                                base_url=args.base_url, mirror=args.mirror,
-                                retries=args.retries, timeout=args.timeout,
+        settings = DownloadSettings(database_version=args.db_version,
+                                    physionet_base_url=args.base_url, mirror=args.mirror or "",
+                                    retries=args.retries, timeout=args.timeout)
+        report = fetch_database(args.dest, database=args.database, settings=settings,
                                 log=lambda line: print(line, file=sys.stderr))
     except (DownloadError, ValueError) as err:
         print(f"{PROG} fetch: error: {err}", file=sys.stderr)

@@ -10,6 +10,7 @@ import time
 import pytest
 
 from gaitfractal.data import DownloadError, fetch_database, physionet, read_manifest, sha256_file
+from gaitfractal.settings import DownloadSettings
 
 from conftest import build_umwdb_like, write_sha256sums
 
@@ -19,8 +20,9 @@ FILE = "/umwdb/1.0.0/data/1n.txt"
 
 def fetch(server, dest, **kw):
     lines = kw.pop("lines", [])
-    return fetch_database(dest, database="umwdb", version="1.0.0", base_url=server.url,
-                          log=lines.append, **{**FAST, **kw})
+    return fetch_database(dest, database="umwdb", log=lines.append,
+                          settings=DownloadSettings(physionet_base_url=server.url,
+                                                    **{**FAST, **kw}))
 
 
 @pytest.fixture
@@ -139,8 +141,8 @@ def test_redirect_loop(served, tmp_path):
 @pytest.mark.parametrize("base", ["http://", "ftp://example", "127.0.0.1:9/files"])
 def test_invalid_base_url(tmp_path, base):
     with pytest.raises(DownloadError, match="physionet_base_url"):
-        fetch_database(tmp_path / "raw", database="umwdb", version="1.0.0", base_url=base,
-                       retries=0, log=lambda s: None)
+        fetch_database(tmp_path / "raw", database="umwdb", log=lambda s: None,
+                       settings=DownloadSettings(physionet_base_url=base, retries=0))
 
 
 def test_index_that_is_not_utf8(served, tmp_path):
@@ -198,12 +200,12 @@ def test_truncation_counts_the_bytes_that_arrived(served, tmp_path):
 
 def test_missing_mirror_is_named(tmp_path):
     with pytest.raises(DownloadError, match=r"mirror directory .*nowhere does not exist"):
-        fetch_database(tmp_path / "raw", database="umwdb", version="1.0.0",
-                       mirror=str(tmp_path / "nowhere"), log=lambda s: None)
+        fetch_database(tmp_path / "raw", database="umwdb", log=lambda s: None,
+                       settings=DownloadSettings(mirror=str(tmp_path / "nowhere")))
     (tmp_path / "empty").mkdir()
     with pytest.raises(DownloadError, match=r"mirror directory .*empty/umwdb/1.0.0 does not"):
-        fetch_database(tmp_path / "raw", database="umwdb", version="1.0.0",
-                       mirror=str(tmp_path / "empty"), log=lambda s: None)
+        fetch_database(tmp_path / "raw", database="umwdb", log=lambda s: None,
+                       settings=DownloadSettings(mirror=str(tmp_path / "empty")))
 
 
 # --- 11: odd cases ------------------------------------------------------------------------
@@ -228,6 +230,6 @@ def test_symlinks_in_a_mirror_are_not_followed(umwdb_mirror, tmp_path):
     write_sha256sums(base)  # the index even lists the link's target hash
     assert digest in (base / "SHA256SUMS.txt").read_text()
     with pytest.raises(DownloadError, match=r"1n.txt in the mirror is a symbolic link"):
-        fetch_database(tmp_path / "raw", database="umwdb", version="1.0.0",
-                       mirror=str(umwdb_mirror), log=lambda s: None)
+        fetch_database(tmp_path / "raw", database="umwdb",
+                       settings=DownloadSettings(mirror=str(umwdb_mirror)), log=lambda s: None)
     assert not (tmp_path / "raw" / "data" / "1n.txt").exists()

@@ -17,6 +17,7 @@ from gaitfractal.data import (
     parse_sha256sums,
     read_manifest,
 )
+from gaitfractal.settings import DownloadSettings
 
 from conftest import build_umwdb_like, write_sha256sums
 
@@ -24,8 +25,9 @@ FAST = {"retries": 2, "backoff": 0.01, "timeout": 5}
 
 
 def fetch(server, dest, database="umwdb", **kw):
-    return fetch_database(dest, database=database, version="1.0.0", base_url=server.url,
-                          log=lambda s: None, **{**FAST, **kw})
+    return fetch_database(dest, database=database, log=lambda s: None,
+                          settings=DownloadSettings(physionet_base_url=server.url,
+                                                    **{**FAST, **kw}))
 
 
 def final_files(dest):
@@ -155,23 +157,23 @@ def test_unreachable_server_points_to_mirror(tmp_path):
         port = s.getsockname()[1]  # closed once we leave: nothing listens there
     with pytest.raises(DownloadError, match=r"(?s)could not reach http://127.0.0.1:\d+/umwdb/"
                                             r"1.0.0/SHA256SUMS.txt.*mirror=DIR.*make demo"):
-        fetch_database(tmp_path / "raw", database="umwdb", version="1.0.0",
-                       base_url=f"http://127.0.0.1:{port}", retries=1, backoff=0.01,
-                       log=lambda s: None)
+        fetch_database(tmp_path / "raw", database="umwdb", log=lambda s: None,
+                       settings=DownloadSettings(physionet_base_url=f"http://127.0.0.1:{port}",
+                                                 retries=1, backoff=0.01))
     assert not (tmp_path / "raw").exists()
 
 
 def test_mirror_reads_and_verifies(umwdb_mirror, tmp_path):
     dest = tmp_path / "raw"
-    report = fetch_database(dest, database="umwdb", version="1.0.0", mirror=str(umwdb_mirror),
-                            log=lambda s: None)
+    report = fetch_database(dest, database="umwdb", log=lambda s: None,
+                            settings=DownloadSettings(mirror=str(umwdb_mirror)))
     assert len(report.fetched) == len(final_files(dest)) - 1  # all but the manifest
     victim = umwdb_mirror / "umwdb" / "1.0.0" / "data" / "2n.txt"
     victim.write_text("corrupt\n")
     shutil.rmtree(dest)
     with pytest.raises(ChecksumError, match="data/2n.txt"):
-        fetch_database(dest, database="umwdb", version="1.0.0", mirror=str(umwdb_mirror),
-                       log=lambda s: None)
+        fetch_database(dest, database="umwdb", log=lambda s: None,
+                       settings=DownloadSettings(mirror=str(umwdb_mirror)))
     assert not (dest / "data" / "2n.txt").exists()
 
 

@@ -42,7 +42,7 @@ from gaitfractal.data.mapping import (
 from gaitfractal.data.physionet import fetch_database, read_manifest
 from gaitfractal.data.samples import SHEET_COLUMNS, format_sheet, parse_sheet, sheet_design
 from gaitfractal.data.tables import verify_files
-from gaitfractal.settings import CleaningSettings, RecordSettings
+from gaitfractal.settings import CleaningSettings, DownloadSettings, RecordSettings
 
 BUILDERS = {"gaitdb": build_gaitdb_like, "gaitndd": build_gaitndd_like}
 SAMPLES_SCHEMA = Path(__file__).resolve().parents[2] / "workflow/schemas/samples.schema.yaml"
@@ -147,8 +147,8 @@ def test_presets_work_through_the_download_code_and_a_mirror(tmp_path, database)
     mirror = tmp_path / "mirror"
     BUILDERS[database](mirror)
     dest = tmp_path / "data" / "raw" / database / "1.0.0"
-    report = fetch_database(dest, database=database, version="1.0.0", mirror=str(mirror),
-                            log=lambda s: None)
+    report = fetch_database(dest, database=database, log=lambda s: None,
+                            settings=DownloadSettings(mirror=str(mirror)))
     manifest = read_manifest(dest / "MANIFEST.tsv")
     assert sorted(report.fetched) == sorted(manifest)
     sheet = sheet_of(database, sorted(manifest))

@@ -133,14 +133,14 @@ def test_cleaning_drops_warmup_and_pauses():
     x[150] = 6.0
     x += np.linspace(-0.01, 0.01, 200)
     t = np.cumsum(x)
-    reasons = clean_reasons(t, x, skip_seconds=60, max_dev=3, method="mad")
+    reasons = clean_reasons(t, x, CleaningSettings(skip_seconds=60, max_sd=3, method="mad"))
     # strides ending within 60 s of the first heel strike: t[i] - t[0] < 60
     warm = t - t[0] < 60
     assert (reasons[warm] == "warmup").all() and reasons[np.argmin(warm)] == "kept"
     assert warm.sum() == 61
     assert reasons[150] == "outlier" and (reasons == "outlier").sum() == 1
     with pytest.raises(ValueError, match="clean_method must be"):
-        clean_reasons(t, x, method="iqr")
+        clean_reasons(t, x, CleaningSettings(method="iqr"))
 
 
 def test_build_tables_on_umwdb_like_tree(tmp_path):
@@ -194,7 +194,7 @@ def test_warmup_counts_from_the_first_heel_strike_even_after_a_huge_first_interv
     x = np.full(300, 1.0)
     x[0] = 5000.0  # an implausible first interval must not disable the warm-up cut
     t = np.cumsum(x)
-    reasons = clean_reasons(t, x, skip_seconds=60, max_dev=3)
+    reasons = clean_reasons(t, x, CleaningSettings(skip_seconds=60, max_sd=3))
     assert (reasons[1:60] == "warmup").all() and reasons[61] == "kept"
 
 

@@ -108,13 +108,13 @@ def test_the_design_follows_from_the_sheet():
 
 def test_bands_have_about_equal_sizes_and_cover_every_value():
     ages = np.arange(3.0, 15.0, 0.5)
-    edges = covariate_bands(ages, n_bands=3)
+    edges = covariate_bands(ages, SampleSettings(band_count=3))
     labels = band_labels(ages, edges, name="age")
     counts = pd.Series(labels).value_counts()
     assert len(counts) == 3 and counts.max() - counts.min() <= 1
     assert labels[0].startswith("age 3-") and labels[-1].endswith("-14.5")
     with pytest.raises(ValueError, match="do not cover"):
-        covariate_bands(ages, edges=(4, 10, 20))
+        covariate_bands(ages, SampleSettings(band_edges=(4, 10, 20)))
     t = pd.DataFrame({"group": ["a", "b"], "band": ["age 3-5", "age 3-5"],
                       "pace": ["", ""], "metronome": [False, False]})
     assert condition_labels(t, "groups") == ["a, age 3-5", "b, age 3-5"]

@@ -1,5 +1,6 @@
 """Fetch (rule download) or refresh (rule refresh) a PhysioNet database version."""
 
+import dataclasses
 import sys
 from typing import TYPE_CHECKING
 
@@ -19,10 +20,7 @@ s = DownloadSettings.from_config(snakemake.config)
 mirror = "data/mirror" if preset(database)["synthetic"] else s.mirror
 try:
     report = fetch_database(f"data/raw/{database}/{s.database_version}", database=database,
-                            version=s.database_version, base_url=s.physionet_base_url,
-                            mirror=mirror or None,
-                            timeout=s.timeout, retries=s.retries, backoff=s.backoff,
-                            deadline=s.deadline, retry_after_max=s.retry_after_max,
+                            settings=dataclasses.replace(s, mirror=mirror),
                             log=lambda line: print(line, file=sys.stderr))
 except DownloadError as err:
     print(f"error: {err}", file=sys.stderr)

@@ -12,7 +12,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from gaitfractal.settings import CleaningSettings
-from gaitfractal.vocabulary import CLEAN_METHODS
+
+#: The configured defaults of the cleaning (config ``clean_*``, ``recorder_hz``).
+_CLEANING = CleaningSettings()
 
 __all__ = ["PLAUSIBLE_S", "clean_reasons", "clean_series", "implausible", "quantise"]
 
@@ -33,36 +35,29 @@ def implausible(interval_s: ArrayLike) -> tuple[int, int]:
     return int((x < PLAUSIBLE_S[0]).sum()), int((x > PLAUSIBLE_S[1]).sum())
 
 
-def clean_reasons(time_s: ArrayLike, interval_s: ArrayLike, *, skip_seconds: float = 60.0,
-                  max_dev: float = 3.0, method: str = "mad") -> NDArray[np.str_]:
+def clean_reasons(time_s: ArrayLike, interval_s: ArrayLike,
+                  cleaning: CleaningSettings = _CLEANING) -> NDArray[np.str_]:
     """Label each stride ``kept``, ``warmup`` or ``outlier`` (Hausdorff-style cleaning).
 
     Parameters
     ----------
     time_s, interval_s : array_like, shape (n,)
         Heel-strike times (s, end of stride) and intervals (s).
-    skip_seconds : float
-        Strides ending within this many seconds of the record's first heel strike
-        (``time_s[0]``) are warm-up. The first time stamp, not the first stride's start,
-        is the reference: an implausibly long first interval must not move the start.
-    max_dev : float
-        Strides farther than ``max_dev`` spreads from the median of the remaining
-        strides are outliers (pauses, turns).
-    method : {"mad", "sd"}
-        Spread: the scaled median absolute deviation (1.4826 MAD, robust to the
-        pauses themselves) or the standard deviation.
+    cleaning : CleaningSettings
+        The rule. Strides ending within ``skip_seconds`` of the record's first heel
+        strike (``time_s[0]``) are warm-up: the first time stamp, not the first stride's
+        start, is the reference, so an implausibly long first interval must not move the
+        start. Strides farther than ``max_sd`` spreads from the median of the remaining
+        strides are outliers (pauses, turns); the spread (``method``) is the scaled median
+        absolute deviation ("mad", 1.4826 MAD, robust to the pauses themselves) or the
+        standard deviation ("sd").
 
     Returns
     -------
     ndarray of str, shape (n,)
     """
     time_s, interval_s = np.asarray(time_s, float), np.asarray(interval_s, float)
-    if method not in CLEAN_METHODS:
-        raise ValueError(f"clean_method must be {' or '.join(map(repr, CLEAN_METHODS))}, "
-                         f"got {method!r}")
-    if skip_seconds < 0 or max_dev <= 0:
-        raise ValueError(f"need clean_skip_seconds >= 0 and clean_max_sd > 0, got "
-                         f"{skip_seconds}, {max_dev}")
+    skip_seconds, max_sd, method = cleaning.skip_seconds, cleaning.max_sd, cleaning.method
     reasons = np.full(time_s.shape, "kept", dtype="<U7")
     start = time_s[0]
     warm = time_s - start < skip_seconds
@@ -71,7 +66,7 @@ def clean_reasons(time_s: ArrayLike, interval_s: ArrayLike, *, skip_seconds: flo
     if rest.size:
         med = np.median(rest)
         spread = (1.4826 * np.median(np.abs(rest - med)) if method == "mad" else rest.std())
-        reasons[~warm & (np.abs(interval_s - med) > max_dev * spread)] = "outlier"
+        reasons[~warm & (np.abs(interval_s - med) > max_sd * spread)] = "outlier"
     return reasons
 
 
@@ -114,7 +109,7 @@ def quantise(interval_s: ArrayLike, rate_hz: float) -> tuple[NDArray[np.float64]
     return t, np.diff(t, prepend=0.0)
 
 
-def clean_series(interval_s: ArrayLike, cleaning: CleaningSettings = CleaningSettings(), *,
+def clean_series(interval_s: ArrayLike, cleaning: CleaningSettings = _CLEANING, *,
                  time_s: ArrayLike | None = None, simulated: bool = False
                  ) -> tuple[NDArray[np.float64], NDArray[np.str_]]:
     """A stride series as the pipeline analyses it: observed, then cleaned.
@@ -152,6 +147,5 @@ def clean_series(interval_s: ArrayLike, cleaning: CleaningSettings = CleaningSet
     else:
         interval = np.asarray(interval_s, dtype=float)
         time = np.cumsum(interval) if time_s is None else np.asarray(time_s, dtype=float)
-    reasons = clean_reasons(time, interval, skip_seconds=cleaning.skip_seconds,
-                            max_dev=cleaning.max_sd, method=cleaning.method)
+    reasons = clean_reasons(time, interval, cleaning)
     return interval[reasons == "kept"], reasons

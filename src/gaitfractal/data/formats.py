@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from gaitfractal.settings import RecordSettings
 from gaitfractal.vocabulary import FORMATS
 
 __all__ = ["FORMATS", "NDD_COLUMNS", "NDD_SIDES", "NDD_SUFFIX", "TEXT_SUFFIXES",
@@ -45,8 +46,11 @@ NDD_COLUMNS = ("elapsed time (s)", "left stride interval (s)", "right stride int
 #: Which foot's stride interval an ``ndd`` file gives, and its column (0-based): the left
 #: one by default, the foot whose heel strikes the elapsed time follows.
 NDD_SIDES = {"left": 1, "right": 2}
-#: Default agreement (s) between a two-column file's times and its intervals.
-TIME_TOLERANCE = 0.01
+#: The configured defaults of reading a record (config ``text_header_lines``, ...).
+_RECORDS = RecordSettings()
+#: Default agreement (s) between a two-column file's times and its intervals (config
+#: ``time_tolerance``).
+TIME_TOLERANCE = _RECORDS.time_tolerance
 
 
 class DataError(ValueError):
@@ -282,9 +286,8 @@ def _read_wfdb(stem: Path, annotation: str) -> tuple[NDArray, NDArray]:
     return time, interval
 
 
-def read_record(path: str | Path, *, header_lines: int = 0, wfdb_annotation: str = "str",
-                min_strides: int = 1, tolerance: float = TIME_TOLERANCE, fmt: str = "",
-                ndd_side: str = "left"
+def read_record(path: str | Path, settings: RecordSettings = _RECORDS, *,
+                min_strides: int = 1, fmt: str = "", ndd_side: str = "left"
                 ) -> tuple[NDArray[np.float64], NDArray[np.float64], str]:
     """Read one record file, detecting its format unless ``fmt`` (one of :data:`FORMATS`)
     names it.
@@ -292,7 +295,10 @@ def read_record(path: str | Path, *, header_lines: int = 0, wfdb_annotation: str
     Detection: a ``.hea`` path is a WFDB record; a ``.ts`` path (:data:`NDD_SUFFIX`), or a
     text file whose first data line has the 13 fields of :data:`NDD_COLUMNS`, is a
     gaitndd file (``ndd``, the ``ndd_side`` foot's stride interval); any other text file
-    has one or two columns.
+    has one or two columns. ``settings`` gives the header lines of a text file
+    (``text_header_lines``), the WFDB annotation's extension (``wfdb_annotation``) and the
+    agreement of a two-column file's times with its intervals (``time_tolerance``);
+    ``min_strides`` is the reader's own floor (the pipeline passes the configured one).
 
     Returns
     -------
@@ -306,6 +312,8 @@ def read_record(path: str | Path, *, header_lines: int = 0, wfdb_annotation: str
         reader refuses (naming the file, the line and the fix).
     """
     path = Path(path)
+    header_lines, tolerance = settings.text_header_lines, settings.time_tolerance
+    wfdb_annotation = settings.wfdb_annotation
     if fmt and fmt not in FORMATS:
         raise DataError(f"{path}: unknown format {fmt!r}; known: {', '.join(FORMATS)}")
     if fmt == "wfdb" and path.suffix != ".hea":
@@ -337,12 +345,13 @@ def read_record(path: str | Path, *, header_lines: int = 0, wfdb_annotation: str
     return time, interval, fmt
 
 
-def record_files(file: str, fmt: str, wfdb_annotation: str = "str") -> list[str]:
-    """The files a record is read from: the file itself, and a WFDB header's annotation.
+def record_files(file: str, fmt: str, wfdb_annotation: str) -> list[str]:
+    """The files a record is read from: the file itself, and a WFDB header's annotation
+    (extension ``wfdb_annotation``, config ``wfdb_annotation``).
 
     Examples
     --------
-    >>> record_files("data/2ms.hea", "wfdb")
+    >>> record_files("data/2ms.hea", "wfdb", "str")
     ['data/2ms.hea', 'data/2ms.str']
     """
     if fmt == "wfdb":

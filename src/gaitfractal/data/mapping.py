@@ -29,6 +29,9 @@ from gaitfractal.data.formats import NDD_SUFFIX, TEXT_SUFFIXES
 from gaitfractal.data.samples import SHEET_COLUMNS
 from gaitfractal.settings import RecordSettings
 
+#: The configured defaults of the record mapping (config ``record_pattern``, ...).
+_RECORDS = RecordSettings()
+
 __all__ = ["MappingError", "RecordInfo", "check_content", "check_mapping", "content_error",
            "discover_records", "draft_sheet", "preset_sheet", "sheet_advice"]
 
@@ -223,24 +226,26 @@ def discover_records(paths: Sequence[str], *, pattern: str, design: str,
     return records
 
 
-def check_mapping(records: pd.DataFrame, *, length_ratio: tuple[float, float] = (0.3, 0.75)
-                  ) -> list[str]:
+def check_mapping(records: pd.DataFrame, settings: RecordSettings = _RECORDS) -> list[str]:
     """Check a (subject, pace, metronome) mapping against the content.
 
     For each subject and walk type the mean stride must order slow > normal > fast, and
-    each metronome record must be ``length_ratio`` (min, max) times as long (in strides)
-    as the same subject's free walk at that pace.
+    each metronome record must be ``settings.length_ratio`` (min, max) times as long (in
+    strides) as the same subject's free walk at that pace.
 
     Parameters
     ----------
     records : DataFrame
         Columns subject, pace, metronome, record, mean_s, n_raw.
+    settings : RecordSettings
+        The length ratio (``mapping_length_ratio_min``, ``mapping_length_ratio_max``).
 
     Returns
     -------
     list of str
         One line per inconsistency (empty when consistent).
     """
+    length_ratio = settings.length_ratio
     problems = []
     for (subject, metro), grp in records.groupby(["subject", "metronome"], sort=True):
         means = grp.set_index("pace")["mean_s"]
@@ -457,7 +462,7 @@ def check_content(database: str, records: pd.DataFrame,
     """
     p = preset(database)
     if p["design"] == "pace":
-        return check_mapping(records, length_ratio=settings.length_ratio)
+        return check_mapping(records, settings)
     groups: Mapping[str, GroupSpec] | None = p.get("groups")  # type: ignore[assignment]
     if not groups:
         return []

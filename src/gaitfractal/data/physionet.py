@@ -30,6 +30,7 @@ from urllib3.exceptions import ReadTimeoutError
 from urllib3.util.retry import Retry
 
 from gaitfractal.io import write_text
+from gaitfractal.settings import DownloadSettings
 
 __all__ = [
     "ChecksumError",
@@ -46,10 +47,10 @@ __all__ = [
 
 MANIFEST_NAME = "MANIFEST.tsv"
 MANIFEST_COLUMNS = ("path", "sha256", "bytes", "source_url", "retrieved_utc")
-#: Default cap on a server's Retry-After wait, in seconds.
-RETRY_AFTER_MAX = 60.0
-#: Default overall time allowed for one file, in multiples of the per-read timeout.
+#: Time allowed for one file when ``download_deadline`` is 0, in multiples of the per-read
+#: timeout.
 DEADLINE_FACTOR = 10
+_DOWNLOAD = DownloadSettings()
 WFDB_SUFFIXES = (".hea", ".str")
 _CHUNK = 1 << 16
 
@@ -456,10 +457,8 @@ def _row(entry_path: str, digest: str, size: int, url: str) -> dict[str, str]:
             "retrieved_utc": datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ")}
 
 
-def fetch_database(dest: str | os.PathLike, *, database: str, version: str,
-                   base_url: str = "https://physionet.org/files", mirror: str | None = None,
-                   timeout: float = 30.0, retries: int = 3, backoff: float = 0.5,
-                   deadline: float = 0.0, retry_after_max: float = RETRY_AFTER_MAX,
+def fetch_database(dest: str | os.PathLike, *, database: str,
+                   settings: DownloadSettings = _DOWNLOAD,
                    log: Callable[[str], None] = print) -> FetchReport:
     """Fetch (or refresh) every file of a PhysioNet database version into ``dest``.
 
@@ -468,24 +467,18 @@ def fetch_database(dest: str | os.PathLike, *, database: str, version: str,
     dest : path
         Target directory; files keep their relative paths, and ``MANIFEST.tsv`` records
         each verified file.
-    database, version : str
-        E.g. ``"umwdb"``, ``"1.0.0"``.
-    base_url : str
-        PhysioNet's file root, ``https://physionet.org/files``.
-    mirror : str or None
-        A local directory laid out like ``<mirror>/<database>/<version>/...``; when
-        given, no network is used. Symbolic links in it are refused.
-    timeout : float
-        Seconds for connecting and for each read.
-    retries : int
-        Retries per request (connection errors, HTTP 429/5xx, truncated bodies).
-    backoff : float
-        Backoff factor in seconds (waits ``backoff * 2**k``).
-    deadline : float
-        Seconds allowed for one file's transfer, however steadily it trickles in; 0 for
-        ``DEADLINE_FACTOR * timeout``.
-    retry_after_max : float
-        Longest wait a server's ``Retry-After`` may impose before a retry (logged).
+    database : str
+        E.g. ``"umwdb"`` (``settings.database`` is the configured one; this may be any).
+    settings : DownloadSettings
+        The version (``database_version``), PhysioNet's file root
+        (``physionet_base_url``), a ``mirror`` (a local directory laid out like
+        ``<mirror>/<database>/<version>/...``; when set, no network is used, and symbolic
+        links in it are refused), and the transport: ``timeout`` (seconds for connecting
+        and for each read), ``retries`` per request (connection errors, HTTP 429/5xx,
+        truncated bodies), ``backoff`` (waits ``backoff * 2**k``), ``deadline`` (seconds
+        allowed for one file's transfer, however steadily it trickles in; 0 for
+        ``DEADLINE_FACTOR * timeout``) and ``retry_after_max`` (longest wait a server's
+        ``Retry-After`` may impose before a retry, logged).
     log : callable
         Receives one progress line per fetched file, and the waits.
 
@@ -503,15 +496,17 @@ def fetch_database(dest: str | os.PathLike, *, database: str, version: str,
         final name unverified, and MANIFEST.tsv is rewritten (atomically) after every
         file that is verified, so an interrupted run leaves it true to the disk.
     """
-    if retries < 0 or timeout <= 0 or backoff < 0 or deadline < 0 or retry_after_max < 0:
+    s = settings
+    if s.retries < 0 or s.timeout <= 0 or s.backoff < 0 or s.deadline < 0 or (
+            s.retry_after_max < 0):
         raise ValueError(f"need retries >= 0, timeout > 0, backoff, deadline and "
-                         f"retry_after_max >= 0; got {retries}, {timeout}, {backoff}, "
-                         f"{deadline}, {retry_after_max}")
+                         f"retry_after_max >= 0; got {s.retries}, {s.timeout}, {s.backoff}, "
+                         f"{s.deadline}, {s.retry_after_max}")
     dest = Path(dest)
-    src = _Source(base_url=base_url, mirror=mirror, database=database, version=version,
-                  timeout=timeout, retries=retries, backoff=backoff,
-                  deadline=deadline or DEADLINE_FACTOR * timeout,
-                  retry_after_max=retry_after_max, log=log)
+    src = _Source(base_url=s.physionet_base_url, mirror=s.mirror or None, database=database,
+                  version=s.database_version, timeout=s.timeout, retries=s.retries,
+                  backoff=s.backoff, deadline=s.deadline or DEADLINE_FACTOR * s.timeout,
+                  retry_after_max=s.retry_after_max, log=log)
     entries, index_name = _fetch_index(src)
     _remove_partials(dest, log)
     manifest_path = dest / MANIFEST_NAME

@@ -50,7 +50,11 @@ import numpy as np
 import pandas as pd
 
 from gaitfractal.conditions import PACES, Condition
-from gaitfractal.data.formats import FORMATS
+from gaitfractal.settings import SampleSettings
+from gaitfractal.vocabulary import FORMATS
+
+#: The configured defaults of the sheet and its bands (config ``samples``, ``band_*``).
+_SAMPLES = SampleSettings()
 
 __all__ = [
     "DESIGN_KINDS",
@@ -350,21 +354,22 @@ def sheet_design(sheet: pd.DataFrame) -> Design:
     return Design("groups" if len(groups) > 1 else "single", groups)
 
 
-def covariate_bands(values: pd.Series | Sequence[float], edges: Sequence[float] = (), *,
-                    n_bands: int = 3) -> tuple[float, ...]:
-    """Band edges of a continuous covariate: the given ``edges``, or quantiles.
+def covariate_bands(values: pd.Series | Sequence[float],
+                    settings: SampleSettings = _SAMPLES) -> tuple[float, ...]:
+    """Band edges of a continuous covariate: ``settings.band_edges``, or quantiles.
 
-    Without ``edges``, ``n_bands`` bands of about equal size (the covariate's quantiles),
-    from its minimum to its maximum, to 2 decimals. Given edges must be increasing and
-    cover every value.
+    Without edges, ``settings.band_count`` bands of about equal size (the covariate's
+    quantiles), from its minimum to its maximum, to 2 decimals. Given edges must be
+    increasing and cover every value.
 
     Examples
     --------
-    >>> covariate_bands([3, 4, 5, 6, 7, 8, 9, 10, 11], n_bands=3)
+    >>> covariate_bands([3, 4, 5, 6, 7, 8, 9, 10, 11], SampleSettings(band_count=3))
     (3.0, 5.67, 8.33, 11.0)
-    >>> covariate_bands([3, 12], edges=(0, 6, 15))
+    >>> covariate_bands([3, 12], SampleSettings(band_edges=(0, 6, 15)))
     (0.0, 6.0, 15.0)
     """
+    edges, n_bands = settings.band_edges, settings.band_count
     x = np.asarray(pd.to_numeric(pd.Series(values), errors="coerce"), dtype=float)
     if x.size == 0 or not np.all(np.isfinite(x)):
         raise ValueError("the covariate has missing or non-numeric values; every record "

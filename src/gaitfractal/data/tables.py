@@ -119,10 +119,8 @@ def read_clean_record(root: str | Path, file: str, *,
     if manifest is not None:
         kind = fmt or ("wfdb" if file.endswith(".hea") else "text")
         verify_files(root, record_files(file, kind, settings.wfdb_annotation), manifest)
-    time, interval, fmt = read_record(Path(root) / file, header_lines=settings.text_header_lines,
-                                      wfdb_annotation=settings.wfdb_annotation,
-                                      min_strides=settings.min_strides,
-                                      tolerance=settings.time_tolerance, fmt=fmt)
+    time, interval, fmt = read_record(Path(root) / file, settings,
+                                      min_strides=settings.min_strides, fmt=fmt)
     _, reasons = clean_series(interval, cleaning, time_s=time)
     kept = int((reasons == "kept").sum())
     if kept < settings.min_strides:
@@ -272,7 +270,7 @@ def build_tables(root: str | Path, sheet: pd.DataFrame, *, database: str,
     if preset_checks and database in DATABASES:
         problems = check_content(database, records, settings)
     elif design.kind == "pace":
-        problems = check_mapping(records, length_ratio=settings.length_ratio)
+        problems = check_mapping(records, settings)
     else:
         problems = []
     if problems and settings.mapping_check == "error":
@@ -304,7 +302,7 @@ def design_bands(records: pd.DataFrame, bands: SampleSettings | None, *, design:
                         "; set band_covariate to a numeric covariate column of the sheet, "
                         "or to none")
     per_subject = records.groupby("subject", sort=False)[covariate].first()
-    edges = covariate_bands(per_subject, bands.band_edges, n_bands=bands.band_count)
+    edges = covariate_bands(per_subject, bands)
     name = covariate.removesuffix("_years").removesuffix("_months")
     out = records.copy()
     out["band"] = band_labels(out[covariate], edges, name=name)
