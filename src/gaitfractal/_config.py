@@ -20,7 +20,7 @@ from typing import Any, ClassVar
 
 import yaml
 
-__all__ = ["ConfigGroup", "check_config", "coerce", "config_fields", "config_schema",
+__all__ = ["ConfigGroup", "check_config", "cli_value", "coerce", "config_fields", "config_schema",
            "render_config", "render_schema", "setting", "show_default", "yaml_default"]
 
 
@@ -110,6 +110,28 @@ def coerce(default: Any, value: Any, item: type | None) -> Any:
     if default is None:
         return value
     return type(default)(value)
+
+
+def cli_value(value: Any) -> Any:
+    """A value as the command line gives it (``--config key=value``, a sensitivity
+    variant's ``key=value``), read as YAML would: text reading true or false (in any case)
+    is a boolean, text that is an int or a float is that number, anything else is kept.
+
+    Examples
+    --------
+    >>> cli_value("true"), cli_value("False"), cli_value("3"), cli_value("1.5"), cli_value("sd")
+    (True, False, 3, 1.5, 'sd')
+    """
+    if not isinstance(value, str):
+        return value
+    if value.lower() in ("true", "false"):
+        return value.lower() == "true"
+    for kind in (int, float):
+        try:
+            return kind(value)
+        except ValueError:
+            pass
+    return value
 
 
 def show_default(default: Any) -> str:

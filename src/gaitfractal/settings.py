@@ -46,7 +46,7 @@ from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from gaitfractal import _config
-from gaitfractal._config import ConfigGroup, setting
+from gaitfractal._config import ConfigGroup, cli_value, setting
 from gaitfractal.paper import F0_NORMAL, PAPER_LENGTHS
 from gaitfractal.vocabulary import (
     BOUNDARIES,
@@ -70,6 +70,7 @@ __all__ = [
     "AnalysisSettings",
     "CalibrationSettings",
     "check_config",
+    "cli_value",
     "CleaningSettings",
     "DownloadSettings",
     "EnsembleSettings",

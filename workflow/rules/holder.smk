@@ -7,7 +7,7 @@
 # (logs/benchmarks/, summarised by tests/slurm/resources_table.py). mem_mb = the larger
 # max RSS x 2, rounded up to 100 MB (at least 500); runtime = the longer wall time x 3,
 # rounded up to whole minutes (at least 5). holder_record scales with surrogates_n
-# (holder_runtime in common.smk); its jobs form group `holder` (profiles/slurm: 20
+# (holder_runtime in inputs.smk); its jobs form group `holder` (profiles/slurm: 20
 # records a SLURM job).
 
 

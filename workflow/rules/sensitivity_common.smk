@@ -9,9 +9,8 @@ try:
 except ValueError as err:
     raise ConfigError(f"config key sensitivity_variants: {err}")
 # every variant's configuration must also pass the schema (e.g. holder_s_lo >= 1)
-_schema = yaml.safe_load(Path(workflow.basedir, CONFIG_SCHEMA).read_text())
 for _v in SENSITIVITY_VARIANTS[1:]:
-    _problems = check_config(_v.config(config), _schema)
+    _problems = check_config(_v.config(config), CONFIG_SCHEMA)
     if _problems:
         raise ConfigError(
             f"config key sensitivity_variants: variant {_v.name!r}: "

@@ -26,6 +26,7 @@ from gaitfractal.data.databases import (
     LOCAL,
     cleaning_for,
     databases_with_design,
+    design_of,
     preset,
 )
 from gaitfractal.data.formats import (
@@ -71,6 +72,7 @@ from gaitfractal.data.samples import (
 )
 from gaitfractal.data.tables import (
     RECORD_COLUMNS,
+    RECORD_META,
     build_tables,
     design_bands,
     expected_for,
@@ -79,6 +81,7 @@ from gaitfractal.data.tables import (
     read_clean_record,
     read_job_record,
     record_covariates,
+    record_meta,
     record_series,
     sheet_for,
     verify_files,
@@ -89,7 +92,9 @@ __all__ = [
     "FORMATS",
     "LOCAL",
     "RECORD_COLUMNS",
+    "RECORD_META",
     "record_covariates",
+    "record_meta",
     "SHEET_COLUMNS",
     "Design",
     "SheetError",
@@ -120,6 +125,7 @@ __all__ = [
     "clean_series",
     "cleaning_for",
     "databases_with_design",
+    "design_of",
     "discover_records",
     "expected_for",
     "fetch_database",

@@ -26,6 +26,7 @@ Examples
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Collection
 from dataclasses import dataclass
 
 from gaitfractal.data.samples import DESIGN_KINDS
@@ -33,7 +34,7 @@ from gaitfractal.settings import CleaningSettings
 from gaitfractal.vocabulary import LOCAL
 
 __all__ = ["DATABASES", "DESIGNS", "GROUP_LABELS", "LOCAL", "GroupSpec", "cleaning_for",
-           "databases_with_design", "group_spec", "preset"]
+           "databases_with_design", "design_of", "group_spec", "preset"]
 
 #: Designs a database can have (the sample sheet's design kinds).
 DESIGNS = DESIGN_KINDS
@@ -207,9 +208,35 @@ def group_spec(database: str, code: str) -> GroupSpec:
                        f"{', '.join(groups)}") from None
 
 
-def databases_with_design(design: str) -> list[str]:
-    """Names of the built-in databases of one design, e.g. the paper-like ``"pace"`` ones."""
-    return [name for name, p in DATABASES.items() if p["design"] == design]
+def design_of(database: str, *, configured: str = "", sheet_kind: str = "") -> str:
+    """The design of a database: ``sheet_kind``, the design of a configured sample sheet,
+    for the ``configured`` database, else its preset's ("" for ``local`` without a sheet).
+
+    Examples
+    --------
+    >>> design_of("gaitdb"), design_of("umwdb", configured="umwdb", sheet_kind="groups")
+    ('groups', 'groups')
+    """
+    if sheet_kind and database == configured:
+        return sheet_kind
+    return str(preset(database)["design"])
+
+
+def databases_with_design(designs: str | Collection[str], *, configured: str = "",
+                          sheet_kind: str = "") -> list[str]:
+    """The databases (presets in their order, then ``local``) whose design
+    (:func:`design_of`) is ``designs`` or one of them.
+
+    Examples
+    --------
+    >>> databases_with_design("pace")
+    ['umwdb', 'synthetic']
+    >>> databases_with_design(("groups", "single"), configured="local", sheet_kind="single")
+    ['gait-maturation-db', 'gaitdb', 'gaitndd', 'local']
+    """
+    wanted = (designs,) if isinstance(designs, str) else tuple(designs)
+    return [d for d in (*DATABASES, LOCAL)
+            if design_of(d, configured=configured, sheet_kind=sheet_kind) in wanted]
 
 
 def cleaning_for(database: str, cleaning: CleaningSettings) -> CleaningSettings:

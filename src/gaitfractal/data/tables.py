@@ -36,15 +36,30 @@ from gaitfractal.data.samples import (
 from gaitfractal.settings import CleaningSettings, RecordSettings, SampleSettings
 from gaitfractal.vocabulary import MAPPING_CHECKS
 
-__all__ = ["RECORD_COLUMNS", "build_tables", "design_bands", "expected_for", "pattern_for",
-           "qc_report", "read_clean_record", "read_job_record", "record_covariates",
-           "record_series", "sheet_for", "verify_files"]
+__all__ = ["RECORD_COLUMNS", "RECORD_META", "build_tables", "design_bands", "expected_for",
+           "pattern_for", "qc_report", "read_clean_record", "read_job_record",
+           "record_covariates", "record_meta", "record_series", "sheet_for", "verify_files"]
 
 
+#: The columns of a record that travel with its per-record results (``band`` only where
+#: covariate bands are conditions).
+RECORD_META = ("database", "record", "subject", "group", "pace", "metronome", "condition",
+               "band")
 #: The records table's own columns (the others are the sample sheet's covariates).
-RECORD_COLUMNS = ("database", "record", "subject", "group", "pace", "metronome", "condition",
-                  "band", "file", "format", "n_raw", "n_kept", "n_warmup", "n_outlier",
+RECORD_COLUMNS = (*RECORD_META, "file", "format", "n_raw", "n_kept", "n_warmup", "n_outlier",
                   "n_short", "n_long", "duration_s", "mean_s", "sd_s", "cv", "sha256")
+
+
+def record_meta(row: Mapping[str, object] | pd.Series) -> dict[str, object]:
+    """The :data:`RECORD_META` columns of one records-table row that it has.
+
+    Examples
+    --------
+    >>> record_meta({"record": "1-slow-free", "subject": "1", "file": "1s.txt"})
+    {'record': '1-slow-free', 'subject': '1'}
+    """
+    keys = row.index if isinstance(row, pd.Series) else row.keys()
+    return {k: row[k] for k in RECORD_META if k in keys}
 
 
 def record_covariates(records: pd.DataFrame) -> list[str]:

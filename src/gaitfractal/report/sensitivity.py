@@ -39,6 +39,7 @@ import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike
 
+from gaitfractal._config import cli_value
 from gaitfractal.conditions import PACES, WALKS, pace_rank, walk_name
 from gaitfractal.estimators.summary import process
 from gaitfractal.paper import FIGURES
@@ -96,23 +97,13 @@ class Variant:
     def config(self, base: Mapping[str, Any]) -> dict[str, Any]:
         """The flat configuration of the variant: ``base`` with its one key changed (a
         number given as text becomes a number, as on the command line)."""
-        return {**base, self.key: _literal(self.value)} if self.key else dict(base)
+        return {**base, self.key: cli_value(self.value)} if self.key else dict(base)
 
     def settings(self, base: Mapping[str, Any]) -> tuple[CleaningSettings, AnalysisSettings]:
         """The variant's cleaning and estimator settings (``recorder_hz`` not resolved:
         pass the cleaning through :func:`gaitfractal.data.cleaning_for`)."""
         cfg = self.config(base)
         return CleaningSettings.from_config(cfg), AnalysisSettings.from_config(cfg)
-
-
-def _literal(text: str) -> int | float | str:
-    """``"3"`` -> 3, ``"1.5"`` -> 1.5, anything else stays text."""
-    for kind in (int, float):
-        try:
-            return kind(text)
-        except ValueError:
-            pass
-    return text
 
 
 def parse_variants(spec: str | Sequence[str] | None = None, *,
