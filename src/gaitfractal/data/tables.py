@@ -34,6 +34,7 @@ from gaitfractal.data.samples import (
     sheet_design,
 )
 from gaitfractal.settings import CleaningSettings, RecordSettings, SampleSettings
+from gaitfractal.vocabulary import MAPPING_CHECKS
 
 __all__ = ["RECORD_COLUMNS", "build_tables", "design_bands", "expected_for", "pattern_for",
            "qc_report", "read_clean_record", "read_job_record", "record_covariates",
@@ -59,7 +60,7 @@ def record_covariates(records: pd.DataFrame) -> list[str]:
 
 def pattern_for(database: str, settings: RecordSettings) -> str:
     """The record pattern in force: the configured one, or the database preset's."""
-    return settings.pattern or str(preset(database)["record_pattern"])
+    return settings.record_pattern or str(preset(database)["record_pattern"])
 
 
 def expected_for(database: str, settings: RecordSettings) -> int:
@@ -118,10 +119,8 @@ def read_clean_record(root: str | Path, file: str, *,
     if manifest is not None:
         kind = fmt or ("wfdb" if file.endswith(".hea") else "text")
         verify_files(root, record_files(file, kind, settings.wfdb_annotation), manifest)
-    time, interval, fmt = read_record(Path(root) / file, header_lines=settings.header_lines,
-                                      wfdb_annotation=settings.wfdb_annotation,
-                                      min_strides=settings.min_strides,
-                                      tolerance=settings.time_tolerance, fmt=fmt)
+    time, interval, fmt = read_record(Path(root) / file, settings,
+                                      min_strides=settings.min_strides, fmt=fmt)
     _, reasons = clean_series(interval, cleaning, time_s=time)
     kept = int((reasons == "kept").sum())
     if kept < settings.min_strides:
@@ -217,9 +216,9 @@ def build_tables(root: str | Path, sheet: pd.DataFrame, *, database: str,
     problems : list of str
         Content inconsistencies (raised as MappingError when ``mapping_check="error"``).
     """
-    if settings.mapping_check not in ("error", "warn"):
-        raise ValueError("mapping_check must be 'error' or 'warn', got "
-                         f"{settings.mapping_check!r}")
+    if settings.mapping_check not in MAPPING_CHECKS:
+        raise ValueError(f"mapping_check must be {' or '.join(map(repr, MAPPING_CHECKS))}, "
+                         f"got {settings.mapping_check!r}")
     design = sheet_design(sheet)
     covariates = [c for c in sheet.columns if c not in SHEET_COLUMNS]
     stride_frames, rows = [], []
@@ -271,7 +270,7 @@ def build_tables(root: str | Path, sheet: pd.DataFrame, *, database: str,
     if preset_checks and database in DATABASES:
         problems = check_content(database, records, settings)
     elif design.kind == "pace":
-        problems = check_mapping(records, length_ratio=settings.length_ratio)
+        problems = check_mapping(records, settings)
     else:
         problems = []
     if problems and settings.mapping_check == "error":
@@ -303,7 +302,7 @@ def design_bands(records: pd.DataFrame, bands: SampleSettings | None, *, design:
                         "; set band_covariate to a numeric covariate column of the sheet, "
                         "or to none")
     per_subject = records.groupby("subject", sort=False)[covariate].first()
-    edges = covariate_bands(per_subject, bands.band_edges, n_bands=bands.band_count)
+    edges = covariate_bands(per_subject, bands)
     name = covariate.removesuffix("_years").removesuffix("_months")
     out = records.copy()
     out["band"] = band_labels(out[covariate], edges, name=name)
@@ -327,7 +326,7 @@ def qc_report(records: pd.DataFrame, problems: Sequence[str], *,
         f"{len(records)} records, {tot.n_raw} raw strides, {tot.n_kept} kept "
         f"({100 * tot.n_kept / tot.n_raw:.1f} %): {tot.n_warmup} in the first "
         f"{cleaning.skip_seconds:g} s, {tot.n_outlier} outliers farther than "
-        f"{cleaning.max_dev:g} spreads ({cleaning.method}) from the median.",
+        f"{cleaning.max_sd:g} spreads ({cleaning.method}) from the median.",
         "", "## Mapping check", "",
     ]
     design = sheet_design(records).kind
