@@ -6,7 +6,9 @@ group's prefix plus the field's name, or the field's name alone for a field mark
 ``unprefixed`` in its metadata (:func:`setting`)), and a value from
 YAML or from ``--config key=value`` is converted to the type of the field's default
 (:func:`coerce`). :func:`check_config` lists a configuration's problems against its JSON
-schema and its groups. The groups themselves are in :mod:`gaitfractal.settings`.
+schema and its groups. The groups themselves are in :mod:`gaitfractal.settings`; the
+schema and config.yaml are rendered from them (:func:`config_schema`, :func:`render_schema`,
+:func:`render_config`; ``make config`` runs :mod:`gaitfractal._config_files`).
 """
 
 from __future__ import annotations
@@ -21,7 +23,8 @@ from typing import Any, ClassVar
 import yaml
 
 __all__ = ["ConfigGroup", "check_config", "cli_value", "coerce", "config_fields", "config_schema",
-           "render_config", "render_schema", "setting", "show_default", "yaml_default"]
+           "key_schema", "render_config", "render_schema", "setting", "show_default",
+           "yaml_default"]
 
 
 def setting(default: Any, *, description: str, comment: str = "", section: str = "",

@@ -7,6 +7,13 @@ flat mapping (missing keys keep their defaults) and :meth:`subset` picks its key
 configuration, which is what a Snakemake rule passes as a param, so that changing an
 unrelated key reruns nothing.
 
+These classes are the one source of every key: a field is named as its key less the
+group's prefix (or as the whole key, marked ``unprefixed``) and carries its default,
+description, range, vocabulary (from :mod:`gaitfractal.vocabulary`) and config section
+(:func:`gaitfractal._config.setting`). ``make config`` renders the schema
+(``workflow/schemas/config.schema.yaml``) and ``config/config.yaml`` from them, and
+``tests/test_settings.py`` fails when the three disagree.
+
 ==============================  ========================================  ====================
 class                           keys                                      used by
 ==============================  ========================================  ====================
