@@ -44,7 +44,7 @@ from conftest import REPO
 # two subjects, short walks, a coarse grid, 2 seeds, 10 bootstrap replicates: ~2 s a cohort
 TINY = {"synthetic": SyntheticSettings(subjects=2, pauses=1),
         "fit": FitSettings(n_seeds=2, A_min=0.5, A_max=16, A_per_octave=1, refine=0,
-                           n_boot=10),
+                           n_boot=10, ci_inflation=1.0),
         "model": ModelSettings(chain_length=2000),
         "lengths": {"slow": 400, "normal": 450, "fast": 500}}
 CAL = CalibrationSettings(seed=5)
