@@ -305,3 +305,13 @@ def test_the_model_takes_its_defaults_from_the_settings():
     params = SCPGParams()
     for name, value in ModelSettings().overrides().items():
         assert getattr(params, name) == value, name
+
+
+def test_the_length_ratio_bounds_must_be_ordered():
+    from gaitfractal.settings import check_config
+
+    config, schema = _shipped()
+    bad = {**config, "mapping_length_ratio_min": 0.8}
+    assert check_config(bad, schema) == [
+        "config: mapping_length_ratio_min must be below mapping_length_ratio_max, got 0.8 "
+        "and 0.75"]

@@ -251,6 +251,13 @@ class RecordSettings(ConfigGroup):
                      "files agree to 1e-4 s)."),
         comment="s: two-column files' times must follow their intervals this closely")
 
+    def __post_init__(self) -> None:
+        if not self.mapping_length_ratio_min < self.mapping_length_ratio_max:
+            raise ValueError("config: mapping_length_ratio_min must be below "
+                             "mapping_length_ratio_max, got "
+                             f"{self.mapping_length_ratio_min} and "
+                             f"{self.mapping_length_ratio_max}")
+
     @property
     def length_ratio(self) -> tuple[float, float]:
         """(min, max) length of a metronome walk relative to the free walk."""

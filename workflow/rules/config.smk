@@ -58,15 +58,9 @@ for _key, _value in list(config.items()):
         config[_key] = cli_value(_value)
 
 # One line per problem (unknown keys with a "did you mean", bad values with what is
-# allowed), before any job runs; then a key left out takes its default.
+# allowed, then what a settings group refuses, such as mapping_length_ratio_min above
+# its max), before any job runs; then a key left out takes its default.
 _problems = check_config(config, CONFIG_SCHEMA)
-if config.get("mapping_length_ratio_min", 0) >= config.get(
-    "mapping_length_ratio_max", 1
-):
-    _problems.append(
-        "config: mapping_length_ratio_min must be below mapping_length_ratio_max, got "
-        f"{config['mapping_length_ratio_min']} and {config['mapping_length_ratio_max']}"
-    )
 if _problems:
     raise ConfigError("\n".join(_problems))
 for _key, _property in CONFIG_SCHEMA["properties"].items():
