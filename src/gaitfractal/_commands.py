@@ -20,7 +20,12 @@ from gaitfractal.cli import PROG, InputFileError, _load_config, read_column
 from gaitfractal.data import DataError, read_record
 from gaitfractal.data.physionet import DownloadError, fetch_database
 from gaitfractal.estimators import process, summarise
-from gaitfractal.settings import AnalysisSettings, CleaningSettings, RecordSettings
+from gaitfractal.settings import (
+    AnalysisSettings,
+    CleaningSettings,
+    DownloadSettings,
+    RecordSettings,
+)
 
 __all__ = ["run_fetch", "run_holder"]
 
@@ -33,8 +38,7 @@ def _read_strides(args: argparse.Namespace, records: RecordSettings
     path = Path(args.file)
     if not path.is_file():
         raise InputFileError(f"{path}: cannot read file: no such file")
-    return read_record(path, header_lines=records.header_lines,
-                       wfdb_annotation=records.wfdb_annotation)
+    return read_record(path, records)
 
 
 def run_holder(args: argparse.Namespace) -> int:
@@ -80,7 +84,7 @@ def run_holder(args: argparse.Namespace) -> int:
         print("cleaning: off (--no-clean); every stride analysed", file=sys.stderr)
     else:
         print(f"cleaning ({cleaning.method}, first {cleaning.skip_seconds:g} s, "
-              f"{cleaning.max_dev:g} spreads): kept {out['n_kept']} of {out['n_raw']} "
+              f"{cleaning.max_sd:g} spreads): kept {out['n_kept']} of {out['n_raw']} "
               f"strides ({out['n_warmup']} warm-up, {out['n_outlier']} outliers)",
               file=sys.stderr)
     width = max(len(k) for k in out)
@@ -93,9 +97,10 @@ def run_holder(args: argparse.Namespace) -> int:
 def run_fetch(args: argparse.Namespace) -> int:
     """``gaitfractal fetch``: download (or refresh) a PhysioNet database."""
     try:
-        report = fetch_database(args.dest, database=args.database, version=args.db_version,
-                                base_url=args.base_url, mirror=args.mirror,
-                                retries=args.retries, timeout=args.timeout,
+        settings = DownloadSettings(database_version=args.db_version,
+                                    physionet_base_url=args.base_url, mirror=args.mirror or "",
+                                    retries=args.retries, timeout=args.timeout)
+        report = fetch_database(args.dest, database=args.database, settings=settings,
                                 log=lambda line: print(line, file=sys.stderr))
     except (DownloadError, ValueError) as err:
         print(f"{PROG} fetch: error: {err}", file=sys.stderr)

@@ -159,9 +159,9 @@ def _add_fetch(subparsers: argparse._SubParsersAction) -> None:
         formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     sp.add_argument("database", help="PhysioNet database, e.g. umwdb or gait-maturation-db")
     sp.add_argument("dest", help="target directory (created if needed)")
-    sp.add_argument("--db-version", default=d.version, metavar="VERSION",
+    sp.add_argument("--db-version", default=d.database_version, metavar="VERSION",
                     help="version directory of the database")
-    sp.add_argument("--base-url", default=d.base_url, help="PhysioNet's file root")
+    sp.add_argument("--base-url", default=d.physionet_base_url, help="PhysioNet's file root")
     sp.add_argument("--mirror", default=None, metavar="DIR",
                     help="read from a local copy laid out as DIR/DATABASE/VERSION/ "
                          "instead of the network")

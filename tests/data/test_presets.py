@@ -28,7 +28,7 @@ from physionet_layouts import (
 )
 
 from gaitfractal.data.cleaning import clean_series
-from gaitfractal.data.databases import DATABASES, GROUP_LABELS, group_spec, preset
+from gaitfractal.data.databases import DATABASES, GROUP_LABELS, LOCAL, group_spec, preset
 from gaitfractal.data.formats import NDD_COLUMNS, DataError, parse_ndd_text, read_record
 from gaitfractal.data.mapping import (
     MappingError,
@@ -42,7 +42,7 @@ from gaitfractal.data.mapping import (
 from gaitfractal.data.physionet import fetch_database, read_manifest
 from gaitfractal.data.samples import SHEET_COLUMNS, format_sheet, parse_sheet, sheet_design
 from gaitfractal.data.tables import verify_files
-from gaitfractal.settings import CleaningSettings, RecordSettings
+from gaitfractal.settings import CleaningSettings, DownloadSettings, RecordSettings
 
 BUILDERS = {"gaitdb": build_gaitdb_like, "gaitndd": build_gaitndd_like}
 SAMPLES_SCHEMA = Path(__file__).resolve().parents[2] / "workflow/schemas/samples.schema.yaml"
@@ -147,8 +147,8 @@ def test_presets_work_through_the_download_code_and_a_mirror(tmp_path, database)
     mirror = tmp_path / "mirror"
     BUILDERS[database](mirror)
     dest = tmp_path / "data" / "raw" / database / "1.0.0"
-    report = fetch_database(dest, database=database, version="1.0.0", mirror=str(mirror),
-                            log=lambda s: None)
+    report = fetch_database(dest, database=database, log=lambda s: None,
+                            settings=DownloadSettings(mirror=str(mirror)))
     manifest = read_manifest(dest / "MANIFEST.tsv")
     assert sorted(report.fetched) == sorted(manifest)
     sheet = sheet_of(database, sorted(manifest))
@@ -345,7 +345,7 @@ def test_content_check_of_the_pace_presets_is_the_mapping_check():
         "subject": ["1"] * 2, "pace": ["normal"] * 2, "metronome": [False, True],
         "record": ["a", "b"], "file": ["1n.txt", "1mn.txt"], "mean_s": [1.1, 1.1],
         "n_raw": [1000, 1000]})
-    settings = RecordSettings(ratio_min=0.3, ratio_max=0.75)
+    settings = RecordSettings(mapping_length_ratio_min=0.3, mapping_length_ratio_max=0.75)
     assert check_content("umwdb", records, settings) == check_mapping(records) != []
     assert check_content("gait-maturation-db", records) == []
 
@@ -370,3 +370,10 @@ def test_lost_covariates_and_unknown_codes_are_named():
         sheet_of("gaitdb", ["x1-si.txt"], expected_records=None,
                  pattern=r"^(?P<subject>(?P<group>[a-z]+)\d+)-si\.txt$")
     assert ends_with_advice(err, "gaitdb")
+
+
+def test_the_presets_are_the_vocabulary_s_databases():
+    from gaitfractal.vocabulary import DATABASE_CHOICES, DATABASE_NAMES
+
+    assert sorted(DATABASES) == sorted(DATABASE_NAMES)
+    assert DATABASE_CHOICES == (*DATABASE_NAMES, LOCAL)

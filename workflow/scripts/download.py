@@ -1,5 +1,6 @@
 """Fetch (rule download) or refresh (rule refresh) a PhysioNet database version."""
 
+import dataclasses
 import sys
 from typing import TYPE_CHECKING
 
@@ -18,10 +19,8 @@ s = DownloadSettings.from_config(snakemake.config)
 # a synthetic cohort is always read from the mirror the pipeline generated
 mirror = "data/mirror" if preset(database)["synthetic"] else s.mirror
 try:
-    report = fetch_database(f"data/raw/{database}/{s.version}", database=database,
-                            version=s.version, base_url=s.base_url, mirror=mirror or None,
-                            timeout=s.timeout, retries=s.retries, backoff=s.backoff,
-                            deadline=s.deadline, retry_after_max=s.retry_after_max,
+    report = fetch_database(f"data/raw/{database}/{s.database_version}", database=database,
+                            settings=dataclasses.replace(s, mirror=mirror),
                             log=lambda line: print(line, file=sys.stderr))
 except DownloadError as err:
     print(f"error: {err}", file=sys.stderr)

@@ -34,16 +34,32 @@ from gaitfractal.data.samples import (
     sheet_design,
 )
 from gaitfractal.settings import CleaningSettings, RecordSettings, SampleSettings
+from gaitfractal.vocabulary import MAPPING_CHECKS
 
-__all__ = ["RECORD_COLUMNS", "build_tables", "design_bands", "expected_for", "pattern_for",
-           "read_clean_record", "read_job_record", "record_covariates",
-           "record_series", "sheet_for", "verify_files"]
+__all__ = ["RECORD_COLUMNS", "RECORD_META", "build_tables", "design_bands", "expected_for",
+           "pattern_for", "read_clean_record", "read_job_record", "record_covariates",
+           "record_meta", "record_series", "sheet_for", "verify_files"]
 
 
+#: The columns of a record that travel with its per-record results (``band`` only where
+#: covariate bands are conditions).
+RECORD_META = ("database", "record", "subject", "group", "pace", "metronome", "condition",
+               "band")
 #: The records table's own columns (the others are the sample sheet's covariates).
-RECORD_COLUMNS = ("database", "record", "subject", "group", "pace", "metronome", "condition",
-                  "band", "file", "format", "n_raw", "n_kept", "n_warmup", "n_outlier",
+RECORD_COLUMNS = (*RECORD_META, "file", "format", "n_raw", "n_kept", "n_warmup", "n_outlier",
                   "n_short", "n_long", "duration_s", "mean_s", "sd_s", "cv", "sha256")
+
+
+def record_meta(row: Mapping[str, object] | pd.Series) -> dict[str, object]:
+    """The :data:`RECORD_META` columns of one records-table row that it has.
+
+    Examples
+    --------
+    >>> record_meta({"record": "1-slow-free", "subject": "1", "file": "1s.txt"})
+    {'record': '1-slow-free', 'subject': '1'}
+    """
+    keys = row.index if isinstance(row, pd.Series) else row.keys()
+    return {k: row[k] for k in RECORD_META if k in keys}
 
 
 def record_covariates(records: pd.DataFrame) -> list[str]:
@@ -59,7 +75,7 @@ def record_covariates(records: pd.DataFrame) -> list[str]:
 
 def pattern_for(database: str, settings: RecordSettings) -> str:
     """The record pattern in force: the configured one, or the database preset's."""
-    return settings.pattern or str(preset(database)["record_pattern"])
+    return settings.record_pattern or str(preset(database)["record_pattern"])
 
 
 def expected_for(database: str, settings: RecordSettings) -> int:
@@ -118,10 +134,8 @@ def read_clean_record(root: str | Path, file: str, *,
     if manifest is not None:
         kind = fmt or ("wfdb" if file.endswith(".hea") else "text")
         verify_files(root, record_files(file, kind, settings.wfdb_annotation), manifest)
-    time, interval, fmt = read_record(Path(root) / file, header_lines=settings.header_lines,
-                                      wfdb_annotation=settings.wfdb_annotation,
-                                      min_strides=settings.min_strides,
-                                      tolerance=settings.time_tolerance, fmt=fmt)
+    time, interval, fmt = read_record(Path(root) / file, settings,
+                                      min_strides=settings.min_strides, fmt=fmt)
     _, reasons = clean_series(interval, cleaning, time_s=time)
     kept = int((reasons == "kept").sum())
     if kept < settings.min_strides:
@@ -217,9 +231,9 @@ def build_tables(root: str | Path, sheet: pd.DataFrame, *, database: str,
     problems : list of str
         Content inconsistencies (raised as MappingError when ``mapping_check="error"``).
     """
-    if settings.mapping_check not in ("error", "warn"):
-        raise ValueError("mapping_check must be 'error' or 'warn', got "
-                         f"{settings.mapping_check!r}")
+    if settings.mapping_check not in MAPPING_CHECKS:
+        raise ValueError(f"mapping_check must be {' or '.join(map(repr, MAPPING_CHECKS))}, "
+                         f"got {settings.mapping_check!r}")
     design = sheet_design(sheet)
     covariates = [c for c in sheet.columns if c not in SHEET_COLUMNS]
     stride_frames, rows = [], []
@@ -271,7 +285,7 @@ def build_tables(root: str | Path, sheet: pd.DataFrame, *, database: str,
     if preset_checks and database in DATABASES:
         problems = check_content(database, records, settings)
     elif design.kind == "pace":
-        problems = check_mapping(records, length_ratio=settings.length_ratio)
+        problems = check_mapping(records, settings)
     else:
         problems = []
     if problems and settings.mapping_check == "error":
@@ -303,7 +317,7 @@ def design_bands(records: pd.DataFrame, bands: SampleSettings | None, *, design:
                         "; set band_covariate to a numeric covariate column of the sheet, "
                         "or to none")
     per_subject = records.groupby("subject", sort=False)[covariate].first()
-    edges = covariate_bands(per_subject, bands.band_edges, n_bands=bands.band_count)
+    edges = covariate_bands(per_subject, bands)
     name = covariate.removesuffix("_years").removesuffix("_months")
     out = records.copy()
     out["band"] = band_labels(out[covariate], edges, name=name)

@@ -24,12 +24,12 @@ import importlib
 
 #: Public name -> the module that defines it (imported on first use).
 _EXPORTS = {
-    "BOUNDARIES": ".scpg",
-    "C_READINGS": ".scpg",
-    "CHAIN_STARTS": ".scpg",
+    "BOUNDARIES": "gaitfractal.vocabulary",
+    "C_READINGS": "gaitfractal.vocabulary",
+    "CHAIN_STARTS": "gaitfractal.vocabulary",
     "DEFAULT_DT": ".scpg",
     "MIN_STEPS_PER_PERIOD": ".scpg",
-    "WALKER_STARTS": ".scpg",
+    "WALKER_STARTS": "gaitfractal.vocabulary",
     "SCPGParams": ".scpg",
     "paper_params": ".scpg",
     "ar1_chain": "._chain",

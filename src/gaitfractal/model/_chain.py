@@ -18,7 +18,8 @@ from scipy.signal import lfilter
 
 from gaitfractal._validation import is_real
 from gaitfractal.model import _vdp
-from gaitfractal.model.scpg import BOUNDARIES, SCPGParams
+from gaitfractal.model.scpg import SCPGParams
+from gaitfractal.vocabulary import BOUNDARIES
 
 __all__ = ["ar1_chain", "inner_frequencies", "random_walk_indices"]
 

@@ -29,7 +29,7 @@ def qc_report(records: pd.DataFrame, problems: Sequence[str], *,
         f"{len(records)} records, {tot.n_raw} raw strides, {tot.n_kept} kept "
         f"({100 * tot.n_kept / tot.n_raw:.1f} %): {tot.n_warmup} in the first "
         f"{cleaning.skip_seconds:g} s, {tot.n_outlier} outliers farther than "
-        f"{cleaning.max_dev:g} spreads ({cleaning.method}) from the median.",
+        f"{cleaning.max_sd:g} spreads ({cleaning.method}) from the median.",
         "", "## Mapping check", "",
     ]
     design = sheet_design(records).kind
