@@ -4,9 +4,10 @@ monofractal series (docs/method.md §2); a table, a figure and a Markdown block.
 import sys
 from typing import TYPE_CHECKING
 
-from gaitfractal.estimators.validation import fgn_check, fgn_check_markdown
+from gaitfractal.estimators import fgn_check
 from gaitfractal.figures import estimator_fgn_figure
 from gaitfractal.io import save_figure, write_table, write_text
+from gaitfractal.report import fgn_check_markdown
 from gaitfractal.rng import generator
 from gaitfractal.settings import AnalysisSettings, EstimatorCheckSettings
 

@@ -11,8 +11,7 @@ import pandas as pd
 
 from gaitfractal import rng as streams
 from gaitfractal.data import DataError, read_job_record
-from gaitfractal.estimators import process
-from gaitfractal.estimators.multifractal import record_statistics
+from gaitfractal.estimators import process, record_statistics
 from gaitfractal.io import write_table
 from gaitfractal.settings import (
     AnalysisSettings,

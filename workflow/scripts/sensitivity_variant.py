@@ -82,7 +82,7 @@ else:
         summary, h, records, read_table(inp.default_summary),
         read_table(inp.subject).subject[0], bin_width=analysis.bin_width,
         n_boot=fit.n_boot, rng=streams.generator(fit.seed, "reproduction"),
-        k=fit.reproduction_k)
+        k=fit.reproduction_k, alpha=fit.reproduction_alpha)
 write_table(rep, out.reproduction)
 n_data = int((summary.source == "data").sum())
 print(f"{variant.name}: {n_data} records, {len(summary) - n_data} model series, "

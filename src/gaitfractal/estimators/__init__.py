@@ -4,104 +4,129 @@
   the modulus maxima of an L1-normalised Mexican-hat wavelet transform;
 - :mod:`~gaitfractal.estimators.histogram`: histograms and their Gaussian fits;
 - :mod:`~gaitfractal.estimators.dfa`: the DFA cross-check (MFDFA package);
-- :mod:`~gaitfractal.estimators.surrogates`: monofractal surrogates and the width test;
+- :mod:`~gaitfractal.estimators.surrogates`: monofractal surrogates and their widths;
+- :mod:`~gaitfractal.estimators.stats`: the test statistics (surrogate test, joint
+  chi-square, Hotelling's predictive F, quantiles);
 - :mod:`~gaitfractal.estimators.summary`: :func:`summarise`, the one path from a series
   to its statistics, and the surrogate row of a record;
 - :mod:`~gaitfractal.estimators.cohort`: per-condition histograms, subject bootstraps,
   ensembles, covariate trends;
 - :mod:`~gaitfractal.estimators.groups`: any design's conditions summarised over subjects,
   and every pair of conditions compared;
-- :mod:`~gaitfractal.estimators.validation`: the estimators on exact fGn of known H.
+- :mod:`~gaitfractal.estimators.estimator_check`: the estimators on exact fGn of known H;
+- :mod:`~gaitfractal.estimators.multifractal`: is a series multifractal? Wavelet-leader
+  log-cumulants, MFDFA and Struzik's width against one surrogate null, with the calls
+  over many records (Benjamini-Hochberg) and a verdict per condition.
 
-All functions are pure: arrays and tables in, arrays and tables out.
+All functions are pure: arrays and tables in, arrays and tables out. Every name of
+:data:`__all__` is imported from here; its module is loaded on first use (PEP 562), so
+that a job pays only for what it calls (``pymultifracs`` and ``scipy.stats`` are loaded
+by the multifractality check alone).
 """
 
-from gaitfractal.estimators.cohort import (
-    cohort_bootstrap,
-    cohort_bootstrap_draws,
-    condition_histograms,
-    covariate_trends,
-    diagnostics_table,
-    ensemble_histograms,
-)
-from gaitfractal.estimators.dfa import dfa_alpha, dfa_windows
-from gaitfractal.estimators.groups import (
-    GROUP_STATS,
-    condition_summary,
-    group_differences,
-    subject_means,
-)
-from gaitfractal.estimators.histogram import (
-    GaussianFit,
-    cohort_histogram,
-    fit_gaussian_histogram,
-    gaussian_fit,
-    histogram,
-)
-from gaitfractal.estimators.holder import (
-    HolderResult,
-    cwt_mexican_hat,
-    local_holder_exponents,
-    log_scales,
-    modulus_maxima,
-)
-from gaitfractal.estimators.summary import (
-    STATISTICS,
-    Processed,
-    process,
-    summarise,
-    surrogate_summary,
-)
-from gaitfractal.estimators.surrogates import (
-    HURST_CLIP,
-    KINDS,
-    empirical_test,
-    fgn_autocovariance,
-    fgn_davies_harte,
-    fgn_hurst_for,
-    phase_randomized,
-    shuffled,
-    surrogate_widths,
-)
-from gaitfractal.estimators.validation import fgn_check, fgn_check_markdown
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+#: Module -> the public names it holds (every name of ``__all__``, once).
+_HOMES = {
+    "cohort": ("cohort_bootstrap", "cohort_bootstrap_draws", "condition_histograms",
+               "covariate_trends", "diagnostics_table", "ensemble_histograms"),
+    "dfa": ("dfa_alpha", "dfa_windows"),
+    "estimator_check": ("FGN_CHECK_COLUMNS", "fgn_check"),
+    "groups": ("GROUP_STATS", "condition_summary", "group_differences", "subject_means"),
+    "histogram": ("GaussianFit", "cohort_histogram", "fit_gaussian_histogram",
+                  "gaussian_fit", "histogram"),
+    "holder": ("HolderResult", "cwt_mexican_hat", "local_holder_exponents", "log_scales",
+               "modulus_maxima"),
+    "multifractal": ("c2_interval", "model_phase_rows", "multifractal_null",
+                     "multifractal_statistics", "record_statistics"),
+    "_leaders": ("LogCumulants", "log_cumulants"),
+    "_mfdfa": ("mfdfa_exponents",),
+    "_nulltests": ("DIRECTION", "ESTIMATORS", "ESTIMATOR_LABELS", "null_tests"),
+    "_verdicts": ("bh_calls", "cohort_verdicts", "multifractality_table", "verdict_groups"),
+    "stats": ("chi2_quantile", "empirical_test", "joint_chi2", "joint_predictive",
+              "normal_quantile"),
+    "summary": ("STATISTICS", "Processed", "process", "summarise", "surrogate_summary"),
+    "surrogates": ("HURST_CLIP", "KINDS", "KIND_LABELS", "fgn_autocovariance",
+                   "fgn_davies_harte", "fgn_hurst_for", "phase_randomized", "shuffled",
+                   "surrogate_widths"),
+}
+_MODULE_OF = {name: module for module, names in _HOMES.items() for name in names}
 
 __all__ = [
+    "DIRECTION",
+    "ESTIMATORS",
+    "ESTIMATOR_LABELS",
+    "FGN_CHECK_COLUMNS",
     "GROUP_STATS",
-    "condition_summary",
-    "group_differences",
-    "subject_means",
-    "HURST_CLIP",
-    "KINDS",
-    "STATISTICS",
     "GaussianFit",
+    "HURST_CLIP",
     "HolderResult",
+    "KINDS",
+    "KIND_LABELS",
+    "LogCumulants",
     "Processed",
+    "STATISTICS",
+    "bh_calls",
+    "c2_interval",
+    "chi2_quantile",
     "cohort_bootstrap",
     "cohort_bootstrap_draws",
     "cohort_histogram",
+    "cohort_verdicts",
     "condition_histograms",
+    "condition_summary",
     "covariate_trends",
     "cwt_mexican_hat",
     "dfa_alpha",
     "dfa_windows",
     "diagnostics_table",
     "empirical_test",
-    "fgn_check",
-    "fgn_check_markdown",
     "ensemble_histograms",
     "fgn_autocovariance",
+    "fgn_check",
     "fgn_davies_harte",
     "fgn_hurst_for",
     "fit_gaussian_histogram",
     "gaussian_fit",
+    "group_differences",
     "histogram",
+    "joint_chi2",
+    "joint_predictive",
     "local_holder_exponents",
+    "log_cumulants",
     "log_scales",
+    "mfdfa_exponents",
+    "model_phase_rows",
     "modulus_maxima",
+    "multifractal_null",
+    "multifractal_statistics",
+    "multifractality_table",
+    "normal_quantile",
+    "null_tests",
     "phase_randomized",
     "process",
+    "record_statistics",
     "shuffled",
+    "subject_means",
     "summarise",
     "surrogate_summary",
     "surrogate_widths",
+    "verdict_groups",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    module = _MODULE_OF.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *__all__})
+

@@ -33,7 +33,7 @@ Panel = tuple[NDArray[np.float64], NDArray[np.float64], float, float]
 
 def condition_histograms(h_by_record: Mapping[str, ArrayLike], records: pd.DataFrame, *,
                          metronome: bool, subject: str | None = None,
-                         bin_width: float = 0.02) -> dict[str, Panel]:
+                         bin_width: float) -> dict[str, Panel]:
     """Histograms and Gaussian fits of one walk type, slow / normal / fast.
 
     Parameters
@@ -48,6 +48,7 @@ def condition_histograms(h_by_record: Mapping[str, ArrayLike], records: pd.DataF
         One subject (Figures 3, 5); None for the cohort curve (Figures 4, 6): the
         average of the subjects' normalised histograms on a common grid, then fitted.
     bin_width : float
+        Histogram bin (config ``holder_bin_width``).
 
     Returns
     -------
@@ -73,7 +74,7 @@ def condition_histograms(h_by_record: Mapping[str, ArrayLike], records: pd.DataF
 
 
 def ensemble_histograms(h: Mapping[str, pd.DataFrame], *, walk: str, index: int = 0,
-                        bin_width: float = 0.02) -> dict[str, Panel]:
+                        bin_width: float) -> dict[str, Panel]:
     """Histogram and Gaussian fit of one model realisation per pace (Figures 9, 10).
 
     ``h`` maps pace -> table with columns seed, walk, h; ``index`` picks the realisation
@@ -91,7 +92,7 @@ def ensemble_histograms(h: Mapping[str, pd.DataFrame], *, walk: str, index: int 
 
 def cohort_bootstrap_draws(h_by_record: Mapping[str, ArrayLike], records: pd.DataFrame, *,
                            metronome: bool, n_boot: int, rng: np.random.Generator,
-                           bin_width: float = 0.02) -> dict[str, NDArray[np.float64]]:
+                           bin_width: float) -> dict[str, NDArray[np.float64]]:
     """Bootstrap draws of the cohort curve's (h0, sigma) per pace, subjects resampled jointly.
 
     Each replicate draws subjects with replacement once and rebuilds the cohort curve of
@@ -124,7 +125,7 @@ def cohort_bootstrap_draws(h_by_record: Mapping[str, ArrayLike], records: pd.Dat
 
 def cohort_bootstrap(h_by_record: Mapping[str, ArrayLike], records: pd.DataFrame, *,
                      metronome: bool, n_boot: int, rng: np.random.Generator,
-                     bin_width: float = 0.02) -> dict[str, tuple[float, float]]:
+                     bin_width: float) -> dict[str, tuple[float, float]]:
     """Between-subject uncertainty of the cohort curve's (h0, sigma), per pace.
 
     The bootstrap SD of h0 and of sigma over :func:`cohort_bootstrap_draws`.
@@ -168,7 +169,6 @@ def diagnostics_table(observed: pd.DataFrame, simulated: Mapping[str, pd.DataFra
                                  "simulated": s[stat].mean(),
                                  "simulated_sd": s[stat].std(ddof=1)})
     return pd.DataFrame(rows)
-
 
 
 def covariate_trends(table: pd.DataFrame, covariate: str, stats: Sequence[str], *,

@@ -9,7 +9,8 @@ Examples
 --------
 >>> t = pd.DataFrame({"condition": ["a"] * 4 + ["b"] * 4, "subject": list("12345678"),
 ...                   "h0": [0.1, 0.2, 0.3, 0.2, 0.0, -0.1, 0.1, 0.0]})
->>> s = condition_summary(t, ("h0",), n_boot=200, rng=np.random.default_rng(0))
+>>> s = condition_summary(t, ("h0",), n_boot=200, ci=0.95, rng=np.random.default_rng(0),
+...                       alpha=0.05)
 >>> s[["condition", "n_subjects", "h0"]].to_string(index=False)
 'condition  n_subjects  h0\\n        a           4 0.2\\n        b           4 0.0'
 """
@@ -55,8 +56,8 @@ def _boot_means(values: np.ndarray, n_boot: int, rng: np.random.Generator) -> np
 
 
 def condition_summary(table: pd.DataFrame, stats: Sequence[str] = GROUP_STATS, *,
-                      by: str = "condition", n_boot: int = 1000, ci: float = 0.95,
-                      rng: np.random.Generator, alpha: float = 0.05) -> pd.DataFrame:
+                      by: str = "condition", n_boot: int, ci: float,
+                      rng: np.random.Generator, alpha: float) -> pd.DataFrame:
     """Per condition: subject means of each statistic with bootstrap intervals.
 
     Parameters
@@ -68,12 +69,14 @@ def condition_summary(table: pd.DataFrame, stats: Sequence[str] = GROUP_STATS, *
     by : str
         The column naming each record's condition.
     n_boot : int
-        Bootstrap replicates over subjects (within each condition).
+        Bootstrap replicates over subjects (within each condition; config
+        ``groups_n_boot``).
     ci : float
-        Level of the percentile intervals.
+        Level of the percentile intervals (config ``groups_ci``).
     rng : numpy.random.Generator
     alpha : float
-        Level of the per-record surrogate tests counted in ``n_wider_<kind>``.
+        Level of the per-record surrogate tests counted in ``n_wider_<kind>`` (config
+        ``groups_alpha``).
 
     Returns
     -------
@@ -108,7 +111,7 @@ def condition_summary(table: pd.DataFrame, stats: Sequence[str] = GROUP_STATS, *
 
 
 def group_differences(table: pd.DataFrame, stats: Sequence[str] = GROUP_STATS, *,
-                      by: str = "condition", n_boot: int = 1000, ci: float = 0.95,
+                      by: str = "condition", n_boot: int, ci: float,
                       rng: np.random.Generator) -> pd.DataFrame:
     """Every pair of conditions: difference of subject means, with a bootstrap interval.
 
@@ -128,7 +131,7 @@ def group_differences(table: pd.DataFrame, stats: Sequence[str] = GROUP_STATS, *
     --------
     >>> t = pd.DataFrame({"condition": ["a"] * 5 + ["b"] * 5, "subject": list("abcdefghij"),
     ...                   "h0": [0.1, 0.2, 0.3, 0.2, 0.15, -0.1, 0.0, -0.05, 0.05, -0.1]})
-    >>> d = group_differences(t, ("h0",), n_boot=500, rng=np.random.default_rng(1))
+    >>> d = group_differences(t, ("h0",), n_boot=500, ci=0.95, rng=np.random.default_rng(1))
     >>> round(float(d["diff"].iloc[0]), 3), bool(d["diff_high"].iloc[0] < 0)
     (-0.23, True)
     """

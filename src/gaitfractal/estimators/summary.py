@@ -21,7 +21,8 @@ from gaitfractal.data.cleaning import clean_series
 from gaitfractal.estimators.dfa import dfa_alpha
 from gaitfractal.estimators.histogram import gaussian_fit
 from gaitfractal.estimators.holder import HolderResult, local_holder_exponents
-from gaitfractal.estimators.surrogates import empirical_test, surrogate_widths
+from gaitfractal.estimators.stats import empirical_test
+from gaitfractal.estimators.surrogates import surrogate_widths
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, SurrogateSettings
 
 __all__ = ["STATISTICS", "Processed", "process", "summarise", "surrogate_summary"]
@@ -31,7 +32,7 @@ STATISTICS = ("n_strides", "mean_s", "cv", "h0", "sigma", "h_mean", "h_sd", "n_h
               "alpha")
 
 
-def summarise(x: ArrayLike, settings: AnalysisSettings = AnalysisSettings(), *,
+def summarise(x: ArrayLike, settings: AnalysisSettings, *,
               dfa: bool = True) -> tuple[HolderResult, dict[str, float]]:
     """Local Hölder exponents of a stride series and its summary statistics.
 
@@ -56,7 +57,7 @@ def summarise(x: ArrayLike, settings: AnalysisSettings = AnalysisSettings(), *,
     Examples
     --------
     >>> x = 1.0 + 0.02 * np.random.default_rng(0).standard_normal(2000)
-    >>> _, s = summarise(x)
+    >>> _, s = summarise(x, AnalysisSettings())
     >>> bool(-0.65 < s["h0"] < -0.35)  # white noise: h0 near -0.5
     True
     """
@@ -84,8 +85,7 @@ class Processed:
     summary: dict[str, float]
 
 
-def process(interval_s: ArrayLike, cleaning: CleaningSettings = CleaningSettings(),
-            analysis: AnalysisSettings = AnalysisSettings(), *,
+def process(interval_s: ArrayLike, cleaning: CleaningSettings, analysis: AnalysisSettings, *,
             time_s: ArrayLike | None = None, simulated: bool = False,
             dfa: bool = True) -> Processed:
     """A raw stride series to its statistics, as the pipeline treats every series.
@@ -113,7 +113,8 @@ def process(interval_s: ArrayLike, cleaning: CleaningSettings = CleaningSettings
     Examples
     --------
     >>> x = 1.0 + 0.02 * np.random.default_rng(1).standard_normal(1500)
-    >>> out = process(x, CleaningSettings(recorder_hz=300), simulated=True, dfa=False)
+    >>> out = process(x, CleaningSettings(recorder_hz=300), AnalysisSettings(), simulated=True,
+    ...               dfa=False)
     >>> out.summary["n_raw"], out.summary["n_strides"] < 1500
     (1500, True)
     """
@@ -123,8 +124,8 @@ def process(interval_s: ArrayLike, cleaning: CleaningSettings = CleaningSettings
 
 
 def surrogate_summary(x: ArrayLike, *, h0: float, sigma: float, rng: np.random.Generator,
-                      surrogates: SurrogateSettings = SurrogateSettings(),
-                      settings: AnalysisSettings = AnalysisSettings()) -> dict[str, float]:
+                      surrogates: SurrogateSettings,
+                      settings: AnalysisSettings) -> dict[str, float]:
     """The observed width against same-length monofractal surrogates, as one table row.
 
     Parameters

@@ -5,7 +5,8 @@ multifractality if it exceeds the width found in same-length monofractal series.
 module makes three kinds of surrogates: exact fractional Gaussian noise (fGn) with the
 series' own h0 (Davies-Harte), phase-randomised copies (same amplitude spectrum, hence
 same linear correlations) and shuffled copies (same values, no correlations); it measures
-their widths and compares the observed width with that null distribution.
+their widths; :func:`~gaitfractal.estimators.stats.empirical_test` compares the observed
+width with that null distribution.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ from gaitfractal.settings import AnalysisSettings
 __all__ = [
     "HURST_CLIP",
     "KINDS",
-    "empirical_test",
+    "KIND_LABELS",
     "fgn_autocovariance",
     "fgn_davies_harte",
     "fgn_hurst_for",
@@ -35,6 +36,8 @@ __all__ = [
 #: The Hurst exponent of fGn surrogates, h0 + 1, is clipped into this closed interval.
 HURST_CLIP = (0.01, 0.99)
 KINDS = ("fgn", "phase", "shuffle")
+#: The name of each kind of surrogate in tables and figures.
+KIND_LABELS = {"fgn": "fGn", "phase": "phase-randomised", "shuffle": "shuffled"}
 
 
 def fgn_autocovariance(lags: ArrayLike, hurst: float, *, sigma: float = 1.0) -> NDArray:
@@ -175,10 +178,10 @@ def surrogate_widths(
     x: ArrayLike,
     *,
     h0: float,
-    n_surrogates: int = 100,
+    n_surrogates: int,
     rng: np.random.Generator,
-    kinds: Sequence[str] = KINDS,
-    settings: AnalysisSettings = AnalysisSettings(),
+    kinds: Sequence[str],
+    settings: AnalysisSettings,
 ) -> dict[str, NDArray[np.float64]]:
     """Gaussian-fit widths of the Hölder exponents of same-length surrogates.
 
@@ -188,8 +191,8 @@ def surrogate_widths(
         The observed series.
     h0 : float
         Its fitted h0 (sets the fGn surrogates' Hurst exponent, see :func:`fgn_hurst_for`).
-    n_surrogates : int, default 100
-        Surrogates per kind.
+    n_surrogates : int
+        Surrogates per kind (config ``surrogates_n``).
     rng : numpy.random.Generator
         Source of randomness (surrogates are drawn kind by kind, in ``kinds`` order).
     kinds : sequence of {"fgn", "phase", "shuffle"}
@@ -233,32 +236,3 @@ def surrogate_widths(
     if hurst is not None:
         out["fgn_hurst"] = np.array(hurst)
     return out
-
-
-def empirical_test(observed: float, null: ArrayLike) -> tuple[float, float]:
-    """Compare an observed width with a null distribution of surrogate widths.
-
-    Parameters
-    ----------
-    observed : float
-        Observed statistic (e.g. the Gaussian-fit sigma of the series).
-    null : array_like, shape (n,)
-        The statistic on n surrogates (n >= 2, finite, not all equal).
-
-    Returns
-    -------
-    z : float
-        (observed - mean(null)) / SD(null) (ddof=1).
-    p : float
-        One-sided empirical p-value for "observed is larger than the null":
-        (k + 1) / (n + 1), with k the number of null values >= observed.
-    """
-    if not np.isfinite(observed):
-        raise ValueError(f"observed must be finite, got {observed!r}.")
-    arr = as_series(np.ravel(np.asarray(null, dtype=float)), "null", min_len=2)
-    sd = float(arr.std(ddof=1))
-    if sd == 0:
-        raise ValueError("null has zero spread (all values equal); a z-score is undefined.")
-    z = (float(observed) - float(arr.mean())) / sd
-    k = int(np.count_nonzero(arr >= observed))
-    return z, (k + 1) / (arr.size + 1)

@@ -6,6 +6,7 @@ import numpy as np
 import pandas as pd
 
 from gaitfractal.conditions import pace_rank
+from gaitfractal.estimators.stats import chi2_quantile
 from gaitfractal.fit.effects import metronome_effect
 from gaitfractal.report.reproduction import SETTINGS
 
@@ -315,8 +316,6 @@ def paper_model_markdown(fits: pd.DataFrame, summary: pd.DataFrame, *,
         An objective (sum of z^2 over n numbers) counts as a match when below the
         chi-square(n) quantile of this level.
     """
-    from scipy.stats import chi2
-
     lines = []
     at = summary[(summary.setting == "paper") & summary.standardize.astype(bool)]
     if len(at):
@@ -336,7 +335,7 @@ def paper_model_markdown(fits: pd.DataFrame, summary: pd.DataFrame, *,
                                                     ascending=[True, False])
     for r in allfit.itertuples():
         reading = "standardised X" if r.standardize else "literal unit-innovation X"
-        limit = chi2.ppf(level, r.n_numbers)
+        limit = chi2_quantile(level, r.n_numbers)
         verdict = "matches" if r.objective <= limit else "does not match"
         lines.append(
             f"- Fitting gamma to the {r.n_numbers} numbers ({r.quantities}), {reading}: "

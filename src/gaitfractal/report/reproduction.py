@@ -1,9 +1,10 @@
 """The paper-vs-reproduction table: the 30 published numbers beside the pipeline's.
 
 :func:`reproduced_values` computes, from a run's per-record exponents and model ensembles,
-the numbers each published figure reports, with an uncertainty of a stated kind;
-:func:`reproduction_table` sets them beside the published values with a verdict per
-number and a joint verdict per figure (:func:`joint_chi2`, :func:`joint_predictive`); the
+the numbers each published figure reports, with an uncertainty of a stated kind and a
+joint test per figure (:func:`~gaitfractal.estimators.joint_chi2`,
+:func:`~gaitfractal.estimators.joint_predictive`); :func:`reproduction_table` sets them
+beside the published values with a verdict per number and a joint verdict per figure; the
 subject of the single-subject figures is chosen by :func:`choose_figure_subject`, and the
 single-subject figures are also scored against every subject (docs/method.md §6, §7).
 """
@@ -18,13 +19,13 @@ from numpy.typing import ArrayLike, NDArray
 
 from gaitfractal.conditions import CONDITIONS, PACES, pace_rank
 from gaitfractal.estimators.cohort import cohort_bootstrap_draws, condition_histograms
+from gaitfractal.estimators.stats import joint_chi2, joint_predictive
 from gaitfractal.paper import FIGURES, PUBLISHED, published_table
 
-__all__ = ["SETTINGS", "choose_figure_subject", "joint_chi2", "joint_predictive",
-           "reproduced_values", "reproduction_table"]
+__all__ = ["SETTINGS", "choose_figure_subject", "reproduced_values", "reproduction_table"]
 
 
-def choose_figure_subject(records: pd.DataFrame, requested: str = "auto",
+def choose_figure_subject(records: pd.DataFrame, requested: str,
                           summary: pd.DataFrame | None = None) -> tuple[str, str]:
     """Pick the subject of the single-subject figures (1, 2, 3, 5).
 
@@ -33,7 +34,7 @@ def choose_figure_subject(records: pd.DataFrame, requested: str = "auto",
     records : DataFrame
         The records table (subject, pace, metronome, record).
     requested : str
-        A subject id, or "auto".
+        A subject id, or "auto" (config ``figure_subject``).
     summary : DataFrame or None
         Hölder summary per record (record, h0, sigma). With "auto", the subject whose six
         (h0, sigma) pairs lie closest (sum of squared differences) to those of Figures 3
@@ -70,76 +71,8 @@ def choose_figure_subject(records: pd.DataFrame, requested: str = "auto",
                   f"{np.sqrt(dist[best]):.3f} over 12 numbers)")
 
 
-def joint_chi2(difference: ArrayLike, cov: ArrayLike) -> tuple[float, int, float]:
-    """Joint test of several differences with a known covariance: d' S^-1 d ~ chi2(p).
-
-    Parameters
-    ----------
-    difference : array_like, shape (p,)
-        Reproduced minus published values.
-    cov : array_like, shape (p, p)
-        Their covariance (e.g. diagonal estimator noise, or a bootstrap covariance).
-
-    Returns
-    -------
-    statistic, df, p_value
-
-    Examples
-    --------
-    >>> stat, df, p = joint_chi2([1.0, -1.0], np.eye(2))
-    >>> stat, df, round(p, 4)
-    (2.0, 2, 0.3679)
-    """
-    d = np.asarray(difference, dtype=float)
-    cov = np.atleast_2d(np.asarray(cov, dtype=float))
-    if d.ndim != 1 or cov.shape != (d.size, d.size) or not np.all(np.isfinite(cov)):
-        raise ValueError(f"need p differences and a finite p x p covariance, got shapes "
-                         f"{d.shape} and {cov.shape}")
-    stat = float(d @ np.linalg.pinv(cov) @ d)
-    from scipy.stats import chi2  # deferred (package docstring)
-
-    return stat, int(d.size), float(chi2.sf(stat, d.size))
-
-
-def joint_predictive(samples: ArrayLike, target: ArrayLike) -> tuple[float, int, int, float]:
-    """Is ``target`` a plausible new draw from the distribution of ``samples``?
-
-    Hotelling's predictive test: with the sample mean m and covariance S of n draws of p
-    numbers, ``T2 = n / (n + 1) (x - m)' S^-1 (x - m)`` and
-    ``F = T2 (n - p) / (p (n - 1))`` follows F(p, n - p) for a Gaussian new draw x.
-    The paper shows one realisation of its model (and one subject), so its numbers are
-    compared with the spread of single realisations (seeds) or of single subjects.
-
-    Returns
-    -------
-    F, df1, df2, p_value
-        NaN statistic and p when n <= p (too few draws to estimate S).
-
-    Examples
-    --------
-    >>> draws = np.random.default_rng(0).standard_normal((40, 2))
-    >>> bool(joint_predictive(draws, [0.0, 0.0])[3] > 0.5)
-    True
-    >>> bool(joint_predictive(draws, [4.0, 4.0])[3] < 1e-3)
-    True
-    """
-    x = np.asarray(samples, dtype=float)
-    t = np.asarray(target, dtype=float)
-    if x.ndim != 2 or t.shape != (x.shape[1],):
-        raise ValueError(f"samples must be (n, p) and target (p,), got {x.shape} and {t.shape}")
-    n, p = x.shape
-    if n <= p:
-        return float("nan"), p, n - p, float("nan")
-    d = t - x.mean(axis=0)
-    t2 = n / (n + 1) * float(d @ np.linalg.pinv(np.cov(x, rowvar=False)) @ d)
-    stat = t2 * (n - p) / (p * (n - 1))
-    from scipy.stats import f as f_dist  # deferred (package docstring)
-
-    return stat, p, n - p, float(f_dist.sf(stat, p, n - p))
-
-
 def reproduction_table(reproduced: pd.DataFrame, joint: pd.DataFrame | None = None, *,
-                       k: float = 2.0, alpha: float = 0.05) -> pd.DataFrame:
+                       k: float, alpha: float) -> pd.DataFrame:
     """Set reproduced values beside the published numbers, with verdicts.
 
     Parameters
@@ -152,9 +85,11 @@ def reproduction_table(reproduced: pd.DataFrame, joint: pd.DataFrame | None = No
         One row per (figure, setting): joint_statistic, joint_df, joint_p, joint_method
         (:func:`reproduced_values`).
     k : float
-        A value counts as reproduced when ``|reproduced - paper| <= k * uncertainty``.
+        A value counts as reproduced when ``|reproduced - paper| <= k * uncertainty``
+        (config ``reproduction_k``).
     alpha : float
-        A figure's numbers are jointly consistent with the paper when ``joint_p >= alpha``.
+        A figure's numbers are jointly consistent with the paper when ``joint_p >= alpha``
+        (config ``reproduction_alpha``).
 
     Returns
     -------
@@ -203,7 +138,7 @@ def _vector(values: Mapping[str, Sequence[float]]) -> NDArray[np.float64]:
 def reproduced_values(h_by_record: Mapping[str, ArrayLike], records: pd.DataFrame,
                       summary: pd.DataFrame, subject: str,
                       ensembles: Mapping[str, Sequence[pd.DataFrame]], *, bin_width: float,
-                      n_boot: int, rng: np.random.Generator, k: float = 2.0,
+                      n_boot: int, rng: np.random.Generator, k: float,
                       selected: bool = False) -> tuple[pd.DataFrame, pd.DataFrame]:
     """The reproduction's value of every published number, with its uncertainty, and a
     joint test of each figure's numbers.
@@ -228,7 +163,8 @@ def reproduced_values(h_by_record: Mapping[str, ArrayLike], records: pd.DataFram
     rng : numpy.random.Generator
         Drives the bootstrap.
     k : float
-        Noise multiple of the all-subjects rows' ``n_within`` count.
+        Noise multiple of the all-subjects rows' ``n_within`` count (config
+        ``reproduction_k``).
     selected : bool
         The figure subject was chosen as the one closest to the paper
         (``figure_subject: auto``): its rows are then marked, since numbers selected on
@@ -248,7 +184,8 @@ def reproduced_values(h_by_record: Mapping[str, ArrayLike], records: pd.DataFram
         h0 and sigma taken as uncorrelated), chi2(6). Cohort: d' S^-1 d with the
         bootstrap covariance of the six numbers (subjects resampled jointly over paces),
         chi2(6). All subjects and model: Hotelling's predictive F test of the paper's six
-        numbers as one more subject, or one more realisation (:func:`joint_predictive`).
+        numbers as one more subject, or one more realisation
+        (:func:`~gaitfractal.estimators.joint_predictive`).
     """
     summary = summary.set_index("record")
     rows, joint = [], []

@@ -206,7 +206,8 @@ def summarise_series(series: Iterable[tuple[Mapping[str, Any], ArrayLike, ArrayL
 
 def variant_reproduction(summary: pd.DataFrame, h: pd.DataFrame, records: pd.DataFrame,
                          default_summary: pd.DataFrame, subject: str, *, bin_width: float,
-                         n_boot: int, rng: np.random.Generator, k: float) -> pd.DataFrame:
+                         n_boot: int, rng: np.random.Generator, k: float,
+                         alpha: float) -> pd.DataFrame:
     """The reproduction table of one variant: data figures and paper-setting model.
 
     Parameters
@@ -224,9 +225,10 @@ def variant_reproduction(summary: pd.DataFrame, h: pd.DataFrame, records: pd.Dat
         The default run's figure subject.
     bin_width : float
         The variant's histogram bin.
-    n_boot, rng, k
+    n_boot, rng, k, alpha
         As the run's reproduction table (the same stream gives common random numbers
-        across variants).
+        across variants; ``k`` and ``alpha``: config ``reproduction_k`` and
+        ``reproduction_alpha``).
 
     Returns
     -------
@@ -247,7 +249,7 @@ def variant_reproduction(summary: pd.DataFrame, h: pd.DataFrame, records: pd.Dat
     noise = default_summary[["record", "h0_fgn_sd", "sigma_fgn_sd"]].merge(own, on="record")
     values, joint = reproduced_values(h_by_record, records, noise, subject, ensembles,
                                       bin_width=bin_width, n_boot=n_boot, rng=rng, k=k)
-    return reproduction_table(values, joint, k=k)
+    return reproduction_table(values, joint, k=k, alpha=alpha)
 
 
 # --- aggregation ----------------------------------------------------------------------

@@ -4,8 +4,8 @@
 pipeline runs it on a record, on many exact fGn series (Davies-Harte) of known Hurst
 exponent H and length N, and tabulates how far the Hölder h0 and the DFA alpha fall from
 their true values (h0 -> H - 1, alpha -> H) and how wide the histogram of a monofractal
-series already is (sigma). :func:`fgn_check_markdown` states the result in a few lines
-(docs/method.md §2).
+series already is (sigma); :func:`gaitfractal.report.fgn_check_markdown` states the
+result in a few lines (docs/method.md §2).
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ from gaitfractal.estimators.summary import summarise
 from gaitfractal.estimators.surrogates import fgn_davies_harte
 from gaitfractal.settings import AnalysisSettings
 
-__all__ = ["FGN_CHECK_COLUMNS", "MIN_LENGTH", "fgn_check", "fgn_check_markdown"]
+__all__ = ["FGN_CHECK_COLUMNS", "MIN_LENGTH", "fgn_check"]
 
 #: Columns of the table returned by :func:`fgn_check`, in order.
 FGN_CHECK_COLUMNS = ("H", "N", "n_series", "n_fit", "h0_mean", "h0_bias", "h0_bias_se",
@@ -53,8 +53,7 @@ def _se(values: np.ndarray) -> float:
 
 
 def fgn_check(H_values: Sequence[float], lengths: Sequence[int], n_series: int,
-              settings: AnalysisSettings = AnalysisSettings(), *,
-              rng: np.random.Generator) -> pd.DataFrame:
+              settings: AnalysisSettings, *, rng: np.random.Generator) -> pd.DataFrame:
     """Bias and spread of the pipeline's statistics on exact fGn of known H.
 
     For every pair (H, N), ``n_series`` exact fGn series (Davies-Harte) are drawn,
@@ -93,7 +92,7 @@ def fgn_check(H_values: Sequence[float], lengths: Sequence[int], n_series: int,
 
     Examples
     --------
-    >>> t = fgn_check([0.5], [512], 8, rng=np.random.default_rng(1))
+    >>> t = fgn_check([0.5], [512], 8, AnalysisSettings(), rng=np.random.default_rng(1))
     >>> t[["H", "N", "n_series"]].to_dict("records")
     [{'H': 0.5, 'N': 512, 'n_series': 8}]
     >>> bool(abs(t.h0_bias.iloc[0]) < 0.1)  # white noise: h0 near -0.5
@@ -128,66 +127,3 @@ def fgn_check(H_values: Sequence[float], lengths: Sequence[int], n_series: int,
                 "alpha_bias": float(alpha.mean()) - hurst if alpha.size else np.nan,
                 "alpha_bias_se": _se(alpha)})
     return pd.DataFrame(rows, columns=list(FGN_CHECK_COLUMNS))
-
-
-def _span(values: pd.Series, fmt: str) -> str:
-    lo, hi = float(values.min()), float(values.max())
-    return format(lo, fmt) if format(lo, fmt) == format(hi, fmt) else (
-        f"{format(lo, fmt)} to {format(hi, fmt)}")
-
-
-def _range(values: Sequence[float], fmt: str) -> str:
-    lo, hi = min(values), max(values)
-    return format(lo, fmt) if lo == hi else f"{format(lo, fmt)}-{format(hi, fmt)}"
-
-
-def fgn_check_markdown(table: pd.DataFrame, *, quote_length: int = 3000) -> str:
-    """A short Markdown statement of a :func:`fgn_check` table (for the README).
-
-    Parameters
-    ----------
-    table : pandas.DataFrame
-        The table of :func:`fgn_check`.
-    quote_length : int
-        The length N at which the width of a monofractal series is quoted; the table's
-        length nearest to it is used.
-
-    Returns
-    -------
-    str
-        A few lines: the ranges of H and N, the series per cell, the range of the h0 bias
-        and of the DFA alpha bias, the range over H of the mean sigma (and of its SD
-        between series) at the quoted length, and the mean sigma at each length.
-
-    Examples
-    --------
-    >>> t = pd.DataFrame({"H": [0.5, 0.8], "N": [1000, 1000], "n_series": [10, 10],
-    ...                   "h0_bias": [0.012, 0.025], "h0_bias_se": [0.004, 0.005],
-    ...                   "sigma_mean": [0.06, 0.062], "sigma_sd": [0.005, 0.006],
-    ...                   "alpha_bias": [-0.01, -0.06]})
-    >>> print(fgn_check_markdown(t).splitlines()[0])
-    Exact fGn, 10 series per cell, H = 0.5-0.8, N = 1000:
-    """
-    missing = {"H", "N", "n_series", "h0_bias", "h0_bias_se", "sigma_mean", "sigma_sd",
-               "alpha_bias"} - set(table.columns)
-    if missing or table.empty:
-        raise ValueError(f"fgn_check_markdown needs a non-empty fgn_check table; "
-                         f"missing columns: {sorted(missing)}")
-    lengths = sorted(int(n) for n in table["N"].unique())
-    near = min(lengths, key=lambda n: (abs(n - quote_length), n))
-    at = table[table["N"] == near].sort_values("H")
-    n_series = _range(table["n_series"].tolist(), "d")
-    return "\n".join([
-        f"Exact fGn, {n_series} series per cell, H = {_range(table['H'].tolist(), 'g')}, "
-        f"N = {', '.join(map(str, lengths))}:",
-        f"- Hölder h0: mean h0 − (H − 1) = {_span(table.h0_bias, '+.3f')} over the cells "
-        f"(standard errors up to {table.h0_bias_se.max():.3f})",
-        f"- DFA: mean α − H = {_span(table.alpha_bias, '+.3f')}",
-        f"- width of a monofractal series of {near} points: σ = "
-        f"{_span(at.sigma_mean, '.3f')} (mean over series, H = {_range(at.H.tolist(), 'g')}; "
-        f"SD between series {_span(at.sigma_sd, '.3f')}): a width of that size is no "
-        "evidence of multifractality without the surrogate comparison",
-        "- mean σ by length (over H): " + ", ".join(
-            f"N = {n}: {table.loc[table['N'] == n, 'sigma_mean'].mean():.3f}"
-            for n in lengths),
-    ]) + "\n"
