@@ -41,7 +41,7 @@ def test_cleans_and_analyses_like_the_pipeline(tmp_path, strides, capsys):
     out = run_json(capsys, str(f))
     t = np.round(np.cumsum(strides), 4)
     reasons = clean_reasons(t, strides)
-    _, want = summarise(strides[reasons == "kept"])
+    _, want = summarise(strides[reasons == "kept"], AnalysisSettings())
     assert out["format"] == "text-2col" and out["n_raw"] == 1500
     assert out["n_outlier"] == int((reasons == "outlier").sum()) >= 2  # the two pauses, ...
     assert reasons[400] == reasons[900] == "outlier"
@@ -84,7 +84,7 @@ def test_no_clean_and_config_file(tmp_path, strides, capsys):
     f = write_two_columns(tmp_path / "s01.txt", strides)
     raw = run_json(capsys, str(f), "--no-clean")
     assert raw["n_kept"] == raw["n_raw"] == 1500
-    assert raw["h0"] == summarise(strides)[1]["h0"]
+    assert raw["h0"] == summarise(strides, AnalysisSettings())[1]["h0"]
     cfg = tmp_path / "c.yaml"
     cfg.write_text("clean_skip_seconds: 0\nclean_max_sd: 1000\nholder_bin_width: 0.01\n")
     out = run_json(capsys, str(f), "--config", str(cfg))

@@ -78,20 +78,20 @@ def test_condition_histograms_missing_pace_raises():
     h, records = make_cohort()
     gone = records[records.record != "2-fast-metronome"]
     with pytest.raises(ValueError, match=r"^no fast metronome record for subject 2$"):
-        condition_histograms(h, gone, metronome=True, subject="2")
+        condition_histograms(h, gone, metronome=True, subject="2", bin_width=0.02)
     # the cohort curve still has subjects 1 and 3
-    panels = condition_histograms(h, gone, metronome=True)
+    panels = condition_histograms(h, gone, metronome=True, bin_width=0.02)
     centers, density = cohort_histogram([h["1-fast-metronome"], h["3-fast-metronome"]])
     np.testing.assert_array_equal(panels["fast"][1], density)
     no_normal = records[~((records.pace == "normal") & ~records.metronome)]
     with pytest.raises(ValueError, match=r"^no normal free record$"):
-        condition_histograms(h, no_normal, metronome=False)
+        condition_histograms(h, no_normal, metronome=False, bin_width=0.02)
 
 
 def test_condition_histograms_unknown_subject_raises():
     h, records = make_cohort()
     with pytest.raises(ValueError, match=r"no slow free record for subject 9"):
-        condition_histograms(h, records, metronome=False, subject="9")
+        condition_histograms(h, records, metronome=False, subject="9", bin_width=0.02)
 
 
 # --------------------------------------------------------------------------------------
@@ -117,8 +117,8 @@ def test_ensemble_histograms_picks_the_index_th_seed_in_order_of_appearance():
                 np.testing.assert_array_equal(panels[pace][1], fit.density)
                 assert panels[pace][2:] == (fit.h0, fit.sigma)
     # index 1, free, slow: the second seed's free values are centred at 0.1
-    assert ensemble_histograms(h, walk="free", index=1)["slow"][2] == pytest.approx(0.1,
-                                                                                      abs=0.02)
+    panels = ensemble_histograms(h, walk="free", index=1, bin_width=0.02)
+    assert panels["slow"][2] == pytest.approx(0.1, abs=0.02)
 
 
 # --------------------------------------------------------------------------------------
@@ -129,7 +129,7 @@ def test_cohort_bootstrap_needs_two_draws(n_boot):
     h, records = make_cohort()
     with pytest.raises(ValueError, match=rf"n_boot must be at least 2, got {n_boot}"):
         cohort_bootstrap(h, records, metronome=False, n_boot=n_boot,
-                         rng=np.random.default_rng(0))
+                         rng=np.random.default_rng(0), bin_width=0.02)
 
 
 def test_cohort_bootstrap_identical_subjects_have_zero_spread():
@@ -139,8 +139,8 @@ def test_cohort_bootstrap_identical_subjects_have_zero_spread():
         for k in (2, 3):
             h[f"{k}-{pace}-metronome"] = h[f"1-{pace}-metronome"].copy()
     rng = np.random.default_rng(1)
-    metro = cohort_bootstrap(h, records, metronome=True, n_boot=6, rng=rng)
-    free = cohort_bootstrap(h, records, metronome=False, n_boot=6, rng=rng)
+    metro = cohort_bootstrap(h, records, metronome=True, n_boot=6, rng=rng, bin_width=0.02)
+    free = cohort_bootstrap(h, records, metronome=False, n_boot=6, rng=rng, bin_width=0.02)
     for pace in PACES:
         assert metro[pace] == pytest.approx((0.0, 0.0), abs=1e-12)
         # subjects 0.02 apart: the resampled centre moves by about 0.02 / sqrt(3 * 3/2)
@@ -149,9 +149,12 @@ def test_cohort_bootstrap_identical_subjects_have_zero_spread():
 
 def test_cohort_bootstrap_is_deterministic_for_a_seed():
     h, records = make_cohort()
-    a = cohort_bootstrap(h, records, metronome=False, n_boot=8, rng=np.random.default_rng(4))
-    b = cohort_bootstrap(h, records, metronome=False, n_boot=8, rng=np.random.default_rng(4))
-    c = cohort_bootstrap(h, records, metronome=False, n_boot=8, rng=np.random.default_rng(5))
+    a = cohort_bootstrap(h, records, metronome=False, n_boot=8, rng=np.random.default_rng(4),
+                         bin_width=0.02)
+    b = cohort_bootstrap(h, records, metronome=False, n_boot=8, rng=np.random.default_rng(4),
+                         bin_width=0.02)
+    c = cohort_bootstrap(h, records, metronome=False, n_boot=8, rng=np.random.default_rng(5),
+                         bin_width=0.02)
     assert list(a) == list(PACES)
     assert a == b
     assert a != c

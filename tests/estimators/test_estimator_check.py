@@ -1,4 +1,4 @@
-"""Tests of gaitfractal.estimators.validation (the estimators on exact fGn)."""
+"""Tests of gaitfractal.estimators.estimator_check (the estimators on exact fGn)."""
 
 from __future__ import annotations
 
@@ -6,18 +6,15 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from gaitfractal.estimators.validation import (
-    FGN_CHECK_COLUMNS,
-    MIN_LENGTH,
-    fgn_check,
-    fgn_check_markdown,
-)
+from gaitfractal.estimators.estimator_check import FGN_CHECK_COLUMNS, MIN_LENGTH, fgn_check
 from gaitfractal.rng import generator
-from gaitfractal.settings import EstimatorCheckSettings
+from gaitfractal.settings import AnalysisSettings, EstimatorCheckSettings
+
+ANALYSIS = AnalysisSettings()
 
 
 def test_table_shape_columns_and_order() -> None:
-    t = fgn_check([0.5, 0.8], [300, 600], 3, rng=np.random.default_rng(0))
+    t = fgn_check([0.5, 0.8], [300, 600], 3, ANALYSIS, rng=np.random.default_rng(0))
     assert tuple(t.columns) == FGN_CHECK_COLUMNS
     assert t[["H", "N"]].to_numpy().tolist() == [[0.5, 300], [0.5, 600], [0.8, 300],
                                                   [0.8, 600]]
@@ -29,7 +26,7 @@ def test_table_shape_columns_and_order() -> None:
 
 def test_same_seed_same_table_other_seed_other_table() -> None:
     def run(seed: int) -> pd.DataFrame:
-        return fgn_check([0.65], [400], 3, rng=generator(seed, "estimator_check"))
+        return fgn_check([0.65], [400], 3, ANALYSIS, rng=generator(seed, "estimator_check"))
 
     pd.testing.assert_frame_equal(run(5), run(5))
     assert not run(5).equals(run(6))
@@ -39,7 +36,7 @@ def test_white_noise_h0_and_alpha_near_their_true_values() -> None:
     # 24 series of 1000 white-noise points: the SE of the mean h0 is about 0.01 (the
     # full-size check gives a bias of +0.004 +- 0.006 here); allow a small positive bias
     # plus four standard errors.
-    t = fgn_check([0.5], [1000], 24, rng=generator(1, "estimator_check")).iloc[0]
+    t = fgn_check([0.5], [1000], 24, ANALYSIS, rng=generator(1, "estimator_check")).iloc[0]
     assert abs(t.h0_bias) < 0.03 + 4 * t.h0_bias_se
     assert abs(t.alpha_bias) < 4 * t.alpha_bias_se + 0.01
     assert 0.05 < t.sigma_mean < 0.09
@@ -57,22 +54,10 @@ def test_white_noise_h0_and_alpha_near_their_true_values() -> None:
     ({"rng": 3}, "numpy.random.Generator"),
 ])
 def test_bad_inputs_raise_value_error(kwargs, message) -> None:
-    args = {"H_values": [0.5], "lengths": [300], "n_series": 2,
+    args = {"H_values": [0.5], "lengths": [300], "n_series": 2, "settings": ANALYSIS,
             "rng": np.random.default_rng(0), **kwargs}
     with pytest.raises(ValueError, match=message):
         fgn_check(**args)
-
-
-def test_markdown_quotes_the_nearest_length() -> None:
-    t = pd.DataFrame({"H": [0.5, 0.5], "N": [1000, 4000], "n_series": [5, 5],
-                      "h0_bias": [0.02, 0.01], "h0_bias_se": [0.005, 0.004],
-                      "sigma_mean": [0.071, 0.059], "sigma_sd": [0.007, 0.002],
-                      "alpha_bias": [0.0, -0.01]})
-    text = fgn_check_markdown(t, quote_length=3000)
-    assert "+0.010 to +0.020" in text
-    assert "series of 4000 points: σ = 0.059 " in text
-    with pytest.raises(ValueError, match="missing columns"):
-        fgn_check_markdown(t.drop(columns="sigma_sd"))
 
 
 def test_settings_read_the_check_keys() -> None:
@@ -87,7 +72,7 @@ def test_figure_has_one_line_per_length_in_each_panel() -> None:
 
     from gaitfractal.figures import estimator_fgn_figure
 
-    t = fgn_check([0.5, 0.8], [300, 600], 2, rng=np.random.default_rng(0))
+    t = fgn_check([0.5, 0.8], [300, 600], 2, ANALYSIS, rng=np.random.default_rng(0))
     fig = estimator_fgn_figure(t)
     assert len(fig.axes) == 3
     assert all(len(ax.containers) == 2 for ax in fig.axes)  # one errorbar set per N

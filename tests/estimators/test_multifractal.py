@@ -10,14 +10,17 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from gaitfractal.estimators import multifractal as mf
-from gaitfractal.estimators.surrogates import fgn_davies_harte
-from gaitfractal.settings import MultifractalSettings
+from gaitfractal import estimators as mf
+from gaitfractal.estimators import fgn_davies_harte
+from gaitfractal.model.synthetic import mrw_increments
+from gaitfractal.settings import AnalysisSettings, MultifractalSettings
 
 N = 3000
 N_SERIES = 24
 N_NULL = 40
 SETTINGS = MultifractalSettings(n_boot=200)
+ANALYSIS = AnalysisSettings()
+LEADERS = {"wavelet": SETTINGS.wavelet, "gamint": SETTINGS.gamint}
 #: "Delta h small": below this (the multifractal random walk below has mean ~0.3)
 DELTA_H_SMALL = 0.1
 #: intermittency and integral scale of the multifractal random walk: c2 = -LAM2
@@ -27,13 +30,15 @@ LAM2, INTEGRAL_SCALE = 0.12, 256
 def _c2_with_interval(x, rng):
     """c2, its interval (bootstrap floored by the fGn spread, as record_statistics does),
     delta_h and the p-value of c2 against same-length fGn with H = c1."""
-    row = mf.multifractal_statistics(x, sigma=0.0, settings=SETTINGS, rng=rng)
+    row = mf.multifractal_statistics(x, sigma=0.0, settings=SETTINGS, analysis=ANALYSIS,
+                                     rng=rng)
     octaves = (int(row["j1"]), int(row["j2"]))
     hurst = float(np.clip(row["c1"], 0.05, 0.95))
     null = mf.log_cumulants(np.column_stack([fgn_davies_harte(x.size, hurst, rng)
                                              for _ in range(N_NULL)]),
-                            octaves=octaves, n_cumul=2).c[1]
-    lo, hi, _ = mf.c2_interval(row["c2"], row["c2_se"], float(np.std(null, ddof=1)))
+                            octaves=octaves, n_cumul=2, **LEADERS).c[1]
+    lo, hi, _ = mf.c2_interval(row["c2"], row["c2_se"], float(np.std(null, ddof=1)),
+                               ci=SETTINGS.ci)
     p = (np.count_nonzero(null <= row["c2"]) + 1) / (N_NULL + 1)
     return row["c2"], lo, hi, row["delta_h"], p
 
@@ -50,7 +55,8 @@ def fgn_rows():
 def mrw_rows():
     rng = np.random.default_rng(20261)
     return np.array([_c2_with_interval(
-        mf.mrw_increments(N, LAM2, rng, integral_scale=INTEGRAL_SCALE), rng)
+        mrw_increments(fgn_davies_harte(N, 0.5, rng), LAM2, rng,
+                       integral_scale=INTEGRAL_SCALE), rng)
         for _ in range(N_SERIES)])
 
 
@@ -59,7 +65,7 @@ def test_log_cumulants_equal_pymultifracs():
 
     x = np.column_stack([fgn_davies_harte(1500, 0.7, np.random.default_rng(k))
                          for k in range(3)])
-    ours = mf.log_cumulants(x, j1=2, j2=6)
+    ours = mf.log_cumulants(x, j1=2, j2=6, min_leaders=SETTINGS.min_leaders, **LEADERS)
     lead = wavelet_analysis(x, wt_name="db3").get_leaders(p_exp=np.inf, gamint=1)
     theirs = mfa(lead, scaling_ranges=[ours.octaves], n_cumul=3, estimates="c", R=1)
     np.testing.assert_allclose(ours.c, theirs.cumulants.log_cumulants.values[:, 0, :],
@@ -99,7 +105,7 @@ def test_bh_calls_and_verdicts():
          for k in ("fgn", "phase")}
     p["p_c2_phase"] = [0.01, 0.2, 0.6, 0.01]
     t = mf.bh_calls(pd.DataFrame({"pace": ["a", "a", "b", "b"], "c2_hi": [-1, 1, 1, -1],
-                                  **p}), ["fgn", "phase"])
+                                  **p}), ["fgn", "phase"], alpha=0.05)
     assert t["mf_leaders_raw"].tolist() == [True, False, False, True]
     assert t["mf_struzik"].tolist() == [True, True, False, True]
     v = mf.cohort_verdicts(t, ["pace"]).set_index("pace")
@@ -120,7 +126,55 @@ def test_null_direction():
 
 def test_short_series_is_an_error():
     with pytest.raises(ValueError, match="too short"):
-        mf.log_cumulants(np.random.default_rng(0).standard_normal(40), j1=3)
-    short = mf.log_cumulants(np.random.default_rng(0).standard_normal(300), j1=3,
-                             min_leaders=6)
+        mf.log_cumulants(np.random.default_rng(0).standard_normal(40), j1=3, j2=8,
+                         min_leaders=6, **LEADERS)
+    short = mf.log_cumulants(np.random.default_rng(0).standard_normal(300), j1=3, j2=8,
+                             min_leaders=6, **LEADERS)
     assert short.octaves[1] - short.octaves[0] == 2  # j1 lowered to keep three octaves
+
+
+def test_log_cumulants_needs_octaves_or_their_settings():
+    with pytest.raises(ValueError, match="octaves"):
+        mf.log_cumulants(np.random.default_rng(0).standard_normal(300), **LEADERS)
+
+
+def test_null_of_some_statistics_draws_the_same_surrogates():
+    x = 1 + 0.03 * np.random.default_rng(8).standard_normal(800)
+    s = MultifractalSettings(n_surrogates=4)
+    full = mf.multifractal_null(x, h0=-0.5, rng=np.random.default_rng(9), settings=s,
+                                analysis=ANALYSIS, kinds=("phase", "shuffle"))
+    c2 = mf.multifractal_null(x, h0=-0.5, rng=np.random.default_rng(9), settings=s,
+                              analysis=ANALYSIS, kinds=("phase", "shuffle"),
+                              statistics=("c2",))
+    for kind in ("phase", "shuffle"):
+        assert list(c2[kind]) == ["c2"]
+        np.testing.assert_array_equal(c2[kind]["c2"], full[kind]["c2"])
+    tests = mf.null_tests({"c2": -0.1, "delta_h": 0.0, "sigma": 0.0}, c2)
+    assert sorted(tests) == sorted(f"{a}_c2_{k}" for a in ("null", "z", "p")
+                                   for k in ("phase", "shuffle"))
+    with pytest.raises(ValueError, match="statistics"):
+        mf.multifractal_null(x, h0=-0.5, rng=np.random.default_rng(9), settings=s,
+                             analysis=ANALYSIS, statistics=("alpha",))
+
+
+def test_verdict_groups_and_condition_order():
+    paced = pd.DataFrame({"condition": ["slow-free", "fast-free"], "pace": ["slow", "fast"]})
+    assert mf.verdict_groups(paced) == ["pace", "metronome"]
+    assert mf.verdict_groups(paced.iloc[:1]) == []
+    t = pd.DataFrame({"condition": ["young", "old", "young"], "c2_hi": [1, -1, 1],
+                      **{f"mf_{e}{s}": [True, False, True] for e in mf.ESTIMATORS
+                         for s in ("", "_raw")}})
+    v = mf.cohort_verdicts(t, ["condition"], order=["young", "middle", "old"])
+    assert v.condition.tolist() == ["young", "old"]
+    assert v.verdict.tolist() == ["multifractal", "not multifractal"]
+
+
+def test_mrw_rejects_bad_input():
+    rng = np.random.default_rng(0)
+    with pytest.raises(ValueError, match="lam2"):
+        mrw_increments(np.ones(8), -0.1, rng)
+    with pytest.raises(ValueError, match="integral_scale"):
+        mrw_increments(np.ones(8), 0.1, rng, integral_scale=0)
+    with pytest.raises(ValueError, match="eps"):
+        mrw_increments(np.ones(1), 0.1, rng)
+    np.testing.assert_array_equal(mrw_increments(np.arange(4.0), 0.0, rng), np.arange(4.0))

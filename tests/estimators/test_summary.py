@@ -16,6 +16,8 @@ from gaitfractal.estimators import (
 )
 from gaitfractal.settings import AnalysisSettings
 
+ANALYSIS = AnalysisSettings()
+
 
 # --------------------------------------------------------------------------------------
 # summarise
@@ -33,7 +35,7 @@ SUMMARY_KEYS = {"n_strides", "mean_s", "cv", "h0", "sigma", "h_mean", "h_sd", "n
 
 
 def test_summarise_matches_direct_calls(strides):
-    result, summary = summarise(strides)
+    result, summary = summarise(strides, ANALYSIS)
     assert set(summary) == SUMMARY_KEYS
     # default settings spelled out by hand: s_max = 2048 / 16, DFA windows up to 2048 / 8
     direct = local_holder_exponents(strides, s_lo=2.0, voices=8, s_max=128.0,
@@ -64,12 +66,12 @@ def test_summarise_uses_its_settings(strides):
     assert summary["alpha"] == dfa_alpha(strides, order=2, n_windows=10, min_window=12,
                                          max_window=256)
     # and the settings matter: the defaults give other exponents
-    assert summary["h0"] != summarise(strides)[1]["h0"]
+    assert summary["h0"] != summarise(strides, ANALYSIS)[1]["h0"]
 
 
 def test_summarise_without_dfa(strides):
-    _, with_dfa = summarise(strides)
-    _, without = summarise(strides, dfa=False)
+    _, with_dfa = summarise(strides, ANALYSIS)
+    _, without = summarise(strides, ANALYSIS, dfa=False)
     assert math.isnan(without["alpha"])
     assert {k: v for k, v in without.items() if k != "alpha"} == \
         {k: v for k, v in with_dfa.items() if k != "alpha"}
@@ -78,10 +80,10 @@ def test_summarise_without_dfa(strides):
 def test_summarise_of_a_list_and_a_rescaled_series(strides):
     # a list is accepted; doubling the series doubles the mean and leaves cv and the
     # exponents (differences of ln|W|, in which the unit cancels) unchanged
-    _, base = summarise(strides)
-    _, listed = summarise(list(strides))
+    _, base = summarise(strides, ANALYSIS)
+    _, listed = summarise(list(strides), ANALYSIS)
     assert listed == base
-    _, doubled = summarise(2 * strides)
+    _, doubled = summarise(2 * strides, ANALYSIS)
     assert doubled["mean_s"] == pytest.approx(2.2, rel=1e-14)
     assert doubled["cv"] == pytest.approx(0.03, rel=1e-12)
     assert doubled["n_h"] == base["n_h"]
@@ -102,9 +104,9 @@ def test_process_is_clean_series_then_summarise():
     x = 1.0 + 0.03 * rng.standard_normal(1200)
     x[700] = 5.0
     cleaning = CleaningSettings(recorder_hz=300)
-    out = process(x, cleaning, simulated=True, dfa=False)
+    out = process(x, cleaning, ANALYSIS, simulated=True, dfa=False)
     kept, reasons = clean_series(x, cleaning, simulated=True)
-    _, expected = summarise(kept, dfa=False)
+    _, expected = summarise(kept, ANALYSIS, dfa=False)
     np.testing.assert_array_equal(out.kept, kept)
     np.testing.assert_array_equal(out.reasons, reasons)
     got = dict(out.summary)

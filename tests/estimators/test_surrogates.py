@@ -7,6 +7,7 @@ import pytest
 from numpy.testing import assert_allclose, assert_array_equal
 
 from gaitfractal.estimators import (
+    KINDS,
     empirical_test,
     fgn_autocovariance,
     fgn_davies_harte,
@@ -16,6 +17,8 @@ from gaitfractal.estimators import (
     surrogate_widths,
 )
 from gaitfractal.settings import AnalysisSettings
+
+ANALYSIS = AnalysisSettings()
 
 
 def test_fgn_autocovariance_closed_form() -> None:
@@ -114,7 +117,8 @@ def test_fgn_hurst_for_clips() -> None:
 
 def test_surrogate_widths() -> None:
     x = fgn_davies_harte(1000, 0.8, np.random.default_rng(104))
-    out = surrogate_widths(x, h0=-0.2, n_surrogates=4, rng=np.random.default_rng(1))
+    out = surrogate_widths(x, h0=-0.2, n_surrogates=4, rng=np.random.default_rng(1),
+                           kinds=KINDS, settings=ANALYSIS)
     assert set(out) == {"fgn", "fgn_h0", "phase", "phase_h0", "shuffle", "shuffle_h0", "fgn_hurst"}
     assert float(out["fgn_hurst"]) == pytest.approx(0.8)
     for kind in ("fgn", "phase", "shuffle"):
@@ -124,7 +128,8 @@ def test_surrogate_widths() -> None:
     assert np.mean(out["fgn_h0"]) == pytest.approx(-0.2, abs=0.1)
     assert np.mean(out["phase_h0"]) == pytest.approx(-0.2, abs=0.1)
     assert np.mean(out["shuffle_h0"]) == pytest.approx(-0.5, abs=0.1)
-    again = surrogate_widths(x, h0=-0.2, n_surrogates=4, rng=np.random.default_rng(1))
+    again = surrogate_widths(x, h0=-0.2, n_surrogates=4, rng=np.random.default_rng(1),
+                             kinds=KINDS, settings=ANALYSIS)
     assert_array_equal(again["phase"], out["phase"])
     one = surrogate_widths(
         x, h0=0.4, n_surrogates=2, rng=np.random.default_rng(2), kinds=("fgn",),
@@ -133,9 +138,11 @@ def test_surrogate_widths() -> None:
     assert set(one) == {"fgn", "fgn_h0", "fgn_hurst"}
     assert float(one["fgn_hurst"]) == 0.99
     with pytest.raises(ValueError, match="kinds must be"):
-        surrogate_widths(x, h0=-0.2, rng=np.random.default_rng(0), kinds=("iaaft",))
+        surrogate_widths(x, h0=-0.2, n_surrogates=4, rng=np.random.default_rng(0),
+                         kinds=("iaaft",), settings=ANALYSIS)
     with pytest.raises(ValueError, match="n_surrogates must be"):
-        surrogate_widths(x, h0=-0.2, rng=np.random.default_rng(0), n_surrogates=0)
+        surrogate_widths(x, h0=-0.2, rng=np.random.default_rng(0), n_surrogates=0,
+                         kinds=KINDS, settings=ANALYSIS)
 
 
 def test_empirical_test() -> None:

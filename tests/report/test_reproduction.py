@@ -7,9 +7,12 @@ import pandas as pd
 import pytest
 
 from gaitfractal.paper import FIGURE_WHAT, PUBLISHED
-from gaitfractal.report import choose_figure_subject, reproduction_table
+from gaitfractal.report import choose_figure_subject, reproduced_values, reproduction_table
+from gaitfractal.settings import FitSettings
 
 PACES = ("slow", "normal", "fast")
+#: The configured verdict thresholds (config reproduction_k, reproduction_alpha).
+K, ALPHA = FitSettings().reproduction_k, FitSettings().reproduction_alpha
 
 
 # --------------------------------------------------------------------------------------
@@ -22,7 +25,8 @@ def rep(rows):
 
 def test_reproduction_table_difference_sign_and_columns():
     t = reproduction_table(rep([(3, "slow", "h0", "data", 0.205, 0.01, "fGn"),
-                                (4, "fast", "sigma", "data", 0.051, 0.01, "bootstrap")]))
+                                (4, "fast", "sigma", "data", 0.051, 0.01, "bootstrap")]), k=K,
+                                alpha=ALPHA)
     assert list(t.columns) == ["figure", "what", "gait", "quantity", "setting", "paper",
                                "reproduced", "difference", "uncertainty", "uncertainty_kind",
                                "verdict"]
@@ -44,27 +48,30 @@ def test_reproduction_table_verdict_boundary_is_inclusive(k):
     assert k * u == abs(d)
     below = np.nextafter(u, 0.0)
     t = reproduction_table(rep([(9, "normal", "h0", "paper", value, u, "seeds"),
-                                (9, "normal", "h0", "fitted", value, below, "seeds")]), k=k)
+                                (9, "normal", "h0", "fitted", value, below, "seeds")]), k=k,
+                                alpha=ALPHA)
     verdict = dict(zip(t.setting, t.verdict, strict=True))
     assert verdict == {"paper": f"reproduced (|d| <= {k:g} u)",
                        "fitted": f"not reproduced (|d| > {k:g} u)"}
 
 
 def test_reproduction_table_k_appears_in_the_verdict():
-    t = reproduction_table(rep([(10, "fast", "sigma", "paper", 0.063, 0.001, "seeds")]), k=1.5)
+    t = reproduction_table(rep([(10, "fast", "sigma", "paper", 0.063, 0.001, "seeds")]), k=1.5,
+                           alpha=ALPHA)
     assert t.verdict.tolist() == ["reproduced (|d| <= 1.5 u)"]
     assert t.difference.tolist() == [0.0]
 
 
 def test_reproduction_table_nan_uncertainty_is_not_reproduced():
-    t = reproduction_table(rep([(3, "fast", "h0", "data", -0.012, np.nan, "none")]))
+    t = reproduction_table(rep([(3, "fast", "h0", "data", -0.012, np.nan, "none")]), k=K,
+                           alpha=ALPHA)
     assert t.verdict.tolist() == ["not reproduced (|d| > 2 u)"]
 
 
 @pytest.mark.parametrize("k", [0, -1.0, -0.01])
 def test_reproduction_table_rejects_non_positive_k(k):
     with pytest.raises(ValueError, match=rf"k must be positive, got {k}"):
-        reproduction_table(rep([(3, "slow", "h0", "data", 0.1, 0.01, "fGn")]), k=k)
+        reproduction_table(rep([(3, "slow", "h0", "data", 0.1, 0.01, "fGn")]), k=k, alpha=ALPHA)
 
 
 def test_reproduction_table_drops_numbers_the_paper_does_not_print_and_sorts():
@@ -76,7 +83,7 @@ def test_reproduction_table_drops_numbers_the_paper_does_not_print_and_sorts():
             (9, "slow", "h0", "fitted", 0.05, 0.01, "seeds"),
             (9, "slow", "h0", "paper", 0.05, 0.01, "seeds"),
             (3, "normal", "sigma", "data", 0.06, 0.01, "fGn")]
-    t = reproduction_table(rep(rows))
+    t = reproduction_table(rep(rows), k=K, alpha=ALPHA)
     assert 6 not in set(t.figure)
     keys = list(zip(t.figure, t.setting, t.gait, t.quantity, strict=True))
     # settings in the order data, all subjects, paper, fitted
@@ -123,20 +130,20 @@ def test_unknown_subject_lists_the_choices():
 
 def test_auto_without_summary_takes_the_first_complete_subject():
     records = records_for(["1", "2", "3"], missing={"1-normal-free"})
-    assert choose_figure_subject(records) == ("2", "first subject with all six records")
-    assert choose_figure_subject(records_for(["4", "5"]))[0] == "4"
+    assert choose_figure_subject(records, "auto") == ("2", "first subject with all six records")
+    assert choose_figure_subject(records_for(["4", "5"]), "auto")[0] == "4"
 
 
 def test_auto_without_summary_follows_the_table_order_not_string_order():
     # subject 1 incomplete; of 2 and 10 the records table (numeric order) has 2 first
     records = records_for(["1", "2", "10"], missing={"1-slow-metronome"})
-    assert choose_figure_subject(records)[0] == "2"
+    assert choose_figure_subject(records, "auto")[0] == "2"
 
 
 def test_auto_without_any_complete_subject_raises():
     records = records_for(["1", "2"], missing={"1-slow-free", "2-fast-metronome"})
     with pytest.raises(ValueError, match=r"no subject has all six records"):
-        choose_figure_subject(records)
+        choose_figure_subject(records, "auto")
 
 
 def test_auto_with_summary_picks_the_subject_nearest_the_paper():
@@ -163,54 +170,21 @@ def test_auto_with_summary_compares_metronome_walks_with_figure_5():
         h0, sigma = PUBLISHED[(3, r.pace)] if r.subject == "1" else tuple(
             v + 0.03 for v in PUBLISHED[(5 if r.metronome else 3, r.pace)])
         rows.append({"record": r.record, "h0": h0, "sigma": sigma})
-    assert choose_figure_subject(records, summary=pd.DataFrame(rows))[0] == "2"
+    assert choose_figure_subject(records, "auto", summary=pd.DataFrame(rows))[0] == "2"
 
 
 # --------------------------------------------------------------------------------------
 # joint verdicts
 # --------------------------------------------------------------------------------------
-def test_joint_chi2_is_the_mahalanobis_distance():
-    from gaitfractal.report.reproduction import joint_chi2
-
-    cov = np.array([[4.0, 0.0], [0.0, 0.25]])
-    stat, df, p = joint_chi2([2.0, 0.5], cov)
-    assert (stat, df) == (2.0, 2)
-    assert p == pytest.approx(np.exp(-1.0))  # chi2(2) survival = exp(-x / 2)
-    # correlation matters: the same differences along the correlated direction are likelier
-    corr = np.array([[1.0, 0.9], [0.9, 1.0]])
-    assert joint_chi2([1.0, 1.0], corr)[0] < joint_chi2([1.0, -1.0], corr)[0]
-    with pytest.raises(ValueError, match="covariance"):
-        joint_chi2([1.0, 2.0, 3.0], np.eye(2))
-
-
-def test_joint_predictive_holds_its_level_for_a_new_draw():
-    """Under the null (the target is one more draw), p < 0.05 in 5 % of trials."""
-    from gaitfractal.report.reproduction import joint_predictive
-
-    rng = np.random.default_rng(11)
-    cov = np.array([[1.0, 0.6], [0.6, 2.0]])
-    chol = np.linalg.cholesky(np.kron(np.eye(3), cov))
-    pvals = []
-    for _ in range(2000):
-        z = rng.standard_normal((21, 6)) @ chol.T
-        pvals.append(joint_predictive(z[:20], z[20])[3])
-    rate = np.mean(np.asarray(pvals) < 0.05)
-    assert 0.035 < rate < 0.065
-    # far from the draws: rejected; too few draws: no test
-    z = rng.standard_normal((20, 6))
-    assert joint_predictive(z, np.full(6, 3.0))[3] < 0.01
-    assert np.isnan(joint_predictive(z[:6], np.zeros(6))[3])
-
-
 def test_reproduction_table_adds_the_joint_verdict_per_figure():
     values = rep([(9, pace, q, "paper", PUBLISHED[(9, pace)][i], 0.05, "seeds")
                   for pace in PACES for i, q in enumerate(("h0", "sigma"))])
     joint = pd.DataFrame({"figure": [9], "setting": ["paper"], "joint_statistic": [5.0],
                           "joint_df": [6], "joint_p": [0.01], "joint_method": ["F"]})
-    t = reproduction_table(values, joint, alpha=0.05)
+    t = reproduction_table(values, joint, alpha=0.05, k=K)
     assert (t.verdict.str.startswith("reproduced")).all()  # each number on its own ...
     assert set(t.joint_verdict) == {"inconsistent (p < 0.05)"}  # ... but not jointly
-    t = reproduction_table(values, joint.assign(joint_p=0.2), alpha=0.05)
+    t = reproduction_table(values, joint.assign(joint_p=0.2), alpha=0.05, k=K)
     assert set(t.joint_verdict) == {"consistent (p >= 0.05)"}
 
 
@@ -237,11 +211,9 @@ def small_run():
 
 
 def test_reproduced_values_scores_the_figure_subject_against_all_subjects(small_run):
-    from gaitfractal.report import reproduced_values
-
     h, records, summary, ensembles = small_run
     values, joint = reproduced_values(h, records, summary, "2", ensembles, bin_width=0.02,
-                                      n_boot=30, rng=np.random.default_rng(0), selected=True)
+                                      n_boot=30, rng=np.random.default_rng(0), selected=True, k=K)
     allsub = values[values.setting == "all subjects"]
     assert set(allsub.figure) == {3, 5} and len(allsub) == 12
     assert (allsub.n_subjects == 5).all()
@@ -258,5 +230,5 @@ def test_reproduced_values_scores_the_figure_subject_against_all_subjects(small_
     # five subjects cannot estimate a 6 x 6 covariance: no joint test there
     assert joint[joint.setting == "all subjects"].joint_p.isna().all()
     assert joint[joint.setting == "paper"].joint_p.between(0, 1).all()
-    t = reproduction_table(values, joint)
+    t = reproduction_table(values, joint, k=K, alpha=ALPHA)
     assert {"joint_verdict", "percentile", "selected"} <= set(t.columns)

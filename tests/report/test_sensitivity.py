@@ -231,7 +231,8 @@ def test_variant_reproduction_on_a_small_design():
     default = pd.DataFrame({"record": records.record, "h0_fgn_sd": 0.05,
                             "sigma_fgn_sd": 0.01})
     rep = variant_reproduction(pd.DataFrame(rows), pd.concat(frames), records, default, "2",
-                               bin_width=0.02, n_boot=4, rng=np.random.default_rng(0), k=2)
+                               bin_width=0.02, n_boot=4, rng=np.random.default_rng(0), k=2,
+                               alpha=0.05)
     assert set(rep.figure) == {3, 4, 5, 9, 10}
     assert set(rep.setting) == {"data", "all subjects", "paper"}
     # Figures 3, 4, 5 (18), 3 and 5 over all subjects (12), 9 and 10 at paper settings (12)
@@ -240,4 +241,4 @@ def test_variant_reproduction_on_a_small_design():
     with pytest.raises(ValueError, match="no summary for records"):
         variant_reproduction(pd.DataFrame(rows[1:]), pd.concat(frames), records, default,
                              "2", bin_width=0.02, n_boot=4, rng=np.random.default_rng(0),
-                             k=2)
+                             k=2, alpha=0.05)

@@ -2,7 +2,7 @@
 
 - :mod:`~gaitfractal.estimators.holder`: Struzik's mean-field local Hölder exponents on
   the modulus maxima of an L1-normalised Mexican-hat wavelet transform;
-- :mod:`~gaitfractal.estimators.histogram`: histograms and their Gaussian fits;
+- :mod:`~gaitfractal.estimators.histograms`: histograms and their Gaussian fits;
 - :mod:`~gaitfractal.estimators.dfa`: the DFA cross-check (MFDFA package);
 - :mod:`~gaitfractal.estimators.surrogates`: monofractal surrogates and their widths;
 - :mod:`~gaitfractal.estimators.stats`: the test statistics (surrogate test, joint
@@ -36,8 +36,8 @@ _HOMES = {
     "dfa": ("dfa_alpha", "dfa_windows"),
     "estimator_check": ("FGN_CHECK_COLUMNS", "fgn_check"),
     "groups": ("GROUP_STATS", "condition_summary", "group_differences", "subject_means"),
-    "histogram": ("GaussianFit", "cohort_histogram", "fit_gaussian_histogram",
-                  "gaussian_fit", "histogram"),
+    "histograms": ("GaussianFit", "cohort_histogram", "fit_gaussian_histogram",
+                   "gaussian_fit", "histogram"),
     "holder": ("HolderResult", "cwt_mexican_hat", "local_holder_exponents", "log_scales",
                "modulus_maxima"),
     "multifractal": ("c2_interval", "model_phase_rows", "multifractal_null",

@@ -11,7 +11,7 @@ import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 
 from gaitfractal.conditions import PACES, WALKS, walk_name
-from gaitfractal.estimators.histogram import (
+from gaitfractal.estimators.histograms import (
     cohort_histogram,
     fit_gaussian_histogram,
     gaussian_fit,

@@ -3,7 +3,7 @@
 Implements docs/method.md §2: an L1-normalised Mexican-hat continuous wavelet transform
 (CWT), its modulus maxima, the bounding of the maxima, the mean-field scaling fit and the
 local effective exponents at a small scale. The Gaussian fit of their histogram is in
-:mod:`gaitfractal.estimators.histogram`.
+:mod:`gaitfractal.estimators.histograms`.
 
 Notation: for a noise with Hurst exponent H the exponents sit near h = H - 1 (white noise
 h = -0.5, 1/f noise h = 0). The transform is applied to the series itself, not to its

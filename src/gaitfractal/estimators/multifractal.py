@@ -39,7 +39,7 @@ from gaitfractal.estimators._leaders import (
 )
 from gaitfractal.estimators._mfdfa import mfdfa_exponents
 from gaitfractal.estimators._nulltests import DIRECTION, null_tests
-from gaitfractal.estimators.histogram import gaussian_fit
+from gaitfractal.estimators.histograms import gaussian_fit
 from gaitfractal.estimators.holder import local_holder_exponents
 from gaitfractal.estimators.stats import normal_quantile
 from gaitfractal.estimators.summary import process

@@ -47,8 +47,9 @@ def empirical_test(observed: float, null: ArrayLike) -> tuple[float, float]:
 
     Examples
     --------
-    >>> empirical_test(0.09, [0.06, 0.07, 0.065, 0.06])
-    (5.196152422706631, 0.2)
+    >>> z, p = empirical_test(0.09, [0.06, 0.07, 0.065, 0.06])
+    >>> round(z, 2), p
+    (5.48, 0.2)
     """
     if not np.isfinite(observed):
         raise ValueError(f"observed must be finite, got {observed!r}.")

@@ -19,7 +19,7 @@ from numpy.typing import ArrayLike, NDArray
 from gaitfractal._validation import as_series
 from gaitfractal.data.cleaning import clean_series
 from gaitfractal.estimators.dfa import dfa_alpha
-from gaitfractal.estimators.histogram import gaussian_fit
+from gaitfractal.estimators.histograms import gaussian_fit
 from gaitfractal.estimators.holder import HolderResult, local_holder_exponents
 from gaitfractal.estimators.stats import empirical_test
 from gaitfractal.estimators.surrogates import surrogate_widths

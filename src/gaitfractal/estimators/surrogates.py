@@ -17,7 +17,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from gaitfractal._validation import as_series, check_int, check_rng
-from gaitfractal.estimators.histogram import gaussian_fit
+from gaitfractal.estimators.histograms import gaussian_fit
 from gaitfractal.estimators.holder import local_holder_exponents
 from gaitfractal.settings import AnalysisSettings
 

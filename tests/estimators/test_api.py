@@ -1,0 +1,39 @@
+"""The public API of the estimators and the report: every name of __all__ resolves, from
+its one home, to an object (not a module), however many submodules are loaded."""
+
+from __future__ import annotations
+
+import importlib
+import pkgutil
+import subprocess
+import sys
+import types
+
+import pytest
+
+import gaitfractal.estimators
+import gaitfractal.report
+
+
+@pytest.mark.parametrize("package", [gaitfractal.estimators, gaitfractal.report])
+def test_every_public_name_resolves_after_every_module_is_loaded(package):
+    assert sorted(package.__all__) == sorted(package._MODULE_OF)
+    for info in pkgutil.iter_modules(package.__path__):
+        importlib.import_module(f"{package.__name__}.{info.name}")
+    for name in package.__all__:
+        value = getattr(package, name)
+        assert not isinstance(value, types.ModuleType), name
+        home = importlib.import_module(f"{package.__name__}.{package._MODULE_OF[name]}")
+        assert value is getattr(home, name)
+    with pytest.raises(AttributeError, match="no attribute"):
+        package.no_such_name  # noqa: B018
+
+
+def test_the_package_loads_no_heavy_module_until_used():
+    code = ("import sys, gaitfractal.estimators, gaitfractal.report; "
+            "from gaitfractal.estimators import process, surrogate_summary; "
+            "from gaitfractal.report import headline_markdown, chaos_markdown; "
+            "print(sorted(m for m in ('scipy.stats', 'pymultifracs') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True)
+    assert out.stdout.strip() == "[]"
