@@ -143,8 +143,7 @@ def _read_strides(args: argparse.Namespace, records: RecordSettings
     path = Path(args.file)
     if not path.is_file():
         raise InputFileError(f"{path}: cannot read file: no such file")
-    return read_record(path, header_lines=records.header_lines,
-                       wfdb_annotation=records.wfdb_annotation)
+    return read_record(path, records)
 
 
 def _run_holder(args: argparse.Namespace) -> int:
@@ -195,7 +194,7 @@ def _run_holder(args: argparse.Namespace) -> int:
         print("cleaning: off (--no-clean); every stride analysed", file=sys.stderr)
     else:
         print(f"cleaning ({cleaning.method}, first {cleaning.skip_seconds:g} s, "
-              f"{cleaning.max_dev:g} spreads): kept {out['n_kept']} of {out['n_raw']} "
+              f"{cleaning.max_sd:g} spreads): kept {out['n_kept']} of {out['n_raw']} "
               f"strides ({out['n_warmup']} warm-up, {out['n_outlier']} outliers)",
               file=sys.stderr)
     width = max(len(k) for k in out)
@@ -221,9 +220,9 @@ def _add_fetch(subparsers: argparse._SubParsersAction) -> None:
         formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     sp.add_argument("database", help="PhysioNet database, e.g. umwdb or gait-maturation-db")
     sp.add_argument("dest", help="target directory (created if needed)")
-    sp.add_argument("--db-version", default=d.version, metavar="VERSION",
+    sp.add_argument("--db-version", default=d.database_version, metavar="VERSION",
                     help="version directory of the database")
-    sp.add_argument("--base-url", default=d.base_url, help="PhysioNet's file root")
+    sp.add_argument("--base-url", default=d.physionet_base_url, help="PhysioNet's file root")
     sp.add_argument("--mirror", default=None, metavar="DIR",
                     help="read from a local copy laid out as DIR/DATABASE/VERSION/ "
                          "instead of the network")
@@ -236,11 +235,13 @@ def _add_fetch(subparsers: argparse._SubParsersAction) -> None:
 
 def _run_fetch(args: argparse.Namespace) -> int:
     from gaitfractal.data.physionet import DownloadError, fetch_database
+    from gaitfractal.settings import DownloadSettings
 
     try:
-        report = fetch_database(args.dest, database=args.database, version=args.db_version,
-                                base_url=args.base_url, mirror=args.mirror,
-                                retries=args.retries, timeout=args.timeout,
+        settings = DownloadSettings(database_version=args.db_version,
+                                    physionet_base_url=args.base_url, mirror=args.mirror or "",
+                                    retries=args.retries, timeout=args.timeout)
+        report = fetch_database(args.dest, database=args.database, settings=settings,
                                 log=lambda line: print(line, file=sys.stderr))
     except (DownloadError, ValueError) as err:
         print(f"{PROG} fetch: error: {err}", file=sys.stderr)
