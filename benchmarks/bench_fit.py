@@ -90,11 +90,12 @@ def main(argv: list[str] | None = None) -> int:
     simulate(p, 10, 0)  # compile / load the numba cache
     freqs = inner_frequencies(p, N_ONE + p.transient, np.random.default_rng(SEED))
     x = simulate_from_frequencies(freqs, p)
-    res = local_holder_exponents(x)
+    analysis = AnalysisSettings()
+    res = local_holder_exponents(x, **analysis.holder_kwargs(x.size))
     t_sim = _median_time(lambda: simulate_from_frequencies(freqs, p))
-    t_hold = _median_time(lambda: local_holder_exponents(x))
-    t_gauss = _median_time(lambda: gaussian_fit(res.h))
-    t_dfa = _median_time(lambda: dfa_alpha(x))
+    t_hold = _median_time(lambda: local_holder_exponents(x, **analysis.holder_kwargs(x.size)))
+    t_gauss = _median_time(lambda: gaussian_fit(res.h, bin_width=analysis.bin_width))
+    t_dfa = _median_time(lambda: dfa_alpha(x, **analysis.dfa_kwargs(x.size)))
     t_eval = t_sim + t_hold + t_gauss + t_dfa
     print(f"Fit benchmark ({args.n_jobs} worker process(es), {args.seeds} seeds)")
     print(f"1. one (A, seed) evaluation, {N_ONE} strides (median of 7):")

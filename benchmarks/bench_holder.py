@@ -17,6 +17,7 @@ import pywt
 from _summary import write_summary
 
 from gaitfractal.estimators import fgn_davies_harte, local_holder_exponents
+from gaitfractal.settings import AnalysisSettings
 
 N = 3000
 HURST = 0.8
@@ -45,8 +46,9 @@ def median_ms(func: Callable[[], object], runs: int,
 
 def main(argv: list[str] | None = None) -> int:
     x = fgn_davies_harte(N, HURST, np.random.default_rng(SEED))
-    scales = local_holder_exponents(x).scales
-    ours, n_ours = median_ms(lambda: local_holder_exponents(x), RUNS)
+    kwargs = AnalysisSettings().holder_kwargs(x.size)
+    scales = local_holder_exponents(x, **kwargs).scales
+    ours, n_ours = median_ms(lambda: local_holder_exponents(x, **kwargs), RUNS)
     ref, n_ref = median_ms(lambda: pywt.cwt(x, scales, "mexh", method="conv"), REFERENCE_RUNS)
     print(f"series: fGn H={HURST}, N={N}; {scales.size} scales {scales[0]:g}..{scales[-1]:g}")
     print(f"local_holder_exponents (CWT + maxima + fit): {ours:8.2f} ms  (median of {n_ours})")

@@ -19,7 +19,7 @@ def panels():
     from gaitfractal.estimators import gaussian_fit
 
     rng = np.random.default_rng(0)
-    return {pace: gaussian_fit(rng.normal(c, 0.06, 500))
+    return {pace: gaussian_fit(rng.normal(c, 0.06, 500), bin_width=0.02)
             for pace, c in (("slow", 0.1), ("normal", -0.1), ("fast", 0.0))}
 
 

@@ -81,7 +81,8 @@ def test_condition_histograms_missing_pace_raises():
         condition_histograms(h, gone, metronome=True, subject="2", bin_width=0.02)
     # the cohort curve still has subjects 1 and 3
     panels = condition_histograms(h, gone, metronome=True, bin_width=0.02)
-    centers, density = cohort_histogram([h["1-fast-metronome"], h["3-fast-metronome"]])
+    centers, density = cohort_histogram([h["1-fast-metronome"], h["3-fast-metronome"]],
+                                        bin_width=0.02)
     np.testing.assert_array_equal(panels["fast"][1], density)
     no_normal = records[~((records.pace == "normal") & ~records.metronome)]
     with pytest.raises(ValueError, match=r"^no normal free record$"):

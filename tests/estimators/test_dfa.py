@@ -7,6 +7,22 @@ import pytest
 from numpy.testing import assert_array_equal
 
 from gaitfractal.estimators import dfa_alpha, dfa_windows, fgn_davies_harte
+from gaitfractal.settings import AnalysisSettings
+
+#: The pipeline's DFA settings (config dfa_*).
+ANALYSIS = AnalysisSettings()
+
+
+def dfa(x, **kwargs):
+    """dfa_alpha with the configured settings for len(x), some overridden."""
+    return dfa_alpha(x, **{**ANALYSIS.dfa_kwargs(len(x)), **kwargs})
+
+
+def windows(n):
+    """The configured DFA windows of a series of length n."""
+    kw = ANALYSIS.dfa_kwargs(n)
+    return dfa_windows(n, n_windows=kw["n_windows"], min_window=kw["min_window"],
+                       max_window=kw["max_window"])
 
 
 def reference_dfa1(x: np.ndarray, windows: np.ndarray) -> float:
@@ -24,7 +40,7 @@ def reference_dfa1(x: np.ndarray, windows: np.ndarray) -> float:
 
 
 def test_windows_default() -> None:
-    w = dfa_windows(3000)
+    w = windows(3000)
     assert w[0] == 10 and w[-1] == 375
     assert w.size == 16
     assert np.all(np.diff(w) > 0)
@@ -32,31 +48,31 @@ def test_windows_default() -> None:
 
 def test_matches_written_out_dfa() -> None:
     x = fgn_davies_harte(2000, 0.7, np.random.default_rng(30))
-    assert dfa_alpha(x) == pytest.approx(reference_dfa1(x, dfa_windows(2000)), rel=1e-10)
+    assert dfa(x) == pytest.approx(reference_dfa1(x, windows(2000)), rel=1e-10)
 
 
 def test_white_noise_half() -> None:
     rng = np.random.default_rng(31)
-    alphas = [dfa_alpha(rng.standard_normal(3000)) for _ in range(10)]
+    alphas = [dfa(rng.standard_normal(3000)) for _ in range(10)]
     assert np.mean(alphas) == pytest.approx(0.5, abs=0.03)
 
 
 @pytest.mark.parametrize("hurst", [0.65, 0.8, 0.95])
 def test_fgn_recovers_hurst(hurst: float) -> None:
     rng = np.random.default_rng(32)
-    alphas = [dfa_alpha(fgn_davies_harte(3000, hurst, rng)) for _ in range(10)]
+    alphas = [dfa(fgn_davies_harte(3000, hurst, rng)) for _ in range(10)]
     assert np.mean(alphas) == pytest.approx(hurst, abs=0.04)
     assert np.std(alphas) < 0.08
 
 
 def test_invariant_under_affine_map() -> None:
     x = fgn_davies_harte(1000, 0.8, np.random.default_rng(33))
-    assert dfa_alpha(5.0 * x - 2.0) == pytest.approx(dfa_alpha(x), abs=1e-10)
+    assert dfa(5.0 * x - 2.0) == pytest.approx(dfa(x), abs=1e-10)
 
 
 def test_order_two_runs() -> None:
     x = fgn_davies_harte(3000, 0.8, np.random.default_rng(34))
-    assert dfa_alpha(x, order=2) == pytest.approx(0.8, abs=0.12)
+    assert dfa(x, order=2) == pytest.approx(0.8, abs=0.12)
 
 
 @pytest.mark.parametrize(
@@ -72,12 +88,12 @@ def test_order_two_runs() -> None:
 def test_errors(n: int, kwargs: dict, match: str) -> None:
     x = np.random.default_rng(35).standard_normal(n)
     with pytest.raises(ValueError, match=match):
-        dfa_alpha(x, **kwargs)
+        dfa(x, **kwargs)
 
 
 def test_errors_on_bad_values() -> None:
     with pytest.raises(ValueError, match="non-finite"):
-        dfa_alpha(np.r_[np.zeros(500), np.nan])
+        dfa(np.r_[np.zeros(500), np.nan])
     with pytest.raises(ValueError, match="constant"):
-        dfa_alpha(np.ones(500))
+        dfa(np.ones(500))
     assert_array_equal(dfa_windows(100, min_window=4, max_window=12, n_windows=3), [4, 7, 12])

@@ -21,6 +21,17 @@ from gaitfractal.estimators import (
     log_scales,
     modulus_maxima,
 )
+from gaitfractal.settings import AnalysisSettings
+
+#: The pipeline's estimator settings (config holder_*).
+ANALYSIS = AnalysisSettings()
+BIN = ANALYSIS.bin_width
+
+
+def holder(x, **kwargs):
+    """local_holder_exponents with the configured settings for len(x), some overridden."""
+    return local_holder_exponents(x, **{**ANALYSIS.holder_kwargs(len(x)), **kwargs})
+
 
 # Constant of pywt's 'mexh' wavelet: psi_pywt = PYWT_MEXH * (1 - t^2) exp(-t^2 / 2).
 PYWT_MEXH = 2.0 / (np.sqrt(3.0) * np.pi**0.25)
@@ -134,7 +145,7 @@ def test_modulus_maxima() -> None:
 # --------------------------------------------------------------------------------------
 def test_result_follows_definitions() -> None:
     x = fgn_batch(0.8, 2000, 1, 10)[0]
-    res = local_holder_exponents(x)
+    res = holder(x)
     n = x.size
     assert res.n == n
     assert res.scales[0] == res.s_lo == 2.0
@@ -159,9 +170,9 @@ def test_result_follows_definitions() -> None:
 
 def test_bounding_removes_maxima() -> None:
     x = fgn_batch(0.65, 2000, 1, 11)[0]
-    free = local_holder_exponents(x, slope_bound=np.inf)
-    default = local_holder_exponents(x)
-    tight = local_holder_exponents(x, slope_bound=0.5)
+    free = holder(x, slope_bound=np.inf)
+    default = holder(x)
+    tight = holder(x, slope_bound=0.5)
     assert np.all(tight.n_maxima <= default.n_maxima)
     assert np.all(default.n_maxima <= free.n_maxima)
     assert default.h.size < 0.9 * free.h.size
@@ -175,7 +186,7 @@ def test_bounding_removes_maxima() -> None:
 def test_bounding_matches_naive_linking() -> None:
     # the vectorised searchsorted link equals a plain nearest-neighbour loop
     x = fgn_batch(0.8, 1500, 1, 14)[0]
-    res = local_holder_exponents(x)
+    res = holder(x)
     W = np.abs(cwt_mexican_hat(x, res.scales))
     mask = modulus_maxima(W)
     pos = [
@@ -197,7 +208,7 @@ def test_bounding_matches_naive_linking() -> None:
 
 def test_fit_range_restricts_fit() -> None:
     x = fgn_batch(0.8, 2000, 1, 12)[0]
-    res = local_holder_exponents(x, fit_range=(4.0, 32.0))
+    res = holder(x, fit_range=(4.0, 32.0))
     sel = (res.scales >= 4.0 * (1 - 1e-9)) & (res.scales <= 32.0 * (1 + 1e-9))
     hbar, _ = np.polyfit(np.log(res.scales[sel]), np.log(res.mean_field[sel]), 1)
     assert res.hbar == pytest.approx(hbar, rel=1e-12)
@@ -206,8 +217,8 @@ def test_fit_range_restricts_fit() -> None:
 
 def test_invariant_under_affine_map() -> None:
     x = fgn_batch(0.8, 3000, 1, 13)[0]
-    a = local_holder_exponents(x)
-    b = local_holder_exponents(-3.7 * x + 250.0)
+    a = holder(x)
+    b = holder(-3.7 * x + 250.0)
     assert_array_equal(a.positions, b.positions)
     assert_allclose(b.h, a.h, rtol=0, atol=1e-9)
     assert b.hbar == pytest.approx(a.hbar, abs=1e-10)
@@ -221,7 +232,7 @@ def test_invariant_under_affine_map() -> None:
 @pytest.mark.parametrize("hurst", [0.5, 0.65, 0.8, 0.95])
 def test_fgn_mean_exponent_recovers_h_minus_one(hurst: float, n: int) -> None:
     reps = 36 if n == 1000 else 16  # standard error of the bias about 0.01 in every case
-    means = np.array([local_holder_exponents(x).h.mean() for x in fgn_batch(hurst, n, reps, 7)])
+    means = np.array([holder(x).h.mean() for x in fgn_batch(hurst, n, reps, 7)])
     bias = means.mean() - (hurst - 1)
     # method.md: bias about +0.02, per-series spread about 0.04 at N = 3000
     assert abs(bias) < 0.05
@@ -231,20 +242,20 @@ def test_fgn_mean_exponent_recovers_h_minus_one(hurst: float, n: int) -> None:
 
 def test_white_noise_near_minus_half() -> None:
     rng = np.random.default_rng(21)
-    res = [local_holder_exponents(rng.standard_normal(3000)) for _ in range(12)]
+    res = [holder(rng.standard_normal(3000)) for _ in range(12)]
     assert np.mean([r.h.mean() for r in res]) == pytest.approx(-0.5, abs=0.05)
     assert np.mean([r.hbar for r in res]) == pytest.approx(-0.5, abs=0.05)
 
 
 def test_monofractal_width() -> None:
     # method.md: sigma of a monofractal series of length 3000 is already ~0.06-0.07
-    sig = [gaussian_fit(local_holder_exponents(x).h).sigma for x in fgn_batch(0.8, 3000, 16, 7)]
+    sig = [gaussian_fit(holder(x).h, bin_width=BIN).sigma for x in fgn_batch(0.8, 3000, 16, 7)]
     assert 0.045 < np.mean(sig) < 0.08
 
 
 def test_persistence_orders_exponents() -> None:
     m = [
-        np.mean([local_holder_exponents(x).h.mean() for x in fgn_batch(h, 3000, 16, 7)])
+        np.mean([holder(x).h.mean() for x in fgn_batch(h, 3000, 16, 7)])
         for h in (0.5, 0.65, 0.8, 0.95)
     ]
     assert_allclose(np.diff(m), 0.15, atol=0.03)
@@ -258,7 +269,7 @@ def test_persistence_orders_exponents() -> None:
     [
         (np.r_[np.zeros(500), np.nan], {}, "non-finite values"),
         (np.full(1000, 1.1), {}, "x is constant"),
-        (np.arange(50.0), {}, "too short.*at least 64 samples"),
+        (np.arange(50.0), {"s_max": 10.0}, "too short.*at least 63 samples"),
         (np.arange(500.0), {"s_max": 100.0}, "too short.*at least 603 samples"),
         (np.ones((20, 20)), {}, "must be 1-D"),
         (np.arange(500.0), {"s_lo": 0.5}, "s_lo must be >= 1"),
@@ -274,7 +285,7 @@ def test_persistence_orders_exponents() -> None:
 )
 def test_input_errors(x: np.ndarray, kwargs: dict, match: str) -> None:
     with pytest.raises(ValueError, match=match):
-        local_holder_exponents(x, **kwargs)
+        holder(x, **kwargs)
 
 
 # --------------------------------------------------------------------------------------
@@ -282,7 +293,7 @@ def test_input_errors(x: np.ndarray, kwargs: dict, match: str) -> None:
 # --------------------------------------------------------------------------------------
 def test_gaussian_fit_recovers_normal_sample() -> None:
     h = np.random.default_rng(3).normal(-0.2, 0.07, 20000)
-    fit = gaussian_fit(h)
+    fit = gaussian_fit(h, bin_width=BIN)
     assert fit.h0 == pytest.approx(-0.2, abs=0.003)
     assert fit.sigma == pytest.approx(0.07, abs=0.003)
     assert fit.mean == pytest.approx(h.mean())
@@ -294,11 +305,11 @@ def test_gaussian_fit_recovers_normal_sample() -> None:
 
 def test_gaussian_fit_errors() -> None:
     with pytest.raises(ValueError, match="at least 10"):
-        gaussian_fit(np.arange(5.0))
+        gaussian_fit(np.arange(5.0), bin_width=BIN)
     with pytest.raises(ValueError, match="all 20 values of h equal"):
-        gaussian_fit(np.full(20, -0.3))
+        gaussian_fit(np.full(20, -0.3), bin_width=BIN)
     with pytest.raises(ValueError, match="non-finite"):
-        gaussian_fit(np.r_[np.zeros(20), np.inf])
+        gaussian_fit(np.r_[np.zeros(20), np.inf], bin_width=BIN)
     with pytest.raises(ValueError, match="bin_width must be positive"):
         gaussian_fit(np.arange(20.0), bin_width=0.0)
     with pytest.raises(ValueError, match="at least 3 bins"):
@@ -331,8 +342,8 @@ def test_cohort_histogram_averages_normalised_histograms() -> None:
     da = histogram(a, edges=edges)[1]
     db = histogram(b, edges=edges)[1]
     assert_allclose(density, 0.5 * (da + db))  # equal weights despite 10x more values in b
-    h0, sigma = fit_gaussian_histogram(*cohort_histogram([a, a + 0.001]))
+    h0, sigma = fit_gaussian_histogram(*cohort_histogram([a, a + 0.001], bin_width=BIN))
     assert h0 == pytest.approx(0.0, abs=0.01)
     assert sigma == pytest.approx(0.05, abs=0.01)
     with pytest.raises(ValueError, match="hs is empty"):
-        cohort_histogram([])
+        cohort_histogram([], bin_width=BIN)

@@ -58,7 +58,7 @@ def test_summarise_uses_its_settings(strides):
                          dfa_windows=10, dfa_min_window=12)
     result, summary = summarise(strides, s)
     direct = local_holder_exponents(strides, s_lo=3.0, voices=6, s_max=128.0,
-                                    fit_range=(4.0, 128.0))
+                                    slope_bound=2.0, coi=3.0, fit_range=(4.0, 128.0))
     np.testing.assert_array_equal(result.h, direct.h)
     assert summary["hbar"] == direct.hbar
     fit = gaussian_fit(direct.h, bin_width=0.01)

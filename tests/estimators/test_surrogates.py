@@ -7,7 +7,6 @@ import pytest
 from numpy.testing import assert_allclose, assert_array_equal
 
 from gaitfractal.estimators import (
-    KINDS,
     empirical_test,
     fgn_autocovariance,
     fgn_davies_harte,
@@ -17,6 +16,7 @@ from gaitfractal.estimators import (
     surrogate_widths,
 )
 from gaitfractal.settings import AnalysisSettings
+from gaitfractal.vocabulary import SURROGATE_KINDS as KINDS
 
 ANALYSIS = AnalysisSettings()
 

@@ -167,7 +167,7 @@ def test_holder_histogram_figure_legend_paper_note_and_stamp():
 
 def test_holder_histogram_figure_without_paper_or_stamp_adapts_range():
     rng = np.random.default_rng(5)
-    fit = gaussian_fit(rng.normal(-1.3, 0.08, 300))
+    fit = gaussian_fit(rng.normal(-1.3, 0.08, 300), bin_width=0.02)
     fig = figures.holder_histogram_figure({"slow": fit}, title="one pace")
     (ax,) = fig.axes
     assert legend_texts(fig) == [f"slow: h0 = {fit.h0:.3f}, σ = {fit.sigma:.3f}"]

@@ -264,16 +264,18 @@ def test_series_statistics_matches_the_estimators():
     # a simulated series is processed as a record: its warm-up and outliers are dropped
     x, _ = clean_series(raw, CleaningSettings(), simulated=True)
     assert 2900 < x.size < 3000 - 55
-    g = gaussian_fit(local_holder_exponents(x).h, bin_width=0.02)
+    a = AnalysisSettings()
+    g = gaussian_fit(local_holder_exponents(x, **a.holder_kwargs(x.size)).h, bin_width=0.02)
     assert (s["h0"], s["sigma"]) == (g.h0, g.sigma)
-    assert s["alpha"] == dfa_alpha(x, max_window=x.size // 8)
+    assert s["alpha"] == dfa_alpha(x, **{**a.dfa_kwargs(x.size), "max_window": x.size // 8})
     assert s["cv"] == pytest.approx(np.std(x, ddof=1) / np.mean(x), rel=1e-12)
     assert s["mean_s"] == pytest.approx(np.mean(x))
     assert abs(s["h0"] + 0.5) < 0.1 and abs(s["alpha"] - 0.5) < 0.1  # white noise
     # settings that scale with the length
     t = stats_of(raw, AnalysisSettings(s_max_fraction=1 / 32, dfa_max_window_fraction=0.1))
-    assert t["alpha"] == dfa_alpha(x, max_window=int(x.size * 0.1))
-    assert t["h0"] == gaussian_fit(local_holder_exponents(x, s_max=x.size / 32).h).h0
+    assert t["alpha"] == dfa_alpha(x, **{**a.dfa_kwargs(x.size), "max_window": int(x.size * 0.1)})
+    assert t["h0"] == gaussian_fit(local_holder_exponents(
+        x, **{**a.holder_kwargs(x.size), "s_max": x.size / 32}).h, bin_width=0.02).h0
     # a failed simulation is a NaN row, flagged
     nan, ok = series_statistics(None, AnalysisSettings())
     assert not ok and all(np.isnan(v) for v in nan.values())

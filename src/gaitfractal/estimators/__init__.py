@@ -49,7 +49,7 @@ _HOMES = {
     "stats": ("chi2_quantile", "empirical_test", "joint_chi2", "joint_predictive",
               "normal_quantile"),
     "summary": ("STATISTICS", "Processed", "process", "summarise", "surrogate_summary"),
-    "surrogates": ("HURST_CLIP", "KINDS", "KIND_LABELS", "fgn_autocovariance",
+    "surrogates": ("HURST_CLIP", "KIND_LABELS", "fgn_autocovariance",
                    "fgn_davies_harte", "fgn_hurst_for", "phase_randomized", "shuffled",
                    "surrogate_widths"),
 }
@@ -64,7 +64,6 @@ __all__ = [
     "GaussianFit",
     "HURST_CLIP",
     "HolderResult",
-    "KINDS",
     "KIND_LABELS",
     "LogCumulants",
     "Processed",

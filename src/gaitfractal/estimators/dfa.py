@@ -15,20 +15,20 @@ from gaitfractal._validation import as_series, check_int, is_int
 __all__ = ["dfa_alpha", "dfa_windows"]
 
 
-def dfa_windows(
-    n: int, *, n_windows: int = 16, min_window: int = 10, max_window: int | None = None
-) -> NDArray[np.int64]:
+def dfa_windows(n: int, *, n_windows: int, min_window: int,
+                max_window: int) -> NDArray[np.int64]:
     """Log-spaced integer window sizes for DFA.
 
     Parameters
     ----------
     n : int
         Series length, in samples.
-    n_windows : int, default 16
+    n_windows : int
         Number of log-spaced values requested; duplicates after rounding are removed.
     min_window, max_window : int
-        Smallest and largest window, in samples; ``max_window`` defaults to N // 8 and
-        must not exceed N // 4 (at least four segments).
+        Smallest and largest window, in samples; ``max_window`` must not exceed N // 4
+        (at least four segments). The pipeline's are those of
+        :meth:`~gaitfractal.settings.AnalysisSettings.dfa_kwargs` (config ``dfa_*``).
 
     Returns
     -------
@@ -39,10 +39,8 @@ def dfa_windows(
         check_int(name, v)
     if n_windows < 2:
         raise ValueError(f"n_windows must be >= 2 to fit a slope, got {n_windows}.")
-    if max_window is None:
-        max_window = n // 8
-    elif not is_int(max_window):
-        raise ValueError(f"max_window must be an integer or None, got {max_window!r}.")
+    if not is_int(max_window):
+        raise ValueError(f"max_window must be an integer, got {max_window!r}.")
     if max_window > n // 4:
         raise ValueError(
             f"max_window={max_window} exceeds N//4 = {n // 4} for a series of length {n}; "
@@ -52,35 +50,28 @@ def dfa_windows(
         raise ValueError(
             f"series too short for DFA: length {n} gives max_window={max_window} <= "
             f"min_window={min_window}; need at least {8 * (min_window + 1)} samples with "
-            "the default max_window, or lower min_window."
+            "max_window = N/8, or lower min_window."
         )
     w = np.geomspace(min_window, max_window, n_windows)
     return np.unique(np.round(w).astype(np.int64))
 
 
-def dfa_alpha(
-    x: ArrayLike,
-    *,
-    order: int = 1,
-    n_windows: int = 16,
-    min_window: int = 10,
-    max_window: int | None = None,
-) -> float:
+def dfa_alpha(x: ArrayLike, *, order: int, n_windows: int, min_window: int,
+              max_window: int) -> float:
     """DFA scaling exponent alpha of a series.
 
     Parameters
     ----------
     x : array_like, shape (N,)
         Series (a noise: it is integrated by DFA, not by the caller).
-    order : int, default 1
-        Detrending polynomial order (DFA-1 by default); ``min_window`` must exceed
-        order + 1.
-    n_windows : int, default 16
+    order : int
+        Detrending polynomial order (1: DFA-1); ``min_window`` must exceed order + 1.
+    n_windows : int
         Number of log-spaced windows.
-    min_window : int, default 10
-        Smallest window, in samples.
-    max_window : int, optional
-        Largest window, in samples (default N // 8).
+    min_window, max_window : int
+        Smallest and largest window, in samples
+        (:meth:`~gaitfractal.settings.AnalysisSettings.dfa_kwargs` gives the pipeline's
+        order and windows for a series of length N).
 
     Returns
     -------
@@ -92,6 +83,13 @@ def dfa_alpha(
     -----
     White noise gives alpha = 0.5 and fGn alpha = H. DFA-1 is biased low at
     these windows for strongly persistent noise.
+
+    Examples
+    --------
+    >>> from gaitfractal.settings import AnalysisSettings
+    >>> x = np.random.default_rng(0).standard_normal(3000)
+    >>> bool(abs(dfa_alpha(x, **AnalysisSettings().dfa_kwargs(x.size)) - 0.5) < 0.05)
+    True
     """
     arr = as_series(x)
     order = check_int("order", order, hint="use 1 for DFA-1")

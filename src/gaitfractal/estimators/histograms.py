@@ -77,7 +77,7 @@ def _aligned_edges(lo: float, hi: float, bin_width: float, extra: int = 0) -> ND
 
 
 def histogram(
-    h: ArrayLike, *, bin_width: float = 0.02, edges: ArrayLike | None = None
+    h: ArrayLike, *, bin_width: float | None = None, edges: ArrayLike | None = None
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Histogram normalised to unit area.
 
@@ -85,11 +85,12 @@ def histogram(
     ----------
     h : array_like
         Values (flattened).
-    bin_width : float, default 0.02
-        Bin width; the default edges are the multiples of ``bin_width`` covering the data.
+    bin_width : float, optional
+        Bin width: the edges are the multiples of ``bin_width`` covering the data.
     edges : array_like, optional
-        Explicit increasing bin edges (overrides ``bin_width``). Values outside are ignored
-        for the counts, and the density is normalised over the given bins.
+        Explicit increasing bin edges, instead of ``bin_width`` (give one of the two).
+        Values outside are ignored for the counts, and the density is normalised over the
+        given bins.
 
     Returns
     -------
@@ -98,6 +99,8 @@ def histogram(
         Counts / (total counts * bin width); integrates to 1 over the bins.
     """
     arr = as_finite(h, "h")
+    if (bin_width is None) == (edges is None):
+        raise ValueError("give one of bin_width and edges.")
     if edges is None:
         e = _aligned_edges(arr.min(), arr.max(), _check_bin_width(bin_width))
     else:
@@ -113,7 +116,7 @@ def histogram(
 
 
 def cohort_histogram(
-    hs: Sequence[ArrayLike], *, bin_width: float = 0.02
+    hs: Sequence[ArrayLike], *, bin_width: float
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Average of per-series normalised histograms on a common bin grid.
 
@@ -121,8 +124,9 @@ def cohort_histogram(
     ----------
     hs : sequence of array_like
         One array of exponents per series (subject).
-    bin_width : float, default 0.02
-        Bin width; the edges are multiples of ``bin_width`` covering all values.
+    bin_width : float
+        Bin width (config ``holder_bin_width``); the edges are multiples of ``bin_width``
+        covering all values.
 
     Returns
     -------
@@ -195,15 +199,15 @@ def fit_gaussian_histogram(centers: ArrayLike, density: ArrayLike) -> tuple[floa
     return float(popt[0]), float(abs(popt[1]))
 
 
-def gaussian_fit(h: ArrayLike, *, bin_width: float = 0.02) -> GaussianFit:
+def gaussian_fit(h: ArrayLike, *, bin_width: float) -> GaussianFit:
     """Fit a Gaussian to the normalised histogram of exponents.
 
     Parameters
     ----------
     h : array_like
         Exponents (at least 10 finite values, not all equal).
-    bin_width : float, default 0.02
-        Histogram bin width (the paper uses 0.01-0.02).
+    bin_width : float
+        Histogram bin width (the paper uses 0.01-0.02; config ``holder_bin_width``).
 
     Returns
     -------

@@ -246,12 +246,12 @@ def _bounded(
 def local_holder_exponents(
     x: ArrayLike,
     *,
-    s_lo: float = 2.0,
-    voices: int = 8,
-    s_max: float | None = None,
+    s_lo: float,
+    voices: int,
+    s_max: float,
+    slope_bound: float,
+    coi: float,
     fit_range: tuple[float, float] | None = None,
-    slope_bound: float = 2.0,
-    coi: float = 3.0,
 ) -> HolderResult:
     """Struzik's mean-field local effective Hölder exponents of a series.
 
@@ -259,22 +259,25 @@ def local_holder_exponents(
     ----------
     x : array_like, shape (N,)
         Evenly sampled series (e.g. stride intervals in s; the unit cancels).
-    s_lo : float, default 2.0
+    s_lo : float
         Small scale, in samples (>= 1), at which the local exponents are evaluated. It is
         the finest scale of the transform.
-    voices : int, default 8
+    voices : int
         Scales per octave.
-    s_max : float, optional
-        Largest scale, in samples; default N / 16. Must be >= 2 * s_lo.
+    s_max : float
+        Largest scale, in samples. Must be >= 2 * s_lo.
+    slope_bound : float
+        A maximum is kept only if |d ln|W| / d ln s| to its linked maximum is below this
+        (``numpy.inf`` disables bounding).
+    coi : float
+        Cone-of-influence factor: maxima with position b < coi*s or b > N-1-coi*s are
+        dropped.
     fit_range : (float, float), optional
         Scale range (low, high), in samples, of the mean-field fit; default (s_lo, s_max).
         Must contain at least two scales of the grid.
-    slope_bound : float, default 2.0
-        A maximum is kept only if |d ln|W| / d ln s| to its linked maximum is below this
-        (``numpy.inf`` disables bounding).
-    coi : float, default 3.0
-        Cone-of-influence factor: maxima with position b < coi*s or b > N-1-coi*s are
-        dropped.
+
+    :meth:`~gaitfractal.settings.AnalysisSettings.holder_kwargs` gives the pipeline's
+    values of all these for a series of length N (config ``holder_*``).
 
     Returns
     -------
@@ -303,15 +306,17 @@ def local_holder_exponents(
 
     Example
     -------
-    >>> res = local_holder_exponents(np.random.default_rng(1).standard_normal(3000))
+    >>> from gaitfractal.settings import AnalysisSettings
+    >>> x = np.random.default_rng(1).standard_normal(3000)
+    >>> res = local_holder_exponents(x, **AnalysisSettings().holder_kwargs(x.size))
     >>> bool(abs(np.mean(res.h) + 0.5) < 0.1)  # white noise: h near -0.5
     True
     """
     arr = as_series(x)
     n = arr.size
-    s_lo = check_positive("s_lo", s_lo, "use the default 2.0 samples")
+    s_lo = check_positive("s_lo", s_lo, "use 2.0 samples")
     if s_lo < 1.0:
-        raise ValueError(f"s_lo must be >= 1 sample, got {s_lo!r}; use the default 2.0.")
+        raise ValueError(f"s_lo must be >= 1 sample, got {s_lo!r}; use 2.0.")
     if isinstance(voices, bool) or not isinstance(voices, int | np.integer) or voices < 1:
         raise ValueError(f"voices must be a positive integer, got {voices!r}; try voices=8.")
     slope_bound = check_positive("slope_bound", slope_bound, "use 2.0, or numpy.inf to disable")
@@ -324,27 +329,18 @@ def local_holder_exponents(
             "exponents need a fluctuating series."
         )
 
-    if s_max is None:
-        if n / 16 < 2 * s_lo:
-            raise ValueError(
-                f"x is too short: length {n}, but the default s_max = N/16 must be >= "
-                f"2*s_lo = {2 * s_lo:g}, which needs at least {int(np.ceil(32 * s_lo))} "
-                "samples; pass a longer series or a smaller s_lo."
-            )
-        s_max = n / 16
-    else:
-        s_max = check_positive("s_max", s_max, "use the default N/16")
-        if s_max < 2 * s_lo:
-            raise ValueError(
-                f"s_max must be >= 2*s_lo = {2 * s_lo:g} (one octave), got {s_max:g}; "
-                "increase s_max or decrease s_lo."
-            )
-        need = int(np.floor(2 * coi * s_max)) + 3
-        if n < need:
-            raise ValueError(
-                f"x is too short: length {n}, but s_max={s_max:g} with coi={coi:g} needs at "
-                f"least {need} samples; pass a smaller s_max."
-            )
+    s_max = check_positive("s_max", s_max, "use N/16")
+    if s_max < 2 * s_lo:
+        raise ValueError(
+            f"s_max must be >= 2*s_lo = {2 * s_lo:g} (one octave), got {s_max:g}; "
+            "increase s_max or decrease s_lo."
+        )
+    need = int(np.floor(2 * coi * s_max)) + 3
+    if n < need:
+        raise ValueError(
+            f"x is too short: length {n}, but s_max={s_max:g} with coi={coi:g} needs at "
+            f"least {need} samples; pass a smaller s_max."
+        )
 
     scales = log_scales(s_lo, s_max, voices)
     log_s = np.log(scales)

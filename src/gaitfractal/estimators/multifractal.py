@@ -44,13 +44,13 @@ from gaitfractal.estimators.holder import local_holder_exponents
 from gaitfractal.estimators.stats import normal_quantile
 from gaitfractal.estimators.summary import process
 from gaitfractal.estimators.surrogates import (
-    KINDS,
     fgn_davies_harte,
     fgn_hurst_for,
     phase_randomized,
     shuffled,
 )
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, MultifractalSettings
+from gaitfractal.vocabulary import SURROGATE_KINDS
 
 __all__ = [
     "MODEL_COLUMNS",
@@ -174,8 +174,9 @@ def multifractal_null(x: ArrayLike, *, h0: float, rng: np.random.Generator,
     arr = as_series(x, min_len=16)
     rng = check_rng(rng)
     kinds = tuple(settings.kinds if kinds is None else kinds)
-    if not kinds or any(k not in KINDS for k in kinds):
-        raise ValueError(f"kinds must be a non-empty subset of {KINDS}, got {kinds!r}.")
+    if not kinds or any(k not in SURROGATE_KINDS for k in kinds):
+        raise ValueError(f"kinds must be a non-empty subset of {SURROGATE_KINDS}, "
+                         f"got {kinds!r}.")
     n = check_int("n_surrogates", settings.n_surrogates, minimum=2)
     statistics = tuple(statistics)
     if not statistics or any(s not in DIRECTION for s in statistics):

@@ -20,10 +20,10 @@ from gaitfractal._validation import as_series, check_int, check_rng
 from gaitfractal.estimators.histograms import gaussian_fit
 from gaitfractal.estimators.holder import local_holder_exponents
 from gaitfractal.settings import AnalysisSettings
+from gaitfractal.vocabulary import SURROGATE_KINDS
 
 __all__ = [
     "HURST_CLIP",
-    "KINDS",
     "KIND_LABELS",
     "fgn_autocovariance",
     "fgn_davies_harte",
@@ -35,8 +35,8 @@ __all__ = [
 
 #: The Hurst exponent of fGn surrogates, h0 + 1, is clipped into this closed interval.
 HURST_CLIP = (0.01, 0.99)
-KINDS = ("fgn", "phase", "shuffle")
-#: The name of each kind of surrogate in tables and figures.
+#: The name of each kind of surrogate (:data:`gaitfractal.vocabulary.SURROGATE_KINDS`) in
+#: tables and figures.
 KIND_LABELS = {"fgn": "fGn", "phase": "phase-randomised", "shuffle": "shuffled"}
 
 
@@ -213,9 +213,10 @@ def surrogate_widths(
     rng = check_rng(rng)
     n_surrogates = check_int("n_surrogates", n_surrogates)
     kinds = tuple(kinds)
-    bad = [k for k in kinds if k not in KINDS]
+    bad = [k for k in kinds if k not in SURROGATE_KINDS]
     if bad or not kinds:
-        raise ValueError(f"kinds must be a non-empty subset of {KINDS}, got {kinds!r}.")
+        raise ValueError(f"kinds must be a non-empty subset of {SURROGATE_KINDS}, "
+                         f"got {kinds!r}.")
     hurst = fgn_hurst_for(h0) if "fgn" in kinds else None
     sd = float(arr.std()) or 1.0
     makers = {

@@ -437,7 +437,7 @@ def estimator_fgn_figure(table: pd.DataFrame):
     Parameters
     ----------
     table : pandas.DataFrame
-        The table of :func:`gaitfractal.estimators.validation.fgn_check`: one row per
+        The table of :func:`gaitfractal.estimators.fgn_check`: one row per
         (H, N) with columns H, N, n_series, h0_bias, h0_bias_se, sigma_mean, sigma_sd,
         alpha_bias and alpha_bias_se.
 
