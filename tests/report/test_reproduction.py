@@ -6,8 +6,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from gaitfractal.estimators import reproduced_values
 from gaitfractal.paper import FIGURE_WHAT, PUBLISHED
-from gaitfractal.report import choose_figure_subject, reproduced_values, reproduction_table
+from gaitfractal.report import choose_figure_subject, reproduction_table
 from gaitfractal.settings import FitSettings
 
 PACES = ("slow", "normal", "fast")

@@ -4,8 +4,9 @@ import sys
 from typing import TYPE_CHECKING
 
 from gaitfractal import rng as streams
+from gaitfractal.estimators import reproduced_values
 from gaitfractal.io import read_table, write_table
-from gaitfractal.report import reproduced_values, reproduction_table
+from gaitfractal.report import reproduction_table
 from gaitfractal.settings import FitSettings
 
 if TYPE_CHECKING:

@@ -14,6 +14,8 @@
 - :mod:`~gaitfractal.estimators.groups`: any design's conditions summarised over subjects,
   and every pair of conditions compared;
 - :mod:`~gaitfractal.estimators.estimator_check`: the estimators on exact fGn of known H;
+- :mod:`~gaitfractal.estimators.reproduction`: the reproduction's value of each of the
+  paper's published numbers, with its uncertainty and a joint test per figure;
 - :mod:`~gaitfractal.estimators.multifractal`: is a series multifractal? Wavelet-leader
   log-cumulants, MFDFA and Struzik's width against one surrogate null, with the calls
   over many records (Benjamini-Hochberg) and a verdict per condition.
@@ -46,6 +48,7 @@ _HOMES = {
     "_mfdfa": ("mfdfa_exponents",),
     "_nulltests": ("DIRECTION", "ESTIMATORS", "ESTIMATOR_LABELS", "null_tests"),
     "_verdicts": ("bh_calls", "cohort_verdicts", "multifractality_table", "verdict_groups"),
+    "reproduction": ("REPRODUCTION_SETTINGS", "reproduced_values"),
     "stats": ("chi2_quantile", "empirical_test", "joint_chi2", "joint_predictive",
               "normal_quantile"),
     "summary": ("STATISTICS", "Processed", "process", "summarise", "surrogate_summary"),
@@ -67,6 +70,7 @@ __all__ = [
     "KIND_LABELS",
     "LogCumulants",
     "Processed",
+    "REPRODUCTION_SETTINGS",
     "STATISTICS",
     "bh_calls",
     "c2_interval",
@@ -108,6 +112,7 @@ __all__ = [
     "phase_randomized",
     "process",
     "record_statistics",
+    "reproduced_values",
     "shuffled",
     "subject_means",
     "summarise",

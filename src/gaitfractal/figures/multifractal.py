@@ -14,8 +14,7 @@ import numpy as np
 import pandas as pd
 
 from gaitfractal.conditions import Condition
-from gaitfractal.estimators._nulltests import DIRECTION, ESTIMATOR_LABELS, ESTIMATORS
-from gaitfractal.estimators.surrogates import KIND_LABELS
+from gaitfractal.estimators import DIRECTION, ESTIMATOR_LABELS, ESTIMATORS, KIND_LABELS
 from gaitfractal.figures._style import STYLE, SYNTHETIC_NOTE
 
 __all__ = ["multifractality_figure"]

@@ -10,8 +10,9 @@
 - :mod:`~gaitfractal.report.sensitivity`: the one-at-a-time sensitivity analysis, its
   table and its summary.
 
-The test statistics these tables quote are computed in
-:mod:`gaitfractal.estimators.stats`. Every name of :data:`__all__` is imported from
+The numbers and test statistics these tables quote are computed in
+:mod:`gaitfractal.estimators` (e.g. :func:`~gaitfractal.estimators.reproduced_values`,
+:mod:`~gaitfractal.estimators.stats`). Every name of :data:`__all__` is imported from
 here; its module is loaded on first use (PEP 562).
 """
 
@@ -27,8 +28,7 @@ _HOMES = {
     "headline": ("chaos_markdown", "headline_markdown", "maturation_markdown",
                  "paper_model_markdown"),
     "multifractality": ("multifractality_markdown",),
-    "reproduction": ("SETTINGS", "choose_figure_subject", "reproduced_values",
-                     "reproduction_table"),
+    "reproduction": ("choose_figure_subject", "reproduction_table"),
     "sensitivity": ("DEFAULT", "VARIANT_KEYS", "Variant", "cohort_shifts", "parse_variants",
                     "sensitivity_markdown", "sensitivity_table", "summarise_series",
                     "variant_reproduction", "verdict_shifts"),
@@ -37,7 +37,6 @@ _MODULE_OF = {name: module for module, names in _HOMES.items() for name in names
 
 __all__ = [
     "DEFAULT",
-    "SETTINGS",
     "VARIANT_KEYS",
     "Variant",
     "chaos_markdown",
@@ -52,7 +51,6 @@ __all__ = [
     "paper_model_markdown",
     "parameter_verdict",
     "parse_variants",
-    "reproduced_values",
     "reproduction_table",
     "sensitivity_markdown",
     "sensitivity_table",

@@ -6,9 +6,9 @@ import numpy as np
 import pandas as pd
 
 from gaitfractal.conditions import pace_rank
+from gaitfractal.estimators.reproduction import REPRODUCTION_SETTINGS
 from gaitfractal.estimators.stats import chi2_quantile
 from gaitfractal.fit.effects import metronome_effect
-from gaitfractal.report.reproduction import SETTINGS
 
 __all__ = ["chaos_markdown", "headline_markdown", "maturation_markdown",
            "paper_model_markdown"]
@@ -24,7 +24,7 @@ def _fmt(value: float, unc: float | None = None) -> str:
 def _reproduction_section(rep: pd.DataFrame) -> list[str]:
     lines = ["| figure | what | setting | gait | h0 paper | h0 here | σ paper | σ here | "
              "reproduced (h0, σ) |", "|---|---|---|---|---|---|---|---|---|"]
-    rep = rep.assign(_s=rep.setting.map(SETTINGS.index), _g=rep.gait.map(pace_rank))
+    rep = rep.assign(_s=rep.setting.map(REPRODUCTION_SETTINGS.index), _g=rep.gait.map(pace_rank))
     wide = rep.pivot_table(index=["figure", "_s", "_g", "what", "setting", "gait"],
                            columns="quantity",
                            values=["paper", "reproduced", "uncertainty", "verdict"],
@@ -39,7 +39,7 @@ def _reproduction_section(rep: pd.DataFrame) -> list[str]:
             f"{_fmt(r[('reproduced', 'sigma')], r[('uncertainty', 'sigma')])} | "
             f"{ok[0]}, {ok[1]} |")
     n_ok = rep.verdict.str.startswith("reproduced")
-    counted = {s: rep.setting == s for s in SETTINGS if (rep.setting == s).any()}
+    counted = {s: rep.setting == s for s in REPRODUCTION_SETTINGS if (rep.setting == s).any()}
     lines += ["", "Per number, within k uncertainties: " + "; ".join(
         f"{n_ok[m].sum()} of {m.sum()} ({s})" for s, m in counted.items()) + "."]
     if "joint_verdict" in rep.columns:

@@ -10,8 +10,7 @@ import numpy as np
 import pandas as pd
 
 from gaitfractal.conditions import Condition
-from gaitfractal.estimators._nulltests import DIRECTION, ESTIMATOR_LABELS, ESTIMATORS
-from gaitfractal.estimators.surrogates import KIND_LABELS
+from gaitfractal.estimators import DIRECTION, ESTIMATOR_LABELS, ESTIMATORS, KIND_LABELS
 from gaitfractal.settings import MultifractalSettings
 
 __all__ = ["multifractality_markdown"]

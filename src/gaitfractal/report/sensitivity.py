@@ -40,9 +40,10 @@ import pandas as pd
 from numpy.typing import ArrayLike
 
 from gaitfractal.conditions import PACES, WALKS, pace_rank, walk_name
+from gaitfractal.estimators.reproduction import reproduced_values
 from gaitfractal.estimators.summary import process
 from gaitfractal.paper import FIGURES
-from gaitfractal.report.reproduction import reproduced_values, reproduction_table
+from gaitfractal.report.reproduction import reproduction_table
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, SensitivitySettings
 
 __all__ = [
