@@ -56,12 +56,12 @@ def test_fetch_from_a_mirror(umwdb_mirror, tmp_path):
 def test_fetch_unknown_version_fails_with_a_message(http_root, server, tmp_path, capsys):
     build_umwdb_like(http_root)
     dest = tmp_path / "raw"
-    code = main(["fetch", "umwdb", str(dest), "--base-url", server.url, "--db-version", "9.9",
+    code = main(["fetch", "umwdb", str(dest), "--base-url", server.url, "--db-version", "9.9.9",
                  "--retries", "0"])
     assert code == 1
     err = capsys.readouterr().err
     assert err.startswith("gaitfractal fetch: error: neither SHA256SUMS.txt nor RECORDS found")
-    assert "database_version='9.9'" in err
+    assert "database_version='9.9.9'" in err
     assert not dest.exists()
 
 

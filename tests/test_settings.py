@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import pytest
 
+from gaitfractal import settings
 from gaitfractal.settings import (
     AnalysisSettings,
     CleaningSettings,
@@ -315,3 +318,20 @@ def test_the_length_ratio_bounds_must_be_ordered():
     assert check_config(bad, schema) == [
         "config: mapping_length_ratio_min must be below mapping_length_ratio_max, got 0.8 "
         "and 0.75"]
+
+
+@pytest.mark.parametrize(("config", "message"), [
+    ({"clean_max_sd": 0}, "clean_max_sd=0.0: must be > 0"),
+    ({"band_count": 0}, "band_count=0: must be >= 1"),
+    ({"calibration_band_max": 1.5}, "calibration_band_max=1.5: must be <= 1"),
+    ({"clean_method": "median"}, "clean_method='median': must be one of 'mad', 'sd'"),
+    ({"check_fgn_H": "0.5,1.2"}, "check_fgn_H=.0.5,1.2.: must match"),
+])
+def test_groups_check_the_ranges_they_declare(config, message):
+    """The range and vocabulary of a field (the schema's) are checked when a group is
+    built from a configuration, so a library user gets the workflow's checks."""
+    groups = [g for g in settings.GROUPS if set(config) <= set(g.subset(
+        {g.config_key(f.name): None for f in dataclasses.fields(g)}))]
+    assert groups, config
+    with pytest.raises(ValueError, match=message):
+        groups[0].from_config(config)

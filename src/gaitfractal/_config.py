@@ -14,12 +14,15 @@ schema and config.yaml are rendered from them (:func:`config_schema`, :func:`ren
 from __future__ import annotations
 
 import dataclasses
+import difflib
 import json
+import re
 import textwrap
 from collections.abc import Mapping, Sequence
 from dataclasses import Field, asdict, fields
 from typing import Any, ClassVar
 
+import jsonschema
 import yaml
 
 __all__ = ["ConfigGroup", "check_config", "cli_value", "coerce", "config_fields", "config_schema",
@@ -142,8 +145,54 @@ def show_default(default: Any) -> str:
     return ",".join(map(str, default)) if isinstance(default, tuple) else repr(default)
 
 
+def field_problem(key: str, value: Any, metadata: Mapping[str, Any]) -> str | None:
+    """What is wrong with ``value`` for config key ``key`` by the range, enum and pattern
+    of its field (:func:`setting`; each item of a list), or None.
+
+    Examples
+    --------
+    >>> field_problem("clean_max_sd", 0.0, {"exclusive_minimum": 0})
+    'config key clean_max_sd=0.0: must be > 0'
+    >>> field_problem("clean_method", "sd", {"enum": ("mad", "sd")}) is None
+    True
+    """
+    items = value if isinstance(value, tuple) else (value,)
+    bounds = (("minimum", ">=", lambda v, b: v >= b), ("maximum", "<=", lambda v, b: v <= b),
+              ("exclusive_minimum", ">", lambda v, b: v > b),
+              ("exclusive_maximum", "<", lambda v, b: v < b))
+    for item in items:
+        for name, op, ok in bounds:
+            bound = metadata.get(name)
+            if bound is not None and isinstance(item, int | float) and not ok(item, bound):
+                return f"config key {key}={value!r}: must be {op} {bound}"
+        enum = metadata.get("enum")
+        if enum is not None and item not in enum:
+            return (f"config key {key}={value!r}: must be one of "
+                    + ", ".join(map(repr, enum)))
+    # a pattern is the schema's, on the text a user types (a list: comma-separated)
+    pattern = metadata.get("pattern")
+    text = show_default(value) if isinstance(value, tuple) else value
+    if pattern and isinstance(text, str) and not re.search(pattern, text):
+        return f"config key {key}={text!r}: must match {pattern!r}"
+    return None
+
+
 class ConfigGroup:
-    """Mixin: a frozen dataclass whose fields map to flat config keys."""
+    """Mixin: a frozen dataclass whose fields map to flat config keys.
+
+    Building a group checks every field against the range, enum and pattern it declares
+    (:func:`field_problem`), then calls :meth:`check` for rules that tie fields together.
+    """
+
+    def __post_init__(self) -> None:
+        for f in fields(self):  # type: ignore[arg-type]
+            problem = field_problem(self.config_key(f.name), getattr(self, f.name), f.metadata)
+            if problem:
+                raise ValueError(problem)
+        self.check()
+
+    def check(self) -> None:
+        """Rules that involve more than one field (none by default); raise ValueError."""
 
     #: Prefix of the config keys (``holder_`` for field ``s_lo`` -> ``holder_s_lo``); a
     #: field marked ``unprefixed`` (:func:`setting`) has its name as its key.
@@ -322,10 +371,6 @@ def check_config(config: Mapping[str, Any], schema: Mapping[str, Any],
     >>> check_config({"holder_s_lo": 0.5}, schema)[0].startswith("config key holder_s_lo=0.5")
     True
     """
-    import difflib
-
-    import jsonschema
-
     known = schema.get("properties", {})
     problems = []
     for key in sorted(set(config) - set(known)):

@@ -251,7 +251,7 @@ class RecordSettings(ConfigGroup):
                      "files agree to 1e-4 s)."),
         comment="s: two-column files' times must follow their intervals this closely")
 
-    def __post_init__(self) -> None:
+    def check(self) -> None:
         if not self.mapping_length_ratio_min < self.mapping_length_ratio_max:
             raise ValueError("config: mapping_length_ratio_min must be below "
                              "mapping_length_ratio_max, got "
@@ -311,9 +311,7 @@ class SampleSettings(ConfigGroup):
         3, minimum=1,
         description="Number of covariate bands when band_edges is empty.")
 
-    def __post_init__(self) -> None:
-        if self.band_count < 1:
-            raise ValueError(f"band_count must be >= 1, got {self.band_count}")
+    def check(self) -> None:
         if any(b <= a for a, b in zip(self.band_edges, self.band_edges[1:], strict=False)):
             raise ValueError(f"band_edges must increase, got {','.join(map(str, self.band_edges))}")
 
@@ -378,14 +376,6 @@ class CleaningSettings(ConfigGroup):
         comment=("Hz at which the recorder timed heel strikes; model series are quantised to "
                  "it before cleaning; 0 = database preset (300)"))
 
-    def __post_init__(self) -> None:
-        if self.method not in CLEAN_METHODS:
-            raise ValueError(f"clean_method must be {' or '.join(map(repr, CLEAN_METHODS))}, "
-                             f"got {self.method!r}")
-        if self.skip_seconds < 0 or self.max_sd <= 0 or self.recorder_hz < 0:
-            raise ValueError("need clean_skip_seconds >= 0, clean_max_sd > 0 and "
-                             f"recorder_hz >= 0, got {self.skip_seconds}, {self.max_sd}, "
-                             f"{self.recorder_hz}")
 
 
 @dataclass(frozen=True)
@@ -862,9 +852,7 @@ class FitSettings(ConfigGroup):
         "fit_params", "fit_r0n_min", "fit_r0n_max", "fit_r0n_points", "fit_C_min",
         "fit_C_max", "fit_C_points")
 
-    def __post_init__(self) -> None:
-        if not self.ci_inflation > 0:
-            raise ValueError(f"fit_ci_inflation must be > 0, got {self.ci_inflation!r}")
+    def check(self) -> None:
         if self.params:  # "" = the design's default (fitted_for)
             parse_fit_params(self.params)
         for name in ("r0n", "C"):
@@ -1128,7 +1116,7 @@ class MultifractalSettings(ConfigGroup):
         0.05, exclusive_minimum=0, exclusive_maximum=1,
         description="Level of the per-record calls and Benjamini-Hochberg false discovery rate.")
 
-    def __post_init__(self) -> None:
+    def check(self) -> None:
         if not 1 <= self.j1 < self.j2:
             raise ValueError(f"need 1 <= mf_j1 < mf_j2, got {self.j1}, {self.j2}")
         if len(self.q) < 2 or min(self.q) >= max(self.q):
@@ -1181,11 +1169,10 @@ class CalibrationSettings(ConfigGroup):
                      "calibration."),
         comment="... to")
 
-    def __post_init__(self) -> None:
-        if self.cohorts < 1 or self.seed < 0 or not 0 < self.band_min < self.band_max <= 1:
-            raise ValueError("need calibration_cohorts >= 1, calibration_seed >= 0 and "
-                             "0 < calibration_band_min < calibration_band_max <= 1, got "
-                             f"{self.cohorts}, {self.seed}, {self.band_min}, {self.band_max}")
+    def check(self) -> None:
+        if not self.band_min < self.band_max:
+            raise ValueError("need calibration_band_min < calibration_band_max, got "
+                             f"{self.band_min}, {self.band_max}")
 
 
 #: Every settings group, in the order of config/config.yaml's sections.

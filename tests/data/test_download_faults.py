@@ -140,7 +140,8 @@ def test_redirect_loop(served, tmp_path):
 
 @pytest.mark.parametrize("base", ["http://", "ftp://example", "127.0.0.1:9/files"])
 def test_invalid_base_url(tmp_path, base):
-    with pytest.raises(DownloadError, match="physionet_base_url"):
+    # refused by the settings (the schema's pattern) or by the download itself
+    with pytest.raises((DownloadError, ValueError), match="physionet_base_url"):
         fetch_database(tmp_path / "raw", database="umwdb", log=lambda s: None,
                        settings=DownloadSettings(physionet_base_url=base, retries=0))
 

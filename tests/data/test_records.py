@@ -139,7 +139,7 @@ def test_cleaning_drops_warmup_and_pauses():
     assert (reasons[warm] == "warmup").all() and reasons[np.argmin(warm)] == "kept"
     assert warm.sum() == 61
     assert reasons[150] == "outlier" and (reasons == "outlier").sum() == 1
-    with pytest.raises(ValueError, match="clean_method must be"):
+    with pytest.raises(ValueError, match="clean_method=.*must be one of"):
         clean_reasons(t, x, CleaningSettings(method="iqr"))
 
 

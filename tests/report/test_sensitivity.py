@@ -57,8 +57,8 @@ def test_unknown_key_is_a_value_error_naming_it():
     ("holder_s_lo", "not key=value"),
     ("holder_s_lo=", "not key=value"),
     ("holder_s_lo=abc", "holder_s_lo='abc' is not float"),
-    ("clean_method=median", "clean_method must be 'mad' or 'sd'"),
-    ("clean_max_sd=-1", "clean_max_sd > 0"),
+    ("clean_method=median", "clean_method='median': must be one of 'mad', 'sd'"),
+    ("clean_max_sd=-1", "clean_max_sd=-1.0: must be > 0"),
     ("holder_coi=4,holder_coi=4.0", "repeats 'holder_coi=4'"),
 ])
 def test_bad_variants_are_value_errors(spec, message):
