@@ -7,6 +7,13 @@ flat mapping (missing keys keep their defaults) and :meth:`subset` picks its key
 configuration, which is what a Snakemake rule passes as a param, so that changing an
 unrelated key reruns nothing.
 
+These classes are the one source of every key: a field is named as its key less the
+group's prefix (or as the whole key, marked ``unprefixed``) and carries its default,
+description, range, vocabulary (from :mod:`gaitfractal.vocabulary`) and config section
+(:func:`gaitfractal._config.setting`). ``make config`` renders the schema
+(``workflow/schemas/config.schema.yaml``) and ``config/config.yaml`` from them, and
+``tests/test_settings.py`` fails when the three disagree.
+
 ==============================  ========================================  ====================
 class                           keys                                      used by
 ==============================  ========================================  ====================
@@ -46,7 +53,7 @@ from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from gaitfractal import _config
-from gaitfractal._config import ConfigGroup, setting
+from gaitfractal._config import ConfigGroup, cli_value, setting
 from gaitfractal.paper import F0_NORMAL, PAPER_LENGTHS
 from gaitfractal.vocabulary import (
     BOUNDARIES,
@@ -70,6 +77,7 @@ __all__ = [
     "AnalysisSettings",
     "CalibrationSettings",
     "check_config",
+    "cli_value",
     "CleaningSettings",
     "DownloadSettings",
     "EnsembleSettings",
@@ -243,6 +251,13 @@ class RecordSettings(ConfigGroup):
                      "files agree to 1e-4 s)."),
         comment="s: two-column files' times must follow their intervals this closely")
 
+    def check(self) -> None:
+        if not self.mapping_length_ratio_min < self.mapping_length_ratio_max:
+            raise ValueError("config: mapping_length_ratio_min must be below "
+                             "mapping_length_ratio_max, got "
+                             f"{self.mapping_length_ratio_min} and "
+                             f"{self.mapping_length_ratio_max}")
+
     @property
     def length_ratio(self) -> tuple[float, float]:
         """(min, max) length of a metronome walk relative to the free walk."""
@@ -296,9 +311,7 @@ class SampleSettings(ConfigGroup):
         3, minimum=1,
         description="Number of covariate bands when band_edges is empty.")
 
-    def __post_init__(self) -> None:
-        if self.band_count < 1:
-            raise ValueError(f"band_count must be >= 1, got {self.band_count}")
+    def check(self) -> None:
         if any(b <= a for a, b in zip(self.band_edges, self.band_edges[1:], strict=False)):
             raise ValueError(f"band_edges must increase, got {','.join(map(str, self.band_edges))}")
 
@@ -363,14 +376,6 @@ class CleaningSettings(ConfigGroup):
         comment=("Hz at which the recorder timed heel strikes; model series are quantised to "
                  "it before cleaning; 0 = database preset (300)"))
 
-    def __post_init__(self) -> None:
-        if self.method not in CLEAN_METHODS:
-            raise ValueError(f"clean_method must be {' or '.join(map(repr, CLEAN_METHODS))}, "
-                             f"got {self.method!r}")
-        if self.skip_seconds < 0 or self.max_sd <= 0 or self.recorder_hz < 0:
-            raise ValueError("need clean_skip_seconds >= 0, clean_max_sd > 0 and "
-                             f"recorder_hz >= 0, got {self.skip_seconds}, {self.max_sd}, "
-                             f"{self.recorder_hz}")
 
 
 @dataclass(frozen=True)
@@ -847,9 +852,7 @@ class FitSettings(ConfigGroup):
         "fit_params", "fit_r0n_min", "fit_r0n_max", "fit_r0n_points", "fit_C_min",
         "fit_C_max", "fit_C_points")
 
-    def __post_init__(self) -> None:
-        if not self.ci_inflation > 0:
-            raise ValueError(f"fit_ci_inflation must be > 0, got {self.ci_inflation!r}")
+    def check(self) -> None:
         if self.params:  # "" = the design's default (fitted_for)
             parse_fit_params(self.params)
         for name in ("r0n", "C"):
@@ -1113,7 +1116,7 @@ class MultifractalSettings(ConfigGroup):
         0.05, exclusive_minimum=0, exclusive_maximum=1,
         description="Level of the per-record calls and Benjamini-Hochberg false discovery rate.")
 
-    def __post_init__(self) -> None:
+    def check(self) -> None:
         if not 1 <= self.j1 < self.j2:
             raise ValueError(f"need 1 <= mf_j1 < mf_j2, got {self.j1}, {self.j2}")
         if len(self.q) < 2 or min(self.q) >= max(self.q):
@@ -1166,11 +1169,10 @@ class CalibrationSettings(ConfigGroup):
                      "calibration."),
         comment="... to")
 
-    def __post_init__(self) -> None:
-        if self.cohorts < 1 or self.seed < 0 or not 0 < self.band_min < self.band_max <= 1:
-            raise ValueError("need calibration_cohorts >= 1, calibration_seed >= 0 and "
-                             "0 < calibration_band_min < calibration_band_max <= 1, got "
-                             f"{self.cohorts}, {self.seed}, {self.band_min}, {self.band_max}")
+    def check(self) -> None:
+        if not self.band_min < self.band_max:
+            raise ValueError("need calibration_band_min < calibration_band_max, got "
+                             f"{self.band_min}, {self.band_max}")
 
 
 #: Every settings group, in the order of config/config.yaml's sections.
