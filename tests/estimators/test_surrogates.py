@@ -11,7 +11,7 @@ from gaitfractal.estimators import (
     fgn_autocovariance,
     fgn_davies_harte,
     fgn_hurst_for,
-    phase_randomized,
+    phase_randomised,
     shuffled,
     surrogate_widths,
 )
@@ -84,10 +84,10 @@ def test_davies_harte_needs_generator() -> None:
 
 
 @pytest.mark.parametrize("n", [511, 512])
-def test_phase_randomized_keeps_amplitude_spectrum(n: int) -> None:
+def test_phase_randomised_keeps_amplitude_spectrum(n: int) -> None:
     rng = np.random.default_rng(102)
     x = 1.1 + 0.05 * fgn_davies_harte(n, 0.8, rng)
-    y = phase_randomized(x, rng)
+    y = phase_randomised(x, rng)
     fx, fy = np.fft.rfft(x), np.fft.rfft(y)
     assert_allclose(np.abs(fy), np.abs(fx), rtol=1e-9, atol=1e-12)
     assert fy[0] == pytest.approx(fx[0])  # DC (mean) kept

@@ -53,7 +53,7 @@ _HOMES = {
               "normal_quantile"),
     "summary": ("STATISTICS", "Processed", "process", "summarise", "surrogate_summary"),
     "surrogates": ("HURST_CLIP", "KIND_LABELS", "fgn_autocovariance",
-                   "fgn_davies_harte", "fgn_hurst_for", "phase_randomized", "shuffled",
+                   "fgn_davies_harte", "fgn_hurst_for", "phase_randomised", "shuffled",
                    "surrogate_widths"),
 }
 _MODULE_OF = {name: module for module, names in _HOMES.items() for name in names}
@@ -109,7 +109,7 @@ __all__ = [
     "multifractality_table",
     "normal_quantile",
     "null_tests",
-    "phase_randomized",
+    "phase_randomised",
     "process",
     "record_statistics",
     "reproduced_values",

@@ -46,7 +46,7 @@ from gaitfractal.estimators.summary import process
 from gaitfractal.estimators.surrogates import (
     fgn_davies_harte,
     fgn_hurst_for,
-    phase_randomized,
+    phase_randomised,
     shuffled,
 )
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, MultifractalSettings
@@ -192,7 +192,7 @@ def multifractal_null(x: ArrayLike, *, h0: float, rng: np.random.Generator,
             hurst = fgn_hurst_for(h0)
             sur = [fgn_davies_harte(arr.size, hurst, rng, sigma=sd) for _ in range(n)]
         elif kind == "phase":
-            sur = [phase_randomized(arr, rng) for _ in range(n)]
+            sur = [phase_randomised(arr, rng) for _ in range(n)]
         else:
             sur = [shuffled(arr, rng) for _ in range(n)]
         values = {}

@@ -28,7 +28,7 @@ __all__ = [
     "fgn_autocovariance",
     "fgn_davies_harte",
     "fgn_hurst_for",
-    "phase_randomized",
+    "phase_randomised",
     "shuffled",
     "surrogate_widths",
 ]
@@ -117,7 +117,7 @@ def fgn_davies_harte(
     return np.fft.fft(np.sqrt(lam / m) * z).real[:n]
 
 
-def phase_randomized(x: ArrayLike, rng: np.random.Generator) -> NDArray[np.float64]:
+def phase_randomised(x: ArrayLike, rng: np.random.Generator) -> NDArray[np.float64]:
     """Surrogate with the same amplitude spectrum and random Fourier phases.
 
     Parameters
@@ -197,7 +197,7 @@ def surrogate_widths(
         Source of randomness (surrogates are drawn kind by kind, in ``kinds`` order).
     kinds : sequence of {"fgn", "phase", "shuffle"}
         "fgn": Davies-Harte fGn with H = clip(h0 + 1, 0.01, 0.99) and the SD of x;
-        "phase": :func:`phase_randomized` copies of x; "shuffle": :func:`shuffled` copies.
+        "phase": :func:`phase_randomised` copies of x; "shuffle": :func:`shuffled` copies.
     settings : AnalysisSettings
         The estimator settings of the observed series (the surrogates are analysed
         exactly as it is).
@@ -221,7 +221,7 @@ def surrogate_widths(
     sd = float(arr.std()) or 1.0
     makers = {
         "fgn": lambda: fgn_davies_harte(arr.size, hurst, rng, sigma=sd),
-        "phase": lambda: phase_randomized(arr, rng),
+        "phase": lambda: phase_randomised(arr, rng),
         "shuffle": lambda: shuffled(arr, rng),
     }
     out: dict[str, NDArray[np.float64]] = {}
