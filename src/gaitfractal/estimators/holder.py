@@ -255,6 +255,9 @@ def local_holder_exponents(
 ) -> HolderResult:
     """Struzik's mean-field local effective Hölder exponents of a series.
 
+    :meth:`~gaitfractal.settings.AnalysisSettings.holder_kwargs` gives the pipeline's
+    values of every keyword for a series of length N (config ``holder_*``).
+
     Parameters
     ----------
     x : array_like, shape (N,)
@@ -275,9 +278,6 @@ def local_holder_exponents(
     fit_range : (float, float), optional
         Scale range (low, high), in samples, of the mean-field fit; default (s_lo, s_max).
         Must contain at least two scales of the grid.
-
-    :meth:`~gaitfractal.settings.AnalysisSettings.holder_kwargs` gives the pipeline's
-    values of all these for a series of length N (config ``holder_*``).
 
     Returns
     -------
