@@ -30,7 +30,7 @@ class                           keys                                      used b
 :class:`FigureSettings`         figure_subject                            report.reproduction
 :class:`FitSettings`            fit_*, reproduction_*                     fit, report
 :class:`LyapunovSettings`       lyapunov_*                                model.lyapunov
-:class:`EstimatorCheckSettings` check_fgn_*                               estimators.validation
+:class:`EstimatorCheckSettings` check_fgn_*                               estimators.estimator_check
 :class:`SensitivitySettings`    sensitivity_*                             report.sensitivity
 :class:`MultifractalSettings`   mf_*                                      estimators.multifractal
 :class:`CalibrationSettings`    calibration_*                             fit.calibration
