@@ -19,6 +19,7 @@ and raises :class:`DataError` naming the file, the line and the fix.
 
 from __future__ import annotations
 
+import importlib
 import re
 from collections.abc import Callable
 from pathlib import Path
@@ -28,6 +29,10 @@ from numpy.typing import ArrayLike, NDArray
 
 from gaitfractal.settings import RecordSettings
 from gaitfractal.vocabulary import FORMATS
+
+#: The WFDB reader's module, loaded when a WFDB record is read (it imports ``wfdb``, which
+#: only WFDB databases need, at its top).
+_WFDB = "gaitfractal.data._wfdb"
 
 __all__ = ["FORMATS", "NDD_COLUMNS", "NDD_SIDES", "NDD_SUFFIX", "TEXT_SUFFIXES",
            "TIME_TOLERANCE", "DataError", "parse_ndd_text", "parse_stride_text",
@@ -265,27 +270,6 @@ def validate_series(time_s: ArrayLike, interval_s: ArrayLike, *, source: str,
                         f"{min_strides}; drop the file or lower min_strides")
 
 
-def _read_wfdb(stem: Path, annotation: str) -> tuple[NDArray, NDArray]:
-    import wfdb  # imported here: only WFDB records need it
-
-    ann_file = stem.with_name(f"{stem.name}.{annotation}")
-    if not ann_file.is_file():
-        raise DataError(f"{stem}.hea: no stride annotation file {ann_file.name}; set "
-                        "wfdb_annotation to the annotation extension the database uses")
-    try:
-        ann = wfdb.rdann(str(stem), annotation)
-        fs = ann.fs or wfdb.rdheader(str(stem)).fs
-    except Exception as err:  # wfdb raises many types for a corrupt file
-        raise DataError(f"{ann_file}: cannot be read as a WFDB annotation ({err})") from err
-    if not fs:
-        raise DataError(f"{stem}.hea: no sampling frequency; cannot convert samples to s")
-    beats = np.asarray(ann.sample, dtype=float) / float(fs)
-    time, interval = beats[1:], np.diff(beats)
-    validate_series(time, interval, source=str(ann_file), lines=np.arange(2, beats.size + 1),
-                    unit="annotation")
-    return time, interval
-
-
 def read_record(path: str | Path, settings: RecordSettings = _RECORDS, *,
                 min_strides: int = 1, fmt: str = "", ndd_side: str = "left"
                 ) -> tuple[NDArray[np.float64], NDArray[np.float64], str]:
@@ -322,7 +306,8 @@ def read_record(path: str | Path, settings: RecordSettings = _RECORDS, *,
         raise DataError(f"{path}: a WFDB header cannot be read as format {fmt}; give the "
                         "stride text file as the path, or format wfdb")
     if path.suffix == ".hea":
-        time, interval = _read_wfdb(path.with_suffix(""), wfdb_annotation)
+        time, interval = importlib.import_module(_WFDB).read_wfdb(path.with_suffix(""),
+                                                                       wfdb_annotation)
         fmt = "wfdb"
     else:
         try:

@@ -46,6 +46,7 @@ from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 from typing import Any, Literal
 
+import jsonschema
 import numpy as np
 import pandas as pd
 
@@ -224,8 +225,6 @@ def _typed_row(row: Mapping[str, str], declared: Mapping[str, Any]
 
 
 def _schema_problems(row: Mapping[str, Any], schema: Mapping[str, Any]) -> list[str]:
-    import jsonschema  # imported here: a dependency of snakemake, needed only with a schema
-
     validator = jsonschema.Draft202012Validator(schema)
     out = []
     for err in sorted(validator.iter_errors(dict(row)), key=lambda e: list(e.path)):
