@@ -17,13 +17,14 @@ import gaitfractal.report
 
 @pytest.mark.parametrize("package", [gaitfractal.estimators, gaitfractal.report])
 def test_every_public_name_resolves_after_every_module_is_loaded(package):
-    assert sorted(package.__all__) == sorted(package._MODULE_OF)
+    module_of = {name: module for module, names in package._HOMES.items() for name in names}
+    assert sorted(package.__all__) == sorted(module_of)
     for info in pkgutil.iter_modules(package.__path__):
         importlib.import_module(f"{package.__name__}.{info.name}")
     for name in package.__all__:
         value = getattr(package, name)
         assert not isinstance(value, types.ModuleType), name
-        home = importlib.import_module(f"{package.__name__}.{package._MODULE_OF[name]}")
+        home = importlib.import_module(module_of[name], package.__name__)
         assert value is getattr(home, name)
     with pytest.raises(AttributeError, match="no attribute"):
         package.no_such_name  # noqa: B018

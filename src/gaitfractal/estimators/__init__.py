@@ -28,109 +28,32 @@ by the multifractality check alone).
 
 from __future__ import annotations
 
-import importlib
-from typing import Any
+from gaitfractal._lazy import exports
 
 #: Module -> the public names it holds (every name of ``__all__``, once).
 _HOMES = {
-    "cohort": ("cohort_bootstrap", "cohort_bootstrap_draws", "condition_histograms",
+    ".cohort": ("cohort_bootstrap", "cohort_bootstrap_draws", "condition_histograms",
                "covariate_trends", "diagnostics_table", "ensemble_histograms"),
-    "dfa": ("dfa_alpha", "dfa_windows"),
-    "estimator_check": ("FGN_CHECK_COLUMNS", "fgn_check"),
-    "groups": ("GROUP_STATS", "condition_summary", "group_differences", "subject_means"),
-    "histograms": ("GaussianFit", "cohort_histogram", "fit_gaussian_histogram",
+    ".dfa": ("dfa_alpha", "dfa_windows"),
+    ".estimator_check": ("FGN_CHECK_COLUMNS", "fgn_check"),
+    ".groups": ("GROUP_STATS", "condition_summary", "group_differences", "subject_means"),
+    ".histograms": ("GaussianFit", "cohort_histogram", "fit_gaussian_histogram",
                    "gaussian_fit", "histogram"),
-    "holder": ("HolderResult", "cwt_mexican_hat", "local_holder_exponents", "log_scales",
+    ".holder": ("HolderResult", "cwt_mexican_hat", "local_holder_exponents", "log_scales",
                "modulus_maxima"),
-    "multifractal": ("c2_interval", "model_phase_rows", "multifractal_null",
+    ".multifractal": ("c2_interval", "model_phase_rows", "multifractal_null",
                      "multifractal_statistics", "record_statistics"),
-    "_leaders": ("LogCumulants", "log_cumulants"),
-    "_mfdfa": ("mfdfa_exponents",),
-    "_nulltests": ("DIRECTION", "ESTIMATORS", "ESTIMATOR_LABELS", "null_tests"),
-    "_verdicts": ("bh_calls", "cohort_verdicts", "multifractality_table", "verdict_groups"),
-    "reproduction": ("REPRODUCTION_SETTINGS", "reproduced_values"),
-    "stats": ("chi2_quantile", "empirical_test", "joint_chi2", "joint_predictive",
+    "._leaders": ("LogCumulants", "log_cumulants"),
+    "._mfdfa": ("mfdfa_exponents",),
+    "._nulltests": ("DIRECTION", "ESTIMATORS", "ESTIMATOR_LABELS", "null_tests"),
+    "._verdicts": ("bh_calls", "cohort_verdicts", "multifractality_table", "verdict_groups"),
+    ".reproduction": ("REPRODUCTION_SETTINGS", "reproduced_values"),
+    ".stats": ("chi2_quantile", "empirical_test", "joint_chi2", "joint_predictive",
               "normal_quantile"),
-    "summary": ("STATISTICS", "Processed", "process", "summarise", "surrogate_summary"),
-    "surrogates": ("HURST_CLIP", "KIND_LABELS", "fgn_autocovariance",
+    ".summary": ("STATISTICS", "Processed", "process", "summarise", "surrogate_summary"),
+    ".surrogates": ("HURST_CLIP", "KIND_LABELS", "fgn_autocovariance",
                    "fgn_davies_harte", "fgn_hurst_for", "phase_randomised", "shuffled",
                    "surrogate_widths"),
 }
-_MODULE_OF = {name: module for module, names in _HOMES.items() for name in names}
 
-__all__ = [
-    "DIRECTION",
-    "ESTIMATORS",
-    "ESTIMATOR_LABELS",
-    "FGN_CHECK_COLUMNS",
-    "GROUP_STATS",
-    "GaussianFit",
-    "HURST_CLIP",
-    "HolderResult",
-    "KIND_LABELS",
-    "LogCumulants",
-    "Processed",
-    "REPRODUCTION_SETTINGS",
-    "STATISTICS",
-    "bh_calls",
-    "c2_interval",
-    "chi2_quantile",
-    "cohort_bootstrap",
-    "cohort_bootstrap_draws",
-    "cohort_histogram",
-    "cohort_verdicts",
-    "condition_histograms",
-    "condition_summary",
-    "covariate_trends",
-    "cwt_mexican_hat",
-    "dfa_alpha",
-    "dfa_windows",
-    "diagnostics_table",
-    "empirical_test",
-    "ensemble_histograms",
-    "fgn_autocovariance",
-    "fgn_check",
-    "fgn_davies_harte",
-    "fgn_hurst_for",
-    "fit_gaussian_histogram",
-    "gaussian_fit",
-    "group_differences",
-    "histogram",
-    "joint_chi2",
-    "joint_predictive",
-    "local_holder_exponents",
-    "log_cumulants",
-    "log_scales",
-    "mfdfa_exponents",
-    "model_phase_rows",
-    "modulus_maxima",
-    "multifractal_null",
-    "multifractal_statistics",
-    "multifractality_table",
-    "normal_quantile",
-    "null_tests",
-    "phase_randomised",
-    "process",
-    "record_statistics",
-    "reproduced_values",
-    "shuffled",
-    "subject_means",
-    "summarise",
-    "surrogate_summary",
-    "surrogate_widths",
-    "verdict_groups",
-]
-
-
-def __getattr__(name: str) -> Any:
-    module = _MODULE_OF.get(name)
-    if module is None:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted({*globals(), *__all__})
-
+__all__, __getattr__, __dir__ = exports(__name__, _HOMES)
