@@ -57,8 +57,8 @@ def test_unknown_key_is_a_value_error_naming_it():
     ("holder_s_lo", "not key=value"),
     ("holder_s_lo=", "not key=value"),
     ("holder_s_lo=abc", "holder_s_lo='abc' is not float"),
-    ("clean_method=median", "clean_method must be 'mad' or 'sd'"),
-    ("clean_max_sd=-1", "clean_max_sd > 0"),
+    ("clean_method=median", "clean_method='median': must be one of 'mad', 'sd'"),
+    ("clean_max_sd=-1", "clean_max_sd=-1.0: must be > 0"),
     ("holder_coi=4,holder_coi=4.0", "repeats 'holder_coi=4'"),
 ])
 def test_bad_variants_are_value_errors(spec, message):
@@ -231,7 +231,8 @@ def test_variant_reproduction_on_a_small_design():
     default = pd.DataFrame({"record": records.record, "h0_fgn_sd": 0.05,
                             "sigma_fgn_sd": 0.01})
     rep = variant_reproduction(pd.DataFrame(rows), pd.concat(frames), records, default, "2",
-                               bin_width=0.02, n_boot=4, rng=np.random.default_rng(0), k=2)
+                               bin_width=0.02, n_boot=4, rng=np.random.default_rng(0), k=2,
+                               alpha=0.05)
     assert set(rep.figure) == {3, 4, 5, 9, 10}
     assert set(rep.setting) == {"data", "all subjects", "paper"}
     # Figures 3, 4, 5 (18), 3 and 5 over all subjects (12), 9 and 10 at paper settings (12)
@@ -240,4 +241,4 @@ def test_variant_reproduction_on_a_small_design():
     with pytest.raises(ValueError, match="no summary for records"):
         variant_reproduction(pd.DataFrame(rows[1:]), pd.concat(frames), records, default,
                              "2", bin_width=0.02, n_boot=4, rng=np.random.default_rng(0),
-                             k=2)
+                             k=2, alpha=0.05)

@@ -2,106 +2,58 @@
 
 - :mod:`~gaitfractal.estimators.holder`: Struzik's mean-field local Hölder exponents on
   the modulus maxima of an L1-normalised Mexican-hat wavelet transform;
-- :mod:`~gaitfractal.estimators.histogram`: histograms and their Gaussian fits;
+- :mod:`~gaitfractal.estimators.histograms`: histograms and their Gaussian fits;
 - :mod:`~gaitfractal.estimators.dfa`: the DFA cross-check (MFDFA package);
-- :mod:`~gaitfractal.estimators.surrogates`: monofractal surrogates and the width test;
+- :mod:`~gaitfractal.estimators.surrogates`: monofractal surrogates and their widths;
+- :mod:`~gaitfractal.estimators.stats`: the test statistics (surrogate test, joint
+  chi-square, Hotelling's predictive F, quantiles);
 - :mod:`~gaitfractal.estimators.summary`: :func:`summarise`, the one path from a series
   to its statistics, and the surrogate row of a record;
 - :mod:`~gaitfractal.estimators.cohort`: per-condition histograms, subject bootstraps,
   ensembles, covariate trends;
 - :mod:`~gaitfractal.estimators.groups`: any design's conditions summarised over subjects,
   and every pair of conditions compared;
-- :mod:`~gaitfractal.estimators.validation`: the estimators on exact fGn of known H.
+- :mod:`~gaitfractal.estimators.estimator_check`: the estimators on exact fGn of known H;
+- :mod:`~gaitfractal.estimators.reproduction`: the reproduction's value of each of the
+  paper's published numbers, with its uncertainty and a joint test per figure;
+- :mod:`~gaitfractal.estimators.multifractal`: is a series multifractal? Wavelet-leader
+  log-cumulants, MFDFA and Struzik's width against one surrogate null, with the calls
+  over many records (Benjamini-Hochberg) and a verdict per condition.
 
-All functions are pure: arrays and tables in, arrays and tables out.
+All functions are pure: arrays and tables in, arrays and tables out. Every name of
+:data:`__all__` is imported from here; its module is loaded on first use (PEP 562), so
+that a job pays only for what it calls (``pymultifracs`` and ``scipy.stats`` are loaded
+by the multifractality check alone).
 """
 
-from gaitfractal.estimators.cohort import (
-    cohort_bootstrap,
-    cohort_bootstrap_draws,
-    condition_histograms,
-    covariate_trends,
-    diagnostics_table,
-    ensemble_histograms,
-)
-from gaitfractal.estimators.dfa import dfa_alpha, dfa_windows
-from gaitfractal.estimators.groups import (
-    GROUP_STATS,
-    condition_summary,
-    group_differences,
-    subject_means,
-)
-from gaitfractal.estimators.histogram import (
-    GaussianFit,
-    cohort_histogram,
-    fit_gaussian_histogram,
-    gaussian_fit,
-    histogram,
-)
-from gaitfractal.estimators.holder import (
-    HolderResult,
-    cwt_mexican_hat,
-    local_holder_exponents,
-    log_scales,
-    modulus_maxima,
-)
-from gaitfractal.estimators.summary import (
-    STATISTICS,
-    Processed,
-    process,
-    summarise,
-    surrogate_summary,
-)
-from gaitfractal.estimators.surrogates import (
-    HURST_CLIP,
-    KINDS,
-    empirical_test,
-    fgn_autocovariance,
-    fgn_davies_harte,
-    fgn_hurst_for,
-    phase_randomized,
-    shuffled,
-    surrogate_widths,
-)
-from gaitfractal.estimators.validation import fgn_check, fgn_check_markdown
+from __future__ import annotations
 
-__all__ = [
-    "GROUP_STATS",
-    "condition_summary",
-    "group_differences",
-    "subject_means",
-    "HURST_CLIP",
-    "KINDS",
-    "STATISTICS",
-    "GaussianFit",
-    "HolderResult",
-    "Processed",
-    "cohort_bootstrap",
-    "cohort_bootstrap_draws",
-    "cohort_histogram",
-    "condition_histograms",
-    "covariate_trends",
-    "cwt_mexican_hat",
-    "dfa_alpha",
-    "dfa_windows",
-    "diagnostics_table",
-    "empirical_test",
-    "fgn_check",
-    "fgn_check_markdown",
-    "ensemble_histograms",
-    "fgn_autocovariance",
-    "fgn_davies_harte",
-    "fgn_hurst_for",
-    "fit_gaussian_histogram",
-    "gaussian_fit",
-    "histogram",
-    "local_holder_exponents",
-    "log_scales",
-    "modulus_maxima",
-    "phase_randomized",
-    "process",
-    "shuffled",
-    "summarise",
-    "surrogate_summary",
-    "surrogate_widths",
-]
+from gaitfractal._lazy import exports
+
+#: Module -> the public names it holds (every name of ``__all__``, once).
+_HOMES = {
+    ".cohort": ("cohort_bootstrap", "cohort_bootstrap_draws", "condition_histograms",
+               "covariate_trends", "diagnostics_table", "ensemble_histograms"),
+    ".dfa": ("dfa_alpha", "dfa_windows"),
+    ".estimator_check": ("FGN_CHECK_COLUMNS", "fgn_check"),
+    ".groups": ("GROUP_STATS", "condition_summary", "group_differences", "subject_means"),
+    ".histograms": ("GaussianFit", "cohort_histogram", "fit_gaussian_histogram",
+                   "gaussian_fit", "histogram"),
+    ".holder": ("HolderResult", "cwt_mexican_hat", "local_holder_exponents", "log_scales",
+               "modulus_maxima"),
+    ".multifractal": ("c2_interval", "model_phase_rows", "multifractal_null",
+                     "multifractal_statistics", "record_statistics"),
+    "._leaders": ("LogCumulants", "log_cumulants"),
+    "._mfdfa": ("mfdfa_exponents",),
+    "._nulltests": ("DIRECTION", "ESTIMATORS", "ESTIMATOR_LABELS", "null_tests"),
+    "._verdicts": ("bh_calls", "cohort_verdicts", "multifractality_table", "verdict_groups"),
+    ".reproduction": ("REPRODUCTION_SETTINGS", "reproduced_values"),
+    ".stats": ("chi2_quantile", "empirical_test", "joint_chi2", "joint_predictive",
+              "normal_quantile"),
+    ".summary": ("STATISTICS", "Processed", "process", "summarise", "surrogate_summary"),
+    ".surrogates": ("HURST_CLIP", "KIND_LABELS", "fgn_autocovariance",
+                   "fgn_davies_harte", "fgn_hurst_for", "phase_randomised", "shuffled",
+                   "surrogate_widths"),
+}
+
+__all__, __getattr__, __dir__ = exports(__name__, _HOMES)

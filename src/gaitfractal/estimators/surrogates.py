@@ -5,7 +5,8 @@ multifractality if it exceeds the width found in same-length monofractal series.
 module makes three kinds of surrogates: exact fractional Gaussian noise (fGn) with the
 series' own h0 (Davies-Harte), phase-randomised copies (same amplitude spectrum, hence
 same linear correlations) and shuffled copies (same values, no correlations); it measures
-their widths and compares the observed width with that null distribution.
+their widths; :func:`~gaitfractal.estimators.stats.empirical_test` compares the observed
+width with that null distribution.
 """
 
 from __future__ import annotations
@@ -16,25 +17,27 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from gaitfractal._validation import as_series, check_int, check_rng
-from gaitfractal.estimators.histogram import gaussian_fit
+from gaitfractal.estimators.histograms import gaussian_fit
 from gaitfractal.estimators.holder import local_holder_exponents
 from gaitfractal.settings import AnalysisSettings
+from gaitfractal.vocabulary import SURROGATE_KINDS
 
 __all__ = [
     "HURST_CLIP",
-    "KINDS",
-    "empirical_test",
+    "KIND_LABELS",
     "fgn_autocovariance",
     "fgn_davies_harte",
     "fgn_hurst_for",
-    "phase_randomized",
+    "phase_randomised",
     "shuffled",
     "surrogate_widths",
 ]
 
 #: The Hurst exponent of fGn surrogates, h0 + 1, is clipped into this closed interval.
 HURST_CLIP = (0.01, 0.99)
-KINDS = ("fgn", "phase", "shuffle")
+#: The name of each kind of surrogate (:data:`gaitfractal.vocabulary.SURROGATE_KINDS`) in
+#: tables and figures.
+KIND_LABELS = {"fgn": "fGn", "phase": "phase-randomised", "shuffle": "shuffled"}
 
 
 def fgn_autocovariance(lags: ArrayLike, hurst: float, *, sigma: float = 1.0) -> NDArray:
@@ -114,7 +117,7 @@ def fgn_davies_harte(
     return np.fft.fft(np.sqrt(lam / m) * z).real[:n]
 
 
-def phase_randomized(x: ArrayLike, rng: np.random.Generator) -> NDArray[np.float64]:
+def phase_randomised(x: ArrayLike, rng: np.random.Generator) -> NDArray[np.float64]:
     """Surrogate with the same amplitude spectrum and random Fourier phases.
 
     Parameters
@@ -175,10 +178,10 @@ def surrogate_widths(
     x: ArrayLike,
     *,
     h0: float,
-    n_surrogates: int = 100,
+    n_surrogates: int,
     rng: np.random.Generator,
-    kinds: Sequence[str] = KINDS,
-    settings: AnalysisSettings = AnalysisSettings(),
+    kinds: Sequence[str],
+    settings: AnalysisSettings,
 ) -> dict[str, NDArray[np.float64]]:
     """Gaussian-fit widths of the Hölder exponents of same-length surrogates.
 
@@ -188,13 +191,13 @@ def surrogate_widths(
         The observed series.
     h0 : float
         Its fitted h0 (sets the fGn surrogates' Hurst exponent, see :func:`fgn_hurst_for`).
-    n_surrogates : int, default 100
-        Surrogates per kind.
+    n_surrogates : int
+        Surrogates per kind (config ``surrogates_n``).
     rng : numpy.random.Generator
         Source of randomness (surrogates are drawn kind by kind, in ``kinds`` order).
     kinds : sequence of {"fgn", "phase", "shuffle"}
         "fgn": Davies-Harte fGn with H = clip(h0 + 1, 0.01, 0.99) and the SD of x;
-        "phase": :func:`phase_randomized` copies of x; "shuffle": :func:`shuffled` copies.
+        "phase": :func:`phase_randomised` copies of x; "shuffle": :func:`shuffled` copies.
     settings : AnalysisSettings
         The estimator settings of the observed series (the surrogates are analysed
         exactly as it is).
@@ -210,14 +213,15 @@ def surrogate_widths(
     rng = check_rng(rng)
     n_surrogates = check_int("n_surrogates", n_surrogates)
     kinds = tuple(kinds)
-    bad = [k for k in kinds if k not in KINDS]
+    bad = [k for k in kinds if k not in SURROGATE_KINDS]
     if bad or not kinds:
-        raise ValueError(f"kinds must be a non-empty subset of {KINDS}, got {kinds!r}.")
+        raise ValueError(f"kinds must be a non-empty subset of {SURROGATE_KINDS}, "
+                         f"got {kinds!r}.")
     hurst = fgn_hurst_for(h0) if "fgn" in kinds else None
     sd = float(arr.std()) or 1.0
     makers = {
         "fgn": lambda: fgn_davies_harte(arr.size, hurst, rng, sigma=sd),
-        "phase": lambda: phase_randomized(arr, rng),
+        "phase": lambda: phase_randomised(arr, rng),
         "shuffle": lambda: shuffled(arr, rng),
     }
     out: dict[str, NDArray[np.float64]] = {}
@@ -233,32 +237,3 @@ def surrogate_widths(
     if hurst is not None:
         out["fgn_hurst"] = np.array(hurst)
     return out
-
-
-def empirical_test(observed: float, null: ArrayLike) -> tuple[float, float]:
-    """Compare an observed width with a null distribution of surrogate widths.
-
-    Parameters
-    ----------
-    observed : float
-        Observed statistic (e.g. the Gaussian-fit sigma of the series).
-    null : array_like, shape (n,)
-        The statistic on n surrogates (n >= 2, finite, not all equal).
-
-    Returns
-    -------
-    z : float
-        (observed - mean(null)) / SD(null) (ddof=1).
-    p : float
-        One-sided empirical p-value for "observed is larger than the null":
-        (k + 1) / (n + 1), with k the number of null values >= observed.
-    """
-    if not np.isfinite(observed):
-        raise ValueError(f"observed must be finite, got {observed!r}.")
-    arr = as_series(np.ravel(np.asarray(null, dtype=float)), "null", min_len=2)
-    sd = float(arr.std(ddof=1))
-    if sd == 0:
-        raise ValueError("null has zero spread (all values equal); a z-score is undefined.")
-    z = (float(observed) - float(arr.mean())) / sd
-    k = int(np.count_nonzero(arr >= observed))
-    return z, (k + 1) / (arr.size + 1)

@@ -90,134 +90,40 @@ Names are imported from their (private) modules on first use (PEP 562), so
 ``import gaitfractal.fit`` is cheap.
 """
 
-import importlib
+from __future__ import annotations
 
-#: Public name -> the module that defines it (imported on first use).
-_EXPORTS = {
-    "fit_cohort": "._per_condition",
-    "fit_condition": "._per_condition",
-    "fit_data": "._per_condition",
-    "fit_subjects": "._per_condition",
-    "objective_curve": "._per_condition",
-    "simulated_means": "._per_condition",
-    "DEFAULT_BY": "._design",
-    "ConditionData": "._design",
-    "split_conditions": "._design",
-    "metronome_effect": "._effects",
-    "PAPER_MODEL_LENGTHS": "._paper_model",
-    "fit_paper": "._paper_model",
-    "fit_paper_model": "._paper_model",
-    "paper_model_table": "._paper_model",
-    "CohortFit": "._results",
-    "FitResult": "._results",
-    "PaperModelFit": "._results",
-    "SharedFit": "._results",
-    "SurfaceFit": "._results",
-    "cohort_tables": "._results",
-    "CHI2_1_95": "._shared",
-    "SHARED_COLUMNS": "._shared",
-    "fit_shared": "._shared",
-    "fit_shared_data": "._shared",
-    "profile_interval": "._shared",
-    "shared_tables": "._shared",
-    "SURFACE_PARAMS": "._surface",
-    "Surface": "._surface",
-    "fit_surface": "._surface",
-    "fit_surface_cohort": "._surface",
-    "fit_surface_subjects": "._surface",
-    "settings_grids": "._surface",
-    "surface_table": "._surface",
-    "DEFAULT_STATS": "._table",
-    "FINE_POINTS": "._table",
-    "MIN_SEEDS": "._table",
-    "SHARED_PARAMS": "._table",
-    "STATS": "._table",
-    "default_A_grid": "._table",
-    "refine_grid": "._table",
-    "series_statistics": "._table",
-    "simulation_table": "._table",
-    "inflate_interval": "._curve",
-    "CALIBRATION_COLUMNS": "._calibration",
-    "CALIBRATION_TARGETS": "._coverage",
-    "calibration_cohort": "._calibration",
-    "calibration_table": "._coverage",
-    "cohort_observed": "._calibration",
-    "coverage": "._coverage",
-    "estimate_inflation": "._coverage",
-    "score_fit": "._calibration",
-    "split_of": "._coverage",
-    "verdict": "._coverage",
-    "wilson_interval": "._coverage",
+from gaitfractal._lazy import exports
+
+#: Module -> the public names it holds (every name of ``__all__``, once).
+_HOMES = {
+    "._per_condition": (
+        "fit_cohort", "fit_condition", "fit_data", "fit_subjects", "objective_curve",
+        "simulated_means",
+    ),
+    "._design": ("DEFAULT_BY", "ConditionData", "split_conditions"),
+    "._effects": ("metronome_effect",),
+    "._paper_model": ("PAPER_MODEL_LENGTHS", "fit_paper", "fit_paper_model", "paper_model_table"),
+    "._results": (
+        "CohortFit", "FitResult", "PaperModelFit", "SharedFit", "SurfaceFit", "cohort_tables",
+    ),
+    "._shared": (
+        "CHI2_1_95", "SHARED_COLUMNS", "fit_shared", "fit_shared_data", "profile_interval",
+        "shared_tables",
+    ),
+    "._surface": (
+        "SURFACE_PARAMS", "Surface", "fit_surface", "fit_surface_cohort", "fit_surface_subjects",
+        "settings_grids", "surface_table",
+    ),
+    "._table": (
+        "DEFAULT_STATS", "FINE_POINTS", "MIN_SEEDS", "SHARED_PARAMS", "STATS", "default_A_grid",
+        "refine_grid", "series_statistics", "simulation_table",
+    ),
+    "._curve": ("inflate_interval",),
+    "._calibration": ("CALIBRATION_COLUMNS", "calibration_cohort", "cohort_observed", "score_fit"),
+    "._coverage": (
+        "CALIBRATION_TARGETS", "calibration_table", "coverage", "estimate_inflation", "split_of",
+        "verdict", "wilson_interval",
+    ),
 }
 
-__all__ = [
-    "CALIBRATION_COLUMNS",
-    "CALIBRATION_TARGETS",
-    "CHI2_1_95",
-    "DEFAULT_BY",
-    "DEFAULT_STATS",
-    "FINE_POINTS",
-    "MIN_SEEDS",
-    "PAPER_MODEL_LENGTHS",
-    "SHARED_COLUMNS",
-    "SHARED_PARAMS",
-    "STATS",
-    "SURFACE_PARAMS",
-    "calibration_cohort",
-    "calibration_table",
-    "cohort_observed",
-    "cohort_tables",
-    "CohortFit",
-    "ConditionData",
-    "coverage",
-    "default_A_grid",
-    "estimate_inflation",
-    "fit_cohort",
-    "fit_condition",
-    "fit_data",
-    "fit_paper",
-    "fit_paper_model",
-    "fit_shared",
-    "fit_shared_data",
-    "fit_subjects",
-    "fit_surface",
-    "fit_surface_cohort",
-    "fit_surface_subjects",
-    "FitResult",
-    "inflate_interval",
-    "metronome_effect",
-    "objective_curve",
-    "paper_model_table",
-    "PaperModelFit",
-    "profile_interval",
-    "refine_grid",
-    "score_fit",
-    "series_statistics",
-    "settings_grids",
-    "shared_tables",
-    "SharedFit",
-    "simulated_means",
-    "simulation_table",
-    "split_conditions",
-    "split_of",
-    "Surface",
-    "surface_table",
-    "SurfaceFit",
-    "verdict",
-    "wilson_interval",
-]
-
-def __getattr__(name: str) -> object:
-    """Import a public name's module on first use (PEP 562), so that importing the
-    package costs only what a caller uses."""
-    try:
-        module = _EXPORTS[name]
-    except KeyError:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
-    value = getattr(importlib.import_module(module, __name__), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted({*globals(), *__all__})
+__all__, __getattr__, __dir__ = exports(__name__, _HOMES)

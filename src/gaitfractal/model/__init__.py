@@ -11,7 +11,8 @@
 - paired free/metronome realisations sharing a frequency series and their ensembles:
   :func:`paired_series`, :func:`paired_ensemble`, :func:`ensemble_setup`;
 - the synthetic stand-in cohort of ``make demo``: :func:`cohort_truth`,
-  :func:`simulate_cohort`, :func:`render_two_column`, :func:`synthetic_file`;
+  :func:`simulate_cohort`, :func:`render_two_column`, :func:`synthetic_file`, and the
+  multifractal random walk of the multifractality check, :func:`mrw_increments`;
 - the oscillator's Lyapunov exponents (:mod:`~gaitfractal.model.lyapunov`):
   :func:`lyapunov_exponents`, :func:`lyapunov_runs`, :func:`lyapunov_grid`,
   :func:`initial_state_memory`, :func:`summarise_runs`.
@@ -20,84 +21,25 @@ Names are imported from their modules on first use (PEP 562): ``import
 gaitfractal.model`` is cheap, and numba and scipy load with the first simulation.
 """
 
-import importlib
+from __future__ import annotations
 
-#: Public name -> the module that defines it (imported on first use).
-_EXPORTS = {
-    "BOUNDARIES": "gaitfractal.vocabulary",
-    "C_READINGS": "gaitfractal.vocabulary",
-    "CHAIN_STARTS": "gaitfractal.vocabulary",
-    "DEFAULT_DT": ".scpg",
-    "MIN_STEPS_PER_PERIOD": ".scpg",
-    "WALKER_STARTS": "gaitfractal.vocabulary",
-    "SCPGParams": ".scpg",
-    "paper_params": ".scpg",
-    "ar1_chain": "._chain",
-    "inner_frequencies": "._chain",
-    "random_walk_indices": "._chain",
-    "simulate": "._oscillator",
-    "simulate_from_frequencies": "._oscillator",
-    "vdp_stride_intervals": "._oscillator",
-    "ensemble_setup": "._ensemble",
-    "paired_ensemble": "._ensemble",
-    "paired_series": "._ensemble",
-    "reference_stride_intervals": ".reference",
-    "cohort_truth": ".synthetic",
-    "render_two_column": ".synthetic",
-    "simulate_cohort": ".synthetic",
-    "synthetic_file": ".synthetic",
-    "FORCINGS": ".lyapunov",
-    "LyapunovRun": ".lyapunov",
-    "initial_state_memory": ".lyapunov",
-    "lyapunov_exponents": ".lyapunov",
-    "lyapunov_grid": ".lyapunov",
-    "lyapunov_runs": ".lyapunov",
-    "summarise_runs": ".lyapunov",
+from gaitfractal._lazy import exports
+
+#: Module -> the public names it holds (every name of ``__all__``, once).
+_HOMES = {
+    "gaitfractal.vocabulary": ("BOUNDARIES", "C_READINGS", "CHAIN_STARTS", "WALKER_STARTS"),
+    ".scpg": ("DEFAULT_DT", "MIN_STEPS_PER_PERIOD", "SCPGParams", "paper_params"),
+    "._chain": ("ar1_chain", "inner_frequencies", "random_walk_indices"),
+    "._oscillator": ("simulate", "simulate_from_frequencies", "vdp_stride_intervals"),
+    "._ensemble": ("ensemble_setup", "paired_ensemble", "paired_series"),
+    ".reference": ("reference_stride_intervals",),
+    ".synthetic": (
+        "cohort_truth", "render_two_column", "simulate_cohort", "synthetic_file", "mrw_increments",
+    ),
+    ".lyapunov": (
+        "FORCINGS", "LyapunovRun", "initial_state_memory", "lyapunov_exponents", "lyapunov_grid",
+        "lyapunov_runs", "summarise_runs",
+    ),
 }
 
-__all__ = [
-    "BOUNDARIES",
-    "C_READINGS",
-    "CHAIN_STARTS",
-    "DEFAULT_DT",
-    "FORCINGS",
-    "MIN_STEPS_PER_PERIOD",
-    "WALKER_STARTS",
-    "ar1_chain",
-    "cohort_truth",
-    "ensemble_setup",
-    "initial_state_memory",
-    "inner_frequencies",
-    "lyapunov_exponents",
-    "lyapunov_grid",
-    "lyapunov_runs",
-    "LyapunovRun",
-    "paired_ensemble",
-    "paired_series",
-    "paper_params",
-    "random_walk_indices",
-    "reference_stride_intervals",
-    "render_two_column",
-    "SCPGParams",
-    "simulate",
-    "simulate_cohort",
-    "simulate_from_frequencies",
-    "summarise_runs",
-    "synthetic_file",
-    "vdp_stride_intervals",
-]
-
-def __getattr__(name: str) -> object:
-    """Import a public name's module on first use (PEP 562), so that importing the
-    package costs only what a caller uses."""
-    try:
-        module = _EXPORTS[name]
-    except KeyError:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
-    value = getattr(importlib.import_module(module, __name__), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted({*globals(), *__all__})
+__all__, __getattr__, __dir__ = exports(__name__, _HOMES)

@@ -2,32 +2,35 @@
 
 - :mod:`~gaitfractal.report.reproduction`: the paper-vs-reproduction table and the
   choice of the single-subject figures' subject;
-- :mod:`~gaitfractal.report.headline`: the headline summary pasted into the README;
-- :mod:`~gaitfractal.report.groups`: the headline of a groups or covariate-band design.
+- :mod:`~gaitfractal.report.headline`: the headline summary pasted into the README, the
+  oscillator's chaos check and the fit of the paper's own model figures;
+- :mod:`~gaitfractal.report.groups`: the headline of a groups or covariate-band design;
+- :mod:`~gaitfractal.report.estimator_check`: the estimators on exact fGn, in a few lines;
+- :mod:`~gaitfractal.report.multifractality`: the multifractality check's verdicts;
+- :mod:`~gaitfractal.report.sensitivity`: the one-at-a-time sensitivity analysis, its
+  table and its summary.
+
+The numbers and test statistics these tables quote are computed in
+:mod:`gaitfractal.estimators` (e.g. :func:`~gaitfractal.estimators.reproduced_values`,
+:mod:`~gaitfractal.estimators.stats`). Every name of :data:`__all__` is imported from
+here; its module is loaded on first use (PEP 562).
 """
 
-from gaitfractal.report.groups import fit_section, groups_markdown, parameter_verdict
-from gaitfractal.report.headline import (
-    chaos_markdown,
-    headline_markdown,
-    maturation_markdown,
-    paper_model_markdown,
-)
-from gaitfractal.report.reproduction import (
-    choose_figure_subject,
-    reproduced_values,
-    reproduction_table,
-)
+from __future__ import annotations
 
-__all__ = [
-    "chaos_markdown",
-    "fit_section",
-    "groups_markdown",
-    "parameter_verdict",
-    "choose_figure_subject",
-    "headline_markdown",
-    "maturation_markdown",
-    "paper_model_markdown",
-    "reproduced_values",
-    "reproduction_table",
-]
+from gaitfractal._lazy import exports
+
+#: Module -> the public names it holds (every name of ``__all__``, once).
+_HOMES = {
+    ".estimator_check": ("fgn_check_markdown",),
+    ".groups": ("fit_section", "groups_markdown", "parameter_verdict"),
+    ".headline": ("chaos_markdown", "headline_markdown", "maturation_markdown",
+                 "paper_model_markdown"),
+    ".multifractality": ("multifractality_markdown",),
+    ".reproduction": ("choose_figure_subject", "reproduction_table"),
+    ".sensitivity": ("DEFAULT", "VARIANT_KEYS", "Variant", "cohort_shifts", "parse_variants",
+                    "sensitivity_markdown", "sensitivity_table", "summarise_series",
+                    "variant_reproduction", "verdict_shifts"),
+}
+
+__all__, __getattr__, __dir__ = exports(__name__, _HOMES)
