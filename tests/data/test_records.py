@@ -20,7 +20,7 @@ from gaitfractal.data import (
     read_record,
     sheet_for,
 )
-from gaitfractal.report.qc import qc_report
+from gaitfractal.report import qc_report
 from gaitfractal.settings import CleaningSettings, RecordSettings
 
 from conftest import build_umwdb_like

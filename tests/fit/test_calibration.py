@@ -31,7 +31,7 @@ from gaitfractal.fit import (
 )
 from gaitfractal.model import cohort_truth
 from gaitfractal.paper import PAPER_A
-from gaitfractal.report.calibration import calibration_markdown
+from gaitfractal.report import calibration_markdown
 from gaitfractal.settings import (
     CalibrationSettings,
     CleaningSettings,

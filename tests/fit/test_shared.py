@@ -19,7 +19,7 @@ from gaitfractal.fit import (
     shared_tables,
 )
 from gaitfractal.model import SCPGParams, paper_params, simulate
-from gaitfractal.report.shared_fit import shared_summary
+from gaitfractal.report import shared_summary
 from gaitfractal.settings import AnalysisSettings
 
 GAMMA_TRUE = 0.02

@@ -7,7 +7,7 @@ import pandas as pd
 
 from gaitfractal.fit import calibration_table, estimate_inflation
 from gaitfractal.io import read_table, write_table, write_text
-from gaitfractal.report.calibration import calibration_markdown
+from gaitfractal.report import calibration_markdown
 from gaitfractal.settings import CalibrationSettings
 
 if TYPE_CHECKING:

@@ -10,7 +10,7 @@ from gaitfractal.data import cleaning_for
 from gaitfractal.figures import save_figure, shared_profile_figure
 from gaitfractal.fit import SHARED_PARAMS, fit_shared_data, shared_tables
 from gaitfractal.io import read_table, write_table, write_text
-from gaitfractal.report.shared_fit import shared_summary
+from gaitfractal.report import shared_summary
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
 
 if TYPE_CHECKING:

@@ -14,7 +14,7 @@ from gaitfractal.data import (
     read_sheet,
 )
 from gaitfractal.io import write_table, write_text
-from gaitfractal.report.qc import qc_report
+from gaitfractal.report import qc_report
 from gaitfractal.settings import CleaningSettings, RecordSettings, SampleSettings
 
 if TYPE_CHECKING:

@@ -8,7 +8,10 @@
 - :mod:`~gaitfractal.report.estimator_check`: the estimators on exact fGn, in a few lines;
 - :mod:`~gaitfractal.report.multifractality`: the multifractality check's verdicts;
 - :mod:`~gaitfractal.report.sensitivity`: the one-at-a-time sensitivity analysis, its
-  table and its summary.
+  table and its summary;
+- :mod:`~gaitfractal.report.qc`: a database's QC report (what cleaning removed);
+- :mod:`~gaitfractal.report.calibration`: the calibration of the fit's intervals;
+- :mod:`~gaitfractal.report.shared_fit`: the summary of the optional shared fit.
 
 The numbers and test statistics these tables quote are computed in
 :mod:`gaitfractal.estimators` (e.g. :func:`~gaitfractal.estimators.reproduced_values`,
@@ -22,15 +25,18 @@ from gaitfractal._lazy import exports
 
 #: Module -> the public names it holds (every name of ``__all__``, once).
 _HOMES = {
+    ".calibration": ("calibration_markdown",),
     ".estimator_check": ("fgn_check_markdown",),
     ".groups": ("fit_section", "groups_markdown", "parameter_verdict"),
     ".headline": ("chaos_markdown", "headline_markdown", "maturation_markdown",
                  "paper_model_markdown"),
     ".multifractality": ("multifractality_markdown",),
+    ".qc": ("qc_report",),
     ".reproduction": ("choose_figure_subject", "reproduction_table"),
     ".sensitivity": ("DEFAULT", "VARIANT_KEYS", "Variant", "cohort_shifts", "parse_variants",
                     "sensitivity_markdown", "sensitivity_table", "summarise_series",
                     "variant_reproduction", "verdict_shifts"),
+    ".shared_fit": ("shared_summary",),
 }
 
 __all__, __getattr__, __dir__ = exports(__name__, _HOMES)
