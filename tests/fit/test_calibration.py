@@ -253,7 +253,7 @@ def test_bad_inputs_raise_value_error():
         cohort_observed(0, {"seed": 1}, cleaning=TINY["cleaning"])
     with pytest.raises(ValueError, match="calibration_cohorts"):
         CalibrationSettings(cohorts=0)
-    with pytest.raises(ValueError, match="calibration_cohorts"):
+    with pytest.raises(ValueError, match="calibration_band_min < calibration_band_max"):
         CalibrationSettings(band_min=0.99, band_max=0.9)
     with pytest.raises(ValueError, match="fit_ci_inflation"):
         FitSettings(ci_inflation=0.0)

@@ -114,10 +114,8 @@ _HOMES = {
         "SURFACE_PARAMS", "Surface", "fit_surface", "fit_surface_cohort", "fit_surface_subjects",
         "settings_grids", "surface_table",
     ),
-    "._table": (
-        "DEFAULT_STATS", "FINE_POINTS", "MIN_SEEDS", "SHARED_PARAMS", "STATS", "default_A_grid",
-        "refine_grid", "series_statistics", "simulation_table",
-    ),
+    "._table": ("default_A_grid", "refine_grid", "series_statistics", "simulation_table"),
+    "._vocabulary": ("DEFAULT_STATS", "FINE_POINTS", "MIN_SEEDS", "SHARED_PARAMS", "STATS"),
     "._curve": ("inflate_interval",),
     "._calibration": ("CALIBRATION_COLUMNS", "calibration_cohort", "cohort_observed", "score_fit"),
     "._coverage": (

@@ -43,15 +43,8 @@ from gaitfractal.fit._design import (
 )
 from gaitfractal.fit._results import CohortFit, FitResult
 from gaitfractal.fit._surface import fit_surface_cohort, settings_grids
-from gaitfractal.fit._table import (
-    _DEFAULTS,
-    DEFAULT_STATS,
-    MIN_SEEDS,
-    check_grid,
-    check_stats,
-    default_A_grid,
-    simulation_table,
-)
+from gaitfractal.fit._table import check_grid, default_A_grid, simulation_table
+from gaitfractal.fit._vocabulary import _DEFAULTS, DEFAULT_STATS, MIN_SEEDS, check_stats
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
 

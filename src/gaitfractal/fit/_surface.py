@@ -66,18 +66,20 @@ from gaitfractal.fit._design import (
 )
 from gaitfractal.fit._results import CohortFit, SurfaceFit, boundary_text
 from gaitfractal.fit._table import (
+    SURFACE_PARAMS,
+    check_grids,
+    check_params,
+    log_grid,
+    settings_grids,
+    surface_table,
+)
+from gaitfractal.fit._vocabulary import (
     _DEFAULTS,
     DEFAULT_STATS,
     FINE_POINTS,
     MIN_SEEDS,
     STATS,
-    SURFACE_PARAMS,
-    check_grids,
-    check_params,
     check_stats,
-    log_grid,
-    settings_grids,
-    surface_table,
 )
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import (

@@ -26,6 +26,10 @@ from numpy.typing import ArrayLike, NDArray
 from gaitfractal._progress import Progress
 from gaitfractal._validation import check_int, check_seeds
 from gaitfractal.estimators.summary import process
+from gaitfractal.fit._vocabulary import (
+    _DEFAULTS,
+    STATS,
+)
 from gaitfractal.model import SCPGParams, inner_frequencies, simulate_from_frequencies
 from gaitfractal.settings import (
     FIT_PARAM_SETS,
@@ -36,11 +40,6 @@ from gaitfractal.settings import (
 )
 
 __all__ = [
-    "DEFAULT_STATS",
-    "FINE_POINTS",
-    "MIN_SEEDS",
-    "SHARED_PARAMS",
-    "STATS",
     "SURFACE_PARAMS",
     "check_params",
     "default_A_grid",
@@ -51,46 +50,6 @@ __all__ = [
     "simulation_table",
     "surface_table",
 ]
-
-#: Statistics of a simulated series that a fit can match (see estimators.summarise).
-STATS = ("h0", "sigma", "cv", "alpha", "mean_s")
-
-
-#: The configured fit settings (config ``fit_*``): the one source of the keyword defaults
-#: of this package's functions, so that no signature repeats a configured value.
-_DEFAULTS = FitSettings()
-
-#: Statistics matched by default (``fit_stats``).
-DEFAULT_STATS = _DEFAULTS.stats
-
-
-#: Fewest seeds a fit accepts (a seed bootstrap needs two); use >= 20 for real fits.
-MIN_SEEDS = 2
-
-
-#: Points per grid interval of the fine search of the interpolated objective.
-FINE_POINTS = 64
-
-
-#: Shared SCPG parameters :func:`fit_shared` may fit.
-SHARED_PARAMS = ("gamma", "r0n", "B", "C")
-
-
-
-
-def check_stats(stats: Sequence[str], allowed: Sequence[str] = STATS) -> tuple[str, ...]:
-    if isinstance(stats, str):
-        stats = (stats,)
-    out = tuple(stats)
-    if not out:
-        raise ValueError(f"stats is empty; choose from {tuple(allowed)}.")
-    for k in out:
-        if k not in allowed:
-            raise ValueError(f"unknown stat name {k!r} in stats; choose from {tuple(allowed)}.")
-    if len(set(out)) != len(out):
-        raise ValueError(f"stats has duplicates: {out}; list each statistic once.")
-    return out
-
 
 def check_grid(values: ArrayLike, name: str = "A_grid") -> NDArray[np.float64]:
     arr = np.atleast_1d(np.asarray(values, dtype=float))
