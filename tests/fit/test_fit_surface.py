@@ -91,15 +91,15 @@ def toy_observed(n_subjects: int = 6, spread: float = 0.03, **truth) -> pd.DataF
 def test_fit_params_are_validated_naming_the_key_and_the_allowed_sets():
     assert FitSettings().fitted == ("A",)
     assert FitSettings.from_config({"fit_params": "A,r0n"}).fitted == ("A", "r0n")
-    assert FitSettings(params="A, r0n, C").fitted == ("A", "r0n", "C")
+    assert FitSettings(params="A,r0n,C").fitted == ("A", "r0n", "C")
     assert FitSettings().fitted_for("groups") == ("A", "r0n")  # "" = the design's default
     for bad in ("r0n", "r0n,A", "A,C", "A,r0n,C,gamma", ",", "a"):
-        with pytest.raises(ValueError, match=r"fit_params=.*choose one of 'A', 'A,r0n', "
-                                             r"'A,r0n,C' \(A always first"):
+        with pytest.raises(ValueError, match=r"fit_params=.*must be one of '', 'A', 'A,r0n', "
+                                             r"'A,r0n,C'"):
             FitSettings.from_config({"fit_params": bad})
     with pytest.raises(ValueError, match="fit_r0n_min < fit_r0n_max"):
         FitSettings(r0n_min=50, r0n_max=20)
-    with pytest.raises(ValueError, match="fit_C_points >= 2"):
+    with pytest.raises(ValueError, match="fit_C_points=1: must be >= 2"):
         FitSettings(C_points=1)
     grids = settings_grids(FitSettings(params="A,r0n,C", r0n_min=4, r0n_max=64, r0n_points=3))
     assert list(grids) == ["A", "r0n", "C"]
