@@ -6,6 +6,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from gaitfractal.fit import metronome_effect
 from gaitfractal.report import headline_markdown
 
 YES, NO = "reproduced (|d| <= 2 u)", "not reproduced (|d| > 2 u)"
@@ -71,7 +72,9 @@ def headline(database="umwdb", **tables):
     t = {"reproduction": reproduction(), "fit": fit(), "paper_model": paper_model(),
          "summary": summary(), "records": records(), **tables}
     return headline_markdown(t["reproduction"], t["fit"], t["paper_model"], t["summary"],
-                             t["records"], database=database, subjects=t.get("subjects"))
+                             t["records"], database=database,
+                             effect=(metronome_effect(t["subjects"]) if "subjects" in t
+                                     else None))
 
 
 def test_disclaimer_only_for_the_synthetic_database():

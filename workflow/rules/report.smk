@@ -85,7 +85,6 @@ rule headline:
     input:
         reproduction="results/{database}/tables/reproduction.tsv",
         fit="results/{database}/tables/fit_parameters.tsv",
-        subjects="results/{database}/tables/fit_subjects.tsv",
         effect="results/{database}/tables/metronome_effect.tsv",
         paper_model="results/model/paper_model_fit.tsv",
         summary="results/{database}/tables/holder_summary.tsv",

@@ -15,5 +15,5 @@ inp = snakemake.input
 text = headline_markdown(read_table(inp.reproduction), read_table(inp.fit),
                          read_table(inp.paper_model), read_table(inp.summary),
                          read_table(inp.records), database=snakemake.wildcards.database,
-                         subjects=read_table(inp.subjects), effect=read_table(inp.effect))
+                         effect=read_table(inp.effect))
 write_text(snakemake.output[0], text)

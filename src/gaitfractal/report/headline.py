@@ -8,7 +8,6 @@ import pandas as pd
 from gaitfractal.conditions import pace_rank
 from gaitfractal.estimators.reproduction import REPRODUCTION_SETTINGS
 from gaitfractal.estimators.stats import chi2_quantile
-from gaitfractal.fit import metronome_effect
 
 __all__ = ["chaos_markdown", "headline_markdown", "maturation_markdown",
            "paper_model_markdown"]
@@ -126,7 +125,6 @@ def _surrogate_section(summary: pd.DataFrame) -> list[str]:
 def headline_markdown(reproduction: pd.DataFrame, fit: pd.DataFrame,
                       paper_model: pd.DataFrame, summary: pd.DataFrame,
                       records: pd.DataFrame, *, database: str,
-                      subjects: pd.DataFrame | None = None,
                       effect: pd.DataFrame | None = None) -> str:
     """Render the headline results of a run.
 
@@ -137,8 +135,9 @@ def headline_markdown(reproduction: pd.DataFrame, fit: pd.DataFrame,
         and records.tsv of the run.
     database : str
         The database the run analysed (a synthetic run says so).
-    subjects, effect : DataFrame, optional
-        fit_subjects.tsv and metronome_effect.tsv (computed from ``subjects`` if absent).
+    effect : DataFrame, optional
+        metronome_effect.tsv (:func:`gaitfractal.fit.metronome_effect` of the per-subject
+        fits); absent or empty, the section is left out.
     """
     lines = []
     if database == "synthetic":
@@ -154,8 +153,6 @@ def headline_markdown(reproduction: pd.DataFrame, fit: pd.DataFrame,
               "(the paper shows one realisation).", "",
               "### Fitted forcing amplitude A per condition", ""]
     lines += _fit_section(fit)
-    if subjects is not None and not subjects.empty and effect is None:
-        effect = metronome_effect(subjects)
     if effect is not None and len(effect):
         lines += [""] + _subject_section(effect)
     lines += ["", "### Multifractality check (observed width σ vs monofractal surrogates)", ""]

@@ -1,5 +1,5 @@
-"""The public API of the estimators and the report: every name of __all__ resolves, from
-its one home, to an object (not a module), however many submodules are loaded."""
+"""The public API of the stage packages: every name of __all__ resolves, from its one home,
+to an object (not a module), however many submodules are loaded."""
 
 from __future__ import annotations
 
@@ -11,11 +11,18 @@ import types
 
 import pytest
 
+import gaitfractal.data
 import gaitfractal.estimators
+import gaitfractal.figures
+import gaitfractal.fit
+import gaitfractal.model
 import gaitfractal.report
 
+PACKAGES = [gaitfractal.data, gaitfractal.estimators, gaitfractal.model, gaitfractal.fit,
+            gaitfractal.figures, gaitfractal.report]
 
-@pytest.mark.parametrize("package", [gaitfractal.estimators, gaitfractal.report])
+
+@pytest.mark.parametrize("package", PACKAGES, ids=lambda p: p.__name__)
 def test_every_public_name_resolves_after_every_module_is_loaded(package):
     module_of = {name: module for module, names in package._HOMES.items() for name in names}
     assert sorted(package.__all__) == sorted(module_of)
