@@ -57,29 +57,35 @@ def _acc(x, v, drive, w2, mu, p2):
     return (drive - w2 * x) - (mu * v) * (x * x - p2)
 
 
-@njit(cache=True)
-def _rk4_partial(x, v, t, h, w0, amp, w2, mu, p2):
-    """One RK4 step of size ``h`` from (x, v) at time t, driver evaluated by libm."""
-    s0 = amp * math.sin(w0 * t)
-    sm = amp * math.sin(w0 * (t + 0.5 * h))
-    s1 = amp * math.sin(w0 * (t + h))
+@njit(cache=True, inline="always")
+def _rk4_step(x, v, d0, dm, d1, h, w2, mu, p2):
+    """One RK4 step of size ``h`` from (x, v), given the driver at the step's start,
+    middle and end (the one RK4 of the stride kernel: whole steps and partial ones)."""
+    half = 0.5 * h
     k1x = v
-    k1v = _acc(x, v, s0, w2, mu, p2)
-    x2 = x + 0.5 * h * k1x
-    v2 = v + 0.5 * h * k1v
+    k1v = _acc(x, v, d0, w2, mu, p2)
+    x2 = x + half * k1x
+    v2 = v + half * k1v
     k2x = v2
-    k2v = _acc(x2, v2, sm, w2, mu, p2)
-    x3 = x + 0.5 * h * k2x
-    v3 = v + 0.5 * h * k2v
+    k2v = _acc(x2, v2, dm, w2, mu, p2)
+    x3 = x + half * k2x
+    v3 = v + half * k2v
     k3x = v3
-    k3v = _acc(x3, v3, sm, w2, mu, p2)
+    k3v = _acc(x3, v3, dm, w2, mu, p2)
     x4 = x + h * k3x
     v4 = v + h * k3v
     k4x = v4
-    k4v = _acc(x4, v4, s1, w2, mu, p2)
+    k4v = _acc(x4, v4, d1, w2, mu, p2)
     xn = x + (h / 6.0) * (k1x + 2.0 * k2x + 2.0 * k3x + k4x)
     vn = v + (h / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
     return xn, vn
+
+
+@njit(cache=True)
+def _rk4_partial(x, v, t, h, w0, amp, w2, mu, p2):
+    """One RK4 step of size ``h`` from (x, v) at time t, driver evaluated by libm."""
+    return _rk4_step(x, v, amp * math.sin(w0 * t), amp * math.sin(w0 * (t + 0.5 * h)),
+                     amp * math.sin(w0 * (t + h)), h, w2, mu, p2)
 
 
 @njit(cache=True)
@@ -231,23 +237,7 @@ def integrate_cycles(freqs, f0, amp, mu, p, x_init, v_init, dt, max_cycle_period
         d0 = amp * s
         dm = amp * sm
         d1 = amp * s1
-        # RK4 step
-        k1x = v
-        k1v = _acc(x, v, d0, w2, mu, p2)
-        x2 = x + half * k1x
-        v2 = v + half * k1v
-        k2x = v2
-        k2v = _acc(x2, v2, dm, w2, mu, p2)
-        x3 = x + half * k2x
-        v3 = v + half * k2v
-        k3x = v3
-        k3v = _acc(x3, v3, dm, w2, mu, p2)
-        x4 = x + dt * k3x
-        v4 = v + dt * k3v
-        k4x = v4
-        k4v = _acc(x4, v4, d1, w2, mu, p2)
-        xn = x + (dt / 6.0) * (k1x + 2.0 * k2x + 2.0 * k3x + k4x)
-        vn = v + (dt / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
+        xn, vn = _rk4_step(x, v, d0, dm, d1, dt, w2, mu, p2)
 
         if x < 0.0 and xn >= 0.0:
             tau, vc = _locate_crossing(x, v, xn, vn, t, dt, w0, amp, w2, mu, p2)
