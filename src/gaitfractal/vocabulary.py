@@ -65,8 +65,9 @@ CHAIN_STARTS = ("stationary", "zero")
 #: deviation, its full width at half maximum, or its variance (docs/method.md §3).
 C_READINGS = ("sd", "fwhm", "variance")
 
-#: The statistics a fit may match (config ``fit_stats``).
-FIT_STATS = ("h0", "sigma", "cv", "alpha")
+#: The statistics of a series a fit may match (config ``fit_stats``; the default matches
+#: the first four).
+FIT_STATS = ("h0", "sigma", "cv", "alpha", "mean_s")
 #: The parameter sets a fit may estimate (config ``fit_params``): A alone, or A with the
 #: chain's correlation range r0n, or with r0n and the walker's step C (docs/method.md §4).
 FIT_PARAM_SETS = ("A", "A,r0n", "A,r0n,C")

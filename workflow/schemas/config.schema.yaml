@@ -509,7 +509,7 @@ properties:
     description: Points added per grid interval next to the coarse fit.
   fit_stats:
     type: string
-    pattern: ^(h0|sigma|cv|alpha)(,(h0|sigma|cv|alpha))*$
+    pattern: ^(h0|sigma|cv|alpha|mean_s)(,(h0|sigma|cv|alpha|mean_s))*$
     default: h0,sigma,cv,alpha
     description: Statistics matched, comma-separated.
   fit_sim_noise:

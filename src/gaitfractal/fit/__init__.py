@@ -115,7 +115,7 @@ _HOMES = {
         "settings_grids", "surface_table",
     ),
     "._table": ("default_A_grid", "refine_grid", "series_statistics", "simulation_table"),
-    "._vocabulary": ("DEFAULT_STATS", "FINE_POINTS", "MIN_SEEDS", "SHARED_PARAMS", "STATS"),
+    "._constants": ("DEFAULT_STATS", "FINE_POINTS", "MIN_SEEDS", "SHARED_PARAMS", "STATS"),
     "._curve": ("inflate_interval",),
     "._calibration": ("CALIBRATION_COLUMNS", "calibration_cohort", "cohort_observed", "score_fit"),
     "._coverage": (

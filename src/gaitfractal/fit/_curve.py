@@ -20,7 +20,7 @@ from scipy.interpolate import PchipInterpolator
 from scipy.optimize import minimize_scalar
 
 from gaitfractal._validation import check_fraction, check_int, check_rng
-from gaitfractal.fit._vocabulary import FINE_POINTS, MIN_SEEDS, STATS, check_stats
+from gaitfractal.fit._constants import FINE_POINTS, MIN_SEEDS, STATS, check_stats
 
 __all__ = ["Curve", "TableArrays", "at_boundary", "curve_from", "default_weights",
            "inflate_interval", "interval", "model_variance", "observed_matrix", "table_arrays",

@@ -30,8 +30,8 @@ import pandas as pd
 
 from gaitfractal._progress import Progress
 from gaitfractal.conditions import sort_conditions, walk_name
+from gaitfractal.fit._constants import check_stats
 from gaitfractal.fit._table import check_base_params, refine_grid
-from gaitfractal.fit._vocabulary import check_stats
 from gaitfractal.model import SCPGParams
 from gaitfractal.paper import PAPER_A
 

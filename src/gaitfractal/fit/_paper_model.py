@@ -21,10 +21,10 @@ from gaitfractal import rng as streams
 from gaitfractal._progress import Progress
 from gaitfractal._validation import check_fraction, check_int, check_rng, check_seeds
 from gaitfractal.conditions import PACES, WALKS, is_metronome, sort_conditions
+from gaitfractal.fit._constants import _DEFAULTS, check_stats
 from gaitfractal.fit._curve import at_boundary, curve_from, interval, model_variance, table_arrays
 from gaitfractal.fit._results import PaperModelFit
 from gaitfractal.fit._table import check_grid, check_lengths, run_jobs, series_statistics
-from gaitfractal.fit._vocabulary import _DEFAULTS, check_stats
 from gaitfractal.model import paired_series, paper_params
 from gaitfractal.paper import PAPER_A, PAPER_LENGTHS, figures_of
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings

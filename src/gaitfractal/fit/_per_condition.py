@@ -22,6 +22,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from gaitfractal import rng as streams
 from gaitfractal._validation import check_rng, check_seeds
+from gaitfractal.fit._constants import _DEFAULTS, DEFAULT_STATS, MIN_SEEDS, check_stats
 from gaitfractal.fit._curve import (
     at_boundary,
     curve_from,
@@ -44,7 +45,6 @@ from gaitfractal.fit._design import (
 from gaitfractal.fit._results import CohortFit, FitResult
 from gaitfractal.fit._surface import fit_surface_cohort, settings_grids
 from gaitfractal.fit._table import check_grid, default_A_grid, simulation_table
-from gaitfractal.fit._vocabulary import _DEFAULTS, DEFAULT_STATS, MIN_SEEDS, check_stats
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
 

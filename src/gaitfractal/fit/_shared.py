@@ -23,17 +23,17 @@ from scipy.optimize import minimize
 from gaitfractal import rng as streams
 from gaitfractal._progress import Progress
 from gaitfractal._validation import check_int, check_rng, check_seeds
-from gaitfractal.fit._curve import at_boundary, curve_from, observed_matrix, table_arrays
-from gaitfractal.fit._per_condition import model_base, split_conditions
-from gaitfractal.fit._results import SharedFit
-from gaitfractal.fit._table import check_base_params, check_grid, default_A_grid, simulation_table
-from gaitfractal.fit._vocabulary import (
+from gaitfractal.fit._constants import (
     _DEFAULTS,
     DEFAULT_STATS,
     MIN_SEEDS,
     SHARED_PARAMS,
     check_stats,
 )
+from gaitfractal.fit._curve import at_boundary, curve_from, observed_matrix, table_arrays
+from gaitfractal.fit._per_condition import model_base, split_conditions
+from gaitfractal.fit._results import SharedFit
+from gaitfractal.fit._table import check_base_params, check_grid, default_A_grid, simulation_table
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
 

@@ -49,6 +49,14 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.interpolate import PchipInterpolator
 
 from gaitfractal._validation import check_int, check_rng, check_seeds
+from gaitfractal.fit._constants import (
+    _DEFAULTS,
+    DEFAULT_STATS,
+    FINE_POINTS,
+    MIN_SEEDS,
+    STATS,
+    check_stats,
+)
 from gaitfractal.fit._curve import (
     at_boundary,
     default_weights,
@@ -72,14 +80,6 @@ from gaitfractal.fit._table import (
     log_grid,
     settings_grids,
     surface_table,
-)
-from gaitfractal.fit._vocabulary import (
-    _DEFAULTS,
-    DEFAULT_STATS,
-    FINE_POINTS,
-    MIN_SEEDS,
-    STATS,
-    check_stats,
 )
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import (

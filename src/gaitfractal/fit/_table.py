@@ -26,7 +26,7 @@ from numpy.typing import ArrayLike, NDArray
 from gaitfractal._progress import Progress
 from gaitfractal._validation import check_int, check_seeds
 from gaitfractal.estimators.summary import process
-from gaitfractal.fit._vocabulary import (
+from gaitfractal.fit._constants import (
     _DEFAULTS,
     STATS,
 )

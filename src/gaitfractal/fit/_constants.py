@@ -1,5 +1,6 @@
-"""The fit's vocabulary: the statistics a fit matches, its seed and grid minima, the shared
-parameters, and the configured defaults of its keyword arguments.
+"""The fit's constants: the statistics a fit matches and the shared parameters (words of
+:mod:`gaitfractal.vocabulary`), its seed and grid minima, and the configured defaults of
+its keyword arguments.
 
 Light on purpose (numpy-free arithmetic on names): the fit's interval and coverage
 arithmetic (``fit._curve``, ``fit._coverage``) import it without loading the simulation
@@ -11,11 +12,12 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from gaitfractal.settings import FitSettings
+from gaitfractal.vocabulary import FIT_STATS, SHARED_PARAMS
 
 __all__ = ["DEFAULT_STATS", "FINE_POINTS", "MIN_SEEDS", "SHARED_PARAMS", "STATS", "check_stats"]
 
 #: Statistics of a simulated series that a fit can match (see estimators.summarise).
-STATS = ("h0", "sigma", "cv", "alpha", "mean_s")
+STATS = FIT_STATS
 
 #: The configured fit settings (config ``fit_*``): the one source of the keyword defaults
 #: of this package's functions, so that no signature repeats a configured value.
@@ -31,10 +33,6 @@ MIN_SEEDS = 2
 
 #: Points per grid interval of the fine search of the interpolated objective.
 FINE_POINTS = 64
-
-
-#: Shared SCPG parameters :func:`fit_shared` may fit.
-SHARED_PARAMS = ("gamma", "r0n", "B", "C")
 
 
 def check_stats(stats: Sequence[str], allowed: Sequence[str] = STATS) -> tuple[str, ...]:
