@@ -3,7 +3,7 @@
 Each benchmark writes its measured numbers (and their ratios against the reference it
 times in the same run) to ``results/bench/<name>.md`` with :func:`write_summary`;
 ``run_all.py`` joins those of one run into ``results/bench/summary.md``, which
-``make readme`` pastes into README.md (block ``bench``). No timestamps: two runs differ
+``make readme`` pastes into docs/results.md (block ``bench``). No timestamps: two runs differ
 only where their measurements do. Files are written atomically (temporary name, rename).
 """
 

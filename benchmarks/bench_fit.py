@@ -10,8 +10,8 @@
    run for real with :func:`gaitfractal.fit.fit_cohort` when the extrapolation is within
    the 2-minute target (``--no-full`` skips it).
 
-The numbers are also written to results/bench/bench_fit.md (for the README's ``bench``
-block).
+The numbers are also written to results/bench/bench_fit.md (for the ``bench`` block of
+docs/results.md).
 
 Run: ``.venv/bin/python benchmarks/bench_fit.py [--n-jobs 2] [--seeds 20]`` (about 1-2
 minutes on 2 cores). Exit code 0.

@@ -2,7 +2,7 @@
 
 Run ``python benchmarks/bench_holder.py``. It prints the median times, their ratio and
 PASS/FAIL against the target (median <= 30 ms), writes them to
-results/bench/bench_holder.md (for the README's ``bench`` block), and always exits 0: it
+results/bench/bench_holder.md (for the ``bench`` block of docs/results.md), and always exits 0: it
 informs, it does not gate.
 """
 

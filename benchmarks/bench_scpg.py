@@ -7,7 +7,7 @@ compilation, and in the same run the adaptive scipy reference
 location) on a shorter series, scaled per stride. Prints the time per 3000
 strides against the target, PASS/FAIL, the speed ratio and the maximum stride
 difference between the two on the shorter series, and writes them to
-results/bench/bench_scpg.md (for the README's ``bench`` block).
+results/bench/bench_scpg.md (for the ``bench`` block of docs/results.md).
 
 Run: ``.venv/bin/python benchmarks/bench_scpg.py`` (about 10 s). Exit code 0.
 """

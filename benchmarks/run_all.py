@@ -3,7 +3,7 @@
 Each benchmark prints its own timings and the ratio to a reference measured in the
 same run, and whether it meets its target, and writes them to results/bench/<name>.md;
 this runner sequences them and joins their summaries into results/bench/summary.md (the
-README's ``bench`` block, pasted by ``make readme``).
+``bench`` block of docs/results.md, pasted by ``make readme``).
 """
 
 from __future__ import annotations

@@ -181,10 +181,10 @@ def _markers(block: str) -> tuple[str, str]:
 
 def _add_readme(subparsers: argparse._SubParsersAction) -> None:
     sp = subparsers.add_parser(
-        "readme", help="put a run's headline results into the README",
+        "readme", help="paste a generated block into a Markdown file (docs/results.md)",
         description="Replace the text between <!-- BLOCK:start --> and <!-- BLOCK:end --> "
-                    "in README with the content of HEADLINE "
-                    "(results/<database>/tables/headline.md).")
+                    "in the Markdown file README (docs/results.md, README.md) with the "
+                    "content of HEADLINE (e.g. results/<database>/tables/headline.md).")
     sp.add_argument("readme", type=Path)
     sp.add_argument("headline", type=Path)
     sp.add_argument("--block", default="results",

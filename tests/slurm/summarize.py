@@ -3,7 +3,7 @@
 Reads WORK/local and WORK/slurm (two runs of the demo from the same checkout), the
 `scontrol show job -o` listing taken after the SLURM run (slurmctld keeps finished jobs
 for MinJobAge, there being no accounting database for sacct), the Snakemake logs and the
-rules' benchmark files; writes a Markdown summary (pasted into the README by
+rules' benchmark files; writes a Markdown summary (pasted into docs/cluster.md by
 `make readme`, block `slurm`). Exits 1 when a table differs.
 """
 

@@ -4,7 +4,7 @@ records, extrapolated to all of them (part of `make test-slurm`).
 In WORK (a directory where the demo has run), reruns holder_record for the shortest and
 the longest record with surrogates_n=N, side by side (-j2, as a local run has them),
 reads each job's benchmark file, fits seconds = a * strides through the origin and sums
-it over every record of records.tsv. Writes a Markdown note (README block `sweep`).
+it over every record of records.tsv. Writes a Markdown note (docs/cluster.md block `sweep`).
 """
 
 from __future__ import annotations

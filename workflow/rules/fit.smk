@@ -71,7 +71,7 @@ rule fit_paper_model:
         "../scripts/fit_paper_model.py"
 
 
-# The paper-model fit as a README finding (pasted by make readme).
+# The paper-model fit as a finding of docs/results.md (pasted by make readme).
 rule paper_model_md:
     input:
         fits="results/model/paper_model_fit.tsv",

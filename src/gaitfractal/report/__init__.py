@@ -2,7 +2,7 @@
 
 - :mod:`~gaitfractal.report.reproduction`: the paper-vs-reproduction table and the
   choice of the single-subject figures' subject;
-- :mod:`~gaitfractal.report.headline`: the headline summary pasted into the README, the
+- :mod:`~gaitfractal.report.headline`: the headline summary pasted into docs/results.md, the
   oscillator's chaos check and the fit of the paper's own model figures;
 - :mod:`~gaitfractal.report.groups`: the headline of a groups or covariate-band design;
 - :mod:`~gaitfractal.report.estimator_check`: the estimators on exact fGn, in a few lines;

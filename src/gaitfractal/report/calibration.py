@@ -1,4 +1,4 @@
-"""The Markdown block of the fit's calibration (README block ``calibration``).
+"""The Markdown block of the fit's calibration (docs/results.md block ``calibration``).
 
 The numbers come from :mod:`gaitfractal.fit` (``calibration_table``,
 ``estimate_inflation``, ``verdict``); this module only renders them.
@@ -16,7 +16,7 @@ __all__ = ["calibration_markdown"]
 
 def calibration_markdown(table: pd.DataFrame, *, cohorts: int, ci: float, factor: float,
                          estimated: float, band: tuple[float, float]) -> str:
-    """The Markdown block of the calibration (README block ``calibration``).
+    """The Markdown block of the calibration (docs/results.md block ``calibration``).
 
     Parameters
     ----------

@@ -1,5 +1,5 @@
 """The headline of a cohort outside the paper's design: its conditions, their differences,
-and the model fitted per condition, as Markdown (for the report and the README).
+and the model fitted per condition, as Markdown (for the report and docs/results.md).
 
 The verdict on a fitted parameter across conditions (:func:`parameter_verdict`) is
 deliberately conservative: a change is claimed only where two conditions' intervals do

@@ -1,4 +1,4 @@
-"""The headline summary of a run, as Markdown (for the report and the README)."""
+"""The headline summary of a run, as Markdown (for the report and docs/results.md)."""
 
 from __future__ import annotations
 
@@ -208,7 +208,7 @@ def _interval(row) -> str:
 
 
 def chaos_markdown(table: pd.DataFrame, *, transient_cycles: int | None = None) -> str:
-    """Render the chaos check (``results/model/lyapunov.tsv``) as a README bullet.
+    """Render the chaos check (``results/model/lyapunov.tsv``) as a bullet of docs/results.md.
 
     Parameters
     ----------
@@ -300,7 +300,7 @@ def _memory_after(table: pd.DataFrame) -> str:
 
 def paper_model_markdown(fits: pd.DataFrame, summary: pd.DataFrame, *,
                          level: float = 0.95) -> str:
-    """Render the fit of the paper's own model figures as a README finding.
+    """Render the fit of the paper's own model figures as a finding of docs/results.md.
 
     Parameters
     ----------
