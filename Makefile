@@ -105,9 +105,11 @@ readme: $(STAMP)
 	  true; } > $(TIMINGS)/timings.md
 	$(BIN)/gaitfractal readme README.md $(TIMINGS)/timings.md --block timings
 
-## The test suite (offline; a process per core)
+## The test suite (offline; a process per core); prints the 25 slowest tests and keeps
+# every test's time in results/timings/test-junit.xml
 test: $(STAMP)
-	@$(T0); $(BIN)/python -m pytest -n $(JOBS) --maxschedchunk 1 $(PYTEST_ARGS); $(TSAVE)
+	@$(T0); mkdir -p $(TIMINGS); $(BIN)/python -m pytest -n $(JOBS) --maxschedchunk 1 \
+	  --durations=25 --junitxml=$(TIMINGS)/test-junit.xml $(PYTEST_ARGS); $(TSAVE)
 
 ## The demo through profiles/slurm on a local single-node SLURM, checked against a local run
 # (root; installs slurm-wlm and munge; skips saying why where it cannot; not part of

@@ -66,7 +66,10 @@ def test_agrees_with_the_pipeline_on_a_real_childrens_record(shared_physionet, c
     assert out["n_raw"] == records.n_raw.iloc[0]
     for key in ("h0", "sigma", "alpha", "cv", "mean_s", "hbar"):
         assert out[key] == pipeline[key], key
-    assert round(out["h0"], 3) == -0.227 and round(out["sigma"], 3) == 0.086
+    # the record's values as printed to three decimals (the last bits differ across CPUs;
+    # rounding could flip a digit at a boundary, a tolerance cannot)
+    assert out["h0"] == pytest.approx(-0.227, abs=1e-3)
+    assert out["sigma"] == pytest.approx(0.086, abs=1e-3)
 
 
 def test_text_output_reports_the_cleaning(tmp_path, strides, capsys):
