@@ -1,16 +1,25 @@
 """Shared fixtures: a local PhysioNet-like HTTP server with fault injection, a small
-umwdb-like database the tests build themselves, and the read-only real PhysioNet copy.
+umwdb-like database the tests build themselves, the read-only real PhysioNet copy, and the
+Snakemake runs built once per test session and shared by the workflow tests (the
+data-independent results/model/ outputs, and the umwdb-like database's full run).
 """
 
 from __future__ import annotations
 
+import fcntl
 import gzip
 import hashlib
 import http.server
+import json
 import os
+import re
 import shutil
+import subprocess
+import sys
 import threading
 import time
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -27,12 +36,14 @@ def pytest_configure(config):
 
 
 def pytest_collection_modifyitems(config, items):
-    """Run the end-to-end Snakemake tests first, then the other slow ones: ``make test``
-    hands the tests out one at a time to a process per core (pytest-xdist), and a long
-    test handed out last would run alone at the end."""
+    """Run the end-to-end Snakemake tests first (those that build a shared run before those
+    that wait for it), then the other slow ones: ``make test`` hands the tests out one at a
+    time to a process per core (pytest-xdist), and a long test handed out last would run
+    alone at the end."""
     def rank(item):
         return (item.get_closest_marker("workflow") is None,
-                item.get_closest_marker("slow") is None)
+                item.get_closest_marker("slow") is None,
+                "umwdb_copy" in getattr(item, "fixturenames", ()))
 
     items.sort(key=rank)  # stable: the order within each rank is kept
 
@@ -290,3 +301,150 @@ def build_local_cohort(root: Path, *, per_group: int = 4, n: int = 450, seed: in
     sheet = root.parent / "samples.tsv"
     sheet.write_text("\n".join(lines) + "\n")
     return sheet
+
+
+# --- Snakemake runs ------------------------------------------------------------------
+SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+
+# Small ensembles, grids and bootstraps: the workflow tests check the plumbing; the
+# statistics are tested on their own in test_holder, test_scpg and test_fit.
+SMALL = ("surrogates_n=8", "scpg_n_seeds=3", "scpg_strides_slow=700", "scpg_strides_normal=700",
+         "scpg_strides_fast=700", "fit_n_seeds=3", "fit_A_per_octave=1", "fit_refine=1",
+         "fit_n_boot=20", "fit_paper_n_seeds=3", "fit_paper_gammas=0.01,0.02",
+         "check_fgn_n=3", "check_fgn_H=0.5,0.8", "check_fgn_lengths=512",
+         "lyapunov_A=1,4", "lyapunov_mu=1", "lyapunov_n_init=2", "lyapunov_duration=120",
+         "lyapunov_transient=20", "groups_n_boot=200")
+
+
+def run_snakemake(workdir: Path, *config: str, targets: tuple[str, ...] = (),
+                  extra: tuple[str, ...] = (), plain: bool = False
+                  ) -> subprocess.CompletedProcess:
+    """Run the repository's Snakefile in ``workdir`` with its own copy of config/
+    (``plain``: as a user types it, without --show-failed-logs)."""
+    if not (workdir / "config").exists():
+        shutil.copytree(REPO / "config", workdir / "config")
+    cmd = [str(SNAKEMAKE), "-s", str(REPO / "Snakefile"), "-d", str(workdir), "-j2",
+           *(() if plain else ("--show-failed-logs",)), *extra, *targets,
+           "--config", *config]
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+
+
+def fixture_config(server) -> tuple[str, ...]:
+    """The umwdb-like database's configuration (``server``: a LocalServer or its URL)."""
+    url = getattr(server, "url", server)
+    return (f"physionet_base_url={url}", "expected_records=12", "min_strides=50",
+            "download_retries=1", "download_backoff=0.01", *SMALL)
+
+
+def jobs_run(proc: subprocess.CompletedProcess) -> dict[str, int]:
+    """The rules a Snakemake run ran (its "rule <name>:" lines), with their job counts."""
+    counts: dict[str, int] = {}
+    for m in re.finditer(r"^(?:local)?(?:rule|checkpoint) (\w+):$", proc.stdout + proc.stderr,
+                         re.MULTILINE):
+        counts[m.group(1)] = counts.get(m.group(1), 0) + 1
+    return counts
+
+
+def copy_run(src: Path, dst: Path, parts: tuple[str, ...] = ("config", "data", "results")
+             ) -> None:
+    """Copy a finished run's ``parts`` and Snakemake's records of its outputs
+    (.snakemake/metadata) into ``dst``, modification times kept: Snakemake takes the
+    copies as up to date (and reruns what another configuration would change)."""
+    for part in (*parts, ".snakemake/metadata"):
+        if (src / part).exists():
+            shutil.copytree(src / part, dst / part, dirs_exist_ok=True,
+                            copy_function=shutil.copy2)
+
+
+@pytest.fixture(scope="session")
+def shared_tmp(tmp_path_factory) -> Path:
+    """A directory that every pytest-xdist worker of this session shares."""
+    base = tmp_path_factory.getbasetemp()
+    return base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
+
+
+def build_once(shared: Path, name: str, build: Callable[[Path], None]) -> Path:
+    """``shared/name``, built by ``build`` once per session: the first worker to ask builds
+    it under a file lock, the others wait for it; a failed build fails them all."""
+    out = shared / name
+    with open(shared / f"{name}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            if (out / "FAILED").exists():
+                pytest.fail(f"the shared run {name} failed:\n{(out / 'FAILED').read_text()}")
+            if not (out / "DONE").exists():
+                shutil.rmtree(out, ignore_errors=True)
+                out.mkdir(parents=True)
+                try:
+                    build(out)
+                except BaseException as err:
+                    (out / "FAILED").write_text(f"{type(err).__name__}: {err}"[-5000:])
+                    raise
+                (out / "DONE").touch()
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)
+    return out
+
+
+# The data-independent outputs (results/model/) and the umwdb-like database's
+# paper-setting ensembles, which depend on the model's settings alone.
+MODEL_RULES = ("estimator_check", "lyapunov", "fit_paper_model", "paper_model_md")
+MODEL_TARGETS = (
+    "results/model/estimator_fgn.tsv", "results/model/figures/estimator_fgn.png",
+    "results/model/estimator_fgn.md", "results/model/paper_model_fit.tsv",
+    "results/model/paper_model.md", "results/model/lyapunov.tsv",
+    "results/model/figures/lyapunov.png", "results/model/lyapunov.md",
+    *(f"results/umwdb/scpg/paper/{pace}{s}.tsv" for pace in PACE_MEAN
+      for s in ("", "-h", "-summary")))
+
+
+@pytest.fixture(scope="session")
+def model_run(shared_tmp) -> Path:
+    """The working directory of a run of :data:`MODEL_TARGETS` at :data:`SMALL`, built once
+    per session; :func:`copy_run` it into a test's working directory."""
+    def build(out: Path) -> None:
+        proc = run_snakemake(out / "work", *SMALL, targets=MODEL_TARGETS)
+        assert proc.returncode == 0, proc.stderr[-3000:]
+
+    return build_once(shared_tmp, "model", build) / "work"
+
+
+@dataclass(frozen=True)
+class SharedRun:
+    """A finished Snakemake run: its working directory (read only: copy it), the
+    configuration it ran with, and what it printed."""
+    work: Path
+    config: tuple[str, ...]
+    url: str
+    proc: subprocess.CompletedProcess
+
+
+@pytest.fixture(scope="session")
+def umwdb_run(shared_tmp, model_run) -> SharedRun:
+    """The whole pipeline (target all) on an umwdb-like database served by a local server,
+    the model's outputs copied in from :func:`model_run`; built once per session."""
+    def build(out: Path) -> None:
+        build_umwdb_like(out / "served")
+        srv = LocalServer(out / "served")
+        try:
+            copy_run(model_run, out / "work")
+            config = fixture_config(srv)
+            proc = run_snakemake(out / "work", *config)
+        finally:
+            srv.close()
+        (out / "run.json").write_text(json.dumps(
+            {"config": config, "url": srv.url, "stdout": proc.stdout, "stderr": proc.stderr}))
+        assert proc.returncode == 0, proc.stderr[-3000:]
+
+    out = build_once(shared_tmp, "umwdb", build)
+    run = json.loads((out / "run.json").read_text())
+    return SharedRun(out / "work", tuple(run["config"]), run["url"],
+                     subprocess.CompletedProcess([], 0, run["stdout"], run["stderr"]))
+
+
+@pytest.fixture
+def umwdb_copy(umwdb_run, tmp_path) -> Path:
+    """A working directory of this test's own holding a copy of :func:`umwdb_run`."""
+    work = tmp_path / "work"
+    copy_run(umwdb_run.work, work)
+    return work

@@ -5,20 +5,21 @@ from __future__ import annotations
 
 import pandas as pd
 import pytest
-from test_workflow import SMALL, run_snakemake
 
-from conftest import build_local_cohort
+from conftest import MODEL_RULES, SMALL, build_local_cohort, copy_run, jobs_run, run_snakemake
 
 BASE = ("database=local", "min_strides=50", "groups_n_boot=200", *SMALL)
 LOCAL = (*BASE, "fit_params=A,r0n", "fit_r0n_points=3")
 
 
-def test_local_cohort_end_to_end(tmp_path):
+def test_local_cohort_end_to_end(tmp_path, model_run):
     data = tmp_path / "lab" / "strides"
     sheet = build_local_cohort(data)
     work = tmp_path / "work"
+    copy_run(model_run, work, parts=("results/model",))  # the estimators' check
     proc = run_snakemake(work, *LOCAL, f"data_dir={data}", f"samples={sheet}")
     assert proc.returncode == 0, proc.stderr[-3000:]
+    assert not set(jobs_run(proc)) & set(MODEL_RULES)
     res = work / "results" / "local"
     assert sorted(p.name for p in (work / "results").iterdir()) == ["local", "model"]
     assert not (work / "data").exists()  # nothing downloaded

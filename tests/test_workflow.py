@@ -3,47 +3,23 @@
 from __future__ import annotations
 
 import hashlib
-import shutil
-import subprocess
-import sys
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import REPO, build_umwdb_like, write_sha256sums
+from conftest import (
+    MODEL_RULES,
+    SMALL,
+    build_umwdb_like,
+    copy_run,
+    fixture_config,
+    jobs_run,
+    run_snakemake,
+    write_sha256sums,
+)
 
 pytestmark = [pytest.mark.workflow, pytest.mark.slow]
-SNAKEMAKE = Path(sys.executable).with_name("snakemake")
-
-
-def run_snakemake(workdir: Path, *config: str, targets: tuple[str, ...] = (),
-                  extra: tuple[str, ...] = (), plain: bool = False
-                  ) -> subprocess.CompletedProcess:
-    """Run the repository's Snakefile in ``workdir`` with its own copy of config/
-    (``plain``: as a user types it, without --show-failed-logs)."""
-    if not (workdir / "config").exists():
-        shutil.copytree(REPO / "config", workdir / "config")
-    cmd = [str(SNAKEMAKE), "-s", str(REPO / "Snakefile"), "-d", str(workdir), "-j2",
-           *(() if plain else ("--show-failed-logs",)), *extra, *targets,
-           "--config", *config]
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=600)
-
-
-# Small ensembles, grids and bootstraps: the workflow test checks the plumbing; the
-# statistics are tested on their own in test_holder, test_scpg and test_fit.
-SMALL = ("surrogates_n=8", "scpg_n_seeds=3", "scpg_strides_slow=700", "scpg_strides_normal=700",
-         "scpg_strides_fast=700", "fit_n_seeds=3", "fit_A_per_octave=1", "fit_refine=1",
-         "fit_n_boot=20", "fit_paper_n_seeds=3", "fit_paper_gammas=0.01,0.02",
-         "check_fgn_n=3", "check_fgn_H=0.5,0.8", "check_fgn_lengths=512",
-         "lyapunov_A=1,4", "lyapunov_mu=1", "lyapunov_n_init=2", "lyapunov_duration=120",
-         "lyapunov_transient=20")
-
-
-def fixture_config(server) -> tuple[str, ...]:
-    return (f"physionet_base_url={server.url}", "expected_records=12", "min_strides=50",
-            "download_retries=1", "download_backoff=0.01", *SMALL)
 
 
 @pytest.fixture
@@ -52,10 +28,15 @@ def umwdb_server(http_root, server):
     return server
 
 
-def test_umwdb_like_end_to_end(umwdb_server, tmp_path):
-    work = tmp_path / "work"
-    proc = run_snakemake(work, *fixture_config(umwdb_server))
-    assert proc.returncode == 0, proc.stderr[-3000:]
+def test_umwdb_like_end_to_end(umwdb_run, tmp_path):
+    """The session's full run of the umwdb-like database (conftest.umwdb_run), which took
+    the data-independent outputs from the session's model run (conftest.model_run)."""
+    work = umwdb_run.work
+    # the model's outputs were copied in and taken as up to date: none of their jobs ran
+    ran = jobs_run(umwdb_run.proc)
+    assert ran["holder_record"] == 12 and ran["fit"] == 1, ran
+    assert not set(ran) & set(MODEL_RULES), ran
+    assert ran["scpg_ensemble"] == ran["scpg_holder"] == 3, ran  # the fitted ensembles alone
     tables = work / "results" / "umwdb" / "tables"
     records = pd.read_csv(tables / "records.tsv", sep="\t")
     strides = pd.read_csv(tables / "strides.tsv", sep="\t")
@@ -82,26 +63,27 @@ def test_umwdb_like_end_to_end(umwdb_server, tmp_path):
     assert {"h0", "sigma", "alpha", "z_fgn", "p_shuffle"} <= set(summary.columns)
     manifest = pd.read_csv(work / "data" / "raw" / "umwdb" / "1.0.0" / "MANIFEST.tsv",
                            sep="\t")
-    assert manifest.source_url.str.startswith(umwdb_server.url).all()
+    assert manifest.source_url.str.startswith(umwdb_run.url).all()
 
-    # a second run from scratch (of these outputs alone) gives byte-identical tables and
-    # figures
+    # a second run from scratch (of these outputs alone, from the downloaded files) gives
+    # byte-identical tables and figures: the data stages, the fit, one model ensemble and
+    # the paper-model fit
     digests = {p: hashlib.sha256((work / p).read_bytes()).hexdigest()
                for p in ("results/umwdb/tables/strides.tsv", "results/umwdb/tables/records.tsv",
                          "results/umwdb/figures/fig01.pdf", "results/umwdb/figures/fig02.png",
                          "results/umwdb/tables/holder_summary.tsv",
-                         "results/umwdb/tables/reproduction.tsv",
                          "results/umwdb/tables/fit_parameters.tsv",
-                         "results/umwdb/figures/fig09.png", "results/umwdb/figures/fig04.pdf",
+                         "results/umwdb/scpg/paper/slow.tsv",
+                         "results/umwdb/figures/fig04.pdf",
                          "results/model/paper_model_fit.tsv")}
-    shutil.rmtree(work / "results")
-    assert run_snakemake(work, *fixture_config(umwdb_server), targets=tuple(digests)
-                         ).returncode == 0
+    again = tmp_path / "work"
+    copy_run(work, again, parts=("config", "data"))
+    proc = run_snakemake(again, *umwdb_run.config, targets=tuple(digests))
+    assert proc.returncode == 0, proc.stderr[-3000:]
     for p, d in digests.items():
-        assert hashlib.sha256((work / p).read_bytes()).hexdigest() == d, p
+        assert hashlib.sha256((again / p).read_bytes()).hexdigest() == d, p
     # and with these in place nothing they depend on is left to do
-    proc = run_snakemake(work, *fixture_config(umwdb_server), targets=tuple(digests),
-                         extra=("-n",))
+    proc = run_snakemake(again, *umwdb_run.config, targets=tuple(digests), extra=("-n",))
     assert "Nothing to be done" in proc.stdout + proc.stderr
 
 

@@ -1,0 +1,127 @@
+"""The optional targets, each run for real at tiny sizes: `multifractality`, `sensitivity`
+and `fit_shared=true` on a copy of the session's umwdb-like run (conftest.umwdb_run), and
+`calibrate` with the synthetic cohort's mirror. Each test asserts on the content of what
+its target wrote, and that the target reran nothing of the run it was added to."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from conftest import SMALL, jobs_run, run_snakemake
+
+pytestmark = [pytest.mark.workflow, pytest.mark.slow]
+
+# a handful of surrogates and bootstrap replicates per record
+MF = ("mf_n_surrogates=3", "mf_n_boot=20")
+VARIANTS = "holder_s_lo=3,clean_method=sd"
+# a few Nelder-Mead steps and a two-point profile of gamma
+SHARED = ("fit_shared=true", "fit_shared_n_seeds=2", "fit_shared_maxfev=6",
+          "fit_shared_restarts=0", "fit_shared_profile_points=1",
+          "fit_shared_profile_maxfev=2")
+
+
+def read(path) -> pd.DataFrame:
+    return pd.read_csv(path, sep="\t")
+
+
+def mtimes(work, *parts) -> dict:
+    return {p: (work / p).stat().st_mtime_ns for p in parts}
+
+
+DEFAULT_RUN = ("results/umwdb/tables/holder_summary.tsv",
+               "results/umwdb/tables/fit_parameters.tsv",
+               "results/umwdb/tables/reproduction.tsv")
+
+
+def test_multifractality_target(umwdb_run, umwdb_copy):
+    work = umwdb_copy
+    before = mtimes(work, *DEFAULT_RUN)
+    proc = run_snakemake(work, *umwdb_run.config, *MF, targets=("multifractality",))
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    ran = jobs_run(proc)
+    assert ran["multifractal_record"] == 12 and ran["multifractal_model"] == 1, ran
+    assert mtimes(work, *DEFAULT_RUN) == before  # the default run's outputs are kept
+    tables = work / "results" / "umwdb" / "tables"
+    records = read(tables / "records.tsv")
+    table = read(tables / "multifractality.tsv")
+    assert set(records.record) <= set(table.record.dropna())
+    rows = table[table.record.isin(records.record)]
+    assert len(rows) == 12
+    assert (rows.c2_lo <= rows.c2).all() and (rows.c2 <= rows.c2_hi).all()
+    assert (rows.delta_h >= 0).all() and rows.sigma.between(0, 1).all()
+    p_cols = [c for c in table.columns if c.startswith("p_")]
+    assert p_cols and table[p_cols].stack().between(0, 1).all()
+    model = read(tables / "multifractality_model.tsv")
+    assert set(model.pace) == {"slow", "normal", "fast"} and np.isfinite(model.c2).all()
+    verdicts = read(tables / "multifractality_verdicts.tsv")
+    assert not verdicts.empty and verdicts.verdict.notna().all()
+    assert "multifractal" in (tables / "multifractality.md").read_text()
+    assert (work / "results" / "umwdb" / "figures" / "multifractality.png"
+            ).stat().st_size > 1000
+
+
+def test_sensitivity_target(umwdb_run, umwdb_copy):
+    work = umwdb_copy
+    before = mtimes(work, *DEFAULT_RUN)
+    proc = run_snakemake(work, *umwdb_run.config, f"sensitivity_variants={VARIANTS}",
+                         targets=("sensitivity",))
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert jobs_run(proc)["sensitivity_variant"] == 2
+    assert mtimes(work, *DEFAULT_RUN) == before
+    res = work / "results" / "umwdb" / "sensitivity"
+    for name in ("holder_s_lo=3", "clean_method=sd"):
+        assert any(p.name.startswith(name.split("=")[0]) for p in res.glob("*.tsv")), name
+    table = read(res / "sensitivity.tsv")
+    assert {"holder_s_lo", "clean_method"} <= set(table.key.dropna())
+    assert {"3", "sd"} <= set(table.value.dropna().astype(str))
+    assert np.isfinite(table.estimate).any()
+    md = (res / "sensitivity.md").read_text()
+    assert "holder_s_lo" in md and "clean_method" in md
+    assert (res / "sensitivity.png").stat().st_size > 1000
+
+
+def test_fit_shared_target(umwdb_run, umwdb_copy):
+    work = umwdb_copy
+    before = mtimes(work, *DEFAULT_RUN)
+    proc = run_snakemake(work, *umwdb_run.config, *SHARED)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    ran = jobs_run(proc)
+    # switching the shared fit on reruns nothing but the record of the configuration
+    assert ran.get("fit_shared") == 1 and "fit" not in ran and "holder_record" not in ran, ran
+    assert mtimes(work, *DEFAULT_RUN) == before
+    tables = work / "results" / "umwdb" / "tables"
+    params = read(tables / "fit_shared.tsv")
+    assert set(params.parameter) >= {"gamma"}
+    est = params.set_index("parameter")
+    assert (est.estimate > 0).all() and np.isfinite(est.estimate).all()
+    history = read(tables / "fit_shared_history.tsv")
+    assert 1 <= len(history) and np.isfinite(history.objective).all()
+    profile = read(tables / "fit_shared_profile.tsv")
+    assert not profile.empty and set(profile.parameter) == {"gamma"}
+    assert "gamma" in (tables / "fit_shared.md").read_text()
+    assert (work / "results" / "umwdb" / "figures" / "fit_shared_profile.png"
+            ).stat().st_size > 1000
+
+
+def test_calibrate_target_and_the_synthetic_mirror(tmp_path):
+    work = tmp_path / "work"
+    proc = run_snakemake(work, "database=synthetic", "synthetic_subjects=2",
+                         "calibration_cohorts=2", *SMALL,
+                         targets=("calibrate", "results/synthetic/tables/records.tsv"))
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert jobs_run(proc)["calibration_cohort"] == 2
+    cal = work / "results" / "model" / "calibration"
+    rows = read(cal / "cohorts.tsv")
+    assert len(rows) == 2 * 6 and set(rows.cohort) == {0, 1}
+    assert (rows.A_hat > 0).all() and (rows.A_low <= rows.A_hat).all()
+    coverage = read(cal / "coverage.tsv")
+    assert coverage.coverage.between(0, 1).all()
+    assert (coverage.coverage_low <= coverage.coverage).all()
+    assert (coverage.coverage <= coverage.coverage_high).all()
+    assert "Verdict" in (cal / "calibration.md").read_text()
+    assert (cal / "coverage.png").stat().st_size > 1000
+    # the synthetic cohort, simulated and laid out as a mirror, then read as umwdb's are
+    records = read(work / "results" / "synthetic" / "tables" / "records.tsv")
+    assert len(records) == 2 * 6 and (records.n_kept > 0).all()
