@@ -36,14 +36,18 @@ def pytest_configure(config):
 
 
 def pytest_collection_modifyitems(config, items):
-    """Run the end-to-end Snakemake tests first (those that build a shared run before those
-    that wait for it), then the other slow ones: ``make test`` hands the tests out one at a
-    time to a process per core (pytest-xdist), and a long test handed out last would run
-    alone at the end."""
+    """Run the end-to-end Snakemake tests first, then the other slow ones: ``make test``
+    hands the tests out one at a time to a process per core (pytest-xdist), and a long
+    test handed out last would run alone at the end. Among the Snakemake tests, the one
+    that builds the session's shared runs (:func:`umwdb_run`) goes first, those that need
+    none next, then those that need the model's run, and those that copy the umwdb-like
+    run last (by then it is built)."""
     def rank(item):
+        uses = set(getattr(item, "fixturenames", ()))
+        shared = (3 if "umwdb_copy" in uses else 0 if "umwdb_run" in uses
+                  else 2 if "model_run" in uses else 1)
         return (item.get_closest_marker("workflow") is None,
-                item.get_closest_marker("slow") is None,
-                "umwdb_copy" in getattr(item, "fixturenames", ()))
+                item.get_closest_marker("slow") is None, shared)
 
     items.sort(key=rank)  # stable: the order within each rank is kept
 

@@ -8,6 +8,7 @@ import pytest
 
 from conftest import MODEL_RULES, SMALL, build_local_cohort, copy_run, jobs_run, run_snakemake
 
+pytestmark = [pytest.mark.workflow, pytest.mark.slow]
 BASE = ("database=local", "min_strides=50", "groups_n_boot=200", *SMALL)
 LOCAL = (*BASE, "fit_params=A,r0n", "fit_r0n_points=3")
 

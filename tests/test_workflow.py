@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import hashlib
+import shutil
 
 import numpy as np
 import pandas as pd
@@ -87,12 +88,13 @@ def test_umwdb_like_end_to_end(umwdb_run, tmp_path):
     assert "Nothing to be done" in proc.stdout + proc.stderr
 
 
-def test_refresh_refetches_what_changed_and_reruns_its_record(umwdb_server, tmp_path):
-    work = tmp_path / "work"
+def test_refresh_refetches_what_changed_and_reruns_its_record(umwdb_run, umwdb_copy, server,
+                                                              http_root):
+    # the session's run, its database served again by this test's server
+    shutil.copytree(umwdb_run.work.parent / "served", http_root, dirs_exist_ok=True)
+    umwdb_server, work = server, umwdb_copy
     # the per-record stage is enough to see what reruns
     summary = ("results/umwdb/tables/holder_summary.tsv",)
-    proc = run_snakemake(work, *fixture_config(umwdb_server), targets=summary)
-    assert proc.returncode == 0, proc.stderr[-3000:]
 
     # refresh with nothing changed: no file refetched, nothing downstream reruns
     proc = run_snakemake(work, *fixture_config(umwdb_server), targets=("refresh",))
@@ -233,11 +235,8 @@ def test_plain_snakemake_shows_a_mapping_error_on_the_console(http_root, server,
     assert "data/one-slowish.txt" in out
 
 
-def test_a_mistyped_record_target_names_the_records(umwdb_server, tmp_path):
-    work = tmp_path / "work"
-    assert run_snakemake(work, *fixture_config(umwdb_server),
-                         targets=("results/umwdb/tables/records.tsv",)).returncode == 0
-    proc = run_snakemake(work, *fixture_config(umwdb_server), extra=("-n",),
+def test_a_mistyped_record_target_names_the_records(umwdb_run, umwdb_copy):
+    proc = run_snakemake(umwdb_copy, *umwdb_run.config, extra=("-n",),
                          targets=("results/umwdb/holder/1-slwo-free.tsv",))
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0

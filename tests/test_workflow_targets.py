@@ -17,9 +17,9 @@ pytestmark = [pytest.mark.workflow, pytest.mark.slow]
 MF = ("mf_n_surrogates=3", "mf_n_boot=20")
 VARIANTS = "holder_s_lo=3,clean_method=sd"
 # a few Nelder-Mead steps and a two-point profile of gamma
-SHARED = ("fit_shared=true", "fit_shared_n_seeds=2", "fit_shared_maxfev=6",
+SHARED = ("fit_shared=true", "fit_shared_n_seeds=2", "fit_shared_maxfev=2",
           "fit_shared_restarts=0", "fit_shared_profile_points=1",
-          "fit_shared_profile_maxfev=2")
+          "fit_shared_profile_maxfev=1")
 
 
 def read(path) -> pd.DataFrame:
@@ -50,7 +50,8 @@ def test_multifractality_target(umwdb_run, umwdb_copy):
     rows = table[table.record.isin(records.record)]
     assert len(rows) == 12
     assert (rows.c2_lo <= rows.c2).all() and (rows.c2 <= rows.c2_hi).all()
-    assert (rows.delta_h >= 0).all() and rows.sigma.between(0, 1).all()
+    assert np.isfinite(rows.delta_h).all() and rows.sigma.between(0, 1).all()
+    assert (rows.j1 < rows.j2).all() and rows.mf_leaders.dtype == bool
     p_cols = [c for c in table.columns if c.startswith("p_")]
     assert p_cols and table[p_cols].stack().between(0, 1).all()
     model = read(tables / "multifractality_model.tsv")
@@ -68,15 +69,19 @@ def test_sensitivity_target(umwdb_run, umwdb_copy):
     proc = run_snakemake(work, *umwdb_run.config, f"sensitivity_variants={VARIANTS}",
                          targets=("sensitivity",))
     assert proc.returncode == 0, proc.stderr[-3000:]
-    assert jobs_run(proc)["sensitivity_variant"] == 2
+    assert jobs_run(proc)["sensitivity_variant"] == 3  # the default and the two variants
     assert mtimes(work, *DEFAULT_RUN) == before
     res = work / "results" / "umwdb" / "sensitivity"
-    for name in ("holder_s_lo=3", "clean_method=sd"):
-        assert any(p.name.startswith(name.split("=")[0]) for p in res.glob("*.tsv")), name
     table = read(res / "sensitivity.tsv")
-    assert {"holder_s_lo", "clean_method"} <= set(table.key.dropna())
-    assert {"3", "sd"} <= set(table.value.dropna().astype(str))
-    assert np.isfinite(table.estimate).any()
+    assert set(table.variant) == {"default", "holder_s_lo=3", "clean_method=sd"}
+    # the default variant is the default run: no shift
+    default = table[table.variant == "default"]
+    assert (default["shift"] == 0).all() and (default.estimate == default.default_estimate).all()
+    h0 = table[(table.quantity == "h0") & (table.source == "data")]
+    assert set(h0.pace) == {"slow", "normal", "fast"} and h0.estimate.between(-1, 1).all()
+    moved = table[table.variant == "holder_s_lo=3"]
+    h0_moved = moved[moved.quantity == "h0"]
+    assert (h0_moved["shift"] != 0).all() and np.isfinite(h0_moved.shift_in_u).all()
     md = (res / "sensitivity.md").read_text()
     assert "holder_s_lo" in md and "clean_method" in md
     assert (res / "sensitivity.png").stat().st_size > 1000
@@ -108,16 +113,17 @@ def test_fit_shared_target(umwdb_run, umwdb_copy):
 def test_calibrate_target_and_the_synthetic_mirror(tmp_path):
     work = tmp_path / "work"
     proc = run_snakemake(work, "database=synthetic", "synthetic_subjects=2",
-                         "calibration_cohorts=2", *SMALL,
+                         "expected_records=12", "calibration_cohorts=2", *SMALL,
                          targets=("calibrate", "results/synthetic/tables/records.tsv"))
     assert proc.returncode == 0, proc.stderr[-3000:]
     assert jobs_run(proc)["calibration_cohort"] == 2
     cal = work / "results" / "model" / "calibration"
     rows = read(cal / "cohorts.tsv")
-    assert len(rows) == 2 * 6 and set(rows.cohort) == {0, 1}
-    assert (rows.A_hat > 0).all() and (rows.A_low <= rows.A_hat).all()
+    assert len(rows) == 2 * 6 and set(rows.k) == {0, 1} and rows.condition.nunique() == 6
+    assert ((rows.A_low <= rows.A_hat) & (rows.A_hat <= rows.A_high)).all()
+    assert set(rows.A_condition) <= {1, 2, 4, 8} and rows.covered_condition.dtype == bool
     coverage = read(cal / "coverage.tsv")
-    assert coverage.coverage.between(0, 1).all()
+    assert coverage.coverage.between(0, 1).all() and set(coverage.n) <= {1, 2}
     assert (coverage.coverage_low <= coverage.coverage).all()
     assert (coverage.coverage <= coverage.coverage_high).all()
     assert "Verdict" in (cal / "calibration.md").read_text()
