@@ -124,6 +124,28 @@ def build_umwdb_like(root: Path, *, subjects: int = 2, n_free: int = 600, seed: 
     return base
 
 
+#: Age in months of each child of :func:`build_maturation_like` (two per age band).
+CHILD_MONTHS = (40, 52, 80, 100, 130, 160)
+
+
+def build_maturation_like(root: Path, *, n: int = 400, seed: int = 5) -> Path:
+    """Write a small gait-maturation-db-like database at ``root/gait-maturation-db/1.0.0``
+    (``data/<subject>-<age in months>.txt``, two-column text; the children's strides
+    shorten and steady with age) and return that path."""
+    rng = np.random.default_rng(seed)
+    base = root / "gait-maturation-db" / "1.0.0"
+    (base / "data").mkdir(parents=True, exist_ok=True)
+    for k, months in enumerate(CHILD_MONTHS, start=1):
+        x = np.round(ar1_strides(rng, n, 1.0 - months / 1000, cv=0.06 - months / 5000,
+                                 a=0.6 + months / 500), 4)
+        t = np.round(np.cumsum(x), 4)
+        (base / "data" / f"{k}-{months}.txt").write_text(
+            "".join(f"{a:.4f}\t{b:.4f}\n" for a, b in zip(t, x, strict=True)))
+    (base / "README.txt").write_text("gait-maturation-db-like test database\n")
+    write_sha256sums(base)
+    return base
+
+
 @pytest.fixture
 def umwdb_mirror(tmp_path) -> Path:
     """A mirror directory ``<mirror>/umwdb/1.0.0/...`` holding a small umwdb-like tree."""

@@ -10,8 +10,10 @@ import pandas as pd
 import pytest
 
 from conftest import (
+    CHILD_MONTHS,
     MODEL_RULES,
     SMALL,
+    build_maturation_like,
     build_umwdb_like,
     copy_run,
     fixture_config,
@@ -204,6 +206,30 @@ def test_children_database_from_local_server(served_maturation, http_root, tmp_p
     assert {"A", "A_low", "A_high", "r0n", "r0n_low", "r0n_high", "age_years"} <= set(fit.columns)
     assert fit.age_years.is_monotonic_increasing
     assert "r0n:" in (tables / "headline.md").read_text()
+
+
+def test_childrens_like_database_bands_and_age_trends(http_root, server, tmp_path):
+    """A children's database (the gait-maturation-db preset: a single group, split into age
+    bands) at six children: bands, a fit per band, the trends with age and their figure."""
+    build_maturation_like(http_root)
+    work = tmp_path / "work"
+    proc = run_snakemake(work, f"physionet_base_url={server.url}", "database=gait-maturation-db",
+                         "expected_records=6", "min_strides=50", *SMALL)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    res = work / "results" / "gait-maturation-db"
+    records = pd.read_csv(res / "tables" / "records.tsv", sep="\t")
+    assert len(records) == 6 and records.band.nunique() == 3
+    assert (records.groupby("band").size() == 2).all() and (records.condition == records.band).all()
+    assert np.allclose(records.age_years.sort_values(), np.array(CHILD_MONTHS) / 12, atol=0.01)
+    fit = pd.read_csv(res / "tables" / "fit_parameters.tsv", sep="\t")
+    assert fit.condition.tolist() == list(dict.fromkeys(records.band))
+    assert ((fit.A_low <= fit.A) & (fit.A <= fit.A_high)).all()
+    assert fit.age_years.is_monotonic_increasing
+    trends = pd.read_csv(res / "tables" / "age_trends.tsv", sep="\t")
+    assert {"h0", "alpha"} <= set(trends.iloc[:, 0]) | set(trends.columns)
+    for name in ("age.png", "fit_groups.png", "groups.png", "qc.png"):
+        assert (res / "figures" / name).stat().st_size > 1000, name
+    assert "years" in (res / "tables" / "headline.md").read_text()
 
 
 @pytest.mark.parametrize("config, message", [
