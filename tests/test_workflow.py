@@ -69,15 +69,15 @@ def test_umwdb_like_end_to_end(umwdb_run, tmp_path):
     assert manifest.source_url.str.startswith(umwdb_run.url).all()
 
     # a second run from scratch (of these outputs alone, from the downloaded files) gives
-    # byte-identical tables and figures: the data stages, the fit, one model ensemble and
-    # the paper-model fit
+    # byte-identical tables and figures: the records, a PNG and a PDF, one record's Hölder
+    # analysis (with its surrogates), one model ensemble and the paper-model fit. (That the
+    # fit's parallel simulations equal the serial ones is tests/fit/test_fit.py's.)
     digests = {p: hashlib.sha256((work / p).read_bytes()).hexdigest()
                for p in ("results/umwdb/tables/strides.tsv", "results/umwdb/tables/records.tsv",
-                         "results/umwdb/figures/fig01.pdf", "results/umwdb/figures/fig02.png",
-                         "results/umwdb/tables/holder_summary.tsv",
-                         "results/umwdb/tables/fit_parameters.tsv",
+                         "results/umwdb/figures/qc.png", "results/umwdb/figures/qc.pdf",
+                         "results/umwdb/holder/1-slow-free.tsv",
+                         "results/umwdb/holder/summary/2-fast-metronome.tsv",
                          "results/umwdb/scpg/paper/slow.tsv",
-                         "results/umwdb/figures/fig04.pdf",
                          "results/model/paper_model_fit.tsv")}
     again = tmp_path / "work"
     copy_run(work, again, parts=("config", "data"))

@@ -112,8 +112,10 @@ def test_fit_shared_target(umwdb_run, umwdb_copy):
 
 def test_calibrate_target_and_the_synthetic_mirror(tmp_path):
     work = tmp_path / "work"
+    # a cohort's records have the paper's lengths (2500-3800 strides): the fit is kept small
     proc = run_snakemake(work, "database=synthetic", "synthetic_subjects=2",
                          "expected_records=12", "calibration_cohorts=2", *SMALL,
+                         "fit_n_seeds=2", "fit_A_min=0.5", "fit_A_max=16", "fit_n_boot=10",
                          targets=("calibrate", "results/synthetic/tables/records.tsv"))
     assert proc.returncode == 0, proc.stderr[-3000:]
     assert jobs_run(proc)["calibration_cohort"] == 2
