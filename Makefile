@@ -117,8 +117,8 @@ readme: $(STAMP)
 	  true; } > $(TIMINGS)/timings.md
 	$(PASTE) README.md $(TIMINGS)/timings.md --block timings
 
-## The test suite (offline; a process per core); prints the 25 slowest tests and keeps
-# every test's time in results/timings/test-junit.xml
+## The test suite (offline; a process per core), its 25 slowest tests printed
+# every test's time is kept in results/timings/test-junit.xml
 test: $(STAMP)
 	@$(T0); mkdir -p $(TIMINGS); $(BIN)/python -m pytest -n $(JOBS) --maxschedchunk 1 \
 	  --durations=25 --junitxml=$(TIMINGS)/test-junit.xml $(PYTEST_ARGS); $(TSAVE)
