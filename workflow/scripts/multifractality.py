@@ -8,8 +8,8 @@ import pandas as pd
 
 from gaitfractal.data import preset
 from gaitfractal.estimators import cohort_verdicts, multifractality_table, verdict_groups
-from gaitfractal.figures.multifractal import multifractality_figure
-from gaitfractal.io import read_table, save_figure, write_table, write_text
+from gaitfractal.figures import multifractality_figure, save_figure
+from gaitfractal.io import read_table, write_table, write_text
 from gaitfractal.report import multifractality_markdown
 from gaitfractal.settings import MultifractalSettings
 

@@ -9,28 +9,28 @@ of simulated series of the same lengths.
 Architecture
 ------------
 The expensive step is simulating and analysing series. :func:`simulation_table`
-(:mod:`~gaitfractal.fit.table`) does it once per condition: for each A on a grid and each
+(``fit._table``) does it once per condition: for each A on a grid and each
 seed, the statistics of one simulated series. Everything else is arithmetic on that table
-(:mod:`~gaitfractal.fit.curve`): :func:`fit_condition` (cohort fit), :func:`fit_subjects`
+(``fit._curve``): :func:`fit_condition` (cohort fit), :func:`fit_subjects`
 (one fit per subject), and their bootstrap replicates over subjects and over seeds.
 :func:`fit_cohort` runs every condition (coarse grid, local refinement, fits;
-:mod:`~gaitfractal.fit.condition`). A condition is a group of the observed table's rows
+``fit._per_condition``). A condition is a group of the observed table's rows
 sharing the values of the columns ``by``: the paper's six (pace, metronome) conditions by
 default, or any grouping, e.g. ``by=("condition",)`` for named groups or age bands
-(:mod:`~gaitfractal.fit.design`: :func:`split_conditions`; without ``pace`` in ``by`` a
+(``fit._design``: :func:`split_conditions`; without ``pace`` in ``by`` a
 group walks at its own pace, so f0n = f0 and r0 = r0n).
-:func:`fit_surface_cohort` (:mod:`~gaitfractal.fit.surface`) fits more than A: A with the
+:func:`fit_surface_cohort` (``fit._surface``) fits more than A: A with the
 chain's correlation range r0n, and optionally the walker's step C, on a product grid
 (:func:`surface_table`, common random numbers across every node), interpolated by
 tensor-product PCHIP in the log parameters (:class:`Surface`), with the same objective,
 weights and bootstraps (:func:`fit_surface`, :func:`fit_surface_subjects`); ``fit_data``
 chooses it when ``fit_params`` is "A,r0n" or "A,r0n,C".
 :func:`paper_model_table` / :func:`fit_paper_model` fit the paper's own model figures
-(9, 10; :mod:`~gaitfractal.fit.paper_model`);
+(9, 10; ``fit._paper_model``);
 :func:`fit_shared` is the optional global fit of (gamma, r0n, B, C;
-:mod:`~gaitfractal.fit.shared`). Results are frozen objects
-(:mod:`~gaitfractal.fit.results`); :func:`metronome_effect` tests the metronome's effect
-on the per-subject fits with one difference per subject (:mod:`~gaitfractal.fit.effects`).
+``fit._shared``). Results are frozen objects
+(``fit._results``); :func:`metronome_effect` tests the metronome's effect
+on the per-subject fits with one difference per subject (``fit._effects``).
 The ``fit_data``, ``fit_paper`` and
 ``fit_shared_data`` functions run them from the settings, as the pipeline does.
 
@@ -76,106 +76,52 @@ Uncertainty
 Percentile intervals from bootstrap replicates: resampling subjects (observed side),
 resampling seeds (simulated side), and both at once (the reported ``A_low, A_high``).
 Per-subject fits use a parametric bootstrap (see :func:`fit_subjects`).
+
+Calibration
+-----------
+:func:`calibration_cohort` draws, processes and fits one synthetic cohort of known truth
+as the pipeline would; :func:`coverage`, :func:`estimate_inflation`,
+:func:`calibration_table` and :func:`verdict` score the intervals over many cohorts and
+estimate the widening factor ``fit_ci_inflation`` (:func:`inflate_interval`;
+``fit._calibration`` and ``fit._coverage``; the Markdown is
+:mod:`gaitfractal.report.calibration`'s).
+
+Names are imported from their (private) modules on first use (PEP 562), so
+``import gaitfractal.fit`` is cheap.
 """
 
-from gaitfractal.fit.condition import (
-    DEFAULT_BY,
-    ConditionData,
-    fit_cohort,
-    fit_condition,
-    fit_data,
-    fit_subjects,
-    objective_curve,
-    simulated_means,
-    split_conditions,
-)
-from gaitfractal.fit.effects import metronome_effect
-from gaitfractal.fit.paper_model import (
-    PAPER_MODEL_LENGTHS,
-    fit_paper,
-    fit_paper_model,
-    paper_model_table,
-)
-from gaitfractal.fit.results import (
-    CohortFit,
-    FitResult,
-    PaperModelFit,
-    SharedFit,
-    SurfaceFit,
-    cohort_tables,
-)
-from gaitfractal.fit.shared import (
-    CHI2_1_95,
-    SHARED_COLUMNS,
-    fit_shared,
-    fit_shared_data,
-    profile_interval,
-    shared_summary,
-    shared_tables,
-)
-from gaitfractal.fit.surface import (
-    SURFACE_PARAMS,
-    Surface,
-    fit_surface,
-    fit_surface_cohort,
-    fit_surface_subjects,
-    settings_grids,
-    surface_table,
-)
-from gaitfractal.fit.table import (
-    DEFAULT_STATS,
-    FINE_POINTS,
-    MIN_SEEDS,
-    SHARED_PARAMS,
-    STATS,
-    default_A_grid,
-    refine_grid,
-    series_statistics,
-    simulation_table,
-)
+from __future__ import annotations
 
-__all__ = [
-    "CHI2_1_95",
-    "DEFAULT_BY",
-    "DEFAULT_STATS",
-    "FINE_POINTS",
-    "MIN_SEEDS",
-    "PAPER_MODEL_LENGTHS",
-    "SHARED_COLUMNS",
-    "SHARED_PARAMS",
-    "STATS",
-    "SURFACE_PARAMS",
-    "CohortFit",
-    "ConditionData",
-    "FitResult",
-    "PaperModelFit",
-    "SharedFit",
-    "Surface",
-    "SurfaceFit",
-    "cohort_tables",
-    "default_A_grid",
-    "fit_cohort",
-    "fit_condition",
-    "fit_data",
-    "metronome_effect",
-    "fit_paper",
-    "fit_paper_model",
-    "fit_shared",
-    "fit_shared_data",
-    "fit_subjects",
-    "fit_surface",
-    "fit_surface_cohort",
-    "fit_surface_subjects",
-    "objective_curve",
-    "paper_model_table",
-    "profile_interval",
-    "refine_grid",
-    "series_statistics",
-    "settings_grids",
-    "shared_summary",
-    "shared_tables",
-    "simulated_means",
-    "simulation_table",
-    "split_conditions",
-    "surface_table",
-]
+from gaitfractal._lazy import exports
+
+#: Module -> the public names it holds (every name of ``__all__``, once).
+_HOMES = {
+    "._per_condition": (
+        "fit_cohort", "fit_condition", "fit_data", "fit_subjects", "objective_curve",
+        "simulated_means",
+    ),
+    "._design": ("DEFAULT_BY", "ConditionData", "split_conditions"),
+    "._effects": ("metronome_effect",),
+    "._paper_model": ("PAPER_MODEL_LENGTHS", "fit_paper", "fit_paper_model", "paper_model_table"),
+    "._results": (
+        "CohortFit", "FitResult", "PaperModelFit", "SharedFit", "SurfaceFit", "cohort_tables",
+    ),
+    "._shared": (
+        "CHI2_1_95", "SHARED_COLUMNS", "fit_shared", "fit_shared_data", "profile_interval",
+        "shared_tables",
+    ),
+    "._surface": (
+        "SURFACE_PARAMS", "Surface", "fit_surface", "fit_surface_cohort", "fit_surface_subjects",
+        "settings_grids", "surface_table",
+    ),
+    "._table": ("default_A_grid", "refine_grid", "series_statistics", "simulation_table"),
+    "._vocabulary": ("DEFAULT_STATS", "FINE_POINTS", "MIN_SEEDS", "SHARED_PARAMS", "STATS"),
+    "._curve": ("inflate_interval",),
+    "._calibration": ("CALIBRATION_COLUMNS", "calibration_cohort", "cohort_observed", "score_fit"),
+    "._coverage": (
+        "CALIBRATION_TARGETS", "calibration_table", "coverage", "estimate_inflation", "split_of",
+        "verdict", "wilson_interval",
+    ),
+}
+
+__all__, __getattr__, __dir__ = exports(__name__, _HOMES)

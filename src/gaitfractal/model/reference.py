@@ -1,7 +1,7 @@
 """Adaptive reference integrator of the forced Van der Pol oscillator (tests, benchmarks).
 
 :func:`reference_stride_intervals` solves the same model as
-:func:`gaitfractal.model.scpg.vdp_stride_intervals` with ``scipy.integrate.solve_ivp``
+:func:`gaitfractal.model.vdp_stride_intervals` with ``scipy.integrate.solve_ivp``
 (DOP853) and event location, about a thousand times more slowly; the fixed-step RK4
 kernel is checked against it (docs/method.md §3).
 """
@@ -12,10 +12,16 @@ import math
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+from scipy.integrate import solve_ivp
 
-from gaitfractal.model.scpg import DEFAULT_MAX_CYCLE_PERIODS, _as_freqs
+from gaitfractal.model._oscillator import _as_freqs
+from gaitfractal.model.scpg import DEFAULT_MAX_CYCLE_PERIODS, SCPGParams
 
 __all__ = ["reference_stride_intervals"]
+
+#: The model's configured defaults (``scpg_*``): the one source of this module's keyword
+#: defaults.
+_MODEL = SCPGParams()
 
 
 def reference_stride_intervals(
@@ -23,9 +29,9 @@ def reference_stride_intervals(
     f0: float,
     A: float,
     *,
-    mu: float = 1.0,
-    p: float = 1.0,
-    y0: tuple[float, float] = (1e-3, 0.0),
+    mu: float = _MODEL.mu,
+    p: float = _MODEL.p,
+    y0: tuple[float, float] = (_MODEL.x_init, _MODEL.v_init),
     rtol: float = 1e-10,
     atol: float = 1e-12,
 ) -> NDArray[np.float64]:
@@ -43,8 +49,6 @@ def reference_stride_intervals(
     NDArray[float64], shape (n,)
         Cycle durations (s).
     """
-    from scipy.integrate import solve_ivp
-
     freqs = _as_freqs(inner_freqs)
     w0 = 2.0 * math.pi * f0
     p2 = p * p

@@ -8,7 +8,10 @@
 - :mod:`~gaitfractal.report.estimator_check`: the estimators on exact fGn, in a few lines;
 - :mod:`~gaitfractal.report.multifractality`: the multifractality check's verdicts;
 - :mod:`~gaitfractal.report.sensitivity`: the one-at-a-time sensitivity analysis, its
-  table and its summary.
+  table and its summary;
+- :mod:`~gaitfractal.report.qc`: a database's QC report (what cleaning removed);
+- :mod:`~gaitfractal.report.calibration`: the calibration of the fit's intervals;
+- :mod:`~gaitfractal.report.shared_fit`: the summary of the optional shared fit.
 
 The numbers and test statistics these tables quote are computed in
 :mod:`gaitfractal.estimators` (e.g. :func:`~gaitfractal.estimators.reproduced_values`,
@@ -18,56 +21,22 @@ here; its module is loaded on first use (PEP 562).
 
 from __future__ import annotations
 
-import importlib
-from typing import Any
+from gaitfractal._lazy import exports
 
 #: Module -> the public names it holds (every name of ``__all__``, once).
 _HOMES = {
-    "estimator_check": ("fgn_check_markdown",),
-    "groups": ("fit_section", "groups_markdown", "parameter_verdict"),
-    "headline": ("chaos_markdown", "headline_markdown", "maturation_markdown",
+    ".calibration": ("calibration_markdown",),
+    ".estimator_check": ("fgn_check_markdown",),
+    ".groups": ("fit_section", "groups_markdown", "parameter_verdict"),
+    ".headline": ("chaos_markdown", "headline_markdown", "maturation_markdown",
                  "paper_model_markdown"),
-    "multifractality": ("multifractality_markdown",),
-    "reproduction": ("choose_figure_subject", "reproduction_table"),
-    "sensitivity": ("DEFAULT", "VARIANT_KEYS", "Variant", "cohort_shifts", "parse_variants",
+    ".multifractality": ("multifractality_markdown",),
+    ".qc": ("qc_report",),
+    ".reproduction": ("choose_figure_subject", "reproduction_table"),
+    ".sensitivity": ("DEFAULT", "VARIANT_KEYS", "Variant", "cohort_shifts", "parse_variants",
                     "sensitivity_markdown", "sensitivity_table", "summarise_series",
                     "variant_reproduction", "verdict_shifts"),
+    ".shared_fit": ("shared_summary",),
 }
-_MODULE_OF = {name: module for module, names in _HOMES.items() for name in names}
 
-__all__ = [
-    "DEFAULT",
-    "VARIANT_KEYS",
-    "Variant",
-    "chaos_markdown",
-    "choose_figure_subject",
-    "cohort_shifts",
-    "fgn_check_markdown",
-    "fit_section",
-    "groups_markdown",
-    "headline_markdown",
-    "maturation_markdown",
-    "multifractality_markdown",
-    "paper_model_markdown",
-    "parameter_verdict",
-    "parse_variants",
-    "reproduction_table",
-    "sensitivity_markdown",
-    "sensitivity_table",
-    "summarise_series",
-    "variant_reproduction",
-    "verdict_shifts",
-]
-
-
-def __getattr__(name: str) -> Any:
-    module = _MODULE_OF.get(name)
-    if module is None:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted({*globals(), *__all__})
+__all__, __getattr__, __dir__ = exports(__name__, _HOMES)

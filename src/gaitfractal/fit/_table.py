@@ -26,7 +26,11 @@ from numpy.typing import ArrayLike, NDArray
 from gaitfractal._progress import Progress
 from gaitfractal._validation import check_int, check_seeds
 from gaitfractal.estimators.summary import process
-from gaitfractal.model.scpg import SCPGParams, inner_frequencies, simulate_from_frequencies
+from gaitfractal.fit._vocabulary import (
+    _DEFAULTS,
+    STATS,
+)
+from gaitfractal.model import SCPGParams, inner_frequencies, simulate_from_frequencies
 from gaitfractal.settings import (
     FIT_PARAM_SETS,
     AnalysisSettings,
@@ -36,11 +40,6 @@ from gaitfractal.settings import (
 )
 
 __all__ = [
-    "DEFAULT_STATS",
-    "FINE_POINTS",
-    "MIN_SEEDS",
-    "SHARED_PARAMS",
-    "STATS",
     "SURFACE_PARAMS",
     "check_params",
     "default_A_grid",
@@ -51,42 +50,6 @@ __all__ = [
     "simulation_table",
     "surface_table",
 ]
-
-#: Statistics of a simulated series that a fit can match (see estimators.summarise).
-STATS = ("h0", "sigma", "cv", "alpha", "mean_s")
-
-
-#: Statistics matched by default.
-DEFAULT_STATS = ("h0", "sigma", "cv", "alpha")
-
-
-#: Fewest seeds a fit accepts (a seed bootstrap needs two); use >= 20 for real fits.
-MIN_SEEDS = 2
-
-
-#: Points per grid interval of the fine search of the interpolated objective.
-FINE_POINTS = 64
-
-
-#: Shared SCPG parameters :func:`fit_shared` may fit.
-SHARED_PARAMS = ("gamma", "r0n", "B", "C")
-
-
-
-
-def check_stats(stats: Sequence[str], allowed: Sequence[str] = STATS) -> tuple[str, ...]:
-    if isinstance(stats, str):
-        stats = (stats,)
-    out = tuple(stats)
-    if not out:
-        raise ValueError(f"stats is empty; choose from {tuple(allowed)}.")
-    for k in out:
-        if k not in allowed:
-            raise ValueError(f"unknown stat name {k!r} in stats; choose from {tuple(allowed)}.")
-    if len(set(out)) != len(out):
-        raise ValueError(f"stats has duplicates: {out}; list each statistic once.")
-    return out
-
 
 def check_grid(values: ArrayLike, name: str = "A_grid") -> NDArray[np.float64]:
     arr = np.atleast_1d(np.asarray(values, dtype=float))
@@ -128,7 +91,8 @@ def check_lengths(n_strides: int | Sequence[int], n_seeds: int) -> tuple[int, ..
 
 
 
-def default_A_grid(lo: float = 0.25, hi: float = 32.0, per_octave: int = 2) -> NDArray:
+def default_A_grid(lo: float = _DEFAULTS.A_min, hi: float = _DEFAULTS.A_max,
+                   per_octave: int = _DEFAULTS.A_per_octave) -> NDArray:
     """Log-spaced A grid ``lo * 2**(k / per_octave)`` up to ``hi`` (default 15 values).
 
     Examples
@@ -396,11 +360,11 @@ def surface_table(
         Parameter -> grid (positive, strictly increasing), with the keys in the order of
         :data:`SURFACE_PARAMS`: ``{"A": ..., "r0n": ...}`` or with ``"C"`` too.
     n_strides : int or sequence of int
-        As in :func:`~gaitfractal.fit.table.simulation_table`.
+        As in :func:`~gaitfractal.fit.simulation_table`.
     seeds : sequence of int
         The same seeds serve every node (common random numbers).
     analysis, cleaning, n_jobs
-        As in :func:`~gaitfractal.fit.table.simulation_table`.
+        As in :func:`~gaitfractal.fit.simulation_table`.
 
     Returns
     -------

@@ -15,13 +15,13 @@ _TARGET_LABELS = {"condition": "A_condition", "gmean": "subjects' geometric mean
 
 
 def calibration_figure(table: pd.DataFrame, rows: pd.DataFrame, *,
-                       band: tuple[float, float] = (0.90, 0.99), nominal: float = 0.95):
+                       band: tuple[float, float], nominal: float = 0.95):
     """Coverage per condition with its binomial interval, and the fitted A against truth.
 
     Parameters
     ----------
     table : DataFrame
-        :func:`~gaitfractal.fit.calibration.calibration_table` (condition, target,
+        :func:`~gaitfractal.fit.calibration_table` (condition, target,
         intervals, n, coverage, coverage_low, coverage_high).
     rows : DataFrame
         The calibration rows (condition, pace, A_hat, A_low, A_high, A_condition,

@@ -21,16 +21,11 @@ from gaitfractal import rng as streams
 from gaitfractal._progress import Progress
 from gaitfractal._validation import check_fraction, check_int, check_rng, check_seeds
 from gaitfractal.conditions import PACES, WALKS, is_metronome, sort_conditions
-from gaitfractal.fit.curve import at_boundary, curve_from, interval, model_variance, table_arrays
-from gaitfractal.fit.results import PaperModelFit
-from gaitfractal.fit.table import (
-    check_grid,
-    check_lengths,
-    check_stats,
-    run_jobs,
-    series_statistics,
-)
-from gaitfractal.model.scpg import paired_series, paper_params
+from gaitfractal.fit._curve import at_boundary, curve_from, interval, model_variance, table_arrays
+from gaitfractal.fit._results import PaperModelFit
+from gaitfractal.fit._table import check_grid, check_lengths, run_jobs, series_statistics
+from gaitfractal.fit._vocabulary import _DEFAULTS, check_stats
+from gaitfractal.model import paired_series, paper_params
 from gaitfractal.paper import PAPER_A, PAPER_LENGTHS, figures_of
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
 
@@ -92,7 +87,7 @@ def paper_model_table(
     base_params : mapping, optional
         Other SCPGParams fields (f0 and A are the paper's per condition).
     analysis, cleaning, n_jobs
-        As in :func:`~gaitfractal.fit.table.simulation_table`.
+        As in :func:`~gaitfractal.fit.simulation_table`.
     log : callable, optional
         Receives a progress line (with an estimate of the time left) per seed.
 
@@ -141,8 +136,8 @@ def fit_paper_model(
     target: Mapping[tuple[str, bool], tuple[float, float]] | None = None,
     quantities: Sequence[str] = ("h0", "sigma"),
     paper_gamma: float = 0.02,
-    n_boot: int = 200,
-    ci: float = 0.95,
+    n_boot: int = _DEFAULTS.n_boot,
+    ci: float = _DEFAULTS.ci,
     rng: np.random.Generator,
 ) -> PaperModelFit:
     """Fit gamma, per reading of X, to the paper's model figures (h0 and sigma).
