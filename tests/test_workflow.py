@@ -136,7 +136,9 @@ def test_refresh_refetches_what_changed_and_reruns_its_record(umwdb_run, umwdb_c
 def test_checksum_failure_stops_before_tables(umwdb_server, tmp_path):
     (umwdb_server.root / "umwdb" / "1.0.0" / "data" / "1n.txt").write_text("1\t1\n")
     work = tmp_path / "work"
-    proc = run_snakemake(work, *fixture_config(umwdb_server))
+    # the records' target: the data-independent jobs would run to their end first
+    proc = run_snakemake(work, *fixture_config(umwdb_server),
+                         targets=("results/umwdb/tables/records.tsv",))
     assert proc.returncode != 0
     assert "checksum mismatch for data/1n.txt" in proc.stdout + proc.stderr
     assert not (work / "data" / "raw" / "umwdb" / "1.0.0" / "data" / "1n.txt").exists()
@@ -209,27 +211,26 @@ def test_children_database_from_local_server(served_maturation, http_root, tmp_p
 
 
 def test_childrens_like_database_bands_and_age_trends(http_root, server, tmp_path):
-    """A children's database (the gait-maturation-db preset: a single group, split into age
-    bands) at six children: bands, a fit per band, the trends with age and their figure."""
+    """A children's database (the gait-maturation-db preset: one group, split into age
+    bands) at six children, up to the exponents against age and their figure (the fit per
+    band is the local cohort's test; the real children's run is the test above)."""
     build_maturation_like(http_root)
     work = tmp_path / "work"
     proc = run_snakemake(work, f"physionet_base_url={server.url}", "database=gait-maturation-db",
-                         "expected_records=6", "min_strides=50", *SMALL)
+                         "expected_records=6", "min_strides=50", *SMALL,
+                         targets=("results/gait-maturation-db/figures/age.png",))
     assert proc.returncode == 0, proc.stderr[-3000:]
     res = work / "results" / "gait-maturation-db"
     records = pd.read_csv(res / "tables" / "records.tsv", sep="\t")
     assert len(records) == 6 and records.band.nunique() == 3
     assert (records.groupby("band").size() == 2).all() and (records.condition == records.band).all()
     assert np.allclose(records.age_years.sort_values(), np.array(CHILD_MONTHS) / 12, atol=0.01)
-    fit = pd.read_csv(res / "tables" / "fit_parameters.tsv", sep="\t")
-    assert fit.condition.tolist() == list(dict.fromkeys(records.band))
-    assert ((fit.A_low <= fit.A) & (fit.A <= fit.A_high)).all()
-    assert fit.age_years.is_monotonic_increasing
+    ages = pd.read_csv(res / "tables" / "age.tsv", sep="\t")
+    assert len(ages) == 6 and {"age_months", "h0", "alpha"} <= set(ages.columns)
+    assert ages.alpha.between(0, 2).all()
     trends = pd.read_csv(res / "tables" / "age_trends.tsv", sep="\t")
-    assert {"h0", "alpha"} <= set(trends.iloc[:, 0]) | set(trends.columns)
-    for name in ("age.png", "fit_groups.png", "groups.png", "qc.png"):
-        assert (res / "figures" / name).stat().st_size > 1000, name
-    assert "years" in (res / "tables" / "headline.md").read_text()
+    assert len(trends) >= 2 and trends.n.eq(6).all() and trends.pearson_r.between(-1, 1).all()
+    assert (res / "figures" / "age.png").stat().st_size > 1000
 
 
 @pytest.mark.parametrize("config, message", [
