@@ -4,46 +4,25 @@ from __future__ import annotations
 
 import hashlib
 import shutil
-import subprocess
-import sys
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import REPO, build_umwdb_like, write_sha256sums
+from conftest import (
+    CHILD_MONTHS,
+    MODEL_RULES,
+    SMALL,
+    build_maturation_like,
+    build_umwdb_like,
+    copy_run,
+    fixture_config,
+    jobs_run,
+    run_snakemake,
+    write_sha256sums,
+)
 
 pytestmark = [pytest.mark.workflow, pytest.mark.slow]
-SNAKEMAKE = Path(sys.executable).with_name("snakemake")
-
-
-def run_snakemake(workdir: Path, *config: str, targets: tuple[str, ...] = (),
-                  extra: tuple[str, ...] = (), plain: bool = False
-                  ) -> subprocess.CompletedProcess:
-    """Run the repository's Snakefile in ``workdir`` with its own copy of config/
-    (``plain``: as a user types it, without --show-failed-logs)."""
-    if not (workdir / "config").exists():
-        shutil.copytree(REPO / "config", workdir / "config")
-    cmd = [str(SNAKEMAKE), "-s", str(REPO / "Snakefile"), "-d", str(workdir), "-j2",
-           *(() if plain else ("--show-failed-logs",)), *extra, *targets,
-           "--config", *config]
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=600)
-
-
-# Small ensembles, grids and bootstraps: the workflow test checks the plumbing; the
-# statistics are tested on their own in test_holder, test_scpg and test_fit.
-SMALL = ("surrogates_n=8", "scpg_n_seeds=3", "scpg_strides_slow=700", "scpg_strides_normal=700",
-         "scpg_strides_fast=700", "fit_n_seeds=3", "fit_A_per_octave=1", "fit_refine=1",
-         "fit_n_boot=20", "fit_paper_n_seeds=3", "fit_paper_gammas=0.01,0.02",
-         "check_fgn_n=3", "check_fgn_H=0.5,0.8", "check_fgn_lengths=512",
-         "lyapunov_A=1,4", "lyapunov_mu=1", "lyapunov_n_init=2", "lyapunov_duration=120",
-         "lyapunov_transient=20")
-
-
-def fixture_config(server) -> tuple[str, ...]:
-    return (f"physionet_base_url={server.url}", "expected_records=12", "min_strides=50",
-            "download_retries=1", "download_backoff=0.01", *SMALL)
 
 
 @pytest.fixture
@@ -52,10 +31,15 @@ def umwdb_server(http_root, server):
     return server
 
 
-def test_umwdb_like_end_to_end(umwdb_server, tmp_path):
-    work = tmp_path / "work"
-    proc = run_snakemake(work, *fixture_config(umwdb_server))
-    assert proc.returncode == 0, proc.stderr[-3000:]
+def test_umwdb_like_end_to_end(umwdb_run, tmp_path):
+    """The session's full run of the umwdb-like database (conftest.umwdb_run), which took
+    the data-independent outputs from the session's model run (conftest.model_run)."""
+    work = umwdb_run.work
+    # the model's outputs were copied in and taken as up to date: none of their jobs ran
+    ran = jobs_run(umwdb_run.proc)
+    assert ran["holder_record"] == 12 and ran["fit"] == 1, ran
+    assert not set(ran) & set(MODEL_RULES), ran
+    assert ran["scpg_ensemble"] == ran["scpg_holder"] == 3, ran  # the fitted ensembles alone
     tables = work / "results" / "umwdb" / "tables"
     records = pd.read_csv(tables / "records.tsv", sep="\t")
     strides = pd.read_csv(tables / "strides.tsv", sep="\t")
@@ -82,35 +66,37 @@ def test_umwdb_like_end_to_end(umwdb_server, tmp_path):
     assert {"h0", "sigma", "alpha", "z_fgn", "p_shuffle"} <= set(summary.columns)
     manifest = pd.read_csv(work / "data" / "raw" / "umwdb" / "1.0.0" / "MANIFEST.tsv",
                            sep="\t")
-    assert manifest.source_url.str.startswith(umwdb_server.url).all()
+    assert manifest.source_url.str.startswith(umwdb_run.url).all()
 
-    # a second run from scratch (of these outputs alone) gives byte-identical tables and
-    # figures
+    # a second run from scratch (of these outputs alone, from the downloaded files) gives
+    # byte-identical tables and figures: the records, a PNG and a PDF, one record's Hölder
+    # analysis (with its surrogates), one model ensemble and the paper-model fit. (That the
+    # fit's parallel simulations equal the serial ones is tests/fit/test_fit.py's.)
     digests = {p: hashlib.sha256((work / p).read_bytes()).hexdigest()
                for p in ("results/umwdb/tables/strides.tsv", "results/umwdb/tables/records.tsv",
-                         "results/umwdb/figures/fig01.pdf", "results/umwdb/figures/fig02.png",
-                         "results/umwdb/tables/holder_summary.tsv",
-                         "results/umwdb/tables/reproduction.tsv",
-                         "results/umwdb/tables/fit_parameters.tsv",
-                         "results/umwdb/figures/fig09.png", "results/umwdb/figures/fig04.pdf",
+                         "results/umwdb/figures/qc.png", "results/umwdb/figures/qc.pdf",
+                         "results/umwdb/holder/1-slow-free.tsv",
+                         "results/umwdb/holder/summary/2-fast-metronome.tsv",
+                         "results/umwdb/scpg/paper/slow.tsv",
                          "results/model/paper_model_fit.tsv")}
-    shutil.rmtree(work / "results")
-    assert run_snakemake(work, *fixture_config(umwdb_server), targets=tuple(digests)
-                         ).returncode == 0
+    again = tmp_path / "work"
+    copy_run(work, again, parts=("config", "data"))
+    proc = run_snakemake(again, *umwdb_run.config, targets=tuple(digests))
+    assert proc.returncode == 0, proc.stderr[-3000:]
     for p, d in digests.items():
-        assert hashlib.sha256((work / p).read_bytes()).hexdigest() == d, p
+        assert hashlib.sha256((again / p).read_bytes()).hexdigest() == d, p
     # and with these in place nothing they depend on is left to do
-    proc = run_snakemake(work, *fixture_config(umwdb_server), targets=tuple(digests),
-                         extra=("-n",))
+    proc = run_snakemake(again, *umwdb_run.config, targets=tuple(digests), extra=("-n",))
     assert "Nothing to be done" in proc.stdout + proc.stderr
 
 
-def test_refresh_refetches_what_changed_and_reruns_its_record(umwdb_server, tmp_path):
-    work = tmp_path / "work"
+def test_refresh_refetches_what_changed_and_reruns_its_record(umwdb_run, umwdb_copy, server,
+                                                              http_root):
+    # the session's run, its database served again by this test's server
+    shutil.copytree(umwdb_run.work.parent / "served", http_root, dirs_exist_ok=True)
+    umwdb_server, work = server, umwdb_copy
     # the per-record stage is enough to see what reruns
     summary = ("results/umwdb/tables/holder_summary.tsv",)
-    proc = run_snakemake(work, *fixture_config(umwdb_server), targets=summary)
-    assert proc.returncode == 0, proc.stderr[-3000:]
 
     # refresh with nothing changed: no file refetched, nothing downstream reruns
     proc = run_snakemake(work, *fixture_config(umwdb_server), targets=("refresh",))
@@ -150,7 +136,9 @@ def test_refresh_refetches_what_changed_and_reruns_its_record(umwdb_server, tmp_
 def test_checksum_failure_stops_before_tables(umwdb_server, tmp_path):
     (umwdb_server.root / "umwdb" / "1.0.0" / "data" / "1n.txt").write_text("1\t1\n")
     work = tmp_path / "work"
-    proc = run_snakemake(work, *fixture_config(umwdb_server))
+    # the records' target: the data-independent jobs would run to their end first
+    proc = run_snakemake(work, *fixture_config(umwdb_server),
+                         targets=("results/umwdb/tables/records.tsv",))
     assert proc.returncode != 0
     assert "checksum mismatch for data/1n.txt" in proc.stdout + proc.stderr
     assert not (work / "data" / "raw" / "umwdb" / "1.0.0" / "data" / "1n.txt").exists()
@@ -222,6 +210,29 @@ def test_children_database_from_local_server(served_maturation, http_root, tmp_p
     assert "r0n:" in (tables / "headline.md").read_text()
 
 
+def test_childrens_like_database_bands_and_age_trends(http_root, server, tmp_path):
+    """A children's database (the gait-maturation-db preset: one group, split into age
+    bands) at six children, up to the exponents against age and their figure (the fit per
+    band is the local cohort's test; the real children's run is the test above)."""
+    build_maturation_like(http_root)
+    work = tmp_path / "work"
+    proc = run_snakemake(work, f"physionet_base_url={server.url}", "database=gait-maturation-db",
+                         "expected_records=6", "min_strides=50", *SMALL,
+                         targets=("results/gait-maturation-db/figures/age.png",))
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    res = work / "results" / "gait-maturation-db"
+    records = pd.read_csv(res / "tables" / "records.tsv", sep="\t")
+    assert len(records) == 6 and records.band.nunique() == 3
+    assert (records.groupby("band").size() == 2).all() and (records.condition == records.band).all()
+    assert np.allclose(records.age_years.sort_values(), np.array(CHILD_MONTHS) / 12, atol=0.01)
+    ages = pd.read_csv(res / "tables" / "age.tsv", sep="\t")
+    assert len(ages) == 6 and {"age_months", "h0", "alpha"} <= set(ages.columns)
+    assert ages.alpha.between(0, 2).all()
+    trends = pd.read_csv(res / "tables" / "age_trends.tsv", sep="\t")
+    assert len(trends) >= 2 and trends.n.eq(6).all() and trends.pearson_r.between(-1, 1).all()
+    assert (res / "figures" / "age.png").stat().st_size > 1000
+
+
 @pytest.mark.parametrize("config, message", [
     (("holder_s_l0=3",), "unknown config key 'holder_s_l0' (did you mean holder_s_lo"),
     (("fit_paper_gammas=1.2.3",), "config key fit_paper_gammas='1.2.3' is not a "
@@ -251,11 +262,8 @@ def test_plain_snakemake_shows_a_mapping_error_on_the_console(http_root, server,
     assert "data/one-slowish.txt" in out
 
 
-def test_a_mistyped_record_target_names_the_records(umwdb_server, tmp_path):
-    work = tmp_path / "work"
-    assert run_snakemake(work, *fixture_config(umwdb_server),
-                         targets=("results/umwdb/tables/records.tsv",)).returncode == 0
-    proc = run_snakemake(work, *fixture_config(umwdb_server), extra=("-n",),
+def test_a_mistyped_record_target_names_the_records(umwdb_run, umwdb_copy):
+    proc = run_snakemake(umwdb_copy, *umwdb_run.config, extra=("-n",),
                          targets=("results/umwdb/holder/1-slwo-free.tsv",))
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0
