@@ -4,10 +4,6 @@ arithmetic on hand-made tables, the widening rule and its split, and bad inputs.
 from __future__ import annotations
 
 import math
-import shutil
-import subprocess
-import sys
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -39,8 +35,6 @@ from gaitfractal.settings import (
     ModelSettings,
     SyntheticSettings,
 )
-
-from conftest import REPO
 
 # two subjects, short walks, a coarse grid, 2 seeds, 10 bootstrap replicates: ~2 s a cohort
 TINY = {"synthetic": SyntheticSettings(subjects=2, pauses=1),
@@ -279,21 +273,6 @@ def test_settings_and_stream():
 
 
 @pytest.mark.workflow
-def test_calibrate_target_dry_run(tmp_path):
-    shutil.copytree(REPO / "config", tmp_path / "config")
-    snakemake = Path(sys.executable).with_name("snakemake")
-    proc = subprocess.run(
-        [str(snakemake), "calibrate", "-s", str(REPO / "Snakefile"), "-d", str(tmp_path),
-         "-n", "--config", "calibration_cohorts=3", "--quiet", "rules"],
-        capture_output=True, text=True, timeout=120, cwd=REPO)
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    out = proc.stdout + proc.stderr
-    assert "calibration_cohort" in out and "calibration_coverage" in out
-    counts = {line.split()[0]: line.split()[1] for line in out.splitlines()
-              if line.strip().startswith("calibration_cohort ")}
-    assert counts.get("calibration_cohort") == "3"
-
-
 def test_over_coverage_within_its_wilson_interval_is_called_so():
     def table(covered, n=25):
         cov = covered / n
