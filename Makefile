@@ -1,7 +1,8 @@
 # gaitfractal: one-command set-up and runs. Every target bootstraps .venv from
-# environment.lock (hash-pinned) when it is missing or older than the lock. pip does not
-# byte-compile the packages (--no-compile): Python compiles the modules a run imports, a
-# fraction of them, which takes the install from about 130 to 45 CPU seconds.
+# environment.lock (hash-pinned) when it is missing or older than the lock. pip
+# byte-compiles the packages at install (about 85 CPU s): where PYTHONDONTWRITEBYTECODE is
+# set (this project's CI) nothing is cached later, so without it every Snakemake job would
+# compile its imports anew (about 5 s a job instead of 1).
 PYTHON ?= python3.11
 VENV   := .venv
 BIN    := $(VENV)/bin
@@ -38,8 +39,8 @@ help:
 $(STAMP): environment.lock pyproject.toml
 	@command -v $(PYTHON) >/dev/null || { echo "error: $(PYTHON) not found; install Python 3.11 or run 'make PYTHON=/path/to/python3.11 ...'" >&2; exit 1; }
 	@$(T0); set -e; $(PYTHON) -m venv $(VENV) && \
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-compile --require-hashes -r environment.lock && \
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-compile --no-deps --no-build-isolation -e . ; \
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check --require-hashes -r environment.lock && \
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e . ; \
 	mkdir -p $(TIMINGS); echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/install.s
 	@touch $(STAMP)
 
