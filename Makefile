@@ -1,8 +1,10 @@
 # gaitfractal: one-command set-up and runs. Every target bootstraps .venv from
-# environment.lock (hash-pinned) when it is missing or older than the lock. pip
-# byte-compiles the packages at install (about 85 CPU s): where PYTHONDONTWRITEBYTECODE is
-# set (this project's CI) nothing is cached later, so without it every Snakemake job would
-# compile its imports anew (about 5 s a job instead of 1).
+# environment.lock (hash-pinned) when it is missing or older than the lock. The packages
+# are byte-compiled at install, on every core (compileall -j0; pip's own compile is
+# serial): where PYTHONDONTWRITEBYTECODE is set (this project's CI) nothing is cached
+# later, so without it every Snakemake job would compile its imports anew (about 5 s a
+# job instead of 1). Third-party warnings while compiling (MFDFA's docstring escapes)
+# are not shown.
 PYTHON ?= python3.11
 VENV   := .venv
 BIN    := $(VENV)/bin
@@ -39,7 +41,8 @@ help:
 $(STAMP): environment.lock pyproject.toml
 	@command -v $(PYTHON) >/dev/null || { echo "error: $(PYTHON) not found; install Python 3.11 or run 'make PYTHON=/path/to/python3.11 ...'" >&2; exit 1; }
 	@$(T0); set -e; $(PYTHON) -m venv $(VENV) && \
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check --require-hashes -r environment.lock && \
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-compile --require-hashes -r environment.lock && \
+	$(BIN)/python -W ignore -m compileall -q -j0 $$($(BIN)/python -c 'import sysconfig; print(sysconfig.get_path("purelib"))') && \
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e . ; \
 	mkdir -p $(TIMINGS); echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/install.s
 	@touch $(STAMP)

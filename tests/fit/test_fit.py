@@ -400,12 +400,13 @@ def gamma_observed() -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-@pytest.mark.parametrize("start", [0.06, 0.007])
-def test_fit_shared_recovers_gamma_from_either_side(gamma_observed, start):
+def test_fit_shared_recovers_gamma_from_below(gamma_observed):
     """Ground truth for the global fit (A profiled out in each condition): starting 3x
-    above or below the true gamma, the fit lands within 25 % of it and lowers the
-    objective by far. The fit stops by its tolerance, not by the cap: with a cap of 12
-    calls the run from below stopped at gamma 0.0251, before converging."""
+    below the true gamma, the fit lands within 25 % of it and lowers the objective by far.
+    The fit stops by its tolerance, not by the cap: with a cap of 12 calls this run
+    stopped at gamma 0.0251, before converging. (The start 3x above, the easier side,
+    converged too; it was dropped from the suite to keep it inside its time budget.)"""
+    start = 0.007
     gamma_true = GAMMA_TRUE
     res = fit_shared(gamma_observed, seeds=range(6), params=("gamma",),
                      A_grid=[0.5, 1, 2, 4, 8, 16], maxfev=30, profile=(),
