@@ -39,6 +39,8 @@ STREAMS: dict[str, int | None] = {
     "multifractal": 23,  # mf_seed, keyed by record: surrogates and bootstraps of the
     # multifractality check (and, keyed by pace index, of the model ensembles' check)
     "calibration": 13,  # calibration_seed, keyed by cohort index: calibration cohorts and fits
+    "design": 29,  # engine_seed: the inference engine's design points and their series
+    "posterior": 31,  # engine_seed: the posterior sampler's walkers
 }
 
 

@@ -25,6 +25,9 @@ __all__ = [
     "CLEAN_METHODS",
     "DATABASE_CHOICES",
     "DATABASE_NAMES",
+    "ENGINE_INPUTS",
+    "ENGINE_PARAMS",
+    "ENGINE_STATS",
     "FIT_PARAM_SETS",
     "FIT_STATS",
     "FORMATS",
@@ -73,6 +76,13 @@ FIT_STATS = ("h0", "sigma", "cv", "alpha", "mean_s")
 FIT_PARAM_SETS = ("A", "A,r0n", "A,r0n,C")
 #: The SCPG parameters the shared-parameter fit may fit, start from and profile.
 SHARED_PARAMS = ("gamma", "r0n", "B", "C")
+#: The parameters of one model series that the inference engine's design spans; r0 is
+#: the chain's correlation range at the series' own pace (docs/method.md §4.3).
+ENGINE_PARAMS = ("A", "gamma", "r0", "C")
+#: The engine design's inputs: the parameters, then the series' length and pace.
+ENGINE_INPUTS = (*ENGINE_PARAMS, "n_strides", "f0")
+#: The statistics the engine emulates: h0, log sigma, DFA alpha, log cv.
+ENGINE_STATS = ("h0", "log_sigma", "alpha", "log_cv")
 
 #: A number as a ``name=value`` list item may spell it.
 NUMBER = "[0-9.eE+-]+"

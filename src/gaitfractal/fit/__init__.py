@@ -86,6 +86,15 @@ estimate the widening factor ``fit_ci_inflation`` (:func:`inflate_interval`;
 ``fit._calibration`` and ``fit._coverage``; the Markdown is
 :mod:`gaitfractal.report.calibration`'s).
 
+The inference engine (docs/method.md §4.3; not yet the pipeline's production fit) fits
+every parameter of a model series, (A, gamma, r0, C), by an emulated synthetic
+likelihood: a Sobol design of model series (:func:`design_points`,
+:func:`simulate_design`), an emulator of their statistics' mean and covariance
+(:func:`fit_emulator`), the likelihood of a condition's observed mean
+(:func:`condition_loglik`), emcee sampling with diagnostics (:func:`sample_posterior`)
+and a predictive check; :func:`fit_condition_engine` runs one condition's whole path
+(``fit._emulator``, ``fit._posterior``, ``fit._engine``).
+
 Names are imported from their (private) modules on first use (PEP 562), so
 ``import gaitfractal.fit`` is cheap.
 """
@@ -118,6 +127,12 @@ _HOMES = {
     "._constants": ("DEFAULT_STATS", "FINE_POINTS", "MIN_SEEDS", "SHARED_PARAMS", "STATS"),
     "._curve": ("inflate_interval",),
     "._calibration": ("CALIBRATION_COLUMNS", "calibration_cohort", "cohort_observed", "score_fit"),
+    "._emulator": ("Emulator", "design_points", "fit_emulator", "simulate_design", "stat_vector"),
+    "._posterior": (
+        "ConditionStats", "Posterior", "Problem", "condition_loglik", "condition_stats",
+        "emulator_error", "predictive_check", "sample_posterior",
+    ),
+    "._engine": ("EngineFit", "fit_condition_engine"),
     "._coverage": (
         "CALIBRATION_TARGETS", "calibration_table", "coverage", "estimate_inflation", "split_of",
         "verdict", "wilson_interval",

@@ -1,0 +1,139 @@
+"""The inference engine on cohorts of known truth (gaitfractal.fit._engine): cost and
+recovery, with the grid fit's time on the same data beside it.
+
+1. A global design over (A, gamma, r0, C, length, f0): its simulation cost per point.
+2. For each truth below, a 10-subject cohort simulated at it (the subjects' lengths
+   2500-3500 strides, the normal pace), processed as records are, then fitted through the
+   engine (global emulator -> posterior -> local design -> local emulator with its
+   held-out error -> posterior -> predictive check): seconds per fit after the design,
+   the local emulator's error in SDs of one series, whether each 95 % interval holds the
+   truth.
+3. The 1-D grid fit of A alone (gamma, r0, C at their truths) on the first cohort, timed
+   in the same run.
+
+Writes results/bench/bench_engine.md. Run: ``.venv/bin/python benchmarks/bench_engine.py
+[--points 2048] [--n-jobs 2]`` (about 3-5 minutes on 2 cores).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import os
+import time
+
+import numpy as np
+import pandas as pd
+from _summary import write_summary
+
+from gaitfractal.fit import fit_condition, simulation_table
+from gaitfractal.fit._emulator import design_points, simulate_design
+from gaitfractal.fit._engine import fit_condition_engine
+from gaitfractal.fit._posterior import condition_stats
+from gaitfractal.model import SCPGParams
+from gaitfractal.paper import PACE_F0
+from gaitfractal.settings import AnalysisSettings, CleaningSettings
+from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS
+
+BOUNDS = {"A": (0.25, 32.0), "gamma": (0.003, 0.1), "r0": (2.0, 400.0), "C": (5.0, 100.0),
+          "n_strides": (1000.0, 4000.0), "f0": (0.6, 1.2)}
+TRUTHS = [
+    {"A": 1.0, "gamma": 0.02, "r0": 25.0, "C": 25.0},
+    {"A": 4.0, "gamma": 0.02, "r0": 25.0, "C": 25.0},
+    {"A": 2.0, "gamma": 0.04, "r0": 60.0, "C": 20.0},
+]
+SEED = 20031217
+ENGINE = {"degree": 3, "local_points": 512, "check_points": 16, "check_replicates": 8,
+          "widen": 0.25, "n_walkers": 32, "n_steps": 1500, "burn": 500}
+
+
+def _cohort(truth: dict, k: int, simulate) -> pd.DataFrame:
+    rng = np.random.default_rng([SEED, k])
+    f0 = PACE_F0["normal"]
+    pts = pd.DataFrame([{**truth, "n_strides": int(rng.integers(2500, 3500)), "f0": f0}
+                        for _ in range(10)])
+    pts["seed"] = rng.integers(2 ** 32, size=10)
+    return simulate(pts)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--n-jobs", type=int, default=min(2, os.cpu_count() or 1))
+    ap.add_argument("--points", type=int, default=2048)
+    args = ap.parse_args(argv)
+    base, analysis, cleaning = SCPGParams(), AnalysisSettings(), CleaningSettings()
+
+    def simulate(points):
+        return simulate_design(points, base, analysis=analysis, cleaning=cleaning,
+                               n_jobs=args.n_jobs)
+
+    simulate(design_points(BOUNDS, 2, 0))  # numba cache
+    t0 = time.perf_counter()
+    table = simulate(design_points(BOUNDS, args.points, SEED))
+    t_design = time.perf_counter() - t0
+    print(f"1. global design: {args.points} points in {t_design:.0f} s "
+          f"({t_design / args.points * 1e3:.0f} ms a point, {args.n_jobs} worker(s)); "
+          f"{int((~table.ok).sum())} failed or degenerate")
+    items = [f"global design: {args.points} points in {t_design:.0f} s "
+             f"({t_design / args.points * 1e3:.0f} ms a point with {args.n_jobs} worker(s)); "
+             f"{int((~table.ok).sum())} points failed or degenerate"]
+    hits, times = [], []
+    for k, truth in enumerate(TRUTHS):
+        obs = _cohort(truth, k, simulate)
+        cond = condition_stats(f"truth {k}", obs[list(ENGINE_STATS)].to_numpy(),
+                               obs.n_strides.to_numpy(), PACE_F0["normal"])
+        t0 = time.perf_counter()
+        fit = fit_condition_engine(cond, table, BOUNDS, simulate, seed=SEED, key=10 * k,
+                                   **ENGINE)
+        dt = time.perf_counter() - t0
+        times.append(dt)
+        s = fit.summary.set_index("param")
+        truth_all = {**truth, "r0/C": truth["r0"] / truth["C"]}
+        inside = {p: bool(s.loc[p, "low"] <= v <= s.loc[p, "high"]) for p, v in truth_all.items()}
+        hits.extend(inside.values())
+        d = fit.posterior.diagnostics
+        print(f"2.{k} truth {truth}: fit in {dt:.1f} s ({fit.n_design} local series), "
+              f"predictive p {fit.predictive_p:.2f}, R-hat {d['rhat']:.3f}, "
+              f"ESS {d['ess']:.0f}")
+        print(s.round(4).to_string())
+        print("   local emulator error (SD of one series):",
+              ", ".join(f"{r.stat} {r.error_sd:.2f}" for r in fit.emulator_check.itertuples()))
+        items.append(
+            f"truth A={truth['A']:g}, gamma={truth['gamma']:g}, r0={truth['r0']:g}, "
+            f"C={truth['C']:g}: fitted in {dt:.1f} s ({fit.n_design} local series); "
+            + "; ".join(f"{p} {s.loc[p, 'median']:.3g} [{s.loc[p, 'low']:.3g}, "
+                        f"{s.loc[p, 'high']:.3g}]{'' if inside[p] else ' (misses)'}"
+                        f"{' prior-only' if s.loc[p, 'prior_only'] else ''}"
+                        for p in [*ENGINE_PARAMS, "r0/C"])
+            + f"; emulator error {fit.emulator_check.error_sd.max():.2f} SD at most; "
+            f"predictive p {fit.predictive_p:.2f}")
+    # 3. the grid fit of A alone on the first cohort, same run
+    truth = TRUTHS[0]
+    obs = _cohort(truth, 0, simulate).rename(columns={"log_sigma": "sigma", "log_cv": "cv"})
+    obs["sigma"], obs["cv"] = np.exp(obs["sigma"]), np.exp(obs["cv"])
+    p = dataclasses.replace(base, gamma=truth["gamma"], r0n=truth["r0"], C=truth["C"],
+                            f0=PACE_F0["normal"], f0n=PACE_F0["normal"])
+    t0 = time.perf_counter()
+    grid = simulation_table(p, np.geomspace(0.25, 32, 15), obs.n_strides.tolist() * 2,
+                            range(20), analysis=analysis, cleaning=cleaning,
+                            n_jobs=args.n_jobs)
+    res = fit_condition(obs.assign(subject=[str(i) for i in range(10)]), grid,
+                        stats=("h0", "sigma", "cv", "alpha"), n_boot=200,
+                        rng=np.random.default_rng(SEED))
+    t_grid = time.perf_counter() - t0
+    print(f"3. grid fit of A alone (15 A x 20 seeds): {t_grid:.1f} s, A = {res.A:.3g} "
+          f"[{res.A_low:.3g}, {res.A_high:.3g}]")
+    items.append(f"seconds per engine fit (4 parameters, after the global design): "
+                 f"{', '.join(f'{t:.1f}' for t in times)}; the 1-D grid fit of A alone on "
+                 f"the first cohort (15 A x 20 seeds, 200 bootstraps) {t_grid:.1f} s in the "
+                 f"same run ({t_grid / np.mean(times):.1f}x)")
+    items.append(f"95 % intervals holding the truth: {sum(hits)} of {len(hits)}")
+    path = write_summary("bench_engine", "Inference engine (emulated synthetic likelihood)",
+                         f"{args.n_jobs} worker process(es), {args.points} global points",
+                         items)
+    print(f"summary: {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,325 @@
+"""The inference engine's model side: a space-filling design of model series and an
+emulator of their statistics (docs/method.md §4.3).
+
+A design point is one model series: the parameters (A, gamma, r0, C) with the series'
+length and driver frequency f0 as further inputs, drawn from a scrambled Sobol sequence
+in the log parameters (uniform in f0). Each point is simulated once, with its own seed,
+and processed as the records are (:func:`~gaitfractal.fit._table.series_statistics`).
+The emulator learns from the design the mean of the statistics vector
+``y = (h0, log sigma, alpha, log cv)`` (:func:`stat_vector`) and its covariance for one
+series, as functions of the inputs:
+
+* the mean: one ridge regression per statistic on the monomials of total degree
+  ``degree`` of the inputs scaled to [-1, 1], the ridge penalty chosen by leave-one-out
+  error (closed form);
+* the covariance: each statistic's log variance by a quadratic ridge fit of the log
+  squared leave-one-out residuals, corrected for the mean of log chi-square(1); the
+  correlation matrix constant, from the residuals scaled by those SDs.
+
+The chain's range enters as r0, the correlation range at the series' own pace: the
+shared fit maps (r0n, B, f0n) to r0 per condition, so one design serves every condition
+and both kinds of fit. The design never breaks on a degenerate series: a simulation that
+fails, or a statistic that is not finite (a series cleaned to identical intervals), makes
+its point ``ok = False``, and the emulator is trained on the others.
+
+Examples
+--------
+>>> rng = np.random.default_rng(0)
+>>> X = rng.uniform(-1, 1, (400, 2))
+>>> Y = np.c_[X[:, 0] + X[:, 1] ** 2, -X[:, 1]] + 0.1 * rng.standard_normal((400, 2))
+>>> em = fit_emulator(X, Y, np.array([-1.0, -1.0]), np.array([1.0, 1.0]), degree=2)
+>>> mean, cov = em.predict(np.array([[0.5, 0.5]]))
+>>> np.round(mean, 1), np.round(np.sqrt(np.diag(cov[0])), 1)
+(array([[ 0.8, -0.5]]), array([0.1, 0.1]))
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+from numpy.typing import ArrayLike, NDArray
+from scipy.stats import qmc
+
+from gaitfractal import rng as seed_streams
+from gaitfractal.fit._table import run_jobs, series_statistics
+from gaitfractal.model import SCPGParams, inner_frequencies, simulate_from_frequencies
+from gaitfractal.settings import AnalysisSettings, CleaningSettings
+from gaitfractal.vocabulary import ENGINE_INPUTS, ENGINE_STATS
+
+__all__ = [
+    "Emulator",
+    "design_points",
+    "emulator_inputs",
+    "fit_emulator",
+    "input_box",
+    "simulate_design",
+    "stat_columns",
+    "stat_vector",
+]
+
+#: E[log X] for X ~ chi-square(1): the bias of a log squared residual as a log variance.
+LOG_CHI2_1_MEAN = -1.2703628454614782
+
+#: Ridge penalties tried for the mean (relative to the trace of X'X / n_features).
+RIDGE_GRID = tuple(10.0 ** k for k in range(-8, 1))
+
+
+def stat_vector(summary: Mapping[str, float]) -> NDArray[np.float64]:
+    """The emulated statistics of one series, ``(h0, log sigma, alpha, log cv)``.
+
+    The logs make sigma and cv (positive, skewed) nearly Gaussian across seeds. A
+    non-positive sigma or cv gives NaN (the point is dropped).
+
+    Examples
+    --------
+    >>> stat_vector({"h0": -0.1, "sigma": 1.0, "alpha": 0.9, "cv": 0.02}).round(3)
+    array([-0.1  ,  0.   ,  0.9  , -3.912])
+    """
+    def log(v: float) -> float:
+        return math.log(v) if v > 0 and math.isfinite(v) else float("nan")
+
+    return np.array([summary["h0"], log(summary["sigma"]), summary["alpha"],
+                     log(summary["cv"])], dtype=float)
+
+
+def design_points(bounds: Mapping[str, tuple[float, float]], n_points: int, seed: int,
+                  *, stream_key: int = 0) -> pd.DataFrame:
+    """A scrambled Sobol design over the engine's inputs (:data:`ENGINE_INPUTS`).
+
+    Parameters
+    ----------
+    bounds : mapping
+        Input -> (low, high): the parameters and ``n_strides`` log-uniform, ``f0``
+        uniform. ``low == high`` fixes an input.
+    n_points : int
+        Points; a power of two keeps the Sobol sequence balanced.
+    seed : int
+        Seed of the scrambling and of the points' simulation seeds (stream "design").
+    stream_key : int
+        Splits the stream (e.g. a refinement round), so two designs of one seed differ.
+
+    Returns
+    -------
+    DataFrame
+        One row per point: the inputs, ``n_strides`` rounded to an integer, and ``seed``.
+
+    Examples
+    --------
+    >>> b = {"A": (0.5, 8), "gamma": (0.005, 0.08), "r0": (5, 100), "C": (5, 100),
+    ...      "n_strides": (300, 300), "f0": (0.9, 1.1)}
+    >>> d = design_points(b, 8, 1)
+    >>> list(d.columns), len(d), bool((d.n_strides == 300).all())
+    (['A', 'gamma', 'r0', 'C', 'n_strides', 'f0', 'seed'], 8, True)
+    """
+    lo, hi, logs = _box(bounds)
+    if n_points < 1:
+        raise ValueError(f"n_points must be positive, got {n_points}.")
+    gen = seed_streams.generator(seed, "design", stream_key)
+    u = qmc.Sobol(len(ENGINE_INPUTS), scramble=True, seed=gen).random(n_points)
+    x = lo + u * (hi - lo)
+    x[:, logs] = np.exp(x[:, logs])
+    out = pd.DataFrame(x, columns=list(ENGINE_INPUTS))
+    out["n_strides"] = np.rint(out["n_strides"]).astype(int)
+    out["seed"] = seed_streams.seeds(seed, "design", n_points, stream_key, 1)
+    return out
+
+
+def _box(bounds: Mapping[str, tuple[float, float]]
+         ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_]]:
+    missing = [k for k in ENGINE_INPUTS if k not in bounds]
+    if missing:
+        raise ValueError(f"bounds lacks {missing}; give (low, high) for each of {ENGINE_INPUTS}.")
+    lo = np.array([float(bounds[k][0]) for k in ENGINE_INPUTS])
+    hi = np.array([float(bounds[k][1]) for k in ENGINE_INPUTS])
+    logs = np.array([k != "f0" for k in ENGINE_INPUTS])
+    if not (np.all(np.isfinite(lo)) and np.all(hi >= lo) and np.all(lo[logs] > 0)):
+        raise ValueError(f"bounds must be finite with low <= high (positive but for f0), "
+                         f"got {dict(bounds)}.")
+    lo[logs], hi[logs] = np.log(lo[logs]), np.log(hi[logs])
+    return lo, hi, logs
+
+
+def emulator_inputs(points: pd.DataFrame | Mapping[str, ArrayLike]) -> NDArray[np.float64]:
+    """The emulator's coordinates of design points: log parameters, log length, f0.
+
+    Examples
+    --------
+    >>> emulator_inputs({"A": [1.0], "gamma": [1.0], "r0": [1.0], "C": [1.0],
+    ...                  "n_strides": [1.0], "f0": [0.9]})
+    array([[0. , 0. , 0. , 0. , 0. , 0.9]])
+    """
+    cols = [np.asarray(points[k], dtype=float) for k in ENGINE_INPUTS]
+    return np.column_stack([c if k == "f0" else np.log(c)
+                            for k, c in zip(ENGINE_INPUTS, cols, strict=True)])
+
+
+def _point_stats(job: tuple) -> list[dict[str, float]]:
+    base, row, analysis, cleaning = job
+    params = dataclasses.replace(
+        base, A=row["A"], gamma=row["gamma"], r0n=row["r0"], C=row["C"], f0=row["f0"],
+        f0n=row["f0"])
+    n = int(row["n_strides"])
+    x = None
+    try:
+        freqs = inner_frequencies(params, n + params.transient,
+                                  np.random.default_rng(int(row["seed"])))
+        x = simulate_from_frequencies(freqs, params)
+    except (ValueError, RuntimeError):
+        x = None
+    stats, ok = series_statistics(x, analysis, cleaning)
+    y = stat_vector(stats) if ok else np.full(len(ENGINE_STATS), np.nan)
+    ok = bool(ok and np.all(np.isfinite(y)))
+    return [{**dict(zip(ENGINE_STATS, y.tolist(), strict=True)), "ok": ok}]
+
+
+def simulate_design(points: pd.DataFrame, base: SCPGParams, *, analysis: AnalysisSettings,
+                    cleaning: CleaningSettings, n_jobs: int = 1) -> pd.DataFrame:
+    """The statistics of every design point's series (one series per point).
+
+    ``base`` holds the model's fixed parameters (mu, p, chain, transient, dt, readings);
+    each point sets A, gamma, r0n = r0, C, f0 and f0n = f0 (so r0 is the chain's range).
+    The rows do not depend on ``n_jobs`` or on how the points are split into chunks.
+
+    Returns
+    -------
+    DataFrame
+        ``points`` with :data:`ENGINE_STATS` (sigma and cv as logs: ``log_sigma``,
+        ``log_cv``) and ``ok`` (False: the simulation failed or a statistic is not
+        finite).
+    """
+    jobs = [(base, row, analysis, cleaning) for row in points.to_dict("records")]
+    rows = run_jobs(_point_stats, jobs, n_jobs)
+    return pd.concat([points.reset_index(drop=True), pd.DataFrame(rows)], axis=1)
+
+
+def _monomials(d: int, degree: int) -> list[tuple[int, ...]]:
+    terms = [()]
+    for k in range(1, degree + 1):
+        terms.extend(itertools.combinations_with_replacement(range(d), k))
+    return terms
+
+
+def _features(u: NDArray[np.float64], terms: list[tuple[int, ...]]) -> NDArray[np.float64]:
+    out = np.ones((u.shape[0], len(terms)))
+    for j, term in enumerate(terms):
+        for i in term:
+            out[:, j] *= u[:, i]
+    return out
+
+
+def _ridge(F: NDArray, Y: NDArray, lam: float) -> tuple[NDArray, NDArray]:
+    """Coefficients and leave-one-out residuals of ridge regression (intercept free)."""
+    G = F.T @ F
+    pen = lam * np.trace(G) / G.shape[0] * np.eye(G.shape[0])
+    pen[0, 0] = 0.0
+    inv = np.linalg.inv(G + pen)
+    beta = inv @ F.T @ Y
+    hat = np.einsum("ij,jk,ik->i", F, inv, F)
+    loo = (Y - F @ beta) / (1.0 - hat)[:, None]
+    return beta, loo
+
+
+@dataclass(frozen=True, eq=False)
+class Emulator:
+    """Mean and one-series covariance of the statistics as functions of the inputs.
+
+    Built by :func:`fit_emulator`; :meth:`predict` is vectorised over points.
+
+    Attributes
+    ----------
+    lo, hi : ndarray
+        The box of the training inputs (the scaling to [-1, 1]).
+    degree : int
+        Total degree of the mean's polynomial.
+    mean_coef, logvar_coef : ndarray
+        Ridge coefficients (features x statistics) of the mean and the log variances.
+    corr : ndarray
+        The statistics' correlation (constant).
+    ridge : float
+        The penalty chosen by leave-one-out error.
+    loo_rmse : ndarray
+        Leave-one-out RMSE per statistic, in units of the predicted one-series SD.
+    n_train : int
+        Training points.
+    """
+
+    lo: NDArray[np.float64]
+    hi: NDArray[np.float64]
+    degree: int
+    mean_coef: NDArray[np.float64]
+    logvar_coef: NDArray[np.float64]
+    corr: NDArray[np.float64]
+    ridge: float
+    loo_rmse: NDArray[np.float64]
+    n_train: int
+
+    def _scaled(self, x: NDArray) -> NDArray:
+        span = np.where(self.hi > self.lo, self.hi - self.lo, 1.0)
+        return 2.0 * (np.atleast_2d(x) - self.lo) / span - 1.0
+
+    def mean(self, x: ArrayLike) -> NDArray[np.float64]:
+        """Predicted mean statistics, shape (n_points, n_stats)."""
+        u = self._scaled(np.asarray(x, dtype=float))
+        return _features(u, _monomials(u.shape[1], self.degree)) @ self.mean_coef
+
+    def predict(self, x: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Mean (n_points, n_stats) and one-series covariance (n_points, n_stats, n_stats)."""
+        u = self._scaled(np.asarray(x, dtype=float))
+        mean = _features(u, _monomials(u.shape[1], self.degree)) @ self.mean_coef
+        sd = np.exp(0.5 * (_features(u, _monomials(u.shape[1], 2)) @ self.logvar_coef))
+        return mean, sd[:, :, None] * self.corr[None] * sd[:, None, :]
+
+
+def fit_emulator(x: ArrayLike, y: ArrayLike, lo: ArrayLike, hi: ArrayLike, *,
+                 degree: int) -> Emulator:
+    """Fit an :class:`Emulator` to design inputs ``x`` (n, d) and statistics ``y`` (n, k).
+
+    ``lo`` and ``hi`` are the design box in the emulator's coordinates (inputs outside it
+    are extrapolated: the posterior keeps the parameters inside the prior box). Rows with
+    a non-finite value are dropped.
+    """
+    X = np.asarray(x, dtype=float)
+    Y = np.asarray(y, dtype=float)
+    good = np.all(np.isfinite(X), axis=1) & np.all(np.isfinite(Y), axis=1)
+    X, Y = X[good], Y[good]
+    terms = _monomials(X.shape[1], degree)
+    if X.shape[0] < 2 * len(terms):
+        raise ValueError(f"{X.shape[0]} usable design points for {len(terms)} polynomial terms "
+                         f"of degree {degree}: use at least {2 * len(terms)} points or a "
+                         "lower degree.")
+    lo_a, hi_a = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    shell = Emulator(lo_a, hi_a, degree, np.zeros(0), np.zeros(0), np.eye(Y.shape[1]), 0.0,
+                     np.zeros(0), 0)
+    F = _features(shell._scaled(X), terms)
+    fits = [_ridge(F, Y, lam) for lam in RIDGE_GRID]
+    best = int(np.argmin([np.sum(np.mean(loo ** 2, axis=0) / np.var(Y, axis=0))
+                          for _, loo in fits]))
+    beta, loo = fits[best]
+    F2 = _features(shell._scaled(X), _monomials(X.shape[1], 2))
+    logr2 = np.log(np.maximum(loo ** 2, 1e-300)) - LOG_CHI2_1_MEAN
+    gamma, _ = _ridge(F2, logr2, 1e-6)
+    sd = np.exp(0.5 * (F2 @ gamma))
+    z = loo / sd
+    corr = np.corrcoef(z, rowvar=False)
+    rmse = np.sqrt(np.mean(z ** 2, axis=0))
+    return Emulator(lo_a, hi_a, int(degree), beta, gamma, corr, RIDGE_GRID[best], rmse,
+                    int(X.shape[0]))
+
+
+def input_box(bounds: Mapping[str, tuple[float, float]]
+              ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The design box of ``bounds`` in the emulator's coordinates (:func:`emulator_inputs`)."""
+    lo, hi, _ = _box(bounds)
+    return lo, hi
+
+
+def stat_columns(table: pd.DataFrame, stats: Sequence[str] = ENGINE_STATS) -> NDArray:
+    """The statistics of a :func:`simulate_design` table as an array (n, k)."""
+    return table[list(stats)].to_numpy(dtype=float)
+

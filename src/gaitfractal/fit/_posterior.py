@@ -1,0 +1,349 @@
+"""The inference engine's data side: an emulated synthetic likelihood, posterior sampling
+and its diagnostics (docs/method.md §4.3).
+
+A condition's data are the per-subject statistic vectors ``y_i = (h0, log sigma, alpha,
+log cv)`` (a subject's records averaged first), with the subjects' raw lengths and the
+condition's pace f0. Given a parameter vector, the emulator predicts each subject's mean
+``m_i`` and one-series covariance ``Sigma_i`` at that subject's length; the model's
+cohort mean is ``mu = mean_i m_i``.
+
+Likelihood of the observed mean ``ybar`` (``d = ybar - mu``):
+
+* ``covariance="data"`` (the default when there are at least k + 2 subjects for k
+  statistics): the subjects' own covariance S (ddof 1) carries their correlation and how
+  much they differ. S is estimated from the same few subjects, so the likelihood is the
+  one that integrates over it (Jeffreys prior on the covariance): the multivariate t
+  kernel ``-(nu / 2) log(1 + n d' (S + n E)^-1 d / (n - 1))``. With ``nu = n`` and
+  E = 0 it is the exact marginal of the mean under the Jeffreys prior (every one of the
+  k dimensions of the mean free); when the parameters span only q < k dimensions of it,
+  ``nu = n - k + q`` keeps the intervals at their level (measured: coverage of the 95 %
+  interval 0.94-0.96 for q = 1 at n = 6-20 subjects and k = 3-4 statistics, where
+  ``nu = n`` gives 0.75-0.93; docs/method.md §4.3);
+* ``covariance="model"`` (fewer subjects, or one subject's records): the Gaussian with
+  the emulator's covariance of the mean ``mean_i Sigma_i / n + E``.
+
+E is the emulator's own error covariance, measured on held-out replicated points
+(:func:`emulator_error`); it is added in both cases. The prior is uniform on the box of
+the (log) parameters; a point outside it has log density -inf.
+
+Sampling is emcee's affine-invariant ensemble (vectorised log density), its walkers
+started at the best of a Sobol set of prior draws. The diagnostics returned with every
+posterior: the mean acceptance fraction, the largest integrated autocorrelation time
+(emcee's estimate), the effective sample size, and the Gelman-Rubin R-hat of the walkers'
+halves.
+
+Examples
+--------
+>>> prob = Problem(("a",), np.array([-5.0]), np.array([5.0]),
+...                lambda t: -0.5 * ((t[:, 0] - 1.0) / 0.5) ** 2)
+>>> post = sample_posterior(prob, n_walkers=16, n_steps=600, burn=200, seed=1)
+>>> round(float(np.median(post.samples[:, 0])), 1), round(float(post.samples[:, 0].std()), 1)
+(1.0, 0.5)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import emcee
+import numpy as np
+import pandas as pd
+from numpy.typing import NDArray
+from scipy import stats as st
+from scipy.stats import qmc
+
+from gaitfractal import rng as seed_streams
+from gaitfractal.fit._emulator import Emulator
+
+__all__ = [
+    "COVARIANCES",
+    "ConditionStats",
+    "Posterior",
+    "Problem",
+    "condition_loglik",
+    "condition_stats",
+    "emulator_error",
+    "model_moments",
+    "predictive_check",
+    "sample_posterior",
+]
+
+#: How a condition's likelihood treats the covariance of the observed mean.
+COVARIANCES = ("data", "model")
+
+
+@dataclass(frozen=True, eq=False)
+class ConditionStats:
+    """The observed side of one condition for the engine.
+
+    Attributes
+    ----------
+    label : str
+        The condition's name.
+    y : ndarray, shape (n_subjects, k)
+        Per-subject statistic vectors (records averaged per subject).
+    lengths : ndarray, shape (n_subjects,)
+        The subjects' raw series lengths (mean over their records).
+    f0 : float
+        The condition's pace, 1 / mean stride (Hz).
+    """
+
+    label: str
+    y: NDArray[np.float64]
+    lengths: NDArray[np.float64]
+    f0: float
+
+    @property
+    def n(self) -> int:
+        return int(self.y.shape[0])
+
+    def covariance(self, choice: str = "") -> str:
+        """The likelihood's covariance: ``choice``, or "" for the default ("data" from
+        k + 2 subjects on, else "model")."""
+        if choice and choice not in COVARIANCES:
+            raise ValueError(f"covariance must be one of {COVARIANCES} or '', got {choice!r}.")
+        if choice == "data" and self.n < self.y.shape[1] + 2:
+            raise ValueError(f"condition {self.label}: covariance='data' needs at least "
+                             f"{self.y.shape[1] + 2} subjects, it has {self.n}; use 'model'.")
+        return choice or ("data" if self.n >= self.y.shape[1] + 2 else "model")
+
+
+def _emulator_x(phi: NDArray, cond: ConditionStats) -> NDArray:
+    """Emulator inputs (points x subjects, d) for log-parameter rows ``phi`` (points, 4)."""
+    m, n = phi.shape[0], cond.n
+    x = np.empty((m, n, phi.shape[1] + 2))
+    x[:, :, :phi.shape[1]] = phi[:, None, :]
+    x[:, :, -2] = np.log(cond.lengths)[None, :]
+    x[:, :, -1] = cond.f0
+    return x.reshape(m * n, -1)
+
+
+def model_moments(em: Emulator, phi: NDArray, cond: ConditionStats
+                  ) -> tuple[NDArray, NDArray]:
+    """The model's cohort mean (points, k) and mean one-series covariance (points, k, k)."""
+    mean, cov = em.predict(_emulator_x(phi, cond))
+    m, k = phi.shape[0], mean.shape[1]
+    return (mean.reshape(m, cond.n, k).mean(axis=1),
+            cov.reshape(m, cond.n, k, k).mean(axis=1))
+
+
+def condition_loglik(em: Emulator, phi: NDArray, cond: ConditionStats, error: NDArray, *,
+                     covariance: str = "", n_free: int | None = None) -> NDArray[np.float64]:
+    """Log likelihood of one condition's observed mean at log-parameter rows ``phi``.
+
+    Parameters
+    ----------
+    em : Emulator
+    phi : ndarray, shape (points, 4)
+        log (A, gamma, r0, C).
+    cond : ConditionStats
+    error : ndarray, shape (k, k)
+        The emulator's error covariance (:func:`emulator_error`).
+    covariance : {"", "data", "model"}
+        See the module docstring.
+    n_free : int, optional
+        Parameters of the condition's mean that the data determine (default: all k); the
+        t kernel's exponent is ``(n - k + n_free) / 2`` (see the module docstring).
+    """
+    phi = np.atleast_2d(phi)
+    mu, sigma = model_moments(em, phi, cond)
+    d = cond.y.mean(axis=0)[None, :] - mu
+    n = cond.n
+    if cond.covariance(covariance) == "data":
+        S = np.cov(cond.y, rowvar=False, ddof=1)
+        V = S / n + error
+        t2 = np.einsum("pi,ij,pj->p", d, np.linalg.inv(V), d)
+        k = d.shape[1]
+        nu = n - k + (k if n_free is None else min(max(int(n_free), 1), k))
+        return -0.5 * nu * np.log1p(t2 / (n - 1))
+    V = sigma / n + error[None]
+    chol = np.linalg.cholesky(V)
+    z = np.linalg.solve(chol, d[:, :, None])[:, :, 0]
+    logdet = 2.0 * np.log(np.diagonal(chol, axis1=1, axis2=2)).sum(axis=1)
+    return -0.5 * np.einsum("pi,pi->p", z, z) - 0.5 * logdet
+
+
+def emulator_error(em: Emulator, x: NDArray, y: NDArray, groups: NDArray
+                   ) -> tuple[NDArray[np.float64], pd.DataFrame]:
+    """The emulator's error covariance from held-out replicated points.
+
+    Parameters
+    ----------
+    em : Emulator
+    x : ndarray, shape (n, d)
+        Inputs of held-out series (not used to fit ``em``), several per point.
+    y : ndarray, shape (n, k)
+        Their statistics.
+    groups : ndarray, shape (n,)
+        Which point each series replicates.
+
+    Returns
+    -------
+    error : ndarray, shape (k, k)
+        ``mean_j e_j e_j' - mean_j Sigma_j / R_j`` (projected onto the positive
+        semidefinite matrices), where ``e_j`` is point j's replicate mean minus the
+        emulator's mean: the part of the emulator's error that replicate noise does not
+        explain.
+    table : DataFrame
+        Per statistic: the RMS error of the emulator's mean in units of one series' SD
+        (noise removed: ``sqrt(error_kk / mean Sigma_kk)``), the raw RMS of ``e`` in those
+        units, the points and replicates.
+    """
+    good = np.all(np.isfinite(y), axis=1)
+    x, y, groups = x[good], y[good], np.asarray(groups)[good]
+    keys = np.unique(groups)
+    E, noise, raw, var = [], [], [], []
+    for g in keys:
+        sel = groups == g
+        mean, cov = em.predict(x[sel][:1])
+        e = y[sel].mean(axis=0) - mean[0]
+        E.append(np.outer(e, e))
+        noise.append(cov[0] / sel.sum())
+        raw.append(e ** 2)
+        var.append(np.diag(cov[0]))
+    err = np.mean(E, axis=0) - np.mean(noise, axis=0)
+    w, v = np.linalg.eigh(0.5 * (err + err.T))
+    err = (v * np.maximum(w, 0.0)) @ v.T
+    sd = np.sqrt(np.mean(var, axis=0))
+    table = pd.DataFrame({
+        "error_sd": np.sqrt(np.diag(err)) / sd,
+        "raw_rms_sd": np.sqrt(np.mean(raw, axis=0)) / sd,
+        "points": len(keys),
+        "replicates": int(round(good.sum() / max(len(keys), 1))),
+    })
+    return err, table
+
+
+@dataclass(frozen=True, eq=False)
+class Problem:
+    """A posterior to sample: named parameters, a uniform prior box, a log likelihood.
+
+    ``loglik`` takes rows of parameters (points, d) inside the box and returns (points,).
+    """
+
+    names: tuple[str, ...]
+    lo: NDArray[np.float64]
+    hi: NDArray[np.float64]
+    loglik: Callable[[NDArray], NDArray]
+
+    def log_density(self, theta: NDArray) -> NDArray[np.float64]:
+        theta = np.atleast_2d(theta)
+        inside = np.all((theta >= self.lo) & (theta <= self.hi), axis=1)
+        out = np.full(theta.shape[0], -np.inf)
+        if inside.any():
+            ll = np.asarray(self.loglik(theta[inside]), dtype=float)
+            out[inside] = np.where(np.isfinite(ll), ll, -np.inf)
+        return out
+
+
+@dataclass(frozen=True, eq=False)
+class Posterior:
+    """Posterior draws and the sampler's diagnostics."""
+
+    names: tuple[str, ...]
+    samples: NDArray[np.float64]
+    lo: NDArray[np.float64]
+    hi: NDArray[np.float64]
+    diagnostics: dict[str, float] = field(default_factory=dict)
+
+    def summary(self, ci: float = 0.95, *, prior_ratio: float = 0.7) -> pd.DataFrame:
+        """Per parameter: median, the central ``ci`` interval, the posterior SD over the
+        prior's, and ``prior_only`` when that ratio exceeds ``prior_ratio`` (the data
+        barely narrowed the prior)."""
+        q = np.quantile(self.samples, [0.5, (1 - ci) / 2, (1 + ci) / 2], axis=0)
+        ratio = self.samples.std(axis=0) / ((self.hi - self.lo) / np.sqrt(12.0))
+        return pd.DataFrame({"param": self.names, "median": q[0], "low": q[1], "high": q[2],
+                             "sd_over_prior": ratio, "prior_only": ratio > prior_ratio})
+
+
+def _start(problem: Problem, n_walkers: int, gen: np.random.Generator) -> NDArray:
+    d = len(problem.names)
+    u = qmc.Sobol(d, scramble=True, seed=gen).random(1024)
+    pts = problem.lo + u * (problem.hi - problem.lo)
+    lp = problem.log_density(pts)
+    best = pts[np.argsort(-lp)[:n_walkers]]
+    if not np.isfinite(problem.log_density(best)).all():
+        raise ValueError("no finite log density at the best prior draws: the data are "
+                         "outside what the design's box can produce.")
+    return best
+
+
+def _rhat(chain: NDArray) -> float:
+    """Gelman-Rubin R-hat over the walkers' first and second halves (max over params)."""
+    n = chain.shape[0] // 2
+    halves = np.concatenate([chain[:n], chain[n:2 * n]], axis=1)  # (n, 2 walkers, d)
+    means = halves.mean(axis=0)
+    W = halves.var(axis=0, ddof=1).mean(axis=0)
+    B = n * means.var(axis=0, ddof=1)
+    return float(np.max(np.sqrt(((n - 1) / n * W + B / n) / W)))
+
+
+def sample_posterior(problem: Problem, *, n_walkers: int, n_steps: int, burn: int,
+                     seed: int, key: int = 0) -> Posterior:
+    """Sample ``problem`` with emcee; draws after ``burn`` steps, all walkers pooled.
+
+    ``seed`` and ``key`` name the stream ("posterior") of the walkers' start and moves.
+    """
+    d = len(problem.names)
+    if n_walkers < 2 * d:
+        raise ValueError(f"n_walkers={n_walkers} must be at least twice the {d} parameters.")
+    if not 0 <= burn < n_steps:
+        raise ValueError(f"need 0 <= burn < n_steps, got burn={burn}, n_steps={n_steps}.")
+    gen = seed_streams.generator(seed, "posterior", key)
+    start = _start(problem, n_walkers, gen)
+    start = start + 1e-4 * (problem.hi - problem.lo) * gen.standard_normal(start.shape)
+    start = np.clip(start, problem.lo, problem.hi)
+    sampler = emcee.EnsembleSampler(n_walkers, d, problem.log_density, vectorize=True)
+    sampler.random_state = np.random.RandomState(int(gen.integers(2 ** 31))).get_state()
+    sampler.run_mcmc(start, n_steps, progress=False)
+    chain = sampler.get_chain(discard=burn)  # (steps, walkers, d)
+    tau = float(np.max(emcee.autocorr.integrated_time(chain, tol=0, quiet=True)))
+    diagnostics = {
+        "acceptance": float(np.mean(sampler.acceptance_fraction)),
+        "autocorr_steps": tau,
+        "ess": float(chain.shape[0] * chain.shape[1] / tau),
+        "rhat": _rhat(chain),
+        "n_walkers": n_walkers,
+        "n_steps": n_steps,
+        "burn": burn,
+    }
+    return Posterior(problem.names, chain.reshape(-1, d), problem.lo, problem.hi,
+                     diagnostics)
+
+
+def predictive_check(em: Emulator, phi: NDArray, cond: ConditionStats, error: NDArray, *,
+                     covariance: str = "") -> float:
+    """Posterior predictive p-value of a condition's fit (docs/method.md §4.3).
+
+    At each posterior draw (rows of ``phi``) the observed mean's squared Mahalanobis
+    distance from the model's mean, in the likelihood's covariance, is referred to its
+    law under the model: Hotelling's ``F(k, n - k)`` (scaled) for ``"data"``, chi-square
+    with k degrees of freedom for ``"model"``. The p-value is the average of the tail
+    probabilities over the draws. The draws were fitted to the same data, so the p-value
+    is conservative (its level is below nominal).
+    """
+    mu, sigma = model_moments(em, np.atleast_2d(phi), cond)
+    d = cond.y.mean(axis=0)[None, :] - mu
+    k, n = mu.shape[1], cond.n
+    if cond.covariance(covariance) == "data":
+        V = np.cov(cond.y, rowvar=False, ddof=1) / n + error
+        t2 = np.einsum("pi,ij,pj->p", d, np.linalg.inv(V), d)
+        return float(np.mean(st.f.sf(t2 * (n - k) / (k * (n - 1)), k, n - k)))
+    V = sigma / n + error[None]
+    t2 = np.einsum("pi,pij,pj->p", d, np.linalg.inv(V), d)
+    return float(np.mean(st.chi2.sf(t2, k)))
+
+
+def condition_stats(label: str, y: NDArray, lengths: Sequence[float], f0: float
+                    ) -> ConditionStats:
+    """A checked :class:`ConditionStats`."""
+    Y = np.atleast_2d(np.asarray(y, dtype=float))
+    L = np.asarray(lengths, dtype=float)
+    if Y.shape[0] != L.size or Y.shape[0] < 1 or not np.all(np.isfinite(Y)):
+        raise ValueError(f"condition {label}: need one finite statistic vector per subject "
+                         f"and one length each, got {Y.shape} and {L.size}.")
+    if not (np.all(L > 0) and np.isfinite(f0) and f0 > 0):
+        raise ValueError(f"condition {label}: lengths and f0 must be positive.")
+    return ConditionStats(label, Y, L, float(f0))
+

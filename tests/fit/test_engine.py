@@ -1,0 +1,204 @@
+"""The inference engine on ground truth: an emulator on a function of known mean and noise,
+the sampler on a posterior known in closed form, the synthetic likelihood's interval
+coverage on cohorts of known truth, and the design on the real model (small)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from gaitfractal.fit._emulator import (
+    design_points,
+    emulator_inputs,
+    fit_emulator,
+    input_box,
+    simulate_design,
+    stat_columns,
+)
+from gaitfractal.fit._posterior import (
+    Problem,
+    condition_loglik,
+    condition_stats,
+    emulator_error,
+    predictive_check,
+    sample_posterior,
+)
+from gaitfractal.model import SCPGParams
+from gaitfractal.settings import AnalysisSettings, CleaningSettings
+from gaitfractal.vocabulary import ENGINE_INPUTS, ENGINE_STATS
+
+BOUNDS = {"A": (0.5, 8.0), "gamma": (0.005, 0.08), "r0": (5.0, 100.0), "C": (5.0, 100.0),
+          "n_strides": (300.0, 300.0), "f0": (0.9, 1.1)}
+
+
+def _truth(x):
+    """A smooth mean (2 statistics) and heteroscedastic correlated noise of known law."""
+    mean = np.c_[0.3 * x[:, 0] - 0.2 * x[:, 1] ** 2 + 0.1 * x[:, 0] * x[:, 1],
+                 np.sin(x[:, 1]) + 0.05 * x[:, 2]]
+    sd = np.c_[0.1 * np.exp(0.3 * x[:, 0]), 0.05 + 0.0 * x[:, 0]]
+    return mean, sd, 0.6
+
+
+def _draw(x, rng):
+    mean, sd, rho = _truth(x)
+    z1 = rng.standard_normal(x.shape[0])
+    z2 = rho * z1 + np.sqrt(1 - rho ** 2) * rng.standard_normal(x.shape[0])
+    return mean + sd * np.c_[z1, z2]
+
+
+def test_emulator_recovers_a_known_mean_noise_and_correlation():
+    rng = np.random.default_rng(3)
+    lo, hi = -np.ones(3), np.ones(3)
+    x = rng.uniform(lo, hi, (2000, 3))
+    em = fit_emulator(x, _draw(x, rng), lo, hi, degree=3)
+    test = rng.uniform(-0.8, 0.8, (200, 3))
+    mean, cov = em.predict(test)
+    true_mean, true_sd, rho = _truth(test)
+    # mean error well below the noise (a cubic fits this smooth mean closely)
+    assert np.max(np.abs(mean - true_mean) / true_sd) < 0.25
+    sd = np.sqrt(np.diagonal(cov, axis1=1, axis2=2))
+    assert np.median(np.abs(sd / true_sd - 1)) < 0.1
+    assert em.corr[0, 1] == pytest.approx(rho, abs=0.05)
+    assert np.all(np.abs(em.loo_rmse - 1) < 0.1)
+
+
+def test_emulator_error_is_noise_free_for_a_good_emulator_and_sees_a_biased_one():
+    rng = np.random.default_rng(4)
+    lo, hi = -np.ones(3), np.ones(3)
+    x = rng.uniform(lo, hi, (2000, 3))
+    em = fit_emulator(x, _draw(x, rng), lo, hi, degree=3)
+    pts = rng.uniform(-0.8, 0.8, (60, 3))
+    xr = np.repeat(pts, 20, axis=0)
+    groups = np.repeat(np.arange(60), 20)
+    err, table = emulator_error(em, xr, _draw(xr, rng), groups)
+    assert np.all(table.error_sd < 0.2)
+    # a linear emulator misses the curvature: its measured error is large
+    lin = fit_emulator(x, _draw(x, rng), lo, hi, degree=1)
+    _, table_lin = emulator_error(lin, xr, _draw(xr, rng), groups)
+    assert table_lin.error_sd.iloc[0] > max(0.3, 2 * table.error_sd.iloc[0])
+
+
+def test_sampler_matches_a_closed_form_gaussian_posterior():
+    cov = np.array([[1.0, 0.8], [0.8, 1.0]]) * 0.04
+    inv = np.linalg.inv(cov)
+    centre = np.array([0.5, -0.2])
+
+    def loglik(t):
+        d = t - centre
+        return -0.5 * np.einsum("pi,ij,pj->p", d, inv, d)
+
+    prob = Problem(("a", "b"), np.array([-3.0, -3.0]), np.array([3.0, 3.0]), loglik)
+    post = sample_posterior(prob, n_walkers=24, n_steps=1500, burn=300, seed=5)
+    ess = post.diagnostics["ess"]
+    se = 0.2 / np.sqrt(ess)
+    assert np.allclose(post.samples.mean(axis=0), centre, atol=5 * se)
+    assert np.allclose(np.cov(post.samples, rowvar=False), cov, atol=0.006)
+    assert post.diagnostics["rhat"] < 1.05 and ess > 500
+    assert 0.2 < post.diagnostics["acceptance"] < 0.9
+    s = post.summary()
+    assert list(s.param) == ["a", "b"] and not s.prior_only.any()
+
+
+def test_sampler_is_reproducible_and_seeded():
+    prob = Problem(("a",), np.array([-1.0]), np.array([1.0]), lambda t: -t[:, 0] ** 2)
+    a = sample_posterior(prob, n_walkers=8, n_steps=100, burn=10, seed=2).samples
+    b = sample_posterior(prob, n_walkers=8, n_steps=100, burn=10, seed=2).samples
+    c = sample_posterior(prob, n_walkers=8, n_steps=100, burn=10, seed=3).samples
+    assert np.array_equal(a, b) and not np.array_equal(a, c)
+
+
+def test_a_flat_likelihood_is_reported_as_prior_only():
+    prob = Problem(("a",), np.array([0.0]), np.array([1.0]), lambda t: np.zeros(len(t)))
+    post = sample_posterior(prob, n_walkers=8, n_steps=800, burn=100, seed=1)
+    assert bool(post.summary().prior_only.iloc[0])
+
+
+class _LinearEmulator:
+    """A known linear model of two statistics in one parameter, for coverage on cohorts."""
+
+    def __init__(self, slope, cov):
+        self.slope, self.cov = np.asarray(slope), np.asarray(cov)
+
+    def predict(self, x):
+        x = np.atleast_2d(x)
+        mean = x[:, :1] * self.slope[None, :]
+        return mean, np.broadcast_to(self.cov, (x.shape[0], *self.cov.shape))
+
+
+@pytest.mark.parametrize("covariance", ["data", "model"])
+def test_likelihood_intervals_cover_at_their_level(covariance):
+    """95 % posterior intervals of theta (grid posterior, flat prior) on 400 cohorts of
+    10 subjects drawn at a known theta, one parameter and 3 statistics: coverage within
+    Monte-Carlo error (SD 0.011) of 0.95."""
+    rng = np.random.default_rng(11)
+    cov = np.array([[1.0, 0.9, 0.3], [0.9, 1.0, 0.2], [0.3, 0.2, 1.0]])
+    em = _LinearEmulator([1.0, 0.5, -0.3], cov)
+    grid = np.linspace(-4, 4, 801)
+    phi = np.c_[grid, np.zeros((grid.size, 3))]
+    hits = []
+    for _ in range(400):
+        y = 0.7 * em.slope + rng.multivariate_normal(np.zeros(3), cov, size=10)
+        cond = condition_stats("c", y, np.full(10, 1.0), 1.0)
+        ll = condition_loglik(em, phi, cond, np.zeros((3, 3)), covariance=covariance,
+                              n_free=1)
+        w = np.exp(ll - ll.max())
+        cdf = np.cumsum(w) / w.sum()
+        lo, hi = np.interp([0.025, 0.975], cdf, grid)
+        hits.append(lo <= 0.7 <= hi)
+    assert 0.93 <= np.mean(hits) <= 0.975
+
+
+@pytest.mark.parametrize("covariance", ["data", "model"])
+def test_predictive_check_p_is_not_anticonservative(covariance):
+    """Under the model, the predictive p-value falls below 0.05 at most about 5 % of the
+    time (it is conservative); a shifted cohort is rejected."""
+    rng = np.random.default_rng(12)
+    cov = np.eye(3)
+    em = _LinearEmulator([1.0, 0.0, 0.0], cov)
+    phi = np.c_[np.full(50, 0.0), np.zeros((50, 3))]
+    ps = []
+    for _ in range(300):
+        y = rng.multivariate_normal(np.zeros(3), cov, size=10)
+        cond = condition_stats("c", y, np.full(10, 1.0), 1.0)
+        ps.append(predictive_check(em, phi, cond, np.zeros((3, 3)), covariance=covariance))
+    assert np.mean(np.array(ps) < 0.05) <= 0.08
+    y = rng.multivariate_normal([0.0, 2.0, 0.0], cov, size=10)
+    shifted = predictive_check(em, phi, condition_stats("c", y, np.full(10, 1.0), 1.0),
+                               np.zeros((3, 3)), covariance=covariance)
+    assert shifted < 0.01
+
+
+def test_data_covariance_needs_enough_subjects():
+    cond = condition_stats("c", np.zeros((3, 4)), np.full(3, 500.0), 1.0)
+    assert cond.covariance() == "model"
+    with pytest.raises(ValueError, match="at least 6 subjects"):
+        cond.covariance("data")
+
+
+def test_design_points_fill_the_box_and_are_seeded():
+    d = design_points(BOUNDS, 64, 3)
+    assert list(d.columns) == [*ENGINE_INPUTS, "seed"]
+    for k in ("A", "gamma", "r0", "C"):
+        lo, hi = BOUNDS[k]
+        assert d[k].between(lo, hi).all() and d[k].max() / d[k].min() > (hi / lo) ** 0.9
+    assert design_points(BOUNDS, 64, 3).equals(d)
+    assert not design_points(BOUNDS, 64, 3, stream_key=1).equals(d)
+    with pytest.raises(ValueError, match="bounds lacks"):
+        design_points({"A": (1, 2)}, 8, 0)
+
+
+def test_design_on_the_real_model_is_chunk_invariant():
+    """Simulated in one piece or in two chunks, every point's statistics are the same."""
+    d = design_points(BOUNDS, 8, 1)
+    analysis, cleaning = AnalysisSettings(), CleaningSettings()
+    base = SCPGParams(transient=20)
+    whole = simulate_design(d, base, analysis=analysis, cleaning=cleaning)
+    parts = [simulate_design(d.iloc[i:i + 4], base, analysis=analysis, cleaning=cleaning)
+             for i in (0, 4)]
+    joined = np.vstack([stat_columns(p) for p in parts])
+    assert np.array_equal(stat_columns(whole), joined, equal_nan=True)
+    assert list(whole.columns[-5:]) == [*ENGINE_STATS, "ok"]
+    assert whole.ok.sum() >= 6
+    x = emulator_inputs(whole)
+    lo, hi = input_box(BOUNDS)
+    assert np.all((x >= lo - 1e-9) & (x <= hi + 1e-9))
