@@ -25,6 +25,7 @@ include: "workflow/rules/report.smk"
 include: "workflow/rules/sensitivity.smk"
 include: "workflow/rules/multifractal.smk"
 include: "workflow/rules/calibrate.smk"
+include: "workflow/rules/engine.smk"
 
 
 rule all:

@@ -4,8 +4,9 @@ recovery, with the grid fit's time on the same data beside it.
 1. A global design over (A, gamma, r0, C, length, f0): its simulation cost per point.
 2. For each truth below, a 10-subject cohort simulated at it (the subjects' lengths
    2500-3500 strides, the normal pace), processed as records are, then fitted through the
-   engine (global emulator -> posterior -> local design -> local emulator with its
-   held-out error -> posterior -> predictive check): seconds per fit after the design,
+   engine (global emulator -> posterior -> two rounds of: design points drawn around
+   the posterior, a local emulator with its held-out error at posterior draws, the
+   posterior again -> predictive check): seconds per fit after the design,
    the local emulator's error in SDs of one series, whether each 95 % interval holds the
    truth.
 3. The 1-D grid fit of A alone (gamma, r0, C at their truths) on the first cohort, timed
@@ -43,8 +44,9 @@ TRUTHS = [
     {"A": 2.0, "gamma": 0.04, "r0": 60.0, "C": 20.0},
 ]
 SEED = 20031217
-ENGINE = {"degree": 3, "local_points": 512, "check_points": 16, "check_replicates": 8,
-          "widen": 0.25, "n_walkers": 32, "n_steps": 1500, "burn": 500}
+ENGINE = {"degree": 3, "local_degree": 2, "rounds": 2, "local_points": 512,
+          "check_points": 24, "check_replicates": 8, "spread": 1.5, "n_walkers": 32,
+          "n_steps": 3000, "burn": 1000}
 
 
 def _cohort(truth: dict, k: int, simulate) -> pd.DataFrame:
@@ -54,6 +56,10 @@ def _cohort(truth: dict, k: int, simulate) -> pd.DataFrame:
                         for _ in range(10)])
     pts["seed"] = rng.integers(2 ** 32, size=10)
     return simulate(pts)
+
+
+def _last(check: pd.DataFrame) -> pd.DataFrame:
+    return check[check["round"] == check["round"].max()]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -96,8 +102,9 @@ def main(argv: list[str] | None = None) -> int:
               f"predictive p {fit.predictive_p:.2f}, R-hat {d['rhat']:.3f}, "
               f"ESS {d['ess']:.0f}")
         print(s.round(4).to_string())
-        print("   local emulator error (SD of one series):",
-              ", ".join(f"{r.stat} {r.error_sd:.2f}" for r in fit.emulator_check.itertuples()))
+        print("   local emulator error (SD of one series) by round:",
+              "; ".join(f"{r['round']}: {r.stat} {r.error_sd:.2f}"
+                        for _, r in fit.emulator_check.iterrows()))
         items.append(
             f"truth A={truth['A']:g}, gamma={truth['gamma']:g}, r0={truth['r0']:g}, "
             f"C={truth['C']:g}: fitted in {dt:.1f} s ({fit.n_design} local series); "
@@ -105,7 +112,8 @@ def main(argv: list[str] | None = None) -> int:
                         f"{s.loc[p, 'high']:.3g}]{'' if inside[p] else ' (misses)'}"
                         f"{' prior-only' if s.loc[p, 'prior_only'] else ''}"
                         for p in [*ENGINE_PARAMS, "r0/C"])
-            + f"; emulator error {fit.emulator_check.error_sd.max():.2f} SD at most; "
+            + f"; emulator error at the posterior (last round) "
+            f"{_last(fit.emulator_check).error_sd.max():.2f} SD at most; "
             f"predictive p {fit.predictive_p:.2f}")
     # 3. the grid fit of A alone on the first cohort, same run
     truth = TRUTHS[0]

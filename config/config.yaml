@@ -163,6 +163,37 @@ fit_C_min: 5                    # C grid: log-spaced from fit_C_min ...
 fit_C_max: 100                  # ... to fit_C_max (nodes; the paper's C is 25),
 fit_C_points: 5                 # ... this many values
 
+# --- inference engine: emulated synthetic likelihood (make engine; docs/method.md §4.3) ---
+engine_seed: 7                  # seed of the design points and the sampler
+engine_design_points: 2048      # global design: points (one model series each) ...
+engine_chunk: 256               # ... simulated this many per job
+engine_A_min: 0.25              # prior, log-uniform: A from ...
+engine_A_max: 32                # ... to
+engine_gamma_min: 0.003         # gamma (Hz) from ...
+engine_gamma_max: 0.1           # ... to
+engine_r0_min: 2                # r0 (nodes, at the series' own pace) from ...
+engine_r0_max: 400              # ... to
+engine_C_min: 5                 # C (nodes) from ...
+engine_C_max: 100               # ... to
+engine_length_min: 200          # global design: series lengths (strides) from ...
+engine_length_max: 5000         # ... to
+engine_f0_min: 0.5              # global design: paces f0 (Hz) from ...
+engine_f0_max: 1.6              # ... to
+engine_degree: 3                # total degree of the global emulator's polynomial
+engine_local_degree: 2          # ... and of the local emulators'
+engine_rounds: 2                # refinements: points around the posterior, local emulator,
+                                # posterior
+engine_local_points: 512        # design points per refinement
+engine_spread: 1.5              # their spread over the posterior's (covariance ratio)
+engine_check_points: 24         # held-out points (posterior draws) measuring the emulator's error
+                                # ...
+engine_check_replicates: 8      # ... with this many series each
+engine_walkers: 32              # sampler: emcee walkers ...
+engine_steps: 3000              # ... steps per walker ...
+engine_burn: 1000               # ... of which discarded
+engine_covariance: ""           # covariance of the observed mean: data, model, or "" (data from k +
+                                # 2 subjects)
+
 # --- the estimator on exact fGn of known H (data-independent; docs/method.md §2) ------
 check_fgn_H: 0.5,0.65,0.8,0.95  # Hurst exponents of the fGn series
 check_fgn_lengths: 1000,2000,3000,4000  # series lengths N

@@ -34,6 +34,7 @@ class                           keys                                      used b
 :class:`SensitivitySettings`    sensitivity_*                             report.sensitivity
 :class:`MultifractalSettings`   mf_*                                      estimators.multifractal
 :class:`CalibrationSettings`    calibration_*                             fit.calibration
+:class:`EngineSettings`         engine_*                                  fit (the engine)
 ==============================  ========================================  ====================
 
 Examples
@@ -76,6 +77,7 @@ __all__ = [
     "GROUPS",
     "AnalysisSettings",
     "CalibrationSettings",
+    "EngineSettings",
     "check_config",
     "cli_value",
     "CleaningSettings",
@@ -1175,9 +1177,139 @@ class CalibrationSettings(ConfigGroup):
                              f"{self.band_min}, {self.band_max}")
 
 
+
+@dataclass(frozen=True)
+class EngineSettings(ConfigGroup):
+    """The inference engine: design, emulator, refinement and sampler (docs/method.md §4.3).
+
+    The prior is log-uniform on [``A_min``, ``A_max``] x [``gamma_min``, ``gamma_max``] x
+    [``r0_min``, ``r0_max``] x [``C_min``, ``C_max``]; the global design also spans the
+    series lengths [``length_min``, ``length_max``] and paces [``f0_min``, ``f0_max``].
+
+    Examples
+    --------
+    >>> EngineSettings.from_config({"engine_rounds": 1}).bounds()["gamma"]
+    (0.003, 0.1)
+    """
+
+    PREFIX: ClassVar[str] = "engine_"
+    SECTION: ClassVar[str] = (
+        "inference engine: emulated synthetic likelihood (make engine; docs/method.md §4.3)")
+
+    seed: int = setting(
+        7, minimum=0,
+        description="Seed of the engine's design points and of its posterior sampler.",
+        comment="seed of the design points and the sampler")
+    design_points: int = setting(
+        2048, minimum=64,
+        description="Points of the global design (one model series each).",
+        comment="global design: points (one model series each) ...")
+    chunk: int = setting(
+        256, minimum=1,
+        description="Design points per job (the design's jobs spread over a cluster).",
+        comment="... simulated this many per job")
+    A_min: float = setting(
+        0.25, exclusive_minimum=0,
+        description="Lowest A of the prior (log-uniform).",
+        comment="prior, log-uniform: A from ...")
+    A_max: float = setting(
+        32.0, exclusive_minimum=0,
+        description="Highest A of the prior.", comment="... to")
+    gamma_min: float = setting(
+        0.003, exclusive_minimum=0,
+        description="Lowest gamma of the prior (Hz).", comment="gamma (Hz) from ...")
+    gamma_max: float = setting(
+        0.1, exclusive_minimum=0,
+        description="Highest gamma of the prior (Hz).", comment="... to")
+    r0_min: float = setting(
+        2.0, exclusive_minimum=0,
+        description="Lowest r0 of the prior (nodes; the chain's range at the series' pace).",
+        comment="r0 (nodes, at the series' own pace) from ...")
+    r0_max: float = setting(
+        400.0, exclusive_minimum=0,
+        description="Highest r0 of the prior (nodes).", comment="... to")
+    C_min: float = setting(
+        5.0, exclusive_minimum=0,
+        description="Lowest walker step C of the prior (nodes).", comment="C (nodes) from ...")
+    C_max: float = setting(
+        100.0, exclusive_minimum=0,
+        description="Highest walker step C of the prior (nodes).", comment="... to")
+    length_min: float = setting(
+        200.0, exclusive_minimum=0,
+        description="Shortest series (strides) of the global design.",
+        comment="global design: series lengths (strides) from ...")
+    length_max: float = setting(
+        5000.0, exclusive_minimum=0,
+        description="Longest series (strides) of the global design.", comment="... to")
+    f0_min: float = setting(
+        0.5, exclusive_minimum=0,
+        description="Lowest pace f0 (Hz) of the global design.",
+        comment="global design: paces f0 (Hz) from ...")
+    f0_max: float = setting(
+        1.6, exclusive_minimum=0,
+        description="Highest pace f0 (Hz) of the global design.", comment="... to")
+    degree: int = setting(
+        3, minimum=1, maximum=5,
+        description="Total degree of the global emulator's polynomial.",
+        comment="total degree of the global emulator's polynomial")
+    local_degree: int = setting(
+        2, minimum=1, maximum=5,
+        description="Total degree of the local emulators' polynomial.",
+        comment="... and of the local emulators'")
+    rounds: int = setting(
+        2, minimum=0,
+        description=("Refinements per fit: design points drawn around the posterior, a local "
+                     "emulator, the posterior again."),
+        comment="refinements: points around the posterior, local emulator, posterior")
+    local_points: int = setting(
+        512, minimum=16,
+        description="Design points per refinement.", comment="design points per refinement")
+    spread: float = setting(
+        1.5, minimum=1,
+        description=("How much wider than the posterior the refinement's points spread "
+                     "(ratio of covariances)."),
+        comment="their spread over the posterior's (covariance ratio)")
+    check_points: int = setting(
+        24, minimum=2,
+        description="Held-out posterior draws per refinement that measure the emulator's error.",
+        comment="held-out points (posterior draws) measuring the emulator's error ...")
+    check_replicates: int = setting(
+        8, minimum=2,
+        description="Series per held-out point.", comment="... with this many series each")
+    walkers: int = setting(
+        32, minimum=8,
+        description="emcee walkers.", comment="sampler: emcee walkers ...")
+    steps: int = setting(
+        3000, minimum=10,
+        description="Steps per walker.", comment="... steps per walker ...")
+    burn: int = setting(
+        1000, minimum=0,
+        description="Steps discarded per walker.", comment="... of which discarded")
+    covariance: str = setting(
+        "", enum=("", "data", "model"),
+        description=("Covariance of a condition's observed mean: data (the subjects' own; the "
+                     "t likelihood), model (the emulator's), or \"\" for data from k + 2 "
+                     "subjects on."),
+        comment="covariance of the observed mean: data, model, or \"\" (data from k + 2 subjects)")
+
+    def check(self) -> None:
+        for name in ("A", "gamma", "r0", "C", "length", "f0"):
+            lo, hi = getattr(self, f"{name}_min"), getattr(self, f"{name}_max")
+            if not lo < hi:
+                raise ValueError(f"need engine_{name}_min < engine_{name}_max, got {lo}, {hi}")
+        if not self.burn < self.steps:
+            raise ValueError(f"need engine_burn < engine_steps, got {self.burn}, {self.steps}")
+
+    def bounds(self) -> dict[str, tuple[float, float]]:
+        """The global design's box (:data:`~gaitfractal.vocabulary.ENGINE_INPUTS`)."""
+        return {"A": (self.A_min, self.A_max), "gamma": (self.gamma_min, self.gamma_max),
+                "r0": (self.r0_min, self.r0_max), "C": (self.C_min, self.C_max),
+                "n_strides": (self.length_min, self.length_max),
+                "f0": (self.f0_min, self.f0_max)}
+
 #: Every settings group, in the order of config/config.yaml's sections.
 GROUPS: tuple[type[ConfigGroup], ...] = (
     DownloadSettings, SampleSettings, GroupSettings, RecordSettings, CleaningSettings,
     FigureSettings, AnalysisSettings, SurrogateSettings, SensitivitySettings,
     EnsembleSettings, ModelSettings, LyapunovSettings, SyntheticSettings, FitSettings,
-    EstimatorCheckSettings, MultifractalSettings, CalibrationSettings)
+    EngineSettings, EstimatorCheckSettings, MultifractalSettings, CalibrationSettings)

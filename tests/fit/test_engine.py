@@ -5,6 +5,7 @@ coverage on cohorts of known truth, and the design on the real model (small)."""
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from gaitfractal.fit._emulator import (
@@ -15,6 +16,7 @@ from gaitfractal.fit._emulator import (
     simulate_design,
     stat_columns,
 )
+from gaitfractal.fit._engine import fit_condition_engine, posterior_points
 from gaitfractal.fit._posterior import (
     Problem,
     condition_loglik,
@@ -202,3 +204,42 @@ def test_design_on_the_real_model_is_chunk_invariant():
     x = emulator_inputs(whole)
     lo, hi = input_box(BOUNDS)
     assert np.all((x >= lo - 1e-9) & (x <= hi + 1e-9))
+
+
+def _toy_simulate(points):
+    """A cheap stand-in for the model: statistics that are smooth known functions of the
+    log parameters (A, gamma, r0 / C) with Gaussian noise, seeded per point."""
+    out = points.reset_index(drop=True).copy()
+    la, lg, lr = np.log(out.A), np.log(out.gamma), np.log(out.r0 / out.C)
+    mean = np.c_[-0.3 * la + 0.1 * lr, 0.8 * lg + 0.1 * la, 0.2 * lr - 0.2 * la,
+                 1.0 * lg - 0.05 * la]
+    z = np.array([np.random.default_rng(int(s)).standard_normal(4) for s in out.seed])
+    y = mean + 0.1 * z
+    for j, k in enumerate(ENGINE_STATS):
+        out[k] = y[:, j]
+    out["ok"] = True
+    return out
+
+
+def test_engine_path_recovers_known_parameters_of_a_toy_model():
+    truth = {"A": 2.0, "gamma": 0.02, "r0": 40.0, "C": 20.0}
+    bounds = {**BOUNDS, "n_strides": (500.0, 500.0), "f0": (1.0, 1.0)}
+    obs = _toy_simulate(pd.DataFrame([{**truth, "n_strides": 500, "f0": 1.0, "seed": s}
+                                      for s in range(10)]))
+    cond = condition_stats("toy", obs[list(ENGINE_STATS)].to_numpy(), obs.n_strides, 1.0)
+    table = _toy_simulate(design_points(bounds, 512, 1))
+    fit = fit_condition_engine(cond, table, bounds, _toy_simulate, degree=2, local_degree=2,
+                               rounds=1, local_points=256, check_points=16,
+                               check_replicates=8, spread=1.5, n_walkers=16, n_steps=800,
+                               burn=300, seed=3, key=0)
+    s = fit.summary.set_index("param")
+    for p, v in {**truth, "r0/C": 2.0}.items():
+        assert s.loc[p, "low"] <= v <= s.loc[p, "high"], (p, s.loc[p].to_dict())
+    # the statistics see r0 / C, not r0 and C: C is flagged, the ratio is not
+    assert not s.loc["r0/C", "prior_only"] and not s.loc["A", "prior_only"]
+    assert fit.emulator_check.error_sd.max() < 0.3  # the toy is quadratic-exact
+    assert 0.05 < fit.predictive_p <= 1 and fit.covariance == "data"
+    # the local points lie inside the prior box, at the condition's pace
+    pts = posterior_points(fit.posterior, cond, 20, spread=1.5, seed=1, key=0, replicates=3)
+    assert len(pts) == 60 and pts.point.nunique() == 20 and (pts.f0 == 1.0).all()
+    assert pts.A.between(*BOUNDS["A"]).all() and pts.seed.nunique() == 60

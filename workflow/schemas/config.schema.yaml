@@ -669,6 +669,143 @@ properties:
     minimum: 2
     default: 5
     description: Log-spaced C values of the grid, fit_C_min to fit_C_max.
+  engine_seed:
+    type: integer
+    minimum: 0
+    default: 7
+    description: Seed of the engine's design points and of its posterior sampler.
+  engine_design_points:
+    type: integer
+    minimum: 64
+    default: 2048
+    description: Points of the global design (one model series each).
+  engine_chunk:
+    type: integer
+    minimum: 1
+    default: 256
+    description: Design points per job (the design's jobs spread over a cluster).
+  engine_A_min:
+    type: number
+    exclusiveMinimum: 0
+    default: 0.25
+    description: Lowest A of the prior (log-uniform).
+  engine_A_max:
+    type: number
+    exclusiveMinimum: 0
+    default: 32
+    description: Highest A of the prior.
+  engine_gamma_min:
+    type: number
+    exclusiveMinimum: 0
+    default: 0.003
+    description: Lowest gamma of the prior (Hz).
+  engine_gamma_max:
+    type: number
+    exclusiveMinimum: 0
+    default: 0.1
+    description: Highest gamma of the prior (Hz).
+  engine_r0_min:
+    type: number
+    exclusiveMinimum: 0
+    default: 2
+    description: Lowest r0 of the prior (nodes; the chain's range at the series' pace).
+  engine_r0_max:
+    type: number
+    exclusiveMinimum: 0
+    default: 400
+    description: Highest r0 of the prior (nodes).
+  engine_C_min:
+    type: number
+    exclusiveMinimum: 0
+    default: 5
+    description: Lowest walker step C of the prior (nodes).
+  engine_C_max:
+    type: number
+    exclusiveMinimum: 0
+    default: 100
+    description: Highest walker step C of the prior (nodes).
+  engine_length_min:
+    type: number
+    exclusiveMinimum: 0
+    default: 200
+    description: Shortest series (strides) of the global design.
+  engine_length_max:
+    type: number
+    exclusiveMinimum: 0
+    default: 5000
+    description: Longest series (strides) of the global design.
+  engine_f0_min:
+    type: number
+    exclusiveMinimum: 0
+    default: 0.5
+    description: Lowest pace f0 (Hz) of the global design.
+  engine_f0_max:
+    type: number
+    exclusiveMinimum: 0
+    default: 1.6
+    description: Highest pace f0 (Hz) of the global design.
+  engine_degree:
+    type: integer
+    minimum: 1
+    maximum: 5
+    default: 3
+    description: Total degree of the global emulator's polynomial.
+  engine_local_degree:
+    type: integer
+    minimum: 1
+    maximum: 5
+    default: 2
+    description: Total degree of the local emulators' polynomial.
+  engine_rounds:
+    type: integer
+    minimum: 0
+    default: 2
+    description: 'Refinements per fit: design points drawn around the posterior, a local emulator,
+      the posterior again.'
+  engine_local_points:
+    type: integer
+    minimum: 16
+    default: 512
+    description: Design points per refinement.
+  engine_spread:
+    type: number
+    minimum: 1
+    default: 1.5
+    description: How much wider than the posterior the refinement's points spread (ratio of covariances).
+  engine_check_points:
+    type: integer
+    minimum: 2
+    default: 24
+    description: Held-out posterior draws per refinement that measure the emulator's error.
+  engine_check_replicates:
+    type: integer
+    minimum: 2
+    default: 8
+    description: Series per held-out point.
+  engine_walkers:
+    type: integer
+    minimum: 8
+    default: 32
+    description: emcee walkers.
+  engine_steps:
+    type: integer
+    minimum: 10
+    default: 3000
+    description: Steps per walker.
+  engine_burn:
+    type: integer
+    minimum: 0
+    default: 1000
+    description: Steps discarded per walker.
+  engine_covariance:
+    type: string
+    enum:
+    - ''
+    - data
+    - model
+    default: ''
+    description: 'Covariance of a condition''s observed mean: data (the subjects'' own; the t
+      likelihood), model (the emulator''s), or "" for data from k + 2 subjects on.'
   check_fgn_H:
     type:
     - string

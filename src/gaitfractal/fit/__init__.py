@@ -132,7 +132,10 @@ _HOMES = {
         "ConditionStats", "Posterior", "Problem", "condition_loglik", "condition_stats",
         "emulator_error", "predictive_check", "sample_posterior",
     ),
-    "._engine": ("EngineFit", "fit_condition_engine"),
+    "._engine": (
+        "EngineFit", "engine_conditions", "engine_tables", "fit_condition_engine",
+        "fit_data_engine",
+    ),
     "._coverage": (
         "CALIBRATION_TARGETS", "calibration_table", "coverage", "estimate_inflation", "split_of",
         "verdict", "wilson_interval",

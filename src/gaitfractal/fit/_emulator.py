@@ -172,7 +172,10 @@ def _point_stats(job: tuple) -> list[dict[str, float]]:
         x = simulate_from_frequencies(freqs, params)
     except (ValueError, RuntimeError):
         x = None
-    stats, ok = series_statistics(x, analysis, cleaning)
+    try:
+        stats, ok = series_statistics(x, analysis, cleaning)
+    except ValueError:  # cleaned to a constant series (zero robust spread): no exponents
+        stats, ok = {}, False
     y = stat_vector(stats) if ok else np.full(len(ENGINE_STATS), np.nan)
     ok = bool(ok and np.all(np.isfinite(y)))
     return [{**dict(zip(ENGINE_STATS, y.tolist(), strict=True)), "ok": ok}]
@@ -260,8 +263,13 @@ class Emulator:
     n_train: int
 
     def _scaled(self, x: NDArray) -> NDArray:
-        span = np.where(self.hi > self.lo, self.hi - self.lo, 1.0)
-        return 2.0 * (np.atleast_2d(x) - self.lo) / span - 1.0
+        """Inputs scaled to [-1, 1] on the training box; an input the box fixes is 0 (its
+        monomials are zero columns, which the ridge sets to zero)."""
+        span = self.hi - self.lo
+        fixed = span <= 0
+        u = 2.0 * (np.atleast_2d(x) - self.lo) / np.where(fixed, 1.0, span) - 1.0
+        u[:, fixed] = 0.0
+        return u
 
     def mean(self, x: ArrayLike) -> NDArray[np.float64]:
         """Predicted mean statistics, shape (n_points, n_stats)."""

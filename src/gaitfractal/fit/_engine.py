@@ -1,7 +1,7 @@
 """The inference engine's one path from a condition's statistics to a posterior
-(docs/method.md §4.3): global design -> emulator -> posterior -> local design around it
--> local emulator, its error measured on held-out replicates -> posterior -> predictive
-check.
+(docs/method.md §4.3): global design -> emulator -> posterior -> design points drawn
+around it -> local emulator, its error measured on held-out replicates at posterior
+draws -> posterior (repeated) -> predictive check.
 
 :func:`build_emulator` trains an emulator on design rows inside a box, holding out
 replicated points to measure its error; :func:`fit_condition_engine` runs the whole path
@@ -11,7 +11,7 @@ serial, pooled or cached simulation; the pipeline's rules pass cached chunks).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,26 +19,33 @@ import pandas as pd
 from numpy.typing import NDArray
 
 from gaitfractal import rng as seed_streams
+from gaitfractal.fit._design import DEFAULT_BY, ConditionData, split_conditions
 from gaitfractal.fit._emulator import (
     Emulator,
-    design_points,
     emulator_inputs,
     fit_emulator,
     input_box,
     stat_columns,
+    stat_vector,
 )
 from gaitfractal.fit._posterior import (
     ConditionStats,
     Posterior,
     Problem,
     condition_loglik,
+    condition_stats,
     emulator_error,
     predictive_check,
     sample_posterior,
 )
+from gaitfractal.model import SCPGParams
+from gaitfractal.settings import EngineSettings
 from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS
 
-__all__ = ["EngineFit", "build_emulator", "fit_condition_engine", "local_bounds"]
+__all__ = [
+    "OBSERVED_STATS", "EngineFit", "build_emulator", "engine_conditions", "engine_tables",
+    "fit_condition_engine", "fit_data_engine", "posterior_points",
+]
 
 #: A function from design points (DataFrame of inputs and seeds) to their simulated table.
 Simulator = Callable[[pd.DataFrame], pd.DataFrame]
@@ -102,35 +109,33 @@ def build_emulator(table: pd.DataFrame, bounds: Mapping[str, tuple[float, float]
     return em, err, check
 
 
-def local_bounds(post: Posterior, bounds: Mapping[str, tuple[float, float]], *,
-                 widen: float) -> dict[str, tuple[float, float]]:
-    """A box around the posterior's draws: their 0.1-99.9 % range in the log
-    parameters, widened by ``widen`` of its width on each side, inside ``bounds``."""
-    q = np.quantile(post.samples, [0.001, 0.999], axis=0)
-    out = dict(bounds)
-    for j, name in enumerate(post.names):
-        lo, hi = q[0, j], q[1, j]
-        pad = widen * (hi - lo)
-        blo, bhi = np.log(bounds[name][0]), np.log(bounds[name][1])
-        out[name] = (float(np.exp(max(blo, lo - pad))), float(np.exp(min(bhi, hi + pad))))
+def posterior_points(post: Posterior, cond: ConditionStats, n_points: int, *,
+                     spread: float, seed: int, key: int, replicates: int = 1
+                     ) -> pd.DataFrame:
+    """Design points drawn around a posterior, at a condition's pace and lengths.
+
+    Each point is a posterior draw plus Gaussian noise of covariance ``(spread - 1)``
+    times the posterior's (so the points' spread is about ``spread`` times the
+    posterior's; ``spread`` = 1: the draws themselves), kept inside the prior box; its
+    length is drawn uniformly from the subjects' range, its f0 is the condition's. With
+    ``replicates`` > 1 every point is repeated that many times with its own seeds and a
+    ``point`` column names it (held-out replicates). Stream "design", keyed by ``key``.
+    """
+    gen = seed_streams.generator(seed, "design", key)
+    d = post.samples[gen.choice(post.samples.shape[0], size=n_points)]
+    if spread > 1:
+        cov = np.atleast_2d(np.cov(post.samples, rowvar=False))
+        d = d + gen.multivariate_normal(np.zeros(d.shape[1]), (spread - 1) * cov,
+                                        size=n_points)
+    d = np.clip(d, post.lo, post.hi)
+    out = pd.DataFrame(np.exp(d), columns=list(post.names))
+    lo, hi = int(np.floor(cond.lengths.min())), int(np.ceil(cond.lengths.max()))
+    out["n_strides"] = gen.integers(lo, hi + 1, size=n_points)
+    out["f0"] = cond.f0
+    if replicates > 1:
+        out = out.loc[out.index.repeat(replicates)].reset_index(names="point")
+    out["seed"] = seed_streams.seeds(seed, "design", len(out), key, 1)
     return out
-
-
-def _condition_box(bounds: Mapping[str, tuple[float, float]], cond: ConditionStats,
-                   ) -> dict[str, tuple[float, float]]:
-    """The box of a condition's emulator: the parameters' ranges, its own lengths and f0."""
-    out = dict(bounds)
-    out["n_strides"] = (float(cond.lengths.min()), float(cond.lengths.max()))
-    out["f0"] = (cond.f0, cond.f0)
-    return out
-
-
-def _replicates(bounds: Mapping[str, tuple[float, float]], n_points: int, n_rep: int,
-                seed: int, key: int) -> pd.DataFrame:
-    base = design_points(bounds, n_points, seed, stream_key=key)
-    rows = base.loc[base.index.repeat(n_rep)].reset_index().rename(columns={"index": "point"})
-    rows["seed"] = seed_streams.seeds(seed, "design", len(rows), key, 2)
-    return rows
 
 
 def _problem(em: Emulator, err: NDArray, cond: ConditionStats,
@@ -157,34 +162,121 @@ def _summary(post: Posterior, ci: float) -> pd.DataFrame:
 
 def fit_condition_engine(cond: ConditionStats, global_table: pd.DataFrame,
                          bounds: Mapping[str, tuple[float, float]], simulate: Simulator, *,
-                         degree: int, local_points: int, check_points: int,
-                         check_replicates: int, widen: float, n_walkers: int, n_steps: int,
-                         burn: int, seed: int, key: int, ci: float = 0.95,
-                         covariance: str = "") -> EngineFit:
+                         degree: int, local_degree: int, rounds: int, local_points: int,
+                         check_points: int, check_replicates: int, spread: float,
+                         n_walkers: int, n_steps: int, burn: int, seed: int, key: int,
+                         ci: float = 0.95, covariance: str = "") -> EngineFit:
     """One condition through the engine (see the module docstring).
 
-    ``global_table`` is the simulated global design (:func:`simulate_design`);
-    ``simulate`` simulates further design points (the local design and the held-out
-    replicates, both drawn in the box around the first posterior, stream keys from
-    ``key``).
+    ``global_table`` is the simulated global design (:func:`simulate_design`) over the
+    prior box ``bounds``; ``simulate`` simulates further design points. Each of the
+    ``rounds`` refinements draws ``local_points`` around the current posterior
+    (:func:`posterior_points`, ``spread``) and ``check_points`` x ``check_replicates``
+    held-out series at posterior draws, trains a local emulator (degree
+    ``local_degree``) on the local points, measures its error on the held-out ones and
+    samples the posterior again. Stream keys start at ``key`` (10 per condition).
     """
-    box = _condition_box(bounds, cond)
     cov = cond.covariance(covariance)
     em, err, _ = build_emulator(global_table, bounds, None, degree=degree)
-    first = sample_posterior(_problem(em, err, cond, bounds, cov), n_walkers=n_walkers,
-                             n_steps=n_steps, burn=burn, seed=seed, key=key)
-    local = {**local_bounds(first, bounds, widen=widen), "n_strides": box["n_strides"],
-             "f0": box["f0"]}
-    new = simulate(design_points(local, local_points, seed, stream_key=key + 1))
-    held = simulate(_replicates(local, check_points, check_replicates, seed, key + 2))
-    train = pd.concat([global_table, new], ignore_index=True)
-    em, err, check = build_emulator(train, local, held, degree=degree)
-    post = sample_posterior(_problem(em, err, cond, local, cov), n_walkers=n_walkers,
-                            n_steps=n_steps, burn=burn, seed=seed, key=key + 3)
-    draws = post.samples[seed_streams.generator(seed, "posterior", key + 4).choice(
+    post = sample_posterior(_problem(em, err, cond, bounds, cov), n_walkers=n_walkers,
+                            n_steps=n_steps, burn=burn, seed=seed, key=key)
+    check, n_new = pd.DataFrame(), 0
+    for r in range(rounds):
+        k = key + 3 * r + 1
+        new = simulate(posterior_points(post, cond, local_points, spread=spread, seed=seed,
+                                        key=k))
+        held = simulate(posterior_points(post, cond, check_points, spread=1.0, seed=seed,
+                                         key=k + 1, replicates=check_replicates))
+        n_new += len(new) + len(held)
+        em, err, check = build_emulator(new, bounds, held, degree=local_degree)
+        post = sample_posterior(_problem(em, err, cond, bounds, cov), n_walkers=n_walkers,
+                                n_steps=n_steps, burn=burn, seed=seed, key=k + 2)
+        check.insert(0, "round", r + 1)
+        check.insert(1, "stat", list(ENGINE_STATS))
+    draws = post.samples[seed_streams.generator(seed, "posterior", key).choice(
         post.samples.shape[0], size=min(400, post.samples.shape[0]), replace=False)]
     p = predictive_check(em, draws, cond, err, covariance=cov)
+    return EngineFit(cond.label, post, _summary(post, ci), check, p, cov, n_new)
+
+
+#: The statistics a condition's observed table must hold for the engine (sigma and cv
+#: enter as logs: :func:`~gaitfractal.fit._emulator.stat_vector`).
+OBSERVED_STATS = ("h0", "sigma", "cv", "alpha")
+
+
+def engine_conditions(observed: pd.DataFrame, *, by: Sequence[str] = DEFAULT_BY
+                      ) -> list[tuple[ConditionData, ConditionStats]]:
+    """The observed table (one row per subject and condition, as the grid fits take it)
+    split by condition (:func:`~gaitfractal.fit.split_conditions`), each with the
+    engine's :class:`ConditionStats`: the subjects' statistic vectors, raw lengths, f0."""
+    conds = split_conditions(observed, OBSERVED_STATS, SCPGParams(), 1, by=by)
+    out = []
+    for c in conds:
+        g = c.observed
+        y = np.vstack([stat_vector(r) for r in g[list(OBSERVED_STATS)].to_dict("records")])
+        lengths = g["n_raw" if "n_raw" in g.columns else "n_strides"].to_numpy(float)
+        out.append((c, condition_stats(c.label, y, lengths, c.f0)))
+    return out
+
+
+def fit_data_engine(observed: pd.DataFrame, design: pd.DataFrame, settings: EngineSettings,
+                    simulate: Simulator, *, by: Sequence[str] = DEFAULT_BY, ci: float,
+                    log: Callable[[str], None] | None = None
+                    ) -> list[tuple[ConditionData, EngineFit]]:
+    """Every condition of ``observed`` through the engine, from the settings.
+
+    ``design`` is the simulated global design (``settings.bounds()``, stream "design" of
+    ``settings.seed``); condition i uses the stream keys 10 i .. 10 i + 9.
+    """
+    out = []
+    for i, (cdata, cond) in enumerate(engine_conditions(observed, by=by)):
+        fit = fit_condition_engine(
+            cond, design, settings.bounds(), simulate, degree=settings.degree,
+            local_degree=settings.local_degree, rounds=settings.rounds,
+            local_points=settings.local_points, check_points=settings.check_points,
+            check_replicates=settings.check_replicates, spread=settings.spread,
+            n_walkers=settings.walkers, n_steps=settings.steps, burn=settings.burn,
+            seed=settings.seed, key=10 * (i + 1), ci=ci, covariance=settings.covariance)
+        if log is not None:
+            s = fit.summary.set_index("param")
+            log(f"{cond.label}: " + ", ".join(
+                f"{p} {s.loc[p, 'median']:.3g} [{s.loc[p, 'low']:.3g}, {s.loc[p, 'high']:.3g}]"
+                for p in s.index) + f"; predictive p {fit.predictive_p:.2f}")
+        out.append((cdata, fit))
+    return out
+
+
+def engine_tables(fits: Sequence[tuple[ConditionData, EngineFit]],
+                  truth: pd.DataFrame | None = None
+                  ) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame]:
+    """The engine's results as tables: parameters (one row per condition and parameter,
+    with ``truth`` where a synthetic cohort's true parameters are given, per condition
+    the subjects' mean), sampler diagnostics and the emulator's measured error."""
+    params, diags, checks = [], [], []
+    for cdata, fit in fits:
+        lead = {"condition": cdata.label, **dict(zip(cdata.by, cdata.key, strict=True)),
+                "f0": cdata.f0, "n_subjects": len(cdata.observed)}
+        true = _truth_of(cdata, truth)
+        for row in fit.summary.to_dict("records"):
+            params.append({**lead, **row, "truth": true.get(row["param"], np.nan),
+                           "predictive_p": fit.predictive_p, "covariance": fit.covariance})
+        diags.append({**lead, **fit.posterior.diagnostics, "n_design": fit.n_design})
+        if not fit.emulator_check.empty:
+            checks.append(fit.emulator_check.assign(condition=cdata.label))
+    check = pd.concat(checks, ignore_index=True) if checks else pd.DataFrame()
     if not check.empty:
-        check.insert(0, "stat", list(ENGINE_STATS))
-    return EngineFit(cond.label, post, _summary(post, ci), check, p, cov,
-                     len(new) + len(held))
+        check = check[["condition", *[c for c in check.columns if c != "condition"]]]
+    return pd.DataFrame(params), pd.DataFrame(diags), check
+
+
+def _truth_of(cdata: ConditionData, truth: pd.DataFrame | None) -> dict[str, float]:
+    """The true parameters of a synthetic condition (subject means; r0 at its pace)."""
+    if truth is None or not set(cdata.by) <= set(truth.columns):
+        return {}
+    sel = np.logical_and.reduce([(truth[c] == v).to_numpy()
+                                 for c, v in zip(cdata.by, cdata.key, strict=True)])
+    rows = truth[sel]
+    out = {p: float(np.exp(np.log(rows[p]).mean())) for p in ENGINE_PARAMS if p in rows}
+    if "r0" in out and "C" in out:
+        out["r0/C"] = out["r0"] / out["C"]
+    return out

@@ -1,0 +1,84 @@
+"""The inference engine's parameters per condition (docs/method.md §4.3)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import matplotlib.pyplot as plt
+import matplotlib.ticker as mticker
+import numpy as np
+import pandas as pd
+
+from gaitfractal.figures._style import STYLE, _check_columns, _stamp, _top
+
+__all__ = ["engine_figure"]
+
+#: The panels: the parameters the statistics identify, and what each is.
+ENGINE_LABELS = {"A": "driver amplitude A", "gamma": "frequency scale γ (Hz)",
+                 "r0/C": "r0 / C (identified; r0 and C alone are not)",
+                 "r0": "correlation range r0 (nodes)", "C": "walker step C (nodes)"}
+
+
+def engine_figure(params: pd.DataFrame, panels: Sequence[str] = ("A", "gamma", "r0/C"), *,
+                  title: str | None = None, synthetic: bool = False):
+    """Posterior medians and intervals per condition, one panel per parameter (log scale).
+
+    Parameters
+    ----------
+    params : DataFrame
+        The engine's parameters table: condition, param, median, low, high, prior_only,
+        predictive_p and, optionally, truth.
+    panels : sequence of str
+    title : str, optional
+    synthetic : bool
+        Stamp the figure as made from synthetic data.
+
+    A parameter whose posterior is about its prior is drawn hollow; a condition whose
+    predictive p-value is below 0.05 is labelled "does not fit".
+
+    Examples
+    --------
+    >>> t = pd.DataFrame({"condition": ["a", "a", "b", "b"], "param": ["A", "gamma"] * 2,
+    ...                   "median": [2.0, 0.02, 4.0, 0.03], "low": [1.0, 0.01, 3.0, 0.02],
+    ...                   "high": [3.0, 0.03, 6.0, 0.04], "prior_only": [False, False, True, False],
+    ...                   "predictive_p": [0.5, 0.5, 0.01, 0.01]})
+    >>> len(engine_figure(t, ("A", "gamma")).axes)
+    2
+    """
+    _check_columns(params, ("condition", "param", "median", "low", "high", "prior_only",
+                            "predictive_p"), "engine_figure")
+    conds = list(dict.fromkeys(params["condition"]))
+    x = np.arange(len(conds), dtype=float)
+    fit_p = params.groupby("condition", sort=False)["predictive_p"].first()
+    labels = [c if fit_p[c] >= 0.05 else f"{c}\n(does not fit, p = {fit_p[c]:.2g})"
+              for c in conds]
+    with plt.style.context(STYLE):
+        fig, axes = plt.subplots(1, len(panels), figsize=(3.6 * len(panels) + 0.6, 3.8),
+                                 squeeze=False)
+        for ax, p in zip(axes.ravel(), panels, strict=True):
+            rows = params[params["param"] == p].set_index("condition").reindex(conds)
+            est = rows["median"].to_numpy(float)
+            lo, hi = rows["low"].to_numpy(float), rows["high"].to_numpy(float)
+            prior = rows["prior_only"].fillna(False).to_numpy(bool)
+            ax.errorbar(x, est, yerr=[est - lo, hi - est], ls="none", marker="none",
+                        color="#1b6ca8", capsize=4, lw=1.2)
+            ax.plot(x[~prior], est[~prior], ls="none", marker="o", ms=6, color="#1b6ca8",
+                    label="posterior median, 95 % interval")
+            if prior.any():
+                ax.plot(x[prior], est[prior], ls="none", marker="o", ms=6, mfc="none",
+                        mec="#1b6ca8", label="posterior = prior")
+            if "truth" in rows.columns and rows["truth"].notna().any():
+                ax.plot(x, rows["truth"].to_numpy(float), ls="none", marker="x", ms=7,
+                        color="#c0392b", label="truth")
+            ax.set_yscale("log")
+            ax.yaxis.set_major_formatter(mticker.FormatStrFormatter("%g"))
+            ax.yaxis.set_minor_formatter(mticker.NullFormatter())
+            ax.set_xticks(x, labels, fontsize=7, rotation=30 if len(conds) > 3 else 0)
+            ax.set_xlim(-0.6, len(conds) - 0.4)
+            ax.set_title(ENGINE_LABELS.get(p, p), fontsize=9)
+        axes.ravel()[0].legend(fontsize=7, loc="best")
+        fig.suptitle(title or "Engine fit: the model's parameters per condition (posterior)",
+                     fontsize=10, y=0.96 if synthetic else 0.99)
+        fig.tight_layout(rect=(0, 0, 1, _top(synthetic) - 0.03))
+        _stamp(fig, synthetic)
+    return fig

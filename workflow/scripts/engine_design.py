@@ -1,0 +1,30 @@
+"""One chunk of the engine's global design: its points' model series, simulated and
+processed as this database's records are (docs/method.md §4.3)."""
+
+import sys
+from typing import TYPE_CHECKING
+
+from gaitfractal.data import cleaning_for
+from gaitfractal.fit import design_points, simulate_design
+from gaitfractal.io import write_table
+from gaitfractal.model import SCPGParams
+from gaitfractal.settings import AnalysisSettings, CleaningSettings, EngineSettings, ModelSettings
+
+if TYPE_CHECKING:
+    from snakemake.script import snakemake
+
+sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
+
+p = snakemake.params
+engine = EngineSettings.from_config(p.engine)
+i = int(snakemake.wildcards.chunk)
+points = design_points(engine.bounds(), engine.design_points, engine.seed)
+points = points.iloc[i * engine.chunk:(i + 1) * engine.chunk]
+table = simulate_design(
+    points, SCPGParams(**ModelSettings.from_config(p.model).overrides()),
+    analysis=AnalysisSettings.from_config(p.analysis),
+    cleaning=cleaning_for(snakemake.wildcards.database, CleaningSettings.from_config(p.cleaning)),
+    n_jobs=snakemake.threads)
+write_table(table, snakemake.output[0])
+print(f"chunk {i}: {len(table)} points, {int((~table.ok).sum())} failed or degenerate",
+      file=sys.stderr)
