@@ -165,6 +165,11 @@ def test_unreachable_physionet_fails_fast_with_advice(tmp_path):
 
 
 def test_children_database_from_local_server(served_maturation, http_root, tmp_path):
+    """The real children's database (the read-only copy, served locally) through its
+    preset: download, sheet, records, strides and QC, with the real counts. Its analysis
+    stages (Hölder per record, bands' fit, age figures) are the children-like database's
+    test (below), which runs them on a cohort of the same layout in a fraction of the time
+    (the 50 real records' Hölder jobs alone took 100 s of the suite's 10-minute budget)."""
     work = tmp_path / "work"
     # an umwdb-like database's tables first, in the same working directory
     build_umwdb_like(http_root)
@@ -175,25 +180,20 @@ def test_children_database_from_local_server(served_maturation, http_root, tmp_p
     before = (work / target).read_bytes()
     # another database's targets, without --config database=: its own preset applies
     targets = tuple(f"results/gait-maturation-db/{t}" for t in (
-        "tables/headline.md", "figures/age.png", "figures/dfa_vs_holder.png",
-        "figures/surrogates.png", "figures/qc.png", "figures/fit_groups.png"))
+        "tables/records.tsv", "tables/strides.tsv", "tables/qc.md", "figures/qc.png"))
     proc = run_snakemake(work, f"physionet_base_url={served_maturation.url}", *SMALL,
-                         "groups_n_boot=200", "fit_r0n_points=3", targets=targets)
+                         targets=targets)
     assert proc.returncode == 0, proc.stderr[-3000:]
     # the children's run keeps the other database's results as they were
     assert (work / target).read_bytes() == before
     proc = run_snakemake(work, *umw, targets=(target,), extra=("-n",))
     assert "Nothing to be done" in proc.stdout + proc.stderr
-    for name in ("age.png", "dfa_vs_holder.png", "surrogates.png"):
-        assert (work / "results" / "gait-maturation-db" / "figures" / name).is_file()
-    assert (work / "results" / "gait-maturation-db" / "tables" / "headline.md").is_file()
-    strides = pd.read_csv(work / "results" / "gait-maturation-db" / "tables" / "strides.tsv",
-                          sep="\t")
+    tables = work / "results" / "gait-maturation-db" / "tables"
+    strides = pd.read_csv(tables / "strides.tsv", sep="\t")
     assert len(strides) == 24148 and strides.record.nunique() == 50
     assert strides.kept.dtype == bool and 0 < (~strides.kept).sum() < 24148 * 0.2
     assert (work / "results" / "gait-maturation-db" / "figures" / "qc.png").is_file()
-    # three age bands of about equal size, the model fitted in each (A and r0n)
-    tables = work / "results" / "gait-maturation-db" / "tables"
+    # three age bands of about equal size
     records = pd.read_csv(tables / "records.tsv", sep="\t")
     # (ties in age put 18, 15 and 17 of the 50 records in the bands)
     assert records.band.nunique() == 3 and records.band.value_counts().min() >= 50 // 3 - 2
@@ -203,22 +203,20 @@ def test_children_database_from_local_server(served_maturation, http_root, tmp_p
         assert lo <= ages.min() and ages.max() <= hi, band
         assert any(abs(e - hi) < 0.01 for e in edges) or abs(hi - records.age_years.max()) < 0.01
     assert (records.condition == records.band).all()
-    fit = pd.read_csv(tables / "fit_parameters.tsv", sep="\t")
-    assert fit.condition.tolist() == list(dict.fromkeys(records.band))
-    assert {"A", "A_low", "A_high", "r0n", "r0n_low", "r0n_high", "age_years"} <= set(fit.columns)
-    assert fit.age_years.is_monotonic_increasing
-    assert "r0n:" in (tables / "headline.md").read_text()
 
 
 def test_childrens_like_database_bands_and_age_trends(http_root, server, tmp_path):
     """A children's database (the gait-maturation-db preset: one group, split into age
-    bands) at six children, up to the exponents against age and their figure (the fit per
-    band is the local cohort's test; the real children's run is the test above)."""
+    bands) at six children: the exponents against age, the model fitted per band (A and
+    r0n) against the bands' median age, and the headline (the real children's data are
+    the test above, up to the QC)."""
     build_maturation_like(http_root)
     work = tmp_path / "work"
     proc = run_snakemake(work, f"physionet_base_url={server.url}", "database=gait-maturation-db",
-                         "expected_records=6", "min_strides=50", *SMALL,
-                         targets=("results/gait-maturation-db/figures/age.png",))
+                         "expected_records=6", "min_strides=50", *SMALL, "fit_r0n_points=3",
+                         targets=tuple(f"results/gait-maturation-db/{t}" for t in (
+                             "figures/age.png", "figures/fit_groups.png",
+                             "tables/headline.md")))
     assert proc.returncode == 0, proc.stderr[-3000:]
     res = work / "results" / "gait-maturation-db"
     records = pd.read_csv(res / "tables" / "records.tsv", sep="\t")
@@ -231,6 +229,12 @@ def test_childrens_like_database_bands_and_age_trends(http_root, server, tmp_pat
     trends = pd.read_csv(res / "tables" / "age_trends.tsv", sep="\t")
     assert len(trends) >= 2 and trends.n.eq(6).all() and trends.pearson_r.between(-1, 1).all()
     assert (res / "figures" / "age.png").stat().st_size > 1000
+    fit = pd.read_csv(res / "tables" / "fit_parameters.tsv", sep="\t")
+    assert fit.condition.tolist() == list(dict.fromkeys(records.band))
+    assert {"A", "A_low", "A_high", "r0n", "r0n_low", "r0n_high", "age_years"} <= set(fit.columns)
+    assert fit.age_years.is_monotonic_increasing
+    assert "r0n:" in (res / "tables" / "headline.md").read_text()
+    assert (res / "figures" / "fit_groups.png").stat().st_size > 1000
 
 
 @pytest.mark.parametrize("config, message", [

@@ -1,5 +1,5 @@
-"""The optional targets, each run for real at tiny sizes: `multifractality`, `sensitivity`
-and `fit_shared=true` on a copy of the session's umwdb-like run (conftest.umwdb_run), and
+"""The optional targets, each run for real at tiny sizes: `multifractality`, `sensitivity`,
+`engine` and `fit_shared=true` on a copy of the session's umwdb-like run (conftest.umwdb_run), and
 `calibrate` with the synthetic cohort's mirror. Each test asserts on the content of what
 its target wrote, and that the target reran nothing of the run it was added to."""
 
@@ -108,6 +108,34 @@ def test_fit_shared_target(umwdb_run, umwdb_copy):
     assert "gamma" in (tables / "fit_shared.md").read_text()
     assert (work / "results" / "umwdb" / "figures" / "fit_shared_profile.png"
             ).stat().st_size > 1000
+
+
+ENGINE = ("engine_design_points=64", "engine_chunk=32", "engine_degree=1",
+          "engine_local_degree=1", "engine_rounds=1", "engine_local_points=32",
+          "engine_check_points=4", "engine_check_replicates=2", "engine_walkers=8",
+          "engine_steps=60", "engine_burn=20")
+
+
+def test_engine_target(umwdb_run, umwdb_copy):
+    work = umwdb_copy
+    before = mtimes(work, *DEFAULT_RUN)
+    proc = run_snakemake(work, *umwdb_run.config, *ENGINE, targets=("engine",))
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    ran = jobs_run(proc)
+    assert ran["engine_design"] == 2 and ran["engine_fit"] == 1, ran  # two chunks of 32
+    assert mtimes(work, *DEFAULT_RUN) == before
+    tables = work / "results" / "umwdb" / "tables"
+    params = read(tables / "engine_fit.tsv")
+    assert params.condition.nunique() == 6
+    assert set(params.param) == {"A", "gamma", "r0", "C", "r0/C"}
+    assert ((params["low"] <= params["median"]) & (params["median"] <= params["high"])).all()
+    assert params.predictive_p.between(0, 1).all()
+    assert (params.covariance == "model").all()  # two subjects per condition
+    diag = read(tables / "engine_diagnostics.tsv")
+    assert len(diag) == 6 and {"rhat", "ess", "acceptance", "autocorr_steps"} <= set(diag)
+    check = read(tables / "engine_emulator.tsv")
+    assert set(check.stat) == {"h0", "log_sigma", "alpha", "log_cv"} and len(check) == 24
+    assert (work / "results" / "umwdb" / "figures" / "engine_fit.png").stat().st_size > 1000
 
 
 def test_calibrate_target_and_the_synthetic_mirror(tmp_path):

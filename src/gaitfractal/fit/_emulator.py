@@ -250,6 +250,10 @@ class Emulator:
         Leave-one-out RMSE per statistic, in units of the predicted one-series SD.
     n_train : int
         Training points.
+    logvar_range : ndarray, shape (2, n_stats)
+        The predicted log variances are kept within the range they take on the training
+        points, widened by log 4 each way (a polynomial extrapolated to the box's corners
+        could otherwise predict a variance of 0 or infinity).
     """
 
     lo: NDArray[np.float64]
@@ -261,6 +265,12 @@ class Emulator:
     ridge: float
     loo_rmse: NDArray[np.float64]
     n_train: int
+    logvar_range: NDArray[np.float64]
+
+    @property
+    def var_degree(self) -> int:
+        """Total degree of the log variances' polynomial: 2, or the mean's if lower."""
+        return min(2, self.degree)
 
     def _scaled(self, x: NDArray) -> NDArray:
         """Inputs scaled to [-1, 1] on the training box; an input the box fixes is 0 (its
@@ -280,7 +290,8 @@ class Emulator:
         """Mean (n_points, n_stats) and one-series covariance (n_points, n_stats, n_stats)."""
         u = self._scaled(np.asarray(x, dtype=float))
         mean = _features(u, _monomials(u.shape[1], self.degree)) @ self.mean_coef
-        sd = np.exp(0.5 * (_features(u, _monomials(u.shape[1], 2)) @ self.logvar_coef))
+        logvar = _features(u, _monomials(u.shape[1], self.var_degree)) @ self.logvar_coef
+        sd = np.exp(0.5 * np.clip(logvar, self.logvar_range[0], self.logvar_range[1]))
         return mean, sd[:, :, None] * self.corr[None] * sd[:, None, :]
 
 
@@ -303,21 +314,25 @@ def fit_emulator(x: ArrayLike, y: ArrayLike, lo: ArrayLike, hi: ArrayLike, *,
                          "lower degree.")
     lo_a, hi_a = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
     shell = Emulator(lo_a, hi_a, degree, np.zeros(0), np.zeros(0), np.eye(Y.shape[1]), 0.0,
-                     np.zeros(0), 0)
+                     np.zeros(0), 0, np.zeros((2, Y.shape[1])))
     F = _features(shell._scaled(X), terms)
     fits = [_ridge(F, Y, lam) for lam in RIDGE_GRID]
     best = int(np.argmin([np.sum(np.mean(loo ** 2, axis=0) / np.var(Y, axis=0))
                           for _, loo in fits]))
     beta, loo = fits[best]
-    F2 = _features(shell._scaled(X), _monomials(X.shape[1], 2))
+    F2 = _features(shell._scaled(X), _monomials(X.shape[1], shell.var_degree))
     logr2 = np.log(np.maximum(loo ** 2, 1e-300)) - LOG_CHI2_1_MEAN
     gamma, _ = _ridge(F2, logr2, 1e-6)
-    sd = np.exp(0.5 * (F2 @ gamma))
+    fitted = F2 @ gamma
+    sd = np.exp(0.5 * fitted)
     z = loo / sd
-    corr = np.corrcoef(z, rowvar=False)
+    # shrunk 1 % towards the identity: positive definite even when two statistics are
+    # nearly collinear on a small design
+    corr = 0.99 * np.corrcoef(z, rowvar=False) + 0.01 * np.eye(Y.shape[1])
     rmse = np.sqrt(np.mean(z ** 2, axis=0))
+    span = np.array([fitted.min(axis=0) - math.log(4), fitted.max(axis=0) + math.log(4)])
     return Emulator(lo_a, hi_a, int(degree), beta, gamma, corr, RIDGE_GRID[best], rmse,
-                    int(X.shape[0]))
+                    int(X.shape[0]), span)
 
 
 def input_box(bounds: Mapping[str, tuple[float, float]]

@@ -158,10 +158,16 @@ def condition_loglik(em: Emulator, phi: NDArray, cond: ConditionStats, error: ND
         nu = n - k + (k if n_free is None else min(max(int(n_free), 1), k))
         return -0.5 * nu * np.log1p(t2 / (n - 1))
     V = sigma / n + error[None]
-    chol = np.linalg.cholesky(V)
-    z = np.linalg.solve(chol, d[:, :, None])[:, :, 0]
-    logdet = 2.0 * np.log(np.diagonal(chol, axis1=1, axis2=2)).sum(axis=1)
-    return -0.5 * np.einsum("pi,pi->p", z, z) - 0.5 * logdet
+    # a covariance that is not positive definite (a corner of the box where the
+    # emulator's variances degenerate) gives a log likelihood of -inf, not an error
+    good = np.linalg.eigvalsh(V)[:, 0] > 0
+    out = np.full(phi.shape[0], -np.inf)
+    if good.any():
+        chol = np.linalg.cholesky(V[good])
+        z = np.linalg.solve(chol, d[good][:, :, None])[:, :, 0]
+        logdet = 2.0 * np.log(np.diagonal(chol, axis1=1, axis2=2)).sum(axis=1)
+        out[good] = -0.5 * np.einsum("pi,pi->p", z, z) - 0.5 * logdet
+    return out
 
 
 def emulator_error(em: Emulator, x: NDArray, y: NDArray, groups: NDArray
