@@ -5,22 +5,10 @@
 # grid fits (fit.smk, groups.smk) stay the default targets until the engine replaces them.
 # Resources: the chunk's 256 series take about 4 s each on one core of this project's
 # 2-core machine; a fit about 30 s per condition with 2 threads (benchmarks/bench_engine.py).
-import re
-
 from gaitfractal.settings import EngineSettings
 
 ENGINE = "results/{database}/engine"
 ENGINE_CHUNKS = range(-(-config["engine_design_points"] // config["engine_chunk"]))
-
-
-def engine_by(wildcards):
-    """The grouping of a database's conditions: the paper's pace design, else the sheet's
-    conditions (groups, covariate bands)."""
-    return (
-        "pace,metronome"
-        if re.fullmatch(PACE_DATABASES, wildcards.database)
-        else "condition"
-    )
 
 
 rule engine_design:

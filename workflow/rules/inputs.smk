@@ -1,6 +1,7 @@
 # The input functions of the rules (and the params and resources that depend on the
 # records found): where each job's files are, per database and per record.
 import math
+import re
 
 import pandas as pd
 
@@ -226,3 +227,13 @@ def holder_runtime(wildcards):
     demo's longest x 3, scaled by surrogates_n / 100, at least 5."""
     scale = max(1.0, config["surrogates_n"] / 100)
     return max(5, math.ceil(3 * HOLDER_RECORD_MAX_SECONDS * scale / 60))
+
+
+def engine_by(wildcards):
+    """The grouping of a database's conditions: the paper's pace design, else the sheet's
+    conditions (groups, covariate bands)."""
+    return (
+        "pace,metronome"
+        if re.fullmatch(PACE_DATABASES, wildcards.database)
+        else "condition"
+    )
