@@ -63,7 +63,8 @@ class EngineFit:
     summary : DataFrame
         Per parameter (and the identified ``r0/C``): median, interval, prior_only.
     emulator_check : DataFrame
-        The local emulator's error on held-out replicates (per statistic, in SDs).
+        Each refinement round's local emulator error on held-out replicates at posterior
+        draws (per statistic, in SDs of one series).
     predictive_p : float
         Posterior predictive p-value (:func:`~gaitfractal.fit._posterior.predictive_check`).
     covariance : str
@@ -180,7 +181,7 @@ def fit_condition_engine(cond: ConditionStats, global_table: pd.DataFrame,
     em, err, _ = build_emulator(global_table, bounds, None, degree=degree)
     post = sample_posterior(_problem(em, err, cond, bounds, cov), n_walkers=n_walkers,
                             n_steps=n_steps, burn=burn, seed=seed, key=key)
-    check, n_new = pd.DataFrame(), 0
+    checks, n_new = [], 0
     for r in range(rounds):
         k = key + 3 * r + 1
         new = simulate(posterior_points(post, cond, local_points, spread=spread, seed=seed,
@@ -193,9 +194,11 @@ def fit_condition_engine(cond: ConditionStats, global_table: pd.DataFrame,
                                 n_steps=n_steps, burn=burn, seed=seed, key=k + 2)
         check.insert(0, "round", r + 1)
         check.insert(1, "stat", list(ENGINE_STATS))
+        checks.append(check)
     draws = post.samples[seed_streams.generator(seed, "posterior", key).choice(
         post.samples.shape[0], size=min(400, post.samples.shape[0]), replace=False)]
     p = predictive_check(em, draws, cond, err, covariance=cov)
+    check = pd.concat(checks, ignore_index=True) if checks else pd.DataFrame()
     return EngineFit(cond.label, post, _summary(post, ci), check, p, cov, n_new)
 
 
