@@ -121,10 +121,12 @@ class _LinearEmulator:
     def __init__(self, slope, cov):
         self.slope, self.cov = np.asarray(slope), np.asarray(cov)
 
+    def mean(self, x):
+        return np.atleast_2d(x)[:, :1] * self.slope[None, :]
+
     def predict(self, x):
         x = np.atleast_2d(x)
-        mean = x[:, :1] * self.slope[None, :]
-        return mean, np.broadcast_to(self.cov, (x.shape[0], *self.cov.shape))
+        return self.mean(x), np.broadcast_to(self.cov, (x.shape[0], *self.cov.shape))
 
 
 @pytest.mark.parametrize("covariance", ["data", "model"])

@@ -36,6 +36,7 @@ Examples
 from __future__ import annotations
 
 import dataclasses
+import functools
 import itertools
 import math
 from collections.abc import Mapping, Sequence
@@ -201,19 +202,30 @@ def simulate_design(points: pd.DataFrame, base: SCPGParams, *, analysis: Analysi
     return pd.concat([points.reset_index(drop=True), pd.DataFrame(rows)], axis=1)
 
 
-def _monomials(d: int, degree: int) -> list[tuple[int, ...]]:
-    terms = [()]
+@functools.lru_cache(maxsize=32)
+def _monomials(d: int, degree: int) -> tuple[tuple[int, ...], ...]:
+    """The monomials of total degree <= ``degree`` in ``d`` inputs, as input indices."""
+    terms: list[tuple[int, ...]] = [()]
     for k in range(1, degree + 1):
         terms.extend(itertools.combinations_with_replacement(range(d), k))
-    return terms
+    return tuple(terms)
 
 
-def _features(u: NDArray[np.float64], terms: list[tuple[int, ...]]) -> NDArray[np.float64]:
-    out = np.ones((u.shape[0], len(terms)))
+@functools.lru_cache(maxsize=32)
+def _term_index(d: int, degree: int) -> NDArray[np.intp]:
+    """(terms, degree) indices into the inputs with a column of ones appended (index d)."""
+    terms = _monomials(d, degree)
+    idx = np.full((len(terms), max(degree, 1)), d, dtype=np.intp)
     for j, term in enumerate(terms):
-        for i in term:
-            out[:, j] *= u[:, i]
-    return out
+        idx[j, :len(term)] = term
+    return idx
+
+
+def _features(u: NDArray[np.float64], degree: int) -> NDArray[np.float64]:
+    """The monomials of ``u``'s columns up to total ``degree`` (one gather, one product:
+    the sampler evaluates this thousands of times a fit)."""
+    ext = np.concatenate([u, np.ones((u.shape[0], 1))], axis=1)
+    return ext[:, _term_index(u.shape[1], degree)].prod(axis=2)
 
 
 def _ridge(F: NDArray, Y: NDArray, lam: float) -> tuple[NDArray, NDArray]:
@@ -284,13 +296,13 @@ class Emulator:
     def mean(self, x: ArrayLike) -> NDArray[np.float64]:
         """Predicted mean statistics, shape (n_points, n_stats)."""
         u = self._scaled(np.asarray(x, dtype=float))
-        return _features(u, _monomials(u.shape[1], self.degree)) @ self.mean_coef
+        return _features(u, self.degree) @ self.mean_coef
 
     def predict(self, x: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Mean (n_points, n_stats) and one-series covariance (n_points, n_stats, n_stats)."""
         u = self._scaled(np.asarray(x, dtype=float))
-        mean = _features(u, _monomials(u.shape[1], self.degree)) @ self.mean_coef
-        logvar = _features(u, _monomials(u.shape[1], self.var_degree)) @ self.logvar_coef
+        mean = _features(u, self.degree) @ self.mean_coef
+        logvar = _features(u, self.var_degree) @ self.logvar_coef
         sd = np.exp(0.5 * np.clip(logvar, self.logvar_range[0], self.logvar_range[1]))
         return mean, sd[:, :, None] * self.corr[None] * sd[:, None, :]
 
@@ -315,12 +327,12 @@ def fit_emulator(x: ArrayLike, y: ArrayLike, lo: ArrayLike, hi: ArrayLike, *,
     lo_a, hi_a = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
     shell = Emulator(lo_a, hi_a, degree, np.zeros(0), np.zeros(0), np.eye(Y.shape[1]), 0.0,
                      np.zeros(0), 0, np.zeros((2, Y.shape[1])))
-    F = _features(shell._scaled(X), terms)
+    F = _features(shell._scaled(X), degree)
     fits = [_ridge(F, Y, lam) for lam in RIDGE_GRID]
     best = int(np.argmin([np.sum(np.mean(loo ** 2, axis=0) / np.var(Y, axis=0))
                           for _, loo in fits]))
     beta, loo = fits[best]
-    F2 = _features(shell._scaled(X), _monomials(X.shape[1], shell.var_degree))
+    F2 = _features(shell._scaled(X), shell.var_degree)
     logr2 = np.log(np.maximum(loo ** 2, 1e-300)) - LOG_CHI2_1_MEAN
     gamma, _ = _ridge(F2, logr2, 1e-6)
     fitted = F2 @ gamma

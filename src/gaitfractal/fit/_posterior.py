@@ -43,6 +43,7 @@ Examples
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
@@ -64,6 +65,7 @@ __all__ = [
     "condition_loglik",
     "condition_stats",
     "emulator_error",
+    "model_mean",
     "model_moments",
     "predictive_check",
     "sample_posterior",
@@ -98,6 +100,16 @@ class ConditionStats:
     def n(self) -> int:
         return int(self.y.shape[0])
 
+    @functools.cached_property
+    def mean(self) -> NDArray[np.float64]:
+        """The observed mean statistics (over subjects)."""
+        return self.y.mean(axis=0)
+
+    @functools.cached_property
+    def mean_cov(self) -> NDArray[np.float64]:
+        """The subjects' covariance of the mean, S / n (ddof 1; needs two subjects)."""
+        return np.cov(self.y, rowvar=False, ddof=1) / self.n
+
     def covariance(self, choice: str = "") -> str:
         """The likelihood's covariance: ``choice``, or "" for the default ("data" from
         k + 2 subjects on, else "model")."""
@@ -128,6 +140,13 @@ def model_moments(em: Emulator, phi: NDArray, cond: ConditionStats
             cov.reshape(m, cond.n, k, k).mean(axis=1))
 
 
+def model_mean(em: Emulator, phi: NDArray, cond: ConditionStats) -> NDArray:
+    """The model's cohort mean (points, k) alone (the data-covariance likelihood needs
+    no variance)."""
+    mean = em.mean(_emulator_x(phi, cond))
+    return mean.reshape(phi.shape[0], cond.n, mean.shape[1]).mean(axis=1)
+
+
 def condition_loglik(em: Emulator, phi: NDArray, cond: ConditionStats, error: NDArray, *,
                      covariance: str = "", n_free: int | None = None) -> NDArray[np.float64]:
     """Log likelihood of one condition's observed mean at log-parameter rows ``phi``.
@@ -147,16 +166,15 @@ def condition_loglik(em: Emulator, phi: NDArray, cond: ConditionStats, error: ND
         t kernel's exponent is ``(n - k + n_free) / 2`` (see the module docstring).
     """
     phi = np.atleast_2d(phi)
-    mu, sigma = model_moments(em, phi, cond)
-    d = cond.y.mean(axis=0)[None, :] - mu
     n = cond.n
     if cond.covariance(covariance) == "data":
-        S = np.cov(cond.y, rowvar=False, ddof=1)
-        V = S / n + error
-        t2 = np.einsum("pi,ij,pj->p", d, np.linalg.inv(V), d)
+        d = cond.mean[None, :] - model_mean(em, phi, cond)
+        t2 = np.einsum("pi,ij,pj->p", d, np.linalg.inv(cond.mean_cov + error), d)
         k = d.shape[1]
         nu = n - k + (k if n_free is None else min(max(int(n_free), 1), k))
         return -0.5 * nu * np.log1p(t2 / (n - 1))
+    mu, sigma = model_moments(em, phi, cond)
+    d = cond.mean[None, :] - mu
     V = sigma / n + error[None]
     # a covariance that is not positive definite (a corner of the box where the
     # emulator's variances degenerate) gives a log likelihood of -inf, not an error
