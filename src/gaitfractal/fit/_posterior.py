@@ -26,8 +26,10 @@ E is the emulator's own error covariance, measured on held-out replicated points
 (:func:`emulator_error`); it is added in both cases. The prior is uniform on the box of
 the (log) parameters; a point outside it has log density -inf.
 
-Sampling is emcee's affine-invariant ensemble (vectorised log density), its walkers
-started at the best of a Sobol set of prior draws. The diagnostics returned with every
+Sampling is emcee's ensemble sampler (vectorised log density) with differential-
+evolution moves (80 % DE, 20 % DE snooker: on 24 prior-drawn cohorts the largest R-hat
+fell from 4.2 with the default stretch move to 2.05), its walkers started at the best of
+a Sobol set of prior draws. The diagnostics returned with every
 posterior: the mean acceptance fraction, the largest integrated autocorrelation time
 (emcee's estimate), the effective sample size, and the Gelman-Rubin R-hat of the walkers'
 halves.
@@ -318,7 +320,9 @@ def sample_posterior(problem: Problem, *, n_walkers: int, n_steps: int, burn: in
     start = _start(problem, n_walkers, gen)
     start = start + 1e-4 * (problem.hi - problem.lo) * gen.standard_normal(start.shape)
     start = np.clip(start, problem.lo, problem.hi)
-    sampler = emcee.EnsembleSampler(n_walkers, d, problem.log_density, vectorize=True)
+    sampler = emcee.EnsembleSampler(n_walkers, d, problem.log_density, vectorize=True,
+                                    moves=[(emcee.moves.DEMove(), 0.8),
+                                           (emcee.moves.DESnookerMove(), 0.2)])
     sampler.random_state = np.random.RandomState(int(gen.integers(2 ** 31))).get_state()
     sampler.run_mcmc(start, n_steps, progress=False)
     chain = sampler.get_chain(discard=burn)  # (steps, walkers, d)
