@@ -136,6 +136,9 @@ def test_engine_target(umwdb_run, umwdb_copy):
     check = read(tables / "engine_emulator.tsv")
     assert set(check.stat) == {"h0", "log_sigma", "alpha", "log_cv"} and len(check) == 24
     assert (work / "results" / "umwdb" / "figures" / "engine_fit.png").stat().st_size > 1000
+    draws = read(work / "results" / "umwdb" / "engine" / "posterior.tsv")
+    assert draws.condition.nunique() == 6 and {"A", "gamma", "r0", "C", "r0/C"} <= set(draws)
+    assert (work / "results" / "umwdb" / "figures" / "engine_pairs.png").stat().st_size > 1000
 
 
 def test_calibrate_target_and_the_synthetic_mirror(tmp_path):

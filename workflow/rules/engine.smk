@@ -50,6 +50,13 @@ rule engine_fit:
         ),
         diagnostics="results/{database}/tables/engine_diagnostics.tsv",
         emulator="results/{database}/tables/engine_emulator.tsv",
+        draws=f"{ENGINE}/posterior.tsv",
+        pairs=report(
+            "results/{database}/figures/engine_pairs.png",
+            caption="../report/engine_fit.rst",
+            category="3. Fit",
+            labels={"figure": "engine: posterior draws in pairs"},
+        ),
         figure=report(
             "results/{database}/figures/engine_fit.png",
             caption="../report/engine_fit.rst",

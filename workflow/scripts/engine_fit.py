@@ -10,8 +10,8 @@ from typing import TYPE_CHECKING
 import pandas as pd
 
 from gaitfractal.data import cleaning_for
-from gaitfractal.figures import engine_figure, save_figure
-from gaitfractal.fit import engine_tables, fit_data_engine, simulate_design
+from gaitfractal.figures import engine_figure, engine_pairs_figure, save_figure
+from gaitfractal.fit import engine_tables, fit_data_engine, posterior_draws, simulate_design
 from gaitfractal.io import read_table, write_table
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import (
@@ -50,5 +50,8 @@ write_table(params, snakemake.output.params)
 write_table(diagnostics, snakemake.output.diagnostics)
 write_table(check, snakemake.output.emulator)
 save_figure(engine_figure(params, synthetic=bool(p.truth)), snakemake.output.figure)
+draws = posterior_draws(fits, n_draws=2000, seed=engine.seed)
+write_table(draws, snakemake.output.draws)
+save_figure(engine_pairs_figure(draws, synthetic=bool(p.truth)), snakemake.output.pairs)
 print(f"engine: {len(fits)} conditions in {time.perf_counter() - start:.1f} s",
       file=sys.stderr)

@@ -6,7 +6,8 @@
   against a covariate, the estimators on fGn, the oscillator's Lyapunov exponent;
 - the fits: observed against simulated statistics, per-subject A, the shared fit's
   profile, any design's conditions and the model's parameters fitted per condition;
-- the inference engine's posterior per condition (:func:`engine_figure`);
+- the inference engine's posterior per condition (:func:`engine_figure`) and its draws in
+  pairs (:func:`engine_pairs_figure`);
 - the calibration of the fit's intervals, the sensitivity of the reproduction and the
   multifractality check.
 
@@ -34,7 +35,7 @@ _HOMES = {
         "stride_series_figure",
     ),
     "._calibration": ("calibration_figure",),
-    "._engine": ("engine_figure",),
+    "._engine": ("PAIRS", "engine_figure", "engine_pairs_figure"),
     "._sensitivity": ("sensitivity_figure",),
     "._multifractal": ("multifractality_figure",),
 }

@@ -1,4 +1,5 @@
-"""The inference engine's parameters per condition (docs/method.md §4.3)."""
+"""The inference engine's parameters per condition and its posterior draws in pairs
+(docs/method.md §4.3)."""
 
 from __future__ import annotations
 
@@ -11,7 +12,7 @@ import pandas as pd
 
 from gaitfractal.figures._style import STYLE, _check_columns, _stamp, _top
 
-__all__ = ["engine_figure"]
+__all__ = ["PAIRS", "engine_figure", "engine_pairs_figure"]
 
 #: The panels: the parameters the statistics identify, and what each is.
 ENGINE_LABELS = {"A": "driver amplitude A", "gamma": "frequency scale γ (Hz)",
@@ -80,5 +81,58 @@ def engine_figure(params: pd.DataFrame, panels: Sequence[str] = ("A", "gamma", "
         fig.suptitle(title or "Engine fit: the model's parameters per condition (posterior)",
                      fontsize=10, y=0.96 if synthetic else 0.99)
         fig.tight_layout(rect=(0, 0, 1, _top(synthetic) - 0.03))
+        _stamp(fig, synthetic)
+    return fig
+
+
+#: The pairs of the pair figure: the parameters the statistics identify.
+PAIRS = (("A", "gamma"), ("A", "r0/C"), ("gamma", "r0/C"))
+
+
+def engine_pairs_figure(draws: pd.DataFrame, *, pairs: Sequence[tuple[str, str]] = PAIRS,
+                        title: str | None = None, synthetic: bool = False):
+    """Posterior draws per condition (rows) for pairs of parameters (columns), log axes.
+
+    Parameters
+    ----------
+    draws : DataFrame
+        :func:`~gaitfractal.fit.posterior_draws`: condition and one column per parameter.
+    pairs : sequence of (str, str)
+    title : str, optional
+    synthetic : bool
+
+    Examples
+    --------
+    >>> rng = np.random.default_rng(0)
+    >>> d = pd.DataFrame({"condition": ["a"] * 50 + ["b"] * 50,
+    ...                   "A": rng.lognormal(0, 1, 100), "gamma": rng.lognormal(-4, 0.3, 100),
+    ...                   "r0/C": rng.lognormal(0, 0.5, 100)})
+    >>> len(engine_pairs_figure(d).axes)
+    6
+    """
+    _check_columns(draws, ("condition", *{p for pair in pairs for p in pair}),
+                   "engine_pairs_figure")
+    conds = list(dict.fromkeys(draws["condition"]))
+    with plt.style.context(STYLE):
+        fig, axes = plt.subplots(len(conds), len(pairs), squeeze=False,
+                                 figsize=(3.0 * len(pairs) + 0.6, 2.4 * len(conds) + 0.6))
+        for row, cond in zip(axes, conds, strict=True):
+            sub = draws[draws["condition"] == cond]
+            for ax, (px, py) in zip(row, pairs, strict=True):
+                ax.plot(sub[px], sub[py], ls="none", marker=".", ms=2, alpha=0.3,
+                        color="#1b6ca8", rasterized=True)
+                ax.set_xscale("log")
+                ax.set_yscale("log")
+                for axis in (ax.xaxis, ax.yaxis):  # 1-2-5 ticks: a range under a decade
+                    axis.set_major_locator(mticker.LogLocator(subs=(1.0, 2.0, 5.0)))
+                    axis.set_major_formatter(mticker.FormatStrFormatter("%g"))
+                    axis.set_minor_formatter(mticker.NullFormatter())
+                ax.set_xlabel(px, fontsize=8)
+                ax.set_ylabel(py, fontsize=8)
+                ax.tick_params(labelsize=7)
+            row[0].set_title(cond, fontsize=8, loc="left")
+        fig.suptitle(title or "Engine fit: posterior draws per condition (log axes)",
+                     fontsize=10, y=0.995 if not synthetic else 0.985)
+        fig.tight_layout(rect=(0, 0, 1, _top(synthetic) - 0.02))
         _stamp(fig, synthetic)
     return fig

@@ -134,7 +134,7 @@ _HOMES = {
     ),
     "._engine": (
         "EngineFit", "engine_conditions", "engine_tables", "fit_condition_engine",
-        "fit_data_engine",
+        "fit_data_engine", "posterior_draws",
     ),
     "._coverage": (
         "CALIBRATION_TARGETS", "calibration_table", "coverage", "estimate_inflation", "split_of",

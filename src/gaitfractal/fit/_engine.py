@@ -44,7 +44,7 @@ from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS
 
 __all__ = [
     "OBSERVED_STATS", "EngineFit", "build_emulator", "engine_conditions", "engine_tables",
-    "fit_condition_engine", "fit_data_engine", "posterior_points",
+    "fit_condition_engine", "fit_data_engine", "posterior_draws", "posterior_points",
 ]
 
 #: A function from design points (DataFrame of inputs and seeds) to their simulated table.
@@ -283,3 +283,20 @@ def _truth_of(cdata: ConditionData, truth: pd.DataFrame | None) -> dict[str, flo
     if "r0" in out and "C" in out:
         out["r0/C"] = out["r0"] / out["C"]
     return out
+
+
+def posterior_draws(fits: Sequence[tuple[ConditionData, EngineFit]], *, n_draws: int,
+                    seed: int) -> pd.DataFrame:
+    """Up to ``n_draws`` posterior draws per condition (the parameters, and r0 / C), drawn
+    without replacement from the pooled chains (stream "posterior" of ``seed``, keyed by
+    the condition's index), for pair plots and for users' own summaries."""
+    out = []
+    for i, (cdata, fit) in enumerate(fits):
+        s = fit.posterior.samples
+        gen = seed_streams.generator(seed, "posterior", 1000 + i)
+        pick = np.sort(gen.choice(s.shape[0], size=min(n_draws, s.shape[0]), replace=False))
+        draws = pd.DataFrame(np.exp(s[pick]), columns=list(fit.posterior.names))
+        draws["r0/C"] = draws["r0"] / draws["C"]
+        draws.insert(0, "condition", cdata.label)
+        out.append(draws)
+    return pd.concat(out, ignore_index=True) if out else pd.DataFrame()
