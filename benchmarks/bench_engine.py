@@ -33,7 +33,7 @@ from gaitfractal.fit._engine import fit_condition_engine
 from gaitfractal.fit._posterior import condition_stats
 from gaitfractal.model import SCPGParams
 from gaitfractal.paper import PACE_F0
-from gaitfractal.settings import AnalysisSettings, CleaningSettings
+from gaitfractal.settings import AnalysisSettings, CleaningSettings, EngineSettings
 from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS
 
 BOUNDS = {"A": (0.25, 32.0), "gamma": (0.003, 0.1), "r0": (2.0, 400.0), "C": (5.0, 100.0),
@@ -44,9 +44,10 @@ TRUTHS = [
     {"A": 2.0, "gamma": 0.04, "r0": 60.0, "C": 20.0},
 ]
 SEED = 20031217
-ENGINE = {"degree": 3, "local_degree": 2, "rounds": 2, "local_points": 512,
-          "check_points": 24, "check_replicates": 8, "spread": 1.5, "n_walkers": 32,
-          "n_steps": 3000, "burn": 1000}
+#: The engine's defaults, its design over BOUNDS' lengths and paces.
+ENGINE = EngineSettings(seed=SEED, length_min=BOUNDS["n_strides"][0],
+                        length_max=BOUNDS["n_strides"][1], f0_min=BOUNDS["f0"][0],
+                        f0_max=BOUNDS["f0"][1])
 
 
 def _cohort(truth: dict, k: int, simulate) -> pd.DataFrame:
@@ -75,7 +76,7 @@ def main(argv: list[str] | None = None) -> int:
 
     simulate(design_points(BOUNDS, 2, 0))  # numba cache
     t0 = time.perf_counter()
-    table = simulate(design_points(BOUNDS, args.points, SEED))
+    table = simulate(design_points(ENGINE.bounds(), args.points, SEED))
     t_design = time.perf_counter() - t0
     print(f"1. global design: {args.points} points in {t_design:.0f} s "
           f"({t_design / args.points * 1e3:.0f} ms a point, {args.n_jobs} worker(s)); "
@@ -89,8 +90,7 @@ def main(argv: list[str] | None = None) -> int:
         cond = condition_stats(f"truth {k}", obs[list(ENGINE_STATS)].to_numpy(),
                                obs.n_strides.to_numpy(), PACE_F0["normal"])
         t0 = time.perf_counter()
-        fit = fit_condition_engine(cond, table, BOUNDS, simulate, seed=SEED, key=10 * k,
-                                   **ENGINE)
+        fit = fit_condition_engine(cond, table, simulate, ENGINE, key=10 * k)
         dt = time.perf_counter() - t0
         times.append(dt)
         s = fit.summary.set_index("param")

@@ -72,13 +72,7 @@ def main(argv: list[str] | None = None) -> int:
         cond = condition_stats(f"cohort {k}", obs[list(ENGINE_STATS)].to_numpy(),
                                obs.n_strides.to_numpy(), f0)
         t0 = time.perf_counter()
-        fit = fit_condition_engine(
-            cond, design, bounds, simulate, degree=engine.degree,
-            local_degree=engine.local_degree, rounds=engine.rounds,
-            local_points=engine.local_points, check_points=engine.check_points,
-            check_replicates=engine.check_replicates, spread=engine.spread,
-            n_walkers=engine.walkers, n_steps=engine.steps, burn=engine.burn,
-            seed=engine.seed, key=10 * (k + 1))
+        fit = fit_condition_engine(cond, design, simulate, engine, key=10 * (k + 1))
         times.append(time.perf_counter() - t0)
         s = fit.summary.set_index("param")
         for p, v in {**truth, "r0/C": truth["r0"] / truth["C"]}.items():

@@ -8,12 +8,17 @@ are saved by :func:`gaitfractal.figures.save_figure`, through :func:`atomic_path
 
 from __future__ import annotations
 
+import hashlib
+import json
 import os
+import subprocess
+from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 
-__all__ = ["atomic_path", "read_table", "write_table", "write_text"]
+__all__ = ["atomic_path", "git_commit", "read_table", "settings_hash", "write_table", "write_text"]
 
 #: Columns always read as strings.
 _TEXT_COLUMNS = {"subject": str}
@@ -43,3 +48,33 @@ def write_table(df: pd.DataFrame, path: str | os.PathLike, *,
     """Write a tab-separated table atomically with a fixed float format."""
     write_text(path, df.to_csv(sep="\t", index=False, float_format=float_format,
                                lineterminator="\n"))
+
+
+def settings_hash(values: Mapping[str, Any]) -> str:
+    """A short stable hash of configured values (sorted keys, JSON): the stamp of a stored
+    result, so that results made with other settings are noticed.
+
+    Examples
+    --------
+    >>> settings_hash({"b": 1, "a": [0.5, "x"]}) == settings_hash({"a": [0.5, "x"], "b": 1})
+    True
+    >>> len(settings_hash({}))
+    16
+    """
+    text = json.dumps(dict(values), sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def git_commit(directory: str | os.PathLike) -> str:
+    """The commit checked out in ``directory`` (``-dirty`` when it has uncommitted changes
+    to tracked files), or ``unknown`` outside a git checkout."""
+    def git(*args: str) -> str:
+        return subprocess.run(["git", "-C", str(directory), *args], capture_output=True,
+                              text=True, check=True, timeout=30).stdout.strip()
+
+    try:
+        head = git("rev-parse", "--short=12", "HEAD")
+        dirty = git("status", "--porcelain", "--untracked-files=no")
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return head + ("-dirty" if dirty else "")

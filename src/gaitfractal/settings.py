@@ -1257,7 +1257,7 @@ class EngineSettings(ConfigGroup):
         description="Total degree of the local emulators' polynomial.",
         comment="... and of the local emulators'")
     rounds: int = setting(
-        2, minimum=0,
+        2, minimum=0, maximum=30,
         description=("Refinements per fit: design points drawn around the posterior, a local "
                      "emulator, the posterior again."),
         comment="refinements: points around the posterior, local emulator, posterior")
@@ -1291,6 +1291,25 @@ class EngineSettings(ConfigGroup):
                      "t likelihood), model (the emulator's), or \"\" for data from k + 2 "
                      "subjects on."),
         comment="covariance of the observed mean: data, model, or \"\" (data from k + 2 subjects)")
+
+    #: The keys the global design depends on: changing any other engine key (the
+    #: emulator, refinement or sampler) reuses the simulated design.
+    DESIGN_KEYS: ClassVar[tuple[str, ...]] = (
+        "engine_seed", "engine_design_points", "engine_chunk", "engine_A_min", "engine_A_max",
+        "engine_gamma_min", "engine_gamma_max", "engine_r0_min", "engine_r0_max",
+        "engine_C_min", "engine_C_max", "engine_length_min", "engine_length_max",
+        "engine_f0_min", "engine_f0_max")
+
+    @classmethod
+    def design_subset(cls, config: Mapping[str, Any]) -> dict[str, Any]:
+        """The design's keys of ``config`` (:attr:`DESIGN_KEYS`).
+
+        Examples
+        --------
+        >>> sorted(EngineSettings.design_subset({"engine_seed": 1, "engine_steps": 9}))
+        ['engine_seed']
+        """
+        return {k: v for k, v in cls.subset(config).items() if k in cls.DESIGN_KEYS}
 
     def check(self) -> None:
         for name in ("A", "gamma", "r0", "C", "length", "f0"):

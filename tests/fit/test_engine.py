@@ -4,6 +4,8 @@ coverage on cohorts of known truth, and the design on the real model (small)."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -26,8 +28,8 @@ from gaitfractal.fit._posterior import (
     sample_posterior,
 )
 from gaitfractal.model import SCPGParams
-from gaitfractal.settings import AnalysisSettings, CleaningSettings
-from gaitfractal.vocabulary import ENGINE_INPUTS, ENGINE_STATS
+from gaitfractal.settings import AnalysisSettings, CleaningSettings, EngineSettings
+from gaitfractal.vocabulary import ENGINE_INPUTS, ENGINE_PARAMS, ENGINE_STATS
 
 BOUNDS = {"A": (0.5, 8.0), "gamma": (0.005, 0.08), "r0": (5.0, 100.0), "C": (5.0, 100.0),
           "n_strides": (300.0, 300.0), "f0": (0.9, 1.1)}
@@ -152,24 +154,31 @@ def test_likelihood_intervals_cover_at_their_level(covariance):
     assert 0.93 <= np.mean(hits) <= 0.975
 
 
-@pytest.mark.parametrize("covariance", ["data", "model"])
-def test_predictive_check_p_is_not_anticonservative(covariance):
+@pytest.mark.parametrize("covariance, n", [("model", 2), ("model", 5), ("data", 6),
+                                           ("data", 10), ("data", 20)])
+def test_predictive_check_p_is_not_anticonservative(covariance, n):
     """Under the model, the predictive p-value falls below 0.05 at most about 5 % of the
-    time (it is conservative); a shifted cohort is rejected."""
+    time (it is conservative), at the pipeline's sizes: the four statistics, 2-5 subjects
+    (the model's covariance) and 6-20 (the data's), correlated statistics; a shifted
+    cohort is rejected. 300 cohorts: the bound 0.08 is 5 % plus 2.4 Monte-Carlo SDs."""
     rng = np.random.default_rng(12)
-    cov = np.eye(3)
-    em = _LinearEmulator([1.0, 0.0, 0.0], cov)
+    cov = np.array([[1.0, 0.0, 0.9, 0.3], [0.0, 1.0, 0.0, 0.2], [0.9, 0.0, 1.0, 0.3],
+                    [0.3, 0.2, 0.3, 1.0]])
+    em = _LinearEmulator([1.0, 0.0, 0.0, 0.0], cov)
     phi = np.c_[np.full(50, 0.0), np.zeros((50, 3))]
     ps = []
     for _ in range(300):
-        y = rng.multivariate_normal(np.zeros(3), cov, size=10)
-        cond = condition_stats("c", y, np.full(10, 1.0), 1.0)
-        ps.append(predictive_check(em, phi, cond, np.zeros((3, 3)), covariance=covariance))
+        y = rng.multivariate_normal(np.zeros(4), cov, size=n)
+        cond = condition_stats("c", y, np.full(n, 1.0), 1.0)
+        ps.append(predictive_check(em, phi, cond, np.zeros((4, 4)), covariance=covariance))
     assert np.mean(np.array(ps) < 0.05) <= 0.08
-    y = rng.multivariate_normal([0.0, 2.0, 0.0], cov, size=10)
-    shifted = predictive_check(em, phi, condition_stats("c", y, np.full(10, 1.0), 1.0),
-                               np.zeros((3, 3)), covariance=covariance)
-    assert shifted < 0.01
+    if n < 5:
+        return  # too few subjects to demand power
+    y = rng.multivariate_normal([0.0, 3.0, 0.0, 0.0], cov, size=max(n, 10))
+    n = max(n, 10)
+    shifted = predictive_check(em, phi, condition_stats("c", y, np.full(n, 1.0), 1.0),
+                               np.zeros((4, 4)), covariance=covariance)
+    assert shifted < 0.05
 
 
 def test_data_covariance_needs_enough_subjects():
@@ -230,10 +239,12 @@ def test_engine_path_recovers_known_parameters_of_a_toy_model():
                                       for s in range(10)]))
     cond = condition_stats("toy", obs[list(ENGINE_STATS)].to_numpy(), obs.n_strides, 1.0)
     table = _toy_simulate(design_points(bounds, 512, 1))
-    fit = fit_condition_engine(cond, table, bounds, _toy_simulate, degree=2, local_degree=2,
-                               rounds=1, local_points=256, check_points=16,
-                               check_replicates=8, spread=1.5, n_walkers=16, n_steps=800,
-                               burn=300, seed=3, key=0)
+    settings = EngineSettings(A_min=0.5, A_max=8.0, gamma_min=0.005, gamma_max=0.08,
+                              r0_min=5.0, r0_max=100.0, C_min=5.0, C_max=100.0, degree=2,
+                              local_degree=2, rounds=1, local_points=256, check_points=16,
+                              check_replicates=8, walkers=16, steps=800, burn=300, seed=3)
+    assert all(settings.bounds()[p] == BOUNDS[p] for p in ENGINE_PARAMS)
+    fit = fit_condition_engine(cond, table, _toy_simulate, settings, key=0)
     s = fit.summary.set_index("param")
     for p, v in {**truth, "r0/C": 2.0}.items():
         assert s.loc[p, "low"] <= v <= s.loc[p, "high"], (p, s.loc[p].to_dict())
@@ -245,3 +256,22 @@ def test_engine_path_recovers_known_parameters_of_a_toy_model():
     pts = posterior_points(fit.posterior, cond, 20, spread=1.5, seed=1, key=0, replicates=3)
     assert len(pts) == 60 and pts.point.nunique() == 20 and (pts.f0 == 1.0).all()
     assert pts.A.between(*BOUNDS["A"]).all() and pts.seed.nunique() == 60
+
+
+def test_design_stamp_names_its_settings_and_refuses_mixed_chunks():
+    from gaitfractal.fit import check_design, design_stamp
+
+    config = {"engine_seed": 1, "engine_steps": 100, "scpg_mu": 1.0}
+    stamp = design_stamp(config, database="umwdb")
+    # a sampler key is not the design's: same stamp; a design key or the database: another
+    assert design_stamp({**config, "engine_steps": 9}, database="umwdb") == stamp
+    assert design_stamp({**config, "engine_seed": 2}, database="umwdb") != stamp
+    assert design_stamp(config, database="gaitdb") != stamp
+    keys = {EngineSettings.config_key(f.name) for f in dataclasses.fields(EngineSettings)}
+    assert set(EngineSettings.DESIGN_KEYS) <= keys
+    good = pd.DataFrame({"settings_hash": [stamp] * 2, "commit": ["abc"] * 2})
+    check_design(good, stamp)
+    with pytest.raises(ValueError, match="other settings"):
+        check_design(good.assign(settings_hash=["x", stamp]), stamp)
+    with pytest.raises(ValueError, match="different code"):
+        check_design(good.assign(commit=["abc", "def"]), stamp)

@@ -25,7 +25,7 @@ rule engine_design:
         mem_mb=800,
         runtime=10,
     params:
-        engine=EngineSettings.subset(config),
+        engine=EngineSettings.design_subset(config),
         model=model_keys(),
         analysis=analysis_keys(),
         cleaning=CleaningSettings.subset(config),

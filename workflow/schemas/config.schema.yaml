@@ -759,6 +759,7 @@ properties:
   engine_rounds:
     type: integer
     minimum: 0
+    maximum: 30
     default: 2
     description: 'Refinements per fit: design points drawn around the posterior, a local emulator,
       the posterior again.'

@@ -11,7 +11,14 @@ import pandas as pd
 
 from gaitfractal.data import cleaning_for
 from gaitfractal.figures import engine_figure, engine_pairs_figure, save_figure
-from gaitfractal.fit import engine_tables, fit_data_engine, posterior_draws, simulate_design
+from gaitfractal.fit import (
+    check_design,
+    design_stamp,
+    engine_tables,
+    fit_data_engine,
+    posterior_draws,
+    simulate_design,
+)
 from gaitfractal.io import read_table, write_table
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import (
@@ -41,9 +48,17 @@ def simulate(points):
 
 design = pd.concat([read_table(f) for f in snakemake.input.design], ignore_index=True)
 start = time.perf_counter()
-fits = fit_data_engine(read_table(snakemake.input.summary), design, engine, simulate,
-                       by=tuple(p.by.split(",")), ci=FitSettings.from_config(p.fit).ci,
-                       log=lambda line: print(line, file=sys.stderr, flush=True))
+try:
+    check_design(design, design_stamp({**p.engine, **p.model, **p.analysis, **p.cleaning},
+                                      database=snakemake.wildcards.database))
+    fits = fit_data_engine(read_table(snakemake.input.summary), design, engine, simulate,
+                           by=tuple(p.by.split(",")), ci=FitSettings.from_config(p.fit).ci,
+                           log=lambda line: print(line, file=sys.stderr, flush=True))
+except ValueError as err:  # the reason on the console too, not only in the log
+    print(f"error: {err}", file=sys.stderr)
+    sys.__stderr__.write(f"\nerror in the engine's fit of {snakemake.wildcards.database}:\n"
+                         f"{err}\n")
+    sys.exit(1)
 truth = (read_table(Path(snakemake.input.manifest).parent / p.truth) if p.truth else None)
 params, diagnostics, check = engine_tables(fits, truth)
 write_table(params, snakemake.output.params)

@@ -133,8 +133,8 @@ _HOMES = {
         "emulator_error", "predictive_check", "sample_posterior",
     ),
     "._engine": (
-        "EngineFit", "engine_conditions", "engine_tables", "fit_condition_engine",
-        "fit_data_engine", "posterior_draws",
+        "EngineFit", "check_design", "design_stamp", "engine_conditions", "engine_tables",
+        "fit_condition_engine", "fit_data_engine", "posterior_draws",
     ),
     "._coverage": (
         "CALIBRATION_TARGETS", "calibration_table", "coverage", "estimate_inflation", "split_of",

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -38,14 +39,20 @@ from gaitfractal.fit._posterior import (
     predictive_check,
     sample_posterior,
 )
+from gaitfractal.io import settings_hash
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import EngineSettings
 from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS
 
 __all__ = [
-    "OBSERVED_STATS", "EngineFit", "build_emulator", "engine_conditions", "engine_tables",
+    "CONDITION_KEYS", "OBSERVED_STATS", "EngineFit", "build_emulator", "check_design",
+    "design_stamp", "engine_conditions", "engine_tables",
     "fit_condition_engine", "fit_data_engine", "posterior_draws", "posterior_points",
 ]
+
+#: Stream keys per condition: condition i's fit keys its draws from CONDITION_KEYS (i + 1)
+#: on (enough for the largest ``engine_rounds``).
+CONDITION_KEYS = 100
 
 #: A function from design points (DataFrame of inputs and seeds) to their simulated table.
 Simulator = Callable[[pd.DataFrame], pd.DataFrame]
@@ -162,36 +169,37 @@ def _summary(post: Posterior, ci: float) -> pd.DataFrame:
 
 
 def fit_condition_engine(cond: ConditionStats, global_table: pd.DataFrame,
-                         bounds: Mapping[str, tuple[float, float]], simulate: Simulator, *,
-                         degree: int, local_degree: int, rounds: int, local_points: int,
-                         check_points: int, check_replicates: int, spread: float,
-                         n_walkers: int, n_steps: int, burn: int, seed: int, key: int,
-                         ci: float = 0.95, covariance: str = "") -> EngineFit:
-    """One condition through the engine (see the module docstring).
+                         simulate: Simulator, settings: EngineSettings, *, key: int,
+                         ci: float = 0.95) -> EngineFit:
+    """One condition through the engine (see the module docstring), from the settings.
 
     ``global_table`` is the simulated global design (:func:`simulate_design`) over the
-    prior box ``bounds``; ``simulate`` simulates further design points. Each of the
-    ``rounds`` refinements draws ``local_points`` around the current posterior
-    (:func:`posterior_points`, ``spread``) and ``check_points`` x ``check_replicates``
-    held-out series at posterior draws, trains a local emulator (degree
-    ``local_degree``) on the local points, measures its error on the held-out ones and
-    samples the posterior again. Stream keys start at ``key`` (10 per condition).
+    prior box ``settings.bounds()``; ``simulate`` simulates further design points. Each
+    of the ``settings.rounds`` refinements draws ``local_points`` around the current
+    posterior (:func:`posterior_points`, ``spread``) and ``check_points`` x
+    ``check_replicates`` held-out series at posterior draws, trains a local emulator
+    (degree ``local_degree``) on the local points, measures its error on the held-out
+    ones and samples the posterior again. Stream keys start at ``key`` (a condition uses
+    ``key`` .. ``key + 3 rounds + 2``).
     """
+    bounds, seed = settings.bounds(), settings.seed
+    sampler = {"n_walkers": settings.walkers, "n_steps": settings.steps,
+               "burn": settings.burn, "seed": seed}
+    covariance = settings.covariance
     cov = cond.covariance(covariance)
-    em, err, _ = build_emulator(global_table, bounds, None, degree=degree)
-    post = sample_posterior(_problem(em, err, cond, bounds, cov), n_walkers=n_walkers,
-                            n_steps=n_steps, burn=burn, seed=seed, key=key)
+    em, err, _ = build_emulator(global_table, bounds, None, degree=settings.degree)
+    post = sample_posterior(_problem(em, err, cond, bounds, cov), key=key, **sampler)
     checks, n_new = [], 0
-    for r in range(rounds):
+    for r in range(settings.rounds):
         k = key + 3 * r + 1
-        new = simulate(posterior_points(post, cond, local_points, spread=spread, seed=seed,
-                                        key=k))
-        held = simulate(posterior_points(post, cond, check_points, spread=1.0, seed=seed,
-                                         key=k + 1, replicates=check_replicates))
+        new = simulate(posterior_points(post, cond, settings.local_points,
+                                        spread=settings.spread, seed=seed, key=k))
+        held = simulate(posterior_points(post, cond, settings.check_points, spread=1.0,
+                                         seed=seed, key=k + 1,
+                                         replicates=settings.check_replicates))
         n_new += len(new) + len(held)
-        em, err, check = build_emulator(new, bounds, held, degree=local_degree)
-        post = sample_posterior(_problem(em, err, cond, bounds, cov), n_walkers=n_walkers,
-                                n_steps=n_steps, burn=burn, seed=seed, key=k + 2)
+        em, err, check = build_emulator(new, bounds, held, degree=settings.local_degree)
+        post = sample_posterior(_problem(em, err, cond, bounds, cov), key=k + 2, **sampler)
         check.insert(0, "round", r + 1)
         check.insert(1, "stat", list(ENGINE_STATS))
         checks.append(check)
@@ -229,17 +237,12 @@ def fit_data_engine(observed: pd.DataFrame, design: pd.DataFrame, settings: Engi
     """Every condition of ``observed`` through the engine, from the settings.
 
     ``design`` is the simulated global design (``settings.bounds()``, stream "design" of
-    ``settings.seed``); condition i uses the stream keys 10 i .. 10 i + 9.
+    ``settings.seed``); condition i uses the stream keys from :data:`CONDITION_KEYS` (i + 1).
     """
     out = []
     for i, (cdata, cond) in enumerate(engine_conditions(observed, by=by)):
-        fit = fit_condition_engine(
-            cond, design, settings.bounds(), simulate, degree=settings.degree,
-            local_degree=settings.local_degree, rounds=settings.rounds,
-            local_points=settings.local_points, check_points=settings.check_points,
-            check_replicates=settings.check_replicates, spread=settings.spread,
-            n_walkers=settings.walkers, n_steps=settings.steps, burn=settings.burn,
-            seed=settings.seed, key=10 * (i + 1), ci=ci, covariance=settings.covariance)
+        fit = fit_condition_engine(cond, design, simulate, settings,
+                                   key=CONDITION_KEYS * (i + 1), ci=ci)
         if log is not None:
             s = fit.summary.set_index("param")
             log(f"{cond.label}: " + ", ".join(
@@ -300,3 +303,28 @@ def posterior_draws(fits: Sequence[tuple[ConditionData, EngineFit]], *, n_draws:
         draws.insert(0, "condition", cdata.label)
         out.append(draws)
     return pd.concat(out, ignore_index=True) if out else pd.DataFrame()
+
+
+def design_stamp(config: Mapping[str, Any], *, database: str) -> str:
+    """The settings hash a global design is stamped with: every key it depends on (the
+    design's engine keys, the model, the estimators, the cleaning) and the database
+    (whose recorder quantises the series), from ``config`` (flat keys)."""
+    keys = {**EngineSettings.design_subset(config),
+            **{k: v for k, v in config.items() if not k.startswith("engine_")},
+            "database": database}
+    return settings_hash(keys)
+
+
+def check_design(design: pd.DataFrame, stamp: str) -> None:
+    """Refuse a global design whose chunks carry another settings hash than ``stamp``,
+    or several commits (chunks simulated by different code)."""
+    hashes = sorted(set(design["settings_hash"]))
+    if hashes != [stamp]:
+        raise ValueError(f"the engine's design chunks were made with other settings "
+                         f"(hashes {hashes}, these settings {stamp}); delete "
+                         "results/<database>/engine/design/ and rerun.")
+    commits = sorted(set(design["commit"]))
+    if len(commits) > 1:
+        raise ValueError(f"the engine's design chunks were simulated by different code "
+                         f"(commits {commits}); delete results/<database>/engine/design/ "
+                         "and rerun.")

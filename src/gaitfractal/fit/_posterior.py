@@ -351,13 +351,14 @@ def predictive_check(em: Emulator, phi: NDArray, cond: ConditionStats, error: ND
     probabilities over the draws. The draws were fitted to the same data, so the p-value
     is conservative (its level is below nominal).
     """
-    mu, sigma = model_moments(em, np.atleast_2d(phi), cond)
-    d = cond.y.mean(axis=0)[None, :] - mu
-    k, n = mu.shape[1], cond.n
+    phi = np.atleast_2d(phi)
+    k, n = cond.y.shape[1], cond.n
     if cond.covariance(covariance) == "data":
-        V = np.cov(cond.y, rowvar=False, ddof=1) / n + error
-        t2 = np.einsum("pi,ij,pj->p", d, np.linalg.inv(V), d)
+        d = cond.mean[None, :] - model_mean(em, phi, cond)
+        t2 = np.einsum("pi,ij,pj->p", d, np.linalg.inv(cond.mean_cov + error), d)
         return float(np.mean(st.f.sf(t2 * (n - k) / (k * (n - 1)), k, n - k)))
+    mu, sigma = model_moments(em, phi, cond)
+    d = cond.mean[None, :] - mu
     V = sigma / n + error[None]
     t2 = np.einsum("pi,pij,pj->p", d, np.linalg.inv(V), d)
     return float(np.mean(st.chi2.sf(t2, k)))
