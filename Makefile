@@ -18,7 +18,6 @@ DB     := $(or $(patsubst database=%,%,$(filter database=%,$(CONFIG))),umwdb)
 # The report covers the default targets plus the optional analyses already run for DB
 EXTRAS = $(strip $(if $(wildcard results/$(1)/tables/multifractality.tsv),multifractality) \
   $(if $(wildcard results/$(1)/sensitivity/sensitivity.tsv),sensitivity) \
-  $(if $(wildcard results/$(1)/tables/engine_fit.tsv),engine) \
   $(if $(wildcard results/model/calibration/coverage.tsv),calibrate))
 REPORT = $(SMK) --report results/$(1)/report.html all $(call EXTRAS,$(1))
 # Where `make readme` pastes the generated blocks (gaitfractal readme FILE BLOCKFILE --block NAME)
@@ -63,7 +62,7 @@ demo: $(STAMP)
 	@$(T0); $(SMK) --config database=synthetic $(CONFIG) && \
 	$(call REPORT,synthetic) --config database=synthetic $(CONFIG); $(TSAVE)
 
-.PHONY: sensitivity multifractality engine
+.PHONY: sensitivity multifractality
 ## One-at-a-time sensitivity of h0, sigma and verdicts to estimator and cleaning choices
 sensitivity: TNAME = sensitivity-$(DB)
 sensitivity: $(STAMP)
@@ -75,12 +74,7 @@ multifractality: $(STAMP)
 	@$(T0); $(SMK) multifractality $(if $(CONFIG),--config $(CONFIG)) && \
 	$(call REPORT,$(DB)) multifractality $(if $(CONFIG),--config $(CONFIG)); $(TSAVE)
 
-## The inference engine: every model parameter per condition (docs/method.md §4.3; in progress)
-engine: TNAME = engine-$(DB)
-engine: $(STAMP)
-	@$(T0); $(SMK) engine $(if $(CONFIG),--config $(CONFIG)); $(TSAVE)
-
-## Coverage of the fit's intervals on calibration_cohorts synthetic cohorts (slow; results/model/calibration/)
+## Coverage of the engine's intervals on cohorts of known truth (about 20 min on 2 cores; results/model/calibration/)
 calibrate: $(STAMP)
 	@$(T0); $(SMK) calibrate $(if $(CONFIG),--config $(CONFIG)); $(TSAVE)
 

@@ -19,13 +19,13 @@ include: "workflow/rules/records.smk"
 include: "workflow/rules/holder.smk"
 include: "workflow/rules/scpg.smk"
 include: "workflow/rules/groups.smk"
+include: "workflow/rules/engine.smk"
 include: "workflow/rules/fit.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/sensitivity.smk"
 include: "workflow/rules/multifractal.smk"
 include: "workflow/rules/calibrate.smk"
-include: "workflow/rules/engine.smk"
 
 
 rule all:

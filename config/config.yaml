@@ -134,34 +134,15 @@ fit_paper_gammas: 0.005,0.0075,0.01,0.015,0.02,0.03,0.04,0.06  # gamma grid of t
 fit_paper_n_seeds: 20           # seeds per gamma in the paper-model fit
 reproduction_k: 2               # reproduced when |reproduced - paper| <= k * uncertainty
 reproduction_alpha: 0.05        # joint test per figure: inconsistent when p < alpha
-fit_shared: false               # also fit gamma, r0n, B, C across all six conditions (slow,
-                                # minutes)
-fit_shared_n_seeds: 8           # seeds per candidate in the shared-parameter fit
-fit_shared_start: ""            # start values overriding scpg_*, e.g.
-                                # "gamma=0.035,r0n=15,B=80,C=40"
-fit_shared_xatol: 0.01          # Nelder-Mead stops when its simplex spans < this in every log
-                                # parameter
-fit_shared_fatol: 0.5           # ... and < this in objective (sum of squared z)
-fit_shared_maxfev: 400          # safety cap on objective calls of the shared-parameter fit
-fit_shared_restarts: 1          # fresh Nelder-Mead runs from the best point once converged
-fit_shared_profile: gamma       # parameters profiled for a 95 % interval (comma-separated; "" none)
-fit_shared_profile_points: 6    # profile points on each side of the estimate
-fit_shared_profile_span: 0.3    # half-width of the profile grid, in log parameter
-fit_shared_profile_refit: true  # re-minimise the other parameters at each point (false:
-                                # conditional)
-fit_shared_profile_maxfev: 20   # Nelder-Mead calls per profile point
+fit_shared: false               # also fit gamma, r0n, B, C common to the six conditions, A per
+                                # condition
+fit_shared_B_max: 200           # shared fit: B uniform on [0, fit_shared_B_max]
 fit_ci_inflation: 1.24          # widens A_low..A_high in log A about its centre: the factor make
                                 # calibrate estimated (docs/method.md §4)
 
-# --- fitting more than A per condition (simulated method of moments; docs/method.md §4.1) ---
-fit_params: ""                  # fitted parameters: "A" (the fit above), "A,r0n" or "A,r0n,C"; "" =
-                                # the design's: A (paces), A,r0n (groups, covariate bands)
-fit_r0n_min: 2                  # r0n grid: log-spaced from fit_r0n_min ...
-fit_r0n_max: 200                # ... to fit_r0n_max (nodes; the paper's r0n is 25),
-fit_r0n_points: 7               # ... this many values
-fit_C_min: 5                    # C grid: log-spaced from fit_C_min ...
-fit_C_max: 100                  # ... to fit_C_max (nodes; the paper's C is 25),
-fit_C_points: 5                 # ... this many values
+# --- the parameters the inference engine fits (docs/method.md §4.3) -------------------
+fit_params: ""                  # fitted parameters: "" = A,gamma,r0,C; or "A", "A,gamma", ... (the
+                                # others at scpg_*)
 
 # --- inference engine: emulated synthetic likelihood (make engine; docs/method.md §4.3) ---
 engine_seed: 7                  # seed of the design points and the sampler
@@ -181,7 +162,7 @@ engine_f0_min: 0.5              # global design: paces f0 (Hz) from ...
 engine_f0_max: 1.6              # ... to
 engine_degree: 3                # total degree of the global emulator's polynomial
 engine_local_degree: 2          # ... and of the local emulators'
-engine_rounds: 2                # refinements: points around the posterior, local emulator,
+engine_rounds: 1                # refinements: points around the posterior, local emulator,
                                 # posterior
 engine_local_points: 512        # design points per refinement
 engine_spread: 1.5              # their spread over the posterior's (covariance ratio)
@@ -222,8 +203,19 @@ mf_seed: 1                      # Seed of the multifractality check (combined wi
 mf_alpha: 0.05                  # Level of the per-record calls and Benjamini-Hochberg false
                                 # discovery rate.
 
-# --- calibration of the fit's intervals (make calibrate; docs/method.md §4) -----------
-calibration_cohorts: 50         # synthetic cohorts of known truth, each fitted as the data are
+# --- calibration of the engine's intervals (make calibrate; docs/method.md §4.4) ------
+calibration_cohorts: 100        # cohorts of the assumed model (truth drawn from the engine's prior)
+calibration_variants: C_reading=fwhm,standardize=false  # model variants the fit does not assume
+                                                        # (field=value, comma-separated)
+calibration_variant_cohorts: 10  # cohorts per variant
+calibration_chunk: 10           # cohorts per job
+calibration_subjects: 10        # subjects per cohort ...
+calibration_length_min: 2500    # ... of lengths from ...
+calibration_length_max: 3500    # ... to
+calibration_f0_min: 0.75        # cohort pace f0 (Hz) from ...
+calibration_f0_max: 1.05        # ... to
 calibration_seed: 2025          # seed of the cohorts (keyed by cohort index)
-calibration_band_min: 0.9       # acceptable coverage of the nominal 95 % intervals: from ...
-calibration_band_max: 0.99      # ... to
+calibration_band_min: 0.93      # verdict: coverage's Wilson interval overlaps [band_min, ...
+calibration_band_max: 0.97      # ... band_max]
+calibration_floor: 0.9          # ... and the coverage is at least this
+calibration_variant_floor: 0.85  # under each variant, A's coverage at least this

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
@@ -329,8 +330,31 @@ def build_local_cohort(root: Path, *, per_group: int = 4, n: int = 450, seed: in
     return sheet
 
 
+# --- a toy model for the inference engine ----------------------------------------
+def toy_simulate(points: pd.DataFrame) -> pd.DataFrame:
+    """A cheap stand-in for the model: statistics that are smooth known functions of the
+    log parameters (A, gamma, r0 / C) with Gaussian noise, seeded per point."""
+    out = points.reset_index(drop=True).copy()
+    la, lg, lr = np.log(out.A), np.log(out.gamma), np.log(out.r0 / out.C)
+    mean = np.c_[-0.3 * la + 0.1 * lr, 0.8 * lg + 0.1 * la, 0.2 * lr - 0.2 * la,
+                 1.0 * lg - 0.05 * la]
+    z = np.array([np.random.default_rng(int(s)).standard_normal(4) for s in out.seed])
+    y = mean + 0.1 * z
+    for j, k in enumerate(("h0", "log_sigma", "alpha", "log_cv")):
+        out[k] = y[:, j]
+    out["ok"] = True
+    return out
+
+
 # --- Snakemake runs ------------------------------------------------------------------
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+
+# The inference engine at a size that checks its plumbing (a 64-point design in two chunks,
+# linear emulators, short chains); its statistics are tested in tests/fit/test_engine.py.
+ENGINE_SMALL = ("engine_design_points=64", "engine_chunk=32", "engine_degree=1",
+                "engine_local_degree=1", "engine_rounds=1", "engine_local_points=32",
+                "engine_check_points=4", "engine_check_replicates=2", "engine_walkers=8",
+                "engine_steps=60", "engine_burn=20")
 
 # Small ensembles, grids and bootstraps: the workflow tests check the plumbing; the
 # statistics are tested on their own in test_holder, test_scpg and test_fit.
@@ -339,7 +363,7 @@ SMALL = ("surrogates_n=8", "scpg_n_seeds=3", "scpg_strides_slow=700", "scpg_stri
          "fit_n_boot=20", "fit_paper_n_seeds=3", "fit_paper_gammas=0.01,0.02",
          "check_fgn_n=3", "check_fgn_H=0.5,0.8", "check_fgn_lengths=512",
          "lyapunov_A=1,4", "lyapunov_mu=1", "lyapunov_n_init=2", "lyapunov_duration=120",
-         "lyapunov_transient=20", "groups_n_boot=200")
+         "lyapunov_transient=20", "groups_n_boot=200", *ENGINE_SMALL)
 
 
 def run_snakemake(workdir: Path, *config: str, targets: tuple[str, ...] = (),

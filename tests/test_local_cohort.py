@@ -10,7 +10,7 @@ from conftest import MODEL_RULES, SMALL, build_local_cohort, copy_run, jobs_run,
 
 pytestmark = [pytest.mark.workflow, pytest.mark.slow]
 BASE = ("database=local", "min_strides=50", "groups_n_boot=200", *SMALL)
-LOCAL = (*BASE, "fit_params=A,r0n", "fit_r0n_points=3")
+LOCAL = (*BASE, "fit_params=A,gamma")  # r0 and C held at scpg_*
 
 
 def test_local_cohort_end_to_end(tmp_path, model_run):
@@ -46,13 +46,15 @@ def test_local_cohort_end_to_end(tmp_path, model_run):
     assert row.diff_low <= row["diff"] <= row.diff_high
     fit = pd.read_csv(res / "tables" / "fit_parameters.tsv", sep="\t")
     assert fit.condition.tolist() == ["PD", "control"] == fit.group.tolist()
-    for p in ("A", "r0n"):
+    for p in ("A", "gamma"):
         assert ((fit[f"{p}_low"] <= fit[p]) & (fit[p] <= fit[f"{p}_high"])).all(), fit
+    assert fit.free.eq("A,gamma").all() and fit.fixed.eq("r0,C").all()
+    assert fit.r0_C_low.isna().all() and (fit.C == 25).all()  # held at scpg_C
     for name in ("groups.png", "fit_groups.png", "qc.png", "surrogates.png"):
         assert (res / "figures" / name).stat().st_size > 1000
     headline = (res / "tables" / "headline.md").read_text()
     assert "`local`" in headline and "| PD | 4 |" in headline
-    assert "r0n:" in headline  # one verdict line per fitted parameter
+    assert "gamma:" in headline and "r0_C" not in headline  # a verdict per fitted parameter
 
 
 def _sheet_with(tmp_path, edit):

@@ -95,7 +95,7 @@ def test_every_config_key_belongs_to_one_settings_group():
     groups = [g for g in (getattr(mod, name) for name in mod.__all__) if isinstance(g, type)]
     owners: dict[str, list[str]] = {}
     for group in groups:
-        keys = (group.subset(config, shared=True, surface=True) if group is FitSettings
+        keys = (group.subset(config, shared=True) if group is FitSettings
                 else group.subset(config))
         for key in keys:
             owners.setdefault(key, []).append(group.__name__)
@@ -131,10 +131,10 @@ def test_list_keys_parse_from_comma_strings():
 
 
 def test_fit_subset_leaves_out_the_shared_fit_unless_asked():
-    config = {"fit_seed": 1, "fit_shared": True, "fit_shared_maxfev": 5, "scpg_gamma": 0.1}
+    config = {"fit_seed": 1, "fit_shared": True, "fit_shared_B_max": 50, "scpg_gamma": 0.1}
     assert FitSettings.subset(config) == {"fit_seed": 1}
     assert FitSettings.subset(config, shared=True) == {"fit_seed": 1, "fit_shared": True,
-                                                      "fit_shared_maxfev": 5}
+                                                      "fit_shared_B_max": 50}
 
 
 def test_groups_read_their_renamed_keys():

@@ -62,6 +62,25 @@ def test_umwdb_like_end_to_end(umwdb_run, tmp_path):
     assert (reproduction.joint_verdict[~data] == "no joint test").all()
     fit = pd.read_csv(tables / "fit_parameters.tsv", sep="\t")
     assert len(fit) == 6 and (fit.A_low <= fit.A).all() and (fit.A <= fit.A_high).all()
+    # the inference engine: every parameter, a global design in two chunks of 32 points and
+    # one refinement design (engine.smk), diagnostics, the emulator's measured error
+    assert ran["engine_design"] == 2 and ran["engine_local"] == 1, ran
+    assert fit.free.eq("A,gamma,r0,C").all() and fit.predictive_p.between(0, 1).all()
+    for p in ("gamma", "r0", "C", "r0_C"):
+        assert ((fit[f"{p}_low"] <= fit[p]) & (fit[p] <= fit[f"{p}_high"])).all(), p
+    assert (fit.covariance == "model").all()  # two subjects per condition
+    params = pd.read_csv(tables / "engine_fit.tsv", sep="\t")
+    assert set(params.param) == {"A", "gamma", "r0", "C", "r0/C"}
+    diag = pd.read_csv(tables / "engine_diagnostics.tsv", sep="\t")
+    assert len(diag) == 6 and {"rhat", "ess", "acceptance", "autocorr_steps"} <= set(diag)
+    check = pd.read_csv(tables / "engine_emulator.tsv", sep="\t")
+    assert set(check.stat) == {"h0", "log_sigma", "alpha", "log_cv"} and len(check) == 24
+    draws = pd.read_csv(work / "results" / "umwdb" / "engine" / "posterior.tsv", sep="\t")
+    assert draws.condition.nunique() == 6 and {"A", "gamma", "r0", "C", "r0/C"} <= set(draws)
+    for name in ("engine_fit", "engine_pairs"):
+        assert (work / "results" / "umwdb" / "figures" / f"{name}.png").stat().st_size > 1000
+    subjects = pd.read_csv(tables / "fit_subjects.tsv", sep="\t")
+    assert len(subjects) == 12 and (subjects.A_low <= subjects.A).all()
     summary = pd.read_csv(tables / "holder_summary.tsv", sep="\t")
     assert {"h0", "sigma", "alpha", "z_fgn", "p_shuffle"} <= set(summary.columns)
     manifest = pd.read_csv(work / "data" / "raw" / "umwdb" / "1.0.0" / "MANIFEST.tsv",
@@ -207,13 +226,13 @@ def test_children_database_from_local_server(served_maturation, http_root, tmp_p
 
 def test_childrens_like_database_bands_and_age_trends(http_root, server, tmp_path):
     """A children's database (the gait-maturation-db preset: one group, split into age
-    bands) at six children: the exponents against age, the model fitted per band (A and
-    r0n) against the bands' median age, and the headline (the real children's data are
+    bands) at six children: the exponents against age, the model fitted per band (A,
+    gamma and r0 / C) against the bands' median age, and the headline (the real children's data are
     the test above, up to the QC)."""
     build_maturation_like(http_root)
     work = tmp_path / "work"
     proc = run_snakemake(work, f"physionet_base_url={server.url}", "database=gait-maturation-db",
-                         "expected_records=6", "min_strides=50", *SMALL, "fit_r0n_points=3",
+                         "expected_records=6", "min_strides=50", *SMALL,
                          targets=tuple(f"results/gait-maturation-db/{t}" for t in (
                              "figures/age.png", "figures/fit_groups.png",
                              "tables/headline.md")))
@@ -231,9 +250,13 @@ def test_childrens_like_database_bands_and_age_trends(http_root, server, tmp_pat
     assert (res / "figures" / "age.png").stat().st_size > 1000
     fit = pd.read_csv(res / "tables" / "fit_parameters.tsv", sep="\t")
     assert fit.condition.tolist() == list(dict.fromkeys(records.band))
-    assert {"A", "A_low", "A_high", "r0n", "r0n_low", "r0n_high", "age_years"} <= set(fit.columns)
+    assert {"A", "A_low", "A_high", "gamma", "gamma_low", "gamma_high", "r0_C", "r0_C_low",
+            "r0_C_high", "predictive_p", "age_years"} <= set(fit.columns)
     assert fit.age_years.is_monotonic_increasing
-    assert "r0n:" in (res / "tables" / "headline.md").read_text()
+    headline = (res / "tables" / "headline.md").read_text()
+    # the model's adequacy first, then every band's gamma (fitted per band)
+    assert "gamma:" in headline and "The model " in headline
+    assert headline.index("The model ") < headline.index("A [95 % interval]")
     assert (res / "figures" / "fit_groups.png").stat().st_size > 1000
 
 

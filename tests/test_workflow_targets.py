@@ -17,9 +17,11 @@ pytestmark = [pytest.mark.workflow, pytest.mark.slow]
 MF = ("mf_n_surrogates=3", "mf_n_boot=20")
 VARIANTS = "holder_s_lo=3,clean_method=sd"
 # a few Nelder-Mead steps and a two-point profile of gamma
-SHARED = ("fit_shared=true", "fit_shared_n_seeds=2", "fit_shared_maxfev=2",
-          "fit_shared_restarts=0", "fit_shared_profile_points=1",
-          "fit_shared_profile_maxfev=1")
+SHARED = ("fit_shared=true",)
+CALIBRATION = ("calibration_cohorts=3", "calibration_variant_cohorts=1",
+               "calibration_variants=standardize=false", "calibration_chunk=2",
+               "calibration_subjects=3", "calibration_length_min=300",
+               "calibration_length_max=400")
 
 
 def read(path) -> pd.DataFrame:
@@ -95,72 +97,53 @@ def test_fit_shared_target(umwdb_run, umwdb_copy):
     ran = jobs_run(proc)
     # switching the shared fit on reruns nothing but the record of the configuration
     assert ran.get("fit_shared") == 1 and "fit" not in ran and "holder_record" not in ran, ran
+    assert "engine_design" not in ran and "engine_local" not in ran, ran  # designs reused
     assert mtimes(work, *DEFAULT_RUN) == before
     tables = work / "results" / "umwdb" / "tables"
     params = read(tables / "fit_shared.tsv")
-    assert set(params.parameter) >= {"gamma"}
-    est = params.set_index("parameter")
-    assert (est.estimate > 0).all() and np.isfinite(est.estimate).all()
-    history = read(tables / "fit_shared_history.tsv")
-    assert 1 <= len(history) and np.isfinite(history.objective).all()
-    profile = read(tables / "fit_shared_profile.tsv")
-    assert not profile.empty and set(profile.parameter) == {"gamma"}
-    assert "gamma" in (tables / "fit_shared.md").read_text()
-    assert (work / "results" / "umwdb" / "figures" / "fit_shared_profile.png"
-            ).stat().st_size > 1000
-
-
-ENGINE = ("engine_design_points=64", "engine_chunk=32", "engine_degree=1",
-          "engine_local_degree=1", "engine_rounds=1", "engine_local_points=32",
-          "engine_check_points=4", "engine_check_replicates=2", "engine_walkers=8",
-          "engine_steps=60", "engine_burn=20")
-
-
-def test_engine_target(umwdb_run, umwdb_copy):
-    work = umwdb_copy
-    before = mtimes(work, *DEFAULT_RUN)
-    proc = run_snakemake(work, *umwdb_run.config, *ENGINE, targets=("engine",))
-    assert proc.returncode == 0, proc.stderr[-3000:]
-    ran = jobs_run(proc)
-    assert ran["engine_design"] == 2 and ran["engine_fit"] == 1, ran  # two chunks of 32
-    assert mtimes(work, *DEFAULT_RUN) == before
-    tables = work / "results" / "umwdb" / "tables"
-    params = read(tables / "engine_fit.tsv")
-    assert params.condition.nunique() == 6
-    assert set(params.param) == {"A", "gamma", "r0", "C", "r0/C"}
+    assert set(params.param) == {"gamma", "r0n", "B", "C", "r0n/C", "A"}
+    assert (params.param == "A").sum() == 6 and params.condition.nunique() == 6  # A rows
     assert ((params["low"] <= params["median"]) & (params["median"] <= params["high"])).all()
-    assert params.predictive_p.between(0, 1).all()
-    assert (params.covariance == "model").all()  # two subjects per condition
-    diag = read(tables / "engine_diagnostics.tsv")
-    assert len(diag) == 6 and {"rhat", "ess", "acceptance", "autocorr_steps"} <= set(diag)
-    check = read(tables / "engine_emulator.tsv")
-    assert set(check.stat) == {"h0", "log_sigma", "alpha", "log_cv"} and len(check) == 24
-    assert (work / "results" / "umwdb" / "figures" / "engine_fit.png").stat().st_size > 1000
-    draws = read(work / "results" / "umwdb" / "engine" / "posterior.tsv")
-    assert draws.condition.nunique() == 6 and {"A", "gamma", "r0", "C", "r0/C"} <= set(draws)
-    assert (work / "results" / "umwdb" / "figures" / "engine_pairs.png").stat().st_size > 1000
+    assert params.loc[params.param == "A", "predictive_p"].between(0, 1).all()
+    assert {"rhat", "ess", "acceptance"} <= set(params.columns)
+    draws = read(work / "results" / "umwdb" / "engine" / "shared_posterior.tsv")
+    assert {"gamma", "r0n", "B", "C", "r0n/C"} <= set(draws) and len(draws) > 100
+    assert "gamma" in (tables / "fit_shared.md").read_text()
+    assert (work / "results" / "umwdb" / "figures" / "fit_shared.png").stat().st_size > 1000
 
 
 def test_calibrate_target_and_the_synthetic_mirror(tmp_path):
     work = tmp_path / "work"
-    # a cohort's records have the paper's lengths (2500-3800 strides): the fit is kept small
+    # three cohorts of the assumed model and one of a variant, two per job, short series
     proc = run_snakemake(work, "database=synthetic", "synthetic_subjects=2",
-                         "expected_records=12", "calibration_cohorts=2", *SMALL,
-                         "fit_n_seeds=2", "fit_A_min=0.5", "fit_A_max=16", "fit_n_boot=10",
+                         "expected_records=12", *CALIBRATION, *SMALL,
                          targets=("calibrate", "results/synthetic/tables/records.tsv"))
     assert proc.returncode == 0, proc.stderr[-3000:]
-    assert jobs_run(proc)["calibration_cohort"] == 2
+    ran = jobs_run(proc)
+    assert ran["calibration_chunk"] == 2 and ran["engine_design"] == 2, ran
     cal = work / "results" / "model" / "calibration"
     rows = read(cal / "cohorts.tsv")
-    assert len(rows) == 2 * 6 and set(rows.k) == {0, 1} and rows.condition.nunique() == 6
-    assert ((rows.A_low <= rows.A_hat) & (rows.A_hat <= rows.A_high)).all()
-    assert set(rows.A_condition) <= {1, 2, 4, 8} and rows.covered_condition.dtype == bool
+    assert set(rows.k) == {0, 1, 2, 3} and (rows.status == "ok").all()
+    assert set(rows.variant) == {"none", "standardize=false"}
+    assert set(rows.param) == {"A", "gamma", "r0", "C", "r0/C"} and len(rows) == 4 * 5
+    assert ((rows.low <= rows["median"]) & (rows["median"] <= rows.high)).all()
+    assert (rows.covered == ((rows.low <= rows.truth) & (rows.truth <= rows.high))).all()
+    assert rows.settings_hash.nunique() == 1 and rows.commit.nunique() == 1
     coverage = read(cal / "coverage.tsv")
-    assert coverage.coverage.between(0, 1).all() and set(coverage.n) <= {1, 2}
+    assert coverage.coverage.between(0, 1).all() and set(coverage.n) <= {1, 3}
     assert (coverage.coverage_low <= coverage.coverage).all()
     assert (coverage.coverage <= coverage.coverage_high).all()
-    assert "Verdict" in (cal / "calibration.md").read_text()
+    text = (cal / "calibration.md").read_text()
+    assert "Verdict" in text and rows.settings_hash.iloc[0] in text
     assert (cal / "coverage.png").stat().st_size > 1000
+    # a chunk made with other settings is refused by the aggregation, naming the fix
+    chunk = cal / "chunk-0.tsv"
+    stale = read(chunk).assign(settings_hash="0000")
+    stale.to_csv(chunk, sep="\t", index=False)
+    proc = run_snakemake(work, "database=synthetic", "synthetic_subjects=2",
+                         "expected_records=12", *CALIBRATION, *SMALL, targets=("calibrate",),
+                         extra=("--force", "calibration_coverage"), plain=True)
+    assert proc.returncode != 0 and "made with other settings" in proc.stderr
     # the synthetic cohort, simulated and laid out as a mirror, then read as umwdb's are
     records = read(work / "results" / "synthetic" / "tables" / "records.tsv")
     assert len(records) == 2 * 6 and (records.n_kept > 0).all()

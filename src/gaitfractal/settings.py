@@ -62,11 +62,10 @@ from gaitfractal.vocabulary import (
     CHAIN_STARTS,
     CLEAN_METHODS,
     DATABASE_CHOICES,
+    ENGINE_PARAMS,
     FIT_PARAM_SETS,
     FIT_STATS,
     MAPPING_CHECKS,
-    NUMBER,
-    SHARED_PARAMS,
     SURROGATE_KINDS,
     WALKER_STARTS,
     list_pattern,
@@ -103,25 +102,25 @@ __all__ = [
 #: Config sections of the model's choices that the paper leaves open, and of the fit of
 #: more than A (fields of ModelSettings and FitSettings).
 _MODEL_CHOICES = "SCPG model: choices the paper leaves open (docs/method.md §3)"
-_SURFACE = "fitting more than A per condition (simulated method of moments; docs/method.md §4.1)"
+_SURFACE = "the parameters the inference engine fits (docs/method.md §4.3)"
 
 
 def parse_fit_params(value: object, key: str = "fit_params") -> tuple[str, ...]:
     """The fitted parameters named by ``value``: a comma-separated string or a sequence.
 
-    The allowed sets are :data:`FIT_PARAM_SETS` (A always first, then r0n, then C);
-    anything else raises a ValueError naming ``key`` and the allowed values.
+    The allowed sets are :data:`FIT_PARAM_SETS` (A, then any of gamma, r0 and C in that
+    order); anything else raises a ValueError naming ``key`` and the allowed values.
 
     Examples
     --------
-    >>> parse_fit_params("A, r0n")
-    ('A', 'r0n')
+    >>> parse_fit_params("A, gamma")
+    ('A', 'gamma')
     >>> parse_fit_params(("A",))
     ('A',)
-    >>> parse_fit_params("r0n,A")  # doctest: +ELLIPSIS
+    >>> parse_fit_params("gamma,A")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    ValueError: fit_params='r0n,A' is not allowed; choose one of 'A', 'A,r0n', 'A,r0n,C' ...
+    ValueError: fit_params='gamma,A' is not allowed; choose one of 'A', 'A,gamma', ...
     """
     if isinstance(value, str):
         names = tuple(part.strip() for part in value.split(","))
@@ -133,7 +132,7 @@ def parse_fit_params(value: object, key: str = "fit_params") -> tuple[str, ...]:
         allowed = ", ".join(repr(v) for v in FIT_PARAM_SETS)
         shown = value if isinstance(value, str) or not names else ",".join(names)
         raise ValueError(f"{key}={shown!r} is not allowed; choose one of {allowed} "
-                         "(A always first, then r0n, then C)")
+                         "(A first, then any of gamma, r0, C in that order)")
     return names
 
 
@@ -676,14 +675,14 @@ class FigureSettings(ConfigGroup):
 class FitSettings(ConfigGroup):
     """The simulation-based fits (docs/method.md §4) and the reproduction verdict.
 
-    ``params`` (config ``fit_params``) names the parameters fitted per condition, one of
-    :data:`FIT_PARAM_SETS`; with more than A the r0n and C grids are log-spaced from
-    ``r0n_min`` to ``r0n_max`` in ``r0n_points`` values, and likewise for C (§4.1).
+    ``params`` (config ``fit_params``) names the parameters the inference engine fits per
+    condition, one of :data:`FIT_PARAM_SETS` ("" = all four; §4.3); the A grid, seeds and
+    bootstraps are the one-dimensional grid fit's (a cross-check and the calibration's).
 
     Examples
     --------
-    >>> FitSettings.from_config({"fit_params": "A,r0n", "fit_r0n_points": 5}).fitted
-    ('A', 'r0n')
+    >>> FitSettings.from_config({"fit_params": "A,gamma"}).free
+    ('A', 'gamma')
     """
 
     PREFIX: ClassVar[str] = "fit_"
@@ -756,59 +755,14 @@ class FitSettings(ConfigGroup):
     shared: bool = setting(
         False,
         description=("Also fit the shared parameters gamma, r0n, B and C across all six "
-                     "conditions (slow)."),
-        comment="also fit gamma, r0n, B, C across all six conditions (slow, minutes)")
-    shared_n_seeds: int = setting(
-        8, minimum=2,
-        description="Seeds per candidate in the shared-parameter fit.",
-        comment="seeds per candidate in the shared-parameter fit")
-    shared_start: tuple[str, ...] = setting(
-        (), pattern=list_pattern(SHARED_PARAMS, value=NUMBER, empty=True),
-        description=("Start values of the shared-parameter fit overriding scpg_*, e.g. "
-                     "gamma=0.035,r0n=15,B=80,C=40."),
-        comment="start values overriding scpg_*, e.g. \"gamma=0.035,r0n=15,B=80,C=40\"")
-    shared_xatol: float = setting(
-        0.01, exclusive_minimum=0,
-        description=("The shared-parameter fit converges when every simplex vertex is within "
-                     "this of the best one in every log parameter..."),
-        comment="Nelder-Mead stops when its simplex spans < this in every log parameter")
-    shared_fatol: float = setting(
-        0.5, exclusive_minimum=0,
-        description="... and within this in objective (sum of squared z-scores).",
-        comment="... and < this in objective (sum of squared z)")
-    shared_maxfev: int = setting(
-        400, minimum=1,
-        description=("Safety cap on objective calls of the shared-parameter fit, restarts "
-                     "included (reaching it means not converged)."),
-        comment="safety cap on objective calls of the shared-parameter fit")
-    shared_restarts: int = setting(
-        1, minimum=0,
-        description=("Fresh Nelder-Mead runs from the best point after convergence (the "
-                     "objective is jagged at small scales)."),
-        comment="fresh Nelder-Mead runs from the best point once converged")
-    shared_profile: tuple[str, ...] = setting(
-        ("gamma",), pattern=list_pattern(SHARED_PARAMS, empty=True),
-        description=("Fitted shared parameters profiled for a 95 % likelihood-ratio interval "
-                     "(comma-separated; empty for none)."),
-        comment="parameters profiled for a 95 % interval (comma-separated; \"\" none)")
-    shared_profile_points: int = setting(
-        6, minimum=1,
-        description=("Profile points on each side of the estimate (a side stops at the first "
-                     "point above the 3.84 rise)."),
-        comment="profile points on each side of the estimate")
-    shared_profile_span: float = setting(
-        0.3, exclusive_minimum=0,
-        description="Half-width of the profile grid in log parameter.",
-        comment="half-width of the profile grid, in log parameter")
-    shared_profile_refit: bool = setting(
-        True,
-        description=("Re-minimise the other fitted parameters at each profile point (false "
-                     "gives a cheaper conditional interval)."),
-        comment="re-minimise the other parameters at each point (false: conditional)")
-    shared_profile_maxfev: int = setting(
-        20, minimum=1,
-        description="Nelder-Mead calls allowed per profile point.",
-        comment="Nelder-Mead calls per profile point")
+                     "conditions, A per condition, as one joint likelihood (docs/method.md "
+                     "§4.3)."),
+        comment="also fit gamma, r0n, B, C common to the six conditions, A per condition")
+    shared_B_max: float = setting(
+        200.0, exclusive_minimum=0,
+        description=("Upper end of the shared fit's uniform prior on B (from 0; the pace law "
+                     "r0 = r0n [1 + B (f0 - f0n)^2])."),
+        comment="shared fit: B uniform on [0, fit_shared_B_max]")
     ci_inflation: float = setting(
         1.24, exclusive_minimum=0,
         description=("Factor on the log-A half-width of the fit's intervals (A_low, A_high), "
@@ -818,86 +772,34 @@ class FitSettings(ConfigGroup):
                  "estimated (docs/method.md §4)"))
     params: str = setting(
         "", enum=("", *FIT_PARAM_SETS), section=_SURFACE,
-        description=("Parameters fitted per condition; \"\" is the design's default (A for the "
-                     "paper's pace design, A,r0n for groups and covariate bands); \"A\" is the "
-                     "one-dimensional fit of A, \"A,r0n\" and \"A,r0n,C\" fit them jointly on "
-                     "a product grid (docs/method.md §4, Fitting more than A)."),
-        comment=("fitted parameters: \"A\" (the fit above), \"A,r0n\" or \"A,r0n,C\"; \"\" = "
-                 "the design's: A (paces), A,r0n (groups, covariate bands)"))
-    r0n_min: float = setting(
-        2.0, exclusive_minimum=0, section=_SURFACE,
-        description="Lowest r0n (nodes) of the grid of the multi-parameter fit.",
-        comment="r0n grid: log-spaced from fit_r0n_min ...")
-    r0n_max: float = setting(
-        200.0, exclusive_minimum=0, section=_SURFACE,
-        description="Highest r0n (nodes) of the grid of the multi-parameter fit.",
-        comment="... to fit_r0n_max (nodes; the paper's r0n is 25),")
-    r0n_points: int = setting(
-        7, minimum=2, section=_SURFACE,
-        description="Log-spaced r0n values of the grid, fit_r0n_min to fit_r0n_max.",
-        comment="... this many values")
-    C_min: float = setting(
-        5.0, exclusive_minimum=0, section=_SURFACE,
-        description="Lowest walker step C (nodes) of the grid of the three-parameter fit.",
-        comment="C grid: log-spaced from fit_C_min ...")
-    C_max: float = setting(
-        100.0, exclusive_minimum=0, section=_SURFACE,
-        description="Highest walker step C (nodes) of the grid of the three-parameter fit.",
-        comment="... to fit_C_max (nodes; the paper's C is 25),")
-    C_points: int = setting(
-        5, minimum=2, section=_SURFACE,
-        description="Log-spaced C values of the grid, fit_C_min to fit_C_max.",
-        comment="... this many values")
-
-    #: Keys that matter only when more than A is fitted (``fit_params`` other than "A").
-    SURFACE_KEYS: ClassVar[tuple[str, ...]] = (
-        "fit_params", "fit_r0n_min", "fit_r0n_max", "fit_r0n_points", "fit_C_min",
-        "fit_C_max", "fit_C_points")
-
+        description=("Parameters fitted per condition by the inference engine; \"\" fits all "
+                     "four (A, gamma, r0, C; r0 and C are identified only as r0 / C); \"A\" "
+                     "alone, or A with some of gamma, r0 and C, holds the others at the "
+                     "scpg_* values (docs/method.md §4.3)."),
+        comment=("fitted parameters: \"\" = A,gamma,r0,C; or \"A\", \"A,gamma\", ... (the "
+                 "others at scpg_*)"))
     def check(self) -> None:
-        if self.params:  # "" = the design's default (fitted_for)
+        if self.params:  # "" = all four
             parse_fit_params(self.params)
-        for name in ("r0n", "C"):
-            lo, hi, n = (getattr(self, f"{name}_{end}") for end in ("min", "max", "points"))
-            if not (0 < lo < hi and hi < float("inf")) or n < 2:
-                raise ValueError(f"need 0 < fit_{name}_min < fit_{name}_max and "
-                                 f"fit_{name}_points >= 2, got {lo}, {hi}, {n}")
 
     @property
-    def fitted(self) -> tuple[str, ...]:
-        """The fitted parameters of the paper's pace design (``fit_params``; "" = A)."""
-        return self.fitted_for("pace")
-
-    def fitted_for(self, design: str) -> tuple[str, ...]:
-        """The fitted parameters of a design: ``fit_params``, or where it is "" the
-        design's default, A for the paper's pace design and A and r0n for groups and
-        covariate bands (their question is what differs between groups, and r0n is the
-        paper's candidate; docs/method.md §4).
+    def free(self) -> tuple[str, ...]:
+        """The parameters the engine fits (``fit_params``; "" = all four).
 
         Examples
         --------
-        >>> FitSettings().fitted_for("groups"), FitSettings(params="A").fitted_for("groups")
-        (('A', 'r0n'), ('A',))
+        >>> FitSettings().free, FitSettings(params="A,gamma").free
+        (('A', 'gamma', 'r0', 'C'), ('A', 'gamma'))
         """
-        if self.params:
-            return parse_fit_params(self.params)
-        return ("A",) if design == "pace" else ("A", "r0n")
+        return parse_fit_params(self.params) if self.params else ENGINE_PARAMS
 
     @classmethod
-    def subset(cls, config: Mapping[str, Any], *, shared: bool = False,
-               surface: bool | None = None) -> dict[str, Any]:
+    def subset(cls, config: Mapping[str, Any], *, shared: bool = False) -> dict[str, Any]:
         """The fit keys; the ``fit_shared*`` keys only when ``shared`` (so that switching
-        the optional shared fit on reruns nothing else), and the keys of the
-        multi-parameter fit (:attr:`SURFACE_KEYS`) only when ``surface``; by default
-        (None) when the configuration fits more than A, so that with ``fit_params`` = A
-        their values rerun nothing."""
+        the optional shared fit on reruns nothing else)."""
         out = super().subset(config)
         if not shared:
             out = {k: v for k, v in out.items() if not k.startswith("fit_shared")}
-        if surface is None:
-            surface = parse_fit_params(config.get("fit_params") or "A") != ("A",)
-        if not surface:
-            out = {k: v for k, v in out.items() if k not in cls.SURFACE_KEYS}
         return out
 
 
@@ -1138,44 +1040,92 @@ class MultifractalSettings(ConfigGroup):
 
 @dataclass(frozen=True)
 class CalibrationSettings(ConfigGroup):
-    """Coverage of the fit's intervals on synthetic cohorts of known truth (docs/method.md §4).
+    """Coverage of the engine's intervals on cohorts of known truth (docs/method.md §4.4).
 
-    Cohort k (0, 1, ..., ``cohorts - 1``) is a synthetic cohort as ``database=synthetic``
-    draws one (:class:`SyntheticSettings`' subjects, jitters and pauses), from the
-    ``"calibration"`` seed stream of ``seed`` keyed by k; ``band_min`` and ``band_max``
-    bound the acceptable coverage of the nominal 95 % intervals.
+    ``cohorts`` cohorts of the model the fit assumes, then ``variant_cohorts`` under each
+    of ``variants`` (model readings the fit does not assume), each of ``subjects``
+    subjects whose (A, gamma, r0, C) are drawn from the engine's prior and f0 uniformly
+    from [``f0_min``, ``f0_max``], from the ``"calibration"`` stream of ``seed`` keyed by
+    the cohort index; ``chunk`` cohorts per job. The verdict (written in §4.4 before the
+    run): for A, gamma and r0 / C the Wilson interval of the 95 % intervals' coverage
+    overlaps [``band_min``, ``band_max``] and the coverage is at least ``floor``; under
+    each variant A's coverage is at least ``variant_floor``.
+
+    Examples
+    --------
+    >>> CalibrationSettings.from_config({"calibration_variants": "standardize=false"}).variants
+    ('standardize=false',)
     """
 
     PREFIX: ClassVar[str] = "calibration_"
     SECTION: ClassVar[str] = (
-        "calibration of the fit's intervals (make calibrate; docs/method.md §4)")
+        "calibration of the engine's intervals (make calibrate; docs/method.md §4.4)")
 
     cohorts: int = setting(
-        50, minimum=1,
-        description=("Synthetic cohorts of known truth fitted by make calibrate (one job each; "
-                     ">= 50 for a coverage to the nearest few per cent)."),
-        comment="synthetic cohorts of known truth, each fitted as the data are")
+        100, minimum=1,
+        description="Cohorts of the assumed model, truths drawn from the engine's prior.",
+        comment="cohorts of the assumed model (truth drawn from the engine's prior)")
+    variants: tuple[str, ...] = setting(
+        ("C_reading=fwhm", "standardize=false"), pattern="^([A-Za-z_0-9]+=[A-Za-z0-9.]+"
+        "(,[A-Za-z_0-9]+=[A-Za-z0-9.]+)*)?$",
+        description=("Model readings the fit does not assume (scpg field=value), each "
+                     "calibrated on its own cohorts."),
+        comment="model variants the fit does not assume (field=value, comma-separated)")
+    variant_cohorts: int = setting(
+        10, minimum=0,
+        description="Cohorts per variant.", comment="cohorts per variant")
+    chunk: int = setting(
+        10, minimum=1,
+        description="Cohorts per job (the jobs spread over a cluster).",
+        comment="cohorts per job")
+    subjects: int = setting(
+        10, minimum=2,
+        description="Subjects per cohort.", comment="subjects per cohort ...")
+    length_min: int = setting(
+        2500, minimum=100,
+        description="Shortest subject series (strides).", comment="... of lengths from ...")
+    length_max: int = setting(
+        3500, minimum=100,
+        description="Longest subject series (strides).", comment="... to")
+    f0_min: float = setting(
+        0.75, exclusive_minimum=0,
+        description="Lowest cohort pace f0 (Hz).", comment="cohort pace f0 (Hz) from ...")
+    f0_max: float = setting(
+        1.05, exclusive_minimum=0,
+        description="Highest cohort pace f0 (Hz).", comment="... to")
     seed: int = setting(
         2025, minimum=0,
-        description=("Seed of the calibration cohorts (truth, series, pauses, and each "
-                     "cohort's fit seeds), keyed by the cohort index."),
+        description="Seed of the cohorts' truths and series, keyed by the cohort index.",
         comment="seed of the cohorts (keyed by cohort index)")
     band_min: float = setting(
-        0.90, maximum=1, exclusive_minimum=0,
-        description=("Lowest acceptable coverage of the nominal fit_ci intervals in the "
-                     "calibration."),
-        comment="acceptable coverage of the nominal 95 % intervals: from ...")
+        0.93, maximum=1, exclusive_minimum=0,
+        description=("The coverage band the Wilson interval must overlap: from ..."),
+        comment="verdict: coverage's Wilson interval overlaps [band_min, ...")
     band_max: float = setting(
-        0.99, maximum=1, exclusive_minimum=0,
-        description=("Highest acceptable coverage of the nominal fit_ci intervals in the "
-                     "calibration."),
-        comment="... to")
+        0.97, maximum=1, exclusive_minimum=0,
+        description="... to.", comment="... band_max]")
+    floor: float = setting(
+        0.90, maximum=1, exclusive_minimum=0,
+        description="Lowest acceptable coverage of A, gamma and r0 / C.",
+        comment="... and the coverage is at least this")
+    variant_floor: float = setting(
+        0.85, maximum=1, exclusive_minimum=0,
+        description="Lowest acceptable coverage of A under each variant.",
+        comment="under each variant, A's coverage at least this")
 
     def check(self) -> None:
         if not self.band_min < self.band_max:
             raise ValueError("need calibration_band_min < calibration_band_max, got "
                              f"{self.band_min}, {self.band_max}")
+        if not self.length_min <= self.length_max:
+            raise ValueError("need calibration_length_min <= calibration_length_max")
+        if not self.f0_min <= self.f0_max:
+            raise ValueError("need calibration_f0_min <= calibration_f0_max")
 
+    @property
+    def n_cohorts(self) -> int:
+        """Every cohort: the assumed model's and the variants'."""
+        return self.cohorts + self.variant_cohorts * len(self.variants)
 
 
 @dataclass(frozen=True)
@@ -1257,7 +1207,7 @@ class EngineSettings(ConfigGroup):
         description="Total degree of the local emulators' polynomial.",
         comment="... and of the local emulators'")
     rounds: int = setting(
-        2, minimum=0, maximum=30,
+        1, minimum=0, maximum=30,
         description=("Refinements per fit: design points drawn around the posterior, a local "
                      "emulator, the posterior again."),
         comment="refinements: points around the posterior, local emulator, posterior")

@@ -71,14 +71,17 @@ C_READINGS = ("sd", "fwhm", "variance")
 #: The statistics of a series a fit may match (config ``fit_stats``; the default matches
 #: the first four).
 FIT_STATS = ("h0", "sigma", "cv", "alpha", "mean_s")
-#: The parameter sets a fit may estimate (config ``fit_params``): A alone, or A with the
-#: chain's correlation range r0n, or with r0n and the walker's step C (docs/method.md §4).
-FIT_PARAM_SETS = ("A", "A,r0n", "A,r0n,C")
 #: The SCPG parameters the shared-parameter fit may fit, start from and profile.
 SHARED_PARAMS = ("gamma", "r0n", "B", "C")
 #: The parameters of one model series that the inference engine's design spans; r0 is
 #: the chain's correlation range at the series' own pace (docs/method.md §4.3).
 ENGINE_PARAMS = ("A", "gamma", "r0", "C")
+#: The parameter sets a fit may estimate (config ``fit_params``): A, with any of gamma,
+#: r0 and C, in that order; the others are held at the model settings' values
+#: (docs/method.md §4.3).
+FIT_PARAM_SETS = tuple(",".join(("A", *rest)) for rest in (
+    (), ("gamma",), ("r0",), ("C",), ("gamma", "r0"), ("gamma", "C"), ("r0", "C"),
+    ("gamma", "r0", "C")))
 #: The engine design's inputs: the parameters, then the series' length and pace.
 ENGINE_INPUTS = (*ENGINE_PARAMS, "n_strides", "f0")
 #: The statistics the engine emulates: h0, log sigma, DFA alpha, log cv.

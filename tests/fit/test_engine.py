@@ -31,6 +31,8 @@ from gaitfractal.model import SCPGParams
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, EngineSettings
 from gaitfractal.vocabulary import ENGINE_INPUTS, ENGINE_PARAMS, ENGINE_STATS
 
+from conftest import toy_simulate
+
 BOUNDS = {"A": (0.5, 8.0), "gamma": (0.005, 0.08), "r0": (5.0, 100.0), "C": (5.0, 100.0),
           "n_strides": (300.0, 300.0), "f0": (0.9, 1.1)}
 
@@ -217,34 +219,19 @@ def test_design_on_the_real_model_is_chunk_invariant():
     assert np.all((x >= lo - 1e-9) & (x <= hi + 1e-9))
 
 
-def _toy_simulate(points):
-    """A cheap stand-in for the model: statistics that are smooth known functions of the
-    log parameters (A, gamma, r0 / C) with Gaussian noise, seeded per point."""
-    out = points.reset_index(drop=True).copy()
-    la, lg, lr = np.log(out.A), np.log(out.gamma), np.log(out.r0 / out.C)
-    mean = np.c_[-0.3 * la + 0.1 * lr, 0.8 * lg + 0.1 * la, 0.2 * lr - 0.2 * la,
-                 1.0 * lg - 0.05 * la]
-    z = np.array([np.random.default_rng(int(s)).standard_normal(4) for s in out.seed])
-    y = mean + 0.1 * z
-    for j, k in enumerate(ENGINE_STATS):
-        out[k] = y[:, j]
-    out["ok"] = True
-    return out
-
-
 def test_engine_path_recovers_known_parameters_of_a_toy_model():
     truth = {"A": 2.0, "gamma": 0.02, "r0": 40.0, "C": 20.0}
     bounds = {**BOUNDS, "n_strides": (500.0, 500.0), "f0": (1.0, 1.0)}
-    obs = _toy_simulate(pd.DataFrame([{**truth, "n_strides": 500, "f0": 1.0, "seed": s}
+    obs = toy_simulate(pd.DataFrame([{**truth, "n_strides": 500, "f0": 1.0, "seed": s}
                                       for s in range(10)]))
     cond = condition_stats("toy", obs[list(ENGINE_STATS)].to_numpy(), obs.n_strides, 1.0)
-    table = _toy_simulate(design_points(bounds, 512, 1))
+    table = toy_simulate(design_points(bounds, 512, 1))
     settings = EngineSettings(A_min=0.5, A_max=8.0, gamma_min=0.005, gamma_max=0.08,
                               r0_min=5.0, r0_max=100.0, C_min=5.0, C_max=100.0, degree=2,
                               local_degree=2, rounds=1, local_points=256, check_points=16,
                               check_replicates=8, walkers=16, steps=800, burn=300, seed=3)
     assert all(settings.bounds()[p] == BOUNDS[p] for p in ENGINE_PARAMS)
-    fit = fit_condition_engine(cond, table, _toy_simulate, settings, key=0)
+    fit = fit_condition_engine(cond, table, toy_simulate, settings, key=0)
     s = fit.summary.set_index("param")
     for p, v in {**truth, "r0/C": 2.0}.items():
         assert s.loc[p, "low"] <= v <= s.loc[p, "high"], (p, s.loc[p].to_dict())
@@ -275,3 +262,40 @@ def test_design_stamp_names_its_settings_and_refuses_mixed_chunks():
         check_design(good.assign(settings_hash=["x", stamp]), stamp)
     with pytest.raises(ValueError, match="different code"):
         check_design(good.assign(commit=["abc", "def"]), stamp)
+
+
+def test_fixed_parameters_the_split_path_and_each_subjects_A():
+    """A fit of A alone (gamma, r0, C held at their truths) holds the truth; the pipeline's
+    two steps (refinement design, then the fit from it) equal the one-call path; each
+    subject's A interval (one series' likelihood on a grid) holds the truth for most of
+    ten subjects and is flagged at the prior's edge only there."""
+    from gaitfractal.fit._engine import fit_from_design, local_design, subject_fits
+
+    truth = {"A": 2.0, "gamma": 0.02, "r0": 40.0, "C": 20.0}
+    bounds = {**BOUNDS, "n_strides": (500.0, 500.0), "f0": (1.0, 1.0)}
+    obs = toy_simulate(pd.DataFrame([{**truth, "n_strides": 500, "f0": 1.0, "seed": 50 + s}
+                                      for s in range(10)]))
+    cond = condition_stats("toy", obs[list(ENGINE_STATS)].to_numpy(), obs.n_strides, 1.0)
+    table = toy_simulate(design_points(bounds, 512, 1))
+    settings = EngineSettings(A_min=0.5, A_max=8.0, gamma_min=0.005, gamma_max=0.08,
+                              r0_min=5.0, r0_max=100.0, C_min=5.0, C_max=100.0, degree=2,
+                              local_degree=2, rounds=1, local_points=128, check_points=8,
+                              check_replicates=4, walkers=8, steps=600, burn=200, seed=3)
+    fixed = {k: v for k, v in truth.items() if k != "A"}
+    one = fit_condition_engine(cond, table, toy_simulate, settings, key=0, free=("A",),
+                               fixed=fixed)
+    local = local_design(cond, table, toy_simulate, settings, key=0, free=("A",),
+                         fixed=fixed)
+    two = fit_from_design(cond, table, local, settings, key=0, free=("A",), fixed=fixed)
+    assert np.array_equal(one.posterior.samples, two.posterior.samples)
+    assert one.posterior.names == ("A",) and (local.gamma == 0.02).all()
+    assert set(local.role) == {"train", "check"} and (local["round"] == 1).all()
+    s = one.summary.set_index("param")
+    assert s.loc["A", "low"] <= 2.0 <= s.loc["A", "high"]
+    assert s.loc["gamma", "fixed"] and s.loc["gamma", "median"] == pytest.approx(0.02)
+    assert s.loc["r0/C", "fixed"] and s.loc["r0/C", "median"] == pytest.approx(2.0)
+    subj = subject_fits(one, cond)
+    assert len(subj) == 10 and (subj.A_low <= subj.A).all() and (subj.A <= subj.A_high).all()
+    held = ((subj.A_low <= 2.0) & (2.0 <= subj.A_high)).sum()
+    assert held >= 8, subj
+    assert set(subj.at_boundary) <= {"", "lower", "upper"}

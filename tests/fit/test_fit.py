@@ -21,7 +21,6 @@ from gaitfractal.fit import (
     fit_cohort,
     fit_condition,
     fit_paper_model,
-    fit_shared,
     fit_subjects,
     objective_curve,
     paper_model_table,
@@ -30,7 +29,7 @@ from gaitfractal.fit import (
     simulated_means,
     simulation_table,
 )
-from gaitfractal.fit._per_condition import data_f0n, model_base
+from gaitfractal.fit._design import data_f0n, model_base
 from gaitfractal.model import SCPGParams, paper_params, simulate
 from gaitfractal.paper import PACE_F0, PAPER_A, PUBLISHED
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, ModelSettings
@@ -360,63 +359,6 @@ def test_paper_model_table_follows_the_paper_protocol():
                           n_boot=5, rng=np.random.default_rng(0))
     assert len(res.fits) == 3 and 0.01 <= res.best["gamma"] <= 0.02
 
-
-def test_fit_shared_runs_and_does_not_worsen():
-    rows = []
-    for i in range(3):
-        x = simulate(paper_params("normal", True), 300, 100 + i)
-        rows.append({"subject": f"s{i}", "pace": "normal", "metronome": True,
-                     "n_strides": 300, **stats_of(x)})
-    observed = pd.DataFrame(rows)
-    kw = {"seeds": [0, 1], "params": ("gamma",), "A_grid": [2.0, 4.0, 8.0], "maxfev": 4,
-          "profile": (), "rng": np.random.default_rng(0)}
-    lines = []
-    res = fit_shared(observed, **kw, log=lines.append)
-    assert len(lines) == len(res.history)  # one progress line per candidate
-    assert lines[0].startswith("shared fit (candidates, at most): 1/4") and "gamma" in lines[0]
-    assert set(res.params) == {"gamma"}
-    assert res.objective <= res.initial_objective
-    assert len(res.history) >= 2 and res.n_evaluations == len(res.history) * 6
-    assert list(res.conditions.columns) == ["pace", "metronome", "f0", "A", "objective",
-                                            "at_boundary"]
-    again = fit_shared(observed, **{**kw, "rng": np.random.default_rng(0)})
-    assert again.params == res.params
-    with pytest.raises(ValueError, match="params must be distinct names"):
-        fit_shared(observed, **{**kw, "params": ("mu",)})
-
-
-GAMMA_TRUE = 0.02
-
-
-@pytest.fixture(scope="module")
-def gamma_observed() -> pd.DataFrame:
-    """Six subjects simulated with gamma = GAMMA_TRUE in two conditions."""
-    rows = []
-    for pace, met, n in (("normal", False, 1000), ("slow", True, 600)):
-        for i in range(6):
-            x = simulate(paper_params(pace, met, gamma=GAMMA_TRUE), n, 500 + i)
-            rows.append({"subject": f"s{i}", "pace": pace, "metronome": met,
-                         "n_strides": n, **stats_of(x)})
-    return pd.DataFrame(rows)
-
-
-def test_fit_shared_recovers_gamma_from_below(gamma_observed):
-    """Ground truth for the global fit (A profiled out in each condition): starting 3x
-    below the true gamma, the fit lands within 25 % of it and lowers the objective by far.
-    The fit stops by its tolerance, not by the cap: with a cap of 12 calls this run
-    stopped at gamma 0.0251, before converging. (The start 3x above, the easier side,
-    converged too; it was dropped from the suite to keep it inside its time budget.)"""
-    start = 0.007
-    gamma_true = GAMMA_TRUE
-    res = fit_shared(gamma_observed, seeds=range(6), params=("gamma",),
-                     A_grid=[0.5, 1, 2, 4, 8, 16], maxfev=30, profile=(),
-                     base_params=dataclasses.replace(SCPGParams(), gamma=start),
-                     rng=np.random.default_rng(0))
-    assert abs(res.params["gamma"] / gamma_true - 1) < 0.25, res.params
-    assert res.objective < 0.1 * res.initial_objective
-
-
-# --------------------------------------------------------------------------- recovery
 
 N_SUBJECTS = 10
 N_FREE = 1500

@@ -1,106 +1,104 @@
-"""The shared-parameter fit's convergence rule, profile interval and tables, on a tiny
-synthetic problem with known gamma (one condition, short series, few seeds)."""
+"""The shared fit (gaitfractal.fit._shared) on ground truth: three conditions of a toy
+model whose statistics see r0 / C, with r0 following the paper's pace law; the joint
+posterior must hold the true shared parameters and every condition's A."""
 
 from __future__ import annotations
 
 import dataclasses
-import math
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from gaitfractal.fit import (
-    CHI2_1_95,
-    SHARED_COLUMNS,
+from gaitfractal.fit._emulator import design_points
+from gaitfractal.fit._engine import fit_from_design, local_design
+from gaitfractal.fit._posterior import condition_stats
+from gaitfractal.fit._shared import (
+    condition_emulator,
     fit_shared,
-    profile_interval,
-    series_statistics,
+    shared_r0,
+    shared_start,
     shared_tables,
 )
-from gaitfractal.model import SCPGParams, paper_params, simulate
 from gaitfractal.report import shared_summary
-from gaitfractal.settings import AnalysisSettings
+from gaitfractal.settings import EngineSettings
+from gaitfractal.vocabulary import ENGINE_STATS
 
-GAMMA_TRUE = 0.02
+from conftest import toy_simulate
+
+TRUTH = {"gamma": 0.02, "r0n": 25.0, "B": 50.0, "C": 20.0}
+PACES = {"slow": (0.7, 1.0), "normal": (0.9, 2.0), "fast": (1.1, 4.0)}  # f0, A
+F0N = 0.9
+SETTINGS = EngineSettings(A_min=0.5, A_max=8.0, gamma_min=0.005, gamma_max=0.08,
+                          r0_min=5.0, r0_max=200.0, C_min=5.0, C_max=100.0, degree=2,
+                          local_degree=2, rounds=1, local_points=256, check_points=16,
+                          check_replicates=8, walkers=16, steps=1500, burn=500, seed=4,
+                          length_min=400.0, length_max=600.0, f0_min=0.6, f0_max=1.2)
 
 
-def _stats(x):
-    stats, ok = series_statistics(x, AnalysisSettings())
-    assert ok
-    return stats
+def _cohort(label, f0, A, seed0):
+    r0 = shared_r0(TRUTH["r0n"], TRUTH["B"], f0, F0N)
+    pts = pd.DataFrame([{"A": A, "gamma": TRUTH["gamma"], "r0": r0, "C": TRUTH["C"],
+                         "n_strides": 500, "f0": f0, "seed": seed0 + s} for s in range(10)])
+    obs = toy_simulate(pts)
+    return condition_stats(label, obs[list(ENGINE_STATS)].to_numpy(), obs.n_strides, f0)
 
 
 @pytest.fixture(scope="module")
-def tiny_fit():
-    """gamma fitted from 3x the truth on 6 subjects of one condition (600 strides), 8
-    seeds and a 4-value A grid: 32 short simulations per candidate.
-
-    One realisation. On this tiny problem the estimate scatters by about 15 % and leans
-    high (f0 is taken from the data's mean stride, and the statistics are correlated so
-    the interval is narrow): with subjects drawn from seeds 700.. or 800.. instead of
-    900.. it is 0.023-0.025 and the interval's lower end sits at or just above 0.02.
-    """
-    rows = []
-    for i in range(6):
-        x = simulate(paper_params("normal", False, gamma=GAMMA_TRUE), 600, 900 + i)
-        rows.append({"subject": f"s{i}", "pace": "normal", "metronome": False,
-                     "n_strides": 600, **_stats(x)})
-    observed = pd.DataFrame(rows)
-    res = fit_shared(observed, seeds=range(8), params=("gamma",), A_grid=[0.5, 1, 2, 4],
-                     base_params=dataclasses.replace(SCPGParams(), gamma=3 * GAMMA_TRUE),
-                     xatol=0.01, fatol=0.5, maxfev=60, profile_points=5, profile_span=0.5,
-                     rng=np.random.default_rng(0))
-    return res
+def toy_fits():
+    table = toy_simulate(design_points(SETTINGS.bounds(), 512, 1))
+    conds, locals_, rows = [], [], []
+    for i, (label, (f0, A)) in enumerate(PACES.items()):
+        cond = _cohort(label, f0, A, 100 * i)
+        local = local_design(cond, table, toy_simulate, SETTINGS, key=100 * (i + 1))
+        fit = fit_from_design(cond, table, local, SETTINGS, key=100 * (i + 1))
+        s = fit.summary.set_index("param")["median"]
+        rows.append({"condition": label, "f0": f0, **{p: s[p] for p in ("A", "gamma", "r0",
+                                                                          "C")}})
+        conds.append(cond)
+        locals_.append(local)
+    return table, conds, locals_, pd.DataFrame(rows)
 
 
-def test_fit_converges_by_the_tolerance(tiny_fit):
-    res = tiny_fit
-    assert res.converged, res.reason
-    assert "terminated successfully" in res.reason
-    assert res.simplex_spread <= 0.01 and res.objective_spread <= 0.5
-    assert res.nfev < 60 and res.n_candidates <= res.nfev
-    assert (res.history.phase.iloc[:res.n_candidates] == "fit").all()
-    assert res.objective < 0.2 * res.initial_objective
-    assert res.start == {"gamma": pytest.approx(0.06)}
+def test_shared_fit_holds_the_true_shared_parameters_and_each_A(toy_fits):
+    table, conds, locals_, per_condition = toy_fits
+    ems = [condition_emulator(t, table, SETTINGS) for t in locals_]
+    start = shared_start(per_condition, [c.label for c in conds], f0n=F0N, B=100.0)
+    fit = fit_shared(conds, ems, SETTINGS, f0n=F0N, start=start, B_max=200.0, key=7)
+    s = fit.summary.set_index("param")
+    for p, v in {"gamma": TRUTH["gamma"], "r0n/C": TRUTH["r0n"] / TRUTH["C"],
+                 "B": TRUTH["B"]}.items():
+        assert s.loc[p, "low"] <= v <= s.loc[p, "high"], (p, s.loc[p].to_dict())
+    for label, (_, A) in PACES.items():
+        row = s.loc[f"A[{label}]"]
+        assert row["low"] <= A <= row["high"], (label, row.to_dict())
+    # the statistics see r0n / C: C alone is prior-only, the ratio is not
+    assert not s.loc["r0n/C", "prior_only"] and s.loc["C", "prior_only"]
+    assert fit.posterior.diagnostics["rhat"] < 1.2
+    assert all(0.05 < p <= 1 for p in fit.predictive_p.values())
+    # the same seed gives the same posterior
+    again = fit_shared(conds, ems, SETTINGS, f0n=F0N, start=start, B_max=200.0, key=7)
+    assert np.array_equal(again.posterior.samples, fit.posterior.samples)
+    # the tables: one row per shared parameter, r0n / C, then A per condition
+    truth = pd.DataFrame([{**TRUTH, "pace": p, "metronome": False, "A_condition": A}
+                          for p, (_, A) in PACES.items()])
+    params, draws = shared_tables(fit, truth.assign(), n_draws=500, seed=1)
+    assert list(params.param) == ["gamma", "r0n", "B", "C", "r0n/C", "A", "A", "A"]
+    assert params.loc[params.param == "A", "condition"].tolist() == list(PACES)
+    assert len(draws) == 500 and (draws["r0n/C"] > 0).all()
+    assert np.isfinite(params.truth[params.param == "gamma"]).all()
+    text = shared_summary(params, wall_time=1.0)
+    assert "gamma" in text and "R-hat" in text
 
 
-def test_profile_interval_contains_the_truth_and_its_minimum_is_the_estimate(tiny_fit):
-    res = tiny_fit
-    iv = res.intervals["gamma"]
-    assert iv["kind"] == "profile" and iv["open"] == ""
-    assert iv["low"] < GAMMA_TRUE < iv["high"], iv
-    assert iv["low"] < res.params["gamma"] < iv["high"]
-    prof = res.profile
-    best = prof.loc[prof.objective.idxmin()]
-    assert bool(best.estimate) and best.value == pytest.approx(res.params["gamma"])
-    assert best.objective == pytest.approx(res.objective)
-    # each side ends at the first point above the threshold, which brackets the interval
-    assert prof.objective.iloc[0] > res.objective + CHI2_1_95
-    assert prof.objective.iloc[-1] > res.objective + CHI2_1_95
-
-
-def test_output_tables_have_the_documented_columns(tiny_fit):
-    params, history, profile = shared_tables(tiny_fit, {"gamma": GAMMA_TRUE, "C": 25.0})
-    assert list(params.columns) == [*SHARED_COLUMNS, "truth"]
-    assert params.parameter.tolist() == ["gamma"] and params.truth.iloc[0] == GAMMA_TRUE
-    assert params.interval.iloc[0] == "profile"
-    assert list(history.columns[:3]) == ["candidate", "phase", "gamma"]
-    assert history.candidate.tolist() == list(range(1, len(history) + 1))
-    assert (history.phase == "profile").sum() == params.n_profile_candidates.iloc[0]
-    assert {"parameter", "kind", "value", "objective", "converged", "estimate"} <= set(
-        profile.columns)
-    text = shared_summary(params, wall_time=12.0, n_seeds=4)
-    assert text.startswith("| parameter | start | estimate | 95 % interval | truth |")
-    assert "Converged" in text and "(profile)" in text
-
-
-def test_profile_interval_reads_the_crossings_and_open_sides():
-    u = np.linspace(-2, 2, 9)
-    low, high, side = profile_interval(u, 3 * u ** 2 + 1)
-    assert side == "" and low == pytest.approx(-math.sqrt(3.84 / 3), abs=0.1)
-    assert high == pytest.approx(-low)
-    low, high, side = profile_interval(u, 5 * (u + 2))  # minimum at the lower edge
-    assert side == "lower" and low == -2 and high == pytest.approx(-2 + CHI2_1_95 / 5)
-    with pytest.raises(ValueError, match="strictly increasing"):
-        profile_interval(u[::-1], u)
+def test_a_start_outside_the_design_falls_back_to_the_best_prior_draws(toy_fits):
+    table, conds, locals_, per_condition = toy_fits
+    ems = [condition_emulator(t, table, SETTINGS) for t in locals_]
+    start = shared_start(per_condition, [c.label for c in conds], f0n=F0N, B=1e4,
+                         r0_max=SETTINGS.r0_max)
+    r0 = [shared_r0(start["r0n"], start["B"], f0, F0N) for f0, _ in PACES.values()]
+    assert max(r0) < SETTINGS.r0_max  # B is capped so that every pace's r0 is inside
+    # r0n at the top of the box: the slow and fast conditions' r0 leave it
+    fit = fit_shared(conds, ems, dataclasses.replace(SETTINGS, steps=300, burn=100),
+                     f0n=F0N, start={**start, "r0n": 199.0}, key=7)
+    assert np.isfinite(fit.posterior.samples).all()

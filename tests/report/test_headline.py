@@ -34,10 +34,15 @@ def reproduction(with_fitted=True):
     return t.assign(difference=t.reproduced - t.paper, uncertainty_kind="test")
 
 
-def fit(at_boundary=("", np.nan, "lower"), truth=False):
+def fit(at_boundary=("", np.nan, "A"), truth=False):
     t = pd.DataFrame({"condition": ["slow-free", "normal-free", "fast-free"],
                       "f0": [1 / 1.45, 1 / 1.1, 1 / 0.95], "A": [2.1, 0.987, 0.5],
                       "A_low": [1.5, 0.7, 0.5], "A_high": [3.25, 1.3, 0.9],
+                      "gamma": [0.02, 0.021, 0.03], "gamma_low": [0.015, 0.016, 0.02],
+                      "gamma_high": [0.03, 0.031, 0.04], "r0_C": [1.0, 2.0, 3.0],
+                      "r0_C_low": [0.5, 1.0, 1.5], "r0_C_high": [2.0, 4.0, 6.0],
+                      "r0_C_prior_only": [False, True, False],
+                      "predictive_p": [0.5, 0.3, 0.01],
                       "at_boundary": list(at_boundary), "paper_A": [2.0, 1.0, 2.0]})
     return t.assign(A_true=[2.2, 1.1, 1.9]) if truth else t
 
@@ -110,28 +115,34 @@ def test_reproduction_rows():
     assert sum(line.startswith("| 10 |") for line in lines) == 1
 
 
-def test_fit_section_grid_edge_only_for_a_real_boundary():
+def test_fit_section_adequacy_first_then_every_parameter():
     lines = headline().splitlines()
-    assert "| condition | f0 (Hz) | A fitted [95 % interval] | A paper |" in lines
-    assert "| slow-free | 0.690 | 2.10 [1.50, 3.25] | 2 |" in lines
-    assert "| normal-free | 0.909 | 0.99 [0.70, 1.30] | 1 |" in lines
-    assert "| fast-free | 1.053 | 0.50 [0.50, 0.90] (at the lower grid edge) | 2 |" in lines
-    assert "\n".join(lines).count("grid edge") == 1
+    head = "| condition | f0 (Hz) | A [95 % interval] | A paper | gamma | r0/C |"
+    assert head in lines
+    adequacy = [i for i, line in enumerate(lines) if line.startswith("The model does not fit")]
+    assert adequacy and adequacy[0] < lines.index(head)
+    assert "fast-free (posterior predictive p = 0.01 < 0.05)" in lines[adequacy[0]]
+    assert ("| slow-free | 0.690 | 2.10 [1.50, 3.25] | 2 | 0.02 [0.015, 0.03] | "
+            "1 [0.5, 2] |") in lines
+    assert ("| normal-free | 0.909 | 0.99 [0.70, 1.30] | 1 | 0.021 [0.016, 0.031] | "
+            "2 [1, 4] (prior only) |") in lines
+    assert "| fast-free | 1.053 | 0.50 [0.50, 0.90] (prior edge) | 2 |" in "\n".join(lines)
+    assert "\n".join(lines).count("(prior edge)") == 1
 
 
 @pytest.mark.parametrize("flags, n_edges", [(("", "", ""), 0), ((np.nan,) * 3, 0),
-                                            (("upper", "", "lower"), 2)])
+                                            (("A", "", "A,gamma"), 3)])
 def test_fit_section_edge_count(flags, n_edges):
-    assert headline(fit=fit(flags)).count("grid edge") == n_edges
+    assert headline(fit=fit(flags)).count("(prior edge)") == n_edges
 
 
 def test_fit_section_with_true_amplitudes():
     lines = headline(fit=fit(truth=True)).splitlines()
-    assert "| condition | f0 (Hz) | A fitted [95 % interval] | A paper | A true |" in lines
-    assert "|---|---|---|---|---|" in lines
-    assert "| slow-free | 0.690 | 2.10 [1.50, 3.25] | 2 | 2.2 |" in lines
-    assert "| fast-free | 1.053 | 0.50 [0.50, 0.90] (at the lower grid edge) | 2 | 1.9 |" \
-        in lines
+    assert ("| condition | f0 (Hz) | A [95 % interval] | A paper | gamma | r0/C | A true |"
+            in lines)
+    assert "|---|---|---|---|---|---|---|" in lines
+    assert any(line.startswith("| slow-free | 0.690 | 2.10 [1.50, 3.25] | 2 |")
+               and line.endswith("| 2.2 |") for line in lines)
     assert "A true" not in headline()
 
 

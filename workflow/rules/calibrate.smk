@@ -1,56 +1,74 @@
-# Calibration of the fit's intervals (make calibrate; off by default): K synthetic cohorts
-# of known truth, each drawn, rendered, parsed, processed and fitted as the pipeline does
-# (one job per cohort), then the coverage of the intervals per condition and the bias of A.
+# Calibration of the engine's intervals (make calibrate; off by default; docs/method.md
+# §4.4): cohorts of known truth drawn from the engine's prior (and under model variants
+# the fit does not assume), each simulated, processed and fitted through the engine as a
+# condition of the data, calibration_chunk cohorts per job (so a cluster spreads them),
+# then the coverage per parameter and the verdict. The cohorts are processed as the
+# synthetic database's records are and fitted on its global design. Every row carries
+# the settings hash and the commit; the aggregation refuses mixed stamps.
 # Data-independent: results/model/calibration/.
+# Resources: a cohort takes about 20 s on one core of this project's 2-core machine.
 from gaitfractal.settings import CalibrationSettings
 
 CALIBRATION = "results/model/calibration"
-
-
-# The fit keys a calibration cohort depends on: not fit_seed (each cohort has its own),
-# fit_subjects (skipped), fit_ci_inflation (applied in the aggregate only), reproduction_k.
-CALIBRATION_FIT = {
-    k: v
-    for k, v in FitSettings.subset(config).items()
-    if k not in ("fit_seed", "fit_subjects", "fit_ci_inflation", "reproduction_k")
+CALIBRATION_DB = "synthetic"
+CALIBRATION_CHUNKS = range(
+    -(-CalibrationSettings.from_config(config).n_cohorts // config["calibration_chunk"])
+)
+# Everything a calibration row depends on (its settings hash).
+CALIBRATION_STAMP = {
+    **CalibrationSettings.subset(config),
+    **EngineSettings.subset(config),
+    **model_keys(),
+    **analysis_keys(),
+    **CleaningSettings.subset(config),
+    "fit_ci": config["fit_ci"],
+    "database": CALIBRATION_DB,
 }
 
 
-rule calibration_cohort:
+rule calibration_chunk:
+    input:
+        design=expand(
+            f"results/{CALIBRATION_DB}/engine/design/chunk-{{chunk}}.tsv",
+            chunk=ENGINE_CHUNKS,
+        ),
     output:
-        f"{CALIBRATION}/cohort-{{k}}.tsv",
+        rows=f"{CALIBRATION}/chunk-{{chunk}}.tsv",
+        times=f"{CALIBRATION}/times/chunk-{{chunk}}.tsv",
     log:
-        "logs/calibration/cohort-{k}.log",
+        "logs/calibration/chunk-{chunk}.log",
+    benchmark:
+        "logs/benchmarks/calibration/chunk-{chunk}.tsv"
     wildcard_constraints:
-        k=r"\d+",
+        chunk=r"\d+",
     threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=30,
     params:
-        seed=config["calibration_seed"],
-        synthetic={
-            k: v
-            for k, v in SyntheticSettings.subset(config).items()
-            if k != "synthetic_seed"
-        },
-        fit=CALIBRATION_FIT,
+        calibration=CalibrationSettings.subset(config),
+        engine=EngineSettings.subset(config),
+        design=EngineSettings.design_subset(config),
         model=model_keys(),
         analysis=analysis_keys(),
         cleaning=CleaningSettings.subset(config),
-        records=RecordSettings.subset(config),
+        ci=config["fit_ci"],
+        database=CALIBRATION_DB,
+        stamp=CALIBRATION_STAMP,
     script:
-        "../scripts/calibration_cohort.py"
+        "../scripts/calibration_chunk.py"
 
 
 rule calibration_coverage:
     input:
-        expand(
-            "{d}/cohort-{k}.tsv", d=CALIBRATION, k=range(config["calibration_cohorts"])
-        ),
+        rows=expand("{d}/chunk-{c}.tsv", d=CALIBRATION, c=CALIBRATION_CHUNKS),
+        times=expand("{d}/times/chunk-{c}.tsv", d=CALIBRATION, c=CALIBRATION_CHUNKS),
     output:
         table=report(
             f"{CALIBRATION}/coverage.tsv",
             caption="../report/calibration.rst",
             category="3. Fit",
-            labels={"table": "calibration: coverage of the fit's intervals"},
+            labels={"table": "calibration: coverage of the engine's intervals"},
         ),
         rows=f"{CALIBRATION}/cohorts.tsv",
         markdown=f"{CALIBRATION}/calibration.md",
@@ -58,8 +76,7 @@ rule calibration_coverage:
         "logs/calibration/coverage.log",
     params:
         calibration=CalibrationSettings.subset(config),
-        ci=config["fit_ci"],
-        inflation=config["fit_ci_inflation"],
+        stamp=CALIBRATION_STAMP,
     script:
         "../scripts/calibration_coverage.py"
 
@@ -73,7 +90,7 @@ rule calibration_figure:
             f"{CALIBRATION}/coverage.png",
             caption="../report/calibration.rst",
             category="3. Fit",
-            labels={"figure": "calibration: coverage and bias of A"},
+            labels={"figure": "calibration: coverage of the engine's intervals"},
         ),
     log:
         "logs/calibration/figure.log",

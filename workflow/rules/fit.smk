@@ -1,4 +1,5 @@
-# Stage 5: fit the model to the data (A per condition, f0 from the data), fit gamma and
+# Stage 5: fit the model to the data through the inference engine (every parameter per
+# condition, A per subject; designs in engine.smk), fit gamma and
 # the chain's reading to the paper's own model figures (data-independent: results/model/),
 # and, optionally, the shared parameters.
 # Resources (threads; mem_mb; runtime in minutes) are sized from two runs of the demo,
@@ -16,6 +17,12 @@
 rule fit:
     input:
         unpack(get_fit_input),
+        design=expand(
+            f"{ENGINE}/design/chunk-{{chunk}}.tsv",
+            chunk=ENGINE_CHUNKS,
+            allow_missing=True,
+        ),
+        local=f"{ENGINE}/local.tsv",
     output:
         conditions=report(
             "results/{database}/tables/fit_parameters.tsv",
@@ -24,25 +31,65 @@ rule fit:
             labels={"table": "fitted parameters per condition"},
         ),
         subjects="results/{database}/tables/fit_subjects.tsv",
-        effect="results/{database}/tables/metronome_effect.tsv",
+        params="results/{database}/tables/engine_fit.tsv",
+        diagnostics="results/{database}/tables/engine_diagnostics.tsv",
+        emulator="results/{database}/tables/engine_emulator.tsv",
+        draws=f"{ENGINE}/posterior.tsv",
+        pairs=report(
+            "results/{database}/figures/engine_pairs.png",
+            caption="../report/engine_fit.rst",
+            category="3. Fit",
+            labels={"figure": "posterior draws in pairs"},
+        ),
+        figure=report(
+            "results/{database}/figures/engine_fit.png",
+            caption="../report/engine_fit.rst",
+            category="3. Fit",
+            labels={"figure": "every parameter per condition"},
+        ),
     log:
         "logs/fit/{database}-fit.log",
     benchmark:
         "logs/benchmarks/fit/{database}-fit.tsv"
-    wildcard_constraints:
-        database=PACE_DATABASES,
-    threads: 2
+    threads: 1
     resources:
-        mem_mb=1300,
-        runtime=5,
+        mem_mb=1500,
+        runtime=10,
     params:
+        engine=EngineSettings.subset(config),
+        design=EngineSettings.design_subset(config),
         fit=FitSettings.subset(config),
         model=model_keys(),
         analysis=analysis_keys(),
         cleaning=CleaningSettings.subset(config),
         truth=truth_file,
+        by=engine_by,
+        covariate=band_covariate,
     script:
         "../scripts/fit.py"
+
+
+# The metronome's effect on the per-subject A (the paper's pace design).
+rule metronome_effect:
+    input:
+        subjects="results/{database}/tables/fit_subjects.tsv",
+    output:
+        "results/{database}/tables/metronome_effect.tsv",
+    log:
+        "logs/fit/{database}-metronome_effect.log",
+    benchmark:
+        "logs/benchmarks/fit/{database}-metronome_effect.tsv"
+    wildcard_constraints:
+        database=PACE_DATABASES,
+    localrule: True
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        fit=FitSettings.subset(config),
+    script:
+        "../scripts/metronome_effect.py"
 
 
 rule fit_paper_model:
@@ -91,25 +138,32 @@ rule paper_model_md:
         "../scripts/paper_model_md.py"
 
 
-# Optional (fit_shared=true): the shared parameters gamma, r0n, B, C across all conditions.
+# Optional (fit_shared=true): gamma, r0n, B and C common to the six conditions, A per
+# condition, as one joint likelihood on the conditions' emulators (docs/method.md §4.3).
 rule fit_shared:
     input:
         unpack(get_fit_input),
+        design=expand(
+            f"{ENGINE}/design/chunk-{{chunk}}.tsv",
+            chunk=ENGINE_CHUNKS,
+            allow_missing=True,
+        ),
+        local=f"{ENGINE}/local.tsv",
+        fit="results/{database}/tables/fit_parameters.tsv",
     output:
         params=report(
             "results/{database}/tables/fit_shared.tsv",
             caption="../report/fit_shared.rst",
             category="3. Fit",
-            labels={"table": "shared parameters (global fit)"},
+            labels={"table": "shared parameters (joint fit)"},
         ),
-        history="results/{database}/tables/fit_shared_history.tsv",
-        profile="results/{database}/tables/fit_shared_profile.tsv",
+        draws=f"{ENGINE}/shared_posterior.tsv",
         summary="results/{database}/tables/fit_shared.md",
         figure=report(
-            "results/{database}/figures/fit_shared_profile.png",
-            caption="../report/fit_shared_profile.rst",
+            "results/{database}/figures/fit_shared.png",
+            caption="../report/fit_shared.rst",
             category="3. Fit",
-            labels={"figure": "profile interval of the shared fit"},
+            labels={"figure": "shared fit: A per condition, gamma, r0n / C, B"},
         ),
     log:
         "logs/fit/{database}-fit_shared.log",
@@ -117,11 +171,13 @@ rule fit_shared:
         "logs/benchmarks/fit/{database}-fit_shared.tsv"
     wildcard_constraints:
         database=PACE_DATABASES,
-    threads: 2
+    threads: 1
     resources:
-        mem_mb=2000,
-        runtime=240,
+        mem_mb=1500,
+        runtime=15,
     params:
+        engine=EngineSettings.subset(config),
+        design=EngineSettings.design_subset(config),
         fit=FitSettings.subset(config, shared=True),
         model=model_keys(),
         analysis=analysis_keys(),

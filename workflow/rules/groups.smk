@@ -44,38 +44,6 @@ rule groups:
         "../scripts/groups.py"
 
 
-rule fit_groups:
-    input:
-        summary="results/{database}/tables/holder_summary.tsv",
-    output:
-        conditions=report(
-            "results/{database}/tables/fit_parameters.tsv",
-            caption="../report/fit_groups.rst",
-            category="3. Fit",
-            labels={"table": "fitted parameters per condition"},
-        ),
-        subjects="results/{database}/tables/fit_subjects.tsv",
-    log:
-        "logs/fit/{database}-fit.log",
-    benchmark:
-        "logs/benchmarks/fit/{database}-fit.tsv"
-    wildcard_constraints:
-        database=GROUP_DATABASES,
-    threads: 2
-    resources:
-        mem_mb=1300,
-        runtime=20,
-    params:
-        fit=FitSettings.subset(config, surface=True),
-        model=model_keys(),
-        analysis=analysis_keys(),
-        cleaning=CleaningSettings.subset(config),
-        bands=SampleSettings.subset(config),
-        covariate=band_covariate,
-    script:
-        "../scripts/fit_groups.py"
-
-
 rule fig_fit_groups:
     input:
         fit="results/{database}/tables/fit_parameters.tsv",
@@ -99,7 +67,7 @@ rule fig_fit_groups:
         mem_mb=500,
         runtime=5,
     params:
-        fit=FitSettings.subset(config, surface=True),
+        fit=FitSettings.subset(config),
         covariate=band_covariate,
         synthetic=is_synthetic,
     script:
@@ -128,7 +96,7 @@ rule headline_groups:
         mem_mb=500,
         runtime=5,
     params:
-        fit=FitSettings.subset(config, surface=True),
+        fit=FitSettings.subset(config),
         groups=GroupSettings.subset(config),
         covariate=band_covariate,
         synthetic=is_synthetic,

@@ -17,6 +17,9 @@ def final_output(database):
         f"{res}/figures/surrogates.png",
         f"{res}/figures/dfa_vs_holder.png",
         f"{res}/tables/headline.md",
+        f"{res}/tables/fit_parameters.tsv",
+        f"{res}/figures/engine_fit.png",
+        f"{res}/figures/engine_pairs.png",
         "results/model/estimator_fgn.tsv",
         "results/model/figures/estimator_fgn.png",
         "results/model/estimator_fgn.md",
@@ -47,7 +50,7 @@ def final_output(database):
             out += [
                 f"{res}/tables/fit_shared.tsv",
                 f"{res}/tables/fit_shared.md",
-                f"{res}/figures/fit_shared_profile.png",
+                f"{res}/figures/fit_shared.png",
             ]
     else:
         out += [

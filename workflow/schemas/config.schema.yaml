@@ -558,68 +558,14 @@ properties:
   fit_shared:
     type: boolean
     default: false
-    description: Also fit the shared parameters gamma, r0n, B and C across all six conditions
-      (slow).
-  fit_shared_n_seeds:
-    type: integer
-    minimum: 2
-    default: 8
-    description: Seeds per candidate in the shared-parameter fit.
-  fit_shared_start:
-    type: string
-    pattern: ^((gamma|r0n|B|C)=[0-9.eE+-]+(,(gamma|r0n|B|C)=[0-9.eE+-]+)*)?$
-    default: ''
-    description: Start values of the shared-parameter fit overriding scpg_*, e.g. gamma=0.035,r0n=15,B=80,C=40.
-  fit_shared_xatol:
+    description: Also fit the shared parameters gamma, r0n, B and C across all six conditions,
+      A per condition, as one joint likelihood (docs/method.md §4.3).
+  fit_shared_B_max:
     type: number
     exclusiveMinimum: 0
-    default: 0.01
-    description: The shared-parameter fit converges when every simplex vertex is within this of
-      the best one in every log parameter...
-  fit_shared_fatol:
-    type: number
-    exclusiveMinimum: 0
-    default: 0.5
-    description: '... and within this in objective (sum of squared z-scores).'
-  fit_shared_maxfev:
-    type: integer
-    minimum: 1
-    default: 400
-    description: Safety cap on objective calls of the shared-parameter fit, restarts included
-      (reaching it means not converged).
-  fit_shared_restarts:
-    type: integer
-    minimum: 0
-    default: 1
-    description: Fresh Nelder-Mead runs from the best point after convergence (the objective is
-      jagged at small scales).
-  fit_shared_profile:
-    type: string
-    pattern: ^((gamma|r0n|B|C)(,(gamma|r0n|B|C))*)?$
-    default: gamma
-    description: Fitted shared parameters profiled for a 95 % likelihood-ratio interval (comma-separated;
-      empty for none).
-  fit_shared_profile_points:
-    type: integer
-    minimum: 1
-    default: 6
-    description: Profile points on each side of the estimate (a side stops at the first point
-      above the 3.84 rise).
-  fit_shared_profile_span:
-    type: number
-    exclusiveMinimum: 0
-    default: 0.3
-    description: Half-width of the profile grid in log parameter.
-  fit_shared_profile_refit:
-    type: boolean
-    default: true
-    description: Re-minimise the other fitted parameters at each profile point (false gives a
-      cheaper conditional interval).
-  fit_shared_profile_maxfev:
-    type: integer
-    minimum: 1
-    default: 20
-    description: Nelder-Mead calls allowed per profile point.
+    default: 200
+    description: Upper end of the shared fit's uniform prior on B (from 0; the pace law r0 = r0n
+      [1 + B (f0 - f0n)^2]).
   fit_ci_inflation:
     type: number
     exclusiveMinimum: 0
@@ -632,43 +578,17 @@ properties:
     enum:
     - ''
     - A
-    - A,r0n
-    - A,r0n,C
+    - A,gamma
+    - A,r0
+    - A,C
+    - A,gamma,r0
+    - A,gamma,C
+    - A,r0,C
+    - A,gamma,r0,C
     default: ''
-    description: Parameters fitted per condition; "" is the design's default (A for the paper's
-      pace design, A,r0n for groups and covariate bands); "A" is the one-dimensional fit of A,
-      "A,r0n" and "A,r0n,C" fit them jointly on a product grid (docs/method.md §4, Fitting more
-      than A).
-  fit_r0n_min:
-    type: number
-    exclusiveMinimum: 0
-    default: 2
-    description: Lowest r0n (nodes) of the grid of the multi-parameter fit.
-  fit_r0n_max:
-    type: number
-    exclusiveMinimum: 0
-    default: 200
-    description: Highest r0n (nodes) of the grid of the multi-parameter fit.
-  fit_r0n_points:
-    type: integer
-    minimum: 2
-    default: 7
-    description: Log-spaced r0n values of the grid, fit_r0n_min to fit_r0n_max.
-  fit_C_min:
-    type: number
-    exclusiveMinimum: 0
-    default: 5
-    description: Lowest walker step C (nodes) of the grid of the three-parameter fit.
-  fit_C_max:
-    type: number
-    exclusiveMinimum: 0
-    default: 100
-    description: Highest walker step C (nodes) of the grid of the three-parameter fit.
-  fit_C_points:
-    type: integer
-    minimum: 2
-    default: 5
-    description: Log-spaced C values of the grid, fit_C_min to fit_C_max.
+    description: Parameters fitted per condition by the inference engine; "" fits all four (A,
+      gamma, r0, C; r0 and C are identified only as r0 / C); "A" alone, or A with some of gamma,
+      r0 and C, holds the others at the scpg_* values (docs/method.md §4.3).
   engine_seed:
     type: integer
     minimum: 0
@@ -760,7 +680,7 @@ properties:
     type: integer
     minimum: 0
     maximum: 30
-    default: 2
+    default: 1
     description: 'Refinements per fit: design points drawn around the posterior, a local emulator,
       the posterior again.'
   engine_local_points:
@@ -915,27 +835,78 @@ properties:
   calibration_cohorts:
     type: integer
     minimum: 1
-    default: 50
-    description: Synthetic cohorts of known truth fitted by make calibrate (one job each; >= 50
-      for a coverage to the nearest few per cent).
+    default: 100
+    description: Cohorts of the assumed model, truths drawn from the engine's prior.
+  calibration_variants:
+    type: string
+    pattern: ^([A-Za-z_0-9]+=[A-Za-z0-9.]+(,[A-Za-z_0-9]+=[A-Za-z0-9.]+)*)?$
+    default: C_reading=fwhm,standardize=false
+    description: Model readings the fit does not assume (scpg field=value), each calibrated on
+      its own cohorts.
+  calibration_variant_cohorts:
+    type: integer
+    minimum: 0
+    default: 10
+    description: Cohorts per variant.
+  calibration_chunk:
+    type: integer
+    minimum: 1
+    default: 10
+    description: Cohorts per job (the jobs spread over a cluster).
+  calibration_subjects:
+    type: integer
+    minimum: 2
+    default: 10
+    description: Subjects per cohort.
+  calibration_length_min:
+    type: integer
+    minimum: 100
+    default: 2500
+    description: Shortest subject series (strides).
+  calibration_length_max:
+    type: integer
+    minimum: 100
+    default: 3500
+    description: Longest subject series (strides).
+  calibration_f0_min:
+    type: number
+    exclusiveMinimum: 0
+    default: 0.75
+    description: Lowest cohort pace f0 (Hz).
+  calibration_f0_max:
+    type: number
+    exclusiveMinimum: 0
+    default: 1.05
+    description: Highest cohort pace f0 (Hz).
   calibration_seed:
     type: integer
     minimum: 0
     default: 2025
-    description: Seed of the calibration cohorts (truth, series, pauses, and each cohort's fit
-      seeds), keyed by the cohort index.
+    description: Seed of the cohorts' truths and series, keyed by the cohort index.
   calibration_band_min:
     type: number
     maximum: 1
     exclusiveMinimum: 0
-    default: 0.9
-    description: Lowest acceptable coverage of the nominal fit_ci intervals in the calibration.
+    default: 0.93
+    description: 'The coverage band the Wilson interval must overlap: from ...'
   calibration_band_max:
     type: number
     maximum: 1
     exclusiveMinimum: 0
-    default: 0.99
-    description: Highest acceptable coverage of the nominal fit_ci intervals in the calibration.
+    default: 0.97
+    description: '... to.'
+  calibration_floor:
+    type: number
+    maximum: 1
+    exclusiveMinimum: 0
+    default: 0.9
+    description: Lowest acceptable coverage of A, gamma and r0 / C.
+  calibration_variant_floor:
+    type: number
+    maximum: 1
+    exclusiveMinimum: 0
+    default: 0.85
+    description: Lowest acceptable coverage of A under each variant.
 required:
 - database
 - database_version

@@ -1,11 +1,12 @@
-"""Coverage of the fit's intervals and bias of A over the calibration cohorts."""
+"""Coverage of the engine's intervals over the calibration's cohorts, and the verdict of
+docs/method.md §4.4; refuses chunks of other settings or code."""
 
 import sys
 from typing import TYPE_CHECKING
 
 import pandas as pd
 
-from gaitfractal.fit import calibration_table, estimate_inflation
+from gaitfractal.fit import calibration_stamp, calibration_verdict, check_stamps, coverage_table
 from gaitfractal.io import read_table, write_table, write_text
 from gaitfractal.report import calibration_markdown
 from gaitfractal.settings import CalibrationSettings
@@ -16,17 +17,19 @@ if TYPE_CHECKING:
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 p = snakemake.params
-s = CalibrationSettings.from_config(p.calibration)
-rows = pd.concat([read_table(f) for f in snakemake.input], ignore_index=True)
-estimated = estimate_inflation(rows, target="condition", level=p.ci)
-factor = float(p.inflation)
-table = calibration_table(rows, factor=factor, level=p.ci)
-table.insert(4, "estimated_factor", estimated)
+cal = CalibrationSettings.from_config(p.calibration)
+rows = pd.concat([read_table(f) for f in snakemake.input.rows], ignore_index=True)
+times = pd.concat([read_table(f) for f in snakemake.input.times], ignore_index=True)
+try:
+    check_stamps(rows, calibration_stamp(p.stamp))
+except ValueError as err:
+    sys.__stderr__.write(f"\nerror in the calibration: {err}\n")
+    sys.exit(1)
+table = coverage_table(rows, level=0.95)
+verdict = calibration_verdict(table, cal)
 write_table(rows, snakemake.output.rows)
 write_table(table, snakemake.output.table)
-write_text(snakemake.output.markdown,
-           calibration_markdown(table, cohorts=rows.k.nunique(), ci=p.ci, factor=factor,
-                                estimated=estimated, band=(s.band_min, s.band_max)))
-print(f"{rows.k.nunique()} cohorts; widening factor estimated on the even ones: "
-      f"{estimated:.3f}; fit_ci_inflation = {factor}", file=sys.stderr)
+write_text(snakemake.output.markdown, calibration_markdown(
+    table, verdict, cohorts=int(rows.k.nunique()), stamp=str(rows.settings_hash.iloc[0]),
+    commit=str(rows.commit.iloc[0]), minutes=float(times.seconds.sum()) / 60))
 print(table.to_string(), file=sys.stderr)

@@ -1,4 +1,4 @@
-"""The calibration figure: coverage per condition against the band, and the bias of A."""
+"""The calibration figure: coverage per parameter and variant, each cohort's interval."""
 
 import sys
 from typing import TYPE_CHECKING
@@ -15,4 +15,5 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 s = CalibrationSettings.from_config(snakemake.params.calibration)
 save_figure(calibration_figure(read_table(snakemake.input.table),
                                read_table(snakemake.input.rows),
-                               band=(s.band_min, s.band_max)), snakemake.output[0])
+                               band=(s.band_min, s.band_max), floor=s.floor),
+            snakemake.output[0])

@@ -1,4 +1,6 @@
-"""Fit A per condition (and per subject) to the cleaned data's statistics."""
+"""Fit the SCPG model per condition (and A per subject) through the inference engine:
+the global and refinement designs' emulator, the synthetic likelihood of each condition's
+statistics, its posterior, diagnostics and predictive check (docs/method.md §4.3)."""
 
 import sys
 import time
@@ -7,10 +9,19 @@ from typing import TYPE_CHECKING
 
 import pandas as pd
 
-from gaitfractal.data import cleaning_for
-from gaitfractal.fit import cohort_tables, fit_data, metronome_effect
+from gaitfractal.figures import engine_figure, engine_pairs_figure, save_figure
+from gaitfractal.fit import (
+    check_design,
+    design_stamp,
+    engine_tables,
+    fit_data_engine,
+    fit_tables,
+    metronome_effect,
+    model_base,
+    posterior_draws,
+)
 from gaitfractal.io import read_table, write_table
-from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
+from gaitfractal.settings import EngineSettings, FitSettings, ModelSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
@@ -18,24 +29,58 @@ if TYPE_CHECKING:
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 p = snakemake.params
-# simulated series are processed as this database's records are (estimators.process)
-cleaning = cleaning_for(snakemake.wildcards.database, CleaningSettings.from_config(p.cleaning))
+db = snakemake.wildcards.database
+engine = EngineSettings.from_config(p.engine)
+fit = FitSettings.from_config(p.fit)
+model = ModelSettings.from_config(p.model)
+by = tuple(p.by.split(","))
+observed = read_table(snakemake.input.summary)
+base = model_base(observed, model, by)
+design = pd.concat([read_table(f) for f in snakemake.input.design], ignore_index=True)
+local = read_table(snakemake.input.local)
 start = time.perf_counter()
-result = fit_data(read_table(snakemake.input.summary), FitSettings.from_config(p.fit),
-                  model=ModelSettings.from_config(p.model),
-                  analysis=AnalysisSettings.from_config(p.analysis), cleaning=cleaning,
-                  n_jobs=snakemake.threads,
-                  log=lambda line: print(line, file=sys.stderr, flush=True))
+try:
+    check_design(design, design_stamp({**p.design, **p.model, **p.analysis, **p.cleaning},
+                                      database=db))
+    fits = fit_data_engine(observed, design, local, engine, by=by, free=fit.free, base=base,
+                           ci=fit.ci, subjects=fit.subjects,
+                           log=lambda line: print(line, file=sys.stderr, flush=True))
+except ValueError as err:  # the reason on the console too, not only in the log
+    print(f"error: {err}", file=sys.stderr)
+    sys.__stderr__.write(f"\nerror in the fit of {db}:\n{err}\n")
+    sys.exit(1)
 elapsed = time.perf_counter() - start
 # a synthetic cohort's true parameters travel with its files
 truth = (read_table(Path(snakemake.input.manifest).parent / p.truth) if p.truth else None)
-conditions, subjects = cohort_tables(result, truth)
+conditions, subjects = fit_tables(fits, observed, by=by, base=base, truth=truth)
+# the sheet's group (and band) of each condition, beside its label
+for col in ("band", "group"):
+    if col in observed.columns and col not in by:
+        labels = observed.groupby("condition", sort=False)[col].first()
+        for table in (conditions, subjects):
+            if len(table):
+                table.insert(1, col, table["condition"].map(labels))
+if p.covariate:
+    # a band's place on the covariate's axis: the median over its subjects
+    median = (observed.groupby(["condition", "subject"], sort=False)[p.covariate].first()
+              .groupby(level=0, sort=False).median())
+    conditions[p.covariate] = conditions["condition"].map(median)
 write_table(conditions, snakemake.output.conditions)
 write_table(subjects, snakemake.output.subjects)
-# the metronome's effect, tested with one paired difference per subject (not per pair)
-effect = (metronome_effect(subjects, ci=FitSettings.from_config(p.fit).ci) if len(subjects)
-          else pd.DataFrame([{"n_subjects": 0}]))
-write_table(effect, snakemake.output.effect)
-print(f"fit: {result.n_evaluations} simulated series in {elapsed:.1f} s", file=sys.stderr)
-print(conditions[["condition", "f0", "A", "A_low", "A_high", "objective"]].to_string(),
-      file=sys.stderr)
+if "effect" in snakemake.output.keys():
+    # the metronome's effect, tested with one paired difference per subject (not per pair)
+    effect = (metronome_effect(subjects, ci=fit.ci) if len(subjects)
+              else pd.DataFrame([{"n_subjects": 0}]))
+    write_table(effect, snakemake.output.effect)
+params, diagnostics, check = engine_tables(fits, truth)
+write_table(params, snakemake.output.params)
+write_table(diagnostics, snakemake.output.diagnostics)
+write_table(check, snakemake.output.emulator)
+save_figure(engine_figure(params, synthetic=bool(p.truth)), snakemake.output.figure)
+draws = posterior_draws(fits, n_draws=2000, seed=engine.seed)
+write_table(draws, snakemake.output.draws)
+save_figure(engine_pairs_figure(draws, synthetic=bool(p.truth)), snakemake.output.pairs)
+print(f"fit: {len(fits)} conditions in {elapsed:.1f} s after the designs", file=sys.stderr)
+shown = [c for c in ("condition", "f0", "A", "A_low", "A_high", "gamma", "r0_C",
+                     "predictive_p") if c in conditions]
+print(conditions[shown].to_string(), file=sys.stderr)

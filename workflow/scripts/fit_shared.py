@@ -1,17 +1,27 @@
-"""Optional global fit of the shared SCPG parameters (gamma, r0n, B, C), A profiled out,
-with a profile-likelihood interval for gamma; tables, a Markdown summary and a figure."""
+"""Optional shared fit: gamma, r0n, B and C common to the six conditions of the paper's
+design, A per condition, as one joint likelihood on the conditions' emulators
+(docs/method.md §4.3); a table, its posterior draws, a Markdown summary and a figure."""
 
 import sys
 import time
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from gaitfractal.data import cleaning_for
-from gaitfractal.figures import save_figure, shared_profile_figure
-from gaitfractal.fit import SHARED_PARAMS, fit_shared_data, shared_tables
+import pandas as pd
+
+from gaitfractal.figures import save_figure, shared_fit_figure
+from gaitfractal.fit import (
+    check_design,
+    design_stamp,
+    fit_shared,
+    model_base,
+    shared_conditions,
+    shared_start,
+    shared_tables,
+)
 from gaitfractal.io import read_table, write_table, write_text
 from gaitfractal.report import shared_summary
-from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
+from gaitfractal.settings import EngineSettings, FitSettings, ModelSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
@@ -19,28 +29,36 @@ if TYPE_CHECKING:
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 p = snakemake.params
-model = ModelSettings.from_config(p.model)
+db = snakemake.wildcards.database
+engine = EngineSettings.from_config(p.engine)
 settings = FitSettings.from_config(p.fit)
-cleaning = cleaning_for(snakemake.wildcards.database, CleaningSettings.from_config(p.cleaning))
+observed = read_table(snakemake.input.summary)
+base = model_base(observed, ModelSettings.from_config(p.model))
+design = pd.concat([read_table(f) for f in snakemake.input.design], ignore_index=True)
 start = time.perf_counter()
-result = fit_shared_data(read_table(snakemake.input.summary), settings,
-                         model=model, analysis=AnalysisSettings.from_config(p.analysis),
-                         cleaning=cleaning, n_jobs=snakemake.threads,
-                         log=lambda line: print(line, file=sys.stderr, flush=True))
+try:
+    check_design(design, design_stamp({**p.design, **p.model, **p.analysis, **p.cleaning},
+                                      database=db))
+    conds = shared_conditions(observed, read_table(snakemake.input.local), design, engine,
+                              base=base)
+    labels = [c.label for c, _, _ in conds]
+    first = shared_start(read_table(snakemake.input.fit), labels, f0n=base.f0n,
+                         B=min(base.B, settings.shared_B_max / 2),
+                         r0_max=engine.r0_max)
+    result = fit_shared([s for _, s, _ in conds], [e for _, _, e in conds], engine,
+                        f0n=base.f0n, start=first, B_max=settings.shared_B_max,
+                        ci=settings.ci, key=10_000)
+except ValueError as err:  # the reason on the console too, not only in the log
+    print(f"error: {err}", file=sys.stderr)
+    sys.__stderr__.write(f"\nerror in the shared fit of {db}:\n{err}\n")
+    sys.exit(1)
 elapsed = time.perf_counter() - start
-# a synthetic cohort's true parameters travel with its files (the same in every row)
-truth = None
-if p.truth:
-    table = read_table(Path(snakemake.input.manifest).parent / p.truth)
-    truth = {k: float(table[k].iloc[0]) for k in SHARED_PARAMS if k in table.columns}
-params, history, profile = shared_tables(result, truth)
+# a synthetic cohort's true parameters travel with its files
+truth = read_table(Path(snakemake.input.manifest).parent / p.truth) if p.truth else None
+params, draws = shared_tables(result, truth, seed=engine.seed)
 write_table(params, snakemake.output.params)
-write_table(history, snakemake.output.history)
-write_table(profile, snakemake.output.profile)
-write_text(snakemake.output.summary,
-           shared_summary(params, wall_time=elapsed, n_seeds=settings.shared_n_seeds))
-save_figure(shared_profile_figure(profile, params, synthetic=p.synthetic),
-            snakemake.output.figure)
-print(f"fit_shared: {result.n_evaluations} simulated series in {elapsed:.1f} s; "
-      f"{result.reason}", file=sys.stderr)
+write_table(draws, snakemake.output.draws)
+write_text(snakemake.output.summary, shared_summary(params, wall_time=elapsed))
+save_figure(shared_fit_figure(params, draws, synthetic=p.synthetic), snakemake.output.figure)
+print(f"fit_shared: {len(labels)} conditions in {elapsed:.1f} s", file=sys.stderr)
 print(params.to_string(), file=sys.stderr)

@@ -4,6 +4,7 @@ against age)."""
 import sys
 from typing import TYPE_CHECKING
 
+from gaitfractal.fit import identified
 from gaitfractal.io import read_table, write_text
 from gaitfractal.report import groups_markdown, maturation_markdown
 from gaitfractal.settings import FitSettings, GroupSettings
@@ -17,7 +18,7 @@ inp, p = snakemake.input, snakemake.params
 records = read_table(inp.records)
 text = groups_markdown(read_table(inp.conditions), read_table(inp.comparison),
                        read_table(inp.fit), records, database=snakemake.wildcards.database,
-                       params=FitSettings.from_config(p.fit).fitted_for("groups"),
+                       params=identified(FitSettings.from_config(p.fit).free),
                        covariate=p.covariate or None,
                        alpha=GroupSettings.from_config(p.groups).alpha, real=not p.synthetic)
 if inp.get("trends"):

@@ -28,14 +28,14 @@ _HOMES = {
         "dfa_holder_figure", "estimator_fgn_figure", "lyapunov_figure", "maturation_figure",
         "qc_figure", "surrogate_width_figure",
     ),
-    "._fit": ("fit_diagnostics_figure", "shared_profile_figure", "subject_A_figure"),
+    "._fit": ("fit_diagnostics_figure", "subject_A_figure"),
     "._groups": ("STAT_LABELS", "fit_groups_figure", "group_figure"),
     "._paper": (
         "holder_histogram_figure", "plot_holder_histogram", "plot_stride_series",
         "stride_series_figure",
     ),
     "._calibration": ("calibration_figure",),
-    "._engine": ("PAIRS", "engine_figure", "engine_pairs_figure"),
+    "._engine": ("PAIRS", "engine_figure", "engine_pairs_figure", "shared_fit_figure"),
     "._sensitivity": ("sensitivity_figure",),
     "._multifractal": ("multifractality_figure",),
 }

@@ -1,4 +1,5 @@
-"""The calibration figure: coverage of the fit's intervals per condition, and bias of A."""
+"""The calibration figure: coverage of the engine's intervals per parameter and variant,
+and each cohort's interval against its truth (docs/method.md §4.4)."""
 
 from __future__ import annotations
 
@@ -6,88 +7,81 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from gaitfractal.figures._style import COLORS, STYLE, _check_columns
+from gaitfractal.figures._style import STYLE, _check_columns
 
 __all__ = ["calibration_figure"]
 
-_TARGET_LABELS = {"condition": "A_condition", "gmean": "subjects' geometric mean",
-                  "mean": "subjects' arithmetic mean"}
-
 
 def calibration_figure(table: pd.DataFrame, rows: pd.DataFrame, *,
-                       band: tuple[float, float], nominal: float = 0.95):
-    """Coverage per condition with its binomial interval, and the fitted A against truth.
+                       band: tuple[float, float], floor: float, nominal: float = 0.95):
+    """Coverage per parameter (and variant) with its Wilson interval, then, for A, gamma
+    and r0 / C, every cohort's 95 % interval of log(estimate / truth).
 
     Parameters
     ----------
     table : DataFrame
-        :func:`~gaitfractal.fit.calibration_table` (condition, target,
-        intervals, n, coverage, coverage_low, coverage_high).
+        :func:`~gaitfractal.fit.coverage_table` (variant, param, n, coverage,
+        coverage_low, coverage_high).
     rows : DataFrame
-        The calibration rows (condition, pace, A_hat, A_low, A_high, A_condition,
-        covered_condition).
+        The calibration rows (variant, param, status, truth, median, low, high, covered).
     band : (float, float)
-        Acceptable coverage, shaded.
+        The band the Wilson interval must overlap, shaded.
+    floor : float
+        The lowest acceptable coverage, a dotted line.
     nominal : float
         Nominal level, a dashed line.
 
-    Returns
-    -------
-    fig : matplotlib Figure
-        Left: coverage per condition (raw intervals; widened ones on the odd cohorts when
-        the table has them) for A_condition and the subjects' geometric mean. Right:
-        ln(A_hat / A_condition) per cohort and condition with each raw interval (black
-        where it misses A_condition) and the median.
+    Examples
+    --------
+    >>> t = pd.DataFrame({"variant": ["none"] * 2, "param": ["A", "gamma"], "n": [10, 10],
+    ...                   "coverage": [0.9, 1.0], "coverage_low": [0.6, 0.7],
+    ...                   "coverage_high": [0.98, 1.0]})
+    >>> r = pd.DataFrame({"variant": ["none"] * 2, "param": ["A", "gamma"], "status": "ok",
+    ...                   "truth": [1.0, 0.02], "median": [1.1, 0.021], "low": [0.5, 0.01],
+    ...                   "high": [2.0, 0.03], "covered": [True, True]})
+    >>> len(calibration_figure(t, r, band=(0.93, 0.97), floor=0.9).axes)
+    4
     """
-    _check_columns(table, ("condition", "target", "intervals", "n", "coverage",
-                           "coverage_low", "coverage_high"), "calibration_figure")
-    _check_columns(rows, ("condition", "pace", "A_hat", "A_low", "A_high", "A_condition",
-                          "covered_condition"), "calibration_figure")
-    conds = list(pd.unique(table["condition"]))
-    series = [(t, i) for i in ("raw", "inflated") for t in ("condition", "gmean")
-              if ((table.target == t) & (table.intervals == i)).any()]
+    _check_columns(table, ("variant", "param", "n", "coverage", "coverage_low",
+                           "coverage_high"), "calibration table")
+    _check_columns(rows, ("variant", "param", "status", "truth", "median", "low", "high",
+                          "covered"), "calibration rows")
     with plt.style.context(STYLE):
-        fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.6), width_ratios=(1, 1.3))
-        ax.axhspan(*band, color="0.9", zorder=0, label=f"band [{band[0]:.2f}, {band[1]:.2f}]")
-        ax.axhline(nominal, color="0.4", ls="--", lw=1, label=f"nominal {nominal:.2f}")
-        x = np.arange(len(conds))
-        offsets = np.linspace(-0.25, 0.25, len(series)) if len(series) > 1 else [0.0]
-        markers = {"condition": "o", "gmean": "s"}
-        for (target, intervals), dx in zip(series, offsets, strict=True):
-            sel = table[(table.target == target) & (table.intervals == intervals)]
-            sel = sel.set_index("condition").loc[conds]
-            y = sel["coverage"].to_numpy(float)
-            # clipped: a Wilson bound can sit a rounding error inside the point at 0 or 1
-            err = np.clip(np.vstack([y - sel["coverage_low"], sel["coverage_high"] - y]),
-                          0, None)
-            n = int(sel["n"].iloc[0])
-            ax.errorbar(x + dx, y, yerr=err, fmt=markers[target], capsize=3,
-                        mfc="white" if intervals == "inflated" else None,
-                        color="k" if target == "condition" else "#7a5195",
-                        label=f"{_TARGET_LABELS[target]}, {intervals} (n = {n})")
-        ax.set_xticks(x, conds, rotation=30, ha="right")
-        ax.set_ylim(min(0.5, float(table["coverage_low"].min()) - 0.05), 1.02)
-        ax.set_ylabel("coverage of the intervals")
-        ax.set_title("Coverage (Wilson 95 % intervals)")
+        fig, axes = plt.subplots(1, 4, figsize=(14.0, 3.9), width_ratios=(1.5, 1, 1, 1))
+        ax = axes[0]
+        labels = [f"{r.param}" + ("" if r.variant == "none" else f"\n{r.variant}")
+                  for r in table.itertuples()]
+        x = np.arange(len(table), dtype=float)
+        ax.axhspan(*band, color="#d9ead3", zorder=0, label=f"band {band[0]:g}-{band[1]:g}")
+        ax.axhline(nominal, color="0.3", ls="--", lw=0.8, label=f"nominal {nominal:g}")
+        ax.axhline(floor, color="#b00020", ls=":", lw=0.8, label=f"floor {floor:g}")
+        ax.errorbar(x, table["coverage"], yerr=[table["coverage"] - table["coverage_low"],
+                                                table["coverage_high"] - table["coverage"]],
+                    ls="none", marker="o", color="#1b6ca8", capsize=3)
+        ax.set_xticks(x, labels, fontsize=7, rotation=0)
+        ax.set_ylim(min(0.6, float(table["coverage_low"].min()) - 0.02), 1.01)
+        ax.set_ylabel("coverage of the 95 % intervals (Wilson)")
         ax.legend(fontsize=7, loc="lower left")
-
-        for i, cond in enumerate(conds):
-            r = rows[rows.condition == cond].sort_values("k" if "k" in rows else "A_hat")
-            a0 = r["A_condition"].to_numpy(float)
-            y = np.log(r["A_hat"].to_numpy(float) / a0)
-            lo = np.log(r["A_low"].to_numpy(float) / a0)
-            hi = np.log(r["A_high"].to_numpy(float) / a0)
-            xs = i + np.linspace(-0.35, 0.35, len(r)) if len(r) > 1 else np.array([i])
-            miss = ~r["covered_condition"].astype(bool).to_numpy()
-            color = COLORS.get(str(r["pace"].iloc[0]), "k")
-            bx.vlines(xs[~miss], lo[~miss], hi[~miss], color=color, alpha=0.35, lw=1)
-            bx.vlines(xs[miss], lo[miss], hi[miss], color="k", lw=1.8)
-            bx.plot(xs, y, ".", color=color, ms=3)
-            bx.plot([i - 0.4, i + 0.4], [np.median(y)] * 2, color="k", lw=1.5)
-        bx.axhline(0, color="0.4", ls="--", lw=1)
-        bx.set_xticks(np.arange(len(conds)), conds, rotation=30, ha="right")
-        bx.set_ylabel("ln(A_hat / A_condition)")
-        bx.set_title("Fitted A vs truth per cohort (bars: raw intervals, black where they "
-                     "miss; line: median)", fontsize=9)
+        good = rows[(rows["status"] == "ok") & (rows["variant"] == "none")]
+        for ax, p in zip(axes[1:], ("A", "gamma", "r0/C"), strict=True):
+            g = good[good["param"] == p].reset_index(drop=True)
+            if g.empty:
+                ax.set_axis_off()
+                continue
+            order = np.argsort(g["truth"].to_numpy())
+            g = g.iloc[order].reset_index(drop=True)
+            y = np.arange(len(g))
+            est = np.log(g["median"] / g["truth"])
+            lo, hi = np.log(g["low"] / g["truth"]), np.log(g["high"] / g["truth"])
+            colors = np.where(g["covered"], "#9ecae1", "#b00020")
+            ax.hlines(y, lo, hi, colors=colors, lw=1.0)
+            ax.plot(est, y, "o", ms=2, color="0.2")
+            ax.axvline(0, color="0.3", lw=0.8)
+            ax.set_yticks([])
+            ax.set_xlabel(f"log({p} estimate / truth)")
+            ax.set_title(f"{p}: {int(g['covered'].sum())} of {len(g)} hold the truth",
+                         fontsize=9)
+        fig.suptitle("Calibration of the engine's 95 % intervals (cohorts drawn from the "
+                     "prior; red: misses, sorted by truth)", y=0.99)
         fig.tight_layout()
     return fig

@@ -12,7 +12,7 @@ import pandas as pd
 
 from gaitfractal.figures._style import STYLE, _check_columns, _stamp, _top
 
-__all__ = ["PAIRS", "engine_figure", "engine_pairs_figure"]
+__all__ = ["PAIRS", "engine_figure", "engine_pairs_figure", "shared_fit_figure"]
 
 #: The panels: the parameters the statistics identify, and what each is.
 ENGINE_LABELS = {"A": "driver amplitude A", "gamma": "frequency scale γ (Hz)",
@@ -134,5 +134,74 @@ def engine_pairs_figure(draws: pd.DataFrame, *, pairs: Sequence[tuple[str, str]]
         fig.suptitle(title or "Engine fit: posterior draws per condition (log axes)",
                      fontsize=10, y=0.995 if not synthetic else 0.985)
         fig.tight_layout(rect=(0, 0, 1, _top(synthetic) - 0.02))
+        _stamp(fig, synthetic)
+    return fig
+
+
+def shared_fit_figure(params: pd.DataFrame, draws: pd.DataFrame, *,
+                      title: str | None = None, synthetic: bool = False):
+    """The shared fit: A per condition with its interval, then the posterior of each
+    shared quantity the statistics identify (gamma, r0n / C, B) as a histogram of draws,
+    with the median, the interval and (synthetic cohort) the truth.
+
+    Parameters
+    ----------
+    params : DataFrame
+        The shared fit's table (:func:`~gaitfractal.fit.shared_tables`): param,
+        condition, median, low, high, predictive_p, optionally truth.
+    draws : DataFrame
+        Its posterior draws (columns gamma, r0n/C, B, ...).
+
+    Examples
+    --------
+    >>> t = pd.DataFrame({"param": ["gamma", "r0n/C", "B", "A", "A"],
+    ...                   "condition": ["", "", "", "a", "b"], "median": [0.02, 1, 50, 2, 4],
+    ...                   "low": [0.01, 0.5, 10, 1, 3], "high": [0.03, 2, 90, 3, 6],
+    ...                   "predictive_p": [np.nan] * 3 + [0.5, 0.2]})
+    >>> d = pd.DataFrame({"gamma": [0.02, 0.021], "r0n/C": [1.0, 1.1], "B": [40.0, 60.0]})
+    >>> len(shared_fit_figure(t, d).axes)
+    4
+    """
+    _check_columns(params, ("param", "condition", "median", "low", "high", "predictive_p"),
+                   "shared_fit_figure")
+    A = params[params["param"] == "A"]
+    shared = [("gamma", "frequency scale γ (Hz)", True), ("r0n/C", "r0n / C (identified)", True),
+              ("B", "pace law B (r0 = r0n [1 + B (f0 - f0n)²])", False)]
+    with plt.style.context(STYLE):
+        fig, axes = plt.subplots(1, 4, figsize=(14.0, 3.8), width_ratios=(1.6, 1, 1, 1))
+        ax = axes[0]
+        x = np.arange(len(A), dtype=float)
+        ax.errorbar(x, A["median"], yerr=[A["median"] - A["low"], A["high"] - A["median"]],
+                    ls="none", marker="o", color="#1b6ca8", capsize=3)
+        if "truth" in A.columns and A["truth"].notna().any():
+            ax.plot(x, A["truth"], "x", color="0.2", ms=7, label="truth (synthetic)")
+            ax.legend(fontsize=7)
+        labels = [c if not (p < 0.05) else f"{c}\n(does not fit, p = {p:.2g})"
+                  for c, p in zip(A["condition"], A["predictive_p"], strict=True)]
+        ax.set_xticks(x, labels, rotation=30, ha="right", fontsize=7)
+        ax.set_yscale("log")
+        ax.yaxis.set_major_formatter(mticker.FormatStrFormatter("%g"))
+        ax.set_ylabel("driver amplitude A (per condition)")
+        rows = params.set_index("param")
+        for ax, (name, label, log) in zip(axes[1:], shared, strict=True):
+            v = draws[name].to_numpy(float)
+            bins = (np.geomspace(v.min(), v.max(), 40) if log and v.min() > 0
+                    else np.linspace(v.min(), v.max(), 40))
+            ax.hist(v, bins=bins, color="#9ecae1", edgecolor="none")
+            r = rows.loc[name]
+            ax.axvline(r["median"], color="#1b6ca8", lw=1.5)
+            for q in (r["low"], r["high"]):
+                ax.axvline(q, color="#1b6ca8", lw=0.8, ls="--")
+            if "truth" in rows.columns and np.isfinite(r.get("truth", np.nan)):
+                ax.axvline(r["truth"], color="0.2", lw=1.2, ls=":", label="truth")
+                ax.legend(fontsize=7)
+            if log and v.min() > 0:
+                ax.set_xscale("log")
+                ax.xaxis.set_major_formatter(mticker.FormatStrFormatter("%g"))
+            ax.set_xlabel(label)
+            ax.set_yticks([])
+        fig.suptitle(title or "Shared fit: gamma, r0n, B, C common to every condition, A per "
+                     "condition (median, 95 % interval)", y=0.97 if synthetic else 0.99)
+        fig.tight_layout(rect=(0, 0, 1, _top(synthetic)))
         _stamp(fig, synthetic)
     return fig

@@ -5,7 +5,6 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
-from matplotlib.ticker import FormatStrFormatter
 
 from gaitfractal.conditions import PACES, WALKS
 from gaitfractal.figures._style import (
@@ -17,7 +16,7 @@ from gaitfractal.figures._style import (
     _top,
 )
 
-__all__ = ["fit_diagnostics_figure", "shared_profile_figure", "subject_A_figure"]
+__all__ = ["fit_diagnostics_figure", "subject_A_figure"]
 
 _STAT_LABELS = {
     "h0": "h0 (Gaussian mean of h)",
@@ -173,71 +172,6 @@ def subject_A_figure(table: pd.DataFrame, *, synthetic: bool = False):
             handles, labels = ax.get_legend_handles_labels()
         if handles:
             ax.legend(handles, labels, loc="lower right", framealpha=0.85)
-        fig.tight_layout(rect=(0, 0, 1, _top(synthetic)))
-        _stamp(fig, synthetic)
-    return fig
-
-
-
-def shared_profile_figure(profile: pd.DataFrame, params: pd.DataFrame, *,
-                          rise: float = 3.841458820694124, synthetic: bool = False):
-    """Profile objective of the shared fit against each profiled parameter.
-
-    Parameters
-    ----------
-    profile : pandas.DataFrame
-        Columns parameter, kind ("profile" or "conditional"), value, objective and
-        estimate (True on the optimum's row), as written by the shared fit.
-    params : pandas.DataFrame
-        One row per parameter: parameter, estimate, low, high, interval_open and
-        optionally truth (a synthetic cohort's true value).
-    rise : float
-        Rise above the profile's minimum that bounds the interval (chi-square(1) 0.95).
-    synthetic : bool
-        Stamp the figure as made from synthetic data.
-
-    Returns
-    -------
-    fig : matplotlib Figure
-        One axes per profiled parameter (log x): the profile, the threshold
-        min + ``rise``, the interval shaded (an open side drawn dashed), the estimate and
-        the truth where known; a note when nothing was profiled (empty ``profile``).
-    """
-    _check_columns(params, ("parameter", "estimate", "low", "high"), "params")
-    names = list(dict.fromkeys(profile["parameter"])) if len(profile) else []
-    if names:
-        _check_columns(profile, ("parameter", "kind", "value", "objective"), "profile")
-    with plt.style.context(STYLE):
-        fig, axes = plt.subplots(1, max(len(names), 1), figsize=(5.2 * max(len(names), 1),
-                                                                  3.8), squeeze=False)
-        for ax, name in zip(axes[0], names, strict=False):
-            sub = profile[profile.parameter == name].sort_values("value")
-            row = params[params.parameter == name].iloc[0]
-            fmin = float(sub.objective.min())
-            ax.plot(sub.value, sub.objective, "o-", color="0.2", ms=4,
-                    label=f"{sub.kind.iloc[0]} objective")
-            ax.axhline(fmin + rise, color="#c0392b", lw=1, ls="--",
-                       label=f"minimum + {rise:.2f} (χ²₁ 0.95)")
-            side = str(row.get("interval_open", "") or "")
-            ax.axvspan(row.low, row.high, color="#1b6ca8", alpha=0.15,
-                       label="95 % interval" + (f" (open: {side})" if side else ""))
-            ax.axvline(row.estimate, color="#1b6ca8", lw=1.2, label=f"estimate {row.estimate:.3g}")
-            if "truth" in params.columns and np.isfinite(row.get("truth", np.nan)):
-                ax.axvline(row.truth, color="#2a9d3f", lw=1.2, ls=":",
-                           label=f"truth {row.truth:.3g}")
-            ax.set_xscale("log")
-            for axis_set in (ax.xaxis.set_major_formatter, ax.xaxis.set_minor_formatter):
-                axis_set(FormatStrFormatter("%.3g"))
-            ax.set_xlabel(name)
-            ax.set_ylabel("objective (sum of squared z, A refitted)")
-            ax.set_ylim(fmin - 0.1 * rise, max(fmin + 3 * rise, float(sub.objective.max()) * 1.05)
-                        if np.isfinite(sub.objective.max()) else fmin + 3 * rise)
-            ax.set_title(f"Profile over {name}")
-            ax.legend(loc="upper center", fontsize=7, framealpha=0.85)
-        if not names:
-            axes[0][0].set_axis_off()
-            axes[0][0].text(0.5, 0.5, "nothing profiled (fit_shared_profile)", ha="center",
-                            va="center", transform=axes[0][0].transAxes)
         fig.tight_layout(rect=(0, 0, 1, _top(synthetic)))
         _stamp(fig, synthetic)
     return fig

@@ -109,37 +109,35 @@ _HOMES = {
         "fit_cohort", "fit_condition", "fit_data", "fit_subjects", "objective_curve",
         "simulated_means",
     ),
-    "._design": ("DEFAULT_BY", "ConditionData", "split_conditions"),
+    "._design": ("DEFAULT_BY", "ConditionData", "data_f0n", "model_base", "split_conditions"),
     "._effects": ("metronome_effect",),
     "._paper_model": ("PAPER_MODEL_LENGTHS", "fit_paper", "fit_paper_model", "paper_model_table"),
     "._results": (
-        "CohortFit", "FitResult", "PaperModelFit", "SharedFit", "SurfaceFit", "cohort_tables",
+        "CohortFit", "FitResult", "PaperModelFit", "cohort_tables",
     ),
     "._shared": (
-        "CHI2_1_95", "SHARED_COLUMNS", "fit_shared", "fit_shared_data", "profile_interval",
-        "shared_tables",
-    ),
-    "._surface": (
-        "SURFACE_PARAMS", "Surface", "fit_surface", "fit_surface_cohort", "fit_surface_subjects",
-        "settings_grids", "surface_table",
+        "SharedFit", "condition_emulator", "fit_shared", "shared_conditions", "shared_r0",
+        "shared_start", "shared_tables",
     ),
     "._table": ("default_A_grid", "refine_grid", "series_statistics", "simulation_table"),
     "._constants": ("DEFAULT_STATS", "FINE_POINTS", "MIN_SEEDS", "SHARED_PARAMS", "STATS"),
     "._curve": ("inflate_interval",),
-    "._calibration": ("CALIBRATION_COLUMNS", "calibration_cohort", "cohort_observed", "score_fit"),
+    "._calibration": (
+        "CALIBRATION_PARAMS", "calibrate_cohort", "calibration_plan", "calibration_stamp",
+        "calibration_verdict", "check_stamps", "coverage_table", "variant_params",
+    ),
     "._emulator": ("Emulator", "design_points", "fit_emulator", "simulate_design", "stat_vector"),
     "._posterior": (
         "ConditionStats", "Posterior", "Problem", "condition_loglik", "condition_stats",
         "emulator_error", "predictive_check", "sample_posterior",
     ),
     "._engine": (
-        "EngineFit", "check_design", "design_stamp", "engine_conditions", "engine_tables",
-        "fit_condition_engine", "fit_data_engine", "posterior_draws",
+        "EngineFit", "check_design", "design_stamp", "engine_conditions",
+        "fit_condition_engine", "fit_data_engine", "fit_from_design", "fixed_values",
+        "local_design", "local_designs", "posterior_draws", "subject_fits",
     ),
-    "._coverage": (
-        "CALIBRATION_TARGETS", "calibration_table", "coverage", "estimate_inflation", "split_of",
-        "verdict", "wilson_interval",
-    ),
+    "._engine_tables": ("TABLE_PARAMS", "engine_tables", "fit_tables", "identified"),
+    "._coverage": ("wilson_interval",),
 }
 
 __all__, __getattr__, __dir__ = exports(__name__, _HOMES)

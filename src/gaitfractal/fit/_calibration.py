@@ -1,256 +1,213 @@
-"""Calibration of the fit's intervals: coverage and bias on synthetic cohorts of known truth.
+"""Calibration of the inference engine's intervals (docs/method.md §4.4).
 
-Cohort k is a synthetic cohort drawn as ``database=synthetic`` draws its one
-(:func:`~gaitfractal.model.cohort_truth`, :func:`~gaitfractal.model.simulate_cohort`),
-rendered to umwdb-like text (:func:`~gaitfractal.model.render_two_column`), parsed
-(:func:`~gaitfractal.data.parse_stride_text`) and processed record by record as the
-pipeline processes a record (:func:`~gaitfractal.estimators.process` with the heel-strike
-times), then fitted by :func:`~gaitfractal.fit.fit_data` with the pipeline's settings.
-Everything random in cohort k (truth, series, pauses, the fit's simulation seeds and
-bootstrap) comes from the ``"calibration"`` seed stream keyed by k, so the cohorts are
-independent replications of the whole procedure (docs/method.md §4).
+A calibration cohort is one condition of ``subjects`` subjects whose model parameters
+(A, gamma, r0, C) are drawn from the engine's prior (log-uniform on its box) and whose
+pace f0 is drawn uniformly from [``f0_min``, ``f0_max``]; every subject's series has its
+own seed and a length drawn from [``length_min``, ``length_max``], and is simulated and
+processed as records are (the design's path, :func:`~gaitfractal.fit.simulate_design`).
+The cohort is then fitted through the engine exactly as a condition of the data
+(:func:`~gaitfractal.fit.fit_condition_engine`) and each parameter's interval is scored
+against the truth. Besides the K cohorts of the model the fit assumes, each *variant*
+(a model reading the fit does not assume, e.g. ``C_reading=fwhm`` or
+``standardize=false``) gets its own cohorts, simulated with that reading and fitted with
+the design of the default one.
 
-:func:`calibration_cohort` gives one row per condition of a cohort (:func:`score_fit`);
-``fit._coverage`` scores such rows over the cohorts and estimates the widening factor.
+Every row carries the settings hash of everything the calibration depends on and the
+commit that made it; :func:`check_stamps` refuses rows of several hashes or commits.
+
+Examples
+--------
+>>> plan = calibration_plan(CalibrationSettings(cohorts=3, variant_cohorts=2,
+...                                             variants=("C_reading=fwhm",)),
+...                         EngineSettings())
+>>> plan[["k", "variant"]].values.tolist()
+[[0, 'none'], [1, 'none'], [2, 'none'], [3, 'C_reading=fwhm'], [4, 'C_reading=fwhm']]
 """
 
 from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable, Mapping
+from typing import Any
 
 import numpy as np
 import pandas as pd
 
-from gaitfractal import rng as streams
-from gaitfractal._validation import check_int
-from gaitfractal.conditions import sort_conditions, walk_name
-from gaitfractal.data import DataError, parse_stride_text, validate_series
-from gaitfractal.estimators import process
-from gaitfractal.fit._coverage import split_of
-from gaitfractal.fit._per_condition import fit_data
-from gaitfractal.model import cohort_truth, render_two_column, simulate_cohort
-from gaitfractal.paper import PAPER_LENGTHS
-from gaitfractal.settings import (
-    AnalysisSettings,
-    CalibrationSettings,
-    CleaningSettings,
-    FitSettings,
-    ModelSettings,
-    RecordSettings,
-    SyntheticSettings,
-)
+from gaitfractal import rng as seed_streams
+from gaitfractal.fit._coverage import wilson_interval
+from gaitfractal.fit._emulator import stat_columns
+from gaitfractal.fit._engine import CONDITION_KEYS, fit_condition_engine
+from gaitfractal.fit._posterior import condition_stats
+from gaitfractal.io import settings_hash
+from gaitfractal.model import SCPGParams
+from gaitfractal.settings import CalibrationSettings, EngineSettings
+from gaitfractal.vocabulary import ENGINE_PARAMS
 
-__all__ = ["CALIBRATION_COLUMNS", "calibration_cohort", "cohort_observed", "score_fit"]
+__all__ = ["CALIBRATION_PARAMS", "calibrate_cohort", "calibration_plan", "calibration_stamp",
+           "check_stamps", "coverage_table", "calibration_verdict", "variant_params"]
 
-#: Columns of :func:`calibration_cohort` / :func:`score_fit`, in order.
-CALIBRATION_COLUMNS = (
-    "k", "split", "condition", "pace", "metronome", "A_hat", "A_low", "A_high", "A_condition",
-    "A_subject_gmean", "A_subject_mean", "covered_condition", "covered_gmean", "covered_mean",
-    "log_error", "log_error_gmean", "log_centre", "log_half_width", "at_boundary",
-    "n_subjects", "fit_seed")
+#: The parameters the verdict scores: what the statistics identify (r0 and C alone are
+#: reported but not scored: only their ratio is identified).
+CALIBRATION_PARAMS = ("A", "gamma", "r0/C")
+
+Simulator = Callable[[pd.DataFrame], pd.DataFrame]
 
 
-def cohort_observed(k: int, calibration: CalibrationSettings, *,
-                    synthetic: SyntheticSettings = SyntheticSettings(),
-                    cleaning: CleaningSettings,
-                    model: ModelSettings = ModelSettings(),
-                    analysis: AnalysisSettings = AnalysisSettings(),
-                    records: RecordSettings = RecordSettings(),
-                    lengths: Mapping[str, int] | None = None,
-                    ) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Draw calibration cohort k and build its observed table as the pipeline would.
-
-    Parameters
-    ----------
-    k : int
-        Cohort index (>= 0); with ``calibration.seed`` it keys the ``"calibration"``
-        stream.
-    calibration : CalibrationSettings
-    synthetic : SyntheticSettings
-        Subjects, jitters and pauses of the cohort (its seed is not used).
-    model : ModelSettings
-        Shared SCPG parameters of the truth.
-    cleaning : CleaningSettings
-        The pipeline's cleaning, with the synthetic database's recorder rate, which also
-        times the rendered heel strikes (``gaitfractal.data.cleaning_for("synthetic",
-        ...)``); required, since the rate is the database's, not a default.
-    analysis, records
-        The pipeline's estimator and parsing settings.
-    lengths : mapping, optional
-        pace -> free-walk strides (metronome: half); default the paper's lengths.
-
-    Returns
-    -------
-    truth : DataFrame
-        :func:`~gaitfractal.model.cohort_truth` of the cohort.
-    observed : DataFrame
-        One row per record, as ``holder_summary.tsv``: record, subject, pace, metronome
-        and the statistics of :func:`~gaitfractal.estimators.process` (n_strides, n_raw,
-        mean_s, h0, sigma, cv, alpha, ...).
-    """
-    k = check_int("k", k, minimum=0)
-    if not isinstance(calibration, CalibrationSettings):
-        raise ValueError(f"calibration must be a CalibrationSettings, got "
-                         f"{type(calibration).__name__}")
-    if not cleaning.recorder_hz:
-        raise ValueError("cleaning.recorder_hz must be set (the database's rate; use "
-                         "gaitfractal.data.cleaning_for('synthetic', ...))")
-    rng = streams.generator(calibration.seed, "calibration", k, 0)
-    truth = cohort_truth(synthetic.subjects, rng, jitter_A=synthetic.jitter_A,
-                         jitter_f0=synthetic.jitter_f0, overrides=model.overrides())
-    series = simulate_cohort(truth, rng, lengths=dict(lengths or PAPER_LENGTHS))
-    rows = []
-    for row in truth.itertuples():
-        text = render_two_column(series[row.record], rng, pauses=synthetic.pauses,
-                                 rate_hz=cleaning.recorder_hz)
-        source = f"calibration cohort {k}, record {row.record}"
-        time, interval = parse_stride_text(text, source=source,
-                                           header_lines=records.text_header_lines,
-                                           tolerance=records.time_tolerance)
-        validate_series(time, interval, source=source, min_strides=records.min_strides)
-        out = process(interval, cleaning, analysis, time_s=time)
-        if out.summary["n_strides"] < records.min_strides:
-            raise DataError(f"{source}: only {out.summary['n_strides']} strides left after "
-                            f"cleaning, fewer than min_strides={records.min_strides}")
-        rows.append({"record": row.record, "subject": row.subject, "pace": row.pace,
-                     "metronome": bool(row.metronome), **out.summary})
-    return truth, pd.DataFrame(rows)
-
-
-def _fit_seed(calibration: CalibrationSettings, k: int) -> int:
-    return streams.seeds(calibration.seed, "calibration", 1, k, 1)[0]
-
-
-def score_fit(k: int, conditions: pd.DataFrame, truth: pd.DataFrame, *,
-              fit_seed: int = -1) -> pd.DataFrame:
-    """One calibration row per condition: a cohort's fit against its truth.
-
-    Parameters
-    ----------
-    k : int
-        Cohort index.
-    conditions : DataFrame
-        The fit's conditions table (pace, metronome, A, A_low, A_high, at_boundary,
-        n_subjects), e.g. ``fit_data(...).conditions``.
-    truth : DataFrame
-        The cohort's truth (subject, pace, metronome, A, A_condition).
-    fit_seed : int
-        Recorded in the rows (-1: unknown).
-
-    Returns
-    -------
-    DataFrame
-        Columns :data:`CALIBRATION_COLUMNS`; ``covered_<target>`` is A_low <= truth <= A_high,
-        ``log_error`` = ln A_hat - ln A_condition, ``log_error_gmean`` the same against
-        the geometric mean, ``log_centre`` and ``log_half_width`` the interval's centre
-        and half-width in ln A.
+def variant_params(base: SCPGParams, variant: str) -> SCPGParams:
+    """``base`` with a variant's reading: "none", or ``field=value`` (a boolean, number or
+    word field of :class:`~gaitfractal.model.SCPGParams`).
 
     Examples
     --------
-    >>> truth = pd.DataFrame({"subject": ["1", "2"], "pace": "slow", "metronome": False,
-    ...                       "A": [1.0, 4.0], "A_condition": 2.0})
-    >>> fit = pd.DataFrame({"pace": ["slow"], "metronome": [False], "A": [2.5],
-    ...                     "A_low": [2.1], "A_high": [3.0], "at_boundary": [""],
-    ...                     "n_subjects": [2]})
-    >>> r = score_fit(0, fit, truth).iloc[0]
-    >>> r.condition, bool(r.covered_condition), bool(r.covered_mean), float(r.A_subject_gmean)
-    ('slow-free', False, True, 2.0)
+    >>> variant_params(SCPGParams(), "standardize=false").standardize
+    False
     """
-    need = {"pace", "metronome", "A", "A_low", "A_high"}
-    if not isinstance(conditions, pd.DataFrame) or need - set(conditions.columns):
-        raise ValueError(f"conditions must be a fit's conditions table with columns "
-                         f"{sorted(need)}")
-    if not isinstance(truth, pd.DataFrame) or {"pace", "metronome", "A", "A_condition"} - set(
-            truth.columns):
-        raise ValueError("truth must have columns pace, metronome, A, A_condition")
-    per = truth.assign(logA=np.log(truth["A"].astype(float))).groupby(
-        ["pace", "metronome"]).agg(A_condition=("A_condition", "first"),
-                                   A_subject_mean=("A", "mean"), logA=("logA", "mean"))
+    if variant == "none":
+        return base
+    name, _, text = variant.partition("=")
+    if not hasattr(base, name) or not text:
+        raise ValueError(f"calibration variant {variant!r}: expected field=value with a "
+                         "field of the model (e.g. C_reading=fwhm, standardize=false).")
+    current = getattr(base, name)
+    value: Any
+    if isinstance(current, bool):
+        if text.lower() not in ("true", "false"):
+            raise ValueError(f"calibration variant {variant!r}: {name} is true or false.")
+        value = text.lower() == "true"
+    elif isinstance(current, int | float):
+        value = type(current)(float(text))
+    else:
+        value = text
+    return dataclasses.replace(base, **{name: value})
+
+
+def calibration_plan(settings: CalibrationSettings, engine: EngineSettings) -> pd.DataFrame:
+    """The calibration's cohorts: k, variant, the true A, gamma, r0, C and f0 (stream
+    "calibration" of ``settings.seed``, keyed by k): ``cohorts`` of the assumed model,
+    then ``variant_cohorts`` of each variant."""
+    variants = ["none"] * settings.cohorts + [
+        v for v in settings.variants for _ in range(settings.variant_cohorts)]
+    b = engine.bounds()
     rows = []
-    for c in conditions.itertuples():
-        key = (c.pace, bool(c.metronome))
-        if key not in per.index:
-            raise ValueError(f"truth has no condition {key}")
-        t = per.loc[key]
-        lo, hi, a = float(c.A_low), float(c.A_high), float(c.A)
-        if not (a > 0 and 0 < lo <= hi):
-            raise ValueError(f"condition {key}: need A > 0 and 0 < A_low <= A_high, got "
-                             f"{a}, {lo}, {hi} (was the fit run with n_boot > 0?)")
-        truths = {"condition": float(t.A_condition), "gmean": float(np.exp(t.logA)),
-                  "mean": float(t.A_subject_mean)}
-        row = {"k": k, "split": split_of(k), "condition": f"{c.pace}-{walk_name(key[1])}",
-               "pace": c.pace, "metronome": key[1], "A_hat": a, "A_low": lo, "A_high": hi,
-               "A_condition": truths["condition"], "A_subject_gmean": truths["gmean"],
-               "A_subject_mean": truths["mean"]}
-        row.update({f"covered_{n}": bool(lo <= v <= hi) for n, v in truths.items()})
-        row.update({"log_error": np.log(a / truths["condition"]),
-                    "log_error_gmean": np.log(a / truths["gmean"]),
-                    "log_centre": (np.log(lo) + np.log(hi)) / 2,
-                    "log_half_width": (np.log(hi) - np.log(lo)) / 2,
-                    "at_boundary": str(getattr(c, "at_boundary", "") or ""),
-                    "n_subjects": int(getattr(c, "n_subjects", -1)), "fit_seed": int(fit_seed)})
-        rows.append(row)
-    order = {cond: i for i, cond in enumerate(sort_conditions(per.index))}
-    out = pd.DataFrame(rows, columns=list(CALIBRATION_COLUMNS))
-    return out.iloc[np.argsort([order[(p, m)] for p, m in zip(out.pace, out.metronome,
-                                                               strict=True)], kind="stable")
-                    ].reset_index(drop=True)
+    for k, variant in enumerate(variants):
+        gen = seed_streams.generator(settings.seed, "calibration", k)
+        truth = {p: float(np.exp(gen.uniform(np.log(b[p][0]), np.log(b[p][1]))))
+                 for p in ENGINE_PARAMS}
+        rows.append({"k": k, "variant": variant, **truth,
+                     "f0": float(gen.uniform(settings.f0_min, settings.f0_max))})
+    return pd.DataFrame(rows)
 
 
-def calibration_cohort(k: int, calibration: CalibrationSettings, *,
-                       synthetic: SyntheticSettings = SyntheticSettings(),
-                       fit: FitSettings = FitSettings(),
-                       cleaning: CleaningSettings,
-                       model: ModelSettings = ModelSettings(),
-                       analysis: AnalysisSettings = AnalysisSettings(),
-                       records: RecordSettings = RecordSettings(),
-                       lengths: Mapping[str, int] | None = None, n_jobs: int = 1,
-                       log: Callable[[str], None] | None = None) -> pd.DataFrame:
-    """Draw, process and fit calibration cohort k; one row per condition.
+def _cohort_points(row: Mapping[str, Any], settings: CalibrationSettings) -> pd.DataFrame:
+    gen = seed_streams.generator(settings.seed, "calibration", int(row["k"]), 1)
+    n = settings.subjects
+    pts = pd.DataFrame({p: float(row[p]) for p in ENGINE_PARAMS}, index=range(n))
+    pts["n_strides"] = gen.integers(settings.length_min, settings.length_max + 1, size=n)
+    pts["f0"] = float(row["f0"])
+    pts["seed"] = gen.integers(2 ** 32, size=n)
+    return pts
 
-    The fit is :func:`~gaitfractal.fit.fit_data` with ``fit`` except: its seed is cohort
-    k's own (from the ``"calibration"`` stream), the per-subject fits are skipped (they
-    do not change the condition fits) and the intervals are the raw bootstrap ones
-    (``ci_inflation`` 1: the calibration measures the factor, it does not apply it).
 
-    Parameters
-    ----------
-    k : int
-    calibration : CalibrationSettings
-    synthetic, model, analysis, cleaning, records, lengths
-        See :func:`cohort_observed`.
-    fit : FitSettings
-        The pipeline's fit settings.
-    n_jobs : int
-        Worker processes of the fit's simulations.
-    log : callable, optional
-        Progress lines of the fit.
+def calibrate_cohort(row: Mapping[str, Any], design: pd.DataFrame, simulate: Simulator,
+                     settings: CalibrationSettings, engine: EngineSettings, *,
+                     simulate_truth: Simulator, ci: float = 0.95) -> list[dict[str, Any]]:
+    """One calibration cohort (a row of :func:`calibration_plan`): its subjects simulated
+    by ``simulate_truth`` (the variant's model), fitted through the engine (``design``
+    and ``simulate``: the assumed model's), scored per parameter (A, gamma, r0, C and
+    r0 / C): truth, median, interval, covered, prior_only, with the fit's R-hat and
+    predictive p. A cohort whose series do not all give finite statistics is one row
+    with ``status`` naming the failure."""
+    k, variant = int(row["k"]), str(row["variant"])
+    lead = {"k": k, "variant": variant, "f0": float(row["f0"])}
+    table = simulate_truth(_cohort_points(row, settings))
+    ok = table["ok"].to_numpy(bool)
+    if ok.sum() < settings.subjects:
+        return [{**lead, "param": "", "status": f"{int((~ok).sum())} series failed"}]
+    cond = condition_stats(f"cohort {k}", stat_columns(table), table["n_strides"],
+                           float(row["f0"]))
+    try:
+        fit = fit_condition_engine(cond, design, simulate, engine,
+                                   key=CONDITION_KEYS * (k + 1), ci=ci)
+    except ValueError as err:
+        return [{**lead, "param": "", "status": f"fit failed: {err}"}]
+    truth = {p: float(row[p]) for p in ENGINE_PARAMS}
+    truth["r0/C"] = truth["r0"] / truth["C"]
+    out = []
+    for r in fit.summary.itertuples():
+        t = truth[r.param]
+        out.append({**lead, "param": r.param, "status": "ok", "truth": t,
+                    "median": r.median, "low": r.low, "high": r.high,
+                    "covered": bool(r.low <= t <= r.high), "prior_only": bool(r.prior_only),
+                    "rhat": fit.posterior.diagnostics["rhat"],
+                    "predictive_p": fit.predictive_p})
+    return out
 
-    Returns
-    -------
-    DataFrame
-        :func:`score_fit` of the cohort (columns :data:`CALIBRATION_COLUMNS`).
 
-    Examples
-    --------
-    A tiny cohort (two subjects, short walks, a coarse grid; seconds):
+def calibration_stamp(config: Mapping[str, Any]) -> str:
+    """The settings hash of the calibration's rows: every key of ``config`` (flat keys)
+    but those that cannot change a row (the run's database, its data and figure keys are
+    left in: a safe excess)."""
+    return settings_hash(dict(config))
 
-    >>> tiny = dict(synthetic=SyntheticSettings(subjects=2, pauses=1),
-    ...             fit=FitSettings(n_seeds=2, A_min=0.5, A_max=16, A_per_octave=1,
-    ...                             refine=0, n_boot=10),
-    ...             model=ModelSettings(chain_length=2000),
-    ...             cleaning=CleaningSettings(recorder_hz=300.0),
-    ...             lengths={"slow": 400, "normal": 450, "fast": 500})
-    >>> rows = calibration_cohort(3, CalibrationSettings(), **tiny)
-    >>> rows.condition.tolist()[:2], rows.split.iloc[0], list(rows) == list(CALIBRATION_COLUMNS)
-    (['slow-free', 'normal-free'], 'score', True)
-    """
-    truth, observed = cohort_observed(k, calibration, synthetic=synthetic, model=model,
-                                      analysis=analysis, cleaning=cleaning, records=records,
-                                      lengths=lengths)
-    seed = _fit_seed(calibration, k)
-    settings = dataclasses.replace(fit, seed=seed, subjects=False, ci_inflation=1.0)
-    result = fit_data(observed, settings, model=model, analysis=analysis, cleaning=cleaning,
-                      n_jobs=n_jobs, log=log)
-    return score_fit(k, result.conditions, truth, fit_seed=seed)
+
+def check_stamps(rows: pd.DataFrame, stamp: str | None = None) -> None:
+    """Refuse calibration rows made with several settings hashes (or with another one
+    than ``stamp``) or by several commits."""
+    hashes = sorted(set(rows["settings_hash"]))
+    if len(hashes) > 1 or (stamp is not None and hashes != [stamp]):
+        raise ValueError(f"the calibration's chunks were made with other settings (hashes "
+                         f"{hashes}{'' if stamp is None else f', these settings {stamp}'}); "
+                         "delete results/model/calibration/ and rerun make calibrate.")
+    commits = sorted(set(rows["commit"]))
+    if len(commits) > 1:
+        raise ValueError(f"the calibration's chunks were made by different code (commits "
+                         f"{commits}); delete results/model/calibration/ and rerun.")
+
+
+def coverage_table(rows: pd.DataFrame, *, level: float = 0.95) -> pd.DataFrame:
+    """Per variant and parameter: cohorts scored, intervals holding the truth, coverage
+    with its Wilson interval (``level``), the share of prior-only posteriors, the median
+    R-hat, and the cohorts that failed."""
+    good = rows[rows["status"] == "ok"]
+    out = []
+    for (variant, param), g in good.groupby(["variant", "param"], sort=False):
+        n, hit = len(g), int(g["covered"].sum())
+        lo, hi = wilson_interval(hit, n, level)
+        out.append({"variant": variant, "param": param, "n": n, "covered": hit,
+                    "coverage": hit / n, "coverage_low": lo, "coverage_high": hi,
+                    "prior_only": float(g["prior_only"].mean()),
+                    "rhat_median": float(g["rhat"].median()),
+                    "failed": int(((rows["variant"] == variant)
+                                   & (rows["status"] != "ok")).sum())})
+    return pd.DataFrame(out)
+
+
+def calibration_verdict(table: pd.DataFrame, settings: CalibrationSettings
+                        ) -> tuple[bool, list[str]]:
+    """The rule of docs/method.md §4.4, written before the run that applies it: for the
+    assumed model, each of :data:`CALIBRATION_PARAMS` passes when the Wilson interval of
+    its coverage overlaps [``band_min``, ``band_max``] and the coverage is at least
+    ``floor``; under each variant, A's coverage is at least ``variant_floor``. Returns
+    whether all pass, and one line per check."""
+    lines, ok = [], True
+    base = table[table["variant"] == "none"].set_index("param")
+    for p in CALIBRATION_PARAMS:
+        if p not in base.index:
+            lines.append(f"{p}: no cohort scored; FAIL")
+            ok = False
+            continue
+        r = base.loc[p]
+        overlap = r.coverage_high >= settings.band_min and r.coverage_low <= settings.band_max
+        good = overlap and r.coverage >= settings.floor
+        ok &= bool(good)
+        lines.append(f"{p}: {int(r.covered)} of {int(r.n)} ({r.coverage:.2f}, Wilson "
+                     f"[{r.coverage_low:.2f}, {r.coverage_high:.2f}]); "
+                     f"{'pass' if good else 'FAIL'}")
+    for variant, g in table[table["variant"] != "none"].groupby("variant", sort=False):
+        r = g.set_index("param").loc["A"]
+        good = r.coverage >= settings.variant_floor
+        ok &= bool(good)
+        lines.append(f"A under {variant}: {int(r.covered)} of {int(r.n)} ({r.coverage:.2f}, "
+                     f"Wilson [{r.coverage_low:.2f}, {r.coverage_high:.2f}]); "
+                     f"{'pass' if good else 'FAIL'}")
+    return ok, lines

@@ -34,8 +34,10 @@ from gaitfractal.fit._constants import check_stats
 from gaitfractal.fit._table import check_base_params, refine_grid
 from gaitfractal.model import SCPGParams
 from gaitfractal.paper import PAPER_A
+from gaitfractal.settings import ModelSettings
 
-__all__ = ["DEFAULT_BY", "ConditionData", "check_by", "leading_columns", "split_conditions"]
+__all__ = ["DEFAULT_BY", "ConditionData", "check_by", "data_f0n", "leading_columns", "model_base",
+           "split_conditions"]
 
 #: The paper's design: a condition is a pace walked free or with the metronome.
 DEFAULT_BY = ("pace", "metronome")
@@ -312,3 +314,31 @@ def fit_conditions(
         progress.step(detail=detail(cond, result))
     subjects = pd.concat(subj_tables, ignore_index=True) if subj_tables else pd.DataFrame()
     return fits, pd.DataFrame(cond_rows), subjects, pd.concat(tables, ignore_index=True)
+
+
+def data_f0n(observed: pd.DataFrame) -> float:
+    """f0n read from the data: 1 / (mean over subjects of the normal free walks' mean stride).
+
+    Examples
+    --------
+    >>> obs = pd.DataFrame({"pace": ["normal", "normal", "slow"],
+    ...                     "metronome": [False, False, False], "mean_s": [1.0, 1.2, 1.4]})
+    >>> round(data_f0n(obs), 4)
+    0.9091
+    """
+    rows = observed[(observed.pace == "normal") & ~observed.metronome.astype(bool)]
+    if rows.empty:
+        raise ValueError("scpg_f0n_from_data=true needs normal-pace free walks in the data; "
+                         "set scpg_f0n instead")
+    return 1.0 / float(rows["mean_s"].mean())
+
+
+def model_base(observed: pd.DataFrame, model: ModelSettings,
+               by: Sequence[str] = DEFAULT_BY) -> SCPGParams:
+    """The shared parameters of a fit to ``observed``: the model settings, with f0n from
+    the data when ``model.f0n_from_data``. Without ``pace`` in ``by`` each condition gets
+    f0n = its own f0 (:func:`split_conditions`), so f0n is not read from the data."""
+    base = SCPGParams(**model.overrides())
+    if model.f0n_from_data and "pace" in check_by(by):
+        return dataclasses.replace(base, f0n=data_f0n(observed))
+    return base

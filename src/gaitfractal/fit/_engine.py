@@ -46,8 +46,9 @@ from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS
 
 __all__ = [
     "CONDITION_KEYS", "OBSERVED_STATS", "EngineFit", "build_emulator", "check_design",
-    "design_stamp", "engine_conditions", "engine_tables",
-    "fit_condition_engine", "fit_data_engine", "posterior_draws", "posterior_points",
+    "design_stamp", "engine_conditions", "fit_condition_engine", "fit_data_engine",
+    "fit_from_design", "fixed_values", "local_design", "local_designs", "posterior_draws",
+    "posterior_points", "subject_fits",
 ]
 
 #: Stream keys per condition: condition i's fit keys its draws from CONDITION_KEYS (i + 1)
@@ -78,6 +79,12 @@ class EngineFit:
         The likelihood's covariance ("data" or "model").
     n_design : int
         Design points simulated for this condition (global share excluded).
+    emulator : Emulator
+        The emulator the posterior was sampled on (the last round's local one).
+    error : ndarray, shape (k, k)
+        Its measured error covariance.
+    fixed : dict
+        The parameters held fixed (not in ``posterior.names``) and their values.
     """
 
     label: str
@@ -87,6 +94,9 @@ class EngineFit:
     predictive_p: float
     covariance: str
     n_design: int
+    emulator: Emulator
+    error: NDArray[np.float64]
+    fixed: dict[str, float]
 
 
 def _in_box(x: NDArray, lo: NDArray, hi: NDArray) -> NDArray[np.bool_]:
@@ -118,8 +128,8 @@ def build_emulator(table: pd.DataFrame, bounds: Mapping[str, tuple[float, float]
 
 
 def posterior_points(post: Posterior, cond: ConditionStats, n_points: int, *,
-                     spread: float, seed: int, key: int, replicates: int = 1
-                     ) -> pd.DataFrame:
+                     spread: float, seed: int, key: int, replicates: int = 1,
+                     fixed: Mapping[str, float] | None = None) -> pd.DataFrame:
     """Design points drawn around a posterior, at a condition's pace and lengths.
 
     Each point is a posterior draw plus Gaussian noise of covariance ``(spread - 1)``
@@ -127,7 +137,8 @@ def posterior_points(post: Posterior, cond: ConditionStats, n_points: int, *,
     posterior's; ``spread`` = 1: the draws themselves), kept inside the prior box; its
     length is drawn uniformly from the subjects' range, its f0 is the condition's. With
     ``replicates`` > 1 every point is repeated that many times with its own seeds and a
-    ``point`` column names it (held-out replicates). Stream "design", keyed by ``key``.
+    ``point`` column names it (held-out replicates). Parameters not in the posterior
+    take their value in ``fixed``. Stream "design", keyed by ``key``.
     """
     gen = seed_streams.generator(seed, "design", key)
     d = post.samples[gen.choice(post.samples.shape[0], size=n_points)]
@@ -137,6 +148,10 @@ def posterior_points(post: Posterior, cond: ConditionStats, n_points: int, *,
                                         size=n_points)
     d = np.clip(d, post.lo, post.hi)
     out = pd.DataFrame(np.exp(d), columns=list(post.names))
+    for name, value in (fixed or {}).items():
+        if name not in out:
+            out[name] = value
+    out = out[[p for p in ENGINE_PARAMS if p in out]]
     lo, hi = int(np.floor(cond.lengths.min())), int(np.ceil(cond.lengths.max()))
     out["n_strides"] = gen.integers(lo, hi + 1, size=n_points)
     out["f0"] = cond.f0
@@ -146,81 +161,201 @@ def posterior_points(post: Posterior, cond: ConditionStats, n_points: int, *,
     return out
 
 
+def _full(theta: NDArray, free: Sequence[str], fixed: Mapping[str, float]) -> NDArray:
+    """Rows of log (A, gamma, r0, C) from rows of the free parameters' logs and the fixed
+    parameters' values."""
+    out = np.empty((theta.shape[0], len(ENGINE_PARAMS)))
+    for j, name in enumerate(ENGINE_PARAMS):
+        out[:, j] = theta[:, free.index(name)] if name in free else np.log(fixed[name])
+    return out
+
+
 def _problem(em: Emulator, err: NDArray, cond: ConditionStats,
-             bounds: Mapping[str, tuple[float, float]], covariance: str) -> Problem:
-    lo = np.log([bounds[p][0] for p in ENGINE_PARAMS])
-    hi = np.log([bounds[p][1] for p in ENGINE_PARAMS])
-    return Problem(ENGINE_PARAMS, lo, hi,
-                   lambda phi: condition_loglik(em, phi, cond, err, covariance=covariance))
+             bounds: Mapping[str, tuple[float, float]], covariance: str,
+             free: Sequence[str] = ENGINE_PARAMS,
+             fixed: Mapping[str, float] | None = None) -> Problem:
+    fixed = dict(fixed or {})
+    lo = np.log([bounds[p][0] for p in free])
+    hi = np.log([bounds[p][1] for p in free])
+    n_free = len(free)
+    return Problem(tuple(free), lo, hi,
+                   lambda t: condition_loglik(em, _full(t, free, fixed), cond, err,
+                                              covariance=covariance, n_free=n_free))
 
 
-def _summary(post: Posterior, ci: float) -> pd.DataFrame:
-    s = post.summary(ci)
-    ratio = post.samples[:, ENGINE_PARAMS.index("r0")] - post.samples[:, ENGINE_PARAMS.index("C")]
+def _summary(post: Posterior, ci: float, fixed: Mapping[str, float]) -> pd.DataFrame:
+    """Per parameter (free, then fixed) and for r0 / C: median, interval, prior_only,
+    fixed. Values in natural units."""
+    s = post.summary(ci).assign(fixed=False)
+    rows = [{"param": p, "median": np.log(v), "low": np.log(v), "high": np.log(v),
+             "sd_over_prior": 0.0, "prior_only": False, "fixed": True}
+            for p, v in fixed.items() if p not in post.names]
+    names = list(post.names)
+    log_r0 = (post.samples[:, names.index("r0")] if "r0" in names
+              else np.full(post.samples.shape[0], np.log(fixed["r0"])))
+    log_C = (post.samples[:, names.index("C")] if "C" in names
+             else np.full(post.samples.shape[0], np.log(fixed["C"])))
+    ratio = log_r0 - log_C
     q = np.quantile(ratio, [0.5, (1 - ci) / 2, (1 + ci) / 2])
-    prior = (post.hi[2] - post.lo[2]) ** 2 + (post.hi[3] - post.lo[3]) ** 2
-    sd_ratio = ratio.std() / np.sqrt(prior / 12.0)
-    s = pd.concat([s, pd.DataFrame([{"param": "r0/C", "median": q[0], "low": q[1],
-                                     "high": q[2], "sd_over_prior": sd_ratio,
-                                     "prior_only": sd_ratio > 0.7}])], ignore_index=True)
+    width = sum((post.hi[names.index(p)] - post.lo[names.index(p)]) ** 2
+                for p in ("r0", "C") if p in names)
+    sd_ratio = ratio.std() / np.sqrt(width / 12.0) if width else 0.0
+    rows.append({"param": "r0/C", "median": q[0], "low": q[1], "high": q[2],
+                 "sd_over_prior": sd_ratio, "prior_only": bool(sd_ratio > 0.7),
+                 "fixed": not width})
+    s = pd.concat([s, pd.DataFrame(rows)], ignore_index=True)
     for col in ("median", "low", "high"):
         s[col] = np.exp(s[col])
     return s
 
 
-def fit_condition_engine(cond: ConditionStats, global_table: pd.DataFrame,
-                         simulate: Simulator, settings: EngineSettings, *, key: int,
-                         ci: float = 0.95) -> EngineFit:
-    """One condition through the engine (see the module docstring), from the settings.
+def _sampler(settings: EngineSettings) -> dict[str, int]:
+    return {"n_walkers": settings.walkers, "n_steps": settings.steps,
+            "burn": settings.burn, "seed": settings.seed}
 
-    ``global_table`` is the simulated global design (:func:`simulate_design`) over the
-    prior box ``settings.bounds()``; ``simulate`` simulates further design points. Each
-    of the ``settings.rounds`` refinements draws ``local_points`` around the current
-    posterior (:func:`posterior_points`, ``spread``) and ``check_points`` x
-    ``check_replicates`` held-out series at posterior draws, trains a local emulator
-    (degree ``local_degree``) on the local points, measures its error on the held-out
-    ones and samples the posterior again. Stream keys start at ``key`` (a condition uses
-    ``key`` .. ``key + 3 rounds + 2``).
+
+def local_design(cond: ConditionStats, global_table: pd.DataFrame, simulate: Simulator,
+                 settings: EngineSettings, *, key: int,
+                 free: Sequence[str] = ENGINE_PARAMS,
+                 fixed: Mapping[str, float] | None = None) -> pd.DataFrame:
+    """The refinement design of one condition: ``settings.rounds`` rounds, each of
+    ``local_points`` series drawn around the current posterior (:func:`posterior_points`,
+    ``spread``) and ``check_points`` x ``check_replicates`` held-out series at posterior
+    draws; the posterior of each round but the last is sampled on the round's local
+    emulator (degree ``local_degree``), the first on the global emulator of
+    ``global_table``.
+
+    Returns the simulated rows with ``round`` (1, 2, ...), ``role`` ("train" or "check")
+    and ``point`` (which held-out point a check row replicates; -1 for train rows); empty
+    when ``settings.rounds`` is 0. Stream keys: ``key`` .. ``key + 3 rounds``.
     """
-    bounds, seed = settings.bounds(), settings.seed
-    sampler = {"n_walkers": settings.walkers, "n_steps": settings.steps,
-               "burn": settings.burn, "seed": seed}
-    covariance = settings.covariance
-    cov = cond.covariance(covariance)
+    bounds, seed, fixed = settings.bounds(), settings.seed, dict(fixed or {})
+    cov = cond.covariance(settings.covariance)
     em, err, _ = build_emulator(global_table, bounds, None, degree=settings.degree)
-    post = sample_posterior(_problem(em, err, cond, bounds, cov), key=key, **sampler)
-    checks, n_new = [], 0
+    post = sample_posterior(_problem(em, err, cond, bounds, cov, free, fixed), key=key,
+                            **_sampler(settings))
+    tables = []
     for r in range(settings.rounds):
         k = key + 3 * r + 1
         new = simulate(posterior_points(post, cond, settings.local_points,
-                                        spread=settings.spread, seed=seed, key=k))
+                                        spread=settings.spread, seed=seed, key=k,
+                                        fixed=fixed))
         held = simulate(posterior_points(post, cond, settings.check_points, spread=1.0,
                                          seed=seed, key=k + 1,
-                                         replicates=settings.check_replicates))
-        n_new += len(new) + len(held)
-        em, err, check = build_emulator(new, bounds, held, degree=settings.local_degree)
-        post = sample_posterior(_problem(em, err, cond, bounds, cov), key=k + 2, **sampler)
-        check.insert(0, "round", r + 1)
-        check.insert(1, "stat", list(ENGINE_STATS))
-        checks.append(check)
+                                         replicates=settings.check_replicates, fixed=fixed))
+        tables += [new.assign(round=r + 1, role="train", point=-1),
+                   held.assign(round=r + 1, role="check")]
+        if r + 1 < settings.rounds:
+            em, err, _ = build_emulator(new, bounds, held, degree=settings.local_degree)
+            post = sample_posterior(_problem(em, err, cond, bounds, cov, free, fixed),
+                                    key=k + 2, **_sampler(settings))
+    if not tables:
+        return pd.DataFrame()
+    out = pd.concat(tables, ignore_index=True)
+    lead = ["round", "role", "point"]
+    return out[lead + [c for c in out.columns if c not in lead]]
+
+
+def fit_from_design(cond: ConditionStats, global_table: pd.DataFrame,
+                    local_table: pd.DataFrame, settings: EngineSettings, *, key: int,
+                    ci: float = 0.95, free: Sequence[str] = ENGINE_PARAMS,
+                    fixed: Mapping[str, float] | None = None) -> EngineFit:
+    """One condition's posterior from its designs: the emulator of the last refinement
+    round of ``local_table`` (:func:`local_design`; the global emulator when it is
+    empty), its error measured on that round's held-out rows, the posterior (stream key
+    ``key + 3 rounds``, or ``key`` without refinement) and the predictive check."""
+    bounds, seed, fixed = settings.bounds(), settings.seed, dict(fixed or {})
+    cov = cond.covariance(settings.covariance)
+    checks: list[pd.DataFrame] = []
+    if local_table is None or local_table.empty:
+        em, err, _ = build_emulator(global_table, bounds, None, degree=settings.degree)
+        post_key, n_new = key, 0
+    else:
+        rounds = int(local_table["round"].max())
+        for r in range(1, rounds + 1):
+            t = local_table[local_table["round"] == r]
+            em, err, check = build_emulator(t[t["role"] == "train"], bounds,
+                                            t[t["role"] == "check"],
+                                            degree=settings.local_degree)
+            check.insert(0, "round", r)
+            check.insert(1, "stat", list(ENGINE_STATS))
+            checks.append(check)
+        post_key, n_new = key + 3 * rounds, len(local_table)
+    post = sample_posterior(_problem(em, err, cond, bounds, cov, free, fixed), key=post_key,
+                            **_sampler(settings))
     draws = post.samples[seed_streams.generator(seed, "posterior", key).choice(
         post.samples.shape[0], size=min(400, post.samples.shape[0]), replace=False)]
-    p = predictive_check(em, draws, cond, err, covariance=cov)
+    p = predictive_check(em, _full(draws, post.names, fixed), cond, err, covariance=cov)
     check = pd.concat(checks, ignore_index=True) if checks else pd.DataFrame()
-    return EngineFit(cond.label, post, _summary(post, ci), check, p, cov, n_new)
+    return EngineFit(cond.label, post, _summary(post, ci, fixed), check, p, cov, n_new,
+                     em, err, fixed)
+
+
+def fit_condition_engine(cond: ConditionStats, global_table: pd.DataFrame,
+                         simulate: Simulator, settings: EngineSettings, *, key: int,
+                         ci: float = 0.95, free: Sequence[str] = ENGINE_PARAMS,
+                         fixed: Mapping[str, float] | None = None) -> EngineFit:
+    """One condition through the engine: :func:`local_design`, then
+    :func:`fit_from_design` (see the module docstring). ``global_table`` is the simulated
+    global design (:func:`simulate_design`) over the prior box ``settings.bounds()``;
+    ``simulate`` simulates further design points; ``free`` names the fitted parameters,
+    ``fixed`` the values of the others."""
+    local = local_design(cond, global_table, simulate, settings, key=key, free=free,
+                         fixed=fixed)
+    return fit_from_design(cond, global_table, local, settings, key=key, ci=ci, free=free,
+                           fixed=fixed)
+
+
+def subject_fits(fit: EngineFit, cond: ConditionStats, *, ci: float = 0.95,
+                 points: int = 241) -> pd.DataFrame:
+    """Each subject's A, the other parameters at the condition's posterior median.
+
+    One subject's statistics have the likelihood of one series (``covariance="model"``:
+    the emulator's covariance at the subject's length plus its error), evaluated on
+    ``points`` values of log A over the prior's range; the posterior (uniform prior in
+    log A) is integrated on that grid. Returns per subject (in ``cond``'s order): A (the
+    median), A_low, A_high (central ``ci`` interval) and ``at_boundary`` ("lower" or
+    "upper" when the interval reaches that end of the prior: only a bound).
+    """
+    post = fit.posterior
+    med = {p: float(np.exp(np.median(post.samples[:, j]))) for j, p in enumerate(post.names)}
+    values = {**fit.fixed, **med}
+    j = post.names.index("A")
+    grid = np.linspace(post.lo[j], post.hi[j], points)
+    phi = np.tile(np.log([values[p] for p in ENGINE_PARAMS]), (points, 1))
+    phi[:, ENGINE_PARAMS.index("A")] = grid
+    rows = []
+    for i in range(cond.n):
+        one = condition_stats(f"{cond.label}/{i}", cond.y[i:i + 1], cond.lengths[i:i + 1],
+                              cond.f0)
+        ll = condition_loglik(fit.emulator, phi, one, fit.error, covariance="model")
+        w = np.exp(ll - ll.max()) if np.isfinite(ll).any() else np.ones(points)
+        w = np.where(np.isfinite(w), w, 0.0)
+        cdf = np.cumsum(w) / w.sum()
+        lo, med_, hi = np.interp([(1 - ci) / 2, 0.5, (1 + ci) / 2], cdf, grid)
+        step = grid[1] - grid[0]
+        edge = ("lower" if lo <= grid[0] + step else "upper" if hi >= grid[-1] - step
+                else "")
+        rows.append({"A": np.exp(med_), "A_low": np.exp(lo), "A_high": np.exp(hi),
+                     "at_boundary": edge})
+    return pd.DataFrame(rows)
 
 
 #: The statistics a condition's observed table must hold for the engine (sigma and cv
 #: enter as logs: :func:`~gaitfractal.fit._emulator.stat_vector`).
 OBSERVED_STATS = ("h0", "sigma", "cv", "alpha")
+#: The observed statistics in the order of :data:`ENGINE_STATS`.
+OBSERVED_STATS_ORDER = ("h0", "sigma", "alpha", "cv")
 
 
-def engine_conditions(observed: pd.DataFrame, *, by: Sequence[str] = DEFAULT_BY
+def engine_conditions(observed: pd.DataFrame, *, by: Sequence[str] = DEFAULT_BY,
+                      base: SCPGParams | None = None
                       ) -> list[tuple[ConditionData, ConditionStats]]:
-    """The observed table (one row per subject and condition, as the grid fits take it)
-    split by condition (:func:`~gaitfractal.fit.split_conditions`), each with the
-    engine's :class:`ConditionStats`: the subjects' statistic vectors, raw lengths, f0."""
-    conds = split_conditions(observed, OBSERVED_STATS, SCPGParams(), 1, by=by)
+    """The observed table (one row per subject and condition) split by condition
+    (:func:`~gaitfractal.fit.split_conditions`, the model's fixed parameters ``base``),
+    each with the engine's :class:`ConditionStats`: the subjects' statistic vectors, raw
+    lengths, f0."""
+    conds = split_conditions(observed, OBSERVED_STATS, base or SCPGParams(), 1, by=by)
     out = []
     for c in conds:
         g = c.observed
@@ -230,61 +365,73 @@ def engine_conditions(observed: pd.DataFrame, *, by: Sequence[str] = DEFAULT_BY
     return out
 
 
-def fit_data_engine(observed: pd.DataFrame, design: pd.DataFrame, settings: EngineSettings,
-                    simulate: Simulator, *, by: Sequence[str] = DEFAULT_BY, ci: float,
-                    log: Callable[[str], None] | None = None
-                    ) -> list[tuple[ConditionData, EngineFit]]:
-    """Every condition of ``observed`` through the engine, from the settings.
+def fixed_values(cdata: ConditionData) -> dict[str, float]:
+    """The model settings' value of every parameter at a condition's pace (the values of
+    the parameters a fit holds fixed): A, gamma, C, and r0 = r0n [1 + B (f0 - f0n)^2]."""
+    p = cdata.params
+    return {"A": float(p.A), "gamma": float(p.gamma), "r0": float(p.r0), "C": float(p.C)}
 
-    ``design`` is the simulated global design (``settings.bounds()``, stream "design" of
-    ``settings.seed``); condition i uses the stream keys from :data:`CONDITION_KEYS` (i + 1).
+
+def _condition_key(i: int) -> int:
+    return CONDITION_KEYS * (i + 1)
+
+
+def _fixed(cdata: ConditionData, free: Sequence[str]) -> dict[str, float]:
+    return {k: v for k, v in fixed_values(cdata).items() if k not in free}
+
+
+def local_designs(observed: pd.DataFrame, design: pd.DataFrame, settings: EngineSettings,
+                  simulate: Simulator, *, by: Sequence[str] = DEFAULT_BY,
+                  free: Sequence[str] = ENGINE_PARAMS, base: SCPGParams | None = None,
+                  log: Callable[[str], None] | None = None) -> pd.DataFrame:
+    """Every condition's refinement design (:func:`local_design`), one table with a
+    ``condition`` column; condition i keys its streams from :data:`CONDITION_KEYS` (i + 1).
     """
     out = []
-    for i, (cdata, cond) in enumerate(engine_conditions(observed, by=by)):
-        fit = fit_condition_engine(cond, design, simulate, settings,
-                                   key=CONDITION_KEYS * (i + 1), ci=ci)
+    for i, (cdata, cond) in enumerate(engine_conditions(observed, by=by, base=base)):
+        t = local_design(cond, design, simulate, settings, key=_condition_key(i), free=free,
+                         fixed=_fixed(cdata, free))
+        if log is not None:
+            log(f"{cond.label}: {len(t)} refinement series")
+        out.append(t.assign(condition=cdata.label) if len(t) else t)
+    table = pd.concat(out, ignore_index=True) if out else pd.DataFrame()
+    if table.empty:
+        return pd.DataFrame(columns=["condition", "round", "role", "point"])
+    return table[["condition", *[c for c in table.columns if c != "condition"]]]
+
+
+def fit_data_engine(observed: pd.DataFrame, design: pd.DataFrame, local: pd.DataFrame,
+                    settings: EngineSettings, *, by: Sequence[str] = DEFAULT_BY,
+                    free: Sequence[str] = ENGINE_PARAMS, base: SCPGParams | None = None,
+                    ci: float = 0.95, subjects: bool = True,
+                    log: Callable[[str], None] | None = None
+                    ) -> list[tuple[ConditionData, EngineFit, pd.DataFrame]]:
+    """Every condition of ``observed`` fitted from its designs (:func:`fit_from_design`),
+    with each subject's A (:func:`subject_fits`; an empty table when not ``subjects``).
+
+    ``design`` is the simulated global design (``settings.bounds()``), ``local`` the
+    conditions' refinement designs (:func:`local_designs`, the same settings, data and
+    ``free``).
+    """
+    out = []
+    for i, (cdata, cond) in enumerate(engine_conditions(observed, by=by, base=base)):
+        mine = (local[local["condition"] == cdata.label].drop(columns="condition")
+                if len(local) else pd.DataFrame())
+        if settings.rounds and mine.empty:
+            raise ValueError(f"no refinement design for condition {cdata.label}; rerun the "
+                             "engine's local design (delete results/<database>/engine/).")
+        fit = fit_from_design(cond, design, mine, settings, key=_condition_key(i), ci=ci,
+                              free=free, fixed=_fixed(cdata, free))
+        subj = subject_fits(fit, cond, ci=ci) if subjects else pd.DataFrame()
+        if len(subj):
+            subj.insert(0, "subject", cdata.observed["subject"].to_numpy())
         if log is not None:
             s = fit.summary.set_index("param")
             log(f"{cond.label}: " + ", ".join(
                 f"{p} {s.loc[p, 'median']:.3g} [{s.loc[p, 'low']:.3g}, {s.loc[p, 'high']:.3g}]"
-                for p in s.index) + f"; predictive p {fit.predictive_p:.2f}")
-        out.append((cdata, fit))
-    return out
-
-
-def engine_tables(fits: Sequence[tuple[ConditionData, EngineFit]],
-                  truth: pd.DataFrame | None = None
-                  ) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame]:
-    """The engine's results as tables: parameters (one row per condition and parameter,
-    with ``truth`` where a synthetic cohort's true parameters are given, per condition
-    the subjects' mean), sampler diagnostics and the emulator's measured error."""
-    params, diags, checks = [], [], []
-    for cdata, fit in fits:
-        lead = {"condition": cdata.label, **dict(zip(cdata.by, cdata.key, strict=True)),
-                "f0": cdata.f0, "n_subjects": len(cdata.observed)}
-        true = _truth_of(cdata, truth)
-        for row in fit.summary.to_dict("records"):
-            params.append({**lead, **row, "truth": true.get(row["param"], np.nan),
-                           "predictive_p": fit.predictive_p, "covariance": fit.covariance})
-        diags.append({**lead, **fit.posterior.diagnostics, "n_design": fit.n_design})
-        if not fit.emulator_check.empty:
-            checks.append(fit.emulator_check.assign(condition=cdata.label))
-    check = pd.concat(checks, ignore_index=True) if checks else pd.DataFrame()
-    if not check.empty:
-        check = check[["condition", *[c for c in check.columns if c != "condition"]]]
-    return pd.DataFrame(params), pd.DataFrame(diags), check
-
-
-def _truth_of(cdata: ConditionData, truth: pd.DataFrame | None) -> dict[str, float]:
-    """The true parameters of a synthetic condition (subject means; r0 at its pace)."""
-    if truth is None or not set(cdata.by) <= set(truth.columns):
-        return {}
-    sel = np.logical_and.reduce([(truth[c] == v).to_numpy()
-                                 for c, v in zip(cdata.by, cdata.key, strict=True)])
-    rows = truth[sel]
-    out = {p: float(np.exp(np.log(rows[p]).mean())) for p in ENGINE_PARAMS if p in rows}
-    if "r0" in out and "C" in out:
-        out["r0/C"] = out["r0"] / out["C"]
+                for p in s.index if not s.loc[p, "fixed"])
+                + f"; predictive p {fit.predictive_p:.2f}")
+        out.append((cdata, fit, subj))
     return out
 
 
@@ -294,11 +441,14 @@ def posterior_draws(fits: Sequence[tuple[ConditionData, EngineFit]], *, n_draws:
     without replacement from the pooled chains (stream "posterior" of ``seed``, keyed by
     the condition's index), for pair plots and for users' own summaries."""
     out = []
-    for i, (cdata, fit) in enumerate(fits):
+    for i, (cdata, fit, *_) in enumerate(fits):
         s = fit.posterior.samples
         gen = seed_streams.generator(seed, "posterior", 1000 + i)
         pick = np.sort(gen.choice(s.shape[0], size=min(n_draws, s.shape[0]), replace=False))
         draws = pd.DataFrame(np.exp(s[pick]), columns=list(fit.posterior.names))
+        for name, value in fit.fixed.items():
+            draws[name] = value
+        draws = draws[list(ENGINE_PARAMS)]
         draws["r0/C"] = draws["r0"] / draws["C"]
         draws.insert(0, "condition", cdata.label)
         out.append(draws)

@@ -4,9 +4,10 @@
 seeds of a condition's :func:`~gaitfractal.fit.simulation_table`;
 :func:`fit_subjects` fits each subject alone against the same table; :func:`fit_cohort`
 runs every condition of a cohort (coarse grid, local refinement, fit with bootstrap
-intervals), and :func:`fit_data` is the pipeline's call of it, or of the multi-parameter
-:func:`~gaitfractal.fit.fit_surface_cohort`, from the settings (docs/method.md
-§4). The conditions are the groups of the observed table by the columns ``by``
+intervals), and :func:`fit_data` runs it from the settings (docs/method.md §4). This
+one-dimensional grid fit of A is no longer the pipeline's fit (the inference engine is,
+§4.3): it stays as a cross-check in the benchmarks and as the calibration's fit. The
+conditions are the groups of the observed table by the columns ``by``
 (:func:`~gaitfractal.fit.split_conditions`, re-exported here with
 :class:`~gaitfractal.fit.ConditionData`).
 """
@@ -40,10 +41,10 @@ from gaitfractal.fit._design import (
     ConditionData,
     check_by,
     fit_conditions,
+    model_base,
     split_conditions,
 )
 from gaitfractal.fit._results import CohortFit, FitResult
-from gaitfractal.fit._surface import fit_surface_cohort, settings_grids
 from gaitfractal.fit._table import check_grid, default_A_grid, simulation_table
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
@@ -399,68 +400,32 @@ def fit_cohort(
                      fits=fits, n_evaluations=len(table_all), settings=settings)
 
 
-def data_f0n(observed: pd.DataFrame) -> float:
-    """f0n read from the data: 1 / (mean over subjects of the normal free walks' mean stride).
-
-    Examples
-    --------
-    >>> obs = pd.DataFrame({"pace": ["normal", "normal", "slow"],
-    ...                     "metronome": [False, False, False], "mean_s": [1.0, 1.2, 1.4]})
-    >>> round(data_f0n(obs), 4)
-    0.9091
-    """
-    rows = observed[(observed.pace == "normal") & ~observed.metronome.astype(bool)]
-    if rows.empty:
-        raise ValueError("scpg_f0n_from_data=true needs normal-pace free walks in the data; "
-                         "set scpg_f0n instead")
-    return 1.0 / float(rows["mean_s"].mean())
-
-
-def model_base(observed: pd.DataFrame, model: ModelSettings,
-               by: Sequence[str] = DEFAULT_BY) -> SCPGParams:
-    """The shared parameters of a fit to ``observed``: the model settings, with f0n from
-    the data when ``model.f0n_from_data``. Without ``pace`` in ``by`` each condition gets
-    f0n = its own f0 (:func:`split_conditions`), so f0n is not read from the data."""
-    base = SCPGParams(**model.overrides())
-    if model.f0n_from_data and "pace" in check_by(by):
-        return dataclasses.replace(base, f0n=data_f0n(observed))
-    return base
-
-
 def fit_data(observed: pd.DataFrame, settings: FitSettings, *,
              model: ModelSettings = ModelSettings(),
              analysis: AnalysisSettings = AnalysisSettings(),
              cleaning: CleaningSettings = CleaningSettings(),
              by: Sequence[str] = DEFAULT_BY, n_jobs: int = 1,
              log: Callable[[str], None] | None = None) -> CohortFit:
-    """:func:`fit_cohort` (or, when ``settings.params`` fits more than A,
-    :func:`~gaitfractal.fit.fit_surface_cohort`) as the pipeline runs it:
-    everything from the settings.
+    """:func:`fit_cohort` from the settings.
 
     The simulation seeds and the bootstrap generator come from the ``"fit"`` seed stream
     of ``settings.seed`` (:mod:`gaitfractal.rng`); the A grid is
-    ``default_A_grid(A_min, A_max, A_per_octave)``, the r0n and C grids (multi-parameter
-    fit) log-spaced from ``settings`` (:func:`~gaitfractal.fit.settings_grids`).
+    ``default_A_grid(A_min, A_max, A_per_octave)``.
     ``by`` names the observed table's columns that define a condition (default pace and
-    metronome). The joint intervals (A_low, A_high, and those of r0n and C when fitted)
+    metronome). The joint intervals (A_low, A_high)
     are widened by ``settings.ci_inflation`` in log parameter
     (:func:`~gaitfractal.fit.inflate_interval`; the calibration's rule,
     docs/method.md §4); the conditions table gains a ``ci_inflation`` column. The
     subjects-only and seeds-only intervals stay as bootstrapped.
     """
-    params = settings.fitted
     common = {"seeds": streams.seeds(settings.seed, "fit", settings.n_seeds),
               "base_params": model_base(observed, model, by), "stats": settings.stats,
               "refine": settings.refine, "sim_noise": settings.sim_noise,
               "n_boot": settings.n_boot, "ci": settings.ci, "subjects": settings.subjects,
               "analysis": analysis, "cleaning": cleaning, "by": by, "n_jobs": n_jobs,
               "rng": streams.generator(settings.seed, "fit"), "log": log}
-    if params == ("A",):
-        result = fit_cohort(observed, A_grid=default_A_grid(
-            settings.A_min, settings.A_max, settings.A_per_octave), **common)
-    else:
-        result = fit_surface_cohort(observed, params=params, grids=settings_grids(settings),
-                                    **common)
+    result = fit_cohort(observed, A_grid=default_A_grid(
+        settings.A_min, settings.A_max, settings.A_per_octave), **common)
     return _inflated(result, settings.ci_inflation)
 
 

@@ -306,10 +306,13 @@ def _rhat(chain: NDArray) -> float:
 
 
 def sample_posterior(problem: Problem, *, n_walkers: int, n_steps: int, burn: int,
-                     seed: int, key: int = 0) -> Posterior:
+                     seed: int, key: int = 0, start: NDArray | None = None) -> Posterior:
     """Sample ``problem`` with emcee; draws after ``burn`` steps, all walkers pooled.
 
     ``seed`` and ``key`` name the stream ("posterior") of the walkers' start and moves.
+    The walkers start at the best of a Sobol set of prior draws, or, given ``start``, in a
+    small ball (2 % of the box) around it (when ``start`` has no finite density, at the
+    best prior draws).
     """
     d = len(problem.names)
     if n_walkers < 2 * d:
@@ -317,8 +320,23 @@ def sample_posterior(problem: Problem, *, n_walkers: int, n_steps: int, burn: in
     if not 0 <= burn < n_steps:
         raise ValueError(f"need 0 <= burn < n_steps, got burn={burn}, n_steps={n_steps}.")
     gen = seed_streams.generator(seed, "posterior", key)
-    start = _start(problem, n_walkers, gen)
-    start = start + 1e-4 * (problem.hi - problem.lo) * gen.standard_normal(start.shape)
+    if start is not None and not np.isfinite(problem.log_density(np.atleast_2d(start)))[0]:
+        start = None
+    if start is None:
+        start = _start(problem, n_walkers, gen)
+        start = start + 1e-4 * (problem.hi - problem.lo) * gen.standard_normal(start.shape)
+    else:
+        centre = np.asarray(start, dtype=float)
+        scale = 0.02 * (problem.hi - problem.lo)
+        start = np.clip(centre + scale * gen.standard_normal((n_walkers, d)),
+                        problem.lo, problem.hi)
+        for _ in range(10):  # walkers without finite density: redrawn closer to the centre
+            bad = ~np.isfinite(problem.log_density(start))
+            if not bad.any():
+                break
+            scale = scale / 2
+            start[bad] = np.clip(centre + scale * gen.standard_normal((int(bad.sum()), d)),
+                                 problem.lo, problem.hi)
     start = np.clip(start, problem.lo, problem.hi)
     sampler = emcee.EnsembleSampler(n_walkers, d, problem.log_density, vectorize=True,
                                     moves=[(emcee.moves.DEMove(), 0.8),

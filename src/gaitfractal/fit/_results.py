@@ -13,8 +13,7 @@ from numpy.typing import NDArray
 from gaitfractal.conditions import walk_name
 from gaitfractal.fit._curve import inflate_interval
 
-__all__ = ["CohortFit", "FitResult", "PaperModelFit", "SharedFit", "SurfaceFit",
-           "cohort_tables"]
+__all__ = ["CohortFit", "FitResult", "PaperModelFit", "cohort_tables"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -108,130 +107,6 @@ class FitResult:
         return dataclasses.replace(self, A_low=low, A_high=high)
 
 
-def boundary_text(flags: dict[str, str]) -> str:
-    """The flagged parameters of a multi-parameter fit as one cell, in order.
-
-    Examples
-    --------
-    >>> boundary_text({"A": "lower", "r0n": "", "C": "upper"})
-    'A:lower,C:upper'
-    """
-    return ",".join(f"{p}:{f}" for p, f in flags.items() if f)
-
-
-@dataclass(frozen=True, eq=False)
-class SurfaceFit:
-    """Joint fit of several parameters (A, r0n [, C]) for one condition or subject.
-
-    Attributes
-    ----------
-    params : tuple of str
-        The fitted parameters, in order (``("A", "r0n")`` or ``("A", "r0n", "C")``).
-    estimate : dict
-        name -> fitted value.
-    low, high : dict
-        name -> percentile interval (level ``ci``) from the bootstrap resampling subjects
-        and seeds together; NaN when ``n_boot == 0``.
-    subjects_interval, seeds_interval : dict
-        name -> (low, high) resampling only subjects, or only seeds.
-    objective : float
-        Weighted squared distance D at the fit.
-    n_evaluations : int
-        Simulated series (grid node x seed rows) behind the fit.
-    stats : tuple of str
-    observed, simulated, weights : dict
-        Per statistic: the cohort value, the interpolated simulated mean at the fit, w_k.
-    at_boundary : dict
-        name -> ``"lower"``, ``"upper"`` or ``""``: whether the fit sits at an end of
-        that parameter's grid.
-    n_subjects, n_seeds : int
-    grids : dict
-        name -> the grid values used (after dropping failed ones).
-    ci : float
-    boot : NDArray, shape (n_boot, n_params)
-        The joint bootstrap replicates (parameter values, columns in ``params`` order).
-    weight_source : str
-        As in :class:`FitResult`.
-    """
-
-    params: tuple[str, ...]
-    estimate: dict[str, float]
-    low: dict[str, float]
-    high: dict[str, float]
-    subjects_interval: dict[str, tuple[float, float]]
-    seeds_interval: dict[str, tuple[float, float]]
-    objective: float
-    n_evaluations: int
-    stats: tuple[str, ...]
-    observed: dict[str, float]
-    simulated: dict[str, float]
-    weights: dict[str, float]
-    at_boundary: dict[str, str]
-    n_subjects: int
-    n_seeds: int
-    grids: dict[str, tuple[float, ...]]
-    ci: float
-    boot: NDArray[np.float64] = field(repr=False)
-    weight_source: str = "bootstrap"
-
-    @property
-    def A(self) -> float:
-        return self.estimate["A"]
-
-    @property
-    def A_low(self) -> float:
-        return self.low["A"]
-
-    @property
-    def A_high(self) -> float:
-        return self.high["A"]
-
-    @property
-    def boundary(self) -> str:
-        """The parameters at a grid end, e.g. ``"A:lower,r0n:upper"`` (``""``: none)."""
-        return boundary_text({p: self.at_boundary[p] for p in self.params})
-
-    def interval(self, name: str = "A") -> tuple[float, float]:
-        """The joint interval (low, high) of a fitted parameter."""
-        if name not in self.params:
-            raise ValueError(f"{name!r} was not fitted; the fitted parameters are "
-                             f"{self.params}")
-        return (self.low[name], self.high[name])
-
-    def inflated(self, factor: float) -> SurfaceFit:
-        """The fit with every parameter's joint interval widened by ``factor`` in log
-        parameter (:func:`~gaitfractal.fit.inflate_interval`)."""
-        widened = {p: inflate_interval(self.low[p], self.high[p], factor) for p in self.params}
-        return dataclasses.replace(self, low={p: v[0] for p, v in widened.items()},
-                                   high={p: v[1] for p, v in widened.items()})
-
-    def as_row(self) -> dict[str, Any]:
-        """Flat dict for a results table: per parameter p the columns p, p_low, p_high
-        (joint), then p_subjects_low/high and p_seeds_low/high, the objective,
-        at_boundary (all flagged parameters) and at_boundary_<p>, counts, and
-        obs_<stat>, sim_<stat>, w_<stat>."""
-        row: dict[str, Any] = {}
-        for p in self.params:
-            row.update({p: self.estimate[p], f"{p}_low": self.low[p], f"{p}_high": self.high[p]})
-        for p in self.params:
-            row.update({f"{p}_subjects_low": self.subjects_interval[p][0],
-                        f"{p}_subjects_high": self.subjects_interval[p][1],
-                        f"{p}_seeds_low": self.seeds_interval[p][0],
-                        f"{p}_seeds_high": self.seeds_interval[p][1]})
-        row.update({"objective": self.objective, "at_boundary": self.boundary})
-        row.update({f"at_boundary_{p}": self.at_boundary[p] for p in self.params})
-        row.update({"n_subjects": self.n_subjects, "n_seeds": self.n_seeds,
-                    "n_grid": int(np.prod([len(self.grids[p]) for p in self.params]))})
-        row.update({f"n_grid_{p}": len(self.grids[p]) for p in self.params})
-        row.update({"n_evaluations": self.n_evaluations, "weight_source": self.weight_source,
-                    "ci": self.ci})
-        for k in self.stats:
-            row[f"obs_{k}"] = self.observed[k]
-            row[f"sim_{k}"] = self.simulated[k]
-            row[f"w_{k}"] = self.weights[k]
-        return row
-
-
 @dataclass(frozen=True, eq=False)
 class CohortFit:
     """Result of :func:`fit_cohort`.
@@ -242,15 +117,14 @@ class CohortFit:
         One row per condition: the columns naming it (pace, metronome for the paper's
         design; else a ``condition`` label and the ``by`` columns), f0, paper_A (paper's
         design only), f0n (multi-parameter fits) and the columns of
-        :meth:`FitResult.as_row` or :meth:`SurfaceFit.as_row`.
+        :meth:`FitResult.as_row`.
     subjects : DataFrame
         One row per (condition, subject), from :func:`fit_subjects` (empty if not run),
         led by the same naming columns.
     table : DataFrame
         All simulation tables, with the naming columns and f0.
     fits : dict
-        The tuple of by-values ((pace, metronome) by default) -> FitResult (A alone) or
-        SurfaceFit (several parameters).
+        The tuple of by-values ((pace, metronome) by default) -> FitResult.
     n_evaluations : int
         Simulated series in total.
     settings : dict
@@ -261,7 +135,7 @@ class CohortFit:
     conditions: pd.DataFrame
     subjects: pd.DataFrame
     table: pd.DataFrame
-    fits: dict[tuple[Any, ...], FitResult | SurfaceFit]
+    fits: dict[tuple[Any, ...], FitResult]
     n_evaluations: int
     settings: dict[str, Any]
 
@@ -291,67 +165,6 @@ class PaperModelFit:
     summary: pd.DataFrame
     best: dict[str, Any]
     n_evaluations: int
-
-
-@dataclass(frozen=True, eq=False)
-class SharedFit:
-    """Result of :func:`fit_shared`.
-
-    Attributes
-    ----------
-    params : dict
-        Fitted shared parameters (name -> value).
-    objective, initial_objective : float
-        Sum over conditions of the profiled objective (A refitted per condition), at the
-        fit and at the starting values.
-    conditions : DataFrame
-        Per condition at the fit: pace, metronome, f0, A, objective, at_boundary.
-    history : DataFrame
-        Every candidate evaluated: the parameter values and the objective.
-    n_evaluations : int
-        Simulated series in total.
-    converged : bool
-        Whether Nelder-Mead met its tolerances (``xatol``, ``fatol``) within ``maxfev``.
-    start : dict
-        Starting values (name -> value).
-    reason : str
-        Nelder-Mead's message (why it stopped).
-    n_candidates : int
-        Distinct candidates of the fit (the first ``n_candidates`` rows of ``history``;
-        the profile's follow, with ``phase`` "profile").
-    nfev : int
-        Objective calls of the fit's Nelder-Mead (repeated candidates included).
-    simplex_spread, objective_spread : float
-        Largest distance of the final simplex's vertices from the best one, in log
-        parameter and in objective (what ``xatol`` and ``fatol`` bound).
-    settings : dict
-        Tolerances, caps and profile settings used.
-    profile : DataFrame
-        Profile points: parameter, kind, value, objective, the other fitted parameters
-        there, converged, nfev, estimate (empty when nothing was profiled).
-    intervals : dict
-        Profiled parameter -> {"low", "high", "kind", "open"}: the 95 % interval where
-        the profile rises by 3.84, "profile" or "conditional", and its open side(s).
-    """
-
-    params: dict[str, float]
-    objective: float
-    initial_objective: float
-    conditions: pd.DataFrame
-    history: pd.DataFrame
-    n_evaluations: int
-    converged: bool
-    start: dict[str, float] = field(default_factory=dict)
-    reason: str = ""
-    n_candidates: int = 0
-    nfev: int = 0
-    simplex_spread: float = float("nan")
-    objective_spread: float = float("nan")
-    settings: dict[str, Any] = field(default_factory=dict)
-    profile: pd.DataFrame = field(default_factory=pd.DataFrame, repr=False)
-    intervals: dict[str, dict[str, Any]] = field(default_factory=dict)
-
-
 
 
 def cohort_tables(result: CohortFit, truth: pd.DataFrame | None = None

@@ -1,501 +1,263 @@
-"""The optional global fit of the shared SCPG parameters across all conditions.
+"""The shared fit: one joint likelihood over every condition of the paper's pace design,
+with gamma, r0n, B and C common and A per condition (docs/method.md §4.3).
 
-The objective of a candidate (gamma, r0n, B, C or a subset) is the sum over conditions of
-the condition objective with A profiled out; Nelder-Mead searches in log parameters with
-common random numbers across candidates until its simplex is smaller than the stated
-tolerances, and a profile of the objective over gamma (the other fitted parameters
-re-minimised at each point) gives a likelihood-ratio interval (docs/method.md §4). Slow:
-every candidate costs one simulation table per condition.
+A condition c at pace f0_c has the chain range of the paper's law,
+``r0_c = r0n [1 + B (f0_c - f0n)^2]``, and its statistics' likelihood is the engine's
+(:func:`~gaitfractal.fit._posterior.condition_loglik`) on that condition's own emulator
+(the refinement round's, :func:`condition_emulator`) at ``(A_c, gamma, r0_c, C)``; the
+joint log likelihood is the sum over conditions (the subjects' conditions are
+different walks, and each condition's mean carries its subjects' own covariance). The
+prior is uniform in log gamma, log r0n, log C, log A_c (the engine's box) and in B on
+[0, ``B_max``]; a point whose r0_c leaves the design's r0 box has density 0 (the
+emulators are not extrapolated). The posterior is sampled with the engine's sampler, its
+walkers started around the per-condition fits' medians.
+
+Examples
+--------
+>>> round(shared_r0(25.0, 50.0, 0.7, 0.9), 2)
+75.0
 """
 
 from __future__ import annotations
 
-import dataclasses
-import math
-from collections.abc import Callable, Mapping, Sequence
-from typing import Any
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import minimize
+from numpy.typing import NDArray
 
-from gaitfractal import rng as streams
-from gaitfractal._progress import Progress
-from gaitfractal._validation import check_int, check_rng, check_seeds
-from gaitfractal.fit._constants import (
-    _DEFAULTS,
-    DEFAULT_STATS,
-    MIN_SEEDS,
-    SHARED_PARAMS,
-    check_stats,
+from gaitfractal import rng as seed_streams
+from gaitfractal.conditions import walk_name
+from gaitfractal.fit._design import ConditionData
+from gaitfractal.fit._emulator import Emulator
+from gaitfractal.fit._engine import (
+    build_emulator,
+    engine_conditions,
 )
-from gaitfractal.fit._curve import at_boundary, curve_from, observed_matrix, table_arrays
-from gaitfractal.fit._per_condition import model_base, split_conditions
-from gaitfractal.fit._results import SharedFit
-from gaitfractal.fit._table import check_base_params, check_grid, default_A_grid, simulation_table
+from gaitfractal.fit._posterior import (
+    ConditionStats,
+    Posterior,
+    Problem,
+    condition_loglik,
+    predictive_check,
+    sample_posterior,
+)
 from gaitfractal.model import SCPGParams
-from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
+from gaitfractal.settings import EngineSettings
+from gaitfractal.vocabulary import SHARED_PARAMS
 
-__all__ = ["CHI2_1_95", "SHARED_COLUMNS", "fit_shared", "fit_shared_data",
-           "profile_interval", "shared_tables", "parse_start"]
-
-#: The 0.95 quantile of chi-square with one degree of freedom: the rise of the profile
-#: objective (a sum of squared z-scores, -2 log L up to a constant) that bounds the 95 %
-#: likelihood-ratio interval.
-CHI2_1_95 = 3.841458820694124
-
-#: Columns of the per-parameter table of :func:`shared_tables` (``truth`` is added for a
-#: synthetic cohort).
-SHARED_COLUMNS = ("parameter", "start", "estimate", "low", "high", "interval",
-                  "interval_open", "objective", "initial_objective", "converged", "reason",
-                  "n_candidates", "n_profile_candidates", "nfev", "simplex_spread",
-                  "objective_spread", "xatol", "fatol", "maxfev", "n_evaluations")
+__all__ = ["SharedFit", "condition_emulator", "fit_shared", "shared_conditions", "shared_r0",
+           "shared_start", "shared_tables"]
 
 
-def _key(u: NDArray) -> tuple[float, ...]:
-    return tuple(float(v) for v in np.round(u, 12))
+def shared_r0(r0n: NDArray | float, B: NDArray | float, f0: float, f0n: float
+              ) -> NDArray | float:
+    """The chain range at pace ``f0``: ``r0n [1 + B (f0 - f0n)^2]`` (the paper's law)."""
+    return r0n * (1.0 + B * (f0 - f0n) ** 2)
 
 
-def _spread(sim: NDArray, fsim: NDArray) -> tuple[float, float]:
-    """Largest distance of a simplex's vertices from its best one, in x and in f (the
-    quantities scipy's Nelder-Mead compares with xatol and fatol)."""
-    return (float(np.max(np.abs(sim[1:] - sim[0]))) if len(sim) > 1 else 0.0,
-            float(np.max(np.abs(fsim[1:] - fsim[0]))) if len(fsim) > 1 else 0.0)
+def condition_emulator(local: pd.DataFrame, global_table: pd.DataFrame,
+                       settings: EngineSettings) -> tuple[Emulator, NDArray]:
+    """A condition's emulator and its measured error: the last refinement round's local
+    emulator of its design rows ``local`` (:func:`~gaitfractal.fit.local_design`), or the
+    global emulator (error zero) without refinement."""
+    bounds = settings.bounds()
+    if local is None or local.empty:
+        em, err, _ = build_emulator(global_table, bounds, None, degree=settings.degree)
+        return em, err
+    t = local[local["round"] == local["round"].max()]
+    em, err, _ = build_emulator(t[t["role"] == "train"], bounds, t[t["role"] == "check"],
+                                degree=settings.local_degree)
+    return em, err
 
 
-def profile_interval(u: ArrayLike, objective: ArrayLike, *, rise: float = CHI2_1_95
-                     ) -> tuple[float, float, str]:
-    """Where a profile rises by ``rise`` above its minimum, on each side of it.
+@dataclass(frozen=True, eq=False)
+class SharedFit:
+    """The joint posterior of the shared fit.
+
+    Attributes
+    ----------
+    posterior : Posterior
+        Draws of (log gamma, log r0n, B, log C, log A of each condition).
+    conditions : tuple of str
+        The conditions' labels, in the order of the A's.
+    f0 : tuple of float
+        Their paces.
+    f0n : float
+        The normal pace of the r0 law.
+    summary : DataFrame
+        Per parameter (the shared ones, r0n / C, then A per condition): median, interval,
+        sd_over_prior, prior_only.
+    predictive_p : dict
+        Per condition, the posterior predictive p-value at the joint posterior's draws.
+    covariance : dict
+        Per condition, the likelihood's covariance ("data" or "model").
+    """
+
+    posterior: Posterior
+    conditions: tuple[str, ...]
+    f0: tuple[float, ...]
+    f0n: float
+    summary: pd.DataFrame
+    predictive_p: dict[str, float]
+    covariance: dict[str, str]
+
+    def condition_phi(self, samples: NDArray, i: int) -> NDArray:
+        """Rows of log (A, gamma, r0, C) of condition ``i`` from joint draws."""
+        return _phi(samples, i, self.f0[i], self.f0n)
+
+
+def _phi(theta: NDArray, i: int, f0: float, f0n: float) -> NDArray:
+    log_gamma, log_r0n, B, log_C = theta[:, 0], theta[:, 1], theta[:, 2], theta[:, 3]
+    r0 = shared_r0(np.exp(log_r0n), B, f0, f0n)
+    return np.column_stack([theta[:, 4 + i], log_gamma, np.log(r0), log_C])
+
+
+def _names(labels: Sequence[str]) -> tuple[str, ...]:
+    return (*SHARED_PARAMS, *(f"A[{c}]" for c in labels))
+
+
+def fit_shared(conds: Sequence[ConditionStats], emulators: Sequence[tuple[Emulator, NDArray]],
+               settings: EngineSettings, *, f0n: float, start: Mapping[str, float],
+               B_max: float = 200.0, ci: float = 0.95, key: int = 0) -> SharedFit:
+    """The joint posterior of (gamma, r0n, B, C, A_c) over the conditions ``conds``.
 
     Parameters
     ----------
-    u : array_like, shape (n,)
-        Strictly increasing grid (e.g. log gamma).
-    objective : array_like, shape (n,)
-        Profile objective on the grid (NaN/inf points are skipped).
-    rise : float, default :data:`CHI2_1_95`
-        Threshold above the minimum.
-
-    Returns
-    -------
-    low, high : float
-        Crossings, linearly interpolated between the last grid point below and the first
-        above the threshold; where the profile never crosses on a side, the grid's last
-        finite point on that side (the interval is open there).
-    open : str
-        ``""``, ``"lower"``, ``"upper"`` or ``"both"``: the sides without a crossing.
-
-    Examples
-    --------
-    >>> u = np.linspace(-3, 3, 7)
-    >>> low, high, side = profile_interval(u, u ** 2)
-    >>> round(low, 3), round(high, 3), side
-    (-1.947, 1.947, '')
-    >>> profile_interval(u, u ** 2 / 10)[2]
-    'both'
+    conds : sequence of ConditionStats
+    emulators : sequence of (Emulator, error)
+        Each condition's (:func:`condition_emulator`).
+    settings : EngineSettings
+        The prior box (``bounds()``), the sampler and the covariance choice.
+    f0n : float
+        The normal pace of the r0 law.
+    start : mapping
+        Start values: gamma, r0n, B, C and ``A[<label>]`` per condition (e.g. the
+        per-condition fits' medians).
+    B_max : float
+        B's prior is uniform on [0, B_max].
+    ci : float
+    key : int
+        Stream key of the sampler.
     """
-    u = np.asarray(u, dtype=float)
-    f = np.asarray(objective, dtype=float)
-    if u.ndim != 1 or u.shape != f.shape or u.size < 1:
-        raise ValueError("u and objective must be 1-d arrays of the same, non-zero length.")
-    if np.any(np.diff(u) <= 0):
-        raise ValueError("u must be strictly increasing.")
-    good = np.isfinite(f)
-    if not good.any():
-        raise ValueError("the profile has no finite value.")
-    u, f = u[good], f[good]
-    i = int(np.argmin(f))
-    level = f[i] + rise
-    ends, sides = [], []
-    for direction, edge in ((-1, "lower"), (1, "upper")):
-        j = i
-        while 0 <= j + direction < u.size and f[j + direction] < level:
-            j += direction
-        k = j + direction
-        if 0 <= k < u.size:
-            t = (level - f[j]) / (f[k] - f[j])
-            ends.append(float(u[j] + t * (u[k] - u[j])))
-        else:
-            ends.append(float(u[j]))
-            sides.append(edge)
-    side = "both" if len(sides) == 2 else (sides[0] if sides else "")
-    return ends[0], ends[1], side
+    if len(conds) != len(emulators) or not conds:
+        raise ValueError("need one emulator per condition, and at least one condition.")
+    b = settings.bounds()
+    names = _names([c.label for c in conds])
+    lo = np.array([np.log(b["gamma"][0]), np.log(b["r0"][0]), 0.0, np.log(b["C"][0]),
+                   *[np.log(b["A"][0])] * len(conds)])
+    hi = np.array([np.log(b["gamma"][1]), np.log(b["r0"][1]), float(B_max), np.log(b["C"][1]),
+                   *[np.log(b["A"][1])] * len(conds)])
+    r0_lo, r0_hi = np.log(b["r0"][0]), np.log(b["r0"][1])
+    covs = [c.covariance(settings.covariance) for c in conds]
 
-
-def parse_start(items: Sequence[str]) -> dict[str, float]:
-    """``("gamma=0.035", "B=80")`` -> ``{"gamma": 0.035, "B": 80.0}``; empty items skipped.
-
-    Examples
-    --------
-    >>> parse_start(("gamma=0.035", " r0n = 15", ""))
-    {'gamma': 0.035, 'r0n': 15.0}
-    """
-    out: dict[str, float] = {}
-    for item in items:
-        if not str(item).strip():
-            continue
-        name, sep, value = str(item).partition("=")
-        name = name.strip()
-        if not sep or name not in SHARED_PARAMS:
-            raise ValueError(f"fit_shared_start items must be name=value with a name from "
-                             f"{SHARED_PARAMS}, got {item!r}.")
-        out[name] = float(value)
-    return out
-
-
-def fit_shared(
-    observed: pd.DataFrame,
-    *,
-    seeds: Sequence[int],
-    base_params: SCPGParams | None = None,
-    params: Sequence[str] = SHARED_PARAMS,
-    A_grid: ArrayLike | None = None,
-    stats: Sequence[str] = DEFAULT_STATS,
-    xatol: float = _DEFAULTS.shared_xatol,
-    fatol: float = _DEFAULTS.shared_fatol,
-    maxfev: int = _DEFAULTS.shared_maxfev,
-    step: float = 0.3,
-    restarts: int = _DEFAULTS.shared_restarts,
-    profile: Sequence[str] = _DEFAULTS.shared_profile,
-    profile_points: int = _DEFAULTS.shared_profile_points,
-    profile_span: float = _DEFAULTS.shared_profile_span,
-    profile_refit: bool = _DEFAULTS.shared_profile_refit,
-    profile_maxfev: int = _DEFAULTS.shared_profile_maxfev,
-    n_boot_weights: int = 200,
-    analysis: AnalysisSettings = AnalysisSettings(),
-    cleaning: CleaningSettings = CleaningSettings(),
-    n_jobs: int = 1,
-    rng: np.random.Generator,
-    log: Callable[[str], None] | None = None,
-) -> SharedFit:
-    """Global fit of shared SCPG parameters across all conditions, with profile intervals.
-
-    Parameters
-    ----------
-    observed : DataFrame
-        As in :func:`fit_cohort`.
-    seeds : sequence of int
-        Seeds (>= 2; fewer than a cohort fit is acceptable, e.g. 8), fixed across every
-        candidate (common random numbers).
-    base_params : SCPGParams, optional
-        Starting values (default SCPGParams()); the fitted fields must be > 0.
-    params : sequence of str
-        Which of :data:`SHARED_PARAMS` to fit.
-    A_grid : array_like, optional
-        Coarse A grid of each candidate's tables; default one value per octave 0.25..32.
-    stats : sequence of str
-    xatol : float, default 0.01
-        Nelder-Mead stops when every vertex of its simplex is within ``xatol`` of the best
-        one in every log parameter (0.01: 1 %) ...
-    fatol : float, default 0.5
-        ... and their objectives within ``fatol`` of the best one (objective units: a sum
-        of squared z-scores; 0.5 is small against the interval's rise of 3.84).
-    maxfev : int, default 400
-        Safety cap on objective calls of the fit, restarts included (each new candidate
-        costs one table per condition: len(A_grid) x len(seeds) x n_conditions
-        simulations); hitting it means ``converged`` is False.
-    step : float, default 0.3
-        Initial simplex step in log parameter.
-    restarts : int, default 1
-        Fresh Nelder-Mead runs from the best point (simplex step ``step / 3``) after the
-        first converges: the objective is jagged at small scales (outlier cleaning of
-        the simulated series changes in steps), so a collapsed simplex may sit off the
-        minimum. Restarts stop early once one improves the objective by < ``fatol``;
-        ``converged`` needs the last run to converge and, if restarts > 0, to improve by
-        < ``fatol``.
-    profile : sequence of str, default ("gamma",)
-        Fitted parameters to profile (others are ignored; empty: no profile).
-    profile_points : int, default 6
-        Grid points on each side of the estimate, ``profile_span / profile_points`` apart
-        in log parameter; a side stops at the first point above the threshold.
-    profile_span : float, default 0.3
-        Half-width of the profile grid in log parameter (0.3: factor 1.35).
-    profile_refit : bool, default True
-        Re-minimise the other fitted parameters at each profile point (a profile
-        likelihood interval, ``"profile"``); False keeps them at the optimum (cheaper,
-        narrower: a ``"conditional"`` interval). With one fitted parameter both are the
-        same and the interval is ``"profile"``.
-    profile_maxfev : int, default 20
-        Objective calls allowed to each profile point's Nelder-Mead (warm-started from
-        the neighbouring point's optimum, simplex step ``step / 3``, same tolerances).
-    n_boot_weights : int, default 200
-        Bootstrap replicates for the (fixed) weights of each condition.
-    analysis, cleaning, n_jobs
-        As in :func:`~gaitfractal.fit.simulation_table`.
-    rng : numpy.random.Generator
-        Drives the weight bootstrap only.
-    log : callable, optional
-        Receives a progress line per new candidate (out of at most ``maxfev``), with the
-        candidate, its objective and an estimate of the time left.
-
-    Returns
-    -------
-    SharedFit
-
-    Notes
-    -----
-    The objective of a candidate is the sum over conditions of the minimum over A of
-    the condition objective (A profiled out), with each condition's weights fixed in
-    advance (so they do not depend on the candidate): 1 / (Var_boot (1 + n_subjects /
-    n_seeds)), the bootstrap variance of the cohort mean plus the matching noise of the
-    simulated mean if the model's between-seed spread equals the between-subject one.
-    Nelder-Mead runs in log parameters. With fixed seeds the objective is deterministic,
-    so the tolerances can be met although it is noisy at small scales.
-
-    The interval of a profiled parameter is where its profile rises by
-    :data:`CHI2_1_95` above its minimum: the likelihood-ratio interval if the objective
-    were -2 log L of Gaussian, independent statistics. They are correlated (h0, alpha
-    and cv all fall as A grows), so the interval is a guide, probably too narrow.
-    """
-    st = check_stats(stats)
-    seed_list = check_seeds(seeds, MIN_SEEDS)
-    rng = check_rng(rng)
-    names = tuple(params) if not isinstance(params, str) else (params,)
-    if not names or any(p not in SHARED_PARAMS for p in names) or len(set(names)) != len(names):
-        raise ValueError(f"params must be distinct names from {SHARED_PARAMS}, got {params!r}.")
-    check_int("maxfev", maxfev)
-    check_int("restarts", restarts, minimum=0)
-    check_int("profile_maxfev", profile_maxfev)
-    check_int("profile_points", profile_points)
-    if not (xatol > 0 and fatol > 0 and step > 0 and profile_span > 0):
-        raise ValueError(f"xatol, fatol, step and profile_span must be > 0, got {xatol}, "
-                         f"{fatol}, {step}, {profile_span}.")
-    to_profile = tuple(p for p in ((profile,) if isinstance(profile, str) else profile)
-                       if p in names)
-    base = SCPGParams() if base_params is None else base_params
-    check_base_params(base)
-    x0 = np.array([getattr(base, p) for p in names], dtype=float)
-    if np.any(x0 <= 0):
-        raise ValueError(f"starting values of {names} must be > 0 (log scale), got {x0}.")
-    grid = default_A_grid(per_octave=1) if A_grid is None else check_grid(A_grid)
-    if grid.size < 2:
-        raise ValueError("A_grid needs at least 2 values to interpolate.")
-    setups = []
-    for cond in split_conditions(observed, st, base, len(seed_list)):
-        pace, met = cond.pace, cond.metronome
-        X = observed_matrix(cond.observed, st)
-        n = X.shape[0]
-        if n < 2:
-            raise ValueError(f"condition ({pace}, metronome={met}) has {n} subject; "
-                             "fit_shared needs >= 2 per condition for its weights.")
-        idx = rng.integers(0, n, size=(max(n_boot_weights, 2), n))
-        var = np.var(X[idx].mean(axis=1), axis=0, ddof=1) * (1.0 + n / len(seed_list))
-        if np.any(var <= 0):
-            raise ValueError(f"zero bootstrap variance of a statistic in ({pace}, {met}); "
-                             "drop it from stats.")
-        setups.append((pace, met, cond.f0, cond.lengths, X.mean(axis=0), 1.0 / var))
-
-    kw = {"analysis": analysis, "cleaning": cleaning, "n_jobs": n_jobs}
-    cache: dict[tuple[float, ...], tuple[float, list[dict]]] = {}
-    n_profile_total = sum(2 * profile_points * (profile_maxfev if profile_refit
-                                                and len(names) > 1 else 1)
-                          for _ in to_profile)
-    progress = Progress(int(maxfev) + n_profile_total, "shared fit (candidates, at most)", log)
-    history: list[dict[str, Any]] = []
-    n_sim = 0
-    phase = ["fit"]
-
-    def evaluate(logx: NDArray) -> float:
-        nonlocal n_sim
-        key = _key(logx)
-        if key in cache:
-            return cache[key][0]
-        values = dict(zip(names, np.exp(logx), strict=True))
-        total, per = 0.0, []
-        try:
-            cand = dataclasses.replace(base, **values)
-        except ValueError:
-            total = float("inf")
-        else:
-            for pace, met, f0, cyc, target, w in setups:
-                table = simulation_table(dataclasses.replace(cand, f0=f0), grid, cyc,
-                                         seed_list, **kw)
-                n_sim += len(table)
-                try:
-                    arr = table_arrays(table, st)
-                except ValueError:
-                    total = float("inf")
-                    break
-                u, d = curve_from(arr).minimise(target, w)
-                total += d
-                per.append({"pace": pace, "metronome": met, "f0": f0, "A": float(np.exp(u)),
-                            "objective": d, "at_boundary": at_boundary(u, arr.grid)})
-        cache[key] = (total, per)
-        history.append({"phase": phase[0], **{k: float(v) for k, v in values.items()},
-                        "objective": total})
-        progress.step(detail=f"{phase[0]}: " + ", ".join(f"{k} {v:.4g}"
-                                                         for k, v in values.items())
-                      + f": objective {total:.4g}")
+    def loglik(theta: NDArray) -> NDArray:
+        total = np.zeros(theta.shape[0])
+        for i, (cond, (em, err), cov) in enumerate(zip(conds, emulators, covs, strict=True)):
+            phi = _phi(theta, i, cond.f0, f0n)
+            inside = (phi[:, 2] >= r0_lo) & (phi[:, 2] <= r0_hi)
+            ll = np.full(theta.shape[0], -np.inf)
+            if inside.any():
+                ll[inside] = condition_loglik(em, phi[inside], cond, err, covariance=cov)
+            total += ll
         return total
 
-    def nelder_mead(fun: Callable[[NDArray], float], start: NDArray, h: float, cap: int):
-        simplex = np.vstack([start] + [start + h * np.eye(start.size)[i]
-                                       for i in range(start.size)])
-        return minimize(fun, start, method="Nelder-Mead",
-                        options={"maxfev": int(cap), "initial_simplex": simplex,
-                                 "xatol": float(xatol), "fatol": float(fatol)})
-
-    u0 = np.log(x0)
-    res = nelder_mead(evaluate, u0, step, maxfev)
-    nfev, converged, reason = int(res.nfev), bool(res.success), str(res.message)
-    n_runs = 1
-    for _ in range(restarts):
-        if not converged or nfev >= maxfev:
-            break
-        before = float(res.fun)
-        res = nelder_mead(evaluate, np.asarray(res.x, dtype=float), step / 3, maxfev - nfev)
-        nfev += int(res.nfev)
-        n_runs += 1
-        gain = before - float(res.fun)
-        converged = bool(res.success) and gain < fatol
-        reason = (f"{res.message} (restart {n_runs - 1}: objective {before:.4g} -> "
-                  f"{float(res.fun):.4g})")
-        if gain < fatol:
-            break
-    best_u = np.asarray(res.x, dtype=float)
-    best_val = evaluate(best_u)
-    n_fit = len(history)
-    x_spread, f_spread = _spread(*res.final_simplex)
-
-    profiles, intervals = [], {}
-    phase[0] = "profile"
-    for name in to_profile:
-        j = names.index(name)
-        others = [i for i in range(len(names)) if i != j]
-        refit = profile_refit and bool(others)
-        h = profile_span / profile_points
-        rows = [{"parameter": name, "value": float(np.exp(best_u[j])), "objective": best_val,
-                 **{names[i]: float(np.exp(best_u[i])) for i in others},
-                 "converged": True, "nfev": 0, "estimate": True}]
-        for direction in (-1, 1):
-            warm = best_u.copy()
-            for k in range(1, profile_points + 1):
-                uj = best_u[j] + direction * k * h
-
-                def at(v: NDArray, uj: float = uj, j: int = j,
-                       others: list[int] = others) -> float:
-                    u = best_u.copy()
-                    u[others] = v
-                    u[j] = uj
-                    return evaluate(u)
-
-                if refit:
-                    r = nelder_mead(at, warm[others], step / 3, profile_maxfev)
-                    warm[others] = r.x
-                    val, ok, calls = float(at(np.asarray(r.x))), bool(r.success), int(r.nfev)
-                else:
-                    val, ok, calls = float(at(best_u[others])), True, 1
-                warm[j] = uj
-                rows.append({"parameter": name, "value": float(np.exp(uj)), "objective": val,
-                             **{names[i]: float(np.exp(warm[i])) for i in others},
-                             "converged": ok, "nfev": calls, "estimate": False})
-                if val > best_val + CHI2_1_95:
-                    break
-        prof = pd.DataFrame(rows).sort_values("value", kind="stable").reset_index(drop=True)
-        prof.insert(1, "kind", "profile" if refit or not others else "conditional")
-        low, high, side = profile_interval(np.log(prof["value"].to_numpy()),
-                                           prof["objective"].to_numpy())
-        intervals[name] = {"low": math.exp(low), "high": math.exp(high),
-                           "kind": prof["kind"].iloc[0], "open": side}
-        profiles.append(prof)
-
-    # a profile point below the optimum means the fit stopped off the minimum
-    low_points = [float(pr.objective.min()) for pr in profiles
-                  if float(pr.objective.min()) < best_val - fatol]
-    if low_points:
-        converged = False
-        reason += (f"; the profile went below the optimum ({min(low_points):.4g} < "
-                   f"{best_val:.4g}): the interval is read from the profile's minimum")
-    key0 = _key(u0)
-    return SharedFit(
-        params={k: float(v) for k, v in zip(names, np.exp(best_u), strict=True)},
-        objective=best_val, initial_objective=cache[key0][0],
-        conditions=pd.DataFrame(cache[_key(best_u)][1]),
-        history=pd.DataFrame(history), n_evaluations=n_sim, converged=converged,
-        start={k: float(v) for k, v in zip(names, x0, strict=True)},
-        reason=reason, n_candidates=n_fit, nfev=nfev,
-        simplex_spread=x_spread, objective_spread=f_spread,
-        settings={"xatol": float(xatol), "fatol": float(fatol), "maxfev": int(maxfev),
-                  "step": float(step), "restarts": int(restarts), "runs": n_runs,
-                  "profile_points": int(profile_points),
-                  "profile_span": float(profile_span), "profile_refit": bool(profile_refit),
-                  "profile_maxfev": int(profile_maxfev), "n_seeds": len(seed_list),
-                  "n_grid": int(grid.size)},
-        profile=(pd.concat(profiles, ignore_index=True) if profiles else pd.DataFrame()),
-        intervals=intervals,
-    )
+    centre = np.array([np.log(start["gamma"]), np.log(start["r0n"]), float(start["B"]),
+                       np.log(start["C"]), *[np.log(start[f"A[{c.label}]"]) for c in conds]])
+    post = sample_posterior(Problem(names, lo, hi, loglik), n_walkers=max(
+        settings.walkers, 2 * len(names) + 2), n_steps=settings.steps, burn=settings.burn,
+        seed=settings.seed, key=key, start=np.clip(centre, lo, hi))
+    gen = seed_streams.generator(settings.seed, "posterior", key + 1)
+    draws = post.samples[gen.choice(post.samples.shape[0],
+                                    size=min(400, post.samples.shape[0]), replace=False)]
+    p = {c.label: predictive_check(em, _phi(draws, i, c.f0, f0n), c, err, covariance=cov)
+         for i, (c, (em, err), cov) in enumerate(zip(conds, emulators, covs, strict=True))}
+    return SharedFit(post, tuple(c.label for c in conds), tuple(c.f0 for c in conds),
+                     float(f0n), _shared_summary(post, ci), p,
+                     {c.label: v for c, v in zip(conds, covs, strict=True)})
 
 
-def shared_tables(result: SharedFit, truth: Mapping[str, float] | None = None
-                  ) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame]:
-    """The tables the pipeline writes: per parameter, every candidate, the profile.
+def _shared_summary(post: Posterior, ci: float) -> pd.DataFrame:
+    s = post.summary(ci)
+    ratio = post.samples[:, 1] - post.samples[:, 3]  # log r0n - log C
+    q = np.quantile(ratio, [0.5, (1 - ci) / 2, (1 + ci) / 2])
+    sd = ratio.std() / np.sqrt(((post.hi[1] - post.lo[1]) ** 2
+                                + (post.hi[3] - post.lo[3]) ** 2) / 12.0)
+    ratio_row = pd.DataFrame([{"param": "r0n/C", "median": q[0], "low": q[1], "high": q[2],
+                               "sd_over_prior": sd, "prior_only": bool(sd > 0.7)}])
+    s = pd.concat([s.iloc[:4], ratio_row, s.iloc[4:]], ignore_index=True)
+    log_scale = s["param"] != "B"
+    for col in ("median", "low", "high"):
+        s.loc[log_scale, col] = np.exp(s.loc[log_scale, col])
+    return s
 
-    Parameters
-    ----------
-    result : SharedFit
-    truth : mapping, optional
-        True value per parameter (a synthetic cohort's); adds a ``truth`` column.
 
-    Returns
-    -------
-    params : DataFrame
-        One row per fitted parameter, columns :data:`SHARED_COLUMNS` (+ ``truth``):
-        start, estimate, interval low/high with its kind (``"profile"``,
-        ``"conditional"`` or ``""`` when not profiled) and open side, and the fit's
-        objective, initial objective, converged, reason, candidates and simplex spread.
-    history : DataFrame
-        ``result.history`` with a leading ``candidate`` number (1, 2, ...): phase
-        (``"fit"`` or ``"profile"``), parameter values, objective.
-    profile : DataFrame
-        ``result.profile``: parameter, kind, value, objective, the other parameters at
-        that point, whether its Nelder-Mead converged, its calls, and ``estimate``
-        (the optimum's row).
+def shared_start(fits: pd.DataFrame, labels: Sequence[str], *, f0n: float, B: float,
+                 r0_max: float = np.inf) -> dict[str, float]:
+    """Start values of the shared fit from a per-condition fit table
+    (``fit_parameters.tsv``): gamma and C the geometric means of the conditions' medians,
+    r0n the median r0 of the condition nearest f0n, B as given but no larger than keeps
+    every condition's r0 below ``r0_max``, A per condition."""
+    t = fits.set_index("condition")
+    near = (t["f0"] - f0n).abs().idxmin()
+    r0n = float(t.loc[near, "r0"])
+    widest = float(((t.loc[list(labels), "f0"] - f0n) ** 2).max())
+    if widest > 0 and np.isfinite(r0_max):
+        B = min(float(B), 0.9 * (r0_max / r0n - 1.0) / widest)
+    return {"gamma": float(np.exp(np.log(t["gamma"]).mean())),
+            "C": float(np.exp(np.log(t["C"]).mean())),
+            "r0n": r0n, "B": max(float(B), 0.0),
+            **{f"A[{c}]": float(t.loc[c, "A"]) for c in labels}}
+
+
+def shared_tables(fit: SharedFit, truth: pd.DataFrame | None = None, *,
+                  n_draws: int = 2000, seed: int = 0) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The shared fit's parameter table and up to ``n_draws`` of its posterior draws.
+
+    The table has one row per parameter (gamma, r0n, B, C, r0n/C, then A per condition,
+    with ``condition``): median, low, high, sd_over_prior, prior_only, the condition's
+    predictive p and covariance on its A row, the sampler's diagnostics on every row, and
+    ``truth`` where a synthetic cohort's truth (``truth.tsv``) gives it.
     """
-    s = result.settings
-    rows = []
-    for name, value in result.params.items():
-        iv = result.intervals.get(name, {})
-        rows.append({
-            "parameter": name, "start": result.start.get(name, float("nan")),
-            "estimate": value, "low": iv.get("low", float("nan")),
-            "high": iv.get("high", float("nan")), "interval": iv.get("kind", ""),
-            "interval_open": iv.get("open", ""), "objective": result.objective,
-            "initial_objective": result.initial_objective, "converged": result.converged,
-            "reason": result.reason, "n_candidates": result.n_candidates,
-            "n_profile_candidates": len(result.history) - result.n_candidates,
-            "nfev": result.nfev, "simplex_spread": result.simplex_spread,
-            "objective_spread": result.objective_spread, "xatol": s.get("xatol"),
-            "fatol": s.get("fatol"), "maxfev": s.get("maxfev"),
-            "n_evaluations": result.n_evaluations})
-    params = pd.DataFrame(rows, columns=list(SHARED_COLUMNS))
-    if truth is not None:
-        params["truth"] = [truth.get(k, float("nan")) for k in params["parameter"]]
-    history = result.history.copy()
-    history.insert(0, "candidate", np.arange(1, len(history) + 1))
-    return params, history, result.profile.copy()
+    s = fit.summary.copy()
+    s.insert(1, "condition", "")
+    is_A = s["param"].str.startswith("A[")
+    s.loc[is_A, "condition"] = s.loc[is_A, "param"].str.slice(2, -1)
+    s.loc[is_A, "param"] = "A"
+    s["predictive_p"] = s["condition"].map(fit.predictive_p)
+    s["covariance"] = s["condition"].map(fit.covariance).fillna("")
+    for k, v in fit.posterior.diagnostics.items():
+        s[k] = v
+    if truth is not None and len(truth):
+        first = truth.iloc[0]
+        true = {p: float(first[p]) for p in SHARED_PARAMS if p in truth.columns}
+        if {"r0n", "C"} <= set(true):
+            true["r0n/C"] = true["r0n"] / true["C"]
+        s["truth"] = [true.get(p, np.nan) for p in s["param"]]
+        if "A_condition" in truth.columns and {"pace", "metronome"} <= set(truth.columns):
+            label = [f"{r.pace}-{walk_name(bool(r.metronome))}" for r in truth.itertuples()]
+            a = truth.assign(condition=label).groupby("condition")["A_condition"].first()
+            s.loc[is_A, "truth"] = s.loc[is_A, "condition"].map(a).to_numpy()
+    gen = seed_streams.generator(seed, "posterior", 2000)
+    samples = fit.posterior.samples
+    pick = np.sort(gen.choice(samples.shape[0], size=min(n_draws, samples.shape[0]),
+                              replace=False))
+    d = samples[pick].copy()
+    draws = pd.DataFrame(d, columns=list(fit.posterior.names))
+    for col in draws.columns:
+        if col != "B":
+            draws[col] = np.exp(draws[col])
+    draws["r0n/C"] = draws["r0n"] / draws["C"]
+    return s, draws
 
 
-def fit_shared_data(observed: pd.DataFrame, settings: FitSettings, *,
-                    model: ModelSettings = ModelSettings(),
-                    analysis: AnalysisSettings = AnalysisSettings(),
-                    cleaning: CleaningSettings = CleaningSettings(), n_jobs: int = 1,
-                    log: Callable[[str], None] | None = None) -> SharedFit:
-    """:func:`fit_shared` as the pipeline runs it, from the settings (``"shared_fit"``
-    seed stream, ``shared_n_seeds`` seeds, start from the ``scpg_*`` values overridden by
-    ``shared_start``, tolerances ``shared_xatol``/``shared_fatol``, cap
-    ``shared_maxfev``, ``shared_restarts``, profile ``shared_profile*``)."""
-    start = parse_start(settings.shared_start)
-    return fit_shared(
-        observed, seeds=streams.seeds(settings.seed, "shared_fit", settings.shared_n_seeds),
-        base_params=dataclasses.replace(model_base(observed, model), **start),
-        A_grid=default_A_grid(settings.A_min, settings.A_max, settings.A_per_octave),
-        stats=settings.stats, xatol=settings.shared_xatol, fatol=settings.shared_fatol,
-        maxfev=settings.shared_maxfev, restarts=settings.shared_restarts,
-        profile=settings.shared_profile,
-        profile_points=settings.shared_profile_points,
-        profile_span=settings.shared_profile_span,
-        profile_refit=settings.shared_profile_refit,
-        profile_maxfev=settings.shared_profile_maxfev, analysis=analysis,
-        cleaning=cleaning, n_jobs=n_jobs, rng=streams.generator(settings.seed, "shared_fit"),
-        log=log)
+def shared_conditions(observed: pd.DataFrame, local: pd.DataFrame, design: pd.DataFrame,
+                      settings: EngineSettings, *, base: SCPGParams
+                      ) -> list[tuple[ConditionData, ConditionStats, tuple[Emulator, NDArray]]]:
+    """Every condition of the paper's pace design with its emulator (from ``local``)."""
+    out = []
+    for cdata, cond in engine_conditions(observed, base=base):
+        mine = (local[local["condition"] == cdata.label] if len(local) else pd.DataFrame())
+        out.append((cdata, cond, condition_emulator(mine, design, settings)))
+    return out

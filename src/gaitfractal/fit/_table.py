@@ -1,7 +1,7 @@
 """Simulation tables: the statistics of simulated series over a parameter grid and seeds.
 
-:func:`simulation_table` spans a grid of A; :func:`surface_table` a product grid of A and
-r0n (and C), the grids of the multi-parameter fit (:func:`settings_grids`).
+:func:`simulation_table` spans a grid of A (the one-dimensional grid fit: a cross-check
+of the inference engine, and the calibration's fit).
 
 The expensive step of every fit is simulating and analysing series; this module does it
 once per condition (:func:`simulation_table`), with common random numbers: a seed fixes
@@ -12,9 +12,8 @@ the inner-frequency series, which then drives every value of A. Everything else 
 from __future__ import annotations
 
 import dataclasses
-import itertools
 import math
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from numbers import Integral
 from typing import Any
@@ -32,23 +31,15 @@ from gaitfractal.fit._constants import (
 )
 from gaitfractal.model import SCPGParams, inner_frequencies, simulate_from_frequencies
 from gaitfractal.settings import (
-    FIT_PARAM_SETS,
     AnalysisSettings,
     CleaningSettings,
-    FitSettings,
-    parse_fit_params,
 )
 
 __all__ = [
-    "SURFACE_PARAMS",
-    "check_params",
     "default_A_grid",
-    "log_grid",
     "refine_grid",
     "series_statistics",
-    "settings_grids",
     "simulation_table",
-    "surface_table",
 ]
 
 def check_grid(values: ArrayLike, name: str = "A_grid") -> NDArray[np.float64]:
@@ -285,111 +276,3 @@ def refine_grid(
     return new_arr
 
 
-#: Every parameter a surface fit may estimate, in the order of its grid axes.
-SURFACE_PARAMS: tuple[str, ...] = tuple(FIT_PARAM_SETS[-1].split(","))
-
-
-def check_params(params: str | Sequence[str]) -> tuple[str, ...]:
-    """The fitted parameters as a tuple, checked against the allowed sets.
-
-    Examples
-    --------
-    >>> check_params(["A", "r0n", "C"])
-    ('A', 'r0n', 'C')
-    """
-    return parse_fit_params(params if isinstance(params, str) else tuple(params), key="params")
-
-
-def log_grid(lo: float, hi: float, points: int) -> NDArray[np.float64]:
-    """``points`` log-spaced values from ``lo`` to ``hi`` (both included).
-
-    Examples
-    --------
-    >>> log_grid(5, 80, 5)
-    array([ 5., 10., 20., 40., 80.])
-    """
-    check_int("points", points, minimum=2)
-    if not (0 < lo < hi and math.isfinite(hi)):
-        raise ValueError(f"need 0 < lo < hi, got lo={lo!r}, hi={hi!r}.")
-    return np.geomspace(float(lo), float(hi), int(points))
-
-
-def settings_grids(settings: FitSettings) -> dict[str, NDArray[np.float64]]:
-    """The coarse grids of the fitted parameters (``settings.params``) from the settings:
-    A from :func:`default_A_grid`, r0n and C from :func:`log_grid`.
-
-    Examples
-    --------
-    >>> g = settings_grids(FitSettings(params="A,r0n"))
-    >>> sorted(g), g["A"].size, g["r0n"].size
-    (['A', 'r0n'], 15, 7)
-    """
-    grids = {"A": default_A_grid(settings.A_min, settings.A_max, settings.A_per_octave)}
-    for name in settings.fitted[1:]:
-        grids[name] = log_grid(getattr(settings, f"{name}_min"),
-                               getattr(settings, f"{name}_max"),
-                               getattr(settings, f"{name}_points"))
-    return grids
-
-
-def check_grids(grids: Mapping[str, ArrayLike]) -> dict[str, NDArray[np.float64]]:
-    if not isinstance(grids, Mapping):
-        raise ValueError(f"grids must map parameter names to grids, got {type(grids).__name__}.")
-    names = check_params(tuple(grids))
-    return {p: check_grid(grids[p], f"{p} grid") for p in names}
-
-
-def surface_table(
-    base_params: SCPGParams,
-    grids: Mapping[str, ArrayLike],
-    n_strides: int | Sequence[int],
-    seeds: Sequence[int],
-    *,
-    analysis: AnalysisSettings = AnalysisSettings(),
-    cleaning: CleaningSettings = CleaningSettings(),
-    n_jobs: int = 1,
-) -> pd.DataFrame:
-    """Statistics of simulated series for every node of a product grid and every seed.
-
-    Parameters
-    ----------
-    base_params : SCPGParams
-        Model parameters of the condition (f0, f0n, gamma, ...); its values of the
-        gridded parameters are ignored.
-    grids : mapping
-        Parameter -> grid (positive, strictly increasing), with the keys in the order of
-        :data:`SURFACE_PARAMS`: ``{"A": ..., "r0n": ...}`` or with ``"C"`` too.
-    n_strides : int or sequence of int
-        As in :func:`~gaitfractal.fit.simulation_table`.
-    seeds : sequence of int
-        The same seeds serve every node (common random numbers).
-    analysis, cleaning, n_jobs
-        As in :func:`~gaitfractal.fit.simulation_table`.
-
-    Returns
-    -------
-    DataFrame
-        One row per (node, seed), sorted by the parameters (in order) then seed: the
-        parameter columns, seed, n_strides, the statistics, ok.
-
-    Examples
-    --------
-    >>> t = surface_table(SCPGParams(), {"A": [1.0, 4.0], "r0n": [10.0, 40.0]}, 300, [0, 1])
-    >>> list(t.columns[:4]), len(t), bool(t.ok.all())
-    (['A', 'r0n', 'seed', 'n_strides'], 8, True)
-    """
-    check_base_params(base_params)
-    checked = check_grids(grids)
-    names = tuple(checked)
-    n_jobs = check_int("n_jobs", n_jobs)
-    combos = [{p: float(v) for p, v in zip(names[1:], combo, strict=True)}
-              for combo in itertools.product(*(checked[p] for p in names[1:]))]
-    # simulation_table's jobs for every (r0n, C) combination, run in one pool
-    jobs = [seed_jobs(dataclasses.replace(base_params, **values), checked["A"], n_strides,
-                      seeds, analysis, cleaning) for values in combos]
-    rows = run_seed_jobs([job for part in jobs for job in part], n_jobs)
-    n_rows = len(rows) // len(combos)
-    table = pd.concat([rows_table(rows[i * n_rows:(i + 1) * n_rows]).assign(**values)
-                       for i, values in enumerate(combos)], ignore_index=True)
-    table = table[["A", *names[1:], "seed", "n_strides", *STATS, "ok"]]
-    return table.sort_values([*names, "seed"], kind="stable").reset_index(drop=True)

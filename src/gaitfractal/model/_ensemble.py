@@ -115,9 +115,10 @@ def ensemble_setup(pace: str, overrides: Mapping[str, object] | None = None,
     overrides : mapping, optional
         Shared :class:`SCPGParams` fields (e.g. ``ModelSettings.overrides()``).
     fitted : DataFrame, optional
-        A fit table (columns condition, A, f0; e.g. ``fit_parameters.tsv``). When given,
-        the ensemble uses the fitted A of the free and metronome walks and the free
-        walk's f0; otherwise the paper's f0 and A.
+        A fit table (columns condition, A, f0, and gamma, r0, C when fitted; e.g.
+        ``fit_parameters.tsv``). When given, the ensemble uses the fitted A of the free
+        and metronome walks and the free walk's f0, gamma, r0 and C (the metronome walk
+        shares the free walk's chain); otherwise the paper's f0 and A.
     f0n_from_data : bool
         With ``fitted``: f0n is the fitted normal free walk's f0 (as the fit used it).
 
@@ -142,7 +143,15 @@ def ensemble_setup(pace: str, overrides: Mapping[str, object] | None = None,
     else:
         table = fitted.set_index("condition")
         A = {walk: float(table.loc[c.label, "A"]) for walk, c in conditions.items()}
-        overrides["f0"] = float(table.loc[conditions["free"].label, "f0"])
+        free = table.loc[conditions["free"].label]
+        overrides["f0"] = float(free["f0"])
         if f0n_from_data:
             overrides["f0n"] = float(table.loc[Condition("normal", False).label, "f0"])
+        # a fit of more than A: the free walk's fitted gamma, C and chain range r0 (set as
+        # r0n at f0n = f0, so that r0 is the fitted one); the metronome walk shares them
+        for name in ("gamma", "C"):
+            if name in table.columns:
+                overrides[name] = float(free[name])
+        if "r0" in table.columns:
+            overrides.update(r0n=float(free["r0"]), f0n=overrides["f0"])
     return paper_params(pace, False, **overrides), A

@@ -65,21 +65,50 @@ def parameter_verdict(fits: pd.DataFrame, param: str) -> str:
     return f"{param}: " + "; ".join(claims) + "."
 
 
+def adequacy_line(fits: pd.DataFrame, *, alpha: float = 0.05) -> str:
+    """Whether the fitted model reproduces each condition's statistics: the posterior
+    predictive p-value (docs/method.md §4.3); conditions below ``alpha`` first.
+
+    Examples
+    --------
+    >>> f = pd.DataFrame({"condition": ["a", "b"], "predictive_p": [0.4, 0.001]})
+    >>> adequacy_line(f).split(": ")[0]
+    'The model does not fit b (posterior predictive p = 0.001 < 0.05)'
+    """
+    if "predictive_p" not in fits.columns:
+        return ""
+    bad = fits[fits["predictive_p"] < alpha]
+    good = fits[~(fits["predictive_p"] < alpha)]
+    fine = ", ".join(f"{r.condition} (p = {r.predictive_p:.2g})" for r in good.itertuples())
+    if bad.empty:
+        return f"The model fits every condition (posterior predictive p: {fine})."
+    out = ("The model does not fit " + ", ".join(
+        f"{r.condition} (posterior predictive p = {r.predictive_p:.2g} < {alpha:g})"
+        for r in bad.itertuples()) + ": read its fitted parameters as the closest the "
+        "model comes, not as estimates.")
+    return out + (f" It fits {fine}." if fine else "")
+
+
 def fit_section(fits: pd.DataFrame, params: Sequence[str], *,
-                covariate: str | None = None) -> list[str]:
-    """The fitted parameters per condition as a Markdown table, then one verdict per
-    parameter (:func:`parameter_verdict`)."""
+                covariate: str | None = None, alpha: float = 0.05) -> list[str]:
+    """The model's adequacy first (:func:`adequacy_line`), then the fitted parameters per
+    condition as a Markdown table, then one verdict per parameter
+    (:func:`parameter_verdict`)."""
     head = ["condition", "subjects", "f0 (Hz)"] + (
         [f"median {covariate}"] if covariate else []) + [
-        f"{p} [95 % interval]" for p in params] + ["objective"]
-    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+        f"{p.replace('_', '/')} [95 % interval]" for p in params] + ["predictive p"]
+    lines = [adequacy_line(fits, alpha=alpha), "",
+             "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for _, r in fits.iterrows():
         cells = [str(r.condition), str(int(r.n_subjects)), f"{r.f0:.3f}"]
         if covariate:
             cells.append(f"{r[covariate]:.1f}")
-        cells += [_ci(r, p, ".3g") + (" (grid edge)" if p in str(r.get("at_boundary", ""))
-                                      else "") for p in params]
-        cells.append(f"{r.objective:.2f}")
+        for p in params:
+            edges = str(r.get("at_boundary", "") or "").split(",")
+            note = (" (prior edge)" if p in edges else
+                    " (prior only)" if bool(r.get(f"{p}_prior_only", False)) else "")
+            cells.append(_ci(r, p, ".3g") + note)
+        cells.append(f"{r.predictive_p:.2g}" if "predictive_p" in r else "")
         lines.append("| " + " | ".join(cells) + " |")
     lines += ["", misfit_line(fits)]
     if not covariate:

@@ -8,6 +8,7 @@ import pandas as pd
 from gaitfractal.conditions import pace_rank
 from gaitfractal.estimators.reproduction import REPRODUCTION_SETTINGS
 from gaitfractal.estimators.stats import chi2_quantile
+from gaitfractal.report.groups import adequacy_line
 
 __all__ = ["chaos_markdown", "headline_markdown", "maturation_markdown",
            "paper_model_markdown"]
@@ -70,20 +71,30 @@ def _reproduction_section(rep: pd.DataFrame) -> list[str]:
     return lines
 
 
+def _param_interval(r: object, p: str, fmt: str = ".3g") -> str:
+    v, lo, hi = (getattr(r, f"{p}{e}", np.nan) for e in ("", "_low", "_high"))
+    if not np.isfinite(lo):
+        return f"{v:{fmt}} (fixed)"
+    note = (" (prior edge)" if p in str(getattr(r, "at_boundary", "") or "").split(",")
+            else " (prior only)" if bool(getattr(r, f"{p}_prior_only", False)) else "")
+    return f"{v:{fmt}} [{lo:{fmt}}, {hi:{fmt}}]{note}"
+
+
 def _fit_section(fit: pd.DataFrame) -> list[str]:
     truth = "A_true" in fit.columns
     realised = "A_true_subject_mean" in fit.columns
-    lines = ["| condition | f0 (Hz) | A fitted [95 % interval] | A paper |"
-             + (" A true |" if truth else "")
-             + (" A subject mean (realised) | within 20 % | in interval |" if realised else ""),
-             "|---|---|---|---|" + ("---|" if truth else "") + ("---|---|---|" if realised
-                                                                 else "")]
+    lines = [adequacy_line(fit), ""] if "predictive_p" in fit.columns else []
+    lines += ["| condition | f0 (Hz) | A [95 % interval] | A paper | gamma | r0/C |"
+              + (" A true |" if truth else "")
+              + (" A subject mean (realised) | within 20 % | in interval |" if realised else ""),
+              "|---|---|---|---|---|---|" + ("---|" if truth else "")
+              + ("---|---|---|" if realised else "")]
     hits = []
     for r in fit.itertuples():
-        edge = (f" (at the {r.at_boundary} grid edge)"
-                if isinstance(r.at_boundary, str) and r.at_boundary else "")
-        line = (f"| {r.condition} | {r.f0:.3f} | {r.A:.2f} [{r.A_low:.2f}, {r.A_high:.2f}]"
-                f"{edge} | {r.paper_A:g} |" + (f" {r.A_true:g} |" if truth else ""))
+        line = (f"| {r.condition} | {r.f0:.3f} | {_param_interval(r, 'A', '.2f')} | "
+                f"{r.paper_A:g} | "
+                f"{_param_interval(r, 'gamma')} | {_param_interval(r, 'r0_C')} |"
+                + (f" {r.A_true:g} |" if truth else ""))
         if realised:
             m = r.A_true_subject_mean
             close, inside = abs(r.A / m - 1) <= 0.2, r.A_low <= m <= r.A_high
@@ -94,6 +105,13 @@ def _fit_section(fit: pd.DataFrame) -> list[str]:
         lines += ["", f"Against the realised subject-mean A: within 20 % in "
                   f"{sum(h[0] for h in hits)} of {len(hits)} conditions; the 95 % interval "
                   f"contains it in {sum(h[1] for h in hits)} of {len(hits)}."]
+    if truth and {"gamma_true", "r0_C_true"} <= set(fit.columns):
+        held = {p: int(((fit[f"{p}_low"] <= fit[f"{p}_true"])
+                        & (fit[f"{p}_true"] <= fit[f"{p}_high"])).sum())
+                for p in ("gamma", "r0_C")}
+        lines += ["", f"True gamma (subjects' mean) inside the 95 % interval in "
+                  f"{held['gamma']} of {len(fit)} conditions; true r0/C in "
+                  f"{held['r0_C']} of {len(fit)}."]
     return lines
 
 

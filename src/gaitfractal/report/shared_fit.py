@@ -16,61 +16,53 @@ def _g(v: float) -> str:
 
 
 def shared_summary(params: pd.DataFrame, *, wall_time: float | None = None,
-                   n_seeds: int | None = None) -> str:
-    """Markdown summary of the per-parameter table of :func:`~gaitfractal.fit.shared_tables`.
+                   alpha: float = 0.05) -> str:
+    """Markdown summary of the shared fit's table (:func:`~gaitfractal.fit.shared_tables`).
 
-    Parameters
-    ----------
-    params : DataFrame
-        The ``params`` table (with ``truth`` where known).
-    wall_time : float, optional
-        Seconds the fit took (with its profile).
-    n_seeds : int, optional
-        Seeds per candidate, for the text.
-
-    Returns
-    -------
-    str
-        A table (parameter, start, estimate, 95 % interval and its kind, truth) and a
-        line on convergence, objective, candidates and time.
+    The model's adequacy comes first (conditions whose posterior predictive p is below
+    ``alpha``), then one row per parameter (median, 95 % interval, whether the data
+    narrowed the prior, truth where known), then the sampler's diagnostics.
 
     Examples
     --------
-    >>> row = {"parameter": "gamma", "start": 0.035, "estimate": 0.0201, "low": 0.017,
-    ...        "high": 0.024, "interval": "profile", "interval_open": "",
-    ...        "objective": 9.5, "initial_objective": 3500.0, "converged": True,
-    ...        "reason": "Optimization terminated successfully.", "n_candidates": 90,
-    ...        "n_profile_candidates": 60, "xatol": 0.02, "fatol": 0.5, "truth": 0.02}
-    >>> print(shared_summary(pd.DataFrame([row]), wall_time=600))  # doctest: +NORMALIZE_WHITESPACE
-    | parameter | start | estimate | 95 % interval | truth |
-    |---|---|---|---|---|
-    | gamma | 0.035 | 0.0201 | [0.017, 0.024] (profile) | 0.02 |
+    >>> rows = [{"param": "gamma", "condition": "", "median": 0.0201, "low": 0.017,
+    ...          "high": 0.024, "prior_only": False, "predictive_p": np.nan},
+    ...         {"param": "A", "condition": "slow-free", "median": 2.1, "low": 1.5,
+    ...          "high": 2.9, "prior_only": False, "predictive_p": 0.4}]
+    >>> t = pd.DataFrame(rows).assign(rhat=1.02, ess=900.0, acceptance=0.2)
+    >>> print(shared_summary(t, wall_time=42))  # doctest: +NORMALIZE_WHITESPACE
+    The shared model fits every condition (posterior predictive p: slow-free 0.4).
     <BLANKLINE>
-    Converged (xatol 0.02 in log parameter, fatol 0.5): Optimization terminated successfully.
-    Objective 3.5e+03 -> 9.5 after 90 candidates; 60 more for the profile; 10.0 min.
+    | parameter | median [95 % interval] |
+    |---|---|
+    | gamma | 0.0201 [0.017, 0.024] |
+    | A (slow-free) | 2.1 [1.5, 2.9] |
+    <BLANKLINE>
+    Sampler: R-hat 1.02, effective sample size 900, acceptance 0.2; 42 s.
     """
-    has_truth = "truth" in params.columns
-    head = "| parameter | start | estimate | 95 % interval |" + (" truth |" if has_truth
-                                                                  else "")
-    lines = [head, "|---" * (5 if has_truth else 4) + "|"]
+    has_truth = "truth" in params.columns and params["truth"].notna().any()
+    A = params[params["param"] == "A"]
+    bad = A[A["predictive_p"] < alpha]
+    fine = ", ".join(f"{r.condition} {r.predictive_p:.2g}" for r in A.itertuples()
+                     if not r.predictive_p < alpha)
+    if bad.empty:
+        lines = [f"The shared model fits every condition (posterior predictive p: {fine})."]
+    else:
+        lines = ["The shared model does not fit " + ", ".join(
+            f"{r.condition} (posterior predictive p = {r.predictive_p:.2g} < {alpha:g})"
+            for r in bad.itertuples()) + ": its parameters are the closest the model "
+            "comes, not estimates." + (f" It fits {fine}." if fine else "")]
+    head = "| parameter | median [95 % interval] |" + (" truth |" if has_truth else "")
+    lines += ["", head, "|---|---|" + ("---|" if has_truth else "")]
     for r in params.itertuples(index=False):
-        if r.interval:
-            lo = ("< " if r.interval_open in ("lower", "both") else "") + _g(r.low)
-            hi = ("> " if r.interval_open in ("upper", "both") else "") + _g(r.high)
-            iv = f"[{lo}, {hi}] ({r.interval}{', open' if r.interval_open else ''})"
-        else:
-            iv = "not profiled"
-        cells = [r.parameter, _g(r.start), _g(r.estimate), iv]
+        name = f"A ({r.condition})" if r.param == "A" else r.param
+        note = " (prior only)" if bool(r.prior_only) else ""
+        cells = [name, f"{_g(r.median)} [{_g(r.low)}, {_g(r.high)}]{note}"]
         if has_truth:
             cells.append(_g(r.truth))
-        lines.append("| " + " | ".join(map(str, cells)) + " |")
+        lines.append("| " + " | ".join(cells) + " |")
     r = params.iloc[0]
-    status = "Converged" if bool(r.converged) else "Not converged"
-    seeds = f" ({n_seeds} seeds per candidate)" if n_seeds else ""
-    tail = f"; {wall_time / 60:.1f} min" if wall_time is not None else ""
-    lines += ["", f"{status} (xatol {_g(r.xatol)} in log parameter, fatol {_g(r.fatol)}): "
-              f"{r.reason}",
-              f"Objective {_g(r.initial_objective)} -> {_g(r.objective)} after "
-              f"{int(r.n_candidates)} candidates{seeds}; "
-              f"{int(r.n_profile_candidates)} more for the profile{tail}."]
+    tail = f"; {wall_time:.0f} s" if wall_time is not None else ""
+    lines += ["", f"Sampler: R-hat {r.rhat:.3g}, effective sample size {r.ess:.0f}, "
+              f"acceptance {r.acceptance:.2g}{tail}."]
     return "\n".join(lines) + "\n"

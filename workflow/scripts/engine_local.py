@@ -1,0 +1,61 @@
+"""The engine's refinement designs: for every condition of the data, model series drawn
+around its posterior on the global emulator, simulated and processed as this database's
+records are, with held-out replicates that measure the local emulator's error
+(docs/method.md §4.3). A fit key that leaves these untouched reuses them."""
+
+import sys
+import time
+from typing import TYPE_CHECKING
+
+import pandas as pd
+
+from gaitfractal.data import cleaning_for
+from gaitfractal.fit import check_design, design_stamp, local_designs, model_base, simulate_design
+from gaitfractal.io import git_commit, read_table, write_table
+from gaitfractal.model import SCPGParams
+from gaitfractal.settings import (
+    AnalysisSettings,
+    CleaningSettings,
+    EngineSettings,
+    FitSettings,
+    ModelSettings,
+)
+
+if TYPE_CHECKING:
+    from snakemake.script import snakemake
+
+sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
+
+p = snakemake.params
+db = snakemake.wildcards.database
+engine = EngineSettings.from_config(p.engine)
+model = ModelSettings.from_config(p.model)
+analysis = AnalysisSettings.from_config(p.analysis)
+cleaning = cleaning_for(db, CleaningSettings.from_config(p.cleaning))
+by = tuple(p.by.split(","))
+free = FitSettings.from_config(p.fit).free
+base = SCPGParams(**model.overrides())
+
+
+def simulate(points):
+    return simulate_design(points, base, analysis=analysis, cleaning=cleaning,
+                           n_jobs=snakemake.threads)
+
+
+design = pd.concat([read_table(f) for f in snakemake.input.design], ignore_index=True)
+observed = read_table(snakemake.input.summary)
+start = time.perf_counter()
+try:
+    check_design(design, design_stamp({**p.design, **p.model, **p.analysis, **p.cleaning},
+                                      database=db))
+    table = local_designs(observed, design, engine, simulate, by=by, free=free,
+                          base=model_base(observed, model, by),
+                          log=lambda line: print(line, file=sys.stderr, flush=True))
+except ValueError as err:  # the reason on the console too, not only in the log
+    print(f"error: {err}", file=sys.stderr)
+    sys.__stderr__.write(f"\nerror in the engine's refinement design of {db}:\n{err}\n")
+    sys.exit(1)
+table["commit"] = git_commit(snakemake.scriptdir)
+write_table(table, snakemake.output[0])
+print(f"engine: {len(table)} refinement series in {time.perf_counter() - start:.1f} s",
+      file=sys.stderr)
