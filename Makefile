@@ -57,10 +57,10 @@ reproduce: $(STAMP)
 	@$(T0); $(SMK) $(if $(CONFIG),--config $(CONFIG)) && \
 	$(call REPORT,$(DB)) $(if $(CONFIG),--config $(CONFIG)); $(TSAVE)
 
-## The whole pipeline offline, on the synthetic cohort, then its report
+## The whole pipeline offline, on the synthetic cohort (with the shared fit), then its report
 demo: $(STAMP)
-	@$(T0); $(SMK) --config database=synthetic $(CONFIG) && \
-	$(call REPORT,synthetic) --config database=synthetic $(CONFIG); $(TSAVE)
+	@$(T0); $(SMK) --config database=synthetic fit_shared=true $(CONFIG) && \
+	$(call REPORT,synthetic) --config database=synthetic fit_shared=true $(CONFIG); $(TSAVE)
 
 .PHONY: sensitivity multifractality
 ## One-at-a-time sensitivity of h0, sigma and verdicts to estimator and cleaning choices

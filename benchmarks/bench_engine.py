@@ -4,16 +4,18 @@ recovery, with the grid fit's time on the same data beside it.
 1. A global design over (A, gamma, r0, C, length, f0): its simulation cost per point.
 2. For each truth below, a 10-subject cohort simulated at it (the subjects' lengths
    2500-3500 strides, the normal pace), processed as records are, then fitted through the
-   engine (global emulator -> posterior -> two rounds of: design points drawn around
-   the posterior, a local emulator with its held-out error at posterior draws, the
-   posterior again -> predictive check): seconds per fit after the design,
-   the local emulator's error in SDs of one series, whether each 95 % interval holds the
-   truth.
+   engine: its refinement design (global emulator -> posterior -> design points drawn
+   around it, held-out replicates at posterior draws; the pipeline's cached job), then
+   the fit from the designs (local emulator, its error, posterior, predictive check):
+   seconds of each, the local emulator's error in SDs of one series, whether each 95 %
+   interval holds the truth.
 3. The 1-D grid fit of A alone (gamma, r0, C at their truths) on the first cohort, timed
    in the same run.
+4. The shared fit of the paper's six conditions (gamma, r0n, B, C common, A per
+   condition), timed beside the grid fit of A per condition on the same cohorts.
 
 Writes results/bench/bench_engine.md. Run: ``.venv/bin/python benchmarks/bench_engine.py
-[--points 2048] [--n-jobs 2]`` (about 3-5 minutes on 2 cores).
+[--points 2048] [--n-jobs 2]`` (about 4-6 minutes on 2 cores).
 """
 
 from __future__ import annotations
@@ -27,12 +29,13 @@ import numpy as np
 import pandas as pd
 from _summary import write_summary
 
-from gaitfractal.fit import fit_condition, simulation_table
+from gaitfractal.fit import fit_cohort, fit_condition, simulation_table
 from gaitfractal.fit._emulator import design_points, simulate_design
-from gaitfractal.fit._engine import fit_condition_engine
+from gaitfractal.fit._engine import fit_from_design, local_design
 from gaitfractal.fit._posterior import condition_stats
+from gaitfractal.fit._shared import condition_emulator, fit_shared, shared_r0, shared_start
 from gaitfractal.model import SCPGParams
-from gaitfractal.paper import PACE_F0
+from gaitfractal.paper import PACE_F0, PAPER_A
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, EngineSettings
 from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS
 
@@ -50,9 +53,8 @@ ENGINE = EngineSettings(seed=SEED, length_min=BOUNDS["n_strides"][0],
                         f0_max=BOUNDS["f0"][1])
 
 
-def _cohort(truth: dict, k: int, simulate) -> pd.DataFrame:
+def _cohort(truth: dict, k: int, simulate, f0: float = PACE_F0["normal"]) -> pd.DataFrame:
     rng = np.random.default_rng([SEED, k])
-    f0 = PACE_F0["normal"]
     pts = pd.DataFrame([{**truth, "n_strides": int(rng.integers(2500, 3500)), "f0": f0}
                         for _ in range(10)])
     pts["seed"] = rng.integers(2 ** 32, size=10)
@@ -61,6 +63,61 @@ def _cohort(truth: dict, k: int, simulate) -> pd.DataFrame:
 
 def _last(check: pd.DataFrame) -> pd.DataFrame:
     return check[check["round"] == check["round"].max()]
+
+
+def _shared(table, simulate, analysis, cleaning, base, n_jobs) -> str:
+    """4. The shared fit of the paper's six conditions (10 subjects each, the model's
+    defaults with the paper's A), timed beside the grid fit of A per condition."""
+    f0n = base.f0n
+    conds, ems, rows, observed, t_local = [], [], [], [], 0.0
+    for i, ((pace, met), A) in enumerate(PAPER_A.items()):
+        f0 = PACE_F0[pace]
+        r0 = shared_r0(base.r0n, base.B, f0, f0n)
+        truth = {"A": A, "gamma": base.gamma, "r0": r0, "C": base.C}
+        obs = _cohort(truth, 100 + i, simulate, f0=f0)
+        label = f"{pace}-{'metronome' if met else 'free'}"
+        cond = condition_stats(label, obs[list(ENGINE_STATS)].to_numpy(),
+                               obs.n_strides.to_numpy(), f0)
+        t0 = time.perf_counter()
+        local = local_design(cond, table, simulate, ENGINE, key=1000 + 100 * i)
+        t_local += time.perf_counter() - t0
+        fit = fit_from_design(cond, table, local, ENGINE, key=1000 + 100 * i)
+        s = fit.summary.set_index("param")["median"]
+        rows.append({"condition": label, "f0": f0, **{p: s[p] for p in ENGINE_PARAMS}})
+        conds.append(cond)
+        ems.append(condition_emulator(local, table, ENGINE))
+        observed.append(obs.assign(pace=pace, metronome=met, subject=[str(j) for j in range(10)],
+                                   sigma=np.exp(obs.log_sigma), cv=np.exp(obs.log_cv)))
+    start = shared_start(pd.DataFrame(rows), [c.label for c in conds], f0n=f0n, B=base.B,
+                         r0_max=ENGINE.r0_max)
+    t0 = time.perf_counter()
+    fit = fit_shared(conds, ems, ENGINE, f0n=f0n, start=start, key=5000)
+    t_shared = time.perf_counter() - t0
+    s = fit.summary.set_index("param")
+    truth = {"gamma": base.gamma, "r0n/C": base.r0n / base.C, "B": base.B}
+    held = {p: bool(s.loc[p, "low"] <= v <= s.loc[p, "high"]) for p, v in truth.items()}
+    held.update({c.label: bool(s.loc[f"A[{c.label}]", "low"] <= A <= s.loc[f"A[{c.label}]",
+                                                                           "high"])
+                 for c, A in zip(conds, PAPER_A.values(), strict=True)})
+    obs = pd.concat(observed, ignore_index=True)
+    t0 = time.perf_counter()
+    fit_cohort(obs, seeds=range(20), A_grid=np.geomspace(0.25, 32, 15), n_boot=200,
+               subjects=False, analysis=analysis, cleaning=cleaning, n_jobs=n_jobs,
+               rng=np.random.default_rng(SEED))
+    t_grid = time.perf_counter() - t0
+    print(f"4. shared fit of 6 conditions: {t_shared:.1f} s (refinement designs "
+          f"{t_local:.0f} s); R-hat {fit.posterior.diagnostics['rhat']:.3f}; grid fit of A "
+          f"per condition {t_grid:.1f} s")
+    print(s.round(4).to_string())
+    return (f"shared fit (gamma, r0n, B, C common, A per condition) of the paper's six "
+            f"conditions, 10 subjects each at the model's defaults: {t_shared:.1f} s once "
+            f"the designs exist (target 2 min; the six refinement designs {t_local:.0f} s); "
+            + "; ".join(f"{p} {s.loc[p, 'median']:.3g} [{s.loc[p, 'low']:.3g}, "
+                        f"{s.loc[p, 'high']:.3g}]" for p in ("gamma", "r0n/C", "B"))
+            + f"; intervals holding the truth {sum(held.values())} of {len(held)} (gamma, "
+            f"r0n/C, B, six A); R-hat {fit.posterior.diagnostics['rhat']:.2f}; the grid fit "
+            f"of A per condition (gamma, r0n, C fixed at their truths) {t_grid:.1f} s in "
+            "the same run")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -84,36 +141,41 @@ def main(argv: list[str] | None = None) -> int:
     items = [f"global design: {args.points} points in {t_design:.0f} s "
              f"({t_design / args.points * 1e3:.0f} ms a point with {args.n_jobs} worker(s)); "
              f"{int((~table.ok).sum())} points failed or degenerate"]
-    hits, times = [], []
+    hits, times, local_times, errors = [], [], [], []
     for k, truth in enumerate(TRUTHS):
         obs = _cohort(truth, k, simulate)
         cond = condition_stats(f"truth {k}", obs[list(ENGINE_STATS)].to_numpy(),
                                obs.n_strides.to_numpy(), PACE_F0["normal"])
         t0 = time.perf_counter()
-        fit = fit_condition_engine(cond, table, simulate, ENGINE, key=10 * k)
+        local = local_design(cond, table, simulate, ENGINE, key=10 * k)
+        t_local = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        fit = fit_from_design(cond, table, local, ENGINE, key=10 * k)
         dt = time.perf_counter() - t0
         times.append(dt)
+        local_times.append(t_local)
         s = fit.summary.set_index("param")
         truth_all = {**truth, "r0/C": truth["r0"] / truth["C"]}
         inside = {p: bool(s.loc[p, "low"] <= v <= s.loc[p, "high"]) for p, v in truth_all.items()}
         hits.extend(inside.values())
         d = fit.posterior.diagnostics
-        print(f"2.{k} truth {truth}: fit in {dt:.1f} s ({fit.n_design} local series), "
-              f"predictive p {fit.predictive_p:.2f}, R-hat {d['rhat']:.3f}, "
-              f"ESS {d['ess']:.0f}")
+        err = _last(fit.emulator_check).error_sd.max()
+        errors.append(err)
+        print(f"2.{k} truth {truth}: refinement design {t_local:.1f} s ({len(local)} "
+              f"series), fit {dt:.1f} s, predictive p {fit.predictive_p:.2f}, R-hat "
+              f"{d['rhat']:.3f}, ESS {d['ess']:.0f}")
         print(s.round(4).to_string())
-        print("   local emulator error (SD of one series) by round:",
-              "; ".join(f"{r['round']}: {r.stat} {r.error_sd:.2f}"
-                        for _, r in fit.emulator_check.iterrows()))
+        print("   local emulator error (SD of one series):",
+              "; ".join(f"{r.stat} {r.error_sd:.2f}" for _, r in fit.emulator_check.iterrows()))
         items.append(
             f"truth A={truth['A']:g}, gamma={truth['gamma']:g}, r0={truth['r0']:g}, "
-            f"C={truth['C']:g}: fitted in {dt:.1f} s ({fit.n_design} local series); "
+            f"C={truth['C']:g}: refinement design {t_local:.1f} s ({len(local)} series), "
+            f"then the fit {dt:.1f} s; "
             + "; ".join(f"{p} {s.loc[p, 'median']:.3g} [{s.loc[p, 'low']:.3g}, "
                         f"{s.loc[p, 'high']:.3g}]{'' if inside[p] else ' (misses)'}"
                         f"{' prior-only' if s.loc[p, 'prior_only'] else ''}"
                         for p in [*ENGINE_PARAMS, "r0/C"])
-            + f"; emulator error at the posterior (last round) "
-            f"{_last(fit.emulator_check).error_sd.max():.2f} SD at most; "
+            + f"; emulator error at the posterior {err:.2f} SD at most; "
             f"predictive p {fit.predictive_p:.2f}")
     # 3. the grid fit of A alone on the first cohort, same run
     truth = TRUTHS[0]
@@ -131,11 +193,15 @@ def main(argv: list[str] | None = None) -> int:
     t_grid = time.perf_counter() - t0
     print(f"3. grid fit of A alone (15 A x 20 seeds): {t_grid:.1f} s, A = {res.A:.3g} "
           f"[{res.A_low:.3g}, {res.A_high:.3g}]")
-    items.append(f"seconds per engine fit (4 parameters, after the global design): "
-                 f"{', '.join(f'{t:.1f}' for t in times)}; the 1-D grid fit of A alone on "
-                 f"the first cohort (15 A x 20 seeds, 200 bootstraps) {t_grid:.1f} s in the "
-                 f"same run ({t_grid / np.mean(times):.1f}x)")
-    items.append(f"95 % intervals holding the truth: {sum(hits)} of {len(hits)}")
+    items.append(f"seconds per engine fit of 4 parameters once the designs exist: "
+                 f"{', '.join(f'{t:.1f}' for t in times)} (target 10 s); its refinement "
+                 f"design {', '.join(f'{t:.0f}' for t in local_times)} s (simulated once, "
+                 f"cached as a job); the 1-D grid fit of A alone on the first cohort (15 A x "
+                 f"20 seeds, 200 bootstraps) {t_grid:.1f} s in the same run")
+    items.append(f"95 % intervals holding the truth: {sum(hits)} of {len(hits)}; the local "
+                 f"emulator's largest error per fit {', '.join(f'{e:.2f}' for e in errors)} "
+                 "SD of one series (aim 0.2)")
+    items.append(_shared(table, simulate, analysis, cleaning, base, args.n_jobs))
     path = write_summary("bench_engine", "Inference engine (emulated synthetic likelihood)",
                          f"{args.n_jobs} worker process(es), {args.points} global points",
                          items)

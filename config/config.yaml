@@ -164,14 +164,14 @@ engine_degree: 3                # total degree of the global emulator's polynomi
 engine_local_degree: 2          # ... and of the local emulators'
 engine_rounds: 1                # refinements: points around the posterior, local emulator,
                                 # posterior
-engine_local_points: 512        # design points per refinement
+engine_local_points: 384        # design points per refinement
 engine_spread: 1.5              # their spread over the posterior's (covariance ratio)
-engine_check_points: 24         # held-out points (posterior draws) measuring the emulator's error
+engine_check_points: 16         # held-out points (posterior draws) measuring the emulator's error
                                 # ...
 engine_check_replicates: 8      # ... with this many series each
 engine_walkers: 32              # sampler: emcee walkers ...
-engine_steps: 3000              # ... steps per walker ...
-engine_burn: 1000               # ... of which discarded
+engine_steps: 2000              # ... steps per walker ...
+engine_burn: 700                # ... of which discarded
 engine_covariance: ""           # covariance of the observed mean: data, model, or "" (data from k +
                                 # 2 subjects)
 
@@ -210,7 +210,7 @@ calibration_variants: C_reading=fwhm,standardize=false  # model variants the fit
 calibration_variant_cohorts: 10  # cohorts per variant
 calibration_chunk: 10           # cohorts per job
 calibration_subjects: 10        # subjects per cohort ...
-calibration_length_min: 2500    # ... of lengths from ...
+calibration_length_min: 1500    # ... of lengths from ...
 calibration_length_max: 3500    # ... to
 calibration_f0_min: 0.75        # cohort pace f0 (Hz) from ...
 calibration_f0_max: 1.05        # ... to

@@ -1082,7 +1082,7 @@ class CalibrationSettings(ConfigGroup):
         10, minimum=2,
         description="Subjects per cohort.", comment="subjects per cohort ...")
     length_min: int = setting(
-        2500, minimum=100,
+        1500, minimum=100,
         description="Shortest subject series (strides).", comment="... of lengths from ...")
     length_max: int = setting(
         3500, minimum=100,
@@ -1212,7 +1212,7 @@ class EngineSettings(ConfigGroup):
                      "emulator, the posterior again."),
         comment="refinements: points around the posterior, local emulator, posterior")
     local_points: int = setting(
-        512, minimum=16,
+        384, minimum=16,
         description="Design points per refinement.", comment="design points per refinement")
     spread: float = setting(
         1.5, minimum=1,
@@ -1220,7 +1220,7 @@ class EngineSettings(ConfigGroup):
                      "(ratio of covariances)."),
         comment="their spread over the posterior's (covariance ratio)")
     check_points: int = setting(
-        24, minimum=2,
+        16, minimum=2,
         description="Held-out posterior draws per refinement that measure the emulator's error.",
         comment="held-out points (posterior draws) measuring the emulator's error ...")
     check_replicates: int = setting(
@@ -1230,10 +1230,10 @@ class EngineSettings(ConfigGroup):
         32, minimum=8,
         description="emcee walkers.", comment="sampler: emcee walkers ...")
     steps: int = setting(
-        3000, minimum=10,
+        2000, minimum=10,
         description="Steps per walker.", comment="... steps per walker ...")
     burn: int = setting(
-        1000, minimum=0,
+        700, minimum=0,
         description="Steps discarded per walker.", comment="... of which discarded")
     covariance: str = setting(
         "", enum=("", "data", "model"),

@@ -17,7 +17,8 @@ import sys
 from datetime import datetime
 from pathlib import Path
 
-TABLES = ("results/synthetic/tables/*.tsv", "results/model/*.tsv")
+TABLES = ("results/synthetic/tables/*.tsv", "results/model/*.tsv",
+          "results/model/calibration/*.tsv")
 FIGURES = ("results/synthetic/figures/*", "results/model/figures/*")
 
 
@@ -106,7 +107,8 @@ def main(argv: list[str] | None = None) -> int:
         lines.append(f"- {len(failed)} SLURM job(s) did not complete")
     lines.append(
         f"- tables: {len(same_t)} of {len(same_t) + len(differ_t)} byte-identical to the "
-        "local run (`results/synthetic/tables/*.tsv`, `results/model/*.tsv`)"
+        "local run (`results/synthetic/tables/*.tsv`, `results/model/*.tsv`, "
+        "`results/model/calibration/*.tsv`)"
         + (f"; differing: {', '.join(differ_t)}" if differ_t else "")
     )
     lines.append(

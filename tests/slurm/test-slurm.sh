@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# make test-slurm: the demo (database=synthetic) through profiles/slurm on a single-node
+# make test-slurm: the demo (database=synthetic) and a small calibration (make calibrate
+# with 6 cohorts in 3 jobs) through profiles/slurm on a single-node
 # SLURM started by tests/slurm/local-slurm.sh, checked against a local `snakemake -j2` run
 # of the same checkout: the tables must be byte-identical (and the figures, which the
 # pipeline writes without timestamps). Writes results/timings/slurm.md for `make readme`.
@@ -35,17 +36,20 @@ echo "slurm-no-account: true" >>"$WORK/profile/config.yaml"
 export PATH="$BIN:$PATH"
 commit=$(git -C "$REPO" describe --always --dirty 2>/dev/null || echo unknown)
 
+# the demo's targets and a small calibration (its chunk jobs spread like the records')
+CALIBRATION="calibration_cohorts=4 calibration_variant_cohorts=1 calibration_chunk=2"
 echo "test-slurm: local reference run ($WORK/local, -j$JOBS)" >&2
 t0=$(date +%s)
-(cd "$WORK/local" && snakemake -s "$REPO/Snakefile" -j"$JOBS" --config database=synthetic \
-  >snakemake.log 2>&1) || { tail -40 "$WORK/local/snakemake.log"; exit 1; }
+(cd "$WORK/local" && snakemake -s "$REPO/Snakefile" -j"$JOBS" all calibrate \
+  --config database=synthetic $CALIBRATION >snakemake.log 2>&1) ||
+  { tail -40 "$WORK/local/snakemake.log"; exit 1; }
 local_s=$(( $(date +%s) - t0 ))
 
 last_job=$(squeue -h --states=all -o %i | sort -n | tail -1)
 echo "test-slurm: SLURM run ($WORK/slurm, profiles/slurm; local run took ${local_s} s)" >&2
 t0=$(date +%s)
 (cd "$WORK/slurm" && snakemake -s "$REPO/Snakefile" --workflow-profile "$WORK/profile" \
-  --config database=synthetic >snakemake.log 2>&1) ||
+  all calibrate --config database=synthetic $CALIBRATION >snakemake.log 2>&1) ||
   { tail -60 "$WORK/slurm/snakemake.log"; exit 1; }
 slurm_s=$(( $(date +%s) - t0 ))
 scontrol show job -o >"$WORK/scontrol-jobs.txt"

@@ -62,6 +62,22 @@ def band_covariate(wildcards):
     return config["band_covariate"] or str(preset(wildcards.database).get("bands", ""))
 
 
+def get_headline_input(wildcards):
+    """The headline's tables; the shared fit's when it is on (fit_shared=true)."""
+    res = f"results/{wildcards.database}"
+    out = {
+        "reproduction": f"{res}/tables/reproduction.tsv",
+        "fit": f"{res}/tables/fit_parameters.tsv",
+        "effect": f"{res}/tables/metronome_effect.tsv",
+        "paper_model": "results/model/paper_model_fit.tsv",
+        "summary": f"{res}/tables/holder_summary.tsv",
+        "records": f"{res}/tables/records.tsv",
+    }
+    if config["fit_shared"]:
+        out["shared"] = f"{res}/tables/fit_shared.tsv"
+    return out
+
+
 def get_headline_groups_input(wildcards):
     res = f"results/{wildcards.database}"
     out = {

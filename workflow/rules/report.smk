@@ -83,12 +83,7 @@ rule reproduction:
 
 rule headline:
     input:
-        reproduction="results/{database}/tables/reproduction.tsv",
-        fit="results/{database}/tables/fit_parameters.tsv",
-        effect="results/{database}/tables/metronome_effect.tsv",
-        paper_model="results/model/paper_model_fit.tsv",
-        summary="results/{database}/tables/holder_summary.tsv",
-        records="results/{database}/tables/records.tsv",
+        unpack(get_headline_input),
     output:
         report(
             "results/{database}/tables/headline.md",

@@ -686,7 +686,7 @@ properties:
   engine_local_points:
     type: integer
     minimum: 16
-    default: 512
+    default: 384
     description: Design points per refinement.
   engine_spread:
     type: number
@@ -696,7 +696,7 @@ properties:
   engine_check_points:
     type: integer
     minimum: 2
-    default: 24
+    default: 16
     description: Held-out posterior draws per refinement that measure the emulator's error.
   engine_check_replicates:
     type: integer
@@ -711,12 +711,12 @@ properties:
   engine_steps:
     type: integer
     minimum: 10
-    default: 3000
+    default: 2000
     description: Steps per walker.
   engine_burn:
     type: integer
     minimum: 0
-    default: 1000
+    default: 700
     description: Steps discarded per walker.
   engine_covariance:
     type: string
@@ -861,7 +861,7 @@ properties:
   calibration_length_min:
     type: integer
     minimum: 100
-    default: 2500
+    default: 1500
     description: Shortest subject series (strides).
   calibration_length_max:
     type: integer

@@ -15,5 +15,6 @@ inp = snakemake.input
 text = headline_markdown(read_table(inp.reproduction), read_table(inp.fit),
                          read_table(inp.paper_model), read_table(inp.summary),
                          read_table(inp.records), database=snakemake.wildcards.database,
-                         effect=read_table(inp.effect))
+                         effect=read_table(inp.effect),
+                         shared=read_table(inp.shared) if inp.get("shared") else None)
 write_text(snakemake.output[0], text)

@@ -1,99 +1,35 @@
-"""Stage 5 of the data flow: simulation-based fits of the SCPG model, with uncertainty.
+"""Stage 5 of the data flow: the fit of the SCPG model to the data, with uncertainty.
 
-West & Scafetta (2003) chose the SCPG parameters by hand and showed one realisation.
-This module estimates them by the simulated method of moments (docs/method.md §4):
-the summary statistics of the cleaned stride series (Hölder h0 and sigma from the
-Gaussian fit of the local-exponent histogram, stride CV, DFA alpha) are matched to those
-of simulated series of the same lengths.
+West & Scafetta (2003) chose the SCPG parameters by hand. This package estimates them by
+an emulated synthetic likelihood, the inference engine (docs/method.md §4.3): one path
+from a condition's observed statistics to a posterior.
 
-Architecture
-------------
-The expensive step is simulating and analysing series. :func:`simulation_table`
-(``fit._table``) does it once per condition: for each A on a grid and each
-seed, the statistics of one simulated series. Everything else is arithmetic on that table
-(``fit._curve``): :func:`fit_condition` (cohort fit), :func:`fit_subjects`
-(one fit per subject), and their bootstrap replicates over subjects and over seeds.
-:func:`fit_cohort` runs every condition (coarse grid, local refinement, fits;
-``fit._per_condition``). A condition is a group of the observed table's rows
-sharing the values of the columns ``by``: the paper's six (pace, metronome) conditions by
-default, or any grouping, e.g. ``by=("condition",)`` for named groups or age bands
-(``fit._design``: :func:`split_conditions`; without ``pace`` in ``by`` a
-group walks at its own pace, so f0n = f0 and r0 = r0n).
-:func:`fit_surface_cohort` (``fit._surface``) fits more than A: A with the
-chain's correlation range r0n, and optionally the walker's step C, on a product grid
-(:func:`surface_table`, common random numbers across every node), interpolated by
-tensor-product PCHIP in the log parameters (:class:`Surface`), with the same objective,
-weights and bootstraps (:func:`fit_surface`, :func:`fit_surface_subjects`); ``fit_data``
-chooses it when ``fit_params`` is "A,r0n" or "A,r0n,C".
-:func:`paper_model_table` / :func:`fit_paper_model` fit the paper's own model figures
-(9, 10; ``fit._paper_model``);
-:func:`fit_shared` is the optional global fit of (gamma, r0n, B, C;
-``fit._shared``). Results are frozen objects
-(``fit._results``); :func:`metronome_effect` tests the metronome's effect
-on the per-subject fits with one difference per subject (``fit._effects``).
-The ``fit_data``, ``fit_paper`` and
-``fit_shared_data`` functions run them from the settings, as the pipeline does.
+* ``fit._emulator``: a Sobol design of model series over the prior box of (A, gamma, r0,
+  C, length, f0) (:func:`design_points`), each simulated and processed as records are
+  (:func:`simulate_design`), and a ridge-polynomial emulator of the mean and covariance
+  of their statistics (:func:`fit_emulator`);
+* ``fit._posterior``: a condition's likelihood, with the subjects' own covariance or the
+  emulator's, plus the emulator's measured error (:func:`condition_loglik`), emcee
+  sampling with diagnostics (:func:`sample_posterior`) and the predictive check;
+* ``fit._engine``: one condition's refinement design around its posterior
+  (:func:`local_design`), its fit from the designs (:func:`fit_from_design`), each
+  subject's A (:func:`subject_fits`), and every condition of an observed table
+  (:func:`local_designs`, :func:`fit_data_engine`; the conditions are the groups of
+  ``by``, :func:`split_conditions` in ``fit._design``);
+* ``fit._engine_tables``: the tables the pipeline writes (:func:`fit_tables`);
+* ``fit._shared``: the shared fit, gamma, r0n, B and C common to the conditions and A per
+  condition, as one joint likelihood (:func:`fit_shared`);
+* ``fit._calibration``: the calibration of the engine's intervals on cohorts of known
+  truth (:func:`calibrate_cohort`, :func:`coverage_table`, :func:`calibration_verdict`;
+  docs/method.md §4.4);
+* ``fit._effects``: the metronome's effect on the per-subject A (:func:`metronome_effect`).
 
-Common random numbers (CRN)
----------------------------
-A seed fixes the inner-frequency series: :func:`~gaitfractal.model.inner_frequencies` is
-drawn once per seed and reused (through
-:func:`~gaitfractal.model.simulate_from_frequencies`) for every A. A changes only the
-deterministic oscillator, so each seed's statistics are a smooth-ish function of A and
-the objective does not jitter between candidate values. The same seed list is used for
-every condition and every candidate of the shared parameters, and for every node of a
-surface fit's grid: a seed's draws are the same whatever r0n and C, which only filter
-the same chain innovations and scale the same walker steps.
-
-Aggregation (the same on both sides)
-------------------------------------
-* cohort statistic  = mean over subjects of the per-subject statistics;
-* simulated statistic = mean over seeds of the per-seed statistics, where the seeds'
-  series lengths cycle through the subjects' lengths (seed i gets the length of subject
-  i mod n_subjects), so the ensemble has the cohort's mix of lengths.
-The simulated means are interpolated in log A by a monotone cubic (PCHIP, exact for
-statistics linear in log A) between grid values; they are never extrapolated.
-
-Objective and weights
----------------------
-``D(A) = sum_k w_k (obs_k - sim_k(A))^2`` over the chosen statistics k, with
-``w_k = 1 / (Var_boot(obs_k) + Var_seeds(k) / n_seeds)``: the bootstrap variance over
-subjects of the cohort mean (``n_boot < 2``: its infinite-replicate value
-``Var(ddof=0) / n``) plus the variance of the simulated mean over n_seeds seeds (the
-between-seed variance of one series, median over the grid; ``sim_noise=False`` drops
-this term). Where the bootstrap variance is zero or undefined (one subject) the model's
-between-seed variance divided by the number of subjects replaces it, and
-``weight_source`` says so. With these weights D is roughly chi-square with
-(n_stats - 1) degrees of freedom when the model fits; the statistics are strongly
-correlated (h0, alpha and cv all fall with A), so read it as a rough guide.
-
-The minimum is found on a fine grid (:data:`FINE_POINTS` per grid interval) of the
-interpolated objective and polished by bounded Brent; a fit at the first or last grid
-value is flagged in ``at_boundary``, and its interval is truncated by the grid.
-
-Uncertainty
------------
-Percentile intervals from bootstrap replicates: resampling subjects (observed side),
-resampling seeds (simulated side), and both at once (the reported ``A_low, A_high``).
-Per-subject fits use a parametric bootstrap (see :func:`fit_subjects`).
-
-Calibration
------------
-:func:`calibration_cohort` draws, processes and fits one synthetic cohort of known truth
-as the pipeline would; :func:`coverage`, :func:`estimate_inflation`,
-:func:`calibration_table` and :func:`verdict` score the intervals over many cohorts and
-estimate the widening factor ``fit_ci_inflation`` (:func:`inflate_interval`;
-``fit._calibration`` and ``fit._coverage``; the Markdown is
-:mod:`gaitfractal.report.calibration`'s).
-
-The inference engine (docs/method.md §4.3; not yet the pipeline's production fit) fits
-every parameter of a model series, (A, gamma, r0, C), by an emulated synthetic
-likelihood: a Sobol design of model series (:func:`design_points`,
-:func:`simulate_design`), an emulator of their statistics' mean and covariance
-(:func:`fit_emulator`), the likelihood of a condition's observed mean
-(:func:`condition_loglik`), emcee sampling with diagnostics (:func:`sample_posterior`)
-and a predictive check; :func:`fit_condition_engine` runs one condition's whole path
-(``fit._emulator``, ``fit._posterior``, ``fit._engine``).
+The grid fit of A alone by the simulated method of moments (``fit._table``,
+``fit._curve``, ``fit._per_condition``: :func:`simulation_table`, :func:`fit_condition`,
+:func:`fit_cohort`, :func:`fit_data`) is no longer the pipeline's fit; it stays as a
+cross-check in the benchmarks (§4.5). :func:`paper_model_table` / :func:`fit_paper_model`
+fit gamma to the paper's own model figures (9, 10; ``fit._paper_model``), a
+data-independent grid fit.
 
 Names are imported from their (private) modules on first use (PEP 562), so
 ``import gaitfractal.fit`` is cheap.

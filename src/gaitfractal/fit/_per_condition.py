@@ -6,7 +6,7 @@ seeds of a condition's :func:`~gaitfractal.fit.simulation_table`;
 runs every condition of a cohort (coarse grid, local refinement, fit with bootstrap
 intervals), and :func:`fit_data` runs it from the settings (docs/method.md §4). This
 one-dimensional grid fit of A is no longer the pipeline's fit (the inference engine is,
-§4.3): it stays as a cross-check in the benchmarks and as the calibration's fit. The
+§4.3): it stays as a cross-check in the benchmarks (§4.5). The
 conditions are the groups of the observed table by the columns ``by``
 (:func:`~gaitfractal.fit.split_conditions`, re-exported here with
 :class:`~gaitfractal.fit.ConditionData`).

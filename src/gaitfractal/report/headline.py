@@ -9,6 +9,7 @@ from gaitfractal.conditions import pace_rank
 from gaitfractal.estimators.reproduction import REPRODUCTION_SETTINGS
 from gaitfractal.estimators.stats import chi2_quantile
 from gaitfractal.report.groups import adequacy_line
+from gaitfractal.report.shared_fit import shared_summary
 
 __all__ = ["chaos_markdown", "headline_markdown", "maturation_markdown",
            "paper_model_markdown"]
@@ -143,7 +144,8 @@ def _surrogate_section(summary: pd.DataFrame) -> list[str]:
 def headline_markdown(reproduction: pd.DataFrame, fit: pd.DataFrame,
                       paper_model: pd.DataFrame, summary: pd.DataFrame,
                       records: pd.DataFrame, *, database: str,
-                      effect: pd.DataFrame | None = None) -> str:
+                      effect: pd.DataFrame | None = None,
+                      shared: pd.DataFrame | None = None) -> str:
     """Render the headline results of a run.
 
     Parameters
@@ -156,6 +158,8 @@ def headline_markdown(reproduction: pd.DataFrame, fit: pd.DataFrame,
     effect : DataFrame, optional
         metronome_effect.tsv (:func:`gaitfractal.fit.metronome_effect` of the per-subject
         fits); absent or empty, the section is left out.
+    shared : DataFrame, optional
+        fit_shared.tsv (:func:`gaitfractal.fit.shared_tables`, ``fit_shared=true``).
     """
     lines = []
     if database == "synthetic":
@@ -169,10 +173,13 @@ def headline_markdown(reproduction: pd.DataFrame, fit: pd.DataFrame,
               "surrogates (the estimator's noise for one series); all subjects, SD over the "
               "subjects' records; cohort, bootstrap over subjects; model, SD between seeds "
               "(the paper shows one realisation).", "",
-              "### Fitted forcing amplitude A per condition", ""]
+              "### The model fitted per condition (every parameter; method §4.3)", ""]
     lines += _fit_section(fit)
     if effect is not None and len(effect):
         lines += [""] + _subject_section(effect)
+    if shared is not None and len(shared):
+        lines += ["", "### Shared fit: gamma, r0n, B, C common to the six conditions, A per "
+                  "condition", "", shared_summary(shared).rstrip()]
     lines += ["", "### Multifractality check (observed width σ vs monofractal surrogates)", ""]
     lines += _surrogate_section(summary)
     alpha = summary.alpha - 1
