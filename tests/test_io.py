@@ -59,3 +59,11 @@ def test_tables_round_trip_with_text_subjects_and_no_temporary_left(tmp_path):
     assert back.subject.tolist() == ["01", "2"]
     assert back.x.iloc[1] == float("%.10g" % (1 / 3))
     assert [p.name for p in tmp_path.iterdir()] == ["t.tsv"]
+
+
+def test_stamps_read_back_as_text_even_when_all_digits(tmp_path):
+    t = pd.DataFrame({"settings_hash": ["0123456789012345", "00ab"], "commit": ["0001", "x"]})
+    write_table(t, tmp_path / "t.tsv")
+    back = read_table(tmp_path / "t.tsv")
+    assert back.settings_hash.tolist() == ["0123456789012345", "00ab"]
+    assert back.commit.tolist() == ["0001", "x"]

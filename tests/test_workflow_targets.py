@@ -143,7 +143,7 @@ def test_calibrate_target_and_the_synthetic_mirror(tmp_path):
     proc = run_snakemake(work, "database=synthetic", "synthetic_subjects=2",
                          "expected_records=12", *CALIBRATION, *SMALL, targets=("calibrate",),
                          extra=("--force", "calibration_coverage"), plain=True)
-    assert proc.returncode != 0 and "made with other settings" in proc.stderr
+    assert proc.returncode != 0 and "made with other settings" in proc.stdout + proc.stderr
     # the synthetic cohort, simulated and laid out as a mirror, then read as umwdb's are
     records = read(work / "results" / "synthetic" / "tables" / "records.tsv")
     assert len(records) == 2 * 6 and (records.n_kept > 0).all()

@@ -20,8 +20,9 @@ import pandas as pd
 
 __all__ = ["atomic_path", "git_commit", "read_table", "settings_hash", "write_table", "write_text"]
 
-#: Columns always read as strings.
-_TEXT_COLUMNS = {"subject": str}
+#: Columns always read as strings (subject ids; the stamps of stored results, whose hex
+#: digits may all be decimal ones).
+_TEXT_COLUMNS = {"subject": str, "settings_hash": str, "commit": str}
 
 
 def atomic_path(path: str | os.PathLike) -> Path:
@@ -39,7 +40,8 @@ def write_text(path: str | os.PathLike, text: str) -> None:
 
 
 def read_table(path: str | os.PathLike) -> pd.DataFrame:
-    """Read a tab-separated table written by :func:`write_table` (subject ids as text)."""
+    """Read a tab-separated table written by :func:`write_table` (subject ids and stamps
+    as text)."""
     return pd.read_csv(path, sep="\t", dtype=_TEXT_COLUMNS)
 
 

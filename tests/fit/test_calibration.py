@@ -11,6 +11,7 @@ import pandas as pd
 import pytest
 
 from gaitfractal.fit import (
+    VARIANT_TRUTHS,
     calibrate_cohort,
     calibration_plan,
     calibration_stamp,
@@ -41,8 +42,11 @@ def test_the_plan_draws_truths_from_the_prior_reproducibly():
     assert list(plan.variant) == ["none"] * 4 + ["standardize=false"] * 2
     b = ENGINE.bounds()
     for p in ("A", "gamma", "r0", "C"):
-        assert plan[p].between(*b[p]).all()
+        assert plan[p][:4].between(*b[p]).all()
     assert plan.f0.between(0.8, 1.0).all()
+    # the variants' cohorts sit at the fixed truths, in turn
+    assert plan.loc[4, ["A", "gamma", "r0", "C"]].tolist() == list(VARIANT_TRUTHS[0])
+    assert plan.loc[5, ["A", "gamma", "r0", "C"]].tolist() == list(VARIANT_TRUTHS[1])
     pd.testing.assert_frame_equal(plan, calibration_plan(CAL, ENGINE))
     other = calibration_plan(dataclasses.replace(CAL, seed=CAL.seed + 1), ENGINE)
     assert not np.allclose(other.A, plan.A)

@@ -59,7 +59,8 @@ _HOMES = {
     "._constants": ("DEFAULT_STATS", "FINE_POINTS", "MIN_SEEDS", "SHARED_PARAMS", "STATS"),
     "._curve": ("inflate_interval",),
     "._calibration": (
-        "CALIBRATION_PARAMS", "calibrate_cohort", "calibration_plan", "calibration_stamp",
+        "CALIBRATION_PARAMS", "VARIANT_TRUTHS", "calibrate_cohort", "calibration_plan",
+        "calibration_stamp",
         "calibration_verdict", "check_stamps", "coverage_table", "variant_params",
     ),
     "._emulator": ("Emulator", "design_points", "fit_emulator", "simulate_design", "stat_vector"),

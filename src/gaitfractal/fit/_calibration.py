@@ -9,8 +9,10 @@ The cohort is then fitted through the engine exactly as a condition of the data
 (:func:`~gaitfractal.fit.fit_condition_engine`) and each parameter's interval is scored
 against the truth. Besides the K cohorts of the model the fit assumes, each *variant*
 (a model reading the fit does not assume, e.g. ``C_reading=fwhm`` or
-``standardize=false``) gets its own cohorts, simulated with that reading and fitted with
-the design of the default one.
+``standardize=false``) gets its own cohorts at the fixed truths
+:data:`VARIANT_TRUTHS` in turn (a prior draw of gamma and r0 would often make an
+unstandardised chain's frequencies negative), simulated with that reading and fitted
+with the design of the default one.
 
 Every row carries the settings hash of everything the calibration depends on and the
 commit that made it; :func:`check_stamps` refuses rows of several hashes or commits.
@@ -43,12 +45,18 @@ from gaitfractal.model import SCPGParams
 from gaitfractal.settings import CalibrationSettings, EngineSettings
 from gaitfractal.vocabulary import ENGINE_PARAMS
 
-__all__ = ["CALIBRATION_PARAMS", "calibrate_cohort", "calibration_plan", "calibration_stamp",
-           "check_stamps", "coverage_table", "calibration_verdict", "variant_params"]
+__all__ = ["CALIBRATION_PARAMS", "VARIANT_TRUTHS", "calibrate_cohort", "calibration_plan",
+           "calibration_stamp", "calibration_verdict", "check_stamps", "coverage_table",
+           "variant_params"]
 
 #: The parameters the verdict scores: what the statistics identify (r0 and C alone are
 #: reported but not scored: only their ratio is identified).
 CALIBRATION_PARAMS = ("A", "gamma", "r0/C")
+
+#: The fixed truths (A, gamma, r0, C) of the variants' cohorts, in turn: the paper's
+#: normal-pace values at both walks, and three others across the prior.
+VARIANT_TRUTHS = ((1.0, 0.02, 25.0, 25.0), (4.0, 0.02, 25.0, 25.0), (2.0, 0.04, 60.0, 20.0),
+                  (8.0, 0.01, 10.0, 30.0), (0.5, 0.03, 100.0, 50.0))
 
 Simulator = Callable[[pd.DataFrame], pd.DataFrame]
 
@@ -84,15 +92,19 @@ def variant_params(base: SCPGParams, variant: str) -> SCPGParams:
 def calibration_plan(settings: CalibrationSettings, engine: EngineSettings) -> pd.DataFrame:
     """The calibration's cohorts: k, variant, the true A, gamma, r0, C and f0 (stream
     "calibration" of ``settings.seed``, keyed by k): ``cohorts`` of the assumed model,
-    then ``variant_cohorts`` of each variant."""
-    variants = ["none"] * settings.cohorts + [
-        v for v in settings.variants for _ in range(settings.variant_cohorts)]
+    truths drawn from the prior, then ``variant_cohorts`` of each variant at
+    :data:`VARIANT_TRUTHS` in turn."""
+    variants = [("none", -1)] * settings.cohorts + [
+        (v, i) for v in settings.variants for i in range(settings.variant_cohorts)]
     b = engine.bounds()
     rows = []
-    for k, variant in enumerate(variants):
+    for k, (variant, i) in enumerate(variants):
         gen = seed_streams.generator(settings.seed, "calibration", k)
         truth = {p: float(np.exp(gen.uniform(np.log(b[p][0]), np.log(b[p][1]))))
                  for p in ENGINE_PARAMS}
+        if i >= 0:
+            truth = dict(zip(ENGINE_PARAMS, VARIANT_TRUTHS[i % len(VARIANT_TRUTHS)],
+                             strict=True))
         rows.append({"k": k, "variant": variant, **truth,
                      "f0": float(gen.uniform(settings.f0_min, settings.f0_max))})
     return pd.DataFrame(rows)
