@@ -1,5 +1,8 @@
 # gaitfractal: West & Scafetta (2003), "A nonlinear dynamical model of human gait".
 # Data flow: download -> samples -> records -> holder / scpg -> fit -> figures -> report.
+# Job priorities: 30 for the long data-independent jobs and the head of the data path,
+# 10 for the per-record and design jobs, 20 for the chain from the last record to the fit,
+# so that no long job is left to delay that chain at the end (measured on the demo).
 from snakemake.utils import min_version
 
 min_version("9.0")

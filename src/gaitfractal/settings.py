@@ -1151,7 +1151,7 @@ class EngineSettings(ConfigGroup):
         description="Seed of the engine's design points and of its posterior sampler.",
         comment="seed of the design points and the sampler")
     design_points: int = setting(
-        2048, minimum=64,
+        1024, minimum=64,
         description="Points of the global design (one model series each).",
         comment="global design: points (one model series each) ...")
     chunk: int = setting(

@@ -299,3 +299,37 @@ def test_fixed_parameters_the_split_path_and_each_subjects_A():
     held = ((subj.A_low <= 2.0) & (2.0 <= subj.A_high)).sum()
     assert held >= 8, subj
     assert set(subj.at_boundary) <= {"", "lower", "upper"}
+
+
+def test_refinement_designs_in_one_batch_equal_one_condition_at_a_time():
+    """The pipeline simulates every condition's refinement series in one call: the tables
+    are those of each condition alone (two rounds, so the second round's posterior is
+    sampled on the first round's local emulator)."""
+    from gaitfractal.fit._engine import local_design, refinement_designs
+
+    bounds = {**BOUNDS, "n_strides": (500.0, 500.0), "f0": (1.0, 1.0)}
+    table = toy_simulate(design_points(bounds, 256, 2))
+    settings = EngineSettings(A_min=0.5, A_max=8.0, gamma_min=0.005, gamma_max=0.08,
+                              r0_min=5.0, r0_max=100.0, C_min=5.0, C_max=100.0, degree=2,
+                              local_degree=2, rounds=2, local_points=64, check_points=4,
+                              check_replicates=3, walkers=8, steps=200, burn=50, seed=5)
+    tasks = []
+    for i, A in enumerate((1.0, 4.0)):
+        obs = toy_simulate(pd.DataFrame([{"A": A, "gamma": 0.02, "r0": 40.0, "C": 20.0,
+                                          "n_strides": 500, "f0": 1.0, "seed": 10 * i + s}
+                                         for s in range(8)]))
+        cond = condition_stats(f"c{i}", obs[list(ENGINE_STATS)].to_numpy(), obs.n_strides,
+                               1.0)
+        tasks.append((cond, 100 * (i + 1), {}))
+    calls = []
+
+    def counted(points):
+        calls.append(len(points))
+        return toy_simulate(points)
+
+    both = refinement_designs(tasks, table, counted, settings)
+    assert calls == [2 * (64 + 4 * 3)] * 2  # one call per round for both conditions
+    for (cond, key, _), batch in zip(tasks, both, strict=True):
+        alone = local_design(cond, table, toy_simulate, settings, key=key)
+        pd.testing.assert_frame_equal(batch.reset_index(drop=True), alone)
+        assert list(batch["round"].unique()) == [1, 2]

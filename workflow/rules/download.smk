@@ -24,6 +24,7 @@ rule download:
     benchmark:
         "logs/benchmarks/download/{database}-{version}.tsv"
     localrule: True
+    priority: 30
     threads: 1
     resources:
         mem_mb=500,
@@ -69,6 +70,7 @@ rule synthetic_mirror:
     wildcard_constraints:
         database="synthetic",
     localrule: True
+    priority: 30
     threads: 1
     resources:
         mem_mb=500,

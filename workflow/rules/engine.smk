@@ -21,6 +21,7 @@ rule engine_design:
         "logs/benchmarks/engine/{database}-design-{chunk}.tsv"
     wildcard_constraints:
         chunk=r"\d+",
+    priority: 10
     threads: 1
     resources:
         mem_mb=800,
@@ -48,6 +49,7 @@ rule engine_local:
         "logs/engine/{database}-local.log",
     benchmark:
         "logs/benchmarks/engine/{database}-local.tsv"
+    priority: 20
     threads: 2
     resources:
         mem_mb=1500,

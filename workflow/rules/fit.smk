@@ -51,6 +51,7 @@ rule fit:
         "logs/fit/{database}-fit.log",
     benchmark:
         "logs/benchmarks/fit/{database}-fit.tsv"
+    priority: 20
     threads: 1
     resources:
         mem_mb=1500,
@@ -105,6 +106,7 @@ rule fit_paper_model:
         "logs/fit/paper_model.log",
     benchmark:
         "logs/benchmarks/fit/paper_model.tsv"
+    priority: 30
     threads: 2
     resources:
         mem_mb=1300,
@@ -171,6 +173,7 @@ rule fit_shared:
         "logs/benchmarks/fit/{database}-fit_shared.tsv"
     wildcard_constraints:
         database=PACE_DATABASES,
+    priority: 20
     threads: 1
     resources:
         mem_mb=1500,

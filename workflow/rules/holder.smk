@@ -25,6 +25,7 @@ rule holder_record:
         "logs/benchmarks/holder/{database}-{record}.tsv"
     group:
         "holder"
+    priority: 10
     threads: 1
     resources:
         mem_mb=500,
@@ -57,6 +58,7 @@ rule holder_summary:
     benchmark:
         "logs/benchmarks/holder/{database}-summary.tsv"
     localrule: True
+    priority: 20
     threads: 1
     resources:
         mem_mb=500,
@@ -86,6 +88,7 @@ rule estimator_check:
         "logs/holder/estimator_check.log",
     benchmark:
         "logs/benchmarks/holder/estimator_check.tsv"
+    priority: 30
     threads: 1
     resources:
         mem_mb=500,

@@ -26,6 +26,7 @@ rule samples:
     benchmark:
         "logs/benchmarks/records/{database}-samples.tsv"
     localrule: True
+    priority: 30
     threads: 1
     resources:
         mem_mb=500,
@@ -55,6 +56,7 @@ checkpoint records:
         "logs/records/{database}.log",
     benchmark:
         "logs/benchmarks/records/{database}.tsv"
+    priority: 30
     threads: 1
     resources:
         mem_mb=500,

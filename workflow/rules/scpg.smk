@@ -79,6 +79,7 @@ rule lyapunov:
         "logs/scpg/lyapunov.log",
     benchmark:
         "logs/benchmarks/scpg/lyapunov.tsv"
+    priority: 30
     threads: 1
     resources:
         mem_mb=600,

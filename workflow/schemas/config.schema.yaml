@@ -597,7 +597,7 @@ properties:
   engine_design_points:
     type: integer
     minimum: 64
-    default: 2048
+    default: 1024
     description: Points of the global design (one model series each).
   engine_chunk:
     type: integer

@@ -48,7 +48,7 @@ __all__ = [
     "CONDITION_KEYS", "OBSERVED_STATS", "EngineFit", "build_emulator", "check_design",
     "design_stamp", "engine_conditions", "fit_condition_engine", "fit_data_engine",
     "fit_from_design", "fixed_values", "local_design", "local_designs", "posterior_draws",
-    "posterior_points", "subject_fits",
+    "posterior_points", "refinement_designs", "subject_fits",
 ]
 
 #: Stream keys per condition: condition i's fit keys its draws from CONDITION_KEYS (i + 1)
@@ -214,6 +214,59 @@ def _sampler(settings: EngineSettings) -> dict[str, int]:
             "burn": settings.burn, "seed": settings.seed}
 
 
+def refinement_designs(tasks: Sequence[tuple[ConditionStats, int, Mapping[str, float]]],
+                       global_table: pd.DataFrame, simulate: Simulator,
+                       settings: EngineSettings, *, free: Sequence[str] = ENGINE_PARAMS
+                       ) -> list[pd.DataFrame]:
+    """The refinement designs of several conditions, ``tasks`` of (condition, stream key,
+    fixed parameters), each as :func:`local_design` makes it; each round's series of
+    every condition are simulated in one call of ``simulate`` (one pool of workers, the
+    load balanced over conditions). A row's statistics do not depend on the batch it was
+    simulated in, so the tables equal those of one condition at a time."""
+    bounds, seed = settings.bounds(), settings.seed
+    em, err, _ = build_emulator(global_table, bounds, None, degree=settings.degree)
+    covs = [cond.covariance(settings.covariance) for cond, _, _ in tasks]
+    posts = [sample_posterior(_problem(em, err, cond, bounds, cov, free, dict(fixed)),
+                              key=key, **_sampler(settings))
+             for (cond, key, fixed), cov in zip(tasks, covs, strict=True)]
+    tables: list[list[pd.DataFrame]] = [[] for _ in tasks]
+    for r in range(settings.rounds):
+        batch = []
+        for i, (cond, key, fixed) in enumerate(tasks):
+            k = key + 3 * r + 1
+            new = posterior_points(posts[i], cond, settings.local_points,
+                                   spread=settings.spread, seed=seed, key=k, fixed=fixed)
+            held = posterior_points(posts[i], cond, settings.check_points, spread=1.0,
+                                    seed=seed, key=k + 1,
+                                    replicates=settings.check_replicates, fixed=fixed)
+            batch += [new.assign(point=-1, _task=i, role="train"),
+                      held.assign(_task=i, role="check")]
+        points = pd.concat(batch, ignore_index=True)
+        lead = points[["_task", "role", "point"]]
+        done = simulate(points.drop(columns=["_task", "role", "point"]))
+        done = pd.concat([lead.reset_index(drop=True), done.reset_index(drop=True)], axis=1)
+        for i, (cond, key, fixed) in enumerate(tasks):
+            mine = done[done["_task"] == i].drop(columns="_task").assign(round=r + 1)
+            tables[i].append(mine)
+            if r + 1 < settings.rounds:
+                train, check = mine[mine["role"] == "train"], mine[mine["role"] == "check"]
+                em_i, err_i, _ = build_emulator(train, bounds, check,
+                                                degree=settings.local_degree)
+                posts[i] = sample_posterior(
+                    _problem(em_i, err_i, cond, bounds, covs[i], free, dict(fixed)),
+                    key=key + 3 * r + 3, **_sampler(settings))
+    out = []
+    for parts in tables:
+        if not parts:
+            out.append(pd.DataFrame())
+            continue
+        t = pd.concat(parts, ignore_index=True)
+        t["point"] = t["point"].astype(int)
+        front = ["round", "role", "point"]
+        out.append(t[front + [c for c in t.columns if c not in front]])
+    return out
+
+
 def local_design(cond: ConditionStats, global_table: pd.DataFrame, simulate: Simulator,
                  settings: EngineSettings, *, key: int,
                  free: Sequence[str] = ENGINE_PARAMS,
@@ -229,31 +282,8 @@ def local_design(cond: ConditionStats, global_table: pd.DataFrame, simulate: Sim
     and ``point`` (which held-out point a check row replicates; -1 for train rows); empty
     when ``settings.rounds`` is 0. Stream keys: ``key`` .. ``key + 3 rounds``.
     """
-    bounds, seed, fixed = settings.bounds(), settings.seed, dict(fixed or {})
-    cov = cond.covariance(settings.covariance)
-    em, err, _ = build_emulator(global_table, bounds, None, degree=settings.degree)
-    post = sample_posterior(_problem(em, err, cond, bounds, cov, free, fixed), key=key,
-                            **_sampler(settings))
-    tables = []
-    for r in range(settings.rounds):
-        k = key + 3 * r + 1
-        new = simulate(posterior_points(post, cond, settings.local_points,
-                                        spread=settings.spread, seed=seed, key=k,
-                                        fixed=fixed))
-        held = simulate(posterior_points(post, cond, settings.check_points, spread=1.0,
-                                         seed=seed, key=k + 1,
-                                         replicates=settings.check_replicates, fixed=fixed))
-        tables += [new.assign(round=r + 1, role="train", point=-1),
-                   held.assign(round=r + 1, role="check")]
-        if r + 1 < settings.rounds:
-            em, err, _ = build_emulator(new, bounds, held, degree=settings.local_degree)
-            post = sample_posterior(_problem(em, err, cond, bounds, cov, free, fixed),
-                                    key=k + 2, **_sampler(settings))
-    if not tables:
-        return pd.DataFrame()
-    out = pd.concat(tables, ignore_index=True)
-    lead = ["round", "role", "point"]
-    return out[lead + [c for c in out.columns if c not in lead]]
+    return refinement_designs([(cond, key, dict(fixed or {}))], global_table, simulate,
+                              settings, free=free)[0]
 
 
 def fit_from_design(cond: ConditionStats, global_table: pd.DataFrame,
@@ -384,15 +414,17 @@ def local_designs(observed: pd.DataFrame, design: pd.DataFrame, settings: Engine
                   simulate: Simulator, *, by: Sequence[str] = DEFAULT_BY,
                   free: Sequence[str] = ENGINE_PARAMS, base: SCPGParams | None = None,
                   log: Callable[[str], None] | None = None) -> pd.DataFrame:
-    """Every condition's refinement design (:func:`local_design`), one table with a
-    ``condition`` column; condition i keys its streams from :data:`CONDITION_KEYS` (i + 1).
-    """
+    """Every condition's refinement design (:func:`refinement_designs`, each round of all
+    conditions in one simulation call), one table with a ``condition`` column; condition i
+    keys its streams from :data:`CONDITION_KEYS` (i + 1)."""
+    conds = engine_conditions(observed, by=by, base=base)
+    tasks = [(cond, _condition_key(i), _fixed(cdata, free))
+             for i, (cdata, cond) in enumerate(conds)]
+    tables = refinement_designs(tasks, design, simulate, settings, free=free)
     out = []
-    for i, (cdata, cond) in enumerate(engine_conditions(observed, by=by, base=base)):
-        t = local_design(cond, design, simulate, settings, key=_condition_key(i), free=free,
-                         fixed=_fixed(cdata, free))
+    for (cdata, _), t in zip(conds, tables, strict=True):
         if log is not None:
-            log(f"{cond.label}: {len(t)} refinement series")
+            log(f"{cdata.label}: {len(t)} refinement series")
         out.append(t.assign(condition=cdata.label) if len(t) else t)
     table = pd.concat(out, ignore_index=True) if out else pd.DataFrame()
     if table.empty:
