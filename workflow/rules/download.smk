@@ -23,8 +23,8 @@ rule download:
         "logs/download/{database}-{version}.log",
     benchmark:
         "logs/benchmarks/download/{database}-{version}.tsv"
-    localrule: True
     priority: 30
+    localrule: True
     threads: 1
     resources:
         mem_mb=500,
@@ -69,8 +69,8 @@ rule synthetic_mirror:
         "logs/benchmarks/download/{database}-{version}-mirror.tsv"
     wildcard_constraints:
         database="synthetic",
-    localrule: True
     priority: 30
+    localrule: True
     threads: 1
     resources:
         mem_mb=500,

@@ -23,9 +23,9 @@ rule holder_record:
         "logs/holder/{database}-{record}.log",
     benchmark:
         "logs/benchmarks/holder/{database}-{record}.tsv"
+    priority: 10
     group:
         "holder"
-    priority: 10
     threads: 1
     resources:
         mem_mb=500,
@@ -57,8 +57,8 @@ rule holder_summary:
         "logs/holder/{database}-summary.log",
     benchmark:
         "logs/benchmarks/holder/{database}-summary.tsv"
-    localrule: True
     priority: 20
+    localrule: True
     threads: 1
     resources:
         mem_mb=500,

@@ -25,8 +25,8 @@ rule samples:
         "logs/records/{database}-samples.log",
     benchmark:
         "logs/benchmarks/records/{database}-samples.tsv"
-    localrule: True
     priority: 30
+    localrule: True
     threads: 1
     resources:
         mem_mb=500,
