@@ -185,7 +185,9 @@ def shared_fit_figure(params: pd.DataFrame, draws: pd.DataFrame, *,
         rows = params.set_index("param")
         for ax, (name, label, log) in zip(axes[1:], shared, strict=True):
             v = draws[name].to_numpy(float)
-            bins = (np.geomspace(v.min(), v.max(), 40) if log and v.min() > 0
+            # a log axis only where the draws span more than a factor of 3
+            log = bool(log and v.min() > 0 and v.max() / v.min() > 3)
+            bins = (np.geomspace(v.min(), v.max(), 40) if log
                     else np.linspace(v.min(), v.max(), 40))
             ax.hist(v, bins=bins, color="#9ecae1", edgecolor="none")
             r = rows.loc[name]
@@ -195,9 +197,12 @@ def shared_fit_figure(params: pd.DataFrame, draws: pd.DataFrame, *,
             if "truth" in rows.columns and np.isfinite(r.get("truth", np.nan)):
                 ax.axvline(r["truth"], color="0.2", lw=1.2, ls=":", label="truth")
                 ax.legend(fontsize=7)
-            if log and v.min() > 0:
+            if log:
                 ax.set_xscale("log")
                 ax.xaxis.set_major_formatter(mticker.FormatStrFormatter("%g"))
+                ax.xaxis.set_minor_formatter(mticker.NullFormatter())
+            ax.xaxis.set_major_locator(mticker.MaxNLocator(5) if not log
+                                       else mticker.LogLocator(subs=(1.0, 2.0, 5.0)))
             ax.set_xlabel(label)
             ax.set_yticks([])
         fig.suptitle(title or "Shared fit: gamma, r0n, B, C common to every condition, A per "
