@@ -166,6 +166,7 @@ engine_rounds: 1                # refinements: points around the posterior, loca
                                 # posterior
 engine_local_points: 384        # design points per refinement
 engine_spread: 1.5              # their spread over the posterior's (covariance ratio)
+engine_global_error: 0.5        # global emulator's error (one-series SDs) in the first posterior
 engine_check_points: 16         # held-out points (posterior draws) measuring the emulator's error
                                 # ...
 engine_check_replicates: 8      # ... with this many series each

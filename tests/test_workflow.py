@@ -74,7 +74,8 @@ def test_umwdb_like_end_to_end(umwdb_run, tmp_path):
     diag = pd.read_csv(tables / "engine_diagnostics.tsv", sep="\t")
     assert len(diag) == 6 and {"rhat", "ess", "acceptance", "autocorr_steps"} <= set(diag)
     check = pd.read_csv(tables / "engine_emulator.tsv", sep="\t")
-    assert set(check.stat) == {"h0", "log_sigma", "alpha", "log_cv"} and len(check) == 24
+    assert set(check.stat) == {"h0", "log_sigma", "alpha", "log_cv"} and len(check) == 48
+    assert set(check["round"]) == {0, 1}  # round 0: the global emulator at the same points
     draws = pd.read_csv(work / "results" / "umwdb" / "engine" / "posterior.tsv", sep="\t")
     assert draws.condition.nunique() == 6 and {"A", "gamma", "r0", "C", "r0/C"} <= set(draws)
     for name in ("engine_fit", "engine_pairs"):

@@ -1219,6 +1219,11 @@ class EngineSettings(ConfigGroup):
         description=("How much wider than the posterior the refinement's points spread "
                      "(ratio of covariances)."),
         comment="their spread over the posterior's (covariance ratio)")
+    global_error: float = setting(
+        0.5, minimum=0,
+        description=("The global emulator's error, in SDs of one series, added to the first "
+                     "posterior's likelihood (the one that places the refinement design)."),
+        comment="global emulator's error (one-series SDs) in the first posterior")
     check_points: int = setting(
         16, minimum=2,
         description="Held-out posterior draws per refinement that measure the emulator's error.",

@@ -156,6 +156,31 @@ def test_likelihood_intervals_cover_at_their_level(covariance):
     assert 0.93 <= np.mean(hits) <= 0.975
 
 
+@pytest.mark.parametrize("covariance", ["data", "model"])
+def test_the_global_emulators_error_scale_is_that_share_of_the_model_covariance(covariance):
+    """error_scale s adds s^2 times the model's one-series covariance: the same likelihood
+    as a fixed error of that covariance (up to the data kernel's log determinant, which
+    a fixed error leaves out as a constant), and a flatter one than s = 0."""
+    from gaitfractal.fit._posterior import model_moments
+
+    cov = np.array([[1.0, 0.9, 0.3], [0.9, 1.0, 0.2], [0.3, 0.2, 1.0]])
+    em = _LinearEmulator([1.0, 0.5, -0.3], cov)
+    rng = np.random.default_rng(5)
+    y = 0.7 * em.slope + rng.multivariate_normal(np.zeros(3), cov, size=10)
+    cond = condition_stats("c", y, np.full(10, 1.0), 1.0)
+    phi = np.c_[np.linspace(-1, 2, 7), np.zeros((7, 3))]
+    s = 0.5
+    sigma = model_moments(em, phi[:1], cond)[1][0]
+    scaled = condition_loglik(em, phi, cond, np.zeros((3, 3)), covariance=covariance,
+                              error_scale=s)
+    fixed = condition_loglik(em, phi, cond, s ** 2 * sigma, covariance=covariance)
+    if covariance == "data":
+        fixed = fixed - 0.5 * np.linalg.slogdet(cond.mean_cov + s ** 2 * sigma)[1]
+    assert np.allclose(scaled, fixed)
+    plain = condition_loglik(em, phi, cond, np.zeros((3, 3)), covariance=covariance)
+    assert np.ptp(scaled) < np.ptp(plain)
+
+
 @pytest.mark.parametrize("covariance, n", [("model", 2), ("model", 5), ("data", 6),
                                            ("data", 10), ("data", 20)])
 def test_predictive_check_p_is_not_anticonservative(covariance, n):
@@ -238,6 +263,12 @@ def test_engine_path_recovers_known_parameters_of_a_toy_model():
     # the statistics see r0 / C, not r0 and C: C is flagged, the ratio is not
     assert not s.loc["r0/C", "prior_only"] and not s.loc["A", "prior_only"]
     assert fit.emulator_check.error_sd.max() < 0.3  # the toy is quadratic-exact
+    # the round-0 rows measure the global emulator at the same held-out points
+    assert sorted(set(fit.emulator_check["round"])) == [0, 1]
+    # the posterior never leaves the region of the local design it was sampled on
+    assert fit.region.contains(fit.posterior.samples).all()
+    far = np.log([[8.0, 0.08, 5.0, 100.0]])  # a corner of the box far from the truth
+    assert not fit.region.contains(far).all()
     assert 0.05 < fit.predictive_p <= 1 and fit.covariance == "data"
     # the local points lie inside the prior box, at the condition's pace
     pts = posterior_points(fit.posterior, cond, 20, spread=1.5, seed=1, key=0, replicates=3)
@@ -299,6 +330,12 @@ def test_fixed_parameters_the_split_path_and_each_subjects_A():
     held = ((subj.A_low <= 2.0) & (2.0 <= subj.A_high)).sum()
     assert held >= 8, subj
     assert set(subj.at_boundary) <= {"", "lower", "upper"}
+    # each subject's grid is kept to the fit's region along A (within its radius of the
+    # local design's training points)
+    a = np.log(local.loc[local.role == "train", "A"].to_numpy())
+    reach = one.region.radius * a.std(ddof=1)
+    assert (np.log(subj.A_low) >= a.min() - reach - 1e-9).all()
+    assert (np.log(subj.A_high) <= a.max() + reach + 1e-9).all()
 
 
 def test_refinement_designs_in_one_batch_equal_one_condition_at_a_time():

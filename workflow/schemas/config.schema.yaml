@@ -693,6 +693,12 @@ properties:
     minimum: 1
     default: 1.5
     description: How much wider than the posterior the refinement's points spread (ratio of covariances).
+  engine_global_error:
+    type: number
+    minimum: 0
+    default: 0.5
+    description: The global emulator's error, in SDs of one series, added to the first posterior's
+      likelihood (the one that places the refinement design).
   engine_check_points:
     type: integer
     minimum: 2

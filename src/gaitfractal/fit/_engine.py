@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 from numpy.typing import NDArray
+from scipy.spatial import cKDTree
 
 from gaitfractal import rng as seed_streams
 from gaitfractal.fit._design import DEFAULT_BY, ConditionData, split_conditions
@@ -45,10 +46,11 @@ from gaitfractal.settings import EngineSettings
 from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS
 
 __all__ = [
-    "CONDITION_KEYS", "OBSERVED_STATS", "EngineFit", "build_emulator", "check_design",
-    "design_stamp", "engine_conditions", "fit_condition_engine", "fit_data_engine",
-    "fit_from_design", "fixed_values", "local_design", "local_designs", "posterior_draws",
-    "posterior_points", "refinement_designs", "subject_fits",
+    "CONDITION_KEYS", "OBSERVED_STATS", "EngineFit", "Region", "build_emulator",
+    "check_design", "design_region", "design_stamp", "engine_conditions",
+    "fit_condition_engine", "fit_data_engine", "fit_from_design", "fixed_values",
+    "local_design", "local_designs", "posterior_draws", "posterior_points",
+    "refinement_designs", "subject_fits",
 ]
 
 #: Stream keys per condition: condition i's fit keys its draws from CONDITION_KEYS (i + 1)
@@ -57,6 +59,46 @@ CONDITION_KEYS = 100
 
 #: A function from design points (DataFrame of inputs and seeds) to their simulated table.
 Simulator = Callable[[pd.DataFrame], pd.DataFrame]
+
+
+@dataclass(frozen=True, eq=False)
+class Region:
+    """Where a local emulator is used: within ``radius`` of one of its training points,
+    distances taken over the free parameters' logs whitened by the training points'
+    covariance (docs/method.md §4.3). The posterior has density 0 outside, so the local
+    emulator is never extrapolated. Built by :func:`design_region`."""
+
+    names: tuple[str, ...]
+    center: NDArray[np.float64]
+    whiten: NDArray[np.float64]
+    tree: cKDTree
+    radius: float
+
+    def contains(self, theta: NDArray) -> NDArray[np.bool_]:
+        """Whether each row of log-parameters ``theta`` (columns ``names``) is inside."""
+        z = (np.atleast_2d(theta) - self.center) @ self.whiten.T
+        return self.tree.query(z, k=1)[0] <= self.radius
+
+
+def design_region(table: pd.DataFrame, names: Sequence[str], *,
+                  quantile: float = 0.95) -> Region:
+    """The :class:`Region` of a refinement design's training rows over the parameters
+    ``names``: the radius is the ``quantile`` quantile of the rows' distances to their
+    nearest neighbour.
+
+    >>> t = pd.DataFrame({"A": np.exp(np.linspace(0, 1, 50)), "gamma": 0.02})
+    >>> region = design_region(t, ["A"])
+    >>> region.contains(np.log([[1.5], [30.0]])).tolist()
+    [True, False]
+    """
+    theta = np.log(table[list(names)].to_numpy(float))
+    center = theta.mean(axis=0)
+    cov = np.atleast_2d(np.cov(theta, rowvar=False))
+    whiten = np.linalg.inv(np.linalg.cholesky(cov + 1e-12 * np.eye(len(names))))
+    z = (theta - center) @ whiten.T
+    tree = cKDTree(z)
+    radius = float(np.quantile(tree.query(z, k=2)[0][:, 1], quantile))
+    return Region(tuple(names), center, whiten, tree, radius)
 
 
 @dataclass(frozen=True, eq=False)
@@ -85,6 +127,8 @@ class EngineFit:
         Its measured error covariance.
     fixed : dict
         The parameters held fixed (not in ``posterior.names``) and their values.
+    region : Region or None
+        Where the emulator was trained (the posterior's support); None: the prior box.
     """
 
     label: str
@@ -97,6 +141,7 @@ class EngineFit:
     emulator: Emulator
     error: NDArray[np.float64]
     fixed: dict[str, float]
+    region: Region | None = None
 
 
 def _in_box(x: NDArray, lo: NDArray, hi: NDArray) -> NDArray[np.bool_]:
@@ -110,7 +155,8 @@ def build_emulator(table: pd.DataFrame, bounds: Mapping[str, tuple[float, float]
     (any length and f0: the emulator's box in those spans the rows'), and its error.
 
     ``held_out`` holds replicated points (column ``point``) not in ``table``; without it
-    the error is taken as zero and the check table is empty.
+    the error is taken as zero (the caller states the global emulator's error by
+    ``error_scale``, :func:`_problem`) and the check table is empty.
     """
     box = {**bounds, **{k: (float(table[k].min()), float(table[k].max()))
                         for k in ("n_strides", "f0")}}
@@ -173,14 +219,23 @@ def _full(theta: NDArray, free: Sequence[str], fixed: Mapping[str, float]) -> ND
 def _problem(em: Emulator, err: NDArray, cond: ConditionStats,
              bounds: Mapping[str, tuple[float, float]], covariance: str,
              free: Sequence[str] = ENGINE_PARAMS,
-             fixed: Mapping[str, float] | None = None) -> Problem:
+             fixed: Mapping[str, float] | None = None,
+             region: Region | None = None, error_scale: float = 0.0) -> Problem:
     fixed = dict(fixed or {})
     lo = np.log([bounds[p][0] for p in free])
     hi = np.log([bounds[p][1] for p in free])
     n_free = len(free)
-    return Problem(tuple(free), lo, hi,
-                   lambda t: condition_loglik(em, _full(t, free, fixed), cond, err,
-                                              covariance=covariance, n_free=n_free))
+
+    def loglik(t: NDArray) -> NDArray:
+        out = np.full(t.shape[0], -np.inf)
+        inside = np.ones(t.shape[0], bool) if region is None else region.contains(t)
+        if inside.any():
+            out[inside] = condition_loglik(em, _full(t[inside], free, fixed), cond, err,
+                                           covariance=covariance, n_free=n_free,
+                                           error_scale=error_scale)
+        return out
+
+    return Problem(tuple(free), lo, hi, loglik)
 
 
 def _summary(post: Posterior, ci: float, fixed: Mapping[str, float]) -> pd.DataFrame:
@@ -226,7 +281,8 @@ def refinement_designs(tasks: Sequence[tuple[ConditionStats, int, Mapping[str, f
     bounds, seed = settings.bounds(), settings.seed
     em, err, _ = build_emulator(global_table, bounds, None, degree=settings.degree)
     covs = [cond.covariance(settings.covariance) for cond, _, _ in tasks]
-    posts = [sample_posterior(_problem(em, err, cond, bounds, cov, free, dict(fixed)),
+    posts = [sample_posterior(_problem(em, err, cond, bounds, cov, free, dict(fixed),
+                                       error_scale=settings.global_error),
                               key=key, **_sampler(settings))
              for (cond, key, fixed), cov in zip(tasks, covs, strict=True)]
     tables: list[list[pd.DataFrame]] = [[] for _ in tasks]
@@ -253,7 +309,8 @@ def refinement_designs(tasks: Sequence[tuple[ConditionStats, int, Mapping[str, f
                 em_i, err_i, _ = build_emulator(train, bounds, check,
                                                 degree=settings.local_degree)
                 posts[i] = sample_posterior(
-                    _problem(em_i, err_i, cond, bounds, covs[i], free, dict(fixed)),
+                    _problem(em_i, err_i, cond, bounds, covs[i], free, dict(fixed),
+                             design_region(train, free)),
                     key=key + 3 * r + 3, **_sampler(settings))
     out = []
     for parts in tables:
@@ -292,16 +349,26 @@ def fit_from_design(cond: ConditionStats, global_table: pd.DataFrame,
                     fixed: Mapping[str, float] | None = None) -> EngineFit:
     """One condition's posterior from its designs: the emulator of the last refinement
     round of ``local_table`` (:func:`local_design`; the global emulator when it is
-    empty), its error measured on that round's held-out rows, the posterior (stream key
-    ``key + 3 rounds``, or ``key`` without refinement) and the predictive check."""
+    empty), its error measured on that round's held-out rows, the posterior on the
+    region of that round's design (:func:`design_region`; stream key ``key + 3 rounds``,
+    or ``key`` without refinement) and the predictive check. The check table holds each
+    round's error and, as round 0, the global emulator's at the first round's held-out
+    points (to compare with ``settings.global_error``)."""
     bounds, seed, fixed = settings.bounds(), settings.seed, dict(fixed or {})
     cov = cond.covariance(settings.covariance)
     checks: list[pd.DataFrame] = []
+    region, scale = None, 0.0
     if local_table is None or local_table.empty:
         em, err, _ = build_emulator(global_table, bounds, None, degree=settings.degree)
-        post_key, n_new = key, 0
+        post_key, n_new, scale = key, 0, settings.global_error
     else:
         rounds = int(local_table["round"].max())
+        first = local_table[local_table["round"] == 1]
+        _, _, check = build_emulator(global_table, bounds, first[first["role"] == "check"],
+                                     degree=settings.degree)
+        check.insert(0, "round", 0)
+        check.insert(1, "stat", list(ENGINE_STATS))
+        checks.append(check)
         for r in range(1, rounds + 1):
             t = local_table[local_table["round"] == r]
             em, err, check = build_emulator(t[t["role"] == "train"], bounds,
@@ -310,15 +377,17 @@ def fit_from_design(cond: ConditionStats, global_table: pd.DataFrame,
             check.insert(0, "round", r)
             check.insert(1, "stat", list(ENGINE_STATS))
             checks.append(check)
+        last = local_table[local_table["round"] == rounds]
+        region = design_region(last[last["role"] == "train"], free)
         post_key, n_new = key + 3 * rounds, len(local_table)
-    post = sample_posterior(_problem(em, err, cond, bounds, cov, free, fixed), key=post_key,
-                            **_sampler(settings))
+    post = sample_posterior(_problem(em, err, cond, bounds, cov, free, fixed, region, scale),
+                            key=post_key, **_sampler(settings))
     draws = post.samples[seed_streams.generator(seed, "posterior", key).choice(
         post.samples.shape[0], size=min(400, post.samples.shape[0]), replace=False)]
     p = predictive_check(em, _full(draws, post.names, fixed), cond, err, covariance=cov)
     check = pd.concat(checks, ignore_index=True) if checks else pd.DataFrame()
     return EngineFit(cond.label, post, _summary(post, ci, fixed), check, p, cov, n_new,
-                     em, err, fixed)
+                     em, err, fixed, region)
 
 
 def fit_condition_engine(cond: ConditionStats, global_table: pd.DataFrame,
@@ -354,12 +423,17 @@ def subject_fits(fit: EngineFit, cond: ConditionStats, *, ci: float = 0.95,
     grid = np.linspace(post.lo[j], post.hi[j], points)
     phi = np.tile(np.log([values[p] for p in ENGINE_PARAMS]), (points, 1))
     phi[:, ENGINE_PARAMS.index("A")] = grid
+    if fit.region is not None:
+        inside = fit.region.contains(phi[:, [ENGINE_PARAMS.index(p) for p in post.names]])
+        if inside.any():
+            first, last = np.flatnonzero(inside)[[0, -1]]
+            grid, phi = grid[first:last + 1], phi[first:last + 1]
     rows = []
     for i in range(cond.n):
         one = condition_stats(f"{cond.label}/{i}", cond.y[i:i + 1], cond.lengths[i:i + 1],
                               cond.f0)
         ll = condition_loglik(fit.emulator, phi, one, fit.error, covariance="model")
-        w = np.exp(ll - ll.max()) if np.isfinite(ll).any() else np.ones(points)
+        w = np.exp(ll - ll.max()) if np.isfinite(ll).any() else np.ones(len(grid))
         w = np.where(np.isfinite(w), w, 0.0)
         cdf = np.cumsum(w) / w.sum()
         lo, med_, hi = np.interp([(1 - ci) / 2, 0.5, (1 + ci) / 2], cdf, grid)

@@ -150,7 +150,8 @@ def model_mean(em: Emulator, phi: NDArray, cond: ConditionStats) -> NDArray:
 
 
 def condition_loglik(em: Emulator, phi: NDArray, cond: ConditionStats, error: NDArray, *,
-                     covariance: str = "", n_free: int | None = None) -> NDArray[np.float64]:
+                     covariance: str = "", n_free: int | None = None,
+                     error_scale: float = 0.0) -> NDArray[np.float64]:
     """Log likelihood of one condition's observed mean at log-parameter rows ``phi``.
 
     Parameters
@@ -166,9 +167,21 @@ def condition_loglik(em: Emulator, phi: NDArray, cond: ConditionStats, error: ND
     n_free : int, optional
         Parameters of the condition's mean that the data determine (default: all k); the
         t kernel's exponent is ``(n - k + n_free) / 2`` (see the module docstring).
+    error_scale : float
+        A further emulator error of ``error_scale`` one-series SDs: ``error_scale**2``
+        times the model's one-series covariance at each point is added (the global
+        emulator's error, stated rather than measured: docs/method.md §4.3).
     """
     phi = np.atleast_2d(phi)
     n = cond.n
+    if cond.covariance(covariance) == "data" and error_scale > 0:
+        mu, sigma = model_moments(em, phi, cond)
+        d = cond.mean[None, :] - mu
+        V = cond.mean_cov[None] + error[None] + error_scale ** 2 * sigma
+        t2 = np.einsum("pi,pi->p", d, np.linalg.solve(V, d[:, :, None])[:, :, 0])
+        k = d.shape[1]
+        nu = n - k + (k if n_free is None else min(max(int(n_free), 1), k))
+        return -0.5 * nu * np.log1p(t2 / (n - 1)) - 0.5 * np.linalg.slogdet(V)[1]
     if cond.covariance(covariance) == "data":
         d = cond.mean[None, :] - model_mean(em, phi, cond)
         t2 = np.einsum("pi,ij,pj->p", d, np.linalg.inv(cond.mean_cov + error), d)
@@ -177,7 +190,7 @@ def condition_loglik(em: Emulator, phi: NDArray, cond: ConditionStats, error: ND
         return -0.5 * nu * np.log1p(t2 / (n - 1))
     mu, sigma = model_moments(em, phi, cond)
     d = cond.mean[None, :] - mu
-    V = sigma / n + error[None]
+    V = sigma * (1.0 / n + error_scale ** 2) + error[None]
     # a covariance that is not positive definite (a corner of the box where the
     # emulator's variances degenerate) gives a log likelihood of -inf, not an error
     good = np.linalg.eigvalsh(V)[:, 0] > 0
