@@ -113,6 +113,25 @@ def test_sampler_is_reproducible_and_seeded():
     assert np.array_equal(a, b) and not np.array_equal(a, c)
 
 
+def test_the_sampler_starts_in_a_support_too_small_for_prior_draws():
+    """A likelihood whose support is a tiny part of the box (a local emulator's region):
+    the 1024 prior draws miss it, the problem's candidate points do not."""
+    centre = np.array([0.3, -0.2])
+
+    def loglik(t):
+        r = np.linalg.norm(t - centre, axis=1)
+        return np.where(r < 0.01, -np.sum(t ** 2, axis=1), -np.inf)
+
+    lo, hi = -np.ones(2), np.ones(2)
+    with pytest.raises(ValueError, match="no finite log density"):
+        sample_posterior(Problem(("a", "b"), lo, hi, loglik), n_walkers=4, n_steps=20,
+                         burn=5, seed=1)
+    near = centre + 0.004 * np.random.default_rng(0).uniform(-1, 1, (8, 2))
+    post = sample_posterior(Problem(("a", "b"), lo, hi, loglik, near), n_walkers=4,
+                            n_steps=20, burn=5, seed=1)
+    assert np.all(np.linalg.norm(post.samples - centre, axis=1) < 0.01)
+
+
 def test_a_flat_likelihood_is_reported_as_prior_only():
     prob = Problem(("a",), np.array([0.0]), np.array([1.0]), lambda t: np.zeros(len(t)))
     post = sample_posterior(prob, n_walkers=8, n_steps=800, burn=100, seed=1)

@@ -69,6 +69,7 @@ class Region:
     emulator is never extrapolated. Built by :func:`design_region`."""
 
     names: tuple[str, ...]
+    points: NDArray[np.float64]
     center: NDArray[np.float64]
     whiten: NDArray[np.float64]
     tree: cKDTree
@@ -98,7 +99,7 @@ def design_region(table: pd.DataFrame, names: Sequence[str], *,
     z = (theta - center) @ whiten.T
     tree = cKDTree(z)
     radius = float(np.quantile(tree.query(z, k=2)[0][:, 1], quantile))
-    return Region(tuple(names), center, whiten, tree, radius)
+    return Region(tuple(names), theta, center, whiten, tree, radius)
 
 
 @dataclass(frozen=True, eq=False)
@@ -235,7 +236,8 @@ def _problem(em: Emulator, err: NDArray, cond: ConditionStats,
                                            error_scale=error_scale)
         return out
 
-    return Problem(tuple(free), lo, hi, loglik)
+    # the sampler may start at the region's own points (prior draws can all miss it)
+    return Problem(tuple(free), lo, hi, loglik, None if region is None else region.points)
 
 
 def _summary(post: Posterior, ci: float, fixed: Mapping[str, float]) -> pd.DataFrame:

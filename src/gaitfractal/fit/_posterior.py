@@ -259,12 +259,15 @@ class Problem:
     """A posterior to sample: named parameters, a uniform prior box, a log likelihood.
 
     ``loglik`` takes rows of parameters (points, d) inside the box and returns (points,).
+    ``candidates`` (points, d), optional: further points the sampler's start considers
+    beside its prior draws (where the likelihood's support is a small part of the box).
     """
 
     names: tuple[str, ...]
     lo: NDArray[np.float64]
     hi: NDArray[np.float64]
     loglik: Callable[[NDArray], NDArray]
+    candidates: NDArray[np.float64] | None = None
 
     def log_density(self, theta: NDArray) -> NDArray[np.float64]:
         theta = np.atleast_2d(theta)
@@ -300,6 +303,8 @@ def _start(problem: Problem, n_walkers: int, gen: np.random.Generator) -> NDArra
     d = len(problem.names)
     u = qmc.Sobol(d, scramble=True, seed=gen).random(1024)
     pts = problem.lo + u * (problem.hi - problem.lo)
+    if problem.candidates is not None:
+        pts = np.vstack([pts, np.clip(problem.candidates, problem.lo, problem.hi)])
     lp = problem.log_density(pts)
     best = pts[np.argsort(-lp)[:n_walkers]]
     if not np.isfinite(problem.log_density(best)).all():
@@ -323,7 +328,8 @@ def sample_posterior(problem: Problem, *, n_walkers: int, n_steps: int, burn: in
     """Sample ``problem`` with emcee; draws after ``burn`` steps, all walkers pooled.
 
     ``seed`` and ``key`` name the stream ("posterior") of the walkers' start and moves.
-    The walkers start at the best of a Sobol set of prior draws, or, given ``start``, in a
+    The walkers start at the best of a Sobol set of prior draws (and of the problem's
+    ``candidates``), or, given ``start``, in a
     small ball (2 % of the box) around it (when ``start`` has no finite density, at the
     best prior draws).
     """
