@@ -15,7 +15,7 @@ recovery, with the grid fit's time on the same data beside it.
    condition), timed beside the grid fit of A per condition on the same cohorts.
 
 Writes results/bench/bench_engine.md. Run: ``.venv/bin/python benchmarks/bench_engine.py
-[--points 2048] [--n-jobs 2]`` (about 4-6 minutes on 2 cores).
+[--points 1024] [--n-jobs 2]`` (about 4-6 minutes on 2 cores).
 """
 
 from __future__ import annotations
@@ -87,7 +87,8 @@ def _shared(table, simulate, analysis, cleaning, base, n_jobs) -> str:
         conds.append(cond)
         ems.append(condition_emulator(local, table, ENGINE))
         observed.append(obs.assign(pace=pace, metronome=met, subject=[str(j) for j in range(10)],
-                                   sigma=np.exp(obs.log_sigma), cv=np.exp(obs.log_cv)))
+                                   sigma=np.exp(obs.log_sigma), cv=np.exp(obs.log_cv),
+                                   mean_s=1.0 / f0))
     start = shared_start(pd.DataFrame(rows), [c.label for c in conds], f0n=f0n, B=base.B,
                          r0_max=ENGINE.r0_max)
     t0 = time.perf_counter()
@@ -123,7 +124,7 @@ def _shared(table, simulate, analysis, cleaning, base, n_jobs) -> str:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n-jobs", type=int, default=min(2, os.cpu_count() or 1))
-    ap.add_argument("--points", type=int, default=2048)
+    ap.add_argument("--points", type=int, default=EngineSettings().design_points)
     args = ap.parse_args(argv)
     base, analysis, cleaning = SCPGParams(), AnalysisSettings(), CleaningSettings()
 

@@ -46,8 +46,12 @@ def parameter_verdict(fits: pd.DataFrame, param: str) -> str:
     >>> f.loc[1, "A_low"] = 2.5
     >>> parameter_verdict(f, "A")
     'A: the data cannot tell the conditions apart (every pair of 95 % intervals overlaps).'
+    >>> g = f.rename(columns=lambda c: c.replace("A", "r0_C"))
+    >>> parameter_verdict(g, "r0_C").split(":")[0]
+    'r0/C'
     """
     rows = list(fits.itertuples(index=False))
+    name = "r0/C" if param == "r0_C" else param  # the table's column, the reader's ratio
     claims = []
     for a, b in combinations(rows, 2):
         va, vb = getattr(a, param), getattr(b, param)
@@ -60,9 +64,9 @@ def parameter_verdict(fits: pd.DataFrame, param: str) -> str:
             claims.append(f"higher in {hi.condition} ({_value(hi, param)}) than in "
                           f"{lo.condition} ({_value(lo, param)})")
     if not claims:
-        return (f"{param}: the data cannot tell the conditions apart (every pair of 95 % "
+        return (f"{name}: the data cannot tell the conditions apart (every pair of 95 % "
                 "intervals overlaps).")
-    return f"{param}: " + "; ".join(claims) + "."
+    return f"{name}: " + "; ".join(claims) + "."
 
 
 def adequacy_line(fits: pd.DataFrame, *, alpha: float = 0.05) -> str:
