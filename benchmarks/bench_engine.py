@@ -12,10 +12,11 @@ recovery, with the grid fit's time on the same data beside it.
 3. The 1-D grid fit of A alone (gamma, r0, C at their truths) on the first cohort, timed
    in the same run.
 4. The shared fit of the paper's six conditions (gamma, r0n, B, C common, A per
-   condition), timed beside the grid fit of A per condition on the same cohorts.
+   condition), timed beside the grid fit of A per condition on the same cohorts, and
+   scored on 6 replicate cohorts (how many intervals hold the truth).
 
 Writes results/bench/bench_engine.md. Run: ``.venv/bin/python benchmarks/bench_engine.py
-[--points 1024] [--n-jobs 2]`` (about 4-6 minutes on 2 cores).
+[--points 1024] [--n-jobs 2]`` (about 5 minutes on 2 cores).
 """
 
 from __future__ import annotations
@@ -65,16 +66,17 @@ def _last(check: pd.DataFrame) -> pd.DataFrame:
     return check[check["round"] == check["round"].max()]
 
 
-def _shared(table, simulate, analysis, cleaning, base, n_jobs) -> str:
-    """4. The shared fit of the paper's six conditions (10 subjects each, the model's
-    defaults with the paper's A), timed beside the grid fit of A per condition."""
+def _shared_cohorts(table, simulate, base, rep: int):
+    """The paper's six conditions, 10 subjects each at the model's defaults with the
+    paper's A (replicate ``rep``: its own seeds), each through the engine: conditions,
+    emulators, per-condition medians, the observed table, the refinement time."""
     f0n = base.f0n
     conds, ems, rows, observed, t_local = [], [], [], [], 0.0
     for i, ((pace, met), A) in enumerate(PAPER_A.items()):
         f0 = PACE_F0[pace]
         r0 = shared_r0(base.r0n, base.B, f0, f0n)
         truth = {"A": A, "gamma": base.gamma, "r0": r0, "C": base.C}
-        obs = _cohort(truth, 100 + i, simulate, f0=f0)
+        obs = _cohort(truth, 100 + i + 1000 * rep, simulate, f0=f0)
         label = f"{pace}-{'metronome' if met else 'free'}"
         cond = condition_stats(label, obs[list(ENGINE_STATS)].to_numpy(),
                                obs.n_strides.to_numpy(), f0)
@@ -89,42 +91,60 @@ def _shared(table, simulate, analysis, cleaning, base, n_jobs) -> str:
         observed.append(obs.assign(pace=pace, metronome=met, subject=[str(j) for j in range(10)],
                                    sigma=np.exp(obs.log_sigma), cv=np.exp(obs.log_cv),
                                    mean_s=1.0 / f0))
-    start = shared_start(pd.DataFrame(rows), [c.label for c in conds], f0n=f0n, B=base.B,
-                         r0_max=ENGINE.r0_max)
-    t0 = time.perf_counter()
-    fit = fit_shared(conds, ems, ENGINE, f0n=f0n, start=start, key=5000)
-    t_shared = time.perf_counter() - t0
-    s = fit.summary.set_index("param")
-    truth = {"gamma": base.gamma, "r0n/C": base.r0n / base.C, "B": base.B}
-    held = {p: bool(s.loc[p, "low"] <= v <= s.loc[p, "high"]) for p, v in truth.items()}
-    held.update({c.label: bool(s.loc[f"A[{c.label}]", "low"] <= A <= s.loc[f"A[{c.label}]",
-                                                                           "high"])
-                 for c, A in zip(conds, PAPER_A.values(), strict=True)})
-    obs = pd.concat(observed, ignore_index=True)
-    t0 = time.perf_counter()
-    fit_cohort(obs, seeds=range(20), A_grid=np.geomspace(0.25, 32, 15), n_boot=200,
-               subjects=False, analysis=analysis, cleaning=cleaning, n_jobs=n_jobs,
-               rng=np.random.default_rng(SEED))
-    t_grid = time.perf_counter() - t0
-    print(f"4. shared fit of 6 conditions: {t_shared:.1f} s (refinement designs "
-          f"{t_local:.0f} s); R-hat {fit.posterior.diagnostics['rhat']:.3f}; grid fit of A "
-          f"per condition {t_grid:.1f} s")
-    print(s.round(4).to_string())
+    return conds, ems, pd.DataFrame(rows), pd.concat(observed, ignore_index=True), t_local
+
+
+def _shared(table, simulate, analysis, cleaning, base, n_jobs, replicates: int) -> str:
+    """4. The shared fit of the paper's six conditions (10 subjects each, the model's
+    defaults with the paper's A) on ``replicates`` cohorts of their own seeds: the first
+    timed beside the grid fit of A per condition, every one scored (do its intervals of
+    gamma, r0n / C, B and the six A hold the truth?)."""
+    f0n = base.f0n
+    truth = {"gamma": base.gamma, "r0n/C": base.r0n / base.C, "B": base.B,
+             **{f"A[{p}-{'metronome' if m else 'free'}]": A for (p, m), A in PAPER_A.items()}}
+    held = {p: 0 for p in truth}
+    for rep in range(replicates):
+        conds, ems, rows, obs, t_local = _shared_cohorts(table, simulate, base, rep)
+        start = shared_start(rows, [c.label for c in conds], f0n=f0n, B=base.B,
+                             r0_max=ENGINE.r0_max)
+        t0 = time.perf_counter()
+        fit = fit_shared(conds, ems, ENGINE, f0n=f0n, start=start, key=5000)
+        t = time.perf_counter() - t0
+        s = fit.summary.set_index("param")
+        for p, v in truth.items():
+            held[p] += bool(s.loc[p, "low"] <= v <= s.loc[p, "high"])
+        print(f"4.{rep} shared fit of 6 conditions: {t:.1f} s (refinement designs "
+              f"{t_local:.0f} s); R-hat {fit.posterior.diagnostics['rhat']:.3f}; "
+              + ", ".join(f"{p} {s.loc[p, 'median']:.3g} [{s.loc[p, 'low']:.3g}, "
+                          f"{s.loc[p, 'high']:.3g}]" for p in ("gamma", "r0n/C", "B")),
+              flush=True)
+        if rep == 0:
+            first, t_shared, t_first_local = s, t, t_local
+            rhat = fit.posterior.diagnostics["rhat"]
+            t0 = time.perf_counter()
+            fit_cohort(obs, seeds=range(20), A_grid=np.geomspace(0.25, 32, 15), n_boot=200,
+                       subjects=False, analysis=analysis, cleaning=cleaning, n_jobs=n_jobs,
+                       rng=np.random.default_rng(SEED))
+            t_grid = time.perf_counter() - t0
+    n_A = sum(held[p] for p in truth if p.startswith("A["))
     return (f"shared fit (gamma, r0n, B, C common, A per condition) of the paper's six "
             f"conditions, 10 subjects each at the model's defaults: {t_shared:.1f} s once "
-            f"the designs exist (target 2 min; the six refinement designs {t_local:.0f} s); "
-            + "; ".join(f"{p} {s.loc[p, 'median']:.3g} [{s.loc[p, 'low']:.3g}, "
-                        f"{s.loc[p, 'high']:.3g}]" for p in ("gamma", "r0n/C", "B"))
-            + f"; intervals holding the truth {sum(held.values())} of {len(held)} (gamma, "
-            f"r0n/C, B, six A); R-hat {fit.posterior.diagnostics['rhat']:.2f}; the grid fit "
-            f"of A per condition (gamma, r0n, C fixed at their truths) {t_grid:.1f} s in "
-            "the same run")
+            f"the designs exist (target 2 min; the six refinement designs "
+            f"{t_first_local:.0f} s); first cohort "
+            + "; ".join(f"{p} {first.loc[p, 'median']:.3g} [{first.loc[p, 'low']:.3g}, "
+                        f"{first.loc[p, 'high']:.3g}]" for p in ("gamma", "r0n/C", "B"))
+            + f"; R-hat {rhat:.2f}; the grid fit of A per condition (gamma, r0n, C fixed at "
+            f"their truths) {t_grid:.1f} s in the same run. Over {replicates} such cohorts "
+            f"(seeds of their own) the 95 % intervals hold the truth: gamma "
+            f"{held['gamma']}, r0n/C {held['r0n/C']}, B {held['B']} of {replicates}; the "
+            f"six A {n_A} of {6 * replicates}")
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n-jobs", type=int, default=min(2, os.cpu_count() or 1))
     ap.add_argument("--points", type=int, default=EngineSettings().design_points)
+    ap.add_argument("--shared-cohorts", type=int, default=6)
     args = ap.parse_args(argv)
     base, analysis, cleaning = SCPGParams(), AnalysisSettings(), CleaningSettings()
 
@@ -202,7 +222,8 @@ def main(argv: list[str] | None = None) -> int:
     items.append(f"95 % intervals holding the truth: {sum(hits)} of {len(hits)}; the local "
                  f"emulator's largest error per fit {', '.join(f'{e:.2f}' for e in errors)} "
                  "SD of one series (aim 0.2)")
-    items.append(_shared(table, simulate, analysis, cleaning, base, args.n_jobs))
+    items.append(_shared(table, simulate, analysis, cleaning, base, args.n_jobs,
+                         args.shared_cohorts))
     path = write_summary("bench_engine", "Inference engine (emulated synthetic likelihood)",
                          f"{args.n_jobs} worker process(es), {args.points} global points",
                          items)
