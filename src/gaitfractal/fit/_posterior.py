@@ -174,19 +174,18 @@ def condition_loglik(em: Emulator, phi: NDArray, cond: ConditionStats, error: ND
     """
     phi = np.atleast_2d(phi)
     n = cond.n
-    if cond.covariance(covariance) == "data" and error_scale > 0:
-        mu, sigma = model_moments(em, phi, cond)
-        d = cond.mean[None, :] - mu
-        V = cond.mean_cov[None] + error[None] + error_scale ** 2 * sigma
-        t2 = np.einsum("pi,pi->p", d, np.linalg.solve(V, d[:, :, None])[:, :, 0])
-        k = d.shape[1]
-        nu = n - k + (k if n_free is None else min(max(int(n_free), 1), k))
-        return -0.5 * nu * np.log1p(t2 / (n - 1)) - 0.5 * np.linalg.slogdet(V)[1]
     if cond.covariance(covariance) == "data":
+        k = cond.mean.shape[0]
+        nu = n - k + (k if n_free is None else min(max(int(n_free), 1), k))
+        if error_scale > 0:
+            # the covariance varies with phi: solve per point, keep its log determinant
+            mu, sigma = model_moments(em, phi, cond)
+            d = cond.mean[None, :] - mu
+            V = cond.mean_cov[None] + error[None] + error_scale ** 2 * sigma
+            t2 = np.einsum("pi,pi->p", d, np.linalg.solve(V, d[:, :, None])[:, :, 0])
+            return -0.5 * nu * np.log1p(t2 / (n - 1)) - 0.5 * np.linalg.slogdet(V)[1]
         d = cond.mean[None, :] - model_mean(em, phi, cond)
         t2 = np.einsum("pi,ij,pj->p", d, np.linalg.inv(cond.mean_cov + error), d)
-        k = d.shape[1]
-        nu = n - k + (k if n_free is None else min(max(int(n_free), 1), k))
         return -0.5 * nu * np.log1p(t2 / (n - 1))
     mu, sigma = model_moments(em, phi, cond)
     d = cond.mean[None, :] - mu
