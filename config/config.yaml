@@ -35,7 +35,8 @@ groups_alpha: 0.05              # level at which the headline lists a difference
 record_pattern: ""              # regex with named groups subject, pace[, metronome]; "" = database
                                 # preset
 expected_records: 0             # number of records the pattern must match; 0 = database preset
-text_header_lines: 0            # header lines to skip in text stride files
+text_header_lines: 0            # header: up to this many non-numeric first lines skipped per text
+                                # file
 wfdb_annotation: str            # extension of WFDB stride annotation files
 mapping_check: error            # error | warn: what an inconsistent mapping does
 mapping_length_ratio_min: 0.3   # metronome walk / free walk length (strides), lower bound

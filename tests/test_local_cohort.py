@@ -3,8 +3,11 @@ hand-written sample sheet, `database=local`, configured by keys alone."""
 
 from __future__ import annotations
 
+import hashlib
+
 import pandas as pd
 import pytest
+import yaml
 
 from conftest import MODEL_RULES, SMALL, build_local_cohort, copy_run, jobs_run, run_snakemake
 
@@ -55,6 +58,30 @@ def test_local_cohort_end_to_end(tmp_path, model_run):
     headline = (res / "tables" / "headline.md").read_text()
     assert "`local`" in headline and "| PD | 4 |" in headline
     assert "gamma:" in headline and "r0_C" not in headline  # a verdict per fitted parameter
+    # the results say what data they describe: the sheet's and the files' sha256
+    stamp = yaml.safe_load((res / "data_stamp.yaml").read_text())
+    assert stamp["records"] == 8 and stamp["sheet"] == str(sheet)
+    assert yaml.safe_load((res / "config_used.yaml").read_text())["data_stamp"] == stamp
+    assert f"*Data: 8 records of {sheet} (sha256 {stamp['sheet_sha256'][:12]})" in headline
+    # a bad sheet, or a bad file, after this good run leaves its results as they were
+    before = _hashes(res)
+    bad_sheet = sheet.with_name("bad.tsv")
+    bad_sheet.write_text(sheet.read_text().replace("\tPD\t", "\t\t", 1))
+    bad_file = next(data.rglob("*.dat"))
+    good_text = bad_file.read_text()
+    for config in ((f"samples={bad_sheet}",),
+                   (f"samples={sheet}", "_bad_file")):
+        if "_bad_file" in config:
+            bad_file.write_text(good_text.replace("\n", "\nnot a number\n", 1))
+        proc = run_snakemake(work, *LOCAL, f"data_dir={data}", config[0], plain=True)
+        assert proc.returncode != 0 and "Traceback" not in proc.stdout + proc.stderr
+        assert _hashes(res) == before, config
+    bad_file.write_text(good_text)
+
+
+def _hashes(folder):
+    return {str(p.relative_to(folder)): hashlib.sha256(p.read_bytes()).hexdigest()
+            for p in sorted(folder.rglob("*")) if p.is_file()}
 
 
 def _sheet_with(tmp_path, edit):
@@ -91,6 +118,25 @@ def test_a_bad_sheet_stops_before_any_job_naming_the_row(tmp_path, edit, message
         assert message in out, out[-2000:]
     assert "Traceback" not in out and len(out.splitlines()) < 15
     assert not (work / "results").exists()
+
+
+def test_every_bad_file_is_reported_in_one_run_before_any_job(tmp_path):
+    data = tmp_path / "lab" / "strides"
+    sheet = build_local_cohort(data)
+    files = sorted(p for p in data.rglob("*") if p.is_file())[:4]
+    for k, path in enumerate(files):
+        lines = path.read_text().splitlines()
+        lines[5] = ("abc", "-1", "1 2 3", "nan")[k] if k != 1 else lines[5].replace(
+            lines[5].split(",")[-1].split("\t")[-1], "-1")
+        path.write_text("\n".join(lines) + "\n")
+    work = tmp_path / "work"
+    proc = run_snakemake(work, *BASE, f"data_dir={data}", f"samples={sheet}", plain=True)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert "4 bad stride file(s)" in out, out[-3000:]
+    for path in files:
+        assert f"{path}, line 6" in out, (path, out[-3000:])
+    assert "Traceback" not in out and not (work / "results").exists()
 
 
 def test_local_needs_a_sheet_and_a_data_dir(tmp_path):

@@ -353,6 +353,11 @@ def render_config(groups: Sequence[type[ConfigGroup]], header: str = "") -> str:
     return "\n".join(lines) + "\n"
 
 
+def _types(prop: Mapping[str, Any]) -> list[str]:
+    t = prop.get("type", [])
+    return [t] if isinstance(t, str) else list(t)
+
+
 def check_config(config: Mapping[str, Any], schema: Mapping[str, Any],
                  groups: Sequence[type[ConfigGroup]] = ()) -> list[str]:
     """One line per problem of a flat configuration against its JSON schema.
@@ -378,8 +383,16 @@ def check_config(config: Mapping[str, Any], schema: Mapping[str, Any],
         hint = f" (did you mean {' or '.join(close)}?)" if close else (
             "; the keys are described in workflow/schemas/config.schema.yaml")
         problems.append(f"unknown config key {key!r}{hint}")
+    empty = sorted(k for k, v in config.items() if v is None and k in known
+                   and "null" not in _types(known[k]))
+    for key in empty:  # `--config key=` with no value
+        desc = known[key].get("description", "")
+        problems.append(f"config key {key} is given without a value ({key}=); give one, or "
+                        f"leave the key out for its default {known[key].get('default')!r}"
+                        + (f" ({desc})" if desc else ""))
     validator = jsonschema.Draft202012Validator({**schema, "additionalProperties": True})
-    for err in sorted(validator.iter_errors(dict(config)), key=lambda e: list(e.path)):
+    rest = {k: v for k, v in config.items() if k not in empty}
+    for err in sorted(validator.iter_errors(rest), key=lambda e: list(e.path)):
         key = err.path[0] if err.path else None
         if key is None:
             problems.append(f"config: {err.message}")

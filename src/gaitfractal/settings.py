@@ -222,8 +222,10 @@ class RecordSettings(ConfigGroup):
         comment="number of records the pattern must match; 0 = database preset")
     text_header_lines: int = setting(
         0, minimum=0,
-        description="Header lines to skip in text stride files.",
-        comment="header lines to skip in text stride files")
+        description=("At most this many lines that are not numeric, before a text stride "
+                     "file's first numeric line, are its header and skipped (a numeric line "
+                     "is never skipped, so files without a header lose no stride)."),
+        comment="header: up to this many non-numeric first lines skipped per text file")
     wfdb_annotation: str = setting(
         "str", pattern="^[A-Za-z0-9_]+$",
         description="Extension of WFDB stride annotation files.",

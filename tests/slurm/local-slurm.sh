@@ -5,7 +5,8 @@
 # squeue still reports finished jobs), slurmctld and slurmd started without systemd.
 #
 #   tests/slurm/local-slurm.sh start    install if needed, configure, start, wait for the node
-#   tests/slurm/local-slurm.sh stop     stop the daemons this script started (by pid file)
+#   tests/slurm/local-slurm.sh stop     stop the daemons this script started (by pid file),
+#                                       purge the packages it installed, remove its slurm.conf
 #   tests/slurm/local-slurm.sh status   sinfo and scontrol ping
 #
 # Exit status 77 means "skipped", with the reason on stderr: not root, no apt-get, no
@@ -31,11 +32,16 @@ install_packages() {
   command -v apt-get >/dev/null || skip "slurm-wlm is not installed and there is no apt-get to install it"
   say "installing slurm-wlm and munge with apt-get (log: $STATE/apt.log)"
   export DEBIAN_FRONTEND=noninteractive
+  dpkg-query -W -f='${Package}\n' | sort >"$STATE/packages.before"
   if ! apt-get install -y -q slurm-wlm munge >"$STATE/apt.log" 2>&1; then
     apt-get update -q >>"$STATE/apt.log" 2>&1 || true
     apt-get install -y -q slurm-wlm munge >>"$STATE/apt.log" 2>&1 ||
       skip "apt-get could not install slurm-wlm and munge (no package source?); see $STATE/apt.log"
   fi
+  # what this script installed (slurm-wlm, munge and their dependencies), for stop
+  dpkg-query -W -f='${Package}\n' | sort | comm -13 "$STATE/packages.before" - \
+    >"$STATE/packages.installed"
+  say "installed $(wc -l <"$STATE/packages.installed") packages (purged again by stop)"
   have_slurm || skip "slurm-wlm installed but slurmctld/slurmd/sbatch/munged not found"
 }
 
@@ -166,6 +172,18 @@ stop() {
   stop_one slurmd "$STATE/slurmd.pid"
   stop_one slurmctld "$STATE/slurmctld.pid"
   stop_one munged /run/munge/munged.pid
+  # leave the machine as start found it: its slurm.conf and the packages it installed go
+  if [ -e "$CONF" ] && grep -qF "$MARK" "$CONF"; then
+    rm -f "$CONF"
+    say "removed $CONF"
+  fi
+  if [ -s "$STATE/packages.installed" ]; then
+    say "purging the $(wc -l <"$STATE/packages.installed") packages start installed"
+    DEBIAN_FRONTEND=noninteractive xargs apt-get purge -y -q \
+      <"$STATE/packages.installed" >>"$STATE/apt.log" 2>&1 ||
+      { echo "local-slurm: apt-get purge failed; see $STATE/apt.log" >&2; return 1; }
+    rm -f "$STATE/packages.installed"
+  fi
 }
 
 case "${1:-start}" in

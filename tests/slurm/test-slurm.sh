@@ -14,6 +14,21 @@ JOBS=${JOBS:-2}
 SUMMARY=$REPO/results/timings/slurm.md
 SLURM_SH=$REPO/tests/slurm/local-slurm.sh
 
+# one `snakemake -n` start of the demo, timed before SLURM is set up and after it is taken
+# down again: the machine must be left as fast as it was found
+dry_run_s() {
+  rm -rf "$WORK/dry-run" && mkdir -p "$WORK/dry-run" && cp -r "$REPO/config" "$WORK/dry-run/"
+  (cd "$WORK/dry-run" && "$BIN/python" -c '
+import subprocess, sys, time
+t0 = time.perf_counter()
+subprocess.run(sys.argv[1:], check=True, capture_output=True)
+print(f"{time.perf_counter() - t0:.1f}")' "$BIN/snakemake" -s "$REPO/Snakefile" -n \
+    --config database=synthetic)
+}
+mkdir -p "$WORK"
+before_s=$(dry_run_s)
+echo "test-slurm: a snakemake -n start of the demo takes ${before_s} s before SLURM" >&2
+
 rc=0
 bash "$SLURM_SH" start || rc=$?
 if [ "$rc" -eq 77 ]; then
@@ -23,7 +38,7 @@ fi
 [ "$rc" -eq 0 ] || exit "$rc"
 [ -n "${GAITFRACTAL_KEEP_SLURM:-}" ] || trap 'bash "$SLURM_SH" stop' EXIT
 
-rm -rf "$WORK"
+rm -rf "$WORK/local" "$WORK/slurm" "$WORK/profile"
 mkdir -p "$WORK/local" "$WORK/slurm" "$WORK/profile"
 cp -r "$REPO/config" "$WORK/local/"
 cp -r "$REPO/config" "$WORK/slurm/"
@@ -61,3 +76,22 @@ python "$REPO/tests/slurm/summarize.py" --work "$WORK" --after-job "${last_job:-
 echo "test-slurm: surrogates_n=1000 on 2 records of the local run, extrapolated" >&2
 python "$REPO/tests/slurm/surrogates_estimate.py" --work "$WORK/local" \
   --snakefile "$REPO/Snakefile" --surrogates 1000 --out "$REPO/results/timings/sweep.md"
+
+if [ -z "${GAITFRACTAL_KEEP_SLURM:-}" ]; then
+  trap - EXIT
+  bash "$SLURM_SH" stop
+  after_s=$(dry_run_s)
+  {
+    echo
+    echo "Afterwards the daemons were stopped and the packages the test installed purged: one"
+    echo "\`snakemake -n\` start of the demo took ${before_s} s before the test and ${after_s} s after it."
+  } >>"$SUMMARY"
+  echo "test-slurm: a snakemake -n start takes ${after_s} s after (${before_s} s before)" >&2
+  # slower by more than half and a second: the machine was not restored
+  if "$BIN/python" -c "import sys; sys.exit(not $after_s > 1.5 * $before_s + 1)"; then
+    echo "test-slurm: FAILED: snakemake starts slower than before the test" >&2
+    exit 1
+  fi
+else
+  echo "test-slurm: GAITFRACTAL_KEEP_SLURM is set: the cluster is left running" >&2
+fi

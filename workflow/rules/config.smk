@@ -12,6 +12,8 @@ from gaitfractal.data import (
     DATABASES,
     LOCAL,
     SheetError,
+    check_record_files,
+    cleaning_for,
     databases_with_design,
     design_of as preset_or_sheet_design,
     preset,
@@ -93,6 +95,21 @@ if config["samples"]:
         sheet_design(SHEET)
     except SheetError as err:
         raise ConfigError(str(err)) from None
+    # ... and a local cohort's files, all of them read once, every bad one listed
+    if config["database"] == LOCAL:
+        _bad_files = check_record_files(
+            config["data_dir"],
+            SHEET,
+            source=config["samples"],
+            settings=RecordSettings.from_config(config),
+            cleaning=cleaning_for(LOCAL, CleaningSettings.from_config(config)),
+        )
+        if _bad_files:
+            raise ConfigError(
+                f"{len(_bad_files)} bad stride file(s):\n  "
+                + "\n  ".join(_bad_files)
+                + "\nFix the files (or the sheet's path and format columns); nothing was run."
+            )
 
 
 # --- the design of each database ------------------------------------------------------

@@ -72,6 +72,7 @@ def get_headline_input(wildcards):
         "paper_model": "results/model/paper_model_fit.tsv",
         "summary": f"{res}/tables/holder_summary.tsv",
         "records": f"{res}/tables/records.tsv",
+        "stamp": f"{res}/data_stamp.yaml",
     }
     if config["fit_shared"]:
         out["shared"] = f"{res}/tables/fit_shared.tsv"
@@ -86,6 +87,7 @@ def get_headline_groups_input(wildcards):
         "fit": f"{res}/tables/fit_parameters.tsv",
         "records": f"{res}/tables/records.tsv",
         "summary": f"{res}/tables/holder_summary.tsv",
+        "stamp": f"{res}/data_stamp.yaml",
     }
     if wildcards.database in COVARIATE_DATABASES.split("|"):
         out["trends"] = f"{res}/tables/age_trends.tsv"

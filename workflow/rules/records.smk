@@ -52,6 +52,7 @@ checkpoint records:
             labels={"table": "records"},
         ),
         qc="results/{database}/tables/qc.md",
+        stamp="results/{database}/data_stamp.yaml",
     log:
         "logs/records/{database}.log",
     benchmark:

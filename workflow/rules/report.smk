@@ -107,6 +107,8 @@ rule headline:
 
 
 rule run_config:
+    input:
+        stamp="results/{database}/data_stamp.yaml",
     output:
         report(
             "results/{database}/config_used.yaml",

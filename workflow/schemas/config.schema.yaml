@@ -124,7 +124,9 @@ properties:
     type: integer
     minimum: 0
     default: 0
-    description: Header lines to skip in text stride files.
+    description: At most this many lines that are not numeric, before a text stride file's first
+      numeric line, are its header and skipped (a numeric line is never skipped, so files without
+      a header lose no stride).
   wfdb_annotation:
     type: string
     pattern: ^[A-Za-z0-9_]+$

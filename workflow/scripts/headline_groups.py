@@ -4,9 +4,11 @@ against age)."""
 import sys
 from typing import TYPE_CHECKING
 
+import yaml
+
 from gaitfractal.fit import identified
 from gaitfractal.io import read_table, write_text
-from gaitfractal.report import groups_markdown, maturation_markdown
+from gaitfractal.report import data_stamp_markdown, groups_markdown, maturation_markdown
 from gaitfractal.settings import FitSettings, GroupSettings
 
 if TYPE_CHECKING:
@@ -24,4 +26,6 @@ text = groups_markdown(read_table(inp.conditions), read_table(inp.comparison),
 if inp.get("trends"):
     text = maturation_markdown(read_table(inp.summary), read_table(inp.trends), records) + (
         "\n" + text)
+with open(inp.stamp, encoding="utf-8") as f:
+    text += data_stamp_markdown(yaml.safe_load(f))
 write_text(snakemake.output[0], text)

@@ -4,12 +4,15 @@ sample sheet (results/{database}/samples.tsv)."""
 import sys
 from typing import TYPE_CHECKING
 
+import yaml
+
 from gaitfractal.data import (
     DataError,
     MappingError,
     SheetError,
     build_tables,
     cleaning_for,
+    data_stamp,
     read_manifest,
     read_sheet,
 )
@@ -41,6 +44,12 @@ except (DataError, MappingError, SheetError, ValueError) as err:
     sys.exit(1)
 for line in problems:
     print(f"warning: {line}", file=sys.stderr)
+# what data these results describe: the sheet and every record's file, by sha256
+sha = (records.set_index("file")["sha256"] if manifest is None
+       else {f: manifest[f]["sha256"] for f in records["file"]})
+stamp = data_stamp(open(snakemake.input.sheet, encoding="utf-8").read(), dict(sha),
+                   sheet=snakemake.params.samples or f"the {database} preset's own")
+write_text(snakemake.output.stamp, yaml.safe_dump(stamp, sort_keys=False))
 write_table(strides, snakemake.output.strides)
 write_table(records, snakemake.output.records)
 write_text(snakemake.output.qc, qc_report(records, problems, settings=settings,

@@ -21,10 +21,10 @@ from gaitfractal._lazy import exports
 #: Module -> the public names it holds (every name of ``__all__``, once).
 _HOMES = {
     ".cleaning": ("clean_reasons", "clean_series", "implausible", "PLAUSIBLE_S",
-                  "quantise"),
+                  "quantise", "resolution", "robust_spread"),
     ".databases": ("cleaning_for", "DATABASES", "databases_with_design", "design_of",
                    "DESIGNS", "LOCAL", "preset"),
-    ".formats": ("DataError", "FORMATS", "parse_stride_text", "read_record",
+    ".formats": ("DataError", "FORMATS", "header_count", "parse_stride_text", "read_record",
                  "record_files", "TIME_TOLERANCE", "validate_series"),
     ".mapping": ("check_content", "check_mapping", "content_error", "discover_records",
                  "draft_sheet", "MappingError", "preset_sheet", "RecordInfo",
@@ -34,8 +34,9 @@ _HOMES = {
                    "read_manifest", "sha256_file"),
     ".samples": ("Design", "format_sheet", "parse_sheet", "read_sheet", "SHEET_COLUMNS",
                  "sheet_design", "SheetError"),
-    ".tables": ("build_tables", "design_bands", "expected_for", "pattern_for",
-                "read_clean_record", "read_job_record", "RECORD_COLUMNS",
+    ".tables": ("build_tables", "check_record_files", "data_stamp", "design_bands",
+                "expected_for", "pattern_for", "read_clean_record", "read_job_record",
+                "RECORD_COLUMNS",
                 "record_covariates", "RECORD_META", "record_meta", "record_series",
                 "sheet_for", "verify_files"),
 }

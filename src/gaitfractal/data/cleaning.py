@@ -16,7 +16,8 @@ from gaitfractal.settings import CleaningSettings
 #: The configured defaults of the cleaning (config ``clean_*``, ``recorder_hz``).
 _CLEANING = CleaningSettings()
 
-__all__ = ["PLAUSIBLE_S", "clean_reasons", "clean_series", "implausible", "quantise"]
+__all__ = ["PLAUSIBLE_S", "clean_reasons", "clean_series", "implausible", "quantise",
+           "resolution", "robust_spread"]
 
 #: Stride intervals outside this range (s) are named in the QC report: longer ones are
 #: pauses or turns, shorter ones double detections of a heel strike.
@@ -50,14 +51,15 @@ def clean_reasons(time_s: ArrayLike, interval_s: ArrayLike,
         start. Strides farther than ``max_sd`` spreads from the median of the remaining
         strides are outliers (pauses, turns); the spread (``method``) is the scaled median
         absolute deviation ("mad", 1.4826 MAD, robust to the pauses themselves) or the
-        standard deviation ("sd").
+        standard deviation ("sd"), floored at the series' resolution
+        (:func:`robust_spread`).
 
     Returns
     -------
     ndarray of str, shape (n,)
     """
     time_s, interval_s = np.asarray(time_s, float), np.asarray(interval_s, float)
-    skip_seconds, max_sd, method = cleaning.skip_seconds, cleaning.max_sd, cleaning.method
+    skip_seconds, max_sd = cleaning.skip_seconds, cleaning.max_sd
     reasons = np.full(time_s.shape, "kept", dtype="<U7")
     start = time_s[0]
     warm = time_s - start < skip_seconds
@@ -65,9 +67,51 @@ def clean_reasons(time_s: ArrayLike, interval_s: ArrayLike,
     rest = interval_s[~warm]
     if rest.size:
         med = np.median(rest)
-        spread = (1.4826 * np.median(np.abs(rest - med)) if method == "mad" else rest.std())
+        spread, _ = robust_spread(rest, cleaning)
         reasons[~warm & (np.abs(interval_s - med) > max_sd * spread)] = "outlier"
     return reasons
+
+
+def resolution(interval_s: ArrayLike, rate_hz: float) -> float:
+    """The resolution of a series' intervals (s): one sample of its recorder
+    (``1 / rate_hz``), or without a rate (0) the smallest step between its distinct values
+    (0 for a constant series).
+
+    Examples
+    --------
+    >>> resolution([1.0, 1.0, 1.01], 300) == 1 / 300
+    True
+    >>> round(resolution([1.0, 1.0, 1.02, 1.05], 0), 6)
+    0.02
+    """
+    if rate_hz > 0:
+        return 1.0 / rate_hz
+    steps = np.diff(np.unique(np.asarray(interval_s, dtype=float)))
+    return float(steps.min()) if steps.size else 0.0
+
+
+def robust_spread(interval_s: ArrayLike, cleaning: CleaningSettings = _CLEANING
+                  ) -> tuple[float, bool]:
+    """The spread of the outlier rule, and whether its floor set it.
+
+    The spread is the scaled median absolute deviation (``method`` "mad", 1.4826 MAD) or
+    the standard deviation ("sd") of the intervals, but never less than their resolution
+    (:func:`resolution`, at ``cleaning.recorder_hz``): a quantised series of which more
+    than half the intervals are equal has a MAD of 0, and without the floor the rule would
+    keep only the intervals equal to the median (docs/method.md §1).
+
+    Examples
+    --------
+    >>> x = np.r_[np.full(60, 1.0), np.full(30, 1.0 + 1 / 300), 1.0 - 1 / 300]
+    >>> spread, floored = robust_spread(x, CleaningSettings(recorder_hz=300))
+    >>> round(spread * 300, 9), floored
+    (1.0, True)
+    """
+    x = np.asarray(interval_s, dtype=float)
+    med = np.median(x)
+    spread = (1.4826 * np.median(np.abs(x - med)) if cleaning.method == "mad" else x.std())
+    floor = resolution(x, cleaning.recorder_hz)
+    return (floor, True) if spread < floor else (float(spread), False)
 
 
 

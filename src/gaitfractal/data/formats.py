@@ -35,7 +35,7 @@ from gaitfractal.vocabulary import FORMATS
 _WFDB = "gaitfractal.data._wfdb"
 
 __all__ = ["FORMATS", "NDD_COLUMNS", "NDD_SIDES", "NDD_SUFFIX", "TEXT_SUFFIXES",
-           "TIME_TOLERANCE", "DataError", "parse_ndd_text", "parse_stride_text",
+           "TIME_TOLERANCE", "DataError", "header_count", "parse_ndd_text", "parse_stride_text",
            "read_record", "record_files", "validate_series"]
 
 TEXT_SUFFIXES = (".txt", ".csv", ".tsv", ".dat", "")
@@ -75,8 +75,9 @@ def parse_stride_text(text: str, *, source: str, header_lines: int = 0,
     source : str
         File name for error messages.
     header_lines : int
-        Leading lines to skip (0 for PhysioNet's gait databases). A UTF-8 byte-order mark
-        is not a line: it is dropped.
+        At most this many lines that are not numeric, before the first numeric line, are
+        a header and skipped (0 for PhysioNet's gait databases); a numeric line is never
+        skipped. A UTF-8 byte-order mark is not a line: it is dropped.
     tolerance : float
         Two-column files: each heel-strike time must follow the previous one by the
         stride interval, within this many seconds (PhysioNet's files agree to 1e-4 s).
@@ -108,7 +109,15 @@ def parse_stride_text(text: str, *, source: str, header_lines: int = 0,
     ncol = arr.shape[1]
     if ncol == 1:
         interval = arr[:, 0]
+        validate_series(np.arange(interval.size), interval, source=source, lines=lines)
         time = np.cumsum(interval)
+        i = _first_gap(time, interval, tolerance)
+        if i is not None:  # a huge interval: the summed times can no longer resolve strides
+            j = int(np.argmax(interval[:i]))
+            raise DataError(f"{source}, line {lines[j]}: stride interval {interval[j]:g} s is "
+                            "too long to be a stride (the heel-strike times summed from the "
+                            f"intervals cannot resolve the strides after it, from line "
+                            f"{lines[i]}); fix or remove the line")
     else:
         time, interval = arr[:, 0], arr[:, 1]
     validate_series(time, interval, source=source, lines=lines)
@@ -136,7 +145,8 @@ def parse_ndd_text(text: str, *, source: str, header_lines: int = 0,
     source : str
         File name for error messages.
     header_lines : int
-        Leading lines to skip (none in the documented layout).
+        At most this many non-numeric lines before the first numeric one are skipped
+        (none in the documented layout).
     tolerance : float
         Each elapsed time must follow the previous one by the row's *left* stride
         interval, within this many seconds: the check that the columns are the
@@ -209,23 +219,31 @@ def _numeric_lines(text: str, *, source: str, header_lines: int,
                    ) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     """The numeric rows of a stride text and their line numbers.
 
-    Lines within ``header_lines``, blank lines and ``#`` lines are skipped; fields are
+    Up to ``header_lines`` lines that are not numeric and come before the first numeric
+    line are a header and skipped (a numeric line is never skipped: a file without a
+    header loses no stride); blank lines and ``#`` lines are skipped; fields are
     separated by whitespace, commas or semicolons; ``check_fields(lineno, n_fields)``
     refuses a line with the wrong number of fields. A UTF-8 byte-order mark is dropped.
     """
     rows: list[list[float]] = []
     lines: list[int] = []
+    skipped = 0
     for lineno, line in enumerate(text.removeprefix("\ufeff").splitlines(), start=1):
         stripped = line.strip()
-        if lineno <= header_lines or not stripped or stripped.startswith("#"):
+        if not stripped or stripped.startswith("#"):
             continue
         fields = re.split(r"[\s,;]+", stripped)
         try:
             values = [float(f) for f in fields]
         except ValueError:
+            if not rows and skipped < header_lines:  # a header: before the first number
+                skipped += 1
+                continue
+            hint = ("it looks like a header: set text_header_lines=1 (only lines before the "
+                    "first numeric line that are not numbers are skipped, so files without "
+                    "a header keep every stride)" if not rows else "fix or remove the line")
             raise DataError(f"{source}, line {lineno}: non-numeric field in {line!r}; "
-                            "fix or remove the line (or set text_header_lines if the file "
-                            "has a header)") from None
+                            f"{hint}") from None
         check_fields(lineno, len(values))
         if not all(np.isfinite(values)):
             raise DataError(f"{source}, line {lineno}: NaN or infinite value in {line!r}")
@@ -236,11 +254,44 @@ def _numeric_lines(text: str, *, source: str, header_lines: int,
     return np.asarray(rows, dtype=float), np.asarray(lines)
 
 
+def _data_lines(text: str, header_lines: int) -> list[str]:
+    """The lines of a stride text after its header (:func:`header_count`), blank and ``#``
+    lines dropped."""
+    out = [ln.strip() for ln in text.removeprefix("\ufeff").splitlines()]
+    out = [ln for ln in out if ln and not ln.startswith("#")]
+    return out[header_count(text, header_lines):]
+
+
+def header_count(text: str, header_lines: int) -> int:
+    """How many header lines a stride text has: its lines that are not numeric before
+    the first numeric one, at most ``header_lines`` (config ``text_header_lines``; blank
+    and ``#`` lines are not counted).
+
+    Examples
+    --------
+    >>> header_count("time,interval\\n1.1,1.1\\n2.2,1.1\\n", 1)
+    1
+    >>> header_count("1.1,1.1\\n2.2,1.1\\n", 1)  # no header: no stride is lost
+    0
+    """
+    n = 0
+    for line in text.removeprefix("\ufeff").splitlines():
+        stripped = line.strip()
+        if not stripped or stripped.startswith("#"):
+            continue
+        try:
+            [float(f) for f in re.split(r"[\s,;]+", stripped)]
+        except ValueError:
+            if n < header_lines:
+                n += 1
+                continue
+        break
+    return n
+
+
 def _text_columns(text: str, header_lines: int) -> int:
-    for line in text.splitlines()[header_lines:]:
-        if line.strip() and not line.lstrip().startswith("#"):
-            return len(re.split(r"[\s,;]+", line.strip()))
-    return 0
+    lines = _data_lines(text, header_lines)
+    return len(re.split(r"[\s,;]+", lines[0])) if lines else 0
 
 
 def validate_series(time_s: ArrayLike, interval_s: ArrayLike, *, source: str,

@@ -161,9 +161,9 @@ def parse_sheet(text: str, *, source: str,
             if not row[col]:
                 problems.append(f"{at}: column {col} is empty")
         typed, bad = _typed_row(row, declared)
-        problems += [f"{at}: {b}" for b in bad]
-        if schema is not None and not bad:
-            problems += [f"{at}: {p}" for p in _schema_problems(typed, schema)]
+        problems += [f"{at}: {b}" for b in bad.values()]
+        if schema is not None:  # the other columns' problems too, not only the first kind
+            problems += [f"{at}: {p}" for p in _schema_problems(typed, schema, skip=set(bad))]
         problems += [f"{at}: {p}" for p in _path_problems(row["path"])]
         out.append(typed)
     problems += _duplicates(out, where, source)
@@ -188,22 +188,24 @@ def parse_sheet(text: str, *, source: str,
 
 
 def _typed_row(row: Mapping[str, str], declared: Mapping[str, Any]
-               ) -> tuple[dict[str, Any], list[str]]:
-    """The row with values converted to the declared types; problems for those that fail."""
+               ) -> tuple[dict[str, Any], dict[str, str]]:
+    """The row with values converted to the declared types, and the problem of each
+    column that fails (its vocabulary or its type)."""
     out: dict[str, Any] = dict(row)
-    bad = []
+    bad: dict[str, str] = {}
     pace = row.get("pace", "")
     if pace and pace not in PACES:
-        bad.append(f"column pace: {pace!r} is not one of {', '.join(PACES)} (or empty)")
+        bad["pace"] = f"column pace: {pace!r} is not one of {', '.join(PACES)} (or empty)"
     met = row.get("metronome", "").lower()
     if met in _TRUE or met in _FALSE or not met:
         out["metronome"] = met in _TRUE
     else:
-        bad.append(f"column metronome: {row['metronome']!r} is not true or false (or empty)")
+        bad["metronome"] = (f"column metronome: {row['metronome']!r} is not true or false "
+                            "(or empty)")
     fmt = row.get("format", "")
     if fmt and fmt not in FORMATS:
-        bad.append(f"column format: unknown format {fmt!r}; known: {', '.join(FORMATS)} "
-                   "(or empty to detect it)")
+        bad["format"] = (f"column format: unknown format {fmt!r}; known: {', '.join(FORMATS)} "
+                         "(or empty to detect it)")
     for col, spec in declared.items():
         if col in SHEET_COLUMNS or col not in row:
             continue
@@ -216,18 +218,22 @@ def _typed_row(row: Mapping[str, str], declared: Mapping[str, Any]
             try:
                 out[col] = float(value)
             except ValueError:
-                bad.append(f"column {col}: {value!r} is not a number (the schema declares "
-                           f"{col} numeric)")
+                bad[col] = (f"column {col}: {value!r} is not a number (the schema declares "
+                            f"{col} numeric)")
                 continue
             if "integer" in types and "number" not in types and not out[col].is_integer():
-                bad.append(f"column {col}: {value!r} is not a whole number")
+                bad[col] = f"column {col}: {value!r} is not a whole number"
     return out, bad
 
 
-def _schema_problems(row: Mapping[str, Any], schema: Mapping[str, Any]) -> list[str]:
+def _schema_problems(row: Mapping[str, Any], schema: Mapping[str, Any], *,
+                     skip: set[str] = frozenset()) -> list[str]:
+    """The schema's problems with a typed row, but for the columns in ``skip`` (already
+    refused for their type or vocabulary)."""
     validator = jsonschema.Draft202012Validator(schema)
     out = []
-    for err in sorted(validator.iter_errors(dict(row)), key=lambda e: list(e.path)):
+    for err in sorted(validator.iter_errors({k: v for k, v in row.items() if k not in skip}),
+                      key=lambda e: list(e.path)):
         col = ".".join(str(p) for p in err.path) or "row"
         out.append(f"column {col}: {err.message}")
     return out
@@ -263,23 +269,33 @@ def _duplicates(rows: Sequence[Mapping[str, Any]], where: Sequence[int], source:
 
 
 def check_sheet(sheet: pd.DataFrame, data_dir: str | Path, *, source: str) -> None:
-    """Check that every record's file exists under ``data_dir``.
+    """Check that every record's file exists under ``data_dir``, and is there: a symbolic
+    link (of the file or of a folder on its path) whose target leaves ``data_dir`` is
+    refused; one that stays inside it is followed.
 
     Raises
     ------
     SheetError
-        Naming each row whose file is missing, and the folder searched.
+        Naming each row whose file is missing or leaves ``data_dir``, and the folder.
     """
     root = Path(data_dir)
     if not root.is_dir():
         raise SheetError(f"data_dir {str(root)!r} is not a folder; set data_dir to the folder "
                          f"the paths of {source} are relative to")
     lines = sheet.attrs.get("lines", {})
-    missing = [f"{_where(source, lines.get(r.record, 0), r.record)}: no file {r.path!r} in "
-               f"{root}" for r in sheet.itertuples() if not (root / r.path).is_file()]
-    if missing:
-        raise SheetError(f"{source}: {len(missing)} missing file(s):\n  " + "\n  ".join(missing)
-                         + "\nFix the path column, or data_dir.")
+    real_root = root.resolve()
+    problems = []
+    for r in sheet.itertuples():
+        at, path = _where(source, lines.get(r.record, 0), r.record), root / r.path
+        if not path.is_file():
+            problems.append(f"{at}: no file {r.path!r} in {root}")
+        elif not path.resolve().is_relative_to(real_root):
+            problems.append(f"{at}: {r.path!r} is a symbolic link to {path.resolve()}, outside "
+                            f"data_dir {root}; copy the file into data_dir (or set data_dir "
+                            "to a folder that holds it)")
+    if problems:
+        raise SheetError(f"{source}: {len(problems)} file problem(s):\n  "
+                         + "\n  ".join(problems) + "\nFix the path column, or data_dir.")
 
 
 def read_sheet(path: str | Path, *, schema: Mapping[str, Any] | None = None,

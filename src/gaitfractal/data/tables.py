@@ -6,6 +6,7 @@ database; :func:`gaitfractal.report.qc.qc_report` renders what the cleaning remo
 
 from __future__ import annotations
 
+import hashlib
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from types import SimpleNamespace
@@ -15,9 +16,9 @@ import pandas as pd
 from numpy.typing import NDArray
 
 from gaitfractal.conditions import pace_rank
-from gaitfractal.data.cleaning import clean_series, implausible
+from gaitfractal.data.cleaning import clean_series, implausible, robust_spread
 from gaitfractal.data.databases import DATABASES, LOCAL, cleaning_for, preset
-from gaitfractal.data.formats import DataError, read_record, record_files
+from gaitfractal.data.formats import DataError, header_count, read_record, record_files
 from gaitfractal.data.mapping import (
     MappingError,
     check_content,
@@ -36,7 +37,8 @@ from gaitfractal.data.samples import (
 from gaitfractal.settings import CleaningSettings, RecordSettings, SampleSettings
 from gaitfractal.vocabulary import MAPPING_CHECKS
 
-__all__ = ["RECORD_COLUMNS", "RECORD_META", "build_tables", "design_bands", "expected_for",
+__all__ = ["RECORD_COLUMNS", "RECORD_META", "build_tables", "check_record_files",
+           "data_stamp", "design_bands", "expected_for",
            "pattern_for", "read_clean_record", "read_job_record", "record_covariates",
            "record_meta", "record_series", "sheet_for", "verify_files"]
 
@@ -46,8 +48,9 @@ __all__ = ["RECORD_COLUMNS", "RECORD_META", "build_tables", "design_bands", "exp
 RECORD_META = ("database", "record", "subject", "group", "pace", "metronome", "condition",
                "band")
 #: The records table's own columns (the others are the sample sheet's covariates).
-RECORD_COLUMNS = (*RECORD_META, "file", "format", "n_raw", "n_kept", "n_warmup", "n_outlier",
-                  "n_short", "n_long", "duration_s", "mean_s", "sd_s", "cv", "sha256")
+RECORD_COLUMNS = (*RECORD_META, "file", "format", "n_header", "n_raw", "n_kept", "n_warmup",
+                  "n_outlier", "spread_floor", "n_short", "n_long", "duration_s", "mean_s",
+                  "sd_s", "cv", "sha256")
 
 
 def record_meta(row: Mapping[str, object] | pd.Series) -> dict[str, object]:
@@ -142,6 +145,61 @@ def read_clean_record(root: str | Path, file: str, *,
         raise DataError(f"{file}: only {kept} strides left after cleaning, "
                         f"fewer than min_strides={settings.min_strides}")
     return time, interval, reasons, fmt
+
+
+def data_stamp(sheet_text: str, files: Mapping[str, str], *, sheet: str) -> dict[str, object]:
+    """What data a results folder describes: its sample sheet and its files, by sha256.
+
+    Parameters
+    ----------
+    sheet_text : str
+        The run's sample sheet (``results/<database>/samples.tsv``).
+    files : mapping
+        Each record's file (relative to the data folder) and its sha256.
+    sheet : str
+        Where the sheet came from (the configured path, or the preset's name).
+
+    Examples
+    --------
+    >>> s = data_stamp("record\\tpath\\n", {"a.txt": "00"}, sheet="s.tsv")
+    >>> s["records"], s["sheet"], len(s["files_sha256"])
+    (1, 's.tsv', 64)
+    """
+    listing = "".join(f"{path}\t{files[path]}\n" for path in sorted(files))
+    return {"sheet": sheet, "sheet_sha256": hashlib.sha256(sheet_text.encode()).hexdigest(),
+            "records": len(files),
+            "files_sha256": hashlib.sha256(listing.encode()).hexdigest()}
+
+
+def _header_lines(path: Path, fmt: str, settings: RecordSettings) -> int:
+    """The header lines a text record's reader skipped (0 for WFDB)."""
+    if fmt == "wfdb":
+        return 0
+    return header_count(path.read_text(encoding="utf-8"), settings.text_header_lines)
+
+
+def check_record_files(root: str | Path, sheet: pd.DataFrame, *, source: str,
+                       settings: RecordSettings = RecordSettings(),
+                       cleaning: CleaningSettings = CleaningSettings()) -> list[str]:
+    """Every problem of a sheet's files, in one pass: each record is read and cleaned as
+    the records table reads it (:func:`read_clean_record`: format, header, values,
+    times, length after cleaning), and each refusal is listed with the sheet's line and
+    record (before any job runs, so that all bad files are fixed in one go).
+
+    Returns
+    -------
+    list of str
+        One line per bad file, empty when all are good.
+    """
+    lines = sheet.attrs.get("lines", {})
+    out = []
+    for r in sheet.itertuples():
+        try:
+            read_clean_record(root, r.path, settings=settings, cleaning=cleaning,
+                              fmt=r.format)
+        except DataError as err:
+            out.append(f"{source}, line {lines.get(r.record, 0)} (record {r.record!r}): {err}")
+    return out
 
 
 def read_job_record(root: str | Path, files: Sequence[str | Path], *, database: str,
@@ -251,9 +309,12 @@ def build_tables(root: str | Path, sheet: pd.DataFrame, *, database: str,
             **ids, "stride": np.arange(time.size), "time_s": time, "interval_s": interval,
             "kept": kept, "reason": reasons}))
         k = interval[kept]
-        row = {**ids, "file": info.path, "format": fmt, "n_raw": time.size,
+        _, floored = robust_spread(interval[reasons != "warmup"], cleaning)
+        row = {**ids, "file": info.path, "format": fmt,
+               "n_header": _header_lines(Path(root) / info.path, fmt, settings),
+               "n_raw": time.size,
                "n_kept": int(kept.sum()), "n_warmup": int((reasons == "warmup").sum()),
-               "n_outlier": int((reasons == "outlier").sum()),
+               "n_outlier": int((reasons == "outlier").sum()), "spread_floor": floored,
                "n_short": n_short, "n_long": n_long,
                "duration_s": float(time[-1] - time[0] + interval[0]),
                "mean_s": float(k.mean()), "sd_s": float(k.std(ddof=1)),

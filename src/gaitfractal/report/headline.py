@@ -11,8 +11,23 @@ from gaitfractal.estimators.stats import chi2_quantile
 from gaitfractal.report.groups import adequacy_line
 from gaitfractal.report.shared_fit import shared_summary
 
-__all__ = ["chaos_markdown", "headline_markdown", "maturation_markdown",
-           "paper_model_markdown"]
+__all__ = ["chaos_markdown", "data_stamp_markdown", "headline_markdown",
+           "maturation_markdown", "paper_model_markdown"]
+
+
+def data_stamp_markdown(stamp: dict) -> str:
+    """The line that says which data a headline describes (the records table's
+    ``data_stamp``: the sheet's and the files' sha256, first 12 hex digits).
+
+    Examples
+    --------
+    >>> data_stamp_markdown({"sheet": "s.tsv", "sheet_sha256": "ab" * 32, "records": 8,
+    ...                      "files_sha256": "cd" * 32})[:61]
+    '\\n*Data: 8 records of s.tsv (sha256 abababababab), their files'
+    """
+    return (f"\n*Data: {stamp['records']} records of {stamp['sheet']} (sha256 "
+            f"{stamp['sheet_sha256'][:12]}), their files' sha256 {stamp['files_sha256'][:12]}"
+            " (data_stamp.yaml).*\n")
 
 
 

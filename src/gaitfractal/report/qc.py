@@ -49,6 +49,18 @@ def qc_report(records: pd.DataFrame, problems: Sequence[str], *,
               f"than {PLAUSIBLE_S[1]:g} s (pauses, turns), before cleaning:", ""]
     lines += [f"- {r.record} ({r.file}): {r.n_short} short, {r.n_long} long"
               for r in odd.itertuples()] or ["None."]
+    header = records[records.n_header > 0] if "n_header" in records else records.iloc[:0]
+    lines += ["", "## Headers", "",
+              f"Up to text_header_lines={settings.text_header_lines} non-numeric first lines "
+              "of a text file are its header; numeric lines are never skipped:", ""]
+    lines += [f"- {r.file}: {r.n_header} header line(s) skipped"
+              for r in header.itertuples()] or ["No file had a header."]
+    floor = records[records.spread_floor] if "spread_floor" in records else records.iloc[:0]
+    lines += ["", "## Spread floor", "",
+              "Records whose robust spread was below their resolution (one recorder sample, "
+              "or the smallest step between their values), so the outlier rule used the "
+              "resolution (docs/method.md §1):", ""]
+    lines += [f"- {r.record} ({r.file})" for r in floor.itertuples()] or ["None."]
     lines += ["", "## Records", "",
               "| record | file | format | raw | kept | warm-up | outliers | mean (s) | CV |",
               "|---|---|---|---|---|---|---|---|---|"]
