@@ -18,7 +18,8 @@ from typing import Any
 
 import pandas as pd
 
-__all__ = ["atomic_path", "git_commit", "read_table", "settings_hash", "write_table", "write_text"]
+__all__ = ["atomic_path", "git_commit", "read_table", "settings_hash", "source_hash", "write_table",
+           "write_text"]
 
 #: Columns always read as strings (subject ids; the stamps of stored results, whose hex
 #: digits may all be decimal ones).
@@ -65,6 +66,28 @@ def settings_hash(values: Mapping[str, Any]) -> str:
     """
     text = json.dumps(dict(values), sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def source_hash(*parts: str) -> str:
+    """A short hash of the package's own source files under ``parts`` (modules or
+    subpackages of :mod:`gaitfractal`, e.g. ``"model"``, ``"data/cleaning.py"``): given to
+    a rule as a param, it reruns the rule's cached results when the code they depend on
+    changes (Snakemake tracks a rule's script, not the package it imports).
+
+    Examples
+    --------
+    >>> source_hash("model") == source_hash("model") != source_hash("data/cleaning.py")
+    True
+    """
+    root = Path(__file__).resolve().parent
+    files: list[Path] = []
+    for part in parts:
+        path = root / part
+        files += sorted(path.rglob("*.py")) if path.is_dir() else [path]
+    digest = hashlib.sha256()
+    for f in files:
+        digest.update(f.relative_to(root).as_posix().encode() + b"\0" + f.read_bytes())
+    return digest.hexdigest()[:16]
 
 
 def git_commit(directory: str | os.PathLike) -> str:

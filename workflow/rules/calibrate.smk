@@ -49,6 +49,7 @@ rule calibration_chunk:
         calibration=CalibrationSettings.subset(config),
         engine=EngineSettings.subset(config),
         design=EngineSettings.design_subset(config),
+        code=ENGINE_CODE,
         model=model_keys(),
         analysis=analysis_keys(),
         cleaning=CleaningSettings.subset(config),

@@ -6,9 +6,13 @@
 # Resources: the chunk's 256 series take about 4 s each on one core of this project's
 # 2-core machine; a refinement design about 15 s per condition with 2 threads
 # (benchmarks/bench_engine.py).
+from gaitfractal.io import source_hash
 from gaitfractal.settings import EngineSettings
 
 ENGINE = "results/{database}/engine"
+# the package code the designs' series depend on (a param: a change reruns them)
+SIMULATION_CODE = source_hash("model", "estimators", "data/cleaning.py", "fit/_design.py")
+ENGINE_CODE = source_hash("model", "estimators", "data/cleaning.py", "fit")
 ENGINE_CHUNKS = range(-(-config["engine_design_points"] // config["engine_chunk"]))
 
 
@@ -28,6 +32,7 @@ rule engine_design:
         runtime=10,
     params:
         engine=EngineSettings.design_subset(config),
+        code=SIMULATION_CODE,
         model=model_keys(),
         analysis=analysis_keys(),
         cleaning=CleaningSettings.subset(config),
@@ -57,6 +62,7 @@ rule engine_local:
     params:
         engine=EngineSettings.subset(config),
         design=EngineSettings.design_subset(config),
+        code=ENGINE_CODE,
         fit={"fit_params": config["fit_params"]},
         model=model_keys(),
         analysis=analysis_keys(),

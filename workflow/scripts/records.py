@@ -48,7 +48,7 @@ for line in problems:
 sha = (records.set_index("file")["sha256"] if manifest is None
        else {f: manifest[f]["sha256"] for f in records["file"]})
 stamp = data_stamp(open(snakemake.input.sheet, encoding="utf-8").read(), dict(sha),
-                   sheet=snakemake.params.samples or f"the {database} preset's own")
+                   sheet=snakemake.params.samples or f"the {database} preset's sheet")
 write_text(snakemake.output.stamp, yaml.safe_dump(stamp, sort_keys=False))
 write_table(strides, snakemake.output.strides)
 write_table(records, snakemake.output.records)
