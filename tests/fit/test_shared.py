@@ -80,13 +80,20 @@ def test_shared_fit_holds_the_true_shared_parameters_and_each_A(toy_fits):
     again = fit_shared(conds, ems, SETTINGS, f0n=F0N, start=start, B_max=200.0, key=7)
     assert np.array_equal(again.posterior.samples, fit.posterior.samples)
     # the tables: one row per shared parameter, r0n / C, then A per condition
-    truth = pd.DataFrame([{**TRUTH, "pace": p, "metronome": False, "A_condition": A}
+    truth = pd.DataFrame([{**TRUTH, "pace": p, "metronome": False, "A_condition": A, "A": A}
                           for p, (_, A) in PACES.items()])
     params, draws = shared_tables(fit, truth.assign(), n_draws=500, seed=1)
     assert list(params.param) == ["gamma", "r0n", "B", "C", "r0n/C", "A", "A", "A"]
     assert params.loc[params.param == "A", "condition"].tolist() == list(PACES)
     assert len(draws) == 500 and (draws["r0n/C"] > 0).all()
     assert np.isfinite(params.truth[params.param == "gamma"]).all()
+    # a condition's true A is its subjects' geometric mean, as in the per-condition table
+    jittered = truth.assign(A=truth.A * np.r_[0.5, 1.0, 2.0])
+    both = pd.concat([truth, jittered]).assign(condition=lambda t: t["pace"])
+    pt, _ = shared_tables(fit, both, n_draws=10, seed=1)
+    factors = dict(zip(PACES, [0.5, 1.0, 2.0], strict=True))
+    expected = [A * np.sqrt(factors[p]) for p, (_, A) in PACES.items()]
+    np.testing.assert_allclose(pt.loc[pt.param == "A", "truth"], expected)
     text = shared_summary(params, wall_time=1.0)
     assert "gamma" in text and "R-hat" in text
 

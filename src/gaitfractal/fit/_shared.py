@@ -218,7 +218,8 @@ def shared_tables(fit: SharedFit, truth: pd.DataFrame | None = None, *,
     The table has one row per parameter (gamma, r0n, B, C, r0n/C, then A per condition,
     with ``condition``): median, low, high, sd_over_prior, prior_only, the condition's
     predictive p and covariance on its A row, the sampler's diagnostics on every row, and
-    ``truth`` where a synthetic cohort's truth (``truth.tsv``) gives it.
+    ``truth`` where a synthetic cohort's truth (``truth.tsv``) gives it (a condition's A:
+    its subjects' geometric mean, the per-condition fit's truth).
     """
     s = fit.summary.copy()
     s.insert(1, "condition", "")
@@ -235,9 +236,13 @@ def shared_tables(fit: SharedFit, truth: pd.DataFrame | None = None, *,
         if {"r0n", "C"} <= set(true):
             true["r0n/C"] = true["r0n"] / true["C"]
         s["truth"] = [true.get(p, np.nan) for p in s["param"]]
-        if "A_condition" in truth.columns and {"pace", "metronome"} <= set(truth.columns):
-            label = [f"{r.pace}-{walk_name(bool(r.metronome))}" for r in truth.itertuples()]
-            a = truth.assign(condition=label).groupby("condition")["A_condition"].first()
+        if "A" in truth.columns and ({"pace", "metronome"} <= set(truth.columns)
+                                     or "condition" in truth.columns):
+            # a condition's A: its subjects' geometric mean, as the per-condition fit's
+            label = (truth["condition"].tolist() if "condition" in truth.columns else
+                     [f"{r.pace}-{walk_name(bool(r.metronome))}" for r in truth.itertuples()])
+            a = truth.assign(condition=label).groupby("condition")["A"].agg(
+                lambda v: float(np.exp(np.log(v).mean())))
             s.loc[is_A, "truth"] = s.loc[is_A, "condition"].map(a).to_numpy()
     gen = seed_streams.generator(seed, "posterior", 2000)
     samples = fit.posterior.samples
