@@ -26,7 +26,9 @@ band_covariate: ""              # covariate splitting groups into bands; "" = pr
 band_edges: ""                  # band edges, e.g. "3,6,9,14"; "" = band_count bands of about equal
                                 # size
 band_count: 3                   # Number of covariate bands when band_edges is empty.
-groups_n_boot: 2000             # bootstrap over subjects of the per-condition summaries
+groups_n_perm: 9999             # permutations over subjects of a comparison (exact when fewer
+                                # exist)
+groups_min_subjects: 3          # a condition with fewer subjects is described, not compared
 groups_ci: 0.95                 # their interval level
 groups_seed: 24                 # their seed
 groups_alpha: 0.05              # level at which the headline lists a difference between conditions

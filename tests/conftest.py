@@ -363,7 +363,7 @@ SMALL = ("surrogates_n=8", "scpg_n_seeds=3", "scpg_strides_slow=700", "scpg_stri
          "fit_n_boot=20", "fit_paper_n_seeds=3", "fit_paper_gammas=0.01,0.02",
          "check_fgn_n=3", "check_fgn_H=0.5,0.8", "check_fgn_lengths=512",
          "lyapunov_A=1,4", "lyapunov_mu=1", "lyapunov_n_init=2", "lyapunov_duration=120",
-         "lyapunov_transient=20", "groups_n_boot=200", *ENGINE_SMALL)
+         "lyapunov_transient=20", *ENGINE_SMALL)
 
 
 def run_snakemake(workdir: Path, *config: str, targets: tuple[str, ...] = (),

@@ -12,7 +12,7 @@ import yaml
 from conftest import MODEL_RULES, SMALL, build_local_cohort, copy_run, jobs_run, run_snakemake
 
 pytestmark = [pytest.mark.workflow, pytest.mark.slow]
-BASE = ("database=local", "min_strides=50", "groups_n_boot=200", *SMALL)
+BASE = ("database=local", "min_strides=50", *SMALL)
 LOCAL = (*BASE, "fit_params=A,gamma")  # r0 and C held at scpg_*
 
 

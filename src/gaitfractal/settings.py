@@ -326,18 +326,24 @@ class GroupSettings(ConfigGroup):
     PREFIX: ClassVar[str] = "groups_"
     SECTION: ClassVar[str] = "the sample sheet and the design (docs/method.md §1)"
 
-    n_boot: int = setting(
-        2000, minimum=2,
-        description=("Bootstrap replicates over subjects of the per-condition summaries and "
-                     "comparisons."),
-        comment="bootstrap over subjects of the per-condition summaries")
+    n_perm: int = setting(
+        9999, minimum=19,
+        description=("Permutations over subjects of a comparison of two conditions: every "
+                     "arrangement when there are at most this many (an exact test), else "
+                     "this many random ones."),
+        comment="permutations over subjects of a comparison (exact when fewer exist)")
+    min_subjects: int = setting(
+        3, minimum=2,
+        description=("A condition with fewer subjects is described, not compared: no "
+                     "interval of a difference, no p-value, no verdict."),
+        comment="a condition with fewer subjects is described, not compared")
     ci: float = setting(
         0.95, exclusive_minimum=0, exclusive_maximum=1,
-        description="Level of the per-condition and comparison intervals.",
+        description="Level of the per-condition and comparison intervals (Student's t).",
         comment="their interval level")
     seed: int = setting(
         24, minimum=0,
-        description="Seed of the bootstrap over subjects of the per-condition summaries.",
+        description="Seed of the random permutations of the comparisons.",
         comment="their seed")
     alpha: float = setting(
         0.05, exclusive_minimum=0, exclusive_maximum=1,

@@ -88,22 +88,29 @@ properties:
     minimum: 1
     default: 3
     description: Number of covariate bands when band_edges is empty.
-  groups_n_boot:
+  groups_n_perm:
+    type: integer
+    minimum: 19
+    default: 9999
+    description: 'Permutations over subjects of a comparison of two conditions: every arrangement
+      when there are at most this many (an exact test), else this many random ones.'
+  groups_min_subjects:
     type: integer
     minimum: 2
-    default: 2000
-    description: Bootstrap replicates over subjects of the per-condition summaries and comparisons.
+    default: 3
+    description: 'A condition with fewer subjects is described, not compared: no interval of a
+      difference, no p-value, no verdict.'
   groups_ci:
     type: number
     exclusiveMinimum: 0
     exclusiveMaximum: 1
     default: 0.95
-    description: Level of the per-condition and comparison intervals.
+    description: Level of the per-condition and comparison intervals (Student's t).
   groups_seed:
     type: integer
     minimum: 0
     default: 24
-    description: Seed of the bootstrap over subjects of the per-condition summaries.
+    description: Seed of the random permutations of the comparisons.
   groups_alpha:
     type: number
     exclusiveMinimum: 0

@@ -1,5 +1,5 @@
-"""Statistics per condition of the design with bootstrap intervals over subjects, every
-pair of conditions compared, and their figure."""
+"""Statistics per condition of the design with t intervals over subjects, every pair of
+conditions compared by permutation over subjects, and their figure."""
 
 import sys
 from typing import TYPE_CHECKING
@@ -23,9 +23,9 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 s = GroupSettings.from_config(snakemake.params.groups)
 table = read_table(snakemake.input.summary)
 rng = streams.generator(s.seed, "groups")
-conditions = condition_summary(table, GROUP_STATS, n_boot=s.n_boot, ci=s.ci, rng=rng,
-                               alpha=s.alpha)
-comparison = group_differences(table, GROUP_STATS, n_boot=s.n_boot, ci=s.ci, rng=rng)
+conditions = condition_summary(table, GROUP_STATS, ci=s.ci, alpha=s.alpha)
+comparison = group_differences(table, GROUP_STATS, n_perm=s.n_perm, ci=s.ci, rng=rng,
+                               min_subjects=s.min_subjects)
 write_table(conditions, snakemake.output.conditions)
 write_table(comparison, snakemake.output.comparison)
 save_figure(group_figure(subject_means(table, GROUP_STATS), conditions,

@@ -17,12 +17,14 @@ if TYPE_CHECKING:
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 inp, p = snakemake.input, snakemake.params
+groups = GroupSettings.from_config(p.groups)
 records = read_table(inp.records)
 text = groups_markdown(read_table(inp.conditions), read_table(inp.comparison),
                        read_table(inp.fit), records, database=snakemake.wildcards.database,
                        params=identified(FitSettings.from_config(p.fit).free),
                        covariate=p.covariate or None,
-                       alpha=GroupSettings.from_config(p.groups).alpha, real=not p.synthetic)
+                       alpha=groups.alpha, real=not p.synthetic,
+                       min_subjects=groups.min_subjects)
 if inp.get("trends"):
     text = maturation_markdown(read_table(inp.summary), read_table(inp.trends), records) + (
         "\n" + text)

@@ -3,14 +3,15 @@
 The per-record statistics (Hölder h0 and sigma, DFA alpha, CV, mean stride, and the
 surrogate tests) are summarised per condition of the design (a pace and walk type, a group,
 or a covariate band). Subjects, not records, are the unit: a subject's records in one
-condition are averaged first, and the bootstrap resamples subjects (docs/method.md §2).
+condition are averaged first; intervals use Student's t over subjects, and two conditions
+are compared by permutation over subjects, paired where the subjects are the same
+(docs/method.md §2).
 
 Examples
 --------
 >>> t = pd.DataFrame({"condition": ["a"] * 4 + ["b"] * 4, "subject": list("12345678"),
 ...                   "h0": [0.1, 0.2, 0.3, 0.2, 0.0, -0.1, 0.1, 0.0]})
->>> s = condition_summary(t, ("h0",), n_boot=200, ci=0.95, rng=np.random.default_rng(0),
-...                       alpha=0.05)
+>>> s = condition_summary(t, ("h0",), ci=0.95, alpha=0.05)
 >>> s[["condition", "n_subjects", "h0"]].to_string(index=False)
 'condition  n_subjects  h0\\n        a           4 0.2\\n        b           4 0.0'
 """
@@ -24,6 +25,12 @@ import numpy as np
 import pandas as pd
 
 from gaitfractal._validation import check_fraction, check_int, check_rng
+from gaitfractal.estimators.stats import (
+    permutation_test,
+    sign_flip_test,
+    t_interval,
+    welch_interval,
+)
 
 __all__ = ["GROUP_STATS", "condition_summary", "group_differences", "subject_means"]
 
@@ -50,15 +57,9 @@ def subject_means(table: pd.DataFrame, stats: Sequence[str], *, by: str = "condi
     return out.sort_values([by], kind="stable").assign(**{by: lambda d: d[by].astype(str)})
 
 
-def _boot_means(values: np.ndarray, n_boot: int, rng: np.random.Generator) -> np.ndarray:
-    idx = rng.integers(0, values.size, size=(n_boot, values.size))
-    return values[idx].mean(axis=1)
-
-
 def condition_summary(table: pd.DataFrame, stats: Sequence[str] = GROUP_STATS, *,
-                      by: str = "condition", n_boot: int, ci: float,
-                      rng: np.random.Generator, alpha: float) -> pd.DataFrame:
-    """Per condition: subject means of each statistic with bootstrap intervals.
+                      by: str = "condition", ci: float, alpha: float) -> pd.DataFrame:
+    """Per condition: subject means of each statistic with Student's t intervals.
 
     Parameters
     ----------
@@ -68,12 +69,9 @@ def condition_summary(table: pd.DataFrame, stats: Sequence[str] = GROUP_STATS, *
     stats : sequence of str
     by : str
         The column naming each record's condition.
-    n_boot : int
-        Bootstrap replicates over subjects (within each condition; config
-        ``groups_n_boot``).
     ci : float
-        Level of the percentile intervals (config ``groups_ci``).
-    rng : numpy.random.Generator
+        Level of the intervals (config ``groups_ci``): mean over subjects +- t(n - 1)
+        standard errors (a condition of one subject has none).
     alpha : float
         Level of the per-record surrogate tests counted in ``n_wider_<kind>`` (config
         ``groups_alpha``).
@@ -86,12 +84,9 @@ def condition_summary(table: pd.DataFrame, stats: Sequence[str] = GROUP_STATS, *
         ``<stat>``, ``<stat>_low``, ``<stat>_high``; per surrogate kind, the number of
         records whose histogram is wider than the kind's surrogates (``p < alpha``).
     """
-    rng = check_rng(rng)
-    n_boot = check_int("n_boot", n_boot, minimum=2)
     ci = check_fraction("ci", ci)
     per_subject = subject_means(table, stats, by=by)
     kinds = [c.removeprefix("p_") for c in table.columns if c.startswith("p_")]
-    q = ((1 - ci) / 2, (1 + ci) / 2)
     rows = []
     for cond, grp in per_subject.groupby(by, sort=False):
         recs = table[table[by] == cond]
@@ -99,11 +94,7 @@ def condition_summary(table: pd.DataFrame, stats: Sequence[str] = GROUP_STATS, *
                            if c in grp.columns},
                "n_subjects": int(len(grp)), "n_records": int(len(recs))}
         for s in stats:
-            v = grp[s].to_numpy(dtype=float)
-            v = v[np.isfinite(v)]
-            boot = _boot_means(v, n_boot, rng) if v.size > 1 else np.full(2, np.nan)
-            row[s] = float(v.mean()) if v.size else float("nan")
-            row[f"{s}_low"], row[f"{s}_high"] = (float(x) for x in np.quantile(boot, q))
+            row[s], row[f"{s}_low"], row[f"{s}_high"] = t_interval(grp[s], ci)
         for k in kinds:
             row[f"n_wider_{k}"] = int((recs[f"p_{k}"] < alpha).sum())
         rows.append(row)
@@ -111,59 +102,78 @@ def condition_summary(table: pd.DataFrame, stats: Sequence[str] = GROUP_STATS, *
 
 
 def group_differences(table: pd.DataFrame, stats: Sequence[str] = GROUP_STATS, *,
-                      by: str = "condition", n_boot: int, ci: float,
-                      rng: np.random.Generator) -> pd.DataFrame:
-    """Every pair of conditions: difference of subject means, with a bootstrap interval.
+                      by: str = "condition", n_perm: int, ci: float,
+                      rng: np.random.Generator, min_subjects: int = 3) -> pd.DataFrame:
+    """Every pair of conditions: difference of subject means, its interval and a
+    permutation test over subjects.
 
-    Subjects are resampled independently within each condition (the groups are different
-    people). A subject that appears in both conditions of a pair (a within-subject design,
-    e.g. paces) is resampled jointly instead, so the paired difference keeps its
-    correlation. ``p_boot`` is the two-sided bootstrap p-value of a zero difference
-    (twice the smaller tail fraction, at least 1 / n_boot).
+    Two conditions of the same subjects (a within-subject design, e.g. paces) are paired:
+    the per-subject differences get a t interval (n - 1 df) and a sign-flip test
+    (:func:`~gaitfractal.estimators.stats.sign_flip_test`). Otherwise the groups are
+    different people: a Welch interval and a permutation of the subjects' group labels
+    (:func:`~gaitfractal.estimators.stats.permutation_test`); subjects that appear in
+    both but not all are then treated as independent, and ``note`` says so. Each test is
+    exact when at most ``n_perm`` arrangements exist. A pair with a condition of fewer
+    than ``min_subjects`` subjects is not compared (``compared`` False; NaN interval
+    and p).
 
     Returns
     -------
     DataFrame
         One row per (pair, statistic): condition_a, condition_b, stat, mean_a, mean_b,
-        diff (b - a), diff_low, diff_high, p_boot, paired (bool), n_a, n_b.
+        diff (b - a), diff_low, diff_high, p_perm, p_floor (the smallest p the test can
+        give), p_exact, p_text (as printed, e.g. "p < 0.0001 (...)"), paired, compared,
+        note, n_a, n_b.
 
     Examples
     --------
     >>> t = pd.DataFrame({"condition": ["a"] * 5 + ["b"] * 5, "subject": list("abcdefghij"),
     ...                   "h0": [0.1, 0.2, 0.3, 0.2, 0.15, -0.1, 0.0, -0.05, 0.05, -0.1]})
-    >>> d = group_differences(t, ("h0",), n_boot=500, ci=0.95, rng=np.random.default_rng(1))
+    >>> d = group_differences(t, ("h0",), n_perm=999, ci=0.95, rng=np.random.default_rng(1))
     >>> round(float(d["diff"].iloc[0]), 3), bool(d["diff_high"].iloc[0] < 0)
     (-0.23, True)
+    >>> print(d["p_text"].iloc[0])
+    p = 0.0079, exact over 252 arrangements (the smallest possible p)
     """
     rng = check_rng(rng)
-    n_boot = check_int("n_boot", n_boot, minimum=2)
+    n_perm = check_int("n_perm", n_perm, minimum=1)
+    min_subjects = check_int("min_subjects", min_subjects, minimum=1)
     ci = check_fraction("ci", ci)
     per_subject = subject_means(table, stats, by=by)
     conds = list(dict.fromkeys(per_subject[by]))
-    q = ((1 - ci) / 2, (1 + ci) / 2)
     rows = []
     for a, b in combinations(conds, 2):
         ga = per_subject[per_subject[by] == a].set_index("subject")
         gb = per_subject[per_subject[by] == b].set_index("subject")
         shared = ga.index.intersection(gb.index)
         paired = len(shared) == len(ga) == len(gb)
+        few = [c for c, g in ((a, ga), (b, gb)) if len(g) < min_subjects]
+        note = ""
+        if few:
+            note = (f"not compared: {', '.join(few)} has fewer than {min_subjects} subjects "
+                    f"({len(ga)} and {len(gb)})")
+        elif len(shared) and not paired:
+            note = (f"{len(shared)} subjects in both conditions, treated as independent "
+                    "(the pair is not fully paired)")
         for s in stats:
             va, vb = ga[s].astype(float), gb[s].astype(float)
-            if paired:
-                d = (vb.loc[shared] - va.loc[shared]).to_numpy()
-                d = d[np.isfinite(d)]
-                boot = _boot_means(d, n_boot, rng)
-                diff = float(d.mean())
-            else:
-                xa, xb = va.to_numpy(), vb.to_numpy()
-                xa, xb = xa[np.isfinite(xa)], xb[np.isfinite(xb)]
-                boot = _boot_means(xb, n_boot, rng) - _boot_means(xa, n_boot, rng)
-                diff = float(xb.mean() - xa.mean())
-            tail = min((boot <= 0).mean(), (boot >= 0).mean())
-            lo, hi = np.quantile(boot, q)
-            rows.append({"condition_a": a, "condition_b": b, "stat": s,
-                         "mean_a": float(va.mean()), "mean_b": float(vb.mean()), "diff": diff,
-                         "diff_low": float(lo), "diff_high": float(hi),
-                         "p_boot": float(max(2 * tail, 1 / n_boot)), "paired": paired,
-                         "n_a": int(len(ga)), "n_b": int(len(gb))})
+            row = {"condition_a": a, "condition_b": b, "stat": s,
+                   "mean_a": float(va.mean()), "mean_b": float(vb.mean()),
+                   "diff": float(vb.mean() - va.mean()), "diff_low": np.nan,
+                   "diff_high": np.nan, "p_perm": np.nan, "p_floor": np.nan,
+                   "p_exact": False, "p_text": "", "paired": paired, "compared": not few,
+                   "note": note, "n_a": int(len(ga)), "n_b": int(len(gb))}
+            if not few:
+                if paired:
+                    d = (vb.loc[shared] - va.loc[shared]).to_numpy()
+                    row["diff"], row["diff_low"], row["diff_high"] = t_interval(d, ci)
+                    test = sign_flip_test(d, n_perm=n_perm, rng=rng)
+                else:
+                    row["diff"], row["diff_low"], row["diff_high"] = welch_interval(
+                        va.to_numpy(), vb.to_numpy(), ci)
+                    test = permutation_test(va.to_numpy(), vb.to_numpy(), n_perm=n_perm,
+                                            rng=rng)
+                row.update(p_perm=float(test.p), p_floor=float(test.floor),
+                           p_exact=bool(test.exact), p_text=test.text())
+            rows.append(row)
     return pd.DataFrame(rows)

@@ -5,8 +5,13 @@
 - :func:`joint_chi2`: several differences with a known covariance, d' S^-1 d ~ chi2(p);
 - :func:`joint_predictive`: Hotelling's predictive F test of one new draw against a
   sample (docs/method.md §6);
-- :func:`chi2_quantile`, :func:`normal_quantile`: the critical values of verdicts and
-  intervals.
+- :func:`permutation_test`, :func:`sign_flip_test`: two groups of subjects, or paired
+  differences, compared by permutation over subjects, exact where the arrangements are few
+  (docs/method.md §2);
+- :func:`t_interval`, :func:`welch_interval`: small-sample intervals of a mean and of a
+  difference of two means;
+- :func:`chi2_quantile`, :func:`normal_quantile`, :func:`t_quantile`: the critical values
+  of verdicts and intervals.
 
 The distributions are evaluated with :mod:`scipy.special` (the functions
 ``scipy.stats.chi2``, ``f`` and ``norm`` call, so the numbers are the same), which every
@@ -17,14 +22,19 @@ Benjamini-Hochberg correction of many records' calls is beside the calls, in
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from itertools import combinations
+from math import comb
+
 import numpy as np
 import scipy.special
 from numpy.typing import ArrayLike
 
 from gaitfractal._validation import as_series
 
-__all__ = ["chi2_quantile", "empirical_test", "joint_chi2", "joint_predictive",
-           "normal_quantile"]
+__all__ = ["PermutationResult", "chi2_quantile", "empirical_test", "joint_chi2",
+           "joint_predictive", "normal_quantile", "permutation_test", "sign_flip_test",
+           "t_interval", "t_quantile", "welch_interval"]
 
 
 def empirical_test(observed: float, null: ArrayLike) -> tuple[float, float]:
@@ -147,6 +157,186 @@ def normal_quantile(p: float) -> float:
     1.96
     """
     return float(scipy.special.ndtri(p))
+
+
+def t_quantile(p: float, df: float) -> float:
+    """The p quantile of Student's t with ``df`` degrees of freedom.
+
+    Examples
+    --------
+    >>> round(t_quantile(0.975, 9), 3)
+    2.262
+    """
+    return float(scipy.special.stdtrit(df, p))
+
+
+def t_interval(x: ArrayLike, ci: float) -> tuple[float, float, float]:
+    """The mean of ``x`` and its ``ci`` interval with Student's t quantile (n - 1 df):
+    valid at small n for roughly Gaussian data, where a percentile bootstrap
+    undercovers. NaN interval with fewer than 2 finite values.
+
+    Examples
+    --------
+    >>> m, lo, hi = t_interval([1.0, 2.0, 3.0], 0.95)
+    >>> m, round(lo, 3), round(hi, 3)
+    (2.0, -0.484, 4.484)
+    """
+    v = np.asarray(x, dtype=float)
+    v = v[np.isfinite(v)]
+    if v.size == 0:
+        return float("nan"), float("nan"), float("nan")
+    m = float(v.mean())
+    if v.size < 2:
+        return m, float("nan"), float("nan")
+    half = t_quantile(0.5 + ci / 2, v.size - 1) * float(v.std(ddof=1)) / np.sqrt(v.size)
+    return m, float(m - half), float(m + half)
+
+
+def welch_interval(a: ArrayLike, b: ArrayLike, ci: float) -> tuple[float, float, float]:
+    """``mean(b) - mean(a)`` and its Welch interval (unequal variances,
+    Welch-Satterthwaite degrees of freedom). NaN interval when a group has fewer than 2
+    values (its variance is unknown).
+
+    Examples
+    --------
+    >>> d, lo, hi = welch_interval([1.0, 2.0, 3.0], [4.0, 5.0, 6.0, 7.0], 0.95)
+    >>> d, bool(lo > 0)
+    (3.5, True)
+    """
+    xa, xb = (np.asarray(v, dtype=float) for v in (a, b))
+    xa, xb = xa[np.isfinite(xa)], xb[np.isfinite(xb)]
+    if xa.size == 0 or xb.size == 0:
+        return float("nan"), float("nan"), float("nan")
+    d = float(xb.mean() - xa.mean())
+    if xa.size < 2 or xb.size < 2:
+        return d, float("nan"), float("nan")
+    va, vb = xa.var(ddof=1) / xa.size, xb.var(ddof=1) / xb.size
+    se = float(np.sqrt(va + vb))
+    if se == 0:
+        return d, d, d
+    df = (va + vb) ** 2 / (va ** 2 / (xa.size - 1) + vb ** 2 / (xb.size - 1))
+    half = t_quantile(0.5 + ci / 2, df) * se
+    return d, float(d - half), float(d + half)
+
+
+@dataclass(frozen=True)
+class PermutationResult:
+    """A permutation test's two-sided p-value and what it could show.
+
+    Attributes
+    ----------
+    p : float
+        Exact: the fraction of all arrangements whose |statistic| is at least the
+        observed one (the observed included). Monte Carlo: ``(1 + k) / (B + 1)`` with k
+        of B random arrangements at least as extreme (valid at any B).
+    exact : bool
+        Every arrangement was enumerated.
+    arrangements : int
+        How many arrangements exist (exact) or were drawn (Monte Carlo, B).
+    floor : float
+        The smallest p the test can give on these data: below ``alpha`` it cannot
+        reject, whatever the effect (e.g. 0.1 for 3 against 3 subjects).
+    """
+
+    p: float
+    exact: bool
+    arrangements: int
+    floor: float
+
+    def text(self) -> str:
+        """The p-value as printed: "p < 1/(B+1)" at a Monte Carlo test's floor, and an
+        exact test's smallest possible p beside its p.
+
+        Examples
+        --------
+        >>> PermutationResult(1 / 1000, False, 999, 1 / 1000).text()
+        'p < 0.001, Monte Carlo over 999 arrangements'
+        >>> PermutationResult(0.1, True, 20, 0.1).text()
+        'p = 0.1, exact over 20 arrangements (the smallest possible p)'
+        """
+        if self.exact:
+            tail = " (the smallest possible p)" if self.p <= self.floor else (
+                f" (smallest possible {self.floor:.2g})")
+            return f"p = {self.p:.2g}, exact over {self.arrangements} arrangements{tail}"
+        head = (f"p < {1 / (self.arrangements + 1):.2g}" if self.p <= self.floor
+                else f"p = {self.p:.2g}")
+        return f"{head}, Monte Carlo over {self.arrangements} arrangements"
+
+
+def _count_extreme(stats: np.ndarray, observed: float) -> int:
+    scale = max(1.0, float(np.max(np.abs(stats))), abs(observed))
+    return int(np.count_nonzero(np.abs(stats) >= abs(observed) - 1e-12 * scale))
+
+
+def _result(stats: np.ndarray, observed: float, exact: bool) -> PermutationResult:
+    k = _count_extreme(stats, observed)
+    if exact:
+        floor = _count_extreme(stats, float(np.max(np.abs(stats)))) / stats.size
+        return PermutationResult(k / stats.size, True, int(stats.size), floor)
+    return PermutationResult((k + 1) / (stats.size + 1), False, int(stats.size),
+                             1 / (stats.size + 1))
+
+
+def permutation_test(a: ArrayLike, b: ArrayLike, *, n_perm: int,
+                     rng: np.random.Generator) -> PermutationResult:
+    """Two groups of different subjects: is ``mean(b) - mean(a)`` larger in size than
+    when the subjects' group labels are shuffled?
+
+    Exact (every split of the pooled subjects into groups of the two sizes) when there
+    are at most ``n_perm`` splits, else ``n_perm`` random splits. Valid at any size under
+    exchangeability (the two groups' distributions equal), heavy tails included; with few
+    subjects it cannot reject (:attr:`PermutationResult.floor`).
+
+    Examples
+    --------
+    >>> r = permutation_test([1.0, 2.0, 3.0], [4.0, 5.0, 6.0], n_perm=999,
+    ...                      rng=np.random.default_rng(0))
+    >>> r.exact, r.arrangements, r.p
+    (True, 20, 0.1)
+    """
+    xa, xb = (np.asarray(v, dtype=float) for v in (a, b))
+    xa, xb = xa[np.isfinite(xa)], xb[np.isfinite(xb)]
+    if xa.size == 0 or xb.size == 0:
+        raise ValueError("each group needs at least one finite value.")
+    pooled = np.concatenate([xa, xb])
+    n, na = pooled.size, xa.size
+    total = pooled.sum()
+    observed = float(xb.mean() - xa.mean())
+    exact = comb(n, na) <= n_perm
+    if exact:
+        idx = np.array(list(combinations(range(n), na)), dtype=np.intp)
+    else:
+        idx = np.argsort(rng.random((n_perm, n)), axis=1)[:, :na]
+    sa = pooled[idx].sum(axis=1)
+    stats = (total - sa) / (n - na) - sa / na
+    return _result(stats, observed, exact)
+
+
+def sign_flip_test(d: ArrayLike, *, n_perm: int, rng: np.random.Generator
+                   ) -> PermutationResult:
+    """Paired differences (one per subject): is their mean larger in size than with
+    random signs? Exact (all 2^n sign patterns) when 2^n <= ``n_perm``, else ``n_perm``
+    random patterns; valid when a difference is as likely to be negative as positive
+    under the null (symmetric), heavy tails included.
+
+    Examples
+    --------
+    >>> r = sign_flip_test([0.5, 0.4, 0.6, 0.7], n_perm=999, rng=np.random.default_rng(0))
+    >>> r.exact, r.arrangements, r.p
+    (True, 16, 0.125)
+    """
+    x = np.asarray(d, dtype=float)
+    x = x[np.isfinite(x)]
+    if x.size == 0:
+        raise ValueError("need at least one finite difference.")
+    n = x.size
+    exact = 2 ** n <= n_perm
+    if exact:
+        signs = 1 - 2 * ((np.arange(2 ** n)[:, None] >> np.arange(n)) & 1)
+    else:
+        signs = rng.choice(np.array([-1, 1]), size=(n_perm, n))
+    stats = (signs * x).mean(axis=1)
+    return _result(stats, float(x.mean()), exact)
 
 
 def _chi2_sf(x: float, df: int) -> float:

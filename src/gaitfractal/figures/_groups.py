@@ -1,7 +1,7 @@
 """Figures of any design's conditions: the statistics per condition, and the fitted model.
 
 :func:`group_figure` shows, per statistic, each subject's value and the condition's mean
-with its bootstrap interval over subjects (:func:`~gaitfractal.estimators.condition_summary`);
+with its t interval over subjects (:func:`~gaitfractal.estimators.condition_summary`);
 :func:`fit_groups_figure` shows the fitted SCPG parameters per condition with their
 intervals, against a covariate (e.g. the median age of each age band) when one is given.
 """
@@ -102,7 +102,7 @@ def group_figure(per_subject: pd.DataFrame, summary: pd.DataFrame,
         for ax in axes.ravel()[len(stats):]:
             ax.set_visible(False)
         fig.suptitle(title or "Statistics per condition: subjects (dots), mean and 95 % "
-                     "bootstrap interval over subjects (black)", y=0.97 if synthetic else 0.99)
+                     "t interval over subjects (black)", y=0.97 if synthetic else 0.99)
         fig.tight_layout(rect=(0, 0, 1, _top(synthetic)))
         _stamp(fig, synthetic)
     return fig

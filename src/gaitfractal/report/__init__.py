@@ -27,7 +27,7 @@ from gaitfractal._lazy import exports
 _HOMES = {
     ".calibration": ("calibration_markdown",),
     ".estimator_check": ("fgn_check_markdown",),
-    ".groups": ("fit_section", "groups_markdown", "parameter_verdict"),
+    ".groups": ("differences_lines", "fit_section", "groups_markdown", "parameter_verdict"),
     ".headline": ("chaos_markdown", "data_stamp_markdown", "headline_markdown",
                   "maturation_markdown", "paper_model_markdown"),
     ".multifractality": ("multifractality_markdown",),

@@ -14,7 +14,8 @@ from itertools import combinations
 import numpy as np
 import pandas as pd
 
-__all__ = ["fit_section", "groups_markdown", "misfit_line", "parameter_verdict"]
+__all__ = ["differences_lines", "fit_section", "groups_markdown", "misfit_line",
+           "parameter_verdict"]
 
 _NAMES = {"h0": "Hölder h0", "sigma": "Hölder width σ", "alpha": "DFA α", "cv": "stride CV",
           "mean_s": "mean stride (s)"}
@@ -23,6 +24,8 @@ _PARAM_NAMES = {"A": "A (driver amplitude)", "r0n": "r0n (correlation range of t
 
 
 def _ci(row, col: str, fmt: str = ".3f") -> str:
+    if not np.isfinite(row[f"{col}_low"]):  # one subject: described, no interval
+        return f"{row[col]:{fmt}} (no interval)"
     return f"{row[col]:{fmt}} [{row[f'{col}_low']:{fmt}}, {row[f'{col}_high']:{fmt}}]"
 
 
@@ -31,11 +34,13 @@ def _value(row, param: str) -> str:
             f"{getattr(row, f'{param}_high'):.3g}]")
 
 
-def parameter_verdict(fits: pd.DataFrame, param: str) -> str:
+def parameter_verdict(fits: pd.DataFrame, param: str, *, min_subjects: int = 3) -> str:
     """One sentence: does a fitted parameter differ between conditions?
 
     Conditions whose intervals are disjoint differ; the sentence names the pairs and the
-    direction, or says that the data cannot tell.
+    direction, or says that the data cannot tell. A condition of fewer than
+    ``min_subjects`` subjects (column ``n_subjects``) is not compared, and the sentence
+    says so.
 
     Examples
     --------
@@ -49,9 +54,17 @@ def parameter_verdict(fits: pd.DataFrame, param: str) -> str:
     >>> g = f.rename(columns=lambda c: c.replace("A", "r0_C"))
     >>> parameter_verdict(g, "r0_C").split(":")[0]
     'r0/C'
+    >>> parameter_verdict(f.assign(A_low=[1.5, 4.0], n_subjects=[5, 1]), "A")
+    'A: not compared: old has fewer than 3 subjects.'
     """
-    rows = list(fits.itertuples(index=False))
+    few = (fits["n_subjects"] < min_subjects if "n_subjects" in fits.columns
+           else pd.Series(False, index=fits.index))
+    rows = list(fits[~few].itertuples(index=False))
     name = "r0/C" if param == "r0_C" else param  # the table's column, the reader's ratio
+    skipped = (f"{', '.join(map(str, fits.loc[few, 'condition']))} has fewer than "
+               f"{min_subjects} subjects" if few.any() else "")
+    if len(rows) < 2:
+        return f"{name}: not compared: {skipped}."
     claims = []
     for a, b in combinations(rows, 2):
         va, vb = getattr(a, param), getattr(b, param)
@@ -63,10 +76,11 @@ def parameter_verdict(fits: pd.DataFrame, param: str) -> str:
             hi, lo = (b, a) if vb > va else (a, b)
             claims.append(f"higher in {hi.condition} ({_value(hi, param)}) than in "
                           f"{lo.condition} ({_value(lo, param)})")
+    tail = f" ({skipped}: not compared)" if skipped else ""
     if not claims:
         return (f"{name}: the data cannot tell the conditions apart (every pair of 95 % "
-                "intervals overlaps).")
-    return f"{name}: " + "; ".join(claims) + "."
+                f"intervals overlaps){tail}.")
+    return f"{name}: " + "; ".join(claims) + f"{tail}."
 
 
 def adequacy_line(fits: pd.DataFrame, *, alpha: float = 0.05) -> str:
@@ -94,7 +108,8 @@ def adequacy_line(fits: pd.DataFrame, *, alpha: float = 0.05) -> str:
 
 
 def fit_section(fits: pd.DataFrame, params: Sequence[str], *,
-                covariate: str | None = None, alpha: float = 0.05) -> list[str]:
+                covariate: str | None = None, alpha: float = 0.05,
+                min_subjects: int = 3) -> list[str]:
     """The model's adequacy first (:func:`adequacy_line`), then the fitted parameters per
     condition as a Markdown table, then one verdict per parameter
     (:func:`parameter_verdict`)."""
@@ -116,7 +131,8 @@ def fit_section(fits: pd.DataFrame, params: Sequence[str], *,
         lines.append("| " + " | ".join(cells) + " |")
     lines += ["", misfit_line(fits)]
     if not covariate:
-        lines += [""] + [f"- {parameter_verdict(fits, p)}" for p in params]
+        lines += [""] + [f"- {parameter_verdict(fits, p, min_subjects=min_subjects)}"
+                         for p in params]
     return lines
 
 
@@ -133,6 +149,8 @@ def misfit_line(fits: pd.DataFrame) -> str:
     """
     stats = [c.removeprefix("obs_") for c in fits.columns if c.startswith("obs_")
              and f"sim_{c.removeprefix('obs_')}" in fits and f"w_{c.removeprefix('obs_')}" in fits]
+    if not stats:
+        return ""
     parts = []
     for _, r in fits.iterrows():
         z = {s: abs(r[f"obs_{s}"] - r[f"sim_{s}"]) * np.sqrt(r[f"w_{s}"]) for s in stats}
@@ -143,10 +161,52 @@ def misfit_line(fits: pd.DataFrame) -> str:
     return "Largest misfit of the fitted model per condition: " + "; ".join(parts) + "."
 
 
+def differences_lines(comparison: pd.DataFrame, *, alpha: float) -> list[str]:
+    """The comparisons of conditions as the headline lists them: the count of tests,
+    each difference with permutation p < ``alpha`` (its p as the test can state it), the
+    pairs not compared and why, and whether the group sizes let any test reach
+    ``alpha`` at all.
+
+    Examples
+    --------
+    >>> c = pd.DataFrame({"condition_a": ["a"] * 2, "condition_b": ["b"] * 2,
+    ...                   "stat": ["h0", "cv"], "diff": [0.1, 0.0], "diff_low": [0.0, -1],
+    ...                   "diff_high": [0.2, 1], "p_perm": [0.1, 0.9], "p_floor": [0.1, 0.1],
+    ...                   "p_text": ["p = 0.1", "p = 0.9"], "compared": [True, True],
+    ...                   "note": ["", ""]})
+    >>> differences_lines(c, alpha=0.05)[2]
+    '- none; with these group sizes no test can reach p < 0.05 (the smallest possible p is 0.1).'
+    """
+    if comparison.empty:
+        return ["", "Differences between conditions: a single condition, none to compare."]
+    compared = comparison[comparison["compared"].astype(bool)]
+    pairs = comparison[["condition_a", "condition_b"]].drop_duplicates()
+    n_stats = comparison["stat"].nunique()
+    n_compared = len(compared[["condition_a", "condition_b"]].drop_duplicates())
+    lines = ["", f"Differences between conditions with permutation p < {alpha:g}, over "
+             f"subjects (of {n_compared} compared pair{'s' * (n_compared != 1)} x {n_stats} "
+             f"statistics = {len(compared)} tests; not corrected for multiplicity):"]
+    sig = compared[compared["p_perm"] < alpha]
+    lines += [f"- {_NAMES.get(r.stat, r.stat)}: {r.condition_b} − {r.condition_a} = "
+              f"{r['diff']:+.3f} [{r.diff_low:+.3f}, {r.diff_high:+.3f}]; {r.p_text}"
+              for _, r in sig.iterrows()]
+    if sig.empty:
+        floor = float(compared["p_floor"].min()) if len(compared) else np.nan
+        lines.append("- none; with these group sizes no test can reach p < "
+                     f"{alpha:g} (the smallest possible p is {floor:.2g})."
+                     if np.isfinite(floor) and floor >= alpha else "- none.")
+    skipped = comparison[~comparison["compared"].astype(bool)].drop_duplicates(
+        ["condition_a", "condition_b"])
+    lines += [f"- {r.condition_a} vs {r.condition_b}: {r.note}." for r in skipped.itertuples()]
+    if len(pairs) > n_compared == 0:
+        lines.append("No pair of conditions has enough subjects to be compared.")
+    return lines
+
+
 def groups_markdown(conditions: pd.DataFrame, comparison: pd.DataFrame,
                     fits: pd.DataFrame | None, records: pd.DataFrame, *, database: str,
                     params: Sequence[str] = ("A",), covariate: str | None = None,
-                    alpha: float = 0.05, real: bool = True) -> str:
+                    alpha: float = 0.05, real: bool = True, min_subjects: int = 3) -> str:
     """Render the results of a groups (or covariate-band) design.
 
     Parameters
@@ -168,6 +228,8 @@ def groups_markdown(conditions: pd.DataFrame, comparison: pd.DataFrame,
         Level at which a difference is listed.
     real : bool
         False for a synthetic cohort (said in the first line).
+    min_subjects : int
+        A condition with fewer subjects is described, not compared.
     """
     kind = "real data" if real else "synthetic data"
     lines = [f"Data: `{database}` ({kind}), {records.subject.nunique()} subjects in "
@@ -179,27 +241,21 @@ def groups_markdown(conditions: pd.DataFrame, comparison: pd.DataFrame,
     for _, r in conditions.iterrows():
         lines.append(f"| {r.condition} | {int(r.n_subjects)} | "
                      + " | ".join(_ci(r, s) for s in ("h0", "sigma", "alpha", "cv")) + " |")
-    lines += ["", "Means over subjects, 95 % bootstrap intervals over subjects."]
+    lines += ["", "Means over subjects, 95 % intervals over subjects (Student's t, n − 1 df; a "
+              "condition of one subject has none)."]
     kinds = [c.removeprefix("n_wider_") for c in conditions.columns if c.startswith("n_wider_")]
     if kinds:
         wider = ", ".join(f"{k} {int(conditions[f'n_wider_{k}'].sum())}" for k in kinds)
         lines.append(f"Records whose local-exponent histogram is wider than their monofractal "
                      f"surrogates' (p < 0.05), of {int(conditions.n_records.sum())}: {wider}.")
-    sig = comparison[comparison.p_boot < alpha] if len(comparison) else comparison
-    lines += ["", f"Differences between conditions with bootstrap p < {alpha:g} (of "
-              f"{len(comparison)} pairs x statistics; not corrected for multiplicity):"]
-    if len(sig):
-        lines += [f"- {_NAMES.get(r.stat, r.stat)}: {r.condition_b} − {r.condition_a} = "
-                  f"{r['diff']:+.3f} [{r.diff_low:+.3f}, {r.diff_high:+.3f}]"
-                  f" (p = {r.p_boot:.3f})" for _, r in sig.iterrows()]
-    else:
-        lines.append("- none.")
+    lines += differences_lines(comparison, alpha=alpha)
     if fits is not None and len(fits):
         lines += ["", f"The SCPG model fitted per condition ({', '.join(params)}; f0 from "
                   "each condition's mean stride, r0 = r0n at the condition's own pace):", ""]
-        lines += fit_section(fits, params, covariate=covariate)
+        lines += fit_section(fits, params, covariate=covariate, min_subjects=min_subjects)
         if covariate:
-            said = "; ".join(parameter_verdict(fits, p).rstrip(".") for p in params)
+            said = "; ".join(parameter_verdict(fits, p, min_subjects=min_subjects).rstrip(".")
+                             for p in params)
             lines += ["", f"**What the model says changes with {covariate}:** {said} (a "
                       "change is claimed only where two bands' 95 % intervals are disjoint)."]
     return "\n".join(lines) + "\n"
