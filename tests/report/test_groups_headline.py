@@ -80,3 +80,18 @@ def test_a_monte_carlo_test_at_its_floor_prints_p_below_one_over_b_plus_one():
     assert not comp.p_exact.any() and np.allclose(comp.p_perm, 1 / 1000)
     assert "; p < 0.001, Monte Carlo over 999 arrangements" in text
     assert "of 1 compared pair x 4 statistics = 4 tests" in text
+
+
+def test_a_condition_the_model_does_not_fit_is_said_first_and_gets_no_verdict():
+    table = _table({"young": 6, "old": 6}, shift=0.5)
+    fits = _fits(table, {"young": (1.0, 0.8, 1.2), "old": (4.0, 3.0, 5.0)})
+    fits.loc[fits.condition == "old", "predictive_p"] = 0.001
+    _, _, text = _headline(table, fits)
+    section = text.split("The SCPG model fitted per condition")[1]
+    first = [ln for ln in section.splitlines()[1:] if ln.strip()][0]
+    assert first.startswith("The model does not fit old (posterior predictive p = 0.001 < "
+                            "0.05): read its fitted parameters as the closest the model "
+                            "comes, not as estimates."), first
+    assert section.index("The model does not fit") < section.index("| condition |")
+    assert "A: not compared: the model does not fit old." in section
+    assert "higher in old" not in text

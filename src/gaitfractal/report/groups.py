@@ -34,13 +34,15 @@ def _value(row, param: str) -> str:
             f"{getattr(row, f'{param}_high'):.3g}]")
 
 
-def parameter_verdict(fits: pd.DataFrame, param: str, *, min_subjects: int = 3) -> str:
+def parameter_verdict(fits: pd.DataFrame, param: str, *, min_subjects: int = 3,
+                      alpha: float = 0.05) -> str:
     """One sentence: does a fitted parameter differ between conditions?
 
     Conditions whose intervals are disjoint differ; the sentence names the pairs and the
     direction, or says that the data cannot tell. A condition of fewer than
-    ``min_subjects`` subjects (column ``n_subjects``) is not compared, and the sentence
-    says so.
+    ``min_subjects`` subjects (column ``n_subjects``), or one the model does not fit
+    (``predictive_p`` < ``alpha``: its parameters are not estimates), is not compared,
+    and the sentence says so.
 
     Examples
     --------
@@ -56,13 +58,22 @@ def parameter_verdict(fits: pd.DataFrame, param: str, *, min_subjects: int = 3) 
     'r0/C'
     >>> parameter_verdict(f.assign(A_low=[1.5, 4.0], n_subjects=[5, 1]), "A")
     'A: not compared: old has fewer than 3 subjects.'
+    >>> parameter_verdict(f.assign(A_low=[1.5, 4.0], predictive_p=[0.5, 0.01]), "A")
+    'A: not compared: the model does not fit old.'
     """
-    few = (fits["n_subjects"] < min_subjects if "n_subjects" in fits.columns
-           else pd.Series(False, index=fits.index))
-    rows = list(fits[~few].itertuples(index=False))
+    none = pd.Series(False, index=fits.index)
+    few = fits["n_subjects"] < min_subjects if "n_subjects" in fits.columns else none
+    misfit = (fits["predictive_p"] < alpha) & ~few if "predictive_p" in fits.columns else none
+    rows = list(fits[~few & ~misfit].itertuples(index=False))
     name = "r0/C" if param == "r0_C" else param  # the table's column, the reader's ratio
-    skipped = (f"{', '.join(map(str, fits.loc[few, 'condition']))} has fewer than "
-               f"{min_subjects} subjects" if few.any() else "")
+    reasons = []
+    if few.any():
+        reasons.append(f"{', '.join(map(str, fits.loc[few, 'condition']))} has fewer than "
+                       f"{min_subjects} subjects")
+    if misfit.any():
+        reasons.append(f"the model does not fit "
+                       f"{', '.join(map(str, fits.loc[misfit, 'condition']))}")
+    skipped = "; ".join(reasons)
     if len(rows) < 2:
         return f"{name}: not compared: {skipped}."
     claims = []
@@ -131,7 +142,7 @@ def fit_section(fits: pd.DataFrame, params: Sequence[str], *,
         lines.append("| " + " | ".join(cells) + " |")
     lines += ["", misfit_line(fits)]
     if not covariate:
-        lines += [""] + [f"- {parameter_verdict(fits, p, min_subjects=min_subjects)}"
+        lines += [""] + [f"- {parameter_verdict(fits, p, min_subjects=min_subjects, alpha=alpha)}"
                          for p in params]
     return lines
 
