@@ -228,8 +228,17 @@ def test_reproduced_values_scores_the_figure_subject_against_all_subjects(small_
     assert set(zip(joint.figure, joint.setting, strict=True)) == {
         (3, "data"), (4, "data"), (5, "data"), (3, "all subjects"), (5, "all subjects"),
         (9, "paper"), (10, "paper")}
-    # five subjects cannot estimate a 6 x 6 covariance: no joint test there
-    assert joint[joint.setting == "all subjects"].joint_p.isna().all()
+    # is one of the five subjects the paper's? the best match's chi2(6) over the noise
+    member = joint[joint.setting == "all subjects"]
+    assert member.joint_p.between(0, 1).all() and (member.joint_df == 6).all()
+    assert member.joint_method.str.startswith("best-matching subject of 5").all()
+    # the cohort figure: Hotelling per pace on 5 subjects' pseudo-values, F(2, 3), Holm
+    cohort = joint[(joint.figure == 4) & (joint.setting == "data")].iloc[0]
+    assert (cohort.joint_df, cohort.joint_df2) == (2, 3) and 0 <= cohort.joint_p <= 1
+    assert "Holm over 3 paces" in cohort.joint_method
     assert joint[joint.setting == "paper"].joint_p.between(0, 1).all()
+    assert (joint[joint.setting == "paper"].joint_df2 == 14).all()  # 20 seeds - 6
+    assert joint.loc[joint.setting != "data", "joint_power"].between(0, 1).all()
+    assert (joint.joint_power_shift.loc[joint.setting != "data"] != "").all()
     t = reproduction_table(values, joint, k=K, alpha=ALPHA)
     assert {"joint_verdict", "percentile", "selected"} <= set(t.columns)

@@ -32,7 +32,8 @@ from gaitfractal._lazy import exports
 
 #: Module -> the public names it holds (every name of ``__all__``, once).
 _HOMES = {
-    ".cohort": ("cohort_bootstrap", "cohort_bootstrap_draws", "condition_histograms",
+    ".cohort": ("cohort_bootstrap", "cohort_bootstrap_draws", "cohort_jackknife",
+                "condition_histograms",
                "covariate_trends", "diagnostics_table", "ensemble_histograms"),
     ".dfa": ("dfa_alpha", "dfa_windows"),
     ".estimator_check": ("FGN_CHECK_COLUMNS", "fgn_check"),
@@ -48,8 +49,10 @@ _HOMES = {
     "._nulltests": ("DIRECTION", "ESTIMATORS", "ESTIMATOR_LABELS", "null_tests"),
     "._verdicts": ("bh_calls", "cohort_verdicts", "multifractality_table", "verdict_groups"),
     ".reproduction": ("REPRODUCTION_SETTINGS", "reproduced_values"),
-    ".stats": ("chi2_quantile", "empirical_test", "joint_chi2", "joint_predictive",
-              "normal_quantile"),
+    ".stats": ("chi2_quantile", "empirical_test", "f_power", "holm", "hotelling_one_sample",
+               "joint_chi2", "joint_predictive", "normal_quantile", "permutation_test",
+               "PermutationResult", "sign_flip_test", "t_interval", "t_quantile",
+               "welch_interval"),
     ".summary": ("STATISTICS", "Processed", "process", "summarise", "surrogate_summary"),
     ".surrogates": ("HURST_CLIP", "KIND_LABELS", "fgn_autocovariance",
                    "fgn_davies_harte", "fgn_hurst_for", "phase_randomised", "shuffled",

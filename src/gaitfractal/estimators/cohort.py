@@ -21,6 +21,7 @@ __all__ = [
     "Panel",
     "cohort_bootstrap",
     "cohort_bootstrap_draws",
+    "cohort_jackknife",
     "condition_histograms",
     "covariate_trends",
     "diagnostics_table",
@@ -121,6 +122,53 @@ def cohort_bootstrap_draws(h_by_record: Mapping[str, ArrayLike], records: pd.Dat
                                                 bin_width=bin_width)
             draws[pace].append(fit_gaussian_histogram(centers, density))
     return {pace: np.asarray(d, dtype=float) for pace, d in draws.items()}
+
+
+def cohort_jackknife(h_by_record: Mapping[str, ArrayLike], records: pd.DataFrame, *,
+                     metronome: bool, bin_width: float) -> dict[str, NDArray[np.float64]]:
+    """Jackknife pseudo-values over subjects of the cohort curve's (h0, sigma), per pace.
+
+    The cohort curve (average of the subjects' normalised histograms, then a Gaussian
+    fit) is a smooth function of the subjects, not their mean; its jackknife
+    pseudo-values ``n theta - (n - 1) theta_(-i)`` (subject i left out) behave as n
+    independent draws whose mean is the estimate (bias-corrected) and whose covariance
+    over n is its covariance, so a one-sample Hotelling test on them
+    (:func:`~gaitfractal.estimators.stats.hotelling_one_sample`) carries the
+    covariance's estimation from n subjects (docs/method.md §7).
+
+    Returns
+    -------
+    dict pace -> ndarray, shape (n_subjects, 2)
+        Pseudo-values of (h0, sigma), one row per subject of that pace (sorted).
+
+    Examples
+    --------
+    >>> rng = np.random.default_rng(0)
+    >>> recs = pd.DataFrame([{"record": f"{s}{p}", "subject": str(s), "pace": p,
+    ...                       "metronome": False} for s in range(6) for p in PACES])
+    >>> h = {r: rng.normal(0.1 * int(r[0]), 0.1, 400) for r in recs.record}
+    >>> pv = cohort_jackknife(h, recs, metronome=False, bin_width=0.02)
+    >>> pv["slow"].shape
+    (6, 2)
+    """
+    sel = records[records.metronome == metronome]
+    out = {}
+    for pace in PACES:
+        rows = sel[sel.pace == pace].sort_values("subject")
+        arrays = [h_by_record[r] for r in rows.record]
+        n = len(arrays)
+        if n < 2:
+            raise ValueError(f"a jackknife over subjects needs 2 or more {pace} "
+                             f"{walk_name(metronome)} records, got {n}")
+
+        def fit(hs: Sequence[ArrayLike]) -> tuple[float, float]:
+            centers, density = cohort_histogram(hs, bin_width=bin_width)
+            return fit_gaussian_histogram(centers, density)
+
+        full = np.asarray(fit(arrays), dtype=float)
+        loo = np.array([fit(arrays[:i] + arrays[i + 1:]) for i in range(n)], dtype=float)
+        out[pace] = n * full - (n - 1) * loo
+    return out
 
 
 def cohort_bootstrap(h_by_record: Mapping[str, ArrayLike], records: pd.DataFrame, *,

@@ -14,11 +14,23 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 import pandas as pd
+import scipy.special
 from numpy.typing import ArrayLike, NDArray
 
 from gaitfractal.conditions import PACES
-from gaitfractal.estimators.cohort import cohort_bootstrap_draws, condition_histograms
-from gaitfractal.estimators.stats import joint_chi2, joint_predictive
+from gaitfractal.estimators.cohort import (
+    cohort_bootstrap_draws,
+    cohort_jackknife,
+    condition_histograms,
+)
+from gaitfractal.estimators.stats import (
+    chi2_quantile,
+    f_power,
+    holm,
+    hotelling_one_sample,
+    joint_chi2,
+    joint_predictive,
+)
 from gaitfractal.paper import FIGURES, PUBLISHED
 
 __all__ = ["REPRODUCTION_SETTINGS", "reproduced_values"]
@@ -31,6 +43,58 @@ REPRODUCTION_SETTINGS = ("data", "all subjects", "paper", "fitted")
 def _vector(values: Mapping[str, Sequence[float]]) -> NDArray[np.float64]:
     """(h0, sigma) per pace, slow to fast, as one vector of 6 numbers."""
     return np.array([v for pace in PACES for v in values[pace]], dtype=float)
+
+
+#: Level of the joint tests' power (the verdict's level, config ``reproduction_alpha``).
+_POWER_LEVEL = 0.05
+
+
+def _cohort_test(pseudo: Mapping[str, NDArray], paper: Mapping[str, Sequence[float]]
+                 ) -> dict[str, object]:
+    """The cohort figure's joint test: per pace, Hotelling's one-sample test of the
+    (h0, sigma) pseudo-values against the paper's pair, F(2, n - 2); Holm over the
+    paces; the power against a shift of one between-subject SD of h0 and of sigma at
+    one pace (Bonferroni level, Holm's first step)."""
+    tests = {pace: hotelling_one_sample(pseudo[pace], np.asarray(paper[pace], float))
+             for pace in PACES}
+    adjusted = holm([t[3] for t in tests.values()])
+    if not np.all(np.isfinite(adjusted)):
+        n = min(len(v) for v in pseudo.values())
+        return {"stat": np.nan, "df": 2, "df2": n - 2, "p": np.nan, "power": np.nan,
+                "method": f"too few subjects ({n}) for a joint test of 2 numbers per pace"}
+    worst = int(np.argmin(adjusted))
+    pace = PACES[worst]
+    F, df1, df2, _, _ = tests[pace]
+    powers = []
+    for v in pseudo.values():
+        corr = np.corrcoef(v, rowvar=False)
+        lam = len(v) * float(np.ones(2) @ np.linalg.pinv(corr) @ np.ones(2))
+        powers.append(f_power(2, len(v) - 2, lam, _POWER_LEVEL / len(PACES)))
+    return {"stat": F, "df": df1, "df2": df2, "p": float(adjusted[worst]),
+            "power": float(np.median(powers)),
+            "shift": "1 between-subject SD in h0 and sigma at one pace",
+            "method": (f"Hotelling T2 per pace on jackknife pseudo-values over "
+                       f"{len(pseudo[pace])} subjects, F({df1}, {df2}); Holm over "
+                       f"{len(PACES)} paces (smallest adjusted p: {pace})")}
+
+
+def _membership_test(subjects: NDArray, noise: NDArray, paper: NDArray,
+                     ids: Sequence[str]) -> dict[str, object]:
+    """Is one of the cohort's subjects the paper's? Per subject, the sum over the six
+    numbers of ((value - paper) / (sqrt 2 noise))^2 ~ chi2(6) when the paper's numbers
+    are that subject's up to two independent estimates' noise; the test's p is the best
+    subject's (the largest), so it rejects only when no subject matches (level at most
+    alpha). Power: every subject 2 noise units away in every number."""
+    z2 = (((subjects - paper) / (np.sqrt(2.0) * noise)) ** 2).sum(axis=1)
+    df = subjects.shape[1]
+    p = np.array([float(scipy.special.chdtrc(df, v)) for v in z2])
+    best = int(np.argmax(p))
+    crit = chi2_quantile(1 - _POWER_LEVEL, df)
+    power = (1.0 - float(scipy.special.chndtr(crit, df, 4.0 * df))) ** len(z2)
+    return {"stat": float(z2[best]), "df": df, "df2": np.nan, "p": float(p[best]),
+            "power": power, "shift": "every subject 2 noise SDs away in every number",
+            "method": (f"best-matching subject of {len(z2)} ({ids[best]}): chi2({df}) of "
+                       "the differences over both estimates' noise; p of the best match")}
 
 
 def reproduced_values(h_by_record: Mapping[str, ArrayLike], records: pd.DataFrame,
@@ -80,11 +144,14 @@ def reproduced_values(h_by_record: Mapping[str, ArrayLike], records: pd.DataFram
     joint : DataFrame
         One row per (figure, setting): joint_statistic, joint_df, joint_p, joint_method.
         Single subject: sum of z^2 with the estimator noise (paces are different records,
-        h0 and sigma taken as uncorrelated), chi2(6). Cohort: d' S^-1 d with the
-        bootstrap covariance of the six numbers (subjects resampled jointly over paces),
-        chi2(6). All subjects and model: Hotelling's predictive F test of the paper's six
-        numbers as one more subject, or one more realisation
-        (:func:`~gaitfractal.estimators.stats.joint_predictive`).
+        h0 and sigma taken as uncorrelated), chi2(6). Cohort: per pace, Hotelling's
+        one-sample F(2, n - 2) on the jackknife pseudo-values over subjects, Holm over the
+        three paces. All subjects: is one of the subjects the paper's (the best-matching
+        subject's chi2(6) over both estimates' noise). Model: Hotelling's predictive F
+        test of the paper's six numbers as one more realisation, F(6, n - 6)
+        (:func:`~gaitfractal.estimators.stats.joint_predictive`). Also joint_df2 (NaN
+        for a chi2), joint_power and joint_power_shift (the power at level 0.05 against
+        that stated shift).
     """
     summary = summary.set_index("record")
     rows, joint = [], []
@@ -96,9 +163,11 @@ def reproduced_values(h_by_record: Mapping[str, ArrayLike], records: pd.DataFram
                          **{key: (val[i] if isinstance(val, tuple) else val)
                             for key, val in extra.items()}})
 
-    def add_joint(figure, setting, stat, df, p, method):
+    def add_joint(figure, setting, stat, df, p, method, *, df2=np.nan, power=np.nan,
+                  shift=""):
         joint.append({"figure": figure, "setting": setting, "joint_statistic": stat,
-                      "joint_df": df, "joint_p": p, "joint_method": method})
+                      "joint_df": df, "joint_df2": df2, "joint_p": p, "joint_method": method,
+                      "joint_power": power, "joint_power_shift": shift})
 
     data = [f for f in FIGURES.values() if f.published and f.source == "data"]
     for metronome in (False, True):
@@ -145,20 +214,28 @@ def reproduced_values(h_by_record: Mapping[str, ArrayLike], records: pd.DataFram
                     f"bootstrap over subjects ({n_boot} resamples)")
         paper_vec = _vector({pace: PUBLISHED[(fig_subject, pace)] for pace in PACES})
         mine = _vector({pace: single[pace][2:] for pace in PACES})
+        crit = chi2_quantile(1 - _POWER_LEVEL, paper_vec.size)
         add_joint(fig_subject, "data",
                   *joint_chi2(mine - paper_vec, np.diag(np.square(_vector(noise)))),
-                  "chi2: sum of z^2 over estimator noise (fGn surrogates)")
+                  "chi2: sum of z^2 over estimator noise (fGn surrogates)",
+                  power=1.0 - float(scipy.special.chndtr(crit, paper_vec.size,
+                                                         4.0 * paper_vec.size)),
+                  shift="2 noise SDs in every number")
         both = pd.concat([subj_vectors[pace].add_prefix(f"{pace}_") for pace in PACES],
                          axis=1, join="inner")
-        f_stat, df1, _, p_val = joint_predictive(both.to_numpy(), paper_vec)
-        add_joint(fig_subject, "all subjects", f_stat, df1, p_val,
-                  f"Hotelling predictive F over {len(both)} subjects")
-        boot = np.hstack([draws[pace] for pace in PACES])
+        noise_rows = pd.concat([walk[walk.pace == pace].set_index("subject")[
+            ["h0_fgn_sd", "sigma_fgn_sd"]].add_prefix(f"{pace}_") for pace in PACES],
+            axis=1, join="inner").loc[both.index]
+        m = _membership_test(both.to_numpy(), noise_rows.to_numpy(), paper_vec,
+                             [str(i) for i in both.index])
+        add_joint(fig_subject, "all subjects", m["stat"], m["df"], m["p"], m["method"],
+                  power=m["power"], shift=m["shift"])
+        pseudo = cohort_jackknife(h_by_record, records, metronome=metronome,
+                                  bin_width=bin_width)
         for number in fig_cohort:
-            paper_c = _vector({pace: PUBLISHED[(number, pace)] for pace in PACES})
-            mine_c = _vector({pace: cohort[pace][2:] for pace in PACES})
-            add_joint(number, "data", *joint_chi2(mine_c - paper_c, np.cov(boot, rowvar=False)),
-                      f"chi2: bootstrap covariance over subjects ({n_boot} resamples)")
+            c = _cohort_test(pseudo, {pace: PUBLISHED[(number, pace)] for pace in PACES})
+            add_joint(number, "data", c["stat"], c["df"], c["p"], c["method"], df2=c["df2"],
+                      power=c["power"], shift=c.get("shift", ""))
     model = [f for f in FIGURES.values() if f.published and f.source == "model"]
     for setting, tables in ensembles.items():
         for fig in model:
@@ -172,7 +249,14 @@ def reproduced_values(h_by_record: Mapping[str, ArrayLike], records: pd.DataFram
             n = min(len(x) for x in per_pace)
             samples = np.hstack([x[:n] for x in per_pace])  # paces: independent seeds
             paper_m = _vector({pace: PUBLISHED[(fig.number, pace)] for pace in PACES})
-            f_stat, df1, _, p_val = joint_predictive(samples, paper_m)
+            f_stat, df1, df2, p_val = joint_predictive(samples, paper_m)
+            power = np.nan
+            if df2 > 0:
+                corr = np.corrcoef(samples, rowvar=False)
+                lam = n / (n + 1) * 4.0 * float(np.ones(df1) @ np.linalg.pinv(corr)
+                                                @ np.ones(df1))
+                power = f_power(df1, df2, lam, _POWER_LEVEL)
             add_joint(fig.number, setting, f_stat, df1, p_val,
-                      f"Hotelling predictive F over {n} seeds")
+                      f"Hotelling predictive F over {n} seeds, F({df1}, {df2})", df2=df2,
+                      power=power, shift="2 between-seed SDs in every number")
     return pd.DataFrame(rows), pd.DataFrame(joint)

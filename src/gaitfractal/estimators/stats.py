@@ -5,6 +5,10 @@
 - :func:`joint_chi2`: several differences with a known covariance, d' S^-1 d ~ chi2(p);
 - :func:`joint_predictive`: Hotelling's predictive F test of one new draw against a
   sample (docs/method.md §6);
+- :func:`hotelling_one_sample`: a mean vector against a target, with the covariance
+  estimated from the same n subjects (F(p, n - p)); :func:`holm` adjusts several such
+  p-values; :func:`f_power` is the power of an F test against a stated shift
+  (docs/method.md §7);
 - :func:`permutation_test`, :func:`sign_flip_test`: two groups of subjects, or paired
   differences, compared by permutation over subjects, exact where the arrangements are few
   (docs/method.md §2);
@@ -32,9 +36,10 @@ from numpy.typing import ArrayLike
 
 from gaitfractal._validation import as_series
 
-__all__ = ["PermutationResult", "chi2_quantile", "empirical_test", "joint_chi2",
-           "joint_predictive", "normal_quantile", "permutation_test", "sign_flip_test",
-           "t_interval", "t_quantile", "welch_interval"]
+__all__ = ["PermutationResult", "chi2_quantile", "empirical_test", "f_power", "holm",
+           "hotelling_one_sample", "joint_chi2", "joint_predictive", "normal_quantile",
+           "permutation_test", "sign_flip_test", "t_interval", "t_quantile",
+           "welch_interval"]
 
 
 def empirical_test(observed: float, null: ArrayLike) -> tuple[float, float]:
@@ -134,6 +139,86 @@ def joint_predictive(samples: ArrayLike, target: ArrayLike) -> tuple[float, int,
     t2 = n / (n + 1) * float(d @ np.linalg.pinv(np.cov(x, rowvar=False)) @ d)
     stat = t2 * (n - p) / (p * (n - 1))
     return stat, p, n - p, _f_sf(stat, p, n - p)
+
+
+def hotelling_one_sample(values: ArrayLike, target: ArrayLike
+                         ) -> tuple[float, int, int, float, float]:
+    """Is the mean of n vectors (rows of ``values``) equal to ``target``, with their
+    covariance estimated from the same rows?
+
+    ``T2 = n (m - t)' S^-1 (m - t)`` with the rows' mean m and covariance S;
+    ``F = T2 (n - p) / (p (n - 1))`` follows F(p, n - p) for Gaussian rows, so the
+    estimation of S is in the reference distribution (a chi2(p) reference, S treated as
+    known, rejects far too often at n = 10). Rows may be jackknife pseudo-values of a
+    statistic (:func:`~gaitfractal.estimators.cohort.cohort_jackknife`).
+
+    Returns
+    -------
+    F, df1, df2, p_value, noncentrality_per_sd
+        The last is ``n e' R^-1 e`` for a shift of one SD of the first number alone
+        (e = (1, 0, ...), R the rows' correlation): the noncentrality of the power of
+        :func:`f_power` against that shift. NaN statistic and p when n <= p.
+
+    Examples
+    --------
+    >>> rows = np.random.default_rng(0).standard_normal((10, 2))
+    >>> F, df1, df2, p, _ = hotelling_one_sample(rows, [0.0, 0.0])
+    >>> (df1, df2), bool(p > 0.05)
+    ((2, 8), True)
+    >>> bool(hotelling_one_sample(rows + 3.0, [0.0, 0.0])[3] < 1e-3)
+    True
+    """
+    x = np.asarray(values, dtype=float)
+    t = np.asarray(target, dtype=float)
+    if x.ndim != 2 or t.shape != (x.shape[1],):
+        raise ValueError(f"values must be (n, p) and target (p,), got {x.shape} and {t.shape}")
+    n, p = x.shape
+    if n <= p:
+        return float("nan"), p, n - p, float("nan"), float("nan")
+    cov = np.atleast_2d(np.cov(x, rowvar=False))
+    d = x.mean(axis=0) - t
+    t2 = n * float(d @ np.linalg.pinv(cov) @ d)
+    stat = t2 * (n - p) / (p * (n - 1))
+    sd = np.sqrt(np.diag(cov))
+    corr = cov / np.outer(sd, sd)
+    lam = n * float(np.linalg.pinv(corr)[0, 0])
+    return stat, p, n - p, _f_sf(stat, p, n - p), lam
+
+
+def holm(p_values: ArrayLike) -> np.ndarray:
+    """Holm's step-down adjustment of several p-values (family-wise error at any
+    dependence); NaN stays NaN.
+
+    Examples
+    --------
+    >>> holm([0.01, 0.04, 0.03]).round(3).tolist()
+    [0.03, 0.06, 0.06]
+    """
+    p = np.asarray(p_values, dtype=float)
+    out = np.full(p.shape, np.nan)
+    ok = np.flatnonzero(np.isfinite(p))
+    order = ok[np.argsort(p[ok], kind="stable")]
+    m, running = order.size, 0.0
+    for i, j in enumerate(order):
+        running = max(running, min(1.0, (m - i) * p[j]))
+        out[j] = running
+    return out
+
+
+def f_power(df1: int, df2: int, noncentrality: float, level: float) -> float:
+    """Power of an F(df1, df2) test at ``level`` against a shift of noncentrality
+    ``noncentrality`` (the probability that the noncentral F exceeds the test's critical
+    value).
+
+    Examples
+    --------
+    >>> round(f_power(2, 8, 10.0, 0.05), 2)
+    0.64
+    """
+    if not (df2 > 0 and np.isfinite(noncentrality)):
+        return float("nan")
+    crit = float(scipy.special.fdtri(df1, df2, 1.0 - level))
+    return float(1.0 - scipy.special.ncfdtr(df1, df2, noncentrality, crit))
 
 
 def chi2_quantile(level: float, df: int) -> float:

@@ -61,15 +61,24 @@ def _reproduction_section(rep: pd.DataFrame) -> list[str]:
     if "joint_verdict" in rep.columns:
         lines += ["", "**Joint verdict per figure** (all its numbers together, with their "
                   "covariance; docs/method.md §7):", "",
-                  "| figure | what | setting | test | statistic (df) | p | verdict |",
-                  "|---|---|---|---|---|---|---|"]
+                  "| figure | what | setting | test | statistic (df) | p | power (shift) | "
+                  "verdict |",
+                  "|---|---|---|---|---|---|---|---|"]
         joint = rep.drop_duplicates(["figure", "setting"]).sort_values(["figure", "_s"])
         for r in joint.itertuples():
-            stat = (f"{r.joint_statistic:.2f} ({int(r.joint_df)})"
+            df2 = getattr(r, "joint_df2", np.nan)
+            dfs = f"{int(r.joint_df)}, {int(df2)}" if np.isfinite(df2) else f"{int(r.joint_df)}"
+            stat = (f"{r.joint_statistic:.2f} ({dfs})"
                     if np.isfinite(r.joint_statistic) else "–")
             pval = f"{r.joint_p:.2g}" if np.isfinite(r.joint_p) else "–"
+            power = getattr(r, "joint_power", np.nan)
+            shift = getattr(r, "joint_power_shift", "")
+            pw = f"{power:.2f} ({shift})" if np.isfinite(power) else "–"
             lines.append(f"| {r.figure} | {r.what} | {r.setting} | {r.joint_method} | "
-                         f"{stat} | {pval} | {r.joint_verdict} |")
+                         f"{stat} | {pval} | {pw} | {r.joint_verdict} |")
+        lines += ["", "Power: the chance that the test rejects at level 0.05 when the "
+                  "paper's numbers differ by the stated shift; a test of low power that does "
+                  "not reject says little (\"not rejected\", not \"consistent\")."]
     if "selected" in rep.columns and rep.selected.fillna(False).astype(bool).any():
         lines += ["", "The subject of Figures 3 and 5 (setting `data`) was chosen as the one "
                   "closest to the paper (`figure_subject: auto`), so those rows show a "

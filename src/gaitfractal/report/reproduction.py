@@ -110,11 +110,18 @@ def reproduction_table(reproduced: pd.DataFrame, joint: pd.DataFrame | None = No
              if c in table.columns]
     if joint is not None and len(joint):
         table = table.merge(joint, on=["figure", "setting"], how="left", validate="m:1")
+        low_power = (table["joint_power"] < 0.5 if "joint_power" in table.columns
+                     else pd.Series(False, index=table.index))
         table["joint_verdict"] = np.where(
             table.joint_p.isna(), "no joint test",
-            np.where(table.joint_p >= alpha, f"consistent (p >= {alpha:g})",
+            np.where(table.joint_p >= alpha,
+                     np.where(low_power, f"not rejected (p >= {alpha:g}; low power)",
+                              f"consistent (p >= {alpha:g})"),
                      f"inconsistent (p < {alpha:g})"))
-        cols += ["joint_statistic", "joint_df", "joint_p", "joint_method", "joint_verdict"]
+        cols += ["joint_statistic", "joint_df"]
+        cols += [c for c in ("joint_df2",) if c in table.columns]
+        cols += ["joint_p", "joint_method", "joint_verdict"]
+        cols += [c for c in ("joint_power", "joint_power_shift") if c in table.columns]
     table = table.assign(_g=table.gait.map(pace_rank),
                          _s=table.setting.map(REPRODUCTION_SETTINGS.index)).sort_values(
         ["figure", "_s", "_g", "quantity"]).drop(columns=["_g", "_s"])

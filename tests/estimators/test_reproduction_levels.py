@@ -1,0 +1,109 @@
+"""Level tests of the reproduction's joint tests at the sizes the pipeline uses them:
+the cohort figures' Hotelling test on jackknife pseudo-values (5-20 subjects, Gaussian
+and heavy-tailed subjects), the best-matching-subject test of the single-subject
+figures, and the model rows' predictive F (docs/method.md §7). Under each null a test
+rejects at most 5 % of the time within Monte-Carlo error; the old chi2 with a bootstrap
+covariance taken as known rejected far more often."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from gaitfractal.conditions import PACES
+from gaitfractal.estimators import cohort_jackknife, hotelling_one_sample, joint_predictive
+from gaitfractal.estimators.cohort import condition_histograms
+from gaitfractal.estimators.reproduction import _cohort_test, _membership_test
+
+ALPHA = 0.05
+BIN = 0.02
+N_POINTS = 500  # local exponents per record
+
+
+def _subject_effects(rng, kind, n):
+    if kind == "gauss":
+        return 0.05 * rng.standard_normal(n)
+    return 0.05 * rng.standard_t(3, n) / np.sqrt(3.0)  # heavy tails, the same SD
+
+
+def _cohort(rng, kind, n):
+    """Records of n subjects at three paces: each subject's local exponents are Gaussian
+    about the subject's own mean, with the subject's own width."""
+    records, h = [], {}
+    for s in range(n):
+        for pace in PACES:
+            rec = f"{s:03d}-{pace}"
+            centre = _subject_effects(rng, kind, 1)[0]
+            width = 0.08 * np.exp(0.2 * rng.standard_normal())
+            h[rec] = centre + width * rng.standard_normal(N_POINTS)
+            records.append({"record": rec, "subject": f"{s:03d}", "pace": pace,
+                            "metronome": False})
+    return h, pd.DataFrame(records)
+
+
+@pytest.fixture(scope="module")
+def population():
+    """The cohort curve's (h0, sigma) of a very large cohort: the null's true values (the
+    paces are drawn alike, so their three values are averaged)."""
+    out = {}
+    for kind in ("gauss", "t3"):
+        h, records = _cohort(np.random.default_rng(99), kind, 3000)
+        panels = condition_histograms(h, records, metronome=False, bin_width=BIN)
+        value = tuple(np.mean([panels[pace][2:] for pace in PACES], axis=0))
+        out[kind] = {pace: value for pace in PACES}
+    return out
+
+
+@pytest.mark.parametrize("kind", ["gauss", "t3"])
+@pytest.mark.parametrize("n, reps", [(5, 300), (10, 300), (20, 150)])
+def test_the_cohort_test_holds_its_level(population, kind, n, reps):
+    rng = np.random.default_rng(1000 + n)
+    per_pace, holm_joint = [], []
+    for _ in range(reps):
+        h, records = _cohort(rng, kind, n)
+        pseudo = cohort_jackknife(h, records, metronome=False, bin_width=BIN)
+        truth = population[kind]
+        per_pace += [hotelling_one_sample(pseudo[p], np.asarray(truth[p]))[3] <= ALPHA
+                     for p in PACES]
+        holm_joint.append(_cohort_test(pseudo, truth)["p"] <= ALPHA)
+    level = float(np.mean(per_pace))
+    mc = 3 * np.sqrt(ALPHA * (1 - ALPHA) / len(per_pace))
+    # the jackknife's Hotelling test is approximate: allowed 2 points above 5 % on top of
+    # the Monte-Carlo error (the known-covariance chi2 it replaces: 61-84 % at n = 10)
+    assert level <= ALPHA + 0.02 + mc, (kind, n, level)
+    assert float(np.mean(holm_joint)) <= ALPHA + 0.02 + mc, (kind, n)
+
+
+@pytest.mark.parametrize("subjects", ["gauss", "t3"])
+@pytest.mark.parametrize("n", [3, 10, 20])
+def test_the_best_matching_subject_test_holds_its_level(subjects, n):
+    # the estimator noise is Gaussian (each number averages thousands of local exponents;
+    # its SD is the fGn surrogates'); the subjects themselves may be heavy-tailed
+    rng = np.random.default_rng(50 + n)
+    sd = np.array([0.04, 0.005] * 3)
+    rejected = []
+    for _ in range(2000):
+        truth = (rng.normal(0.0, 0.1, (n, 6)) if subjects == "gauss"
+                 else 0.1 * rng.standard_t(3, (n, 6)))
+        ours = truth + sd * rng.standard_normal((n, 6))
+        # the paper's subject is one of them, its numbers estimated anew
+        paper = truth[rng.integers(n)] + sd * rng.standard_normal(6)
+        rejected.append(_membership_test(ours, np.tile(sd, (n, 1)), paper,
+                                         [str(i) for i in range(n)])["p"] <= ALPHA)
+    level = float(np.mean(rejected))
+    assert level <= ALPHA + 3 * np.sqrt(ALPHA * (1 - ALPHA) / 2000), (subjects, n, level)
+
+
+@pytest.mark.parametrize("n_seeds", [10, 20])
+def test_the_model_rows_predictive_test_holds_its_level(n_seeds):
+    rng = np.random.default_rng(n_seeds)
+    cov = 0.5 * np.eye(6) + 0.5
+    chol = np.linalg.cholesky(cov)
+    rejected = []
+    for _ in range(2000):
+        seeds = rng.standard_normal((n_seeds, 6)) @ chol.T
+        paper = chol @ rng.standard_normal(6)  # one more realisation
+        rejected.append(joint_predictive(seeds, paper)[3] <= ALPHA)
+    level = float(np.mean(rejected))
+    assert abs(level - ALPHA) <= 3 * np.sqrt(ALPHA * (1 - ALPHA) / 2000), (n_seeds, level)
