@@ -26,7 +26,10 @@ for pace in PACES:
     lines.append(f"{pace} (A={s.A.iloc[0]:.3g}): h0 {s.h0.mean():.3f} ± {s.h0.std():.3f}, "
                  f"σ {s.sigma.mean():.3f} ± {s.sigma.std():.3f}")
 fig = holder_histogram_figure(
-    panels, title=f"SCPG model, {walk} walking, {setting} settings: first realisation",
+    panels, title=(f"SCPG model, {walk} walking, {setting} settings: first realisation"
+                   + ("\n(series as simulated: not quantised, not cleaned, as the paper's)"
+                      if setting == "paper" else
+                      "\n(series quantised and cleaned as the records are)")),
     note="\n".join(lines), paper=figure.paper() if setting == "paper" else None)
 for path in snakemake.output:
     save_figure(fig, path)

@@ -6,11 +6,10 @@ from typing import TYPE_CHECKING
 
 import pandas as pd
 
-from gaitfractal.data import cleaning_for
+from gaitfractal.data import AS_SIMULATED
 from gaitfractal.fit import fit_paper
 from gaitfractal.io import write_table
-from gaitfractal.paper import PAPER_DATABASE
-from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
+from gaitfractal.settings import AnalysisSettings, FitSettings, ModelSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
@@ -20,8 +19,7 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 p = snakemake.params
 results = fit_paper(FitSettings.from_config(p.fit), model=ModelSettings.from_config(p.model),
                     analysis=AnalysisSettings.from_config(p.analysis),
-                    cleaning=cleaning_for(PAPER_DATABASE,
-                                          CleaningSettings.from_config(p.cleaning)),
+                    cleaning=AS_SIMULATED,  # the paper's model series, as simulated
                     n_jobs=snakemake.threads,
                     log=lambda line: print(line, file=sys.stderr, flush=True))
 write_table(pd.concat([r.fits for r in results], ignore_index=True), snakemake.output.fits)

@@ -1,12 +1,14 @@
-"""Hölder exponents and summaries of every series of a model ensemble, each processed as
-the database's records are (quantised at its recorder's rate, cleaned, analysed)."""
+"""Hölder exponents and summaries of every series of a model ensemble: the fitted
+ensembles' series processed as the database's records are (quantised at its recorder's
+rate, cleaned, analysed), the paper-setting ones as the paper analysed its model, as
+simulated (docs/method.md §3)."""
 
 import sys
 from typing import TYPE_CHECKING
 
 import pandas as pd
 
-from gaitfractal.data import cleaning_for
+from gaitfractal.data import AS_SIMULATED, cleaning_for
 from gaitfractal.estimators import process
 from gaitfractal.io import read_table, write_table
 from gaitfractal.settings import AnalysisSettings, CleaningSettings
@@ -17,8 +19,9 @@ if TYPE_CHECKING:
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 settings = AnalysisSettings.from_config(snakemake.params.analysis)
-cleaning = cleaning_for(snakemake.wildcards.database,
-                        CleaningSettings.from_config(snakemake.params.cleaning))
+cleaning = (AS_SIMULATED if snakemake.wildcards.setting == "paper" else
+            cleaning_for(snakemake.wildcards.database,
+                         CleaningSettings.from_config(snakemake.params.cleaning)))
 series = read_table(snakemake.input.series)
 pace = snakemake.wildcards.pace
 h_frames, rows = [], []

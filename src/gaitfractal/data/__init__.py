@@ -20,7 +20,7 @@ from gaitfractal._lazy import exports
 
 #: Module -> the public names it holds (every name of ``__all__``, once).
 _HOMES = {
-    ".cleaning": ("clean_reasons", "clean_series", "implausible", "PLAUSIBLE_S",
+    ".cleaning": ("AS_SIMULATED", "clean_reasons", "clean_series", "implausible", "PLAUSIBLE_S",
                   "quantise", "resolution", "robust_spread"),
     ".databases": ("cleaning_for", "DATABASES", "databases_with_design", "design_of",
                    "DESIGNS", "LOCAL", "preset"),

@@ -16,12 +16,19 @@ from gaitfractal.settings import CleaningSettings
 #: The configured defaults of the cleaning (config ``clean_*``, ``recorder_hz``).
 _CLEANING = CleaningSettings()
 
-__all__ = ["PLAUSIBLE_S", "clean_reasons", "clean_series", "implausible", "quantise",
-           "resolution", "robust_spread"]
+__all__ = ["AS_SIMULATED", "PLAUSIBLE_S", "clean_reasons", "clean_series", "implausible",
+           "quantise", "resolution", "robust_spread"]
 
 #: Stride intervals outside this range (s) are named in the QC report: longer ones are
 #: pauses or turns, shorter ones double detections of a heel strike.
 PLAUSIBLE_S = (0.25, 3.0)
+
+
+#: The paper's processing of its own model series: as simulated (no quantisation, no
+#: warm-up cut, no outlier cut). Figures 9-10, their reproduction rows and the paper-model
+#: fit use it; wherever model meets data (the fit, the fitted ensembles) the model series
+#: are quantised and cleaned as the records are (docs/method.md §3).
+AS_SIMULATED = CleaningSettings(skip_seconds=0.0, max_sd=float("inf"), recorder_hz=0.0)
 
 
 def implausible(interval_s: ArrayLike) -> tuple[int, int]:
