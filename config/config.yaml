@@ -193,7 +193,16 @@ mf_j1: 3                        # Finest octave of the leader log-cumulant fit.
 mf_j2: 8                        # Coarsest octave of the fit (lowered to the coarsest with
                                 # mf_min_leaders leaders).
 mf_min_leaders: 6               # Fewest leaders an octave of the fit may have.
-mf_n_boot: 200                  # Block-bootstrap replicates of the log-cumulants.
+mf_n_boot: 200                  # Block-bootstrap replicates of the log-cumulants (c1 and c3
+                                # intervals).
+mf_n_model: 100                 # Series of the record's model (a multifractal random walk of its
+                                # length and h0) per grid value of c2's interval.
+mf_model_grid: 21               # Values of lambda^2 = -c2, from 0, on which c2's interval is
+                                # inverted.
+mf_model_lam2_max: 0.2          # The largest lambda^2 = -c2 of that grid.
+mf_coverage_series: 200         # Series per truth and length of the check of c2's interval
+                                # (results/model/c2_coverage.md).
+mf_coverage_lengths: 500,3000   # Comma-separated series lengths of that check.
 mf_ci: 0.95                     # Coverage of c2's interval.
 mf_q: -3,-2,-1,1,2,3            # MFDFA moments q (comma-separated, no 0); delta_h = h(min q) -
                                 # h(max q).
@@ -201,7 +210,9 @@ mf_mfdfa_order: 1               # MFDFA detrending order.
 mf_mfdfa_windows: 12            # Number of log-spaced MFDFA windows.
 mf_mfdfa_min_window: 16         # Smallest MFDFA window (strides).
 mf_mfdfa_max_window_fraction: 0.125  # Largest MFDFA window as a fraction of N.
-mf_n_surrogates: 50             # Surrogates per record and kind for c2, delta_h and sigma.
+mf_n_surrogates: 199            # Surrogates per record and kind for c2, delta_h and sigma (the
+                                # smallest p is 1 / (n + 1): with 199, Benjamini-Hochberg at FDR
+                                # 0.05 can call records once 10 % of them beat every surrogate).
 mf_kinds: fgn,phase,shuffle     # Comma-separated surrogate kinds of the multifractality check.
 mf_seed: 1                      # Seed of the multifractality check (combined with the record id).
 mf_alpha: 0.05                  # Level of the per-record calls and Benjamini-Hochberg false

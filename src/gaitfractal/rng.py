@@ -33,7 +33,7 @@ STREAMS: dict[str, int | None] = {
     "ensemble": None,  # scpg_seed, keyed by pace index: model ensembles
     "surrogates": None,  # surrogates_seed, keyed by record: surrogate series
     "synthetic": None,  # synthetic_seed: the synthetic cohort
-    "groups": None,  # groups_seed: bootstrap over subjects of the condition summaries
+    "groups": None,  # groups_seed: random permutations of the comparisons of conditions
     "lyapunov": 15,  # lyapunov_seed: initial states and frequencies of the chaos check
     "estimator_check": 14,  # check_fgn_seed: exact fGn series of the estimator check
     "multifractal": 23,  # mf_seed, keyed by record: surrogates and bootstraps of the
@@ -41,6 +41,7 @@ STREAMS: dict[str, int | None] = {
     "calibration": 13,  # calibration_seed, keyed by cohort index: calibration cohorts and fits
     "design": 29,  # engine_seed: the inference engine's design points and their series
     "posterior": 31,  # engine_seed: the posterior sampler's walkers
+    "c2_coverage": 37,  # mf_seed: the series of the check of c2's interval
 }
 
 

@@ -996,7 +996,24 @@ class MultifractalSettings(ConfigGroup):
         description="Fewest leaders an octave of the fit may have.")
     n_boot: int = setting(
         200, minimum=1,
-        description="Block-bootstrap replicates of the log-cumulants.")
+        description="Block-bootstrap replicates of the log-cumulants (c1 and c3 intervals).")
+    n_model: int = setting(
+        100, minimum=20,
+        description=("Series of the record's model (a multifractal random walk of its length "
+                     "and h0) per grid value of c2's interval."))
+    model_grid: int = setting(
+        21, minimum=2,
+        description="Values of lambda^2 = -c2, from 0, on which c2's interval is inverted.")
+    model_lam2_max: float = setting(
+        0.2, exclusive_minimum=0,
+        description="The largest lambda^2 = -c2 of that grid.")
+    coverage_series: int = setting(
+        200, minimum=2,
+        description=("Series per truth and length of the check of c2's interval "
+                     "(results/model/c2_coverage.md)."))
+    coverage_lengths: tuple[int, ...] = setting(
+        (500, 3000), item=int,
+        description="Comma-separated series lengths of that check.")
     ci: float = setting(
         0.95, exclusive_minimum=0, exclusive_maximum=1,
         description="Coverage of c2's interval.")
@@ -1016,8 +1033,10 @@ class MultifractalSettings(ConfigGroup):
         1 / 8,
         description="Largest MFDFA window as a fraction of N.")
     n_surrogates: int = setting(
-        50, minimum=1,
-        description="Surrogates per record and kind for c2, delta_h and sigma.")
+        199, minimum=1,
+        description=("Surrogates per record and kind for c2, delta_h and sigma (the smallest "
+                     "p is 1 / (n + 1): with 199, Benjamini-Hochberg at FDR 0.05 can call "
+                     "records once 10 % of them beat every surrogate)."))
     kinds: tuple[str, ...] = setting(
         ("fgn", "phase", "shuffle"), pattern=list_pattern(SURROGATE_KINDS),
         description="Comma-separated surrogate kinds of the multifractality check.")

@@ -11,14 +11,13 @@ import pandas as pd
 import pytest
 
 from gaitfractal import estimators as mf
-from gaitfractal.estimators import fgn_davies_harte
-from gaitfractal.model.synthetic import mrw_increments
+from gaitfractal.estimators import fgn_davies_harte, mrw_increments
 from gaitfractal.settings import AnalysisSettings, MultifractalSettings
 
 N = 3000
 N_SERIES = 24
 N_NULL = 40
-SETTINGS = MultifractalSettings(n_boot=200)
+SETTINGS = MultifractalSettings(n_boot=200, n_model=40, model_grid=11)
 ANALYSIS = AnalysisSettings()
 LEADERS = {"wavelet": SETTINGS.wavelet, "gamint": SETTINGS.gamint}
 #: "Delta h small": below this (the multifractal random walk below has mean ~0.3)
@@ -28,8 +27,9 @@ LAM2, INTEGRAL_SCALE = 0.12, 256
 
 
 def _c2_with_interval(x, rng):
-    """c2, its interval (bootstrap floored by the fGn spread, as record_statistics does),
-    delta_h and the p-value of c2 against same-length fGn with H = c1."""
+    """c2, its interval (parametric bootstrap of the fitted model, as record_statistics
+    does, with h0 = c1 - 1), delta_h and the p-value of c2 against same-length fGn with
+    H = c1."""
     row = mf.multifractal_statistics(x, sigma=0.0, settings=SETTINGS, analysis=ANALYSIS,
                                      rng=rng)
     octaves = (int(row["j1"]), int(row["j2"]))
@@ -37,8 +37,9 @@ def _c2_with_interval(x, rng):
     null = mf.log_cumulants(np.column_stack([fgn_davies_harte(x.size, hurst, rng)
                                              for _ in range(N_NULL)]),
                             octaves=octaves, n_cumul=2, **LEADERS).c[1]
-    lo, hi, _ = mf.c2_interval(row["c2"], row["c2_se"], float(np.std(null, ddof=1)),
-                               ci=SETTINGS.ci)
+    ci = mf.c2_model_interval(row["c2"], n=x.size, h0=hurst - 1.0, octaves=octaves,
+                              settings=SETTINGS, rng=rng)
+    lo, hi = ci["c2_lo"], ci["c2_hi"]
     p = (np.count_nonzero(null <= row["c2"]) + 1) / (N_NULL + 1)
     return row["c2"], lo, hi, row["delta_h"], p
 
@@ -111,7 +112,7 @@ def test_bh_calls_and_verdicts():
     v = mf.cohort_verdicts(t, ["pace"]).set_index("pace")
     assert v.loc["a", "frac_mfdfa"] == 1.0
     assert v.loc["a", "agree"] == 0.5
-    assert v.loc["b", "verdict"] == "not multifractal"  # no estimator calls a majority
+    assert v.loc["b", "verdict"] == "not detected"  # no estimator calls a majority
     assert v.loc["a", "verdict"] == "estimators disagree"
 
 
@@ -166,7 +167,7 @@ def test_verdict_groups_and_condition_order():
                          for s in ("", "_raw")}})
     v = mf.cohort_verdicts(t, ["condition"], order=["young", "middle", "old"])
     assert v.condition.tolist() == ["young", "old"]
-    assert v.verdict.tolist() == ["multifractal", "not multifractal"]
+    assert v.verdict.tolist() == ["multifractal", "not detected"]
 
 
 def test_mrw_rejects_bad_input():

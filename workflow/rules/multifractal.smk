@@ -41,6 +41,25 @@ rule multifractal_model:
         "../scripts/multifractal_model.py"
 
 
+# The coverage of c2's interval on series of known c2 (data-independent: results/model/).
+rule c2_coverage:
+    output:
+        table="results/model/c2_coverage.tsv",
+        md="results/model/c2_coverage.md",
+    log:
+        "logs/multifractal/c2_coverage.log",
+    benchmark:
+        "logs/benchmarks/multifractal/c2_coverage.tsv"
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=30,
+    params:
+        multifractal=MultifractalSettings.subset(config),
+    script:
+        "../scripts/c2_coverage.py"
+
+
 rule multifractality_table:
     input:
         unpack(get_multifractal_inputs),

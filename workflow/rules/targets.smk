@@ -74,4 +74,5 @@ def multifractal_output(database):
         f"{res}/tables/multifractality.tsv",
         f"{res}/tables/multifractality.md",
         f"{res}/figures/multifractality.png",
+        "results/model/c2_coverage.md",
     ]

@@ -794,7 +794,34 @@ properties:
     type: integer
     minimum: 1
     default: 200
-    description: Block-bootstrap replicates of the log-cumulants.
+    description: Block-bootstrap replicates of the log-cumulants (c1 and c3 intervals).
+  mf_n_model:
+    type: integer
+    minimum: 20
+    default: 100
+    description: Series of the record's model (a multifractal random walk of its length and h0)
+      per grid value of c2's interval.
+  mf_model_grid:
+    type: integer
+    minimum: 2
+    default: 21
+    description: Values of lambda^2 = -c2, from 0, on which c2's interval is inverted.
+  mf_model_lam2_max:
+    type: number
+    exclusiveMinimum: 0
+    default: 0.2
+    description: The largest lambda^2 = -c2 of that grid.
+  mf_coverage_series:
+    type: integer
+    minimum: 2
+    default: 200
+    description: Series per truth and length of the check of c2's interval (results/model/c2_coverage.md).
+  mf_coverage_lengths:
+    type:
+    - string
+    - integer
+    default: 500,3000
+    description: Comma-separated series lengths of that check.
   mf_ci:
     type: number
     exclusiveMinimum: 0
@@ -829,8 +856,10 @@ properties:
   mf_n_surrogates:
     type: integer
     minimum: 1
-    default: 50
-    description: Surrogates per record and kind for c2, delta_h and sigma.
+    default: 199
+    description: 'Surrogates per record and kind for c2, delta_h and sigma (the smallest p is
+      1 / (n + 1): with 199, Benjamini-Hochberg at FDR 0.05 can call records once 10 % of them
+      beat every surrogate).'
   mf_kinds:
     type: string
     pattern: ^(fgn|phase|shuffle)(,(fgn|phase|shuffle))*$

@@ -16,7 +16,8 @@ from scipy.stats import false_discovery_control
 
 from gaitfractal.estimators._nulltests import DIRECTION, ESTIMATORS
 
-__all__ = ["bh_calls", "cohort_verdicts", "multifractality_table", "verdict_groups"]
+__all__ = ["bh_calls", "cohort_verdicts", "min_detectable_fraction", "multifractality_table",
+           "verdict_groups"]
 
 #: Columns that describe a record (beside a covariate), first in the table.
 _META = ("record", "subject", "group", "pace", "metronome", "condition")
@@ -146,8 +147,9 @@ def cohort_verdicts(table: pd.DataFrame, groups: Sequence[str],
         (before / after BH), ``frac_c2_ci`` (c2's own interval below 0), ``agree_raw``
         and ``agree`` (fraction of records on which the three estimators' calls agree),
         and the verdict ``verdict`` ("multifractal" when a majority of records is called
-        so by all three estimators after correction, "not multifractal" when no
-        estimator calls a majority, else "estimators disagree").
+        so by all three estimators after correction, "not detected" when no estimator
+        calls a majority (the check's power is limited: see
+        :func:`min_detectable_fraction`), else "estimators disagree").
 
     Examples
     --------
@@ -155,7 +157,7 @@ def cohort_verdicts(table: pd.DataFrame, groups: Sequence[str],
     ...                   **{f"mf_{e}{s}": [False, False] for e in ESTIMATORS
     ...                      for s in ("", "_raw")}})
     >>> cohort_verdicts(t, ["pace"])[["pace", "n", "frac_c2_ci", "verdict"]].values.tolist()
-    [['a', 2, 0.5, 'not multifractal']]
+    [['a', 2, 0.5, 'not detected']]
     """
     keys = list(groups)
     grouped = table.groupby(keys, sort=True) if keys else [((), table)]
@@ -172,7 +174,7 @@ def cohort_verdicts(table: pd.DataFrame, groups: Sequence[str],
         row["frac_c2_ci"] = float((grp["c2_hi"] < 0).mean())
         fracs = [row[f"frac_{e}"] for e in ESTIMATORS]
         all3 = float(grp[[f"mf_{e}" for e in ESTIMATORS]].all(axis=1).mean())
-        row["verdict"] = ("multifractal" if all3 > 0.5 else "not multifractal"
+        row["verdict"] = ("multifractal" if all3 > 0.5 else "not detected"
                           if max(fracs) <= 0.5 else "estimators disagree")
         rows.append(row)
     verdicts = pd.DataFrame(rows)
@@ -181,3 +183,17 @@ def cohort_verdicts(table: pd.DataFrame, groups: Sequence[str],
         ordered = [c for c in dict.fromkeys(order) if c in present]
         verdicts = verdicts.set_index("condition").loc[ordered].reset_index()
     return verdicts
+
+
+def min_detectable_fraction(n_surrogates: int, alpha: float) -> float:
+    """The smallest fraction of records Benjamini-Hochberg at FDR ``alpha`` can call when
+    the p-values come from ``n_surrogates`` surrogates: the smallest p is
+    1 / (n_surrogates + 1), and the k-th smallest of m p-values is called only when it is
+    at most alpha k / m, so at least that fraction of the records must sit at the floor.
+
+    Examples
+    --------
+    >>> round(min_detectable_fraction(50, 0.05), 3), min_detectable_fraction(199, 0.05)
+    (0.392, 0.1)
+    """
+    return min(1.0, 1.0 / ((n_surrogates + 1) * alpha))

@@ -41,11 +41,12 @@ from gaitfractal.estimators._mfdfa import mfdfa_exponents
 from gaitfractal.estimators._nulltests import DIRECTION, null_tests
 from gaitfractal.estimators.histograms import gaussian_fit
 from gaitfractal.estimators.holder import local_holder_exponents
-from gaitfractal.estimators.stats import normal_quantile
 from gaitfractal.estimators.summary import process
+from gaitfractal.estimators.stats import wilson_interval
 from gaitfractal.estimators.surrogates import (
     fgn_davies_harte,
     fgn_hurst_for,
+    mrw_increments,
     phase_randomised,
     shuffled,
 )
@@ -53,11 +54,18 @@ from gaitfractal.settings import AnalysisSettings, CleaningSettings, Multifracta
 from gaitfractal.vocabulary import SURROGATE_KINDS
 
 __all__ = [
+    "C2_COVERAGE_CELLS",
+    "C2_COVERAGE_COLUMNS",
+    "C2_COVERAGE_H0",
     "MODEL_COLUMNS",
-    "c2_interval",
+    "c2_belt",
+    "c2_coverage",
+    "c2_from_belt",
+    "c2_model_interval",
     "model_phase_rows",
     "multifractal_null",
     "multifractal_statistics",
+    "record_model",
     "record_statistics",
 ]
 
@@ -188,9 +196,8 @@ def multifractal_null(x: ArrayLike, *, h0: float, rng: np.random.Generator,
     sd = float(arr.std()) or 1.0
     out = {}
     for kind in kinds:
-        if kind == "fgn":
-            hurst = fgn_hurst_for(h0)
-            sur = [fgn_davies_harte(arr.size, hurst, rng, sigma=sd) for _ in range(n)]
+        if kind == "fgn":  # fGn of the record's h0, or fBm where h0 >= 0 (record_model)
+            sur = [sd * record_model(arr.size, h0=h0, lam2=0.0, rng=rng) for _ in range(n)]
         elif kind == "phase":
             sur = [phase_randomised(arr, rng) for _ in range(n)]
         else:
@@ -235,11 +242,9 @@ def record_statistics(x: ArrayLike, *, h0: float, sigma: float, rng: np.random.G
     -------
     dict
         :func:`multifractal_statistics` and :func:`null_tests`, with c2's interval
-        ``c2_lo``, ``c2_hi`` = c2 -/+ z * ``c2_sd`` (:func:`c2_interval`), ``c2_sd`` the
-        root sum of squares of the bootstrap SD (``c2_se``) and the SD of c2 over the
-        record's fGn surrogates (``c2_sd_fgn``: the sampling spread of c2 for a
-        monofractal of this length and h0); z is the normal quantile of coverage
-        ``settings.ci``. Without "fgn" among the kinds, the bootstrap SD alone.
+        ``c2_lo``, ``c2_hi`` from a parametric bootstrap of the record's fitted model
+        (:func:`c2_model_interval`; ``c2_sd``, ``c2_bias``, ``c2_model_lam2``) and
+        ``c2_sd_fgn``, the SD of c2 over the record's fGn surrogates.
 
     Examples
     --------
@@ -256,28 +261,134 @@ def record_statistics(x: ArrayLike, *, h0: float, sigma: float, rng: np.random.G
                              settings=settings, analysis=analysis)
     row.update(null_tests(row, null))
     sd_fgn = float(np.std(null["fgn"]["c2"], ddof=1)) if "fgn" in null else float("nan")
-    lo, hi, sd = c2_interval(row["c2"], row["c2_se"], sd_fgn, ci=settings.ci)
-    row.update({"c2_sd_fgn": sd_fgn, "c2_sd": sd, "c2_lo": lo, "c2_hi": hi})
+    row["c2_sd_fgn"] = sd_fgn
+    row.update(c2_model_interval(row["c2"], n=np.asarray(x).size, h0=h0,
+                                 octaves=(int(row["j1"]), int(row["j2"])), settings=settings,
+                                 rng=rng))
     return row
 
 
-def c2_interval(c2: float, se_boot: float, sd_null: float, *,
-                ci: float) -> tuple[float, float, float]:
-    """c2's interval: c2 -/+ z * sqrt(bootstrap SD^2 + SD of c2 over fGn surrogates^2).
+def record_model(n: int, *, h0: float, lam2: float, rng: np.random.Generator
+                 ) -> NDArray[np.float64]:
+    """A series of a record's parametric model: a multifractal random walk
+    (:func:`~gaitfractal.estimators.mrw_increments`, intermittency ``lam2``, c2 = -lam2)
+    whose Gaussian factor has the record's h0, unit variance.
 
-    The block bootstrap of the leaders alone covers 0 in only 50-70 % of exact fGn series,
-    and the fGn spread alone is too narrow for a multifractal (docs/method.md §5); their
-    root sum of squares is a conservative combination that covers the truth in the
-    tests' ground-truth cases. A NaN ``sd_null`` is ignored.
+    For h0 < 0 (a stationary noise) the factor is fGn of Hurst h0 + 1; for h0 >= 0, where
+    no fGn has that exponent, it is the running sum of fGn of Hurst h0 (an fBm-like path,
+    whose exponent as a noise is h0), so that the model, and the fGn null built from it
+    with lam2 = 0, stay valid for 1/f-like and non-stationary records (Hurst exponents
+    clipped into :data:`~gaitfractal.estimators.HURST_CLIP`).
 
     Examples
     --------
-    >>> [round(v, 3) for v in c2_interval(-0.05, 0.01, 0.02, ci=0.95)]
-    [-0.094, -0.006, 0.022]
+    >>> x = record_model(2048, h0=0.2, lam2=0.0, rng=np.random.default_rng(0))
+    >>> x.shape, round(float(x.std()), 6)
+    ((2048,), 1.0)
     """
-    sd = float(np.hypot(se_boot, 0.0 if np.isnan(sd_null) else sd_null))
-    z = normal_quantile(0.5 + ci / 2.0)
-    return c2 - z * sd, c2 + z * sd, sd
+    if not np.isfinite(h0):
+        raise ValueError(f"h0 must be finite, got {h0!r}.")
+    if h0 < 0:
+        x = mrw_increments(fgn_davies_harte(n, fgn_hurst_for(h0), rng), lam2, rng)
+    else:
+        x = np.cumsum(mrw_increments(fgn_davies_harte(n, fgn_hurst_for(h0 - 1.0), rng), lam2,
+                                     rng))
+    x = x - x.mean()
+    return x / (float(x.std()) or 1.0)
+
+
+def c2_belt(*, n: int, h0: float, octaves: tuple[int, int], settings: MultifractalSettings,
+            rng: np.random.Generator) -> pd.DataFrame:
+    """The confidence belt of c2 for series of length ``n`` and exponent ``h0``.
+
+    For each lam2 on a grid (``settings.model_grid`` values from 0 to
+    ``settings.model_lam2_max``), ``settings.n_model`` series of the record's model
+    (:func:`record_model`: a multifractal random walk with c2 = -lam2) are analysed at
+    ``octaves``; the belt holds the central ``settings.ci`` range of their estimates c2*,
+    and their mean bias and SD. :func:`c2_from_belt` inverts it.
+
+    Returns
+    -------
+    DataFrame
+        lam2, low, high (the range of c2*), bias (mean c2* + lam2), sd.
+    """
+    n_model = check_int("n_model", settings.n_model, minimum=2)
+    grid = np.linspace(0.0, settings.model_lam2_max,
+                       check_int("model_grid", settings.model_grid, minimum=2))
+    tail = (1.0 - settings.ci) / 2.0
+    rows = []
+    for lam2 in grid:
+        reps = np.column_stack([record_model(n, h0=h0, lam2=float(lam2), rng=rng)
+                                for _ in range(n_model)])
+        c2s = np.asarray(log_cumulants(reps, octaves=octaves, wavelet=settings.wavelet,
+                                       gamint=settings.gamint, n_cumul=2).c[1], dtype=float)
+        c2s = c2s[np.isfinite(c2s)]
+        if c2s.size < 2:
+            raise ValueError(f"octaves {octaves} leave no finite c2 for series of {n} "
+                             "points; take them from fit_octaves for this length")
+        lo, hi = np.quantile(c2s, [tail, 1.0 - tail])
+        rows.append({"lam2": float(lam2), "low": float(lo), "high": float(hi),
+                     "bias": float(c2s.mean()) + float(lam2), "sd": float(c2s.std(ddof=1))})
+    return pd.DataFrame(rows)
+
+
+def c2_from_belt(c2: float, belt: pd.DataFrame) -> dict[str, float]:
+    """c2's interval from its belt (:func:`c2_belt`): every -lam2 whose range holds c2.
+
+    Within the model c2 <= 0: a c2 above every range gets [0, 0] (consistent with no
+    multifractality only); a belt that holds c2 up to the grid's largest lam2 is open
+    there (c2_lo = -inf: the data do not bound c2 from below).
+
+    Examples
+    --------
+    >>> belt = pd.DataFrame({"lam2": [0.0, 0.05, 0.1], "low": [-0.04, -0.09, -0.14],
+    ...                      "high": [0.03, -0.02, -0.07], "bias": [-0.005] * 3,
+    ...                      "sd": [0.02] * 3})
+    >>> c2_from_belt(-0.03, belt)["c2_lo"], c2_from_belt(-0.03, belt)["c2_hi"]
+    (-0.05, -0.0)
+    >>> c2_from_belt(0.1, belt)["c2_hi"], c2_from_belt(-0.1, belt)["c2_lo"]
+    (0.0, -inf)
+    """
+    grid, lo_r, hi_r = (belt[c].to_numpy(float) for c in ("lam2", "low", "high"))
+    inside = (lo_r <= c2) & (c2 <= hi_r)
+    if inside.any():
+        lo = -float("inf") if inside[-1] else -float(grid[inside].max())
+        hi = -float(grid[inside].min())
+    elif c2 > hi_r.max():
+        lo = hi = 0.0
+    else:  # below every range: beyond the grid's largest lam2
+        lo, hi = -float("inf"), -float(grid[-1])
+    nearest = int(np.argmin(np.abs(-grid - c2)))
+    return {"c2_lo": lo, "c2_hi": hi, "c2_bias": float(belt["bias"].iloc[nearest]),
+            "c2_sd": float(belt["sd"].iloc[nearest])}
+
+
+def c2_model_interval(c2: float, *, n: int, h0: float, octaves: tuple[int, int],
+                      settings: MultifractalSettings, rng: np.random.Generator
+                      ) -> dict[str, float]:
+    """c2's confidence interval by inverting the record's parametric model: its belt
+    (:func:`c2_belt`, of the record's length, h0 and octaves) inverted at its c2
+    (:func:`c2_from_belt`). A Neyman belt: its coverage does not rest on the estimate
+    being near the truth, and it carries the estimator's bias (c2 on exact fGn is biased
+    low, more so in short series; docs/method.md §5). Its coverage at N = 500 and 3000 on
+    fGn and on multifractal random walks is a generated table
+    (``results/model/c2_coverage.md``).
+
+    Returns
+    -------
+    dict
+        c2_lo, c2_hi; c2_bias and c2_sd, of c2* at the grid value nearest the estimate.
+
+    Examples
+    --------
+    >>> r = c2_model_interval(-0.01, n=1024, h0=-0.3, octaves=(3, 6),
+    ...                       settings=MultifractalSettings(n_model=40, model_grid=6),
+    ...                       rng=np.random.default_rng(1))
+    >>> bool(r["c2_lo"] <= -0.01 <= r["c2_hi"] <= 0)
+    True
+    """
+    belt = c2_belt(n=n, h0=h0, octaves=octaves, settings=settings, rng=rng)
+    return c2_from_belt(c2, belt)
 
 
 #: Columns of :func:`model_phase_rows` after the series' own (pace, walk, seed).
@@ -323,3 +434,91 @@ def model_phase_rows(series: pd.DataFrame, *, pace: str, rng: np.random.Generato
                      "z_c2_phase": tests["z_c2_phase"], "p_c2_phase": tests["p_c2_phase"],
                      "delta_h": obs["delta_h"]})
     return rows
+
+
+#: The truths of the check of c2's interval: fGn, a multifractal random walk of the
+#: interval's own model (integral scale = the length) and one it does not assume (a
+#: shorter integral scale, stronger intermittency); their Gaussian factor's exponent.
+C2_COVERAGE_CELLS = (("fGn", 0.0, None), ("MRW", 0.04, None), ("MRW", 0.12, 256))
+C2_COVERAGE_H0 = -0.2
+
+#: Columns of :func:`c2_coverage`.
+C2_COVERAGE_COLUMNS = ("truth", "lam2", "integral_scale", "h0", "N", "n_series", "c2_mean",
+                       "c2_bias", "c2_sd", "coverage", "coverage_low", "coverage_high",
+                       "open_below", "width_median", "detected")
+
+
+def c2_coverage(cells: Sequence[tuple[str, float, int | None]], lengths: Sequence[int], *,
+                h0: float, n_series: int, settings: MultifractalSettings,
+                rng: np.random.Generator) -> pd.DataFrame:
+    """How often c2's interval (:func:`c2_model_interval`) holds the true c2, on series of
+    known multifractality: the check behind ``results/model/c2_coverage.md``. The belt of
+    a length and octaves is simulated once and shared by that cell's series (a record
+    simulates its own).
+
+    Parameters
+    ----------
+    cells : sequence of (truth, lam2, integral_scale)
+        "fGn" with lam2 = 0, or "MRW" with its intermittency; ``integral_scale`` None is
+        the series' length (the interval's own model), a smaller value a multifractal
+        random walk the model does not assume.
+    lengths : sequence of int
+    h0 : float
+        The Gaussian factor's exponent (fGn of Hurst h0 + 1).
+    n_series : int
+        Series per cell and length.
+    settings : MultifractalSettings
+    rng : numpy.random.Generator
+
+    Returns
+    -------
+    DataFrame
+        :data:`C2_COVERAGE_COLUMNS`: per cell and length, the estimate's mean, bias (mean
+        + lam2) and SD, the interval's coverage with its Wilson interval, its median
+        width among those bounded below, the fraction open below (c2_lo = -inf: the series
+        cannot bound c2 from below) and the fraction of series it calls multifractal
+        (c2_hi < 0).
+
+    Examples
+    --------
+    >>> t = c2_coverage([("fGn", 0.0, None)], [512], h0=-0.3, n_series=3,
+    ...                 settings=MultifractalSettings(n_model=20, model_grid=3),
+    ...                 rng=np.random.default_rng(0))
+    >>> t.loc[0, "truth"], int(t.loc[0, "N"]), int(t.loc[0, "n_series"])
+    ('fGn', 512, 3)
+    """
+    n_series = check_int("n_series", n_series, minimum=1)
+    rows = []
+    belts: dict[tuple[int, tuple[int, int]], pd.DataFrame] = {}
+    for truth, lam2, scale in cells:
+        for n in lengths:
+            c2s, hits, widths, detected = [], 0, [], 0
+            for _ in range(n_series):
+                eps = fgn_davies_harte(int(n), fgn_hurst_for(h0), rng)
+                x = mrw_increments(eps, float(lam2), rng, integral_scale=scale)
+                logl = log_leaders(x, settings.wavelet, settings.gamint)
+                octaves = fit_octaves(logl, settings.j1, settings.j2, settings.min_leaders)
+                c2 = float(log_cumulants(x, octaves=octaves, wavelet=settings.wavelet,
+                                         gamint=settings.gamint, n_cumul=2).c[1, 0])
+                key = (int(n), (int(octaves[0]), int(octaves[1])))
+                if key not in belts:  # one belt per length and octaves, as a record's
+                    belts[key] = c2_belt(n=int(n), h0=h0, octaves=key[1], settings=settings,
+                                         rng=rng)
+                ci = c2_from_belt(c2, belts[key])
+                c2s.append(c2)
+                hits += int(ci["c2_lo"] <= -lam2 <= ci["c2_hi"])
+                widths.append(ci["c2_hi"] - ci["c2_lo"])  # inf when open below
+                detected += int(ci["c2_hi"] < 0)
+            c2s_arr = np.asarray(c2s)
+            lo, hi = wilson_interval(hits, n_series)
+            rows.append({"truth": truth, "lam2": float(lam2),
+                         "integral_scale": int(scale) if scale else int(n), "h0": float(h0),
+                         "N": int(n), "n_series": n_series, "c2_mean": float(c2s_arr.mean()),
+                         "c2_bias": float(c2s_arr.mean() + lam2),
+                         "c2_sd": float(c2s_arr.std(ddof=1)) if n_series > 1 else np.nan,
+                         "coverage": hits / n_series, "coverage_low": lo, "coverage_high": hi,
+                         "open_below": float(np.mean(np.isinf(widths))),
+                         "width_median": (float(np.median(np.asarray(widths)[
+                             np.isfinite(widths)])) if np.isfinite(widths).any() else np.nan),
+                         "detected": detected / n_series})
+    return pd.DataFrame(rows, columns=list(C2_COVERAGE_COLUMNS))

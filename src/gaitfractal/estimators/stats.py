@@ -34,12 +34,12 @@ import numpy as np
 import scipy.special
 from numpy.typing import ArrayLike
 
-from gaitfractal._validation import as_series
+from gaitfractal._validation import as_series, check_int
 
 __all__ = ["PermutationResult", "chi2_quantile", "empirical_test", "f_power", "holm",
            "hotelling_one_sample", "joint_chi2", "joint_predictive", "normal_quantile",
            "permutation_test", "sign_flip_test", "t_interval", "t_quantile",
-           "welch_interval"]
+           "welch_interval", "wilson_interval"]
 
 
 def empirical_test(observed: float, null: ArrayLike) -> tuple[float, float]:
@@ -219,6 +219,32 @@ def f_power(df1: int, df2: int, noncentrality: float, level: float) -> float:
         return float("nan")
     crit = float(scipy.special.fdtri(df1, df2, 1.0 - level))
     return float(1.0 - scipy.special.ncfdtr(df1, df2, noncentrality, crit))
+
+
+def wilson_interval(successes: int, n: int, level: float = 0.95) -> tuple[float, float]:
+    """Wilson score interval of a binomial proportion (a coverage, a level).
+
+    Examples
+    --------
+    >>> lo, hi = wilson_interval(45, 50)
+    >>> round(lo, 4), round(hi, 4)
+    (0.7864, 0.9565)
+    >>> wilson_interval(0, 0)
+    (nan, nan)
+    """
+    n = check_int("n", n, minimum=0)
+    successes = check_int("successes", successes, minimum=0)
+    if successes > n:
+        raise ValueError(f"successes ({successes}) exceeds n ({n})")
+    if not 0 < level < 1:
+        raise ValueError(f"level must lie in (0, 1), got {level!r}")
+    if n == 0:
+        return float("nan"), float("nan")
+    z = normal_quantile((1 + level) / 2)
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return float(max(0.0, centre - half)), float(min(1.0, centre + half))
 
 
 def chi2_quantile(level: float, df: int) -> float:

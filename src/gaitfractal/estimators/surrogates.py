@@ -28,6 +28,7 @@ __all__ = [
     "fgn_autocovariance",
     "fgn_davies_harte",
     "fgn_hurst_for",
+    "mrw_increments",
     "phase_randomised",
     "shuffled",
     "surrogate_widths",
@@ -237,3 +238,63 @@ def surrogate_widths(
     if hurst is not None:
         out["fgn_hurst"] = np.array(hurst)
     return out
+
+
+def mrw_increments(eps: NDArray[np.float64], lam2: float, rng: np.random.Generator, *,
+                   integral_scale: int | None = None) -> NDArray[np.float64]:
+    """Increments of a multifractal random walk (Bacry, Delour & Muzy), a known multifractal.
+
+    A ground truth of the multifractality check (docs/method.md §5; E. Bacry, J. Delour,
+    J.-F. Muzy, Phys. Rev. E 64, 026103 (2001)).
+
+    Parameters
+    ----------
+    eps : NDArray, shape (n,)
+        The Gaussian factor, n >= 2: fGn of Hurst exponent H (e.g.
+        :func:`gaitfractal.estimators.fgn_davies_harte`; H = 0.5, white, for the walk
+        of the reference).
+    lam2 : float
+        Intermittency lambda^2 >= 0: for H = 0.5 the walk has zeta(q) = (H + lam2) q -
+        lam2 q^2 / 2, hence log-cumulants c1 = H + lam2 and c2 = -lam2 (lam2 = 0: eps).
+    rng : numpy.random.Generator
+        Source of the log-volatility.
+    integral_scale : int, optional
+        Correlation length L of the log-volatility (default n).
+
+    Returns
+    -------
+    x : NDArray, shape (n,)
+        eps_k exp(omega_k): omega Gaussian with covariance lam2 ln(L / (|k| + 1)) for
+        |k| < L (0 beyond) and mean -Var(omega), drawn by circulant embedding (negative
+        eigenvalues of the truncated log kernel, small, are set to 0).
+
+    Examples
+    --------
+    >>> from gaitfractal.estimators import log_cumulants
+    >>> from gaitfractal.settings import MultifractalSettings
+    >>> rng = np.random.default_rng(0)
+    >>> x = mrw_increments(fgn_davies_harte(4096, 0.5, rng), 0.08, rng)
+    >>> bool(log_cumulants(x, **MultifractalSettings().leader_kwargs()).c[1, 0] < -0.03)
+    True
+    """
+    eps = np.asarray(eps, dtype=float)
+    if eps.ndim != 1 or eps.size < 2 or not np.isfinite(eps).all():
+        raise ValueError(f"eps must be a finite 1-d series of at least 2 values, got shape "
+                         f"{eps.shape}.")
+    if not (np.isfinite(lam2) and lam2 >= 0):
+        raise ValueError(f"lam2 must be >= 0, got {lam2!r}.")
+    if not isinstance(rng, np.random.Generator):
+        raise ValueError(f"rng must be a numpy.random.Generator, got {type(rng).__name__}.")
+    n = eps.size
+    scale = n if integral_scale is None else integral_scale
+    if isinstance(scale, bool) or not isinstance(scale, int | np.integer) or scale < 1:
+        raise ValueError(f"integral_scale must be a positive integer, got {integral_scale!r}.")
+    if lam2 == 0:
+        return eps
+    k = np.arange(n + 1, dtype=float)
+    cov = np.where(k < scale, lam2 * np.log(scale / (k + 1.0)), 0.0)
+    row = np.concatenate([cov, cov[-2:0:-1]])
+    lam = np.clip(np.fft.fft(row).real, 0.0, None)
+    z = rng.standard_normal(row.size) + 1j * rng.standard_normal(row.size)
+    omega = np.fft.fft(np.sqrt(lam / row.size) * z).real[:n]
+    return eps * np.exp(omega - cov[0])

@@ -75,7 +75,6 @@ _HOMES = {
         "subject_fits",
     ),
     "._engine_tables": ("TABLE_PARAMS", "engine_tables", "fit_tables", "identified"),
-    "._coverage": ("wilson_interval",),
 }
 
 __all__, __getattr__, __dir__ = exports(__name__, _HOMES)

@@ -36,7 +36,7 @@ import numpy as np
 import pandas as pd
 
 from gaitfractal import rng as seed_streams
-from gaitfractal.fit._coverage import wilson_interval
+from gaitfractal.estimators.stats import wilson_interval
 from gaitfractal.fit._emulator import stat_columns
 from gaitfractal.fit._engine import CONDITION_KEYS, fit_condition_engine
 from gaitfractal.fit._posterior import condition_stats

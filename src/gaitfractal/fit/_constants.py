@@ -3,7 +3,7 @@
 its keyword arguments.
 
 Light on purpose (numpy-free arithmetic on names): the fit's interval and coverage
-arithmetic (``fit._curve``, ``fit._coverage``) import it without loading the simulation
+arithmetic (``fit._curve``) import it without loading the simulation
 (``fit._table``, numba).
 """
 

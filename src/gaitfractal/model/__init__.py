@@ -11,8 +11,9 @@
 - paired free/metronome realisations sharing a frequency series and their ensembles:
   :func:`paired_series`, :func:`paired_ensemble`, :func:`ensemble_setup`;
 - the synthetic stand-in cohort of ``make demo``: :func:`cohort_truth`,
-  :func:`simulate_cohort`, :func:`render_two_column`, :func:`synthetic_file`, and the
-  multifractal random walk of the multifractality check, :func:`mrw_increments`;
+  :func:`simulate_cohort`, :func:`render_two_column`, :func:`synthetic_file` (the
+  multifractal random walk of the multifractality check is
+  :func:`gaitfractal.estimators.mrw_increments`, beside the fGn it multiplies);
 - the oscillator's Lyapunov exponents (:mod:`~gaitfractal.model.lyapunov`):
   :func:`lyapunov_exponents`, :func:`lyapunov_runs`, :func:`lyapunov_grid`,
   :func:`initial_state_memory`, :func:`summarise_runs`.
@@ -34,7 +35,7 @@ _HOMES = {
     "._ensemble": ("ensemble_setup", "paired_ensemble", "paired_series"),
     ".reference": ("reference_stride_intervals",),
     ".synthetic": (
-        "cohort_truth", "render_two_column", "simulate_cohort", "synthetic_file", "mrw_increments",
+        "cohort_truth", "render_two_column", "simulate_cohort", "synthetic_file",
     ),
     ".lyapunov": (
         "FORCINGS", "LyapunovRun", "initial_state_memory", "lyapunov_exponents", "lyapunov_grid",

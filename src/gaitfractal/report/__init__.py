@@ -30,7 +30,7 @@ _HOMES = {
     ".groups": ("differences_lines", "fit_section", "groups_markdown", "parameter_verdict"),
     ".headline": ("chaos_markdown", "data_stamp_markdown", "headline_markdown",
                   "maturation_markdown", "paper_model_markdown"),
-    ".multifractality": ("multifractality_markdown",),
+    ".multifractality": ("c2_coverage_markdown", "multifractality_markdown"),
     ".qc": ("qc_report",),
     ".reproduction": ("choose_figure_subject", "reproduction_table"),
     ".sensitivity": ("DEFAULT", "VARIANT_KEYS", "Variant", "cohort_shifts", "parse_variants",
