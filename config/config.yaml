@@ -195,7 +195,7 @@ mf_j2: 8                        # Coarsest octave of the fit (lowered to the coa
 mf_min_leaders: 6               # Fewest leaders an octave of the fit may have.
 mf_n_boot: 200                  # Block-bootstrap replicates of the log-cumulants (c1 and c3
                                 # intervals).
-mf_n_model: 100                 # Series of the record's model (a multifractal random walk of its
+mf_n_model: 200                 # Series of the record's model (a multifractal random walk of its
                                 # length and h0) per grid value of c2's interval.
 mf_model_grid: 21               # Values of lambda^2 = -c2, from 0, on which c2's interval is
                                 # inverted.

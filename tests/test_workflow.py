@@ -55,11 +55,16 @@ def test_umwdb_like_end_to_end(umwdb_run, tmp_path):
     # data (18), Figures 3 and 5 over all subjects (12), model at paper and fitted (24)
     assert len(reproduction) == 18 + 12 + 12 + 12
     assert reproduction.verdict.str.contains("reproduced").all()
-    # a joint verdict per figure of the data; 2 subjects and 3 seeds cannot estimate a
-    # 6 x 6 covariance, so the all-subjects and model rows have none here
-    data = reproduction.setting == "data"
-    assert reproduction.joint_verdict[data].str.contains("consistent").all()
-    assert (reproduction.joint_verdict[~data] == "no joint test").all()
+    # a joint verdict for the single subject's figures and for "is one of the subjects
+    # the paper's"; 2 subjects cannot estimate the cohort test's covariance and 3 seeds
+    # not the model rows' 6 x 6 one, so those have none here, and say why
+    verdict, setting = reproduction.joint_verdict, reproduction.setting
+    single = reproduction.figure.isin([3, 5])
+    assert (verdict[single] != "no joint test").all()
+    assert (verdict[(setting == "data") & ~single] == "no joint test").all()
+    assert reproduction.joint_method[(setting == "data") & ~single].str.startswith(
+        "too few subjects (2)").all()
+    assert (verdict[setting.isin(["paper", "fitted"])] == "no joint test").all()
     fit = pd.read_csv(tables / "fit_parameters.tsv", sep="\t")
     assert len(fit) == 6 and (fit.A_low <= fit.A).all() and (fit.A <= fit.A_high).all()
     # the inference engine: every parameter, a global design in two chunks of 32 points and

@@ -51,7 +51,9 @@ def test_multifractality_target(umwdb_run, umwdb_copy):
     assert set(records.record) <= set(table.record.dropna())
     rows = table[table.record.isin(records.record)]
     assert len(rows) == 12
-    assert (rows.c2_lo <= rows.c2).all() and (rows.c2 <= rows.c2_hi).all()
+    # c2's interval, inverted from each record's model (c2 <= 0 there): ordered, at most 0
+    assert (rows.c2_lo <= rows.c2_hi).all() and (rows.c2_hi <= 0).all()
+    assert np.isfinite(rows.c2_bias).all() and (rows.c2_sd > 0).all()
     assert np.isfinite(rows.delta_h).all() and rows.sigma.between(0, 1).all()
     assert (rows.j1 < rows.j2).all() and rows.mf_leaders.dtype == bool
     p_cols = [c for c in table.columns if c.startswith("p_")]

@@ -17,10 +17,10 @@ default-resources:
   slurm_account: "EDIT-ME-account"
   mem_mb: 1000
   runtime: 15
-# one SLURM job per 20 records (holder), per 6 model conditions (scpg: ensemble + its
-# Hölder analysis) and for all the figures together: no job is dominated by start-up
+# one SLURM job per 6 model conditions (scpg: ensemble + its Hölder analysis) and for all
+# the figures together: no job is dominated by start-up (the per-record Hölder jobs are
+# in no group: each is a SLURM job of its own, so that the stage spreads over nodes)
 group-components:
-  holder: 20
   scpg: 6
   figures: 40
 # the jobs' output files are on a shared file system: wait this long for them to appear

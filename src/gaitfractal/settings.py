@@ -998,7 +998,7 @@ class MultifractalSettings(ConfigGroup):
         200, minimum=1,
         description="Block-bootstrap replicates of the log-cumulants (c1 and c3 intervals).")
     n_model: int = setting(
-        100, minimum=20,
+        200, minimum=20,
         description=("Series of the record's model (a multifractal random walk of its length "
                      "and h0) per grid value of c2's interval."))
     model_grid: int = setting(

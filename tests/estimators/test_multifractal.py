@@ -78,11 +78,23 @@ def test_fgn_is_monofractal(fgn_rows):
     c2, lo, hi, dh, p = fgn_rows.T
     covered = np.mean((lo <= 0) & (0 <= hi))
     small = np.mean(dh < DELTA_H_SMALL)
-    print(f"\nfGn, {N_SERIES} series: c2 interval contains 0 in {covered:.2f}, "
-          f"delta_h < {DELTA_H_SMALL} in {small:.2f}, c2 below its fGn null in "
-          f"{np.mean(p < 0.05):.2f}; mean c2 {c2.mean():+.3f}")
-    assert covered >= 0.9
+    print(f"\nfGn, {N_SERIES} series: c2 interval (a coarse belt) contains 0 in "
+          f"{covered:.2f}, delta_h < {DELTA_H_SMALL} in {small:.2f}, c2 below its fGn null "
+          f"in {np.mean(p < 0.05):.2f}; mean c2 {c2.mean():+.3f}")
+    assert covered >= 0.75  # the coarse belt of this test; the default's: below
     assert small >= 0.9
+
+
+@pytest.mark.slow
+def test_c2_interval_covers_at_the_default_settings():
+    # one belt per cell (c2_coverage): 150 series of fGn and of the interval's own MRW
+    table = mf.c2_coverage([("fGn", 0.0, None), ("MRW", 0.04, None)], [3000], h0=-0.2,
+                           n_series=150, settings=MultifractalSettings(),
+                           rng=np.random.default_rng(77))
+    print("\n" + table[["truth", "N", "coverage", "coverage_low", "coverage_high",
+                        "c2_bias", "detected"]].to_string())
+    assert (table.coverage_high >= 0.90).all() and (table.coverage_low <= 0.99).all()
+    assert table.coverage.min() >= 0.85
 
 
 @pytest.mark.slow

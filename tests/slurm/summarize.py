@@ -97,6 +97,10 @@ def main(argv: list[str] | None = None) -> int:
         + f") for {len(bench)} rule jobs; {local_rules} light rule jobs ran on the "
         "submitting host (localrules)",
     ]
+    holder = [j for j in jobs if "holder_record" in j.get("Comment", j.get("JobName", ""))
+              or "holder_holder" in j.get("Comment", j.get("JobName", ""))]
+    lines.append(f"- the Hölder stage (`holder_record`, one job per record) reached SLURM as "
+                 f"{len(holder)} jobs")
     if durations:
         lines.append(
             f"- SLURM job durations: shortest {durations[0][0]} s ({durations[0][1]}), "
@@ -122,7 +126,11 @@ def main(argv: list[str] | None = None) -> int:
         fh.write("job_id\tseconds\tcomment\tstate\n")
         for j in jobs:
             fh.write(f"{j['JobId']}\t{seconds(j)}\t{j.get('Comment', '')}\t{j.get('JobState')}\n")
-    return 1 if differ_t or failed or not jobs or not same_t else 0
+    spread = len(holder) >= 3  # the per-record stage spreads over nodes
+    if not spread:
+        print(f"test-slurm: FAILED: the Hölder stage reached SLURM as {len(holder)} jobs",
+              file=sys.stderr)
+    return 1 if differ_t or failed or not jobs or not same_t or not spread else 0
 
 
 def sys_cpus() -> int:

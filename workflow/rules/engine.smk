@@ -11,7 +11,9 @@ from gaitfractal.settings import EngineSettings
 
 ENGINE = "results/{database}/engine"
 # the package code the designs' series depend on (a param: a change reruns them)
-SIMULATION_CODE = source_hash("model", "estimators", "data/cleaning.py", "fit/_design.py")
+SIMULATION_CODE = source_hash(
+    "model", "estimators", "data/cleaning.py", "fit/_design.py"
+)
 ENGINE_CODE = source_hash("model", "estimators", "data/cleaning.py", "fit")
 ENGINE_CHUNKS = range(-(-config["engine_design_points"] // config["engine_chunk"]))
 

@@ -7,8 +7,9 @@
 # (logs/benchmarks/, summarised by tests/slurm/resources_table.py). mem_mb = the larger
 # max RSS x 2, rounded up to 100 MB (at least 500); runtime = the longer wall time x 3,
 # rounded up to whole minutes (at least 5). holder_record scales with surrogates_n
-# (holder_runtime in inputs.smk); its jobs form group `holder` (profiles/slurm: 20
-# records a SLURM job).
+# (holder_runtime in inputs.smk). Its jobs are in no group: on SLURM each record is its
+# own job, so the stage spreads over nodes (a group of them was merged back into one SLURM
+# job by Snakemake after the records checkpoint; docs/cluster.md).
 
 
 # Each record is read from its own raw files, verified against MANIFEST.tsv, and cleaned
@@ -24,8 +25,6 @@ rule holder_record:
     benchmark:
         "logs/benchmarks/holder/{database}-{record}.tsv"
     priority: 10
-    group:
-        "holder"
     threads: 1
     resources:
         mem_mb=500,

@@ -798,7 +798,7 @@ properties:
   mf_n_model:
     type: integer
     minimum: 20
-    default: 100
+    default: 200
     description: Series of the record's model (a multifractal random walk of its length and h0)
       per grid value of c2's interval.
   mf_model_grid:

@@ -41,8 +41,8 @@ from gaitfractal.estimators._mfdfa import mfdfa_exponents
 from gaitfractal.estimators._nulltests import DIRECTION, null_tests
 from gaitfractal.estimators.histograms import gaussian_fit
 from gaitfractal.estimators.holder import local_holder_exponents
-from gaitfractal.estimators.summary import process
 from gaitfractal.estimators.stats import wilson_interval
+from gaitfractal.estimators.summary import process
 from gaitfractal.estimators.surrogates import (
     fgn_davies_harte,
     fgn_hurst_for,
