@@ -29,7 +29,7 @@ TIMINGS := results/timings
 T0      := t0=$$(date +%s)
 TSAVE    = rc=$$?; mkdir -p $(TIMINGS); [ $$rc -ne 0 ] || echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/$(or $(TNAME),$@).s; exit $$rc
 
-.PHONY: all help reproduce demo calibrate test test-slurm bench report refresh readme config lint lock clean
+.PHONY: all help reproduce demo calibrate test test-slurm bench levels report refresh readme config lint lock clean
 
 all: reproduce
 
@@ -107,6 +107,10 @@ readme: $(STAMP)
 	  $(PASTE) $(RESULTS_MD) results/multifractality.md --block multifractality; fi
 	@if [ -f results/bench/summary.md ]; then \
 	  $(PASTE) $(RESULTS_MD) results/bench/summary.md --block bench; fi
+	@if [ -f results/levels.md ]; then \
+	  $(PASTE) $(RESULTS_MD) results/levels.md --block levels; fi
+	@if [ -f results/model/c2_coverage.md ]; then \
+	  $(PASTE) $(RESULTS_MD) results/model/c2_coverage.md --block c2_coverage; fi
 	@if [ -f $(TIMINGS)/slurm.md ]; then \
 	  $(PASTE) $(CLUSTER_MD) $(TIMINGS)/slurm.md --block slurm; fi
 	@if [ -f $(TIMINGS)/sweep.md ]; then \
@@ -138,6 +142,10 @@ test-slurm: $(STAMP)
 ## Speed benchmarks (ratios against references timed in the same run; results/bench/*.md)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run_all.py
+
+## The level and power of every test the pipeline prints (results/levels.md, about 2 min)
+levels: $(STAMP)
+	$(BIN)/python benchmarks/study_levels.py
 
 ## Lint: ruff, snakefmt and snakemake --lint (only the deliberate no-conda lint allowed)
 # The rules declare no conda environments on purpose: the supported deployment is the

@@ -191,3 +191,22 @@ def test_mrw_rejects_bad_input():
     with pytest.raises(ValueError, match="eps"):
         mrw_increments(np.ones(1), 0.1, rng)
     np.testing.assert_array_equal(mrw_increments(np.arange(4.0), 0.0, rng), np.arange(4.0))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("n, h0", [(500, -0.3), (3000, -0.3), (1500, 0.2)])
+def test_the_fgn_null_of_c2_holds_its_level(n, h0):
+    # monofractal series of the null's own kind (fGn, or fBm-like where h0 >= 0): c2 is
+    # called below its fGn null (p < 0.05) at most 5 % of the time, within Monte-Carlo
+    # error, at the records' lengths (the children's ~500 strides, umwdb's ~3000)
+    rng = np.random.default_rng(n)
+    settings = MultifractalSettings(n_surrogates=39)
+    rejected = []
+    for _ in range(300):
+        x = 1.0 + 0.03 * mf.record_model(n, h0=h0, lam2=0.0, rng=rng)
+        null = mf.multifractal_null(x, h0=h0, rng=rng, settings=settings, analysis=ANALYSIS,
+                                    kinds=("fgn",), statistics=("c2",))
+        row = mf.multifractal_statistics(x, sigma=0.0, settings=settings, analysis=ANALYSIS)
+        rejected.append(mf.null_tests(row, null)["p_c2_fgn"] < 0.05)
+    level = float(np.mean(rejected))
+    assert level <= 0.05 + 3 * np.sqrt(0.05 * 0.95 / 300), (n, h0, level)
