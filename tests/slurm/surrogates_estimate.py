@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import math
 import subprocess
 import sys
 from pathlib import Path
@@ -34,9 +33,6 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--snakefile", type=Path, required=True)
     ap.add_argument("--surrogates", type=int, default=1000)
     ap.add_argument("--database", default="synthetic")
-    ap.add_argument("--group-size", type=int, default=20,
-                    help="holder group components of profiles/slurm")
-    ap.add_argument("--group-cores", type=int, default=2, help="cores of profiles/slurm")
     ap.add_argument("--out", type=Path, required=True)
     args = ap.parse_args(argv)
     db = args.database
@@ -56,7 +52,6 @@ def main(argv: list[str] | None = None) -> int:
     a = sum(n * s for n, s, _ in measured) / sum(n * n for n, _, _ in measured)
     total = a * sum(int(r["n_kept"]) for r in records)
     longest = a * int(records[-1]["n_kept"])
-    n_groups = math.ceil(len(records) / args.group_size)
     lines = [
         f"`surrogates_n={args.surrogates}` (default 100) on the demo's umwdb-sized cohort "
         f"({len(records)} records of {records[0]['n_kept']}-{records[-1]['n_kept']} kept "
@@ -68,11 +63,9 @@ def main(argv: list[str] | None = None) -> int:
         f"- extrapolated: {fmt(total)} of job time for the {len(records)} records, so about "
         f"{fmt(total / 2)} of wall time on 2 cores (the holder stage alone; the rest of the "
         "demo does not depend on surrogates_n)",
-        f"- on a cluster: with `--group-components holder=1`, {len(records)} jobs of up to "
-        f"{fmt(longest)} each, all at once if the queue allows; with the profile's "
-        f"`holder: {args.group_size}` ({n_groups} group jobs, but Snakemake 9.27.1 makes one "
-        f"of them here) about {fmt(total / args.group_cores)} for the single group job at "
-        f"`cores: {args.group_cores}`",
+        f"- on a cluster: one SLURM job per record (the Hölder jobs are in no group), "
+        f"{len(records)} jobs of up to {fmt(longest)} each, all at once if the queue "
+        "allows",
     ]
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text("\n".join(lines) + "\n")
