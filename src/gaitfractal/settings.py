@@ -756,7 +756,7 @@ class FitSettings(ConfigGroup):
         comment="reproduced when |reproduced - paper| <= k * uncertainty")
     reproduction_alpha: float = setting(
         0.05, unprefixed=True, exclusive_minimum=0, exclusive_maximum=1,
-        description=("Level of the joint test of each figure's numbers (docs/method.md §7); a "
+        description=("Level of the joint test of each figure's numbers (docs/method.md §6); a "
                      "figure whose numbers give p below it is called inconsistent with the "
                      "paper."),
         comment="joint test per figure: inconsistent when p < alpha")

@@ -1,7 +1,7 @@
 """Level tests of the reproduction's joint tests at the sizes the pipeline uses them:
 the cohort figures' Hotelling test on jackknife pseudo-values (5-20 subjects, Gaussian
 and heavy-tailed subjects), the best-matching-subject test of the single-subject
-figures, and the model rows' predictive F (docs/method.md §7). Under each null a test
+figures, and the model rows' predictive F (docs/method.md §6). Under each null a test
 rejects at most 5 % of the time within Monte-Carlo error; the old chi2 with a bootstrap
 covariance taken as known rejected far more often."""
 

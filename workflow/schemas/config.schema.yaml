@@ -562,7 +562,7 @@ properties:
     exclusiveMinimum: 0
     exclusiveMaximum: 1
     default: 0.05
-    description: Level of the joint test of each figure's numbers (docs/method.md §7); a figure
+    description: Level of the joint test of each figure's numbers (docs/method.md §6); a figure
       whose numbers give p below it is called inconsistent with the paper.
   fit_shared:
     type: boolean

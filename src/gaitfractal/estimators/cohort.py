@@ -134,7 +134,7 @@ def cohort_jackknife(h_by_record: Mapping[str, ArrayLike], records: pd.DataFrame
     independent draws whose mean is the estimate (bias-corrected) and whose covariance
     over n is its covariance, so a one-sample Hotelling test on them
     (:func:`~gaitfractal.estimators.stats.hotelling_one_sample`) carries the
-    covariance's estimation from n subjects (docs/method.md §7).
+    covariance's estimation from n subjects (docs/method.md §6).
 
     Returns
     -------

@@ -8,7 +8,7 @@
 - :func:`hotelling_one_sample`: a mean vector against a target, with the covariance
   estimated from the same n subjects (F(p, n - p)); :func:`holm` adjusts several such
   p-values; :func:`f_power` is the power of an F test against a stated shift
-  (docs/method.md §7);
+  (docs/method.md §6);
 - :func:`permutation_test`, :func:`sign_flip_test`: two groups of subjects, or paired
   differences, compared by permutation over subjects, exact where the arrangements are few
   (docs/method.md §2);

@@ -60,7 +60,7 @@ def _reproduction_section(rep: pd.DataFrame) -> list[str]:
         f"{n_ok[m].sum()} of {m.sum()} ({s})" for s, m in counted.items()) + "."]
     if "joint_verdict" in rep.columns:
         lines += ["", "**Joint verdict per figure** (all its numbers together, with their "
-                  "covariance; docs/method.md §7):", "",
+                  "covariance; docs/method.md §6):", "",
                   "| figure | what | setting | test | statistic (df) | p | power (shift) | "
                   "verdict |",
                   "|---|---|---|---|---|---|---|---|"]
