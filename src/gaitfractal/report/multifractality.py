@@ -71,7 +71,7 @@ def multifractality_markdown(table: pd.DataFrame, verdicts: pd.DataFrame,
         f"{min_detectable_fraction(settings.n_surrogates, alpha):.0%} of them beat every "
         "surrogate: \"not detected\" means this check could not see multifractality in "
         "these records, not that they are monofractal.\n")
-    lines.append("| condition | n | c2 mean [mean interval] | leaders c2 | MFDFA Δh | "
+    lines.append("| condition | n | c2 mean (interval below 0) | leaders c2 | MFDFA Δh | "
                  "Struzik σ | all three agree | verdict (after BH) |")
     lines.append("|---|---|---|---|---|---|---|---|")
     for _, v in verdicts.iterrows():
@@ -85,8 +85,8 @@ def multifractality_markdown(table: pd.DataFrame, verdicts: pd.DataFrame,
         sub = table[sel]
         cells = [f"{v[f'frac_{e}_raw']:.0%} → {v[f'frac_{e}']:.0%}" for e in ESTIMATORS]
         lines.append(
-            f"| {cond} | {v['n']} | {sub.c2.mean():+.3f} [{sub.c2_lo.mean():+.3f}, "
-            f"{sub.c2_hi.mean():+.3f}] | {' | '.join(cells)} | {v['agree_raw']:.0%} → "
+            f"| {cond} | {v['n']} | {sub.c2.mean():+.3f} ({int((sub.c2_hi < 0).sum())} of "
+            f"{len(sub)}) | {' | '.join(cells)} | {v['agree_raw']:.0%} → "
             f"{v['agree']:.0%} | {v['verdict']} |")
     lines.append("\nCells: fraction of records called multifractal before → after BH; "
                  "\"agree\": records on which the three estimators' calls coincide.")
@@ -98,9 +98,6 @@ def multifractality_markdown(table: pd.DataFrame, verdicts: pd.DataFrame,
                      f"(p < {alpha}), records out of {len(table)}: {per}")
     if model is not None:
         lines.append(_model_line(model, alpha))
-    lines += ["", "Open below: the interval reaches the grid's largest lambda^2 (the series "
-              "cannot bound c2 from below). Bias: the estimator's mean minus the truth, which "
-              "the belt carries, so the interval does not inherit it."]
     return "\n".join(lines) + "\n"
 
 
