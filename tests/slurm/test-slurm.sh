@@ -14,15 +14,19 @@ JOBS=${JOBS:-2}
 SUMMARY=$REPO/results/timings/slurm.md
 SLURM_SH=$REPO/tests/slurm/local-slurm.sh
 
-# one `snakemake -n` start of the demo, timed before SLURM is set up and after it is taken
-# down again: the machine must be left as fast as it was found
+# a `snakemake -n` start of the demo (the fastest of 3, robust to other load), timed before
+# SLURM is set up and after it is taken down again: the machine must be left as fast as
+# it was found
 dry_run_s() {
   rm -rf "$WORK/dry-run" && mkdir -p "$WORK/dry-run" && cp -r "$REPO/config" "$WORK/dry-run/"
   (cd "$WORK/dry-run" && "$BIN/python" -c '
 import subprocess, sys, time
-t0 = time.perf_counter()
-subprocess.run(sys.argv[1:], check=True, capture_output=True)
-print(f"{time.perf_counter() - t0:.1f}")' "$BIN/snakemake" -s "$REPO/Snakefile" -n \
+times = []
+for _ in range(3):
+    t0 = time.perf_counter()
+    subprocess.run(sys.argv[1:], check=True, capture_output=True)
+    times.append(time.perf_counter() - t0)
+print(f"{min(times):.1f}")' "$BIN/snakemake" -s "$REPO/Snakefile" -n \
     --config database=synthetic)
 }
 mkdir -p "$WORK"
@@ -83,8 +87,9 @@ if [ -z "${GAITFRACTAL_KEEP_SLURM:-}" ]; then
   after_s=$(dry_run_s)
   {
     echo
-    echo "Afterwards the daemons were stopped and the packages the test installed purged: one"
-    echo "\`snakemake -n\` start of the demo took ${before_s} s before the test and ${after_s} s after it."
+    echo "Afterwards the daemons were stopped and the packages the test installed purged: a"
+    echo "\`snakemake -n\` start of the demo (fastest of 3) took ${before_s} s before the test and"
+    echo "${after_s} s after it."
   } >>"$SUMMARY"
   echo "test-slurm: a snakemake -n start takes ${after_s} s after (${before_s} s before)" >&2
   # slower by more than half and a second: the machine was not restored
