@@ -67,6 +67,34 @@ def groups(reps: int, rng) -> list[dict]:
     return rows
 
 
+def metronome(reps: int, rng) -> list[dict]:
+    from gaitfractal.fit import metronome_effect
+
+    rows = []
+    for n in (5, 10, 20):
+        row = {"test": "metronome effect on A: sign test / Wilcoxon over subjects",
+               "n": f"{n} subjects"}
+
+        def p_values(d):
+            fits = pd.DataFrame({"subject": np.tile(np.arange(n), 2), "pace": "normal",
+                                 "metronome": np.repeat([False, True], n),
+                                 "A": np.r_[np.ones(n), np.exp(d)]})
+            r = metronome_effect(fits).iloc[0]
+            return r.sign_p, r.wilcoxon_p
+
+        for kind in ("gauss", "t3"):
+            ps = np.array([p_values(_draw(rng, kind, n)) for _ in range(reps)])
+            row[kind] = float(np.mean(ps[:, 1] <= ALPHA))  # the Wilcoxon's; sign test below
+            row[f"{kind}_sign"] = float(np.mean(ps[:, 0] <= ALPHA))
+        ps = np.array([p_values(1.0 + rng.standard_normal(n)) for _ in range(reps)])
+        row["power"] = float(np.mean(ps[:, 1] <= ALPHA))
+        row["shift"] = (f"1 SD of the log ratios (Wilcoxon; sign test: level "
+                        f"{row['gauss_sign']:.3f} / {row['t3_sign']:.3f}, power "
+                        f"{np.mean(ps[:, 0] <= ALPHA):.2f})")
+        rows.append(row)
+    return rows
+
+
 def _cohort(rng, kind, n, points=500):
     records, h = [], {}
     for s in range(n):
@@ -204,11 +232,11 @@ def main(argv: list[str] | None = None) -> int:
     rng = np.random.default_rng(2026)
     start = time.perf_counter()
     rows = []
-    for part in (groups, cohort, membership, model_rows, multifractal):
+    for part in (groups, metronome, cohort, membership, model_rows, multifractal):
         reps = args.reps if part not in (cohort, multifractal) else max(args.reps // 3, 50)
         rows += [{**r, "trials": reps} for r in part(reps, rng)]
         print(f"{part.__name__}: {time.perf_counter() - start:.0f} s", flush=True)
-    table = pd.DataFrame(rows)
+    table = pd.DataFrame(rows).drop(columns=["gauss_sign", "t3_sign"], errors="ignore")
     text = markdown(table, args.reps)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(text)

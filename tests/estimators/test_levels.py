@@ -7,6 +7,7 @@ difference cover 95 % of the time."""
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from gaitfractal.estimators.stats import (
@@ -81,3 +82,43 @@ def test_the_t_intervals_cover_on_gaussian_data(n):
     coverage = float(np.mean(cover))
     se = np.sqrt(0.95 * 0.05 / len(cover))
     assert abs(coverage - 0.95) <= 3 * se + 0.005, (n, coverage)  # Welch: approximate df
+
+
+@pytest.mark.parametrize("kind", ["gauss", "t3"])
+@pytest.mark.parametrize("n", [5, 10, 20])
+def test_the_metronome_effect_tests_hold_their_level(kind, n):
+    # no effect: each subject's mean log ratio (metronome / free A) is symmetric about 0
+    from gaitfractal.fit import metronome_effect
+
+    rng = np.random.default_rng(300 + n)
+    sign, wil = [], []
+    for _ in range(REPS // 2):
+        d = _draw(rng, kind, n)
+        fits = pd.DataFrame({"subject": np.tile(np.arange(n), 2), "pace": "normal",
+                             "metronome": np.repeat([False, True], n),
+                             "A": np.r_[np.ones(n), np.exp(d)]})
+        row = metronome_effect(fits).iloc[0]
+        sign.append(row.sign_p <= ALPHA)
+        wil.append(row.wilcoxon_p <= ALPHA)
+    mc = 3 * np.sqrt(ALPHA * (1 - ALPHA) / (REPS // 2))
+    assert np.mean(sign) <= ALPHA + mc and np.mean(wil) <= ALPHA + mc, (kind, n)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("n", [500, 3000])
+def test_the_width_test_against_fgn_surrogates_holds_its_level(n):
+    # the headline's surrogate check: sigma of an fGn series above its fGn surrogates'
+    from gaitfractal.estimators import fgn_davies_harte, summarise, surrogate_summary
+    from gaitfractal.settings import AnalysisSettings, SurrogateSettings
+
+    rng = np.random.default_rng(n)
+    analysis = AnalysisSettings()
+    surrogates = SurrogateSettings(n=19, kinds=("fgn",))
+    rejected = []
+    for _ in range(150):
+        x = 1.0 + 0.03 * fgn_davies_harte(n, 0.7, rng)
+        _, s = summarise(x, analysis, dfa=False)
+        row = surrogate_summary(x, h0=s["h0"], sigma=s["sigma"], rng=rng,
+                                surrogates=surrogates, settings=analysis)
+        rejected.append(row["p_fgn"] < ALPHA)
+    assert np.mean(rejected) <= ALPHA + 3 * np.sqrt(ALPHA * (1 - ALPHA) / 150)
