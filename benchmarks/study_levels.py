@@ -32,6 +32,7 @@ from gaitfractal.estimators import (
     sign_flip_test,
 )
 from gaitfractal.estimators.reproduction import _cohort_test, _membership_test
+from gaitfractal.fit import metronome_effect
 from gaitfractal.settings import AnalysisSettings, MultifractalSettings
 
 ALPHA = 0.05
@@ -67,20 +68,21 @@ def groups(reps: int, rng) -> list[dict]:
     return rows
 
 
-def metronome(reps: int, rng) -> list[dict]:
-    from gaitfractal.fit import metronome_effect
+def _effect_p(d: np.ndarray) -> tuple[float, float]:
+    n = d.size
+    fits = pd.DataFrame({"subject": np.tile(np.arange(n), 2), "pace": "normal",
+                         "metronome": np.repeat([False, True], n),
+                         "A": np.r_[np.ones(n), np.exp(d)]})
+    r = metronome_effect(fits).iloc[0]
+    return r.sign_p, r.wilcoxon_p
 
+
+def metronome(reps: int, rng) -> list[dict]:
     rows = []
     for n in (5, 10, 20):
         row = {"test": "metronome effect on A: sign test / Wilcoxon over subjects",
                "n": f"{n} subjects"}
-
-        def p_values(d):
-            fits = pd.DataFrame({"subject": np.tile(np.arange(n), 2), "pace": "normal",
-                                 "metronome": np.repeat([False, True], n),
-                                 "A": np.r_[np.ones(n), np.exp(d)]})
-            r = metronome_effect(fits).iloc[0]
-            return r.sign_p, r.wilcoxon_p
+        p_values = _effect_p
 
         for kind in ("gauss", "t3"):
             ps = np.array([p_values(_draw(rng, kind, n)) for _ in range(reps)])

@@ -10,12 +10,15 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from gaitfractal.estimators import fgn_davies_harte, summarise, surrogate_summary
 from gaitfractal.estimators.stats import (
     permutation_test,
     sign_flip_test,
     t_interval,
     welch_interval,
 )
+from gaitfractal.fit import metronome_effect
+from gaitfractal.settings import AnalysisSettings, SurrogateSettings
 
 REPS = 2000
 ALPHA = 0.05
@@ -88,8 +91,6 @@ def test_the_t_intervals_cover_on_gaussian_data(n):
 @pytest.mark.parametrize("n", [5, 10, 20])
 def test_the_metronome_effect_tests_hold_their_level(kind, n):
     # no effect: each subject's mean log ratio (metronome / free A) is symmetric about 0
-    from gaitfractal.fit import metronome_effect
-
     rng = np.random.default_rng(300 + n)
     sign, wil = [], []
     for _ in range(REPS // 2):
@@ -108,9 +109,6 @@ def test_the_metronome_effect_tests_hold_their_level(kind, n):
 @pytest.mark.parametrize("n", [500, 3000])
 def test_the_width_test_against_fgn_surrogates_holds_its_level(n):
     # the headline's surrogate check: sigma of an fGn series above its fGn surrogates'
-    from gaitfractal.estimators import fgn_davies_harte, summarise, surrogate_summary
-    from gaitfractal.settings import AnalysisSettings, SurrogateSettings
-
     rng = np.random.default_rng(n)
     analysis = AnalysisSettings()
     surrogates = SurrogateSettings(n=19, kinds=("fgn",))
