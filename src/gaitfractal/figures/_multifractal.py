@@ -37,9 +37,10 @@ def multifractality_figure(table: pd.DataFrame, *, kinds: Sequence[str],
     kinds : sequence of str
         The nulls drawn.
     groups : sequence of str
-        :func:`gaitfractal.estimators.verdict_groups` of the design: with conditions,
-        the records are ordered by pace, metronome and record, and each condition is
-        labelled; otherwise by record.
+        :func:`gaitfractal.estimators.verdict_groups` of the design: the records are
+        ordered by condition (["condition"]: in the table's order; the paper's design: by
+        pace and metronome), then record, and each condition is labelled; without
+        groups, by record.
     database : str
         Named in the title.
     synthetic : bool
@@ -49,7 +50,13 @@ def multifractality_figure(table: pd.DataFrame, *, kinds: Sequence[str],
     -------
     matplotlib.figure.Figure
     """
-    order = table.sort_values(["pace", "metronome", "record"] if groups else ["record"]).index
+    if list(groups) == ["condition"]:  # conditions in the table's order, then records
+        rank = {c: i for i, c in enumerate(dict.fromkeys(table["condition"]))}
+        order = table.assign(_c=table["condition"].map(rank)).sort_values(
+            ["_c", "record"]).index
+    else:
+        order = table.sort_values(["pace", "metronome", "record"] if groups
+                                  else ["record"]).index
     tab = table.loc[order].reset_index(drop=True)
     with plt.style.context(STYLE):
         fig, axes = plt.subplots(3, 1, figsize=(max(7.0, 0.13 * len(tab) + 2), 8.0),
@@ -68,17 +75,24 @@ def multifractality_figure(table: pd.DataFrame, *, kinds: Sequence[str],
                        facecolor="none", edgecolor=_CALLED, label="called before BH only")
             ax.scatter(xs[called], tab[stat][called], marker="o", s=22, color=_CALLED,
                        label="called after BH")
-            if stat == "c2":
-                ax.vlines(xs, tab.c2_lo, tab.c2_hi, color="k", lw=0.6, alpha=0.5)
+            if stat == "c2":  # intervals open below (c2_lo = -inf) reach the axis' bottom
+                bottom, top = ax.get_ylim()
+                lo = np.maximum(tab.c2_lo.to_numpy(float), bottom)
+                ax.vlines(xs, lo, tab.c2_hi, color="k", lw=0.6, alpha=0.5,
+                          label="c2's 95 % interval (to the bottom: open below)")
+                ax.set_ylim(bottom, top)
                 ax.axhline(0, color="0.5", lw=0.8, ls=":")
             arrow = "lower = more multifractal" if DIRECTION[stat] < 0 else (
                 "higher = more multifractal")
             ax.set_ylabel(f"{ESTIMATOR_LABELS[est]}\n({arrow})")
         axes[0].legend(fontsize=7, ncol=3, loc="upper left", bbox_to_anchor=(0, 1.32))
         if groups:
-            for cond, grp in tab.groupby(["pace", "metronome"], sort=False):
+            by = ["condition"] if list(groups) == ["condition"] else ["pace", "metronome"]
+            for cond, grp in tab.groupby(by, sort=False):
                 mid = grp.index.to_numpy().mean()
-                axes[-1].annotate(Condition(cond[0], bool(cond[1])).label, (mid, 0.98),
+                label = (str(cond[0]) if by == ["condition"]
+                         else Condition(cond[0], bool(cond[1])).label)
+                axes[-1].annotate(label, (mid, 0.98),
                                   xycoords=("data", "axes fraction"), ha="center", va="top",
                                   fontsize=7, color="0.35")
                 for ax in axes:
