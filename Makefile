@@ -86,7 +86,7 @@ refresh: $(STAMP)
 report: $(STAMP)
 	$(call REPORT,$(DB)) $(if $(CONFIG),--config $(CONFIG))
 
-## Write the config schema and config/config.yaml from the settings (src/gaitfractal/settings.py)
+## Write the config schema and config/config.yaml from the settings (src/gaitfractal/settings/)
 config: $(STAMP)
 	$(BIN)/python -m gaitfractal._config_files
 

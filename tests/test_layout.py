@@ -23,8 +23,7 @@ CORE = ("settings", "_config", "_config_files", "vocabulary", "conditions", "pap
 MODULES = sorted(PACKAGE.rglob("*.py"))
 MAX_LINES = 600
 #: Modules longer than MAX_LINES that hold one concept, and why.
-ONE_CONCEPT = {"gaitfractal/settings.py": "the settings groups: declarative fields, each "
-               "with its description, range and vocabulary (the schema's one source)"}
+ONE_CONCEPT: dict[str, str] = {}
 #: Modules whose '# ' strings are YAML comments, not Markdown.
 YAML_WRITERS = ("_config.py", "_config_files.py")
 
@@ -58,11 +57,13 @@ def _docstrings(tree: ast.Module) -> set[int]:
 @pytest.mark.parametrize("name", CORE)
 def test_core_imports_no_stage(name):
     path = PACKAGE / f"{name}.py"
-    if not path.exists():
-        pytest.skip(f"{name}.py is not a module of this version")
+    files = [path] if path.exists() else sorted((PACKAGE / name).glob("*.py"))
+    if not files:
+        pytest.skip(f"{name} is not a module or package of this version")
     stages = {f"gaitfractal.{s}" for s in STAGES}
-    bad = [f"{_rel(path)}:{node.lineno}: {mod}"
-           for node in ast.walk(_tree(path)) if isinstance(node, ast.Import | ast.ImportFrom)
+    bad = [f"{_rel(f)}:{node.lineno}: {mod}"
+           for f in files
+           for node in ast.walk(_tree(f)) if isinstance(node, ast.Import | ast.ImportFrom)
            for mod in _imported(node)
            if any(mod == s or mod.startswith(s + ".") for s in stages)]
     assert not bad, "the core imports a stage:\n" + "\n".join(bad)

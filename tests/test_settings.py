@@ -196,7 +196,7 @@ def test_committed_schema_and_config_are_what_make_config_renders():
 
     for path, text in rendered().items():
         assert (REPO / path).read_text(encoding="utf-8") == text, (
-            f"{path} is not what `make config` renders from src/gaitfractal/settings.py")
+            f"{path} is not what `make config` renders from src/gaitfractal/settings/")
 
 
 def _disagreements(config, schema) -> list[str]:

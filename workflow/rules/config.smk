@@ -41,7 +41,7 @@ from gaitfractal.settings import (
 )
 
 # Both schemas are read once. The config schema is rendered from the settings
-# (src/gaitfractal/settings.py) by `make config`.
+# (src/gaitfractal/settings/) by `make config`.
 CONFIG_SCHEMA = yaml.safe_load(
     Path(workflow.basedir, "workflow/schemas/config.schema.yaml").read_text()
 )
