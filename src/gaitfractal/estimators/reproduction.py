@@ -30,6 +30,7 @@ from gaitfractal.estimators.stats import (
     hotelling_one_sample,
     joint_chi2,
     joint_predictive,
+    shift_noncentrality,
 )
 from gaitfractal.paper import FIGURES, PUBLISHED
 
@@ -64,12 +65,9 @@ def _cohort_test(pseudo: Mapping[str, NDArray], paper: Mapping[str, Sequence[flo
                 "method": f"too few subjects ({n}) for a joint test of 2 numbers per pace"}
     worst = int(np.argmin(adjusted))
     pace = PACES[worst]
-    F, df1, df2, _, _ = tests[pace]
-    powers = []
-    for v in pseudo.values():
-        corr = np.corrcoef(v, rowvar=False)
-        lam = len(v) * float(np.ones(2) @ np.linalg.pinv(corr) @ np.ones(2))
-        powers.append(f_power(2, len(v) - 2, lam, _POWER_LEVEL / len(PACES)))
+    F, df1, df2, _ = tests[pace]
+    powers = [f_power(2, len(v) - 2, len(v) * shift_noncentrality(v, 1.0),
+                      _POWER_LEVEL / len(PACES)) for v in pseudo.values()]
     return {"stat": F, "df": df1, "df2": df2, "p": float(adjusted[worst]),
             "power": float(np.median(powers)),
             "shift": "1 between-subject SD in h0 and sigma at one pace",
@@ -87,7 +85,7 @@ def _membership_test(subjects: NDArray, noise: NDArray, paper: NDArray,
     alpha). Power: every subject 2 noise units away in every number."""
     z2 = (((subjects - paper) / (np.sqrt(2.0) * noise)) ** 2).sum(axis=1)
     df = subjects.shape[1]
-    p = np.array([float(scipy.special.chdtrc(df, v)) for v in z2])
+    p = scipy.special.chdtrc(df, z2)
     best = int(np.argmax(p))
     crit = chi2_quantile(1 - _POWER_LEVEL, df)
     power = (1.0 - float(scipy.special.chndtr(crit, df, 4.0 * df))) ** len(z2)
@@ -252,10 +250,8 @@ def reproduced_values(h_by_record: Mapping[str, ArrayLike], records: pd.DataFram
             f_stat, df1, df2, p_val = joint_predictive(samples, paper_m)
             power = np.nan
             if df2 > 0:
-                corr = np.corrcoef(samples, rowvar=False)
-                lam = n / (n + 1) * 4.0 * float(np.ones(df1) @ np.linalg.pinv(corr)
-                                                @ np.ones(df1))
-                power = f_power(df1, df2, lam, _POWER_LEVEL)
+                power = f_power(df1, df2, n / (n + 1) * shift_noncentrality(samples, 2.0),
+                                _POWER_LEVEL)
             add_joint(fig.number, setting, f_stat, df1, p_val,
                       f"Hotelling predictive F over {n} seeds, F({df1}, {df2})", df2=df2,
                       power=power, shift="2 between-seed SDs in every number")

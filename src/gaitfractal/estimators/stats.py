@@ -38,7 +38,7 @@ from gaitfractal._validation import as_series, check_int
 
 __all__ = ["PermutationResult", "chi2_quantile", "empirical_test", "f_power", "holm",
            "hotelling_one_sample", "joint_chi2", "joint_predictive", "normal_quantile",
-           "permutation_test", "sign_flip_test", "t_interval", "t_quantile",
+           "permutation_test", "shift_noncentrality", "sign_flip_test", "t_interval", "t_quantile",
            "welch_interval", "wilson_interval"]
 
 
@@ -154,15 +154,13 @@ def hotelling_one_sample(values: ArrayLike, target: ArrayLike
 
     Returns
     -------
-    F, df1, df2, p_value, noncentrality_per_sd
-        The last is ``n e' R^-1 e`` for a shift of one SD of the first number alone
-        (e = (1, 0, ...), R the rows' correlation): the noncentrality of the power of
-        :func:`f_power` against that shift. NaN statistic and p when n <= p.
+    F, df1, df2, p_value
+        NaN statistic and p when n <= p.
 
     Examples
     --------
     >>> rows = np.random.default_rng(0).standard_normal((10, 2))
-    >>> F, df1, df2, p, _ = hotelling_one_sample(rows, [0.0, 0.0])
+    >>> F, df1, df2, p = hotelling_one_sample(rows, [0.0, 0.0])
     >>> (df1, df2), bool(p > 0.05)
     ((2, 8), True)
     >>> bool(hotelling_one_sample(rows + 3.0, [0.0, 0.0])[3] < 1e-3)
@@ -174,15 +172,27 @@ def hotelling_one_sample(values: ArrayLike, target: ArrayLike
         raise ValueError(f"values must be (n, p) and target (p,), got {x.shape} and {t.shape}")
     n, p = x.shape
     if n <= p:
-        return float("nan"), p, n - p, float("nan"), float("nan")
+        return float("nan"), p, n - p, float("nan")
     cov = np.atleast_2d(np.cov(x, rowvar=False))
     d = x.mean(axis=0) - t
     t2 = n * float(d @ np.linalg.pinv(cov) @ d)
     stat = t2 * (n - p) / (p * (n - 1))
-    sd = np.sqrt(np.diag(cov))
-    corr = cov / np.outer(sd, sd)
-    lam = n * float(np.linalg.pinv(corr)[0, 0])
-    return stat, p, n - p, _f_sf(stat, p, n - p), lam
+    return stat, p, n - p, _f_sf(stat, p, n - p)
+
+
+def shift_noncentrality(values: ArrayLike, sds: float) -> float:
+    """``1' R^-1 1 sds^2``: the Mahalanobis size of a shift of ``sds`` SDs in every number,
+    R the correlation of the rows of ``values`` (multiply by the test's n, or
+    n / (n + 1), for its noncentrality in :func:`f_power`).
+
+    Examples
+    --------
+    >>> round(shift_noncentrality(np.random.default_rng(0).standard_normal((500, 2)), 1.0), 1)
+    2.0
+    """
+    corr = np.atleast_2d(np.corrcoef(np.asarray(values, dtype=float), rowvar=False))
+    ones = np.ones(corr.shape[0])
+    return float(ones @ np.linalg.pinv(corr) @ ones) * sds ** 2
 
 
 def holm(p_values: ArrayLike) -> np.ndarray:
@@ -281,6 +291,12 @@ def t_quantile(p: float, df: float) -> float:
     return float(scipy.special.stdtrit(df, p))
 
 
+def _finite(x: ArrayLike) -> np.ndarray:
+    """The finite values of ``x`` as a float array (missing values are left out)."""
+    v = np.asarray(x, dtype=float)
+    return v[np.isfinite(v)]
+
+
 def t_interval(x: ArrayLike, ci: float) -> tuple[float, float, float]:
     """The mean of ``x`` and its ``ci`` interval with Student's t quantile (n - 1 df):
     valid at small n for roughly Gaussian data, where a percentile bootstrap
@@ -292,8 +308,7 @@ def t_interval(x: ArrayLike, ci: float) -> tuple[float, float, float]:
     >>> m, round(lo, 3), round(hi, 3)
     (2.0, -0.484, 4.484)
     """
-    v = np.asarray(x, dtype=float)
-    v = v[np.isfinite(v)]
+    v = _finite(x)
     if v.size == 0:
         return float("nan"), float("nan"), float("nan")
     m = float(v.mean())
@@ -314,8 +329,7 @@ def welch_interval(a: ArrayLike, b: ArrayLike, ci: float) -> tuple[float, float,
     >>> d, bool(lo > 0)
     (3.5, True)
     """
-    xa, xb = (np.asarray(v, dtype=float) for v in (a, b))
-    xa, xb = xa[np.isfinite(xa)], xb[np.isfinite(xb)]
+    xa, xb = _finite(a), _finite(b)
     if xa.size == 0 or xb.size == 0:
         return float("nan"), float("nan"), float("nan")
     d = float(xb.mean() - xa.mean())
@@ -405,8 +419,7 @@ def permutation_test(a: ArrayLike, b: ArrayLike, *, n_perm: int,
     >>> r.exact, r.arrangements, r.p
     (True, 20, 0.1)
     """
-    xa, xb = (np.asarray(v, dtype=float) for v in (a, b))
-    xa, xb = xa[np.isfinite(xa)], xb[np.isfinite(xb)]
+    xa, xb = _finite(a), _finite(b)
     if xa.size == 0 or xb.size == 0:
         raise ValueError("each group needs at least one finite value.")
     pooled = np.concatenate([xa, xb])
@@ -436,8 +449,7 @@ def sign_flip_test(d: ArrayLike, *, n_perm: int, rng: np.random.Generator
     >>> r.exact, r.arrangements, r.p
     (True, 16, 0.125)
     """
-    x = np.asarray(d, dtype=float)
-    x = x[np.isfinite(x)]
+    x = _finite(d)
     if x.size == 0:
         raise ValueError("need at least one finite difference.")
     n = x.size
