@@ -29,7 +29,7 @@ TIMINGS := results/timings
 T0      := t0=$$(date +%s)
 TSAVE    = rc=$$?; mkdir -p $(TIMINGS); [ $$rc -ne 0 ] || echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/$(or $(TNAME),$@).s; exit $$rc
 
-.PHONY: all help reproduce demo calibrate test test-slurm bench levels report refresh readme config lint lock clean
+.PHONY: all help reproduce demo calibrate calibrate-shared test test-slurm bench levels report refresh readme config lint lock clean
 
 all: reproduce
 
@@ -142,6 +142,12 @@ test-slurm: $(STAMP)
 ## Speed benchmarks (ratios against references timed in the same run; results/bench/*.md)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run_all.py
+
+## Calibration of the shared fit on 20 six-condition cohorts of known truth
+## (results/model/shared_calibration.md, about 25 min)
+calibrate-shared: TNAME = calibrate-shared
+calibrate-shared: $(STAMP)
+	@$(T0); $(BIN)/python benchmarks/study_shared.py; $(TSAVE)
 
 ## The level and power of every test the pipeline prints (results/levels.md, about 2 min)
 levels: $(STAMP)

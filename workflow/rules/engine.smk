@@ -72,3 +72,41 @@ rule engine_local:
         by=engine_by,
     script:
         "../scripts/engine_local.py"
+
+
+# The shared fit's refinement (fit_shared=true): the shared fit on the conditions' own
+# emulators, then every condition's design points around that joint posterior (one job
+# per database, about 20 s with 2 threads for the demo's six conditions).
+rule engine_shared_local:
+    input:
+        summary="results/{database}/tables/holder_summary.tsv",
+        design=expand(
+            f"{ENGINE}/design/chunk-{{chunk}}.tsv",
+            chunk=ENGINE_CHUNKS,
+            allow_missing=True,
+        ),
+        local=f"{ENGINE}/local.tsv",
+        fit="results/{database}/tables/fit_parameters.tsv",
+    output:
+        f"{ENGINE}/shared_local.tsv",
+    log:
+        "logs/engine/{database}-shared_local.log",
+    benchmark:
+        "logs/benchmarks/engine/{database}-shared_local.tsv"
+    wildcard_constraints:
+        database=PACE_DATABASES,
+    priority: 20
+    threads: 2
+    resources:
+        mem_mb=1500,
+        runtime=30,
+    params:
+        engine=EngineSettings.subset(config),
+        design=EngineSettings.design_subset(config),
+        code=ENGINE_CODE,
+        fit=FitSettings.subset(config, shared=True),
+        model=model_keys(),
+        analysis=analysis_keys(),
+        cleaning=CleaningSettings.subset(config),
+    script:
+        "../scripts/engine_shared_local.py"

@@ -141,7 +141,8 @@ rule paper_model_md:
 
 
 # Optional (fit_shared=true): gamma, r0n, B and C common to the six conditions, A per
-# condition, as one joint likelihood on the conditions' emulators (docs/method.md §4.3).
+# condition, as one joint likelihood on the conditions' emulators refined around its
+# first posterior (engine_shared_local, engine.smk; docs/method.md §4.3).
 rule fit_shared:
     input:
         unpack(get_fit_input),
@@ -151,6 +152,7 @@ rule fit_shared:
             allow_missing=True,
         ),
         local=f"{ENGINE}/local.tsv",
+        shared_local=f"{ENGINE}/shared_local.tsv",
         fit="results/{database}/tables/fit_parameters.tsv",
     output:
         params=report(
@@ -160,6 +162,7 @@ rule fit_shared:
             labels={"table": "shared parameters (joint fit)"},
         ),
         draws=f"{ENGINE}/shared_posterior.tsv",
+        emulator="results/{database}/tables/fit_shared_emulator.tsv",
         summary="results/{database}/tables/fit_shared.md",
         figure=report(
             "results/{database}/figures/fit_shared.png",

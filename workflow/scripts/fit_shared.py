@@ -1,6 +1,7 @@
 """Optional shared fit: gamma, r0n, B and C common to the six conditions of the paper's
-design, A per condition, as one joint likelihood on the conditions' emulators
-(docs/method.md §4.3); a table, its posterior draws, a Markdown summary and a figure."""
+design, A per condition, as one joint likelihood on the conditions' emulators refined
+around the first shared posterior (engine_shared_local.py; docs/method.md §4.3); a table,
+its posterior draws, the emulators' error there, a Markdown summary and a figure."""
 
 import sys
 import time
@@ -13,10 +14,10 @@ from gaitfractal.figures import save_figure, shared_fit_figure
 from gaitfractal.fit import (
     check_design,
     design_stamp,
+    first_shared_fit,
     fit_shared,
     model_base,
-    shared_conditions,
-    shared_start,
+    shared_emulators,
     shared_tables,
 )
 from gaitfractal.io import read_table, write_table, write_text
@@ -39,15 +40,19 @@ start = time.perf_counter()
 try:
     check_design(design, design_stamp({**p.design, **p.model, **p.analysis, **p.cleaning},
                                       database=db))
-    conds = shared_conditions(observed, read_table(snakemake.input.local), design, engine,
-                              base=base)
+    conds, _, result = first_shared_fit(
+        observed, read_table(snakemake.input.local), design, read_table(snakemake.input.fit),
+        engine, base=base, B_max=settings.shared_B_max, ci=settings.ci)
     labels = [c.label for c, _, _ in conds]
-    first = shared_start(read_table(snakemake.input.fit), labels, f0n=base.f0n,
-                         B=min(base.B, settings.shared_B_max / 2),
-                         r0_max=engine.r0_max)
-    result = fit_shared([s for _, s, _ in conds], [e for _, _, e in conds], engine,
-                        f0n=base.f0n, start=first, B_max=settings.shared_B_max,
-                        ci=settings.ci, key=10_000)
+    refinement = read_table(snakemake.input.shared_local)
+    check = pd.DataFrame()
+    if len(refinement):
+        stats = [s for _, s, _ in conds]
+        emulators, regions, check = shared_emulators(stats, refinement, design, engine,
+                                                     before=[e for _, _, e in conds])
+        result = fit_shared(stats, emulators, engine, f0n=base.f0n, start=result.start(),
+                            B_max=settings.shared_B_max, ci=settings.ci, key=12_000,
+                            regions=regions, candidates=result.posterior.samples[::25])
 except ValueError as err:  # the reason on the console too, not only in the log
     print(f"error: {err}", file=sys.stderr)
     sys.__stderr__.write(f"\nerror in the shared fit of {db}:\n{err}\n")
@@ -58,7 +63,8 @@ truth = read_table(Path(snakemake.input.manifest).parent / p.truth) if p.truth e
 params, draws = shared_tables(result, truth, seed=engine.seed)
 write_table(params, snakemake.output.params)
 write_table(draws, snakemake.output.draws)
-write_text(snakemake.output.summary, shared_summary(params, wall_time=elapsed))
+write_table(check, snakemake.output.emulator)
+write_text(snakemake.output.summary, shared_summary(params, wall_time=elapsed, emulator=check))
 save_figure(shared_fit_figure(params, draws, synthetic=p.synthetic), snakemake.output.figure)
 print(f"fit_shared: {len(labels)} conditions in {elapsed:.1f} s", file=sys.stderr)
 print(params.to_string(), file=sys.stderr)

@@ -18,7 +18,9 @@ from a condition's observed statistics to a posterior.
   ``by``, :func:`split_conditions` in ``fit._design``);
 * ``fit._engine_tables``: the tables the pipeline writes (:func:`fit_tables`);
 * ``fit._shared``: the shared fit, gamma, r0n, B and C common to the conditions and A per
-  condition, as one joint likelihood (:func:`fit_shared`);
+  condition, as one joint likelihood (:func:`fit_shared`): first on the conditions' own
+  emulators (:func:`first_shared_fit`), then on emulators refined around that posterior
+  (:func:`shared_refinement`, :func:`shared_emulators`);
 * ``fit._calibration``: the calibration of the engine's intervals on cohorts of known
   truth (:func:`calibrate_cohort`, :func:`coverage_table`, :func:`calibration_verdict`;
   docs/method.md §4.4);
@@ -52,8 +54,9 @@ _HOMES = {
         "CohortFit", "FitResult", "PaperModelFit", "cohort_tables",
     ),
     "._shared": (
-        "SharedFit", "condition_emulator", "fit_shared", "shared_conditions", "shared_r0",
-        "shared_start", "shared_tables",
+        "SharedFit", "condition_emulator", "first_shared_fit", "fit_shared",
+        "shared_conditions", "shared_emulators", "shared_n_free", "shared_r0",
+        "shared_refinement", "shared_start", "shared_tables",
     ),
     "._table": ("default_A_grid", "refine_grid", "series_statistics", "simulation_table"),
     "._constants": ("DEFAULT_STATS", "FINE_POINTS", "MIN_SEEDS", "SHARED_PARAMS", "STATS"),

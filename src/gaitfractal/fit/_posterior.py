@@ -176,7 +176,7 @@ def condition_loglik(em: Emulator, phi: NDArray, cond: ConditionStats, error: ND
     n = cond.n
     if cond.covariance(covariance) == "data":
         k = cond.mean.shape[0]
-        nu = n - k + (k if n_free is None else min(max(int(n_free), 1), k))
+        nu = n - k + (k if n_free is None else min(max(float(n_free), 1.0), k))
         if error_scale > 0:
             # the covariance varies with phi: solve per point, keep its log determinant
             mu, sigma = model_moments(em, phi, cond)

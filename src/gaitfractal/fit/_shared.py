@@ -30,25 +30,31 @@ from numpy.typing import NDArray
 from gaitfractal import rng as seed_streams
 from gaitfractal.conditions import walk_name
 from gaitfractal.fit._design import ConditionData
-from gaitfractal.fit._emulator import Emulator
+from gaitfractal.fit._emulator import Emulator, emulator_inputs, stat_columns
 from gaitfractal.fit._engine import (
+    Region,
+    Simulator,
     build_emulator,
+    design_region,
     engine_conditions,
+    posterior_points,
 )
 from gaitfractal.fit._posterior import (
     ConditionStats,
     Posterior,
     Problem,
     condition_loglik,
+    emulator_error,
     predictive_check,
     sample_posterior,
 )
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import EngineSettings
-from gaitfractal.vocabulary import SHARED_PARAMS
+from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS, SHARED_PARAMS
 
-__all__ = ["SharedFit", "condition_emulator", "fit_shared", "shared_conditions", "shared_r0",
-           "shared_start", "shared_tables"]
+__all__ = ["SharedFit", "condition_emulator", "first_shared_fit", "fit_shared",
+           "shared_conditions", "shared_emulators", "shared_n_free", "shared_r0",
+           "shared_refinement", "shared_start", "shared_tables"]
 
 
 def shared_r0(r0n: NDArray | float, B: NDArray | float, f0: float, f0n: float
@@ -103,6 +109,15 @@ class SharedFit:
     predictive_p: dict[str, float]
     covariance: dict[str, str]
 
+    def start(self) -> dict[str, float]:
+        """The posterior's medians as start values of another shared fit (the names and
+        scales :func:`fit_shared` takes)."""
+        med = np.median(self.posterior.samples, axis=0)
+        out = {}
+        for name, v in zip(self.posterior.names, med, strict=True):
+            out[name] = float(v) if name == "B" else float(np.exp(v))
+        return out
+
     def condition_phi(self, samples: NDArray, i: int) -> NDArray:
         """Rows of log (A, gamma, r0, C) of condition ``i`` from joint draws."""
         return _phi(samples, i, self.f0[i], self.f0n)
@@ -120,7 +135,9 @@ def _names(labels: Sequence[str]) -> tuple[str, ...]:
 
 def fit_shared(conds: Sequence[ConditionStats], emulators: Sequence[tuple[Emulator, NDArray]],
                settings: EngineSettings, *, f0n: float, start: Mapping[str, float],
-               B_max: float = 200.0, ci: float = 0.95, key: int = 0) -> SharedFit:
+               B_max: float = 200.0, ci: float = 0.95, key: int = 0,
+               regions: Sequence[Region | None] | None = None,
+               candidates: NDArray | None = None, n_free: float | None = None) -> SharedFit:
     """The joint posterior of (gamma, r0n, B, C, A_c) over the conditions ``conds``.
 
     Parameters
@@ -140,6 +157,17 @@ def fit_shared(conds: Sequence[ConditionStats], emulators: Sequence[tuple[Emulat
     ci : float
     key : int
         Stream key of the sampler.
+    regions : sequence of Region or None, optional
+        Per condition, where its emulator was trained (:func:`shared_emulators`): a point
+        whose (A_c, gamma, r0_c, C) leaves it has density 0. None: no restriction beyond
+        the r0 box (emulators refined around each condition's own posterior, whose
+        regions the common parameters need not share).
+    candidates : ndarray, optional
+        Rows of the sampled parameters (log scale, B linear; e.g. an earlier shared
+        posterior's draws) the sampler's start considers when ``start`` has no finite
+        density.
+    n_free : float, optional
+        The t kernel's ``n_free`` per condition (default :func:`shared_n_free`).
     """
     if len(conds) != len(emulators) or not conds:
         raise ValueError("need one emulator per condition, and at least one condition.")
@@ -151,21 +179,27 @@ def fit_shared(conds: Sequence[ConditionStats], emulators: Sequence[tuple[Emulat
                    *[np.log(b["A"][1])] * len(conds)])
     r0_lo, r0_hi = np.log(b["r0"][0]), np.log(b["r0"][1])
     covs = [c.covariance(settings.covariance) for c in conds]
+    n_free = shared_n_free(len(conds)) if n_free is None else float(n_free)
+    regions = list(regions) if regions is not None else [None] * len(conds)
 
     def loglik(theta: NDArray) -> NDArray:
         total = np.zeros(theta.shape[0])
-        for i, (cond, (em, err), cov) in enumerate(zip(conds, emulators, covs, strict=True)):
+        for i, (cond, (em, err), cov, region) in enumerate(
+                zip(conds, emulators, covs, regions, strict=True)):
             phi = _phi(theta, i, cond.f0, f0n)
             inside = (phi[:, 2] >= r0_lo) & (phi[:, 2] <= r0_hi)
+            if region is not None:
+                inside &= region.contains(phi)
             ll = np.full(theta.shape[0], -np.inf)
             if inside.any():
-                ll[inside] = condition_loglik(em, phi[inside], cond, err, covariance=cov)
+                ll[inside] = condition_loglik(em, phi[inside], cond, err, covariance=cov,
+                                              n_free=n_free)
             total += ll
         return total
 
     centre = np.array([np.log(start["gamma"]), np.log(start["r0n"]), float(start["B"]),
                        np.log(start["C"]), *[np.log(start[f"A[{c.label}]"]) for c in conds]])
-    post = sample_posterior(Problem(names, lo, hi, loglik), n_walkers=max(
+    post = sample_posterior(Problem(names, lo, hi, loglik, candidates), n_walkers=max(
         settings.walkers, 2 * len(names) + 2), n_steps=settings.steps, burn=settings.burn,
         seed=settings.seed, key=key, start=np.clip(centre, lo, hi))
     gen = seed_streams.generator(settings.seed, "posterior", key + 1)
@@ -176,6 +210,88 @@ def fit_shared(conds: Sequence[ConditionStats], emulators: Sequence[tuple[Emulat
     return SharedFit(post, tuple(c.label for c in conds), tuple(c.f0 for c in conds),
                      float(f0n), _shared_summary(post, ci), p,
                      {c.label: v for c, v in zip(conds, covs, strict=True)})
+
+
+def shared_n_free(n_conditions: int, n_shared: int = len(SHARED_PARAMS)) -> float:
+    """The dimensions of a condition's mean that the shared fit's parameters move, on
+    average: its own A and its share of the ``n_shared`` common parameters,
+    ``(n_conditions + n_shared) / n_conditions`` (the t kernel's ``n_free``,
+    :func:`~gaitfractal.fit._posterior.condition_loglik`; docs/method.md §4.3).
+
+    >>> round(shared_n_free(6), 3)
+    1.667
+    """
+    return (n_conditions + n_shared) / n_conditions
+
+
+def shared_refinement(fit: SharedFit, conds: Sequence[ConditionStats], simulate: Simulator,
+                      settings: EngineSettings, *, key: int) -> pd.DataFrame:
+    """Each condition's refinement design around the shared posterior ``fit``.
+
+    A condition's points are drawn from the joint draws' (A_c, gamma, r0_c, C)
+    (:meth:`SharedFit.condition_phi`) as the per-condition refinement draws them
+    (:func:`~gaitfractal.fit.posterior_points`: ``local_points`` spread ``spread``
+    times the posterior's covariance, and ``check_points`` x ``check_replicates``
+    held-out series at posterior draws); every condition's series are simulated in one
+    call of ``simulate``. Returns the rows with ``condition``, ``round`` (1), ``role`` and
+    ``point``, as ``local.tsv``. Stream keys ``key + 2 i`` and ``key + 2 i + 1``.
+    """
+    b = settings.bounds()
+    lo = np.log([b[p][0] for p in ENGINE_PARAMS])
+    hi = np.log([b[p][1] for p in ENGINE_PARAMS])
+    batch = []
+    for i, cond in enumerate(conds):
+        phi = np.clip(fit.condition_phi(fit.posterior.samples, i), lo, hi)
+        post = Posterior(tuple(ENGINE_PARAMS), phi, lo, hi)
+        new = posterior_points(post, cond, settings.local_points, spread=settings.spread,
+                               seed=settings.seed, key=key + 2 * i)
+        held = posterior_points(post, cond, settings.check_points, spread=1.0,
+                                seed=settings.seed, key=key + 2 * i + 1,
+                                replicates=settings.check_replicates)
+        batch += [new.assign(point=-1, condition=cond.label, role="train"),
+                  held.assign(condition=cond.label, role="check")]
+    points = pd.concat(batch, ignore_index=True)
+    lead = points[["condition", "role", "point"]].reset_index(drop=True)
+    done = simulate(points.drop(columns=["condition", "role", "point"]))
+    table = pd.concat([lead, done.reset_index(drop=True)], axis=1).assign(round=1)
+    table["point"] = table["point"].astype(int)
+    front = ["condition", "round", "role", "point"]
+    return table[front + [c for c in table.columns if c not in front]]
+
+
+def shared_emulators(conds: Sequence[ConditionStats], refinement: pd.DataFrame,
+                     design: pd.DataFrame, settings: EngineSettings, *,
+                     before: Sequence[tuple[Emulator, NDArray]] | None = None
+                     ) -> tuple[list[tuple[Emulator, NDArray]], list[Region], pd.DataFrame]:
+    """Each condition's emulator of the shared refinement (:func:`shared_refinement`),
+    its measured error, its region (:func:`~gaitfractal.fit.design_region`), and a check
+    table: per condition and statistic the error in one-series SDs at the held-out
+    points (round 1), and, given ``before`` (the emulators the first shared posterior
+    used), theirs at the same points (round 0)."""
+    ems, regions, checks = [], [], []
+    for i, cond in enumerate(conds):
+        t = refinement[refinement["condition"] == cond.label]
+        if t.empty:
+            raise ValueError(f"no shared refinement design for condition {cond.label}; "
+                             "delete results/<database>/engine/shared_local.tsv and rerun.")
+        train, held = t[t["role"] == "train"], t[t["role"] == "check"]
+        em, err, check = build_emulator(train, settings.bounds(), held,
+                                        degree=settings.local_degree)
+        ems.append((em, err))
+        regions.append(design_region(train, ENGINE_PARAMS))
+        parts = [check.assign(round=1)]
+        if before is not None:
+            ok = held["ok"].to_numpy(bool)
+            _, old = emulator_error(before[i][0], emulator_inputs(held)[ok],
+                                    stat_columns(held)[ok], held["point"].to_numpy()[ok])
+            parts.insert(0, old.assign(round=0))
+        for part in parts:
+            part.insert(0, "condition", cond.label)
+            part.insert(1, "stat", list(ENGINE_STATS))
+        checks += parts
+    table = pd.concat(checks, ignore_index=True)
+    return ems, regions, table[["condition", "round", *[c for c in table.columns
+                                                       if c not in ("condition", "round")]]]
 
 
 def _shared_summary(post: Posterior, ci: float) -> pd.DataFrame:
@@ -266,3 +382,22 @@ def shared_conditions(observed: pd.DataFrame, local: pd.DataFrame, design: pd.Da
         mine = (local[local["condition"] == cdata.label] if len(local) else pd.DataFrame())
         out.append((cdata, cond, condition_emulator(mine, design, settings)))
     return out
+
+
+def first_shared_fit(observed: pd.DataFrame, local: pd.DataFrame, design: pd.DataFrame,
+                     fits: pd.DataFrame, settings: EngineSettings, *, base: SCPGParams,
+                     B_max: float, ci: float = 0.95, key: int = 10_000
+                     ) -> tuple[list[tuple[ConditionData, ConditionStats,
+                                           tuple[Emulator, NDArray]]],
+                                dict[str, float], SharedFit]:
+    """The shared fit on the conditions' own emulators (:func:`shared_conditions`),
+    started at the per-condition fits' medians (``fits``, :func:`shared_start`): the
+    posterior the shared refinement (:func:`shared_refinement`) is drawn around.
+    Returns the conditions, the start values and the fit."""
+    conds = shared_conditions(observed, local, design, settings, base=base)
+    labels = [c.label for c, _, _ in conds]
+    start = shared_start(fits, labels, f0n=base.f0n, B=min(base.B, B_max / 2),
+                         r0_max=settings.r0_max)
+    fit = fit_shared([s for _, s, _ in conds], [e for _, _, e in conds], settings,
+                     f0n=base.f0n, start=start, B_max=B_max, ci=ci, key=key)
+    return conds, start, fit

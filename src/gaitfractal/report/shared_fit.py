@@ -16,12 +16,14 @@ def _g(v: float) -> str:
 
 
 def shared_summary(params: pd.DataFrame, *, wall_time: float | None = None,
-                   alpha: float = 0.05) -> str:
+                   alpha: float = 0.05, emulator: pd.DataFrame | None = None) -> str:
     """Markdown summary of the shared fit's table (:func:`~gaitfractal.fit.shared_tables`).
 
     The model's adequacy comes first (conditions whose posterior predictive p is below
     ``alpha``), then one row per parameter (median, 95 % interval, whether the data
-    narrowed the prior, truth where known), then the sampler's diagnostics.
+    narrowed the prior, truth where known), then the sampler's diagnostics and, given
+    ``emulator`` (:func:`~gaitfractal.fit.shared_emulators`' check table), the largest
+    error of the emulators at the shared posterior, before and after its refinement.
 
     Examples
     --------
@@ -65,4 +67,13 @@ def shared_summary(params: pd.DataFrame, *, wall_time: float | None = None,
     tail = f"; {wall_time:.0f} s" if wall_time is not None else ""
     lines += ["", f"Sampler: R-hat {r.rhat:.3g}, effective sample size {r.ess:.0f}, "
               f"acceptance {r.acceptance:.2g}{tail}."]
+    if emulator is not None and len(emulator):
+        worst = emulator.groupby("round")["error_sd"].max()
+        before = (f" (the conditions' own emulators there: {worst[0]:.2f})"
+                  if 0 in worst.index else "")
+        n = emulator[emulator["round"] == worst.index.max()]
+        lines += ["", f"Emulators refined around the shared posterior: largest error "
+                  f"{worst.iloc[-1]:.2f} SD of one series over conditions and statistics"
+                  f"{before}, measured at {int(n['points'].iloc[0])} held-out points x "
+                  f"{int(n['replicates'].iloc[0])} series per condition."]
     return "\n".join(lines) + "\n"

@@ -1,0 +1,198 @@
+"""Calibration of the shared fit (gamma, r0n, B, C common, A per condition) on cohorts of
+known truth, through the pipeline's own path (docs/method.md §4.4).
+
+Each of K cohorts has the paper's six conditions (10 subjects each, lengths 2500-3500
+strides, the paper's paces and A, gamma 0.02, r0n 25, B 50, C 25: the demo's truth), its
+own seeds, simulated and processed as the design's series are. Each goes through the
+engine as the pipeline runs it: every condition's refinement design and fit, the shared
+fit on those emulators (round 0), the shared refinement around that posterior and the
+shared fit on its emulators (round 1, the reported one), and the same fit with the t
+kernel's exponent nu = n instead of n - k + (6 + 4) / 6 (round 2, for comparison). Per
+cohort and parameter (gamma, r0n/C, B, the six A): the median, the 95 % interval, whether it holds the truth and the z-score
+(log median - log truth) / (log interval width / 3.92) (B on its own scale).
+
+The verdict rule (written in docs/method.md §4.4 before the run): pooled over the nine
+parameters, the Wilson 95 % interval of the coverage overlaps [0.93, 0.97], and for
+gamma and r0n/C the SD of the z-scores has a 95 % chi-square interval that contains 1.
+
+Writes results/model/shared_calibration.tsv (one row per cohort, round and parameter,
+stamped with the settings hash and commit) and results/model/shared_calibration.md. Run:
+``make calibrate-shared`` (about a minute a cohort on 2 cores).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from scipy import stats as st
+
+from gaitfractal.estimators.stats import wilson_interval
+from gaitfractal.fit._emulator import design_points, simulate_design
+from gaitfractal.fit._engine import fit_from_design, local_design
+from gaitfractal.fit._posterior import condition_stats
+from gaitfractal.fit._shared import (
+    condition_emulator,
+    fit_shared,
+    shared_emulators,
+    shared_r0,
+    shared_refinement,
+    shared_start,
+)
+from gaitfractal.io import settings_hash, write_table, write_text
+from gaitfractal.model import SCPGParams
+from gaitfractal.paper import PACE_F0, PAPER_A
+from gaitfractal.settings import AnalysisSettings, CleaningSettings, EngineSettings
+from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS
+
+SEED = 20031224
+BOUNDS_F0 = (0.6, 1.2)
+LENGTHS = (2500, 3500)
+ENGINE = EngineSettings(seed=SEED, length_min=1000.0, length_max=4000.0,
+                        f0_min=BOUNDS_F0[0], f0_max=BOUNDS_F0[1])
+OUT = Path("results/model")
+
+
+def _label(pace: str, metronome: bool) -> str:
+    return f"{pace}-{'metronome' if metronome else 'free'}"
+
+
+def _cohort(base: SCPGParams, k: int, simulate) -> list:
+    """The six conditions of cohort ``k`` (its own seeds) as the engine's statistics."""
+    out = []
+    for i, ((pace, met), A) in enumerate(PAPER_A.items()):
+        f0 = PACE_F0[pace]
+        rng = np.random.default_rng([SEED, k, i])
+        pts = pd.DataFrame([{"A": A, "gamma": base.gamma,
+                             "r0": shared_r0(base.r0n, base.B, f0, base.f0n), "C": base.C,
+                             "n_strides": int(rng.integers(*LENGTHS)), "f0": f0}
+                            for _ in range(10)])
+        pts["seed"] = rng.integers(2 ** 32, size=10)
+        obs = simulate(pts)
+        out.append(condition_stats(_label(pace, met), obs[list(ENGINE_STATS)].to_numpy(),
+                                   obs.n_strides.to_numpy(), f0))
+    return out
+
+
+def _rows(fit, truth: dict, k: int, rnd: int) -> list[dict]:
+    s = fit.summary.set_index("param")
+    rows = []
+    for p, v in truth.items():
+        med, lo, hi = (float(s.loc[p, c]) for c in ("median", "low", "high"))
+        if p == "B":
+            z = (med - v) / ((hi - lo) / 3.92)
+        else:
+            z = (np.log(med) - np.log(v)) / ((np.log(hi) - np.log(lo)) / 3.92)
+        rows.append({"cohort": k, "round": rnd, "param": p, "truth": v, "median": med,
+                     "low": lo, "high": hi, "covered": bool(lo <= v <= hi), "z": z,
+                     "rhat": fit.posterior.diagnostics["rhat"]})
+    return rows
+
+
+def _commit() -> str:
+    try:
+        out = subprocess.run(["git", "describe", "--always", "--dirty", "--abbrev=12"],
+                             capture_output=True, text=True, check=True)
+        return out.stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def _summary(rows: pd.DataFrame, K: int, stamp: str, commit: str, seconds: float) -> str:
+    lines = [f"Shared-fit calibration: {K} cohorts of the paper's six conditions (10 subjects "
+             "each) at the demo's truth (gamma 0.02, r0n 25, B 50, C 25, the paper's A), "
+             f"through the pipeline's path; settings hash {stamp}, commit {commit}; "
+             f"{seconds / 60:.0f} min on 2 cores.", ""]
+    lines += ["| round | parameter | coverage of the 95 % interval [Wilson] | mean z | SD of z "
+              "[95 %] |", "|---|---|---|---|---|"]
+    verdicts = []
+    for rnd, g in rows.groupby("round"):
+        name = {0: "first (conditions' emulators)", 1: "reported (refined)",
+                2: "refined, t kernel nu = n"}[rnd]
+        groups = [(p, g[g.param == p]) for p in ("gamma", "r0n/C", "B")]
+        groups.append(("six A", g[g.param.str.startswith("A[")]))
+        groups.append(("all nine", g))
+        for p, d in groups:
+            n, c = len(d), int(d.covered.sum())
+            lo, hi = wilson_interval(c, n)
+            sd = float(d.z.std(ddof=1))
+            df = n - 1
+            sd_lo = sd * np.sqrt(df / st.chi2.ppf(0.975, df))
+            sd_hi = sd * np.sqrt(df / st.chi2.ppf(0.025, df))
+            lines.append(f"| {name} | {p} | {c}/{n} = {c / n:.2f} [{lo:.2f}, {hi:.2f}] | "
+                         f"{d.z.mean():+.2f} | {sd:.2f} [{sd_lo:.2f}, {sd_hi:.2f}] |")
+            if rnd == 1 and p == "all nine":
+                verdicts.append(hi >= 0.93 and lo <= 0.97)
+            if rnd == 1 and p in ("gamma", "r0n/C"):
+                verdicts.append(sd_lo <= 1.0 <= sd_hi)
+    ok = all(verdicts)
+    lines += ["", f"Verdict (docs/method.md §4.4): {'met' if ok else 'not met'}: the pooled "
+              "coverage's Wilson interval must overlap [0.93, 0.97] and the SD of z for gamma "
+              "and r0n/C must have a 95 % interval containing 1."]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--cohorts", type=int, default=20)
+    ap.add_argument("--n-jobs", type=int, default=min(2, os.cpu_count() or 1))
+    args = ap.parse_args(argv)
+    base, analysis, cleaning = SCPGParams(), AnalysisSettings(), CleaningSettings()
+
+    def simulate(points):
+        return simulate_design(points, base, analysis=analysis, cleaning=cleaning,
+                               n_jobs=args.n_jobs)
+
+    t0 = time.perf_counter()
+    table = simulate(design_points(ENGINE.bounds(), ENGINE.design_points, SEED))
+    truth = {"gamma": base.gamma, "r0n/C": base.r0n / base.C, "B": base.B,
+             **{f"A[{_label(p, m)}]": A for (p, m), A in PAPER_A.items()}}
+    rows: list[dict] = []
+    for k in range(args.cohorts):
+        conds = _cohort(base, k, simulate)
+        ems, medians = [], []
+        for i, cond in enumerate(conds):
+            local = local_design(cond, table, simulate, ENGINE, key=1000 + 100 * i)
+            fit = fit_from_design(cond, table, local, ENGINE, key=1000 + 100 * i)
+            s = fit.summary.set_index("param")["median"]
+            medians.append({"condition": cond.label, "f0": cond.f0,
+                            **{p: s[p] for p in ENGINE_PARAMS}})
+            ems.append(condition_emulator(local, table, ENGINE))
+        start = shared_start(pd.DataFrame(medians), [c.label for c in conds], f0n=base.f0n,
+                             B=base.B, r0_max=ENGINE.r0_max)
+        first = fit_shared(conds, ems, ENGINE, f0n=base.f0n, start=start, key=10_000)
+        refinement = shared_refinement(first, conds, simulate, ENGINE, key=20_000)
+        refined, regions, _ = shared_emulators(conds, refinement, table, ENGINE)
+        final = fit_shared(conds, refined, ENGINE, f0n=base.f0n, start=first.start(),
+                           key=12_000, regions=regions,
+                           candidates=first.posterior.samples[::25])
+        plain = fit_shared(conds, refined, ENGINE, f0n=base.f0n, start=first.start(),
+                           key=12_000, regions=regions,
+                           candidates=first.posterior.samples[::25], n_free=4)
+        rows += (_rows(first, truth, k, 0) + _rows(final, truth, k, 1)
+                 + _rows(plain, truth, k, 2))
+        last = pd.DataFrame(rows[-2 * len(truth):-len(truth)])
+        print(f"cohort {k}: " + ", ".join(f"{r.param} {r.median:.3g} [{r.low:.3g}, {r.high:.3g}]"
+                                          for r in last.itertuples()
+                                          if not r.param.startswith("A[")), flush=True)
+    seconds = time.perf_counter() - t0
+    stamp = settings_hash({"engine": repr(ENGINE), "model": repr(base),
+                           "analysis": repr(analysis), "cleaning": repr(cleaning),
+                           "cohorts": args.cohorts, "seed": SEED})
+    commit = _commit()
+    out = pd.DataFrame(rows).assign(settings_hash=stamp, commit=commit)
+    OUT.mkdir(parents=True, exist_ok=True)
+    write_table(out, OUT / "shared_calibration.tsv")
+    text = _summary(out, args.cohorts, stamp, commit, seconds)
+    write_text(OUT / "shared_calibration.md", text)
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

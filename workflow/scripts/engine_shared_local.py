@@ -1,0 +1,74 @@
+"""The shared fit's refinement design: the shared fit on the conditions' own emulators,
+then, for every condition, model series drawn around that joint posterior and held-out
+replicates at its draws, simulated and processed as this database's records are
+(docs/method.md §4.3). The shared fit (fit_shared.py) is sampled again on the emulators
+of these series."""
+
+import sys
+import time
+from typing import TYPE_CHECKING
+
+import pandas as pd
+
+from gaitfractal.data import cleaning_for
+from gaitfractal.fit import (
+    check_design,
+    design_stamp,
+    first_shared_fit,
+    model_base,
+    shared_refinement,
+    simulate_design,
+)
+from gaitfractal.io import git_commit, read_table, write_table
+from gaitfractal.model import SCPGParams
+from gaitfractal.settings import (
+    AnalysisSettings,
+    CleaningSettings,
+    EngineSettings,
+    FitSettings,
+    ModelSettings,
+)
+
+if TYPE_CHECKING:
+    from snakemake.script import snakemake
+
+sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
+
+p = snakemake.params
+db = snakemake.wildcards.database
+engine = EngineSettings.from_config(p.engine)
+settings = FitSettings.from_config(p.fit)
+model = ModelSettings.from_config(p.model)
+analysis = AnalysisSettings.from_config(p.analysis)
+cleaning = cleaning_for(db, CleaningSettings.from_config(p.cleaning))
+series_base = SCPGParams(**model.overrides())
+
+
+def simulate(points):
+    return simulate_design(points, series_base, analysis=analysis, cleaning=cleaning,
+                           n_jobs=snakemake.threads)
+
+
+observed = read_table(snakemake.input.summary)
+design = pd.concat([read_table(f) for f in snakemake.input.design], ignore_index=True)
+start = time.perf_counter()
+try:
+    check_design(design, design_stamp({**p.design, **p.model, **p.analysis, **p.cleaning},
+                                      database=db))
+    conds, _, first = first_shared_fit(
+        observed, read_table(snakemake.input.local), design, read_table(snakemake.input.fit),
+        engine, base=model_base(observed, model), B_max=settings.shared_B_max,
+        ci=settings.ci)
+    if engine.rounds:
+        table = shared_refinement(first, [s for _, s, _ in conds], simulate, engine,
+                                  key=20_000)
+        table["commit"] = git_commit(snakemake.scriptdir)
+    else:  # no refinement anywhere: the shared fit stays on the conditions' emulators
+        table = pd.DataFrame(columns=["condition", "round", "role", "point"])
+except ValueError as err:  # the reason on the console too, not only in the log
+    print(f"error: {err}", file=sys.stderr)
+    sys.__stderr__.write(f"\nerror in the shared fit's refinement design of {db}:\n{err}\n")
+    sys.exit(1)
+write_table(table, snakemake.output[0])
+print(f"engine: {len(table)} shared refinement series in {time.perf_counter() - start:.1f} s",
+      file=sys.stderr)
