@@ -8,8 +8,9 @@ engine as the pipeline runs it: every condition's refinement design and fit, the
 fit on those emulators (round 0), the shared refinement around that posterior and the
 shared fit on its emulators (round 1, the reported one), and the same fit with the t
 kernel's exponent nu = n instead of n - k + (6 + 4) / 6 (round 2, for comparison). Per
-cohort and parameter (gamma, r0n/C, B, the six A): the median, the 95 % interval, whether it holds the truth and the z-score
-(log median - log truth) / (log interval width / 3.92) (B on its own scale).
+cohort and parameter (gamma, r0n/C, B, the six A): the median, the 95 % interval,
+whether it holds the truth and the z-score (log median - log truth) / (log interval
+width / 3.92) (B on its own scale).
 
 The verdict rule (written in docs/method.md §4.4 before the run): pooled over the nine
 parameters, the Wilson 95 % interval of the coverage overlaps [0.93, 0.97], and for
