@@ -119,8 +119,10 @@ readme: $(STAMP)
 	  if [ -n "$$f" ]; then $(PASTE) $(RESULTS_MD) $$f --block shared_fit; fi
 	@if [ -f results/model/calibration/calibration.md ]; then \
 	  $(PASTE) $(RESULTS_MD) results/model/calibration/calibration.md --block calibration; fi
+	@if [ -f results/model/shared_calibration.md ]; then \
+	  $(PASTE) $(RESULTS_MD) results/model/shared_calibration.md --block shared_calibration; fi
 	@mkdir -p $(TIMINGS); { echo "Wall times of the last runs in this clone ($$(nproc) cores):"; \
-	  for f in install test demo calibrate test-slurm $$(cd $(TIMINGS) && ls reproduce-*.s 2>/dev/null | sed 's/[.]s$$//'); do \
+	  for f in install test demo calibrate calibrate-shared test-slurm $$(cd $(TIMINGS) && ls reproduce-*.s 2>/dev/null | sed 's/[.]s$$//'); do \
 	  [ -f $(TIMINGS)/$$f.s ] && awk -v t=$$f '{d = t; sub(/^reproduce-/, "", d); \
 	  name = t == "install" ? "venv install" : t ~ /^reproduce-/ ? "make reproduce (database " d ")" : "make " t; \
 	  printf "- %s: %d min %02d s\n", name, $$1 / 60, $$1 % 60}' $(TIMINGS)/$$f.s; done; \

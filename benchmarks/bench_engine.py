@@ -12,8 +12,9 @@ recovery, with the grid fit's time on the same data beside it.
 3. The 1-D grid fit of A alone (gamma, r0, C at their truths) on the first cohort, timed
    in the same run.
 4. The shared fit of the paper's six conditions (gamma, r0n, B, C common, A per
-   condition), timed beside the grid fit of A per condition on the same cohorts, and
-   scored on 6 replicate cohorts (how many intervals hold the truth).
+   condition) through the pipeline's path (first fit, shared refinement, reported fit),
+   timed beside the grid fit of A per condition on the same cohort (its calibration:
+   ``make calibrate-shared``).
 
 Writes results/bench/bench_engine.md. Run: ``.venv/bin/python benchmarks/bench_engine.py
 [--points 1024] [--n-jobs 2]`` (about 5 minutes on 2 cores).
@@ -34,7 +35,14 @@ from gaitfractal.fit import fit_cohort, fit_condition, simulation_table
 from gaitfractal.fit._emulator import design_points, simulate_design
 from gaitfractal.fit._engine import fit_from_design, local_design
 from gaitfractal.fit._posterior import condition_stats
-from gaitfractal.fit._shared import condition_emulator, fit_shared, shared_r0, shared_start
+from gaitfractal.fit._shared import (
+    condition_emulator,
+    fit_shared,
+    shared_emulators,
+    shared_r0,
+    shared_refinement,
+    shared_start,
+)
 from gaitfractal.model import SCPGParams
 from gaitfractal.paper import PACE_F0, PAPER_A
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, EngineSettings
@@ -94,57 +102,55 @@ def _shared_cohorts(table, simulate, base, rep: int):
     return conds, ems, pd.DataFrame(rows), pd.concat(observed, ignore_index=True), t_local
 
 
-def _shared(table, simulate, analysis, cleaning, base, n_jobs, replicates: int) -> str:
+def _shared(table, simulate, analysis, cleaning, base, n_jobs) -> str:
     """4. The shared fit of the paper's six conditions (10 subjects each, the model's
-    defaults with the paper's A) on ``replicates`` cohorts of their own seeds: the first
-    timed beside the grid fit of A per condition, every one scored (do its intervals of
-    gamma, r0n / C, B and the six A hold the truth?)."""
+    defaults with the paper's A) through the pipeline's path, timed beside the grid fit of
+    A per condition on the same cohort: the first shared fit on the conditions'
+    emulators, the shared refinement design, the reported fit on its emulators. (Its
+    calibration on 20 such cohorts is ``make calibrate-shared``.)"""
     f0n = base.f0n
-    truth = {"gamma": base.gamma, "r0n/C": base.r0n / base.C, "B": base.B,
-             **{f"A[{p}-{'metronome' if m else 'free'}]": A for (p, m), A in PAPER_A.items()}}
-    held = {p: 0 for p in truth}
-    for rep in range(replicates):
-        conds, ems, rows, obs, t_local = _shared_cohorts(table, simulate, base, rep)
-        start = shared_start(rows, [c.label for c in conds], f0n=f0n, B=base.B,
-                             r0_max=ENGINE.r0_max)
-        t0 = time.perf_counter()
-        fit = fit_shared(conds, ems, ENGINE, f0n=f0n, start=start, key=5000)
-        t = time.perf_counter() - t0
-        s = fit.summary.set_index("param")
-        for p, v in truth.items():
-            held[p] += bool(s.loc[p, "low"] <= v <= s.loc[p, "high"])
-        print(f"4.{rep} shared fit of 6 conditions: {t:.1f} s (refinement designs "
-              f"{t_local:.0f} s); R-hat {fit.posterior.diagnostics['rhat']:.3f}; "
-              + ", ".join(f"{p} {s.loc[p, 'median']:.3g} [{s.loc[p, 'low']:.3g}, "
-                          f"{s.loc[p, 'high']:.3g}]" for p in ("gamma", "r0n/C", "B")),
-              flush=True)
-        if rep == 0:
-            first, t_shared, t_first_local = s, t, t_local
-            rhat = fit.posterior.diagnostics["rhat"]
-            t0 = time.perf_counter()
-            fit_cohort(obs, seeds=range(20), A_grid=np.geomspace(0.25, 32, 15), n_boot=200,
-                       subjects=False, analysis=analysis, cleaning=cleaning, n_jobs=n_jobs,
-                       rng=np.random.default_rng(SEED))
-            t_grid = time.perf_counter() - t0
-    n_A = sum(held[p] for p in truth if p.startswith("A["))
+    conds, ems, rows, obs, t_local = _shared_cohorts(table, simulate, base, 0)
+    start = shared_start(rows, [c.label for c in conds], f0n=f0n, B=base.B,
+                         r0_max=ENGINE.r0_max)
+    t0 = time.perf_counter()
+    first = fit_shared(conds, ems, ENGINE, f0n=f0n, start=start, key=5000)
+    t_first = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    refinement = shared_refinement(first, conds, simulate, ENGINE, key=20_000)
+    t_refine = time.perf_counter() - t0
+    refined, regions, check = shared_emulators(conds, refinement, table, ENGINE, before=ems)
+    t0 = time.perf_counter()
+    fit = fit_shared(conds, refined, ENGINE, f0n=f0n, start=first.start(), key=5001,
+                     regions=regions, candidates=first.posterior.samples[::25])
+    t_final = time.perf_counter() - t0
+    s = fit.summary.set_index("param")
+    worst = check.groupby("round")["error_sd"].max()
+    print(f"4. shared fit of 6 conditions: first {t_first:.1f} s, shared refinement "
+          f"{t_refine:.0f} s, reported fit {t_final:.1f} s (per-condition refinement designs "
+          f"{t_local:.0f} s); R-hat {fit.posterior.diagnostics['rhat']:.3f}", flush=True)
+    print(s.round(4).to_string())
+    t0 = time.perf_counter()
+    fit_cohort(obs, seeds=range(20), A_grid=np.geomspace(0.25, 32, 15), n_boot=200,
+               subjects=False, analysis=analysis, cleaning=cleaning, n_jobs=n_jobs,
+               rng=np.random.default_rng(SEED))
+    t_grid = time.perf_counter() - t0
     return (f"shared fit (gamma, r0n, B, C common, A per condition) of the paper's six "
-            f"conditions, 10 subjects each at the model's defaults: {t_shared:.1f} s once "
-            f"the designs exist (target 2 min; the six refinement designs "
-            f"{t_first_local:.0f} s); first cohort "
-            + "; ".join(f"{p} {first.loc[p, 'median']:.3g} [{first.loc[p, 'low']:.3g}, "
-                        f"{first.loc[p, 'high']:.3g}]" for p in ("gamma", "r0n/C", "B"))
-            + f"; R-hat {rhat:.2f}; the grid fit of A per condition (gamma, r0n, C fixed at "
-            f"their truths) {t_grid:.1f} s in the same run. Over {replicates} such cohorts "
-            f"(seeds of their own) the 95 % intervals hold the truth: gamma "
-            f"{held['gamma']}, r0n/C {held['r0n/C']}, B {held['B']} of {replicates}; the "
-            f"six A {n_A} of {6 * replicates}")
+            f"conditions, 10 subjects each at the model's defaults: the first fit "
+            f"{t_first:.1f} s and the reported one {t_final:.1f} s once the designs exist "
+            f"(target 2 min), the shared refinement design {t_refine:.0f} s and the six "
+            f"conditions' own {t_local:.0f} s; "
+            + "; ".join(f"{p} {s.loc[p, 'median']:.3g} [{s.loc[p, 'low']:.3g}, "
+                        f"{s.loc[p, 'high']:.3g}]" for p in ("gamma", "r0n/C", "B"))
+            + f"; R-hat {fit.posterior.diagnostics['rhat']:.2f}; the emulators' largest "
+            f"error at the shared posterior {worst[1]:.2f} SD of one series (the "
+            f"conditions' own: {worst[0]:.2f}); the grid fit of A per condition (gamma, "
+            f"r0n, C fixed at their truths) {t_grid:.1f} s in the same run")
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n-jobs", type=int, default=min(2, os.cpu_count() or 1))
     ap.add_argument("--points", type=int, default=EngineSettings().design_points)
-    ap.add_argument("--shared-cohorts", type=int, default=6)
     args = ap.parse_args(argv)
     base, analysis, cleaning = SCPGParams(), AnalysisSettings(), CleaningSettings()
 
@@ -222,8 +228,7 @@ def main(argv: list[str] | None = None) -> int:
     items.append(f"95 % intervals holding the truth: {sum(hits)} of {len(hits)}; the local "
                  f"emulator's largest error per fit {', '.join(f'{e:.2f}' for e in errors)} "
                  "SD of one series (aim 0.2)")
-    items.append(_shared(table, simulate, analysis, cleaning, base, args.n_jobs,
-                         args.shared_cohorts))
+    items.append(_shared(table, simulate, analysis, cleaning, base, args.n_jobs))
     path = write_summary("bench_engine", "Inference engine (emulated synthetic likelihood)",
                          f"{args.n_jobs} worker process(es), {args.points} global points",
                          items)

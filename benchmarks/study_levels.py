@@ -23,11 +23,11 @@ from gaitfractal.conditions import PACES
 from gaitfractal.estimators import (
     cohort_jackknife,
     condition_histograms,
-    joint_predictive,
     multifractal_null,
     multifractal_statistics,
     null_tests,
     permutation_test,
+    rank_predictive,
     record_model,
     sign_flip_test,
 )
@@ -173,18 +173,18 @@ def model_rows(reps: int, rng) -> list[dict]:
     cov = 0.5 * np.eye(6) + 0.5
     chol = np.linalg.cholesky(cov)
     for n in (10, 20, 50):
-        row = {"test": "model figure: Hotelling predictive F of one realisation",
+        row = {"test": "model figure: rank of one realisation among the seeds",
                "n": f"{n} seeds"}
         for kind in ("gauss", "t3"):
             hits = []
             for _ in range(reps):
                 seeds = _draw(rng, kind, (n, 6)) @ chol.T
                 paper = chol @ _draw(rng, kind, 6)
-                hits.append(joint_predictive(seeds, paper)[3] <= ALPHA)
+                hits.append(rank_predictive(seeds, paper)[3] <= ALPHA)
             row[kind] = np.mean(hits)
-        row["power"] = np.mean([joint_predictive(rng.standard_normal((n, 6)) @ chol.T,
-                                                 chol @ rng.standard_normal(6)
-                                                 + 2.0)[3] <= ALPHA for _ in range(reps)])
+        row["power"] = np.mean([rank_predictive(rng.standard_normal((n, 6)) @ chol.T,
+                                                chol @ rng.standard_normal(6)
+                                                + 2.0)[3] <= ALPHA for _ in range(reps)])
         row["shift"] = "2 between-seed SDs in every number"
         rows.append(row)
     return rows

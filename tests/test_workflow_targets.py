@@ -100,6 +100,7 @@ def test_fit_shared_target(umwdb_run, umwdb_copy):
     # switching the shared fit on reruns nothing but the record of the configuration
     assert ran.get("fit_shared") == 1 and "fit" not in ran and "holder_record" not in ran, ran
     assert "engine_design" not in ran and "engine_local" not in ran, ran  # designs reused
+    assert ran.get("engine_shared_local") == 1, ran  # its own refinement, one job
     assert mtimes(work, *DEFAULT_RUN) == before
     tables = work / "results" / "umwdb" / "tables"
     params = read(tables / "fit_shared.tsv")
@@ -112,6 +113,11 @@ def test_fit_shared_target(umwdb_run, umwdb_copy):
     assert {"gamma", "r0n", "B", "C", "r0n/C"} <= set(draws) and len(draws) > 100
     assert "gamma" in (tables / "fit_shared.md").read_text()
     assert (work / "results" / "umwdb" / "figures" / "fit_shared.png").stat().st_size > 1000
+    # the emulators' error at the shared posterior, before and after its refinement
+    check = read(tables / "fit_shared_emulator.tsv")
+    assert sorted(set(check["round"])) == [0, 1] and check.condition.nunique() == 6
+    assert (check["error_sd"] >= 0).all()
+    assert "refined around the shared posterior" in (tables / "fit_shared.md").read_text()
 
 
 def test_calibrate_target_and_the_synthetic_mirror(tmp_path):

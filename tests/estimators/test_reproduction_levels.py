@@ -1,7 +1,7 @@
 """Level tests of the reproduction's joint tests at the sizes the pipeline uses them:
 the cohort figures' Hotelling test on jackknife pseudo-values (5-20 subjects, Gaussian
 and heavy-tailed subjects), the best-matching-subject test of the single-subject
-figures, and the model rows' predictive F (docs/method.md §6). Under each null a test
+figures, and the model rows' rank test (docs/method.md §6). Under each null a test
 rejects at most 5 % of the time within Monte-Carlo error; the old chi2 with a bootstrap
 covariance taken as known rejected far more often."""
 
@@ -12,7 +12,7 @@ import pandas as pd
 import pytest
 
 from gaitfractal.conditions import PACES
-from gaitfractal.estimators import cohort_jackknife, hotelling_one_sample, joint_predictive
+from gaitfractal.estimators import cohort_jackknife, hotelling_one_sample, rank_predictive
 from gaitfractal.estimators.cohort import condition_histograms
 from gaitfractal.estimators.reproduction import _cohort_test, _membership_test
 
@@ -95,15 +95,25 @@ def test_the_best_matching_subject_test_holds_its_level(subjects, n):
     assert level <= ALPHA + 3 * np.sqrt(ALPHA * (1 - ALPHA) / 2000), (subjects, n, level)
 
 
+@pytest.mark.parametrize("kind", ["gauss", "t3"])
 @pytest.mark.parametrize("n_seeds", [10, 20])
-def test_the_model_rows_predictive_test_holds_its_level(n_seeds):
+def test_the_model_rows_rank_test_holds_its_level(kind, n_seeds):
+    """The model rows' rank test on the six numbers (h0 and sigma at three paces) of
+    n_seeds realisations and one more: level 1/21 at 20 seeds, never a rejection at 10
+    (its smallest p is 1/11), Gaussian or heavy-tailed."""
     rng = np.random.default_rng(n_seeds)
     cov = 0.5 * np.eye(6) + 0.5
     chol = np.linalg.cholesky(cov)
+
+    def draw(shape):
+        return (rng.standard_normal(shape) if kind == "gauss"
+                else rng.standard_t(3, shape) / np.sqrt(3.0))
+
     rejected = []
     for _ in range(2000):
-        seeds = rng.standard_normal((n_seeds, 6)) @ chol.T
-        paper = chol @ rng.standard_normal(6)  # one more realisation
-        rejected.append(joint_predictive(seeds, paper)[3] <= ALPHA)
+        seeds = draw((n_seeds, 6)) @ chol.T
+        paper = chol @ draw(6)  # one more realisation
+        rejected.append(rank_predictive(seeds, paper)[3] <= ALPHA)
     level = float(np.mean(rejected))
-    assert abs(level - ALPHA) <= 3 * np.sqrt(ALPHA * (1 - ALPHA) / 2000), (n_seeds, level)
+    exact = 1 / (n_seeds + 1) if 1 / (n_seeds + 1) <= ALPHA else 0.0
+    assert abs(level - exact) <= 3 * np.sqrt(ALPHA * (1 - ALPHA) / 2000), (n_seeds, level)

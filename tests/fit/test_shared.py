@@ -16,7 +16,10 @@ from gaitfractal.fit._posterior import condition_stats
 from gaitfractal.fit._shared import (
     condition_emulator,
     fit_shared,
+    shared_emulators,
+    shared_n_free,
     shared_r0,
+    shared_refinement,
     shared_start,
     shared_tables,
 )
@@ -109,3 +112,58 @@ def test_a_start_outside_the_design_falls_back_to_the_best_prior_draws(toy_fits)
     fit = fit_shared(conds, ems, dataclasses.replace(SETTINGS, steps=300, burn=100),
                      f0n=F0N, start={**start, "r0n": 199.0}, key=7)
     assert np.isfinite(fit.posterior.samples).all()
+
+
+def test_the_shared_refinement_narrows_the_emulators_error_and_keeps_the_truths(toy_fits):
+    table, conds, locals_, per_condition = toy_fits
+    ems = [condition_emulator(t, table, SETTINGS) for t in locals_]
+    start = shared_start(per_condition, [c.label for c in conds], f0n=F0N, B=100.0)
+    first = fit_shared(conds, ems, SETTINGS, f0n=F0N, start=start, B_max=200.0, key=7)
+    refinement = shared_refinement(first, conds, toy_simulate, SETTINGS, key=30)
+    per = SETTINGS.local_points + SETTINGS.check_points * SETTINGS.check_replicates
+    assert refinement.groupby("condition").size().tolist() == [per] * len(conds)
+    assert set(refinement["round"]) == {1}
+    checks = refinement[refinement.role == "check"]
+    assert (checks.groupby(["condition", "point"]).size() == SETTINGS.check_replicates).all()
+    # each condition's points sit at its pace, with r0 from the joint draws' pace law
+    for cond in conds:
+        assert (refinement.loc[refinement.condition == cond.label, "f0"] == cond.f0).all()
+    refined, regions, check = shared_emulators(conds, refinement, table, SETTINGS,
+                                               before=ems)
+    assert sorted(set(check["round"])) == [0, 1]
+    assert len(check) == 2 * len(conds) * len(ENGINE_STATS)
+    # the joint posterior's medians lie inside every condition's new region
+    med = first.start()
+    assert set(med) == set(first.posterior.names)
+    theta = np.array([[np.log(med["gamma"]), np.log(med["r0n"]), med["B"], np.log(med["C"]),
+                       *[np.log(med[f"A[{c.label}]"]) for c in conds]]])
+    for i, region in enumerate(regions):
+        assert region.contains(first.condition_phi(theta, i))[0]
+    final = fit_shared(conds, refined, SETTINGS, f0n=F0N, start=med, B_max=200.0, key=9,
+                       regions=regions, candidates=first.posterior.samples[::25])
+    s = final.summary.set_index("param")
+    for p, v in {"gamma": TRUTH["gamma"], "r0n/C": TRUTH["r0n"] / TRUTH["C"]}.items():
+        assert s.loc[p, "low"] <= v <= s.loc[p, "high"], (p, s.loc[p].to_dict())
+    for label, (_, A) in PACES.items():
+        assert s.loc[f"A[{label}]", "low"] <= A <= s.loc[f"A[{label}]", "high"], label
+    # inside the regions only: every draw's conditions are where their emulators learnt
+    for i, region in enumerate(regions):
+        assert region.contains(final.condition_phi(final.posterior.samples, i)).all()
+    text = shared_summary(shared_tables(final)[0], emulator=check)
+    assert "refined around the shared posterior" in text
+
+
+def test_a_smaller_t_exponent_widens_the_shared_intervals(toy_fits):
+    """n_free sets the t kernel's exponent (n - k + n_free) / 2: fewer free dimensions per
+    condition, a flatter likelihood, wider intervals (docs/method.md §4.3)."""
+    table, conds, locals_, per_condition = toy_fits
+    ems = [condition_emulator(t, table, SETTINGS) for t in locals_]
+    start = shared_start(per_condition, [c.label for c in conds], f0n=F0N, B=100.0)
+    widths = []
+    for n_free in (len(ENGINE_STATS), shared_n_free(len(conds)), 1.0):
+        fit = fit_shared(conds, ems, SETTINGS, f0n=F0N, start=start, B_max=200.0, key=7,
+                         n_free=n_free)
+        s = fit.summary.set_index("param")
+        widths.append(np.log(s.loc["gamma", "high"] / s.loc["gamma", "low"]))
+    assert widths[0] < widths[1] and widths[0] < widths[2], widths
+    assert shared_n_free(6) == pytest.approx(10 / 6)

@@ -237,7 +237,11 @@ def test_reproduced_values_scores_the_figure_subject_against_all_subjects(small_
     assert (cohort.joint_df, cohort.joint_df2) == (2, 3) and 0 <= cohort.joint_p <= 1
     assert "Holm over 3 paces" in cohort.joint_method
     assert joint[joint.setting == "paper"].joint_p.between(0, 1).all()
-    assert (joint[joint.setting == "paper"].joint_df2 == 14).all()  # 20 seeds - 6
+    # the model rows: the paper's rank among 20 seeds, p a multiple of 1/21
+    model = joint[joint.setting == "paper"]
+    assert model.joint_df2.isna().all() and (model.joint_df == 6).all()
+    assert np.allclose(model.joint_p * 21, np.round(model.joint_p * 21))
+    assert model.joint_method.str.contains("among 20 seeds").all()
     assert joint.loc[joint.setting != "data", "joint_power"].between(0, 1).all()
     assert (joint.joint_power_shift.loc[joint.setting != "data"] != "").all()
     t = reproduction_table(values, joint, k=K, alpha=ALPHA)

@@ -6,7 +6,7 @@
 - :mod:`~gaitfractal.estimators.dfa`: the DFA cross-check (MFDFA package);
 - :mod:`~gaitfractal.estimators.surrogates`: monofractal surrogates and their widths;
 - :mod:`~gaitfractal.estimators.stats`: the test statistics (surrogate test, joint
-  chi-square, Hotelling's predictive F, quantiles);
+  chi-square, Hotelling's one-sample F, the rank test of one more draw, quantiles);
 - :mod:`~gaitfractal.estimators.summary`: :func:`summarise`, the one path from a series
   to its statistics, and the surrogate row of a record;
 - :mod:`~gaitfractal.estimators.cohort`: per-condition histograms, subject bootstraps,
@@ -53,9 +53,10 @@ _HOMES = {
                    "multifractality_table", "verdict_groups"),
     ".reproduction": ("REPRODUCTION_SETTINGS", "reproduced_values"),
     ".stats": ("chi2_quantile", "empirical_test", "f_power", "holm", "hotelling_one_sample",
-               "joint_chi2", "joint_predictive", "normal_quantile", "permutation_test",
-               "PermutationResult", "shift_noncentrality", "sign_flip_test", "t_interval",
-               "t_quantile", "welch_interval", "wilson_interval"),
+               "joint_chi2", "normal_quantile", "permutation_test", "rank_predictive",
+               "rank_predictive_power", "PermutationResult", "shift_noncentrality",
+               "sign_flip_test", "t_interval", "t_quantile", "welch_interval",
+               "wilson_interval"),
     ".summary": ("STATISTICS", "Processed", "process", "summarise", "surrogate_summary"),
     ".surrogates": ("HURST_CLIP", "KIND_LABELS", "fgn_autocovariance",
                    "fgn_davies_harte", "fgn_hurst_for", "mrw_increments", "phase_randomised",

@@ -3,7 +3,7 @@
 :func:`reproduced_values` computes, from a run's per-record exponents and model ensembles,
 the numbers each published figure reports, with an uncertainty of a stated kind, and a
 joint test of each figure's numbers (:func:`~gaitfractal.estimators.stats.joint_chi2`,
-:func:`~gaitfractal.estimators.stats.joint_predictive`);
+:func:`~gaitfractal.estimators.stats.rank_predictive`);
 :func:`gaitfractal.report.reproduction_table` sets them beside the published values with
 the verdicts.
 """
@@ -29,7 +29,8 @@ from gaitfractal.estimators.stats import (
     holm,
     hotelling_one_sample,
     joint_chi2,
-    joint_predictive,
+    rank_predictive,
+    rank_predictive_power,
     shift_noncentrality,
 )
 from gaitfractal.paper import FIGURES, PUBLISHED
@@ -73,7 +74,8 @@ def _cohort_test(pseudo: Mapping[str, NDArray], paper: Mapping[str, Sequence[flo
             "shift": "1 between-subject SD in h0 and sigma at one pace",
             "method": (f"Hotelling T2 per pace on jackknife pseudo-values over "
                        f"{len(pseudo[pace])} subjects, F({df1}, {df2}); Holm over "
-                       f"{len(PACES)} paces (smallest adjusted p: {pace})")}
+                       f"{len(PACES)} paces (smallest adjusted p: {pace}); approximate: "
+                       "its level is somewhat above 0.05 (docs/method.md §6)")}
 
 
 def _membership_test(subjects: NDArray, noise: NDArray, paper: NDArray,
@@ -145,11 +147,13 @@ def reproduced_values(h_by_record: Mapping[str, ArrayLike], records: pd.DataFram
         h0 and sigma taken as uncorrelated), chi2(6). Cohort: per pace, Hotelling's
         one-sample F(2, n - 2) on the jackknife pseudo-values over subjects, Holm over the
         three paces. All subjects: is one of the subjects the paper's (the best-matching
-        subject's chi2(6) over both estimates' noise). Model: Hotelling's predictive F
-        test of the paper's six numbers as one more realisation, F(6, n - 6)
-        (:func:`~gaitfractal.estimators.stats.joint_predictive`). Also joint_df2 (NaN
-        for a chi2), joint_power and joint_power_shift (the power at level 0.05 against
-        that stated shift).
+        subject's chi2(6) over both estimates' noise). Model: the paper's six numbers as
+        one more realisation, by their rank among the n seeds' (Mahalanobis scores of
+        the n + 1 pooled; exact at any distribution, the smallest p 1 / (n + 1); the
+        statistic is the score, joint_df the 6 numbers)
+        (:func:`~gaitfractal.estimators.stats.rank_predictive`). Also joint_df2 (NaN
+        for a chi2 or the rank test), joint_power and joint_power_shift (the power at
+        level 0.05 against that stated shift).
     """
     summary = summary.set_index("record")
     rows, joint = [], []
@@ -247,12 +251,11 @@ def reproduced_values(h_by_record: Mapping[str, ArrayLike], records: pd.DataFram
             n = min(len(x) for x in per_pace)
             samples = np.hstack([x[:n] for x in per_pace])  # paces: independent seeds
             paper_m = _vector({pace: PUBLISHED[(fig.number, pace)] for pace in PACES})
-            f_stat, df1, df2, p_val = joint_predictive(samples, paper_m)
-            power = np.nan
-            if df2 > 0:
-                power = f_power(df1, df2, n / (n + 1) * shift_noncentrality(samples, 2.0),
-                                _POWER_LEVEL)
-            add_joint(fig.number, setting, f_stat, df1, p_val,
-                      f"Hotelling predictive F over {n} seeds, F({df1}, {df2})", df2=df2,
+            score, rank, total, p_val = rank_predictive(samples, paper_m)
+            power = rank_predictive_power(samples, 2.0, _POWER_LEVEL,
+                                          seed=100 * fig.number + len(joint))
+            add_joint(fig.number, setting, score, samples.shape[1], p_val,
+                      f"rank of the paper's numbers among {n} seeds' (Mahalanobis score "
+                      f"of the {total} pooled; exact, smallest p 1/{total}): rank {rank}",
                       power=power, shift="2 between-seed SDs in every number")
     return pd.DataFrame(rows), pd.DataFrame(joint)

@@ -3,8 +3,9 @@
 - :func:`empirical_test`: an observed statistic against surrogate values (z-score and
   one-sided empirical p-value; docs/method.md §5);
 - :func:`joint_chi2`: several differences with a known covariance, d' S^-1 d ~ chi2(p);
-- :func:`joint_predictive`: Hotelling's predictive F test of one new draw against a
-  sample (docs/method.md §6);
+- :func:`rank_predictive`: is one new draw a plausible further member of a sample, by
+  its rank among them (exact for any distribution), and :func:`rank_predictive_power`
+  (docs/method.md §6);
 - :func:`hotelling_one_sample`: a mean vector against a target, with the covariance
   estimated from the same n subjects (F(p, n - p)); :func:`holm` adjusts several such
   p-values; :func:`f_power` is the power of an F test against a stated shift
@@ -37,9 +38,10 @@ from numpy.typing import ArrayLike
 from gaitfractal._validation import as_series, check_int
 
 __all__ = ["PermutationResult", "chi2_quantile", "empirical_test", "f_power", "holm",
-           "hotelling_one_sample", "joint_chi2", "joint_predictive", "normal_quantile",
-           "permutation_test", "shift_noncentrality", "sign_flip_test", "t_interval", "t_quantile",
-           "welch_interval", "wilson_interval"]
+           "hotelling_one_sample", "joint_chi2", "normal_quantile", "permutation_test",
+           "rank_predictive", "rank_predictive_power", "shift_noncentrality",
+           "sign_flip_test", "t_interval", "t_quantile", "welch_interval",
+           "wilson_interval"]
 
 
 def empirical_test(observed: float, null: ArrayLike) -> tuple[float, float]:
@@ -106,26 +108,29 @@ def joint_chi2(difference: ArrayLike, cov: ArrayLike) -> tuple[float, int, float
     return stat, int(d.size), _chi2_sf(stat, d.size)
 
 
-def joint_predictive(samples: ArrayLike, target: ArrayLike) -> tuple[float, int, int, float]:
-    """Is ``target`` a plausible new draw from the distribution of ``samples``?
+def rank_predictive(samples: ArrayLike, target: ArrayLike) -> tuple[float, int, int, float]:
+    """Is ``target`` a plausible new draw from the distribution of ``samples``, by its
+    rank?
 
-    Hotelling's predictive test: with the sample mean m and covariance S of n draws of p
-    numbers, ``T2 = n / (n + 1) (x - m)' S^-1 (x - m)`` and
-    ``F = T2 (n - p) / (p (n - 1))`` follows F(p, n - p) for a Gaussian new draw x.
-    The paper shows one realisation of its model (and one subject), so its numbers are
-    compared with the spread of single realisations (seeds) or of single subjects.
+    The n draws and the target are pooled (n + 1 rows); each row's score is its squared
+    Mahalanobis distance from the pooled mean in the pooled covariance, a symmetric
+    function of the rows, so under the null (the target exchangeable with the draws:
+    one more realisation) the target's rank among the n + 1 scores is uniform and
+    ``p = #{scores >= the target's} / (n + 1)`` has level at most alpha for any
+    distribution (a conformal p-value; the smallest p is 1 / (n + 1)).
 
     Returns
     -------
-    F, df1, df2, p_value
-        NaN statistic and p when n <= p (too few draws to estimate S).
+    score, rank, n_total, p_value
+        The target's score, its rank from the top (1: the most extreme), n + 1, and p.
+        NaN score and p when n <= p (too few draws for the covariance).
 
     Examples
     --------
-    >>> draws = np.random.default_rng(0).standard_normal((40, 2))
-    >>> bool(joint_predictive(draws, [0.0, 0.0])[3] > 0.5)
-    True
-    >>> bool(joint_predictive(draws, [4.0, 4.0])[3] < 1e-3)
+    >>> draws = np.random.default_rng(0).standard_normal((19, 2))
+    >>> rank_predictive(draws, [9.0, 9.0])[1:]  # the most extreme of 20: p = 1 / 20
+    (1, 20, 0.05)
+    >>> bool(rank_predictive(draws, [0.0, 0.0])[3] > 0.5)
     True
     """
     x = np.asarray(samples, dtype=float)
@@ -134,11 +139,45 @@ def joint_predictive(samples: ArrayLike, target: ArrayLike) -> tuple[float, int,
         raise ValueError(f"samples must be (n, p) and target (p,), got {x.shape} and {t.shape}")
     n, p = x.shape
     if n <= p:
-        return float("nan"), p, n - p, float("nan")
-    d = t - x.mean(axis=0)
-    t2 = n / (n + 1) * float(d @ np.linalg.pinv(np.cov(x, rowvar=False)) @ d)
-    stat = t2 * (n - p) / (p * (n - 1))
-    return stat, p, n - p, _f_sf(stat, p, n - p)
+        return float("nan"), 0, n + 1, float("nan")
+    z = np.vstack([x, t])
+    d = z - z.mean(axis=0)
+    scores = np.einsum("ij,jk,ik->i", d, np.linalg.pinv(np.cov(z, rowvar=False)), d)
+    rank = int(np.sum(scores >= scores[-1] * (1 - 1e-12)))
+    return float(scores[-1]), rank, n + 1, rank / (n + 1)
+
+
+def rank_predictive_power(samples: ArrayLike, sds: float, level: float, *,
+                          n_mc: int = 2000, seed: int = 0) -> float:
+    """Power of :func:`rank_predictive` at ``level`` against a new draw shifted by
+    ``sds`` SDs in every number, for Gaussian draws with the covariance of ``samples``
+    (as many draws as ``samples`` has rows; ``n_mc`` Monte-Carlo cohorts of ``seed``).
+    Zero when even the smallest p, 1 / (n + 1), exceeds ``level``.
+
+    Examples
+    --------
+    >>> x = np.random.default_rng(1).standard_normal((20, 2))
+    >>> rank_predictive_power(x, 0.0, 0.05, n_mc=4000) < 0.07
+    True
+    >>> rank_predictive_power(x[:10], 3.0, 0.05)
+    0.0
+    """
+    x = np.asarray(samples, dtype=float)
+    n, p = x.shape
+    if n <= p:
+        return float("nan")
+    if 1.0 / (n + 1) > level:
+        return 0.0
+    cov = np.atleast_2d(np.cov(x, rowvar=False))
+    sd = np.sqrt(np.diag(cov))
+    chol = np.linalg.cholesky(cov + 1e-12 * np.diag(sd ** 2))
+    rng = np.random.default_rng(seed)
+    hits = 0
+    for _ in range(n_mc):
+        draws = rng.standard_normal((n, p)) @ chol.T
+        new = chol @ rng.standard_normal(p) + sds * sd
+        hits += rank_predictive(draws, new)[3] <= level
+    return hits / n_mc
 
 
 def hotelling_one_sample(values: ArrayLike, target: ArrayLike
