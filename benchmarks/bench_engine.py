@@ -45,7 +45,12 @@ from gaitfractal.fit._shared import (
 )
 from gaitfractal.model import SCPGParams
 from gaitfractal.paper import PACE_F0, PAPER_A
-from gaitfractal.settings import AnalysisSettings, CleaningSettings, EngineSettings
+from gaitfractal.settings import (
+    AnalysisSettings,
+    CleaningSettings,
+    EngineSettings,
+    FitSettings,
+)
 from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS
 
 BOUNDS = {"A": (0.25, 32.0), "gamma": (0.003, 0.1), "r0": (2.0, 400.0), "C": (5.0, 100.0),
@@ -60,6 +65,8 @@ SEED = 20031217
 ENGINE = EngineSettings(seed=SEED, length_min=BOUNDS["n_strides"][0],
                         length_max=BOUNDS["n_strides"][1], f0_min=BOUNDS["f0"][0],
                         f0_max=BOUNDS["f0"][1])
+#: ... and the shared fit's sampler (the pipeline's defaults).
+SHARED = FitSettings().shared_sampler(ENGINE)
 
 
 def _cohort(truth: dict, k: int, simulate, f0: float = PACE_F0["normal"]) -> pd.DataFrame:
@@ -113,14 +120,14 @@ def _shared(table, simulate, analysis, cleaning, base, n_jobs) -> str:
     start = shared_start(rows, [c.label for c in conds], f0n=f0n, B=base.B,
                          r0_max=ENGINE.r0_max)
     t0 = time.perf_counter()
-    first = fit_shared(conds, ems, ENGINE, f0n=f0n, start=start, key=5000)
+    first = fit_shared(conds, ems, SHARED, f0n=f0n, start=start, key=5000)
     t_first = time.perf_counter() - t0
     t0 = time.perf_counter()
     refinement = shared_refinement(first, conds, simulate, ENGINE, key=20_000)
     t_refine = time.perf_counter() - t0
     refined, regions, check = shared_emulators(conds, refinement, table, ENGINE, before=ems)
     t0 = time.perf_counter()
-    fit = fit_shared(conds, refined, ENGINE, f0n=f0n, start=first.start(), key=5001,
+    fit = fit_shared(conds, refined, SHARED, f0n=f0n, start=first.start(), key=5001,
                      regions=regions, candidates=first.posterior.samples[::25])
     t_final = time.perf_counter() - t0
     s = fit.summary.set_index("param")

@@ -6,11 +6,11 @@ strides, the paper's paces and A, gamma 0.02, r0n 25, B 50, C 25: the demo's tru
 own seeds, simulated and processed as the design's series are. Each goes through the
 engine as the pipeline runs it: every condition's refinement design and fit, the shared
 fit on those emulators (round 0), the shared refinement around that posterior and the
-shared fit on its emulators (round 1, the reported one), and the same fit with the t
-kernel's exponent nu = n instead of n - k + (6 + 4) / 6 (round 2, for comparison). Per
-cohort and parameter (gamma, r0n/C, B, the six A): the median, the 95 % interval,
-whether it holds the truth and the z-score (log median - log truth) / (log interval
-width / 3.92) (B on its own scale).
+shared fit on its emulators (round 1, the reported one), each with the shared fit's
+sampler (``fit_shared_walkers``, ``_steps``, ``_burn``). Per cohort and parameter
+(gamma, r0n/C, B, the six A): the median, the 95 % interval, whether it holds the truth
+and the z-score (log median - log truth) / (log interval width / 3.92) (B on its own
+scale).
 
 The verdict rule (written in docs/method.md §4.4 before the run): pooled over the nine
 parameters, the Wilson 95 % interval of the coverage overlaps [0.93, 0.97], and for
@@ -48,7 +48,12 @@ from gaitfractal.fit._shared import (
 from gaitfractal.io import settings_hash, write_table, write_text
 from gaitfractal.model import SCPGParams
 from gaitfractal.paper import PACE_F0, PAPER_A
-from gaitfractal.settings import AnalysisSettings, CleaningSettings, EngineSettings
+from gaitfractal.settings import (
+    AnalysisSettings,
+    CleaningSettings,
+    EngineSettings,
+    FitSettings,
+)
 from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS
 
 SEED = 20031224
@@ -56,6 +61,8 @@ BOUNDS_F0 = (0.6, 1.2)
 LENGTHS = (2500, 3500)
 ENGINE = EngineSettings(seed=SEED, length_min=1000.0, length_max=4000.0,
                         f0_min=BOUNDS_F0[0], f0_max=BOUNDS_F0[1])
+#: ... and the shared fit's sampler (the pipeline's defaults).
+SHARED = FitSettings().shared_sampler(ENGINE)
 OUT = Path("results/model")
 
 
@@ -113,8 +120,7 @@ def _summary(rows: pd.DataFrame, K: int, stamp: str, commit: str, seconds: float
               "[95 %] |", "|---|---|---|---|---|"]
     verdicts = []
     for rnd, g in rows.groupby("round"):
-        name = {0: "first (conditions' emulators)", 1: "reported (refined)",
-                2: "refined, t kernel nu = n"}[rnd]
+        name = {0: "first (conditions' emulators)", 1: "reported (refined)"}[rnd]
         groups = [(p, g[g.param == p]) for p in ("gamma", "r0n/C", "B")]
         groups.append(("six A", g[g.param.str.startswith("A[")]))
         groups.append(("all nine", g))
@@ -166,23 +172,19 @@ def main(argv: list[str] | None = None) -> int:
             ems.append(condition_emulator(local, table, ENGINE))
         start = shared_start(pd.DataFrame(medians), [c.label for c in conds], f0n=base.f0n,
                              B=base.B, r0_max=ENGINE.r0_max)
-        first = fit_shared(conds, ems, ENGINE, f0n=base.f0n, start=start, key=10_000)
+        first = fit_shared(conds, ems, SHARED, f0n=base.f0n, start=start, key=10_000)
         refinement = shared_refinement(first, conds, simulate, ENGINE, key=20_000)
         refined, regions, _ = shared_emulators(conds, refinement, table, ENGINE)
-        final = fit_shared(conds, refined, ENGINE, f0n=base.f0n, start=first.start(),
+        final = fit_shared(conds, refined, SHARED, f0n=base.f0n, start=first.start(),
                            key=12_000, regions=regions,
                            candidates=first.posterior.samples[::25])
-        plain = fit_shared(conds, refined, ENGINE, f0n=base.f0n, start=first.start(),
-                           key=12_000, regions=regions,
-                           candidates=first.posterior.samples[::25], n_free=4)
-        rows += (_rows(first, truth, k, 0) + _rows(final, truth, k, 1)
-                 + _rows(plain, truth, k, 2))
-        last = pd.DataFrame(rows[-2 * len(truth):-len(truth)])
+        rows += _rows(first, truth, k, 0) + _rows(final, truth, k, 1)
+        last = pd.DataFrame(rows[-len(truth):])
         print(f"cohort {k}: " + ", ".join(f"{r.param} {r.median:.3g} [{r.low:.3g}, {r.high:.3g}]"
                                           for r in last.itertuples()
                                           if not r.param.startswith("A[")), flush=True)
     seconds = time.perf_counter() - t0
-    stamp = settings_hash({"engine": repr(ENGINE), "model": repr(base),
+    stamp = settings_hash({"engine": repr(SHARED), "model": repr(base),
                            "analysis": repr(analysis), "cleaning": repr(cleaning),
                            "cohorts": args.cohorts, "seed": SEED})
     commit = _commit()

@@ -140,6 +140,9 @@ reproduction_alpha: 0.05        # joint test per figure: inconsistent when p < a
 fit_shared: false               # also fit gamma, r0n, B, C common to the six conditions, A per
                                 # condition
 fit_shared_B_max: 200           # shared fit: B uniform on [0, fit_shared_B_max]
+fit_shared_walkers: 64          # shared fit's sampler: walkers ...
+fit_shared_steps: 6000          # ... steps per walker ...
+fit_shared_burn: 2000           # ... of which discarded
 fit_ci_inflation: 1.24          # widens A_low..A_high in log A about its centre: the factor make
                                 # calibrate estimated (docs/method.md §4)
 

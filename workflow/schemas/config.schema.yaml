@@ -575,6 +575,22 @@ properties:
     default: 200
     description: Upper end of the shared fit's uniform prior on B (from 0; the pace law r0 = r0n
       [1 + B (f0 - f0n)^2]).
+  fit_shared_walkers:
+    type: integer
+    minimum: 22
+    default: 64
+    description: 'emcee walkers of the shared fit (its 10 parameters mix more slowly than a condition''s
+      4: docs/method.md §4.3).'
+  fit_shared_steps:
+    type: integer
+    minimum: 10
+    default: 6000
+    description: Steps per walker of the shared fit.
+  fit_shared_burn:
+    type: integer
+    minimum: 0
+    default: 2000
+    description: Steps per walker of the shared fit discarded as burn-in.
   fit_ci_inflation:
     type: number
     exclusiveMinimum: 0

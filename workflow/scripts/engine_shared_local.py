@@ -36,8 +36,8 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 p = snakemake.params
 db = snakemake.wildcards.database
-engine = EngineSettings.from_config(p.engine)
 settings = FitSettings.from_config(p.fit)
+engine = settings.shared_sampler(EngineSettings.from_config(p.engine))
 model = ModelSettings.from_config(p.model)
 analysis = AnalysisSettings.from_config(p.analysis)
 cleaning = cleaning_for(db, CleaningSettings.from_config(p.cleaning))

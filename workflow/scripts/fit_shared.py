@@ -31,8 +31,8 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 p = snakemake.params
 db = snakemake.wildcards.database
-engine = EngineSettings.from_config(p.engine)
 settings = FitSettings.from_config(p.fit)
+engine = settings.shared_sampler(EngineSettings.from_config(p.engine))
 observed = read_table(snakemake.input.summary)
 base = model_base(observed, ModelSettings.from_config(p.model))
 design = pd.concat([read_table(f) for f in snakemake.input.design], ignore_index=True)

@@ -3,6 +3,7 @@ inference engine and its calibration (docs/method.md §4, §6)."""
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any, ClassVar
@@ -160,6 +161,18 @@ class FitSettings(ConfigGroup):
         description=("Upper end of the shared fit's uniform prior on B (from 0; the pace law "
                      "r0 = r0n [1 + B (f0 - f0n)^2])."),
         comment="shared fit: B uniform on [0, fit_shared_B_max]")
+    shared_walkers: int = setting(
+        64, minimum=22,
+        description=("emcee walkers of the shared fit (its 10 parameters mix more slowly "
+                     "than a condition's 4: docs/method.md §4.3)."),
+        comment="shared fit's sampler: walkers ...")
+    shared_steps: int = setting(
+        6000, minimum=10,
+        description="Steps per walker of the shared fit.", comment="... steps per walker ...")
+    shared_burn: int = setting(
+        2000, minimum=0,
+        description="Steps per walker of the shared fit discarded as burn-in.",
+        comment="... of which discarded")
     ci_inflation: float = setting(
         1.24, exclusive_minimum=0,
         description=("Factor on the log-A half-width of the fit's intervals (A_low, A_high), "
@@ -189,6 +202,11 @@ class FitSettings(ConfigGroup):
         (('A', 'gamma', 'r0', 'C'), ('A', 'gamma'))
         """
         return parse_fit_params(self.params) if self.params else ENGINE_PARAMS
+
+    def shared_sampler(self, engine: EngineSettings) -> EngineSettings:
+        """``engine`` with the shared fit's sampler (walkers, steps, burn-in)."""
+        return dataclasses.replace(engine, walkers=self.shared_walkers,
+                                   steps=self.shared_steps, burn=self.shared_burn)
 
     @classmethod
     def subset(cls, config: Mapping[str, Any], *, shared: bool = False) -> dict[str, Any]:
