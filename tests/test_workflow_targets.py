@@ -118,6 +118,12 @@ def test_fit_shared_target(umwdb_run, umwdb_copy):
     assert sorted(set(check["round"])) == [0, 1] and check.condition.nunique() == 6
     assert (check["error_sd"] >= 0).all()
     assert "refined around the shared posterior" in (tables / "fit_shared.md").read_text()
+    # a fit key the designs do not depend on reruns the fits, not the shared refinement
+    again = run_snakemake(work, *umwdb_run.config, *SHARED, "fit_ci=0.9")
+    assert again.returncode == 0, again.stderr[-3000:]
+    ran = jobs_run(again)
+    assert ran.get("fit_shared") == 1 and ran.get("fit") == 1, ran
+    assert "engine_shared_local" not in ran and "engine_local" not in ran, ran
 
 
 def test_calibrate_target_and_the_synthetic_mirror(tmp_path):

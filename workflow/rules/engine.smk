@@ -74,9 +74,10 @@ rule engine_local:
         "../scripts/engine_local.py"
 
 
-# The shared fit's refinement (fit_shared=true): the shared fit on the conditions' own
-# emulators, then every condition's design points around that joint posterior (one job
-# per database, about 20 s with 2 threads for the demo's six conditions).
+# The shared fit's refinement (fit_shared=true): the conditions' posteriors and the shared
+# fit on their emulators (from the designs alone, so a fit key such as fit_ci does not
+# rerun it), then every condition's design points around that joint posterior (one job
+# per database, about 40 s with 2 threads for the demo's six conditions).
 rule engine_shared_local:
     input:
         summary="results/{database}/tables/holder_summary.tsv",
@@ -86,7 +87,6 @@ rule engine_shared_local:
             allow_missing=True,
         ),
         local=f"{ENGINE}/local.tsv",
-        fit="results/{database}/tables/fit_parameters.tsv",
     output:
         f"{ENGINE}/shared_local.tsv",
     log:
@@ -104,7 +104,12 @@ rule engine_shared_local:
         engine=EngineSettings.subset(config),
         design=EngineSettings.design_subset(config),
         code=ENGINE_CODE,
-        fit=FitSettings.subset(config, shared=True),
+        # the fit keys its posteriors depend on (fit_ci, the tables' keys: not)
+        fit={
+            k: v
+            for k, v in FitSettings.subset(config, shared=True).items()
+            if k == "fit_params" or k.startswith("fit_shared_")
+        },
         model=model_keys(),
         analysis=analysis_keys(),
         cleaning=CleaningSettings.subset(config),

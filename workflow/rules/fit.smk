@@ -153,7 +153,6 @@ rule fit_shared:
         ),
         local=f"{ENGINE}/local.tsv",
         shared_local=f"{ENGINE}/shared_local.tsv",
-        fit="results/{database}/tables/fit_parameters.tsv",
     output:
         params=report(
             "results/{database}/tables/fit_shared.tsv",

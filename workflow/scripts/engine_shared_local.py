@@ -13,6 +13,7 @@ import pandas as pd
 from gaitfractal.data import cleaning_for
 from gaitfractal.fit import (
     check_design,
+    condition_medians,
     design_stamp,
     first_shared_fit,
     model_base,
@@ -37,7 +38,7 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 p = snakemake.params
 db = snakemake.wildcards.database
 settings = FitSettings.from_config(p.fit)
-engine = settings.shared_sampler(EngineSettings.from_config(p.engine))
+engine = EngineSettings.from_config(p.engine)
 model = ModelSettings.from_config(p.model)
 analysis = AnalysisSettings.from_config(p.analysis)
 cleaning = cleaning_for(db, CleaningSettings.from_config(p.cleaning))
@@ -55,10 +56,12 @@ start = time.perf_counter()
 try:
     check_design(design, design_stamp({**p.design, **p.model, **p.analysis, **p.cleaning},
                                       database=db))
-    conds, _, first = first_shared_fit(
-        observed, read_table(snakemake.input.local), design, read_table(snakemake.input.fit),
-        engine, base=model_base(observed, model), B_max=settings.shared_B_max,
-        ci=settings.ci)
+    local = read_table(snakemake.input.local)
+    base = model_base(observed, model)
+    starts = condition_medians(observed, design, local, engine, base=base, free=settings.free)
+    conds, _, first = first_shared_fit(observed, local, design, starts,
+                                       settings.shared_sampler(engine), base=base,
+                                       B_max=settings.shared_B_max, ci=settings.ci)
     if engine.rounds:
         table = shared_refinement(first, [s for _, s, _ in conds], simulate, engine,
                                   key=20_000)

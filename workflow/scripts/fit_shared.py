@@ -13,6 +13,7 @@ import pandas as pd
 from gaitfractal.figures import save_figure, shared_fit_figure
 from gaitfractal.fit import (
     check_design,
+    condition_medians,
     design_stamp,
     first_shared_fit,
     fit_shared,
@@ -32,7 +33,7 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 p = snakemake.params
 db = snakemake.wildcards.database
 settings = FitSettings.from_config(p.fit)
-engine = settings.shared_sampler(EngineSettings.from_config(p.engine))
+engine = EngineSettings.from_config(p.engine)
 observed = read_table(snakemake.input.summary)
 base = model_base(observed, ModelSettings.from_config(p.model))
 design = pd.concat([read_table(f) for f in snakemake.input.design], ignore_index=True)
@@ -40,9 +41,11 @@ start = time.perf_counter()
 try:
     check_design(design, design_stamp({**p.design, **p.model, **p.analysis, **p.cleaning},
                                       database=db))
-    conds, _, result = first_shared_fit(
-        observed, read_table(snakemake.input.local), design, read_table(snakemake.input.fit),
-        engine, base=base, B_max=settings.shared_B_max, ci=settings.ci)
+    local = read_table(snakemake.input.local)
+    starts = condition_medians(observed, design, local, engine, base=base, free=settings.free)
+    sampler = settings.shared_sampler(engine)
+    conds, _, result = first_shared_fit(observed, local, design, starts, sampler, base=base,
+                                        B_max=settings.shared_B_max, ci=settings.ci)
     labels = [c.label for c, _, _ in conds]
     refinement = read_table(snakemake.input.shared_local)
     check = pd.DataFrame()
@@ -50,7 +53,7 @@ try:
         stats = [s for _, s, _ in conds]
         emulators, regions, check = shared_emulators(stats, refinement, design, engine,
                                                      before=[e for _, _, e in conds])
-        result = fit_shared(stats, emulators, engine, f0n=base.f0n, start=result.start(),
+        result = fit_shared(stats, emulators, sampler, f0n=base.f0n, start=result.start(),
                             B_max=settings.shared_B_max, ci=settings.ci, key=12_000,
                             regions=regions, candidates=result.posterior.samples[::25])
 except ValueError as err:  # the reason on the console too, not only in the log

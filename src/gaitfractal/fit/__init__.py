@@ -54,7 +54,8 @@ _HOMES = {
         "CohortFit", "FitResult", "PaperModelFit", "cohort_tables",
     ),
     "._shared": (
-        "SharedFit", "condition_emulator", "first_shared_fit", "fit_shared",
+        "SharedFit", "condition_emulator", "condition_medians", "first_shared_fit",
+        "fit_shared",
         "shared_conditions", "shared_emulators", "shared_n_free", "shared_r0",
         "shared_refinement", "shared_start", "shared_tables",
     ),

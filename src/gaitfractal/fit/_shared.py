@@ -37,6 +37,7 @@ from gaitfractal.fit._engine import (
     build_emulator,
     design_region,
     engine_conditions,
+    fit_data_engine,
     posterior_points,
 )
 from gaitfractal.fit._posterior import (
@@ -52,7 +53,8 @@ from gaitfractal.model import SCPGParams
 from gaitfractal.settings import EngineSettings
 from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS, SHARED_PARAMS
 
-__all__ = ["SharedFit", "condition_emulator", "first_shared_fit", "fit_shared",
+__all__ = ["SharedFit", "condition_emulator", "condition_medians", "first_shared_fit",
+           "fit_shared",
            "shared_conditions", "shared_emulators", "shared_n_free", "shared_r0",
            "shared_refinement", "shared_start", "shared_tables"]
 
@@ -401,3 +403,20 @@ def first_shared_fit(observed: pd.DataFrame, local: pd.DataFrame, design: pd.Dat
     fit = fit_shared([s for _, s, _ in conds], [e for _, _, e in conds], settings,
                      f0n=base.f0n, start=start, B_max=B_max, ci=ci, key=key)
     return conds, start, fit
+
+
+def condition_medians(observed: pd.DataFrame, design: pd.DataFrame, local: pd.DataFrame,
+                      settings: EngineSettings, *, base: SCPGParams,
+                      free: Sequence[str] = ENGINE_PARAMS) -> pd.DataFrame:
+    """Each condition's posterior medians of (A, gamma, r0, C) and its f0, from its designs
+    (:func:`~gaitfractal.fit.fit_data_engine`, the fit job's posteriors, without the
+    per-subject fits): the shared fit's start (:func:`shared_start`), computed from the
+    designs alone so that the shared refinement does not wait for, or rerun with, the fit
+    job's outputs."""
+    rows = []
+    for cdata, fit, _ in fit_data_engine(observed, design, local, settings, free=free,
+                                         base=base, subjects=False):
+        med = fit.summary.set_index("param")["median"]
+        rows.append({"condition": cdata.label, "f0": cdata.f0,
+                     **{p: float(med[p]) for p in ENGINE_PARAMS}})
+    return pd.DataFrame(rows)
