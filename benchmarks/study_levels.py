@@ -120,14 +120,15 @@ def cohort(reps: int, rng) -> list[dict]:
         truth[kind] = {p: value for p in PACES}
     rows = []
     for n in (5, 10, 20):
-        row = {"test": "cohort figure: Hotelling per pace on jackknife pseudo-values, Holm",
+        row = {"test": ("cohort figure: Hotelling per pace on jackknife pseudo-values, "
+                        "bootstrap p, Holm"),
                "n": f"{n} subjects"}
         for kind in ("gauss", "t3"):
             hits = []
             for _ in range(reps):
                 h, records = _cohort(rng, kind, n)
                 pseudo = cohort_jackknife(h, records, metronome=False, bin_width=0.02)
-                hits.append(_cohort_test(pseudo, truth[kind])["p"] <= ALPHA)
+                hits.append(_cohort_test(pseudo, truth[kind], rng=rng, power=False)["p"] <= ALPHA)
             row[kind] = np.mean(hits)
         shifted, between = [], []
         for _ in range(reps):
@@ -136,7 +137,7 @@ def cohort(reps: int, rng) -> list[dict]:
             sd = pseudo["slow"].std(axis=0, ddof=1)
             target = dict(truth["gauss"])
             target["slow"] = tuple(np.asarray(target["slow"]) + sd)
-            shifted.append(_cohort_test(pseudo, target)["p"] <= ALPHA)
+            shifted.append(_cohort_test(pseudo, target, rng=rng, power=False)["p"] <= ALPHA)
             between.append(sd)
         row["power"] = np.mean(shifted)
         row["shift"] = "1 between-subject SD in h0 and sigma at one pace"

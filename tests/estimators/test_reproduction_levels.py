@@ -1,9 +1,9 @@
 """Level tests of the reproduction's joint tests at the sizes the pipeline uses them:
-the cohort figures' Hotelling test on jackknife pseudo-values (5-20 subjects, Gaussian
-and heavy-tailed subjects), the best-matching-subject test of the single-subject
-figures, and the model rows' rank test (docs/method.md §6). Under each null a test
-rejects at most 5 % of the time within Monte-Carlo error; the old chi2 with a bootstrap
-covariance taken as known rejected far more often."""
+the cohort figures' Hotelling test on jackknife pseudo-values with its studentized
+bootstrap (5-20 subjects, Gaussian and heavy-tailed subjects), the best-matching-subject
+test of the single-subject figures, and the model rows' rank test (docs/method.md §6).
+Under each null a test rejects at most 5 % of the time within Monte-Carlo error; the old
+chi2 with a bootstrap covariance taken as known rejected far more often."""
 
 from __future__ import annotations
 
@@ -12,9 +12,9 @@ import pandas as pd
 import pytest
 
 from gaitfractal.conditions import PACES
-from gaitfractal.estimators import cohort_jackknife, hotelling_one_sample, rank_predictive
+from gaitfractal.estimators import cohort_jackknife, hotelling_bootstrap, rank_predictive
 from gaitfractal.estimators.cohort import condition_histograms
-from gaitfractal.estimators.reproduction import _cohort_test, _membership_test
+from gaitfractal.estimators.reproduction import COHORT_BOOT, _cohort_test, _membership_test
 
 ALPHA = 0.05
 BIN = 0.02
@@ -64,15 +64,16 @@ def test_the_cohort_test_holds_its_level(population, kind, n, reps):
         h, records = _cohort(rng, kind, n)
         pseudo = cohort_jackknife(h, records, metronome=False, bin_width=BIN)
         truth = population[kind]
-        per_pace += [hotelling_one_sample(pseudo[p], np.asarray(truth[p]))[3] <= ALPHA
-                     for p in PACES]
-        holm_joint.append(_cohort_test(pseudo, truth)["p"] <= ALPHA)
+        per_pace += [hotelling_bootstrap(pseudo[p], np.asarray(truth[p]), n_boot=COHORT_BOOT,
+                                         rng=rng)[1] <= ALPHA for p in PACES]
+        holm_joint.append(_cohort_test(pseudo, truth, rng=rng, power=False)["p"] <= ALPHA)
     level = float(np.mean(per_pace))
     mc = 3 * np.sqrt(ALPHA * (1 - ALPHA) / len(per_pace))
-    # the jackknife's Hotelling test is approximate: allowed 2 points above 5 % on top of
-    # the Monte-Carlo error (the known-covariance chi2 it replaces: 61-84 % at n = 10)
-    assert level <= ALPHA + 0.02 + mc, (kind, n, level)
-    assert float(np.mean(holm_joint)) <= ALPHA + 0.02 + mc, (kind, n)
+    # within the Monte-Carlo error of 5 % (F(2, n - 2) on the same pseudo-values: 0.06-0.09,
+    # the known-covariance chi2 before it: 61-84 % at n = 10)
+    assert level <= ALPHA + mc, (kind, n, level)
+    assert float(np.mean(holm_joint)) <= ALPHA + 3 * np.sqrt(ALPHA * (1 - ALPHA) / reps), (
+        kind, n)
 
 
 @pytest.mark.parametrize("subjects", ["gauss", "t3"])

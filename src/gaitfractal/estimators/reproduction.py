@@ -25,13 +25,13 @@ from gaitfractal.estimators.cohort import (
 )
 from gaitfractal.estimators.stats import (
     chi2_quantile,
-    f_power,
     holm,
+    hotelling_bootstrap,
+    hotelling_bootstrap_power,
     hotelling_one_sample,
     joint_chi2,
     rank_predictive,
     rank_predictive_power,
-    shift_noncentrality,
 )
 from gaitfractal.paper import FIGURES, PUBLISHED
 
@@ -51,31 +51,38 @@ def _vector(values: Mapping[str, Sequence[float]]) -> NDArray[np.float64]:
 _POWER_LEVEL = 0.05
 
 
-def _cohort_test(pseudo: Mapping[str, NDArray], paper: Mapping[str, Sequence[float]]
-                 ) -> dict[str, object]:
-    """The cohort figure's joint test: per pace, Hotelling's one-sample test of the
-    (h0, sigma) pseudo-values against the paper's pair, F(2, n - 2); Holm over the
-    paces; the power against a shift of one between-subject SD of h0 and of sigma at
-    one pace (Bonferroni level, Holm's first step)."""
-    tests = {pace: hotelling_one_sample(pseudo[pace], np.asarray(paper[pace], float))
-             for pace in PACES}
-    adjusted = holm([t[3] for t in tests.values()])
-    if not np.all(np.isfinite(adjusted)):
-        n = min(len(v) for v in pseudo.values())
+#: Resamples of the cohort test's studentized bootstrap (its smallest p: 1 / 1000).
+COHORT_BOOT = 999
+
+
+def _cohort_test(pseudo: Mapping[str, NDArray], paper: Mapping[str, Sequence[float]], *,
+                 rng: np.random.Generator, n_boot: int = COHORT_BOOT,
+                 power: bool = True) -> dict[str, object]:
+    """The cohort figure's joint test: per pace, Hotelling's T2 of the (h0, sigma)
+    pseudo-values against the paper's pair, referred to its studentized bootstrap over
+    subjects (:func:`~gaitfractal.estimators.stats.hotelling_bootstrap`; the F(2, n - 2)
+    statistic is printed); Holm over the paces; the power against a shift of one
+    between-subject SD of h0 and of sigma at one pace (Bonferroni level, Holm's first
+    step), by Monte-Carlo of the test itself (skipped, NaN, without ``power``)."""
+    n = min(len(v) for v in pseudo.values())
+    if n <= 2:
         return {"stat": np.nan, "df": 2, "df2": n - 2, "p": np.nan, "power": np.nan,
                 "method": f"too few subjects ({n}) for a joint test of 2 numbers per pace"}
+    tests = {pace: hotelling_bootstrap(pseudo[pace], np.asarray(paper[pace], float),
+                                       n_boot=n_boot, rng=rng) for pace in PACES}
+    adjusted = holm([t[1] for t in tests.values()])
     worst = int(np.argmin(adjusted))
     pace = PACES[worst]
-    F, df1, df2, _ = tests[pace]
-    powers = [f_power(2, len(v) - 2, len(v) * shift_noncentrality(v, 1.0),
-                      _POWER_LEVEL / len(PACES)) for v in pseudo.values()]
+    F, df1, df2, _ = hotelling_one_sample(pseudo[pace], np.asarray(paper[pace], float))
+    powers = [hotelling_bootstrap_power(v, 1.0, _POWER_LEVEL / len(PACES), seed=i)
+              if power else np.nan for i, v in enumerate(pseudo.values())]
     return {"stat": F, "df": df1, "df2": df2, "p": float(adjusted[worst]),
             "power": float(np.median(powers)),
             "shift": "1 between-subject SD in h0 and sigma at one pace",
-            "method": (f"Hotelling T2 per pace on jackknife pseudo-values over "
-                       f"{len(pseudo[pace])} subjects, F({df1}, {df2}); Holm over "
-                       f"{len(PACES)} paces (smallest adjusted p: {pace}); approximate: "
-                       "its level is somewhat above 0.05 (docs/method.md §6)")}
+            "method": (f"Hotelling F({df1}, {df2}) per pace on jackknife pseudo-values over "
+                       f"{len(pseudo[pace])} subjects, p from its studentized bootstrap "
+                       f"over subjects ({n_boot} resamples); Holm over {len(PACES)} paces "
+                       f"(smallest adjusted p: {pace})")}
 
 
 def _membership_test(subjects: NDArray, noise: NDArray, paper: NDArray,
@@ -145,10 +152,11 @@ def reproduced_values(h_by_record: Mapping[str, ArrayLike], records: pd.DataFram
         One row per (figure, setting): joint_statistic, joint_df, joint_p, joint_method.
         Single subject: sum of z^2 with the estimator noise (paces are different records,
         h0 and sigma taken as uncorrelated), chi2(6). Cohort: per pace, Hotelling's
-        one-sample F(2, n - 2) on the jackknife pseudo-values over subjects, Holm over the
-        three paces. All subjects: is one of the subjects the paper's (the best-matching
-        subject's chi2(6) over both estimates' noise). Model: the paper's six numbers as
-        one more realisation, by their rank among the n seeds' (Mahalanobis scores of
+        one-sample F(2, n - 2) statistic on the jackknife pseudo-values over subjects, its
+        p from the studentized bootstrap over subjects, Holm over the three paces. All
+        subjects: is one of the subjects the paper's (the best-matching subject's chi2(6)
+        over both estimates' noise). Model: the paper's six numbers as one more
+        realisation, by their rank among the n seeds' (Mahalanobis scores of
         the n + 1 pooled; exact at any distribution, the smallest p 1 / (n + 1); the
         statistic is the score, joint_df the 6 numbers)
         (:func:`~gaitfractal.estimators.stats.rank_predictive`). Also joint_df2 (NaN
@@ -235,7 +243,8 @@ def reproduced_values(h_by_record: Mapping[str, ArrayLike], records: pd.DataFram
         pseudo = cohort_jackknife(h_by_record, records, metronome=metronome,
                                   bin_width=bin_width)
         for number in fig_cohort:
-            c = _cohort_test(pseudo, {pace: PUBLISHED[(number, pace)] for pace in PACES})
+            c = _cohort_test(pseudo, {pace: PUBLISHED[(number, pace)] for pace in PACES},
+                             rng=rng)
             add_joint(number, "data", c["stat"], c["df"], c["p"], c["method"], df2=c["df2"],
                       power=c["power"], shift=c.get("shift", ""))
     model = [f for f in FIGURES.values() if f.published and f.source == "model"]

@@ -7,9 +7,10 @@
   its rank among them (exact for any distribution), and :func:`rank_predictive_power`
   (docs/method.md §6);
 - :func:`hotelling_one_sample`: a mean vector against a target, with the covariance
-  estimated from the same n subjects (F(p, n - p)); :func:`holm` adjusts several such
-  p-values; :func:`f_power` is the power of an F test against a stated shift
-  (docs/method.md §6);
+  estimated from the same n subjects (F(p, n - p)); :func:`hotelling_bootstrap`, the
+  same statistic referred to its studentized bootstrap over the rows (for rows that are
+  not Gaussian), with :func:`hotelling_bootstrap_power`; :func:`holm` adjusts several
+  such p-values (docs/method.md §6);
 - :func:`permutation_test`, :func:`sign_flip_test`: two groups of subjects, or paired
   differences, compared by permutation over subjects, exact where the arrangements are few
   (docs/method.md §2);
@@ -37,11 +38,11 @@ from numpy.typing import ArrayLike
 
 from gaitfractal._validation import as_series, check_int
 
-__all__ = ["PermutationResult", "chi2_quantile", "empirical_test", "f_power", "holm",
-           "hotelling_one_sample", "joint_chi2", "normal_quantile", "permutation_test",
-           "rank_predictive", "rank_predictive_power", "shift_noncentrality",
-           "sign_flip_test", "t_interval", "t_quantile", "welch_interval",
-           "wilson_interval"]
+__all__ = ["PermutationResult", "chi2_quantile", "empirical_test", "holm",
+           "hotelling_bootstrap", "hotelling_bootstrap_power", "hotelling_one_sample",
+           "joint_chi2", "normal_quantile", "permutation_test",
+           "rank_predictive", "rank_predictive_power", "sign_flip_test", "t_interval",
+           "t_quantile", "welch_interval", "wilson_interval"]
 
 
 def empirical_test(observed: float, null: ArrayLike) -> tuple[float, float]:
@@ -106,6 +107,79 @@ def joint_chi2(difference: ArrayLike, cov: ArrayLike) -> tuple[float, int, float
                          f"{d.shape} and {cov.shape}")
     stat = float(d @ np.linalg.pinv(cov) @ d)
     return stat, int(d.size), _chi2_sf(stat, d.size)
+
+
+def _t2(values: np.ndarray, centre: np.ndarray) -> np.ndarray:
+    """Hotelling's T2 of the last two axes' rows (..., n, p) about ``centre`` (..., p)."""
+    n = values.shape[-2]
+    m = values.mean(axis=-2)
+    r = values - m[..., None, :]
+    S = np.einsum("...ni,...nj->...ij", r, r) / (n - 1)
+    d = m - centre
+    return n * np.einsum("...i,...ij,...j->...", d, np.linalg.pinv(S), d)
+
+
+def hotelling_bootstrap(values: ArrayLike, target: ArrayLike, *, n_boot: int,
+                        rng: np.random.Generator) -> tuple[float, float]:
+    """Is the mean of n rows equal to ``target``? Hotelling's T2 referred to its
+    studentized bootstrap: the rows resampled with replacement ``n_boot`` times, each
+    resample's T2 about the rows' own mean; ``p = (1 + #{T2* >= T2}) / (n_boot + 1)``.
+    Where the rows are skewed (jackknife pseudo-values of a fitted width) F(p, n - p)
+    rejects too often; this reference does not (conservative at 5-10 rows: docs/method.md
+    §6).
+
+    Returns
+    -------
+    T2, p_value
+        NaN when n <= p.
+
+    Examples
+    --------
+    >>> rng = np.random.default_rng(0)
+    >>> x = rng.standard_normal((12, 2))
+    >>> bool(hotelling_bootstrap(x, [0.0, 0.0], n_boot=499, rng=rng)[1] > 0.05)
+    True
+    >>> hotelling_bootstrap(x + 3.0, [0.0, 0.0], n_boot=499, rng=rng)[1]
+    0.002
+    """
+    x = np.asarray(values, dtype=float)
+    t = np.asarray(target, dtype=float)
+    n, p = x.shape
+    if n <= p:
+        return float("nan"), float("nan")
+    observed = float(_t2(x, t))
+    resampled = _t2(x[rng.integers(n, size=(n_boot, n))], x.mean(axis=0))
+    return observed, float((1 + np.sum(resampled >= observed)) / (n_boot + 1))
+
+
+def hotelling_bootstrap_power(values: ArrayLike, sds: float, level: float, *,
+                              n_mc: int = 400, n_boot: int = 199, seed: int = 0) -> float:
+    """Power of :func:`hotelling_bootstrap` at ``level`` against a mean shifted by
+    ``sds`` SDs in every number, for Gaussian rows with the covariance of ``values``
+    (as many rows; ``n_mc`` Monte-Carlo cohorts, ``n_boot`` resamples each, stream
+    ``seed``).
+
+    Examples
+    --------
+    >>> x = np.random.default_rng(1).standard_normal((10, 2))
+    >>> hotelling_bootstrap_power(x, 0.0, 0.05) < 0.08
+    True
+    """
+    x = np.asarray(values, dtype=float)
+    n, p = x.shape
+    if n <= p:
+        return float("nan")
+    cov = np.atleast_2d(np.cov(x, rowvar=False))
+    sd = np.sqrt(np.diag(cov))
+    chol = np.linalg.cholesky(cov + 1e-12 * np.diag(sd ** 2))
+    rng = np.random.default_rng(seed)
+    rows = rng.standard_normal((n_mc, n, p)) @ chol.T + sds * sd  # the null mean: 0
+    observed = _t2(rows, np.zeros(p))
+    idx = rng.integers(n, size=(n_mc, n_boot, n))
+    resampled = _t2(np.take_along_axis(rows[:, None, :, :], idx[..., None], axis=2),
+                    rows.mean(axis=1)[:, None, :])
+    pvals = (1 + np.sum(resampled >= observed[:, None], axis=1)) / (n_boot + 1)
+    return float(np.mean(pvals <= level))
 
 
 def rank_predictive(samples: ArrayLike, target: ArrayLike) -> tuple[float, int, int, float]:
@@ -219,21 +293,6 @@ def hotelling_one_sample(values: ArrayLike, target: ArrayLike
     return stat, p, n - p, _f_sf(stat, p, n - p)
 
 
-def shift_noncentrality(values: ArrayLike, sds: float) -> float:
-    """``1' R^-1 1 sds^2``: the Mahalanobis size of a shift of ``sds`` SDs in every number,
-    R the correlation of the rows of ``values`` (multiply by the test's n, or
-    n / (n + 1), for its noncentrality in :func:`f_power`).
-
-    Examples
-    --------
-    >>> round(shift_noncentrality(np.random.default_rng(0).standard_normal((500, 2)), 1.0), 1)
-    2.0
-    """
-    corr = np.atleast_2d(np.corrcoef(np.asarray(values, dtype=float), rowvar=False))
-    ones = np.ones(corr.shape[0])
-    return float(ones @ np.linalg.pinv(corr) @ ones) * sds ** 2
-
-
 def holm(p_values: ArrayLike) -> np.ndarray:
     """Holm's step-down adjustment of several p-values (family-wise error at any
     dependence); NaN stays NaN.
@@ -252,22 +311,6 @@ def holm(p_values: ArrayLike) -> np.ndarray:
         running = max(running, min(1.0, (m - i) * p[j]))
         out[j] = running
     return out
-
-
-def f_power(df1: int, df2: int, noncentrality: float, level: float) -> float:
-    """Power of an F(df1, df2) test at ``level`` against a shift of noncentrality
-    ``noncentrality`` (the probability that the noncentral F exceeds the test's critical
-    value).
-
-    Examples
-    --------
-    >>> round(f_power(2, 8, 10.0, 0.05), 2)
-    0.64
-    """
-    if not (df2 > 0 and np.isfinite(noncentrality)):
-        return float("nan")
-    crit = float(scipy.special.fdtri(df1, df2, 1.0 - level))
-    return float(1.0 - scipy.special.ncfdtr(df1, df2, noncentrality, crit))
 
 
 def wilson_interval(successes: int, n: int, level: float = 0.95) -> tuple[float, float]:
