@@ -118,3 +118,26 @@ def test_the_model_rows_rank_test_holds_its_level(kind, n_seeds):
     level = float(np.mean(rejected))
     exact = 1 / (n_seeds + 1) if 1 / (n_seeds + 1) <= ALPHA else 0.0
     assert abs(level - exact) <= 3 * np.sqrt(ALPHA * (1 - ALPHA) / 2000), (n_seeds, level)
+
+
+def test_the_single_subject_chi2_holds_its_level_at_the_pipelines_surrogates():
+    """One subject's six numbers against the paper's: sum of z^2 over the estimator noise,
+    chi2(6), the noise SDs measured on the pipeline's 100 fGn surrogates per record
+    (``surrogates_n``). Under the null (the paper's numbers are the record's, the estimate
+    off by the estimator's noise) it rejects 5 % of the time within Monte-Carlo error.
+    The noise is Gaussian here, as in the membership test: each number is a fit to
+    thousands of local exponents. With t3 noise of the same SD it would reject 12 %
+    (measured): the chi2 relies on that Gaussian noise (docs/method.md §6)."""
+    from gaitfractal.estimators import joint_chi2
+    from gaitfractal.settings import SurrogateSettings
+
+    n_surrogates = SurrogateSettings().n
+    rng = np.random.default_rng(77)
+    sd = np.array([0.04, 0.005] * 3)
+    rejected = []
+    for _ in range(2000):
+        estimate = sd * rng.standard_normal(6)  # the truth (the paper's) at 0
+        measured = (sd * rng.standard_normal((n_surrogates, 6))).std(axis=0, ddof=1)
+        rejected.append(joint_chi2(estimate, np.diag(measured ** 2))[2] <= ALPHA)
+    level = float(np.mean(rejected))
+    assert abs(level - ALPHA) <= 3 * np.sqrt(ALPHA * (1 - ALPHA) / 2000), level
