@@ -138,6 +138,20 @@ def test_a_flat_likelihood_is_reported_as_prior_only():
     assert bool(post.summary().prior_only.iloc[0])
 
 
+def test_a_likelihood_open_towards_one_end_is_reported_at_the_prior_edge():
+    """Data that bound a parameter from above only (the free walks' A): the interval
+    reaches the prior's lower end and is flagged as a bound, not prior-only; a bounded
+    one is not flagged."""
+    open_low = Problem(("a",), np.array([0.0]), np.array([10.0]),
+                       lambda t: np.where(t[:, 0] < 3.0, 0.0, -0.5 * (t[:, 0] - 3.0) ** 2 / 0.1))
+    s = sample_posterior(open_low, n_walkers=8, n_steps=1500, burn=300, seed=2).summary()
+    assert bool(s.prior_edge.iloc[0]) and not bool(s.prior_only.iloc[0])
+    bounded = Problem(("a",), np.array([0.0]), np.array([10.0]),
+                      lambda t: -0.5 * (t[:, 0] - 5.0) ** 2 / 0.25)
+    s = sample_posterior(bounded, n_walkers=8, n_steps=1500, burn=300, seed=2).summary()
+    assert not bool(s.prior_edge.iloc[0])
+
+
 class _LinearEmulator:
     """A known linear model of two statistics in one parameter, for coverage on cohorts."""
 

@@ -245,7 +245,7 @@ def _summary(post: Posterior, ci: float, fixed: Mapping[str, float]) -> pd.DataF
     fixed. Values in natural units."""
     s = post.summary(ci).assign(fixed=False)
     rows = [{"param": p, "median": np.log(v), "low": np.log(v), "high": np.log(v),
-             "sd_over_prior": 0.0, "prior_only": False, "fixed": True}
+             "sd_over_prior": 0.0, "prior_only": False, "prior_edge": False, "fixed": True}
             for p, v in fixed.items() if p not in post.names]
     names = list(post.names)
     log_r0 = (post.samples[:, names.index("r0")] if "r0" in names
@@ -259,7 +259,7 @@ def _summary(post: Posterior, ci: float, fixed: Mapping[str, float]) -> pd.DataF
     sd_ratio = ratio.std() / np.sqrt(width / 12.0) if width else 0.0
     rows.append({"param": "r0/C", "median": q[0], "low": q[1], "high": q[2],
                  "sd_over_prior": sd_ratio, "prior_only": bool(sd_ratio > 0.7),
-                 "fixed": not width})
+                 "prior_edge": False, "fixed": not width})
     s = pd.concat([s, pd.DataFrame(rows)], ignore_index=True)
     for col in ("median", "low", "high"):
         s[col] = np.exp(s[col])

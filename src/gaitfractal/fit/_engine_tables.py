@@ -65,17 +65,11 @@ def _stat_columns(fit: EngineFit, cond: ConditionStats) -> dict[str, float]:
     return out
 
 
-def _edges(summary: pd.DataFrame, post: Posterior, *, margin: float = 0.02) -> str:
-    """The free parameters whose interval reaches within ``margin`` of the log prior
-    range of an end of the prior ("A", "A,gamma", ...): only bounds."""
-    out = []
+def _edges(summary: pd.DataFrame, post: Posterior) -> str:
+    """The free parameters whose interval reaches an end of the prior ("A", "A,gamma",
+    ...; ``prior_edge`` of :meth:`Posterior.summary`): only bounds."""
     s = summary.set_index("param")
-    for j, p in enumerate(post.names):
-        width = post.hi[j] - post.lo[j]
-        lo, hi = np.log(s.loc[p, "low"]), np.log(s.loc[p, "high"])
-        if lo <= post.lo[j] + margin * width or hi >= post.hi[j] - margin * width:
-            out.append(p)
-    return ",".join(out)
+    return ",".join(p for p in post.names if bool(s.loc[p, "prior_edge"]))
 
 
 def fit_tables(fits: Sequence[tuple[ConditionData, EngineFit, pd.DataFrame]],

@@ -288,14 +288,20 @@ class Posterior:
     hi: NDArray[np.float64]
     diagnostics: dict[str, float] = field(default_factory=dict)
 
-    def summary(self, ci: float = 0.95, *, prior_ratio: float = 0.7) -> pd.DataFrame:
+    def summary(self, ci: float = 0.95, *, prior_ratio: float = 0.7,
+                edge_margin: float = 0.02) -> pd.DataFrame:
         """Per parameter: median, the central ``ci`` interval, the posterior SD over the
-        prior's, and ``prior_only`` when that ratio exceeds ``prior_ratio`` (the data
-        barely narrowed the prior)."""
+        prior's, ``prior_only`` when that ratio exceeds ``prior_ratio`` (the data
+        barely narrowed the prior), and ``prior_edge`` when the interval reaches within
+        ``edge_margin`` of the prior's range of one of its ends (the interval is only a
+        bound there), all on the sampled scale."""
         q = np.quantile(self.samples, [0.5, (1 - ci) / 2, (1 + ci) / 2], axis=0)
-        ratio = self.samples.std(axis=0) / ((self.hi - self.lo) / np.sqrt(12.0))
+        width = self.hi - self.lo
+        ratio = self.samples.std(axis=0) / (width / np.sqrt(12.0))
+        edge = (q[1] <= self.lo + edge_margin * width) | (q[2] >= self.hi - edge_margin * width)
         return pd.DataFrame({"param": self.names, "median": q[0], "low": q[1], "high": q[2],
-                             "sd_over_prior": ratio, "prior_only": ratio > prior_ratio})
+                             "sd_over_prior": ratio, "prior_only": ratio > prior_ratio,
+                             "prior_edge": edge})
 
 
 def _start(problem: Problem, n_walkers: int, gen: np.random.Generator) -> NDArray:

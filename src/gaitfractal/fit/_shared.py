@@ -303,7 +303,8 @@ def _shared_summary(post: Posterior, ci: float) -> pd.DataFrame:
     sd = ratio.std() / np.sqrt(((post.hi[1] - post.lo[1]) ** 2
                                 + (post.hi[3] - post.lo[3]) ** 2) / 12.0)
     ratio_row = pd.DataFrame([{"param": "r0n/C", "median": q[0], "low": q[1], "high": q[2],
-                               "sd_over_prior": sd, "prior_only": bool(sd > 0.7)}])
+                               "sd_over_prior": sd, "prior_only": bool(sd > 0.7),
+                               "prior_edge": False}])
     s = pd.concat([s.iloc[:4], ratio_row, s.iloc[4:]], ignore_index=True)
     log_scale = s["param"] != "B"
     for col in ("median", "low", "high"):

@@ -58,7 +58,8 @@ def shared_summary(params: pd.DataFrame, *, wall_time: float | None = None,
     lines += ["", head, "|---|---|" + ("---|" if has_truth else "")]
     for r in params.itertuples(index=False):
         name = f"A ({r.condition})" if r.param == "A" else r.param
-        note = " (prior only)" if bool(r.prior_only) else ""
+        note = (" (prior only)" if bool(r.prior_only) else
+                " (prior edge: a bound)" if bool(getattr(r, "prior_edge", False)) else "")
         cells = [name, f"{_g(r.median)} [{_g(r.low)}, {_g(r.high)}]{note}"]
         if has_truth:
             cells.append(_g(r.truth))
