@@ -335,3 +335,8 @@ def test_groups_check_the_ranges_they_declare(config, message):
     assert groups, config
     with pytest.raises(ValueError, match=message):
         groups[0].from_config(config)
+
+
+def test_the_shared_fits_burn_in_must_be_shorter_than_its_chain():
+    with pytest.raises(ValueError, match="need fit_shared_burn < fit_shared_steps, got 7000"):
+        settings.FitSettings.from_config({"fit_shared_burn": 7000})

@@ -191,6 +191,9 @@ class FitSettings(ConfigGroup):
     def check(self) -> None:
         if self.params:  # "" = all four
             parse_fit_params(self.params)
+        if not self.shared_burn < self.shared_steps:
+            raise ValueError(f"need fit_shared_burn < fit_shared_steps, got "
+                             f"{self.shared_burn}, {self.shared_steps}")
 
     @property
     def free(self) -> tuple[str, ...]:
