@@ -14,12 +14,11 @@ from gaitfractal.fit import (
     calibrate_cohort,
     calibration_plan,
     calibration_stamp,
-    check_design,
-    design_stamp,
+    read_design,
     simulate_design,
     variant_params,
 )
-from gaitfractal.io import git_commit, read_table, write_table
+from gaitfractal.io import git_commit, write_table
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import (
     AnalysisSettings,
@@ -40,10 +39,9 @@ engine = EngineSettings.from_config(p.engine)
 base = SCPGParams(**ModelSettings.from_config(p.model).overrides())
 analysis = AnalysisSettings.from_config(p.analysis)
 cleaning = cleaning_for(p.database, CleaningSettings.from_config(p.cleaning))
-design = pd.concat([read_table(f) for f in snakemake.input.design], ignore_index=True)
 try:
-    check_design(design, design_stamp({**p.design, **p.model, **p.analysis, **p.cleaning},
-                                      database=p.database))
+    design = read_design(snakemake.input.design,
+                         {**p.design, **p.model, **p.analysis, **p.cleaning}, database=p.database)
 except ValueError as err:
     sys.__stderr__.write(f"\nerror in the calibration: {err}\n")
     sys.exit(1)

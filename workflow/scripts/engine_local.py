@@ -7,10 +7,8 @@ import sys
 import time
 from typing import TYPE_CHECKING
 
-import pandas as pd
-
 from gaitfractal.data import cleaning_for
-from gaitfractal.fit import check_design, design_stamp, local_designs, model_base, simulate_design
+from gaitfractal.fit import local_designs, model_base, read_design, simulate_design
 from gaitfractal.io import git_commit, read_table, write_table
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import (
@@ -42,12 +40,11 @@ def simulate(points):
                            n_jobs=snakemake.threads)
 
 
-design = pd.concat([read_table(f) for f in snakemake.input.design], ignore_index=True)
 observed = read_table(snakemake.input.summary)
 start = time.perf_counter()
 try:
-    check_design(design, design_stamp({**p.design, **p.model, **p.analysis, **p.cleaning},
-                                      database=db))
+    design = read_design(snakemake.input.design,
+                         {**p.design, **p.model, **p.analysis, **p.cleaning}, database=db)
     table = local_designs(observed, design, engine, simulate, by=by, free=free,
                           base=model_base(observed, model, by),
                           log=lambda line: print(line, file=sys.stderr, flush=True))

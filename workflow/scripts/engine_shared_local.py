@@ -12,11 +12,10 @@ import pandas as pd
 
 from gaitfractal.data import cleaning_for
 from gaitfractal.fit import (
-    check_design,
     condition_medians,
-    design_stamp,
     first_shared_fit,
     model_base,
+    read_design,
     shared_refinement,
     simulate_design,
 )
@@ -51,11 +50,10 @@ def simulate(points):
 
 
 observed = read_table(snakemake.input.summary)
-design = pd.concat([read_table(f) for f in snakemake.input.design], ignore_index=True)
 start = time.perf_counter()
 try:
-    check_design(design, design_stamp({**p.design, **p.model, **p.analysis, **p.cleaning},
-                                      database=db))
+    design = read_design(snakemake.input.design,
+                         {**p.design, **p.model, **p.analysis, **p.cleaning}, database=db)
     local = read_table(snakemake.input.local)
     base = model_base(observed, model)
     starts = condition_medians(observed, design, local, engine, base=base, free=settings.free)

@@ -11,14 +11,13 @@ import pandas as pd
 
 from gaitfractal.figures import engine_figure, engine_pairs_figure, save_figure
 from gaitfractal.fit import (
-    check_design,
-    design_stamp,
     engine_tables,
     fit_data_engine,
     fit_tables,
     metronome_effect,
     model_base,
     posterior_draws,
+    read_design,
 )
 from gaitfractal.io import read_table, write_table
 from gaitfractal.settings import EngineSettings, FitSettings, ModelSettings
@@ -36,12 +35,11 @@ model = ModelSettings.from_config(p.model)
 by = tuple(p.by.split(","))
 observed = read_table(snakemake.input.summary)
 base = model_base(observed, model, by)
-design = pd.concat([read_table(f) for f in snakemake.input.design], ignore_index=True)
 local = read_table(snakemake.input.local)
 start = time.perf_counter()
 try:
-    check_design(design, design_stamp({**p.design, **p.model, **p.analysis, **p.cleaning},
-                                      database=db))
+    design = read_design(snakemake.input.design,
+                         {**p.design, **p.model, **p.analysis, **p.cleaning}, database=db)
     fits = fit_data_engine(observed, design, local, engine, by=by, free=fit.free, base=base,
                            ci=fit.ci, subjects=fit.subjects,
                            log=lambda line: print(line, file=sys.stderr, flush=True))

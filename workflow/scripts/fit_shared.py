@@ -12,12 +12,11 @@ import pandas as pd
 
 from gaitfractal.figures import save_figure, shared_fit_figure
 from gaitfractal.fit import (
-    check_design,
     condition_medians,
-    design_stamp,
     first_shared_fit,
     fit_shared,
     model_base,
+    read_design,
     shared_emulators,
     shared_tables,
 )
@@ -36,11 +35,10 @@ settings = FitSettings.from_config(p.fit)
 engine = EngineSettings.from_config(p.engine)
 observed = read_table(snakemake.input.summary)
 base = model_base(observed, ModelSettings.from_config(p.model))
-design = pd.concat([read_table(f) for f in snakemake.input.design], ignore_index=True)
 start = time.perf_counter()
 try:
-    check_design(design, design_stamp({**p.design, **p.model, **p.analysis, **p.cleaning},
-                                      database=db))
+    design = read_design(snakemake.input.design,
+                         {**p.design, **p.model, **p.analysis, **p.cleaning}, database=db)
     local = read_table(snakemake.input.local)
     starts = condition_medians(observed, design, local, engine, base=base, free=settings.free)
     sampler = settings.shared_sampler(engine)

@@ -75,7 +75,8 @@ _HOMES = {
     "._engine": (
         "EngineFit", "check_design", "design_stamp", "engine_conditions",
         "fit_condition_engine", "fit_data_engine", "fit_from_design", "fixed_values",
-        "local_design", "local_designs", "posterior_draws", "refinement_designs",
+        "local_design", "local_designs", "posterior_draws", "read_design",
+        "refinement_designs",
         "subject_fits",
     ),
     "._engine_tables": ("TABLE_PARAMS", "engine_tables", "fit_tables", "identified"),

@@ -40,7 +40,7 @@ from gaitfractal.fit._posterior import (
     predictive_check,
     sample_posterior,
 )
-from gaitfractal.io import settings_hash
+from gaitfractal.io import read_table, settings_hash
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import EngineSettings
 from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS
@@ -49,7 +49,7 @@ __all__ = [
     "CONDITION_KEYS", "OBSERVED_STATS", "EngineFit", "Region", "build_emulator",
     "check_design", "design_region", "design_stamp", "engine_conditions",
     "fit_condition_engine", "fit_data_engine", "fit_from_design", "fixed_values",
-    "local_design", "local_designs", "posterior_draws", "posterior_points",
+    "local_design", "local_designs", "posterior_draws", "posterior_points", "read_design",
     "refinement_designs", "subject_fits",
 ]
 
@@ -571,6 +571,16 @@ def design_stamp(config: Mapping[str, Any], *, database: str) -> str:
             **{k: v for k, v in config.items() if not k.startswith("engine_")},
             "database": database}
     return settings_hash(keys)
+
+
+def read_design(paths: Sequence[str], config: Mapping[str, Any], *, database: str
+                ) -> pd.DataFrame:
+    """The global design's chunk files ``paths`` as one table, checked against the
+    settings in ``config`` (flat keys, :func:`design_stamp`) by :func:`check_design`
+    (a ValueError that says what to delete)."""
+    design = pd.concat([read_table(f) for f in paths], ignore_index=True)
+    check_design(design, design_stamp(config, database=database))
+    return design
 
 
 def check_design(design: pd.DataFrame, stamp: str) -> None:
