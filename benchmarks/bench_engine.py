@@ -67,6 +67,8 @@ ENGINE = EngineSettings(seed=SEED, length_min=BOUNDS["n_strides"][0],
                         f0_max=BOUNDS["f0"][1])
 #: ... and the shared fit's sampler (the pipeline's defaults).
 SHARED = FitSettings().shared_sampler(ENGINE)
+#: ... and its refinement design's sizes (the pipeline's defaults).
+SHARED_DESIGN = FitSettings().shared_design(ENGINE)
 
 
 def _cohort(truth: dict, k: int, simulate, f0: float = PACE_F0["normal"]) -> pd.DataFrame:
@@ -123,7 +125,7 @@ def _shared(table, simulate, analysis, cleaning, base, n_jobs) -> str:
     first = fit_shared(conds, ems, SHARED, f0n=f0n, start=start, key=5000)
     t_first = time.perf_counter() - t0
     t0 = time.perf_counter()
-    refinement = shared_refinement(first, conds, simulate, ENGINE, key=20_000)
+    refinement = shared_refinement(first, conds, simulate, SHARED_DESIGN, key=20_000)
     t_refine = time.perf_counter() - t0
     refined, regions, check = shared_emulators(conds, refinement, table, ENGINE, before=ems)
     t0 = time.perf_counter()

@@ -63,6 +63,8 @@ ENGINE = EngineSettings(seed=SEED, length_min=1000.0, length_max=4000.0,
                         f0_min=BOUNDS_F0[0], f0_max=BOUNDS_F0[1])
 #: ... and the shared fit's sampler (the pipeline's defaults).
 SHARED = FitSettings().shared_sampler(ENGINE)
+#: ... and its refinement design's sizes (the pipeline's defaults).
+SHARED_DESIGN = FitSettings().shared_design(ENGINE)
 OUT = Path("results/model")
 
 
@@ -173,7 +175,7 @@ def main(argv: list[str] | None = None) -> int:
         start = shared_start(pd.DataFrame(medians), [c.label for c in conds], f0n=base.f0n,
                              B=base.B, r0_max=ENGINE.r0_max)
         first = fit_shared(conds, ems, SHARED, f0n=base.f0n, start=start, key=10_000)
-        refinement = shared_refinement(first, conds, simulate, ENGINE, key=20_000)
+        refinement = shared_refinement(first, conds, simulate, SHARED_DESIGN, key=20_000)
         refined, regions, _ = shared_emulators(conds, refinement, table, ENGINE)
         final = fit_shared(conds, refined, SHARED, f0n=base.f0n, start=first.start(),
                            key=12_000, regions=regions,

@@ -591,6 +591,22 @@ properties:
     minimum: 0
     default: 2000
     description: Steps per walker of the shared fit discarded as burn-in.
+  fit_shared_points:
+    type: integer
+    minimum: 16
+    default: 1024
+    description: Design points per condition of the shared refinement (drawn around the first
+      shared posterior; docs/method.md §4.3).
+  fit_shared_check_points:
+    type: integer
+    minimum: 2
+    default: 16
+    description: Held-out posterior draws per condition measuring the shared emulators' error.
+  fit_shared_check_replicates:
+    type: integer
+    minimum: 2
+    default: 32
+    description: Series per held-out point of the shared refinement.
   fit_ci_inflation:
     type: number
     exclusiveMinimum: 0

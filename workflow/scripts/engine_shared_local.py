@@ -61,7 +61,8 @@ try:
                                        settings.shared_sampler(engine), base=base,
                                        B_max=settings.shared_B_max, ci=settings.ci)
     if engine.rounds:
-        table = shared_refinement(first, [s for _, s, _ in conds], simulate, engine,
+        table = shared_refinement(first, [s for _, s, _ in conds], simulate,
+                                  settings.shared_design(engine),
                                   key=20_000)
         table["commit"] = git_commit(snakemake.scriptdir)
     else:  # no refinement anywhere: the shared fit stays on the conditions' emulators

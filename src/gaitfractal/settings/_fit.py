@@ -173,6 +173,20 @@ class FitSettings(ConfigGroup):
         2000, minimum=0,
         description="Steps per walker of the shared fit discarded as burn-in.",
         comment="... of which discarded")
+    shared_points: int = setting(
+        1024, minimum=16,
+        description=("Design points per condition of the shared refinement (drawn around the "
+                     "first shared posterior; docs/method.md §4.3)."),
+        comment="shared refinement: design points per condition ...")
+    shared_check_points: int = setting(
+        16, minimum=2,
+        description=("Held-out posterior draws per condition measuring the shared emulators' "
+                     "error."),
+        comment="... held-out points per condition ...")
+    shared_check_replicates: int = setting(
+        32, minimum=2,
+        description="Series per held-out point of the shared refinement.",
+        comment="... with this many series each")
     ci_inflation: float = setting(
         1.24, exclusive_minimum=0,
         description=("Factor on the log-A half-width of the fit's intervals (A_low, A_high), "
@@ -210,6 +224,19 @@ class FitSettings(ConfigGroup):
         """``engine`` with the shared fit's sampler (walkers, steps, burn-in)."""
         return dataclasses.replace(engine, walkers=self.shared_walkers,
                                    steps=self.shared_steps, burn=self.shared_burn)
+
+    def shared_design(self, engine: EngineSettings) -> EngineSettings:
+        """``engine`` with the shared refinement's design sizes (points, held-out points,
+        their replicates).
+
+        Examples
+        --------
+        >>> FitSettings().shared_design(EngineSettings()).local_points
+        1024
+        """
+        return dataclasses.replace(engine, local_points=self.shared_points,
+                                   check_points=self.shared_check_points,
+                                   check_replicates=self.shared_check_replicates)
 
     @classmethod
     def subset(cls, config: Mapping[str, Any], *, shared: bool = False) -> dict[str, Any]:
