@@ -19,6 +19,7 @@ import re
 from collections.abc import Sequence
 
 __all__ = [
+    "A_PRIORS",
     "BOUNDARIES",
     "C_READINGS",
     "CHAIN_STARTS",
@@ -82,6 +83,9 @@ ENGINE_PARAMS = ("A", "gamma", "r0", "C")
 FIT_PARAM_SETS = tuple(",".join(("A", *rest)) for rest in (
     (), ("gamma",), ("r0",), ("C",), ("gamma", "r0"), ("gamma", "C"), ("r0", "C"),
     ("gamma", "r0", "C")))
+#: Shapes of A's prior in the inference engine (config ``engine_A_prior``): uniform in A,
+#: or uniform in log A (docs/method.md §4.3).
+A_PRIORS = ("uniform", "log-uniform")
 #: The engine design's inputs: the parameters, then the series' length and pace.
 ENGINE_INPUTS = (*ENGINE_PARAMS, "n_strides", "f0")
 #: The statistics the engine emulates: h0, log sigma, DFA alpha, log cv.

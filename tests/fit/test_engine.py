@@ -25,6 +25,7 @@ from gaitfractal.fit._posterior import (
     condition_stats,
     emulator_error,
     predictive_check,
+    prior_sd,
     sample_posterior,
 )
 from gaitfractal.model import SCPGParams
@@ -146,10 +147,32 @@ def test_a_likelihood_open_towards_one_end_is_reported_at_the_prior_edge():
                        lambda t: np.where(t[:, 0] < 3.0, 0.0, -0.5 * (t[:, 0] - 3.0) ** 2 / 0.1))
     s = sample_posterior(open_low, n_walkers=8, n_steps=1500, burn=300, seed=2).summary()
     assert bool(s.prior_edge.iloc[0]) and not bool(s.prior_only.iloc[0])
+    assert s.low.iloc[0] == 0.0  # the interval runs to the end it cannot exclude
     bounded = Problem(("a",), np.array([0.0]), np.array([10.0]),
                       lambda t: -0.5 * (t[:, 0] - 5.0) ** 2 / 0.25)
     s = sample_posterior(bounded, n_walkers=8, n_steps=1500, burn=300, seed=2).summary()
     assert not bool(s.prior_edge.iloc[0])
+
+
+def test_a_prior_uniform_in_the_parameter_weights_the_log_scale_by_exp():
+    """A flat likelihood on log x in [0, 2] with the prior uniform in x: the draws of log
+    x follow exp(t) / (e^2 - 1), whose median is log((1 + e^2) / 2); the flat likelihood
+    leaves the lower end open (a bound) whichever the prior, and the prior's own SD is
+    the truncated exponential's."""
+    prob = Problem(("x",), np.array([0.0]), np.array([2.0]), lambda t: np.zeros(len(t)),
+                   linear=(True,))
+    post = sample_posterior(prob, n_walkers=16, n_steps=3000, burn=500, seed=3)
+    assert post.linear == (True,)
+    med = float(np.median(post.samples[:, 0]))
+    assert abs(med - np.log((1 + np.e ** 2) / 2)) < 0.05
+    s = post.summary()
+    assert bool(s.prior_edge.iloc[0]) and s.low.iloc[0] == 0.0 and s.high.iloc[0] == 2.0
+    t = np.linspace(0, 2, 200001)
+    w = np.exp(t) / np.trapezoid(np.exp(t), t)
+    m = np.trapezoid(t * w, t)
+    assert np.isclose(prior_sd(0.0, 2.0, True), np.sqrt(np.trapezoid((t - m) ** 2 * w, t)),
+                      rtol=1e-6)
+    assert abs(float(s.sd_over_prior.iloc[0]) - 1.0) < 0.1
 
 
 class _LinearEmulator:

@@ -600,12 +600,12 @@ properties:
   fit_shared_check_points:
     type: integer
     minimum: 2
-    default: 16
+    default: 24
     description: Held-out posterior draws per condition measuring the shared emulators' error.
   fit_shared_check_replicates:
     type: integer
     minimum: 2
-    default: 32
+    default: 40
     description: Series per held-out point of the shared refinement.
   fit_ci_inflation:
     type: number
@@ -649,12 +649,22 @@ properties:
     type: number
     exclusiveMinimum: 0
     default: 0.25
-    description: Lowest A of the prior (log-uniform).
+    description: Lowest A of the prior.
   engine_A_max:
     type: number
     exclusiveMinimum: 0
     default: 32
     description: Highest A of the prior.
+  engine_A_prior:
+    type: string
+    enum:
+    - uniform
+    - log-uniform
+    default: uniform
+    description: 'Shape of A''s prior on [A_min, A_max]: "uniform" in A, or "log-uniform" (uniform
+      in log A, as the other parameters). Uniform: below A of about 2 the free walks'' statistics
+      hardly depend on A, and a log-uniform prior''s mass there pulled their A and the shared
+      gamma low (docs/method.md §4.3).'
   engine_gamma_min:
     type: number
     exclusiveMinimum: 0

@@ -1,7 +1,9 @@
 """Calibration of the inference engine's intervals (docs/method.md §4.4).
 
 A calibration cohort is one condition of ``subjects`` subjects whose model parameters
-(A, gamma, r0, C) are drawn from the engine's prior (log-uniform on its box) and whose
+(A, gamma, r0, C) are drawn log-uniformly over the engine's prior box (for A not its
+prior, uniform in A by default: log-uniform truths keep a fair share of cohorts where
+the statistics hardly depend on A, the hardest case for its interval) and whose
 pace f0 is drawn uniformly from [``f0_min``, ``f0_max``]; every subject's series has its
 own seed and a length drawn from [``length_min``, ``length_max``], and is simulated and
 processed as records are (the design's path, :func:`~gaitfractal.fit.simulate_design`).
@@ -92,7 +94,7 @@ def variant_params(base: SCPGParams, variant: str) -> SCPGParams:
 def calibration_plan(settings: CalibrationSettings, engine: EngineSettings) -> pd.DataFrame:
     """The calibration's cohorts: k, variant, the true A, gamma, r0, C and f0 (stream
     "calibration" of ``settings.seed``, keyed by k): ``cohorts`` of the assumed model,
-    truths drawn from the prior, then ``variant_cohorts`` of each variant at
+    truths drawn log-uniformly over the prior's box, then ``variant_cohorts`` of each variant at
     :data:`VARIANT_TRUTHS` in turn."""
     variants = [("none", -1)] * settings.cohorts + [
         (v, i) for v in settings.variants for i in range(settings.variant_cohorts)]

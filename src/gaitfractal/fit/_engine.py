@@ -31,6 +31,7 @@ from gaitfractal.fit._emulator import (
     stat_vector,
 )
 from gaitfractal.fit._posterior import (
+    EDGE_RATIO,
     ConditionStats,
     Posterior,
     Problem,
@@ -221,7 +222,11 @@ def _problem(em: Emulator, err: NDArray, cond: ConditionStats,
              bounds: Mapping[str, tuple[float, float]], covariance: str,
              free: Sequence[str] = ENGINE_PARAMS,
              fixed: Mapping[str, float] | None = None,
-             region: Region | None = None, error_scale: float = 0.0) -> Problem:
+             region: Region | None = None, error_scale: float = 0.0,
+             linear: Sequence[bool] | None = None) -> Problem:
+    """A condition's posterior over its free log parameters: the prior box of ``bounds``
+    (``linear``: the columns whose prior is uniform in the parameter,
+    :meth:`EngineSettings.linear_prior`), kept to ``region``."""
     fixed = dict(fixed or {})
     lo = np.log([bounds[p][0] for p in free])
     hi = np.log([bounds[p][1] for p in free])
@@ -237,7 +242,8 @@ def _problem(em: Emulator, err: NDArray, cond: ConditionStats,
         return out
 
     # the sampler may start at the region's own points (prior draws can all miss it)
-    return Problem(tuple(free), lo, hi, loglik, None if region is None else region.points)
+    return Problem(tuple(free), lo, hi, loglik, None if region is None else region.points,
+                   None if linear is None else tuple(linear))
 
 
 def _summary(post: Posterior, ci: float, fixed: Mapping[str, float]) -> pd.DataFrame:
@@ -283,8 +289,9 @@ def refinement_designs(tasks: Sequence[tuple[ConditionStats, int, Mapping[str, f
     bounds, seed = settings.bounds(), settings.seed
     em, err, _ = build_emulator(global_table, bounds, None, degree=settings.degree)
     covs = [cond.covariance(settings.covariance) for cond, _, _ in tasks]
+    linear = settings.linear_prior(free)
     posts = [sample_posterior(_problem(em, err, cond, bounds, cov, free, dict(fixed),
-                                       error_scale=settings.global_error),
+                                       error_scale=settings.global_error, linear=linear),
                               key=key, **_sampler(settings))
              for (cond, key, fixed), cov in zip(tasks, covs, strict=True)]
     tables: list[list[pd.DataFrame]] = [[] for _ in tasks]
@@ -312,7 +319,7 @@ def refinement_designs(tasks: Sequence[tuple[ConditionStats, int, Mapping[str, f
                                                 degree=settings.local_degree)
                 posts[i] = sample_posterior(
                     _problem(em_i, err_i, cond, bounds, covs[i], free, dict(fixed),
-                             design_region(train, free)),
+                             design_region(train, free), linear=linear),
                     key=key + 3 * r + 3, **_sampler(settings))
     out = []
     for parts in tables:
@@ -382,7 +389,8 @@ def fit_from_design(cond: ConditionStats, global_table: pd.DataFrame,
         last = local_table[local_table["round"] == rounds]
         region = design_region(last[last["role"] == "train"], free)
         post_key, n_new = key + 3 * rounds, len(local_table)
-    post = sample_posterior(_problem(em, err, cond, bounds, cov, free, fixed, region, scale),
+    post = sample_posterior(_problem(em, err, cond, bounds, cov, free, fixed, region, scale,
+                                     linear=settings.linear_prior(free)),
                             key=post_key, **_sampler(settings))
     draws = post.samples[seed_streams.generator(seed, "posterior", key).choice(
         post.samples.shape[0], size=min(400, post.samples.shape[0]), replace=False)]
@@ -413,10 +421,11 @@ def subject_fits(fit: EngineFit, cond: ConditionStats, *, ci: float = 0.95,
 
     One subject's statistics have the likelihood of one series (``covariance="model"``:
     the emulator's covariance at the subject's length plus its error), evaluated on
-    ``points`` values of log A over the prior's range; the posterior (uniform prior in
-    log A) is integrated on that grid. Returns per subject (in ``cond``'s order): A (the
-    median), A_low, A_high (central ``ci`` interval) and ``at_boundary`` ("lower" or
-    "upper" when the interval reaches that end of the prior: only a bound).
+    ``points`` values of log A over the prior's range; the posterior (the condition's
+    prior in A) is integrated on that grid. Returns per subject (in ``cond``'s order): A
+    (the median), A_low, A_high (central ``ci`` interval) and ``at_boundary`` ("lower" or
+    "upper" when the likelihood does not exclude that end of the prior, as
+    :meth:`Posterior.summary` rules: the interval then runs to it, only a bound).
     """
     post = fit.posterior
     med = {p: float(np.exp(np.median(post.samples[:, j]))) for j, p in enumerate(post.names)}
@@ -430,18 +439,24 @@ def subject_fits(fit: EngineFit, cond: ConditionStats, *, ci: float = 0.95,
         if inside.any():
             first, last = np.flatnonzero(inside)[[0, -1]]
             grid, phi = grid[first:last + 1], phi[first:last + 1]
+    # the condition's prior in A (uniform in A, or in log A) on the log-A grid
+    prior = (np.exp(grid - grid[-1]) if post.linear and post.linear[j]
+             else np.ones(len(grid)))
     rows = []
     for i in range(cond.n):
         one = condition_stats(f"{cond.label}/{i}", cond.y[i:i + 1], cond.lengths[i:i + 1],
                               cond.f0)
         ll = condition_loglik(fit.emulator, phi, one, fit.error, covariance="model")
-        w = np.exp(ll - ll.max()) if np.isfinite(ll).any() else np.ones(len(grid))
-        w = np.where(np.isfinite(w), w, 0.0)
+        like = np.exp(ll - ll.max()) if np.isfinite(ll).any() else np.ones(len(grid))
+        like = np.where(np.isfinite(like), like, 0.0)
+        w = like * prior
         cdf = np.cumsum(w) / w.sum()
         lo, med_, hi = np.interp([(1 - ci) / 2, 0.5, (1 + ci) / 2], cdf, grid)
-        step = grid[1] - grid[0]
-        edge = ("lower" if lo <= grid[0] + step else "upper" if hi >= grid[-1] - step
-                else "")
+        # an end the likelihood does not exclude (Posterior.summary's rule): a bound
+        open_lo, open_hi = (bool(like[0] >= EDGE_RATIO * like.max()),
+                            bool(like[-1] >= EDGE_RATIO * like.max()))
+        lo, hi = (grid[0] if open_lo else lo), (grid[-1] if open_hi else hi)
+        edge = "lower" if open_lo else "upper" if open_hi else ""
         rows.append({"A": np.exp(med_), "A_low": np.exp(lo), "A_high": np.exp(hi),
                      "at_boundary": edge})
     return pd.DataFrame(rows)

@@ -23,8 +23,14 @@ Likelihood of the observed mean ``ybar`` (``d = ybar - mu``):
   the emulator's covariance of the mean ``mean_i Sigma_i / n + E``.
 
 E is the emulator's own error covariance, measured on held-out replicated points
-(:func:`emulator_error`); it is added in both cases. The prior is uniform on the box of
-the (log) parameters; a point outside it has log density -inf.
+(:func:`emulator_error`); it is added in both cases. The parameters are sampled as logs
+in a box; the prior is uniform on the box, or, for the columns a :class:`Problem` names
+``linear``, uniform in the parameter itself (density proportional to ``exp(column)``:
+A's default, docs/method.md §4.3); a point outside the box has log density -inf. A
+posterior summary flags an end of the box the data do not exclude (the marginal
+posterior over the prior there at least ``exp(-3.84 / 2)`` of its largest value, as a
+95 % likelihood-ratio bound would allow) and extends that interval to the end: there it
+is only a bound.
 
 Sampling is emcee's ensemble sampler (vectorised log density) with differential-
 evolution moves (80 % DE, 20 % DE snooker: on 24 prior-drawn cohorts the largest R-hat
@@ -69,7 +75,9 @@ __all__ = [
     "emulator_error",
     "model_mean",
     "model_moments",
+    "open_ends",
     "predictive_check",
+    "prior_sd",
     "sample_posterior",
 ]
 
@@ -260,6 +268,8 @@ class Problem:
     ``loglik`` takes rows of parameters (points, d) inside the box and returns (points,).
     ``candidates`` (points, d), optional: further points the sampler's start considers
     beside its prior draws (where the likelihood's support is a small part of the box).
+    ``linear`` (d bools), optional: columns (sampled as logs) whose prior is uniform in
+    the parameter itself, not in its log.
     """
 
     names: tuple[str, ...]
@@ -267,6 +277,11 @@ class Problem:
     hi: NDArray[np.float64]
     loglik: Callable[[NDArray], NDArray]
     candidates: NDArray[np.float64] | None = None
+    linear: tuple[bool, ...] | None = None
+
+    def log_prior(self, theta: NDArray) -> NDArray[np.float64]:
+        """The prior's log density inside the box, up to a constant."""
+        return _log_prior(np.atleast_2d(theta), self.linear)
 
     def log_density(self, theta: NDArray) -> NDArray[np.float64]:
         theta = np.atleast_2d(theta)
@@ -274,8 +289,68 @@ class Problem:
         out = np.full(theta.shape[0], -np.inf)
         if inside.any():
             ll = np.asarray(self.loglik(theta[inside]), dtype=float)
+            ll = ll + self.log_prior(theta[inside])
             out[inside] = np.where(np.isfinite(ll), ll, -np.inf)
         return out
+
+
+def _log_prior(theta: NDArray, linear: Sequence[bool] | None) -> NDArray[np.float64]:
+    """Log prior density (up to a constant) of log-parameter rows: the Jacobian
+    ``sum of the linear columns`` (a prior uniform in x is ``exp(log x)`` in log x)."""
+    if not linear or not any(linear):
+        return np.zeros(theta.shape[0])
+    return theta[:, np.asarray(linear, dtype=bool)].sum(axis=1)
+
+
+def _prior_mass(edges: NDArray, linear: bool) -> NDArray[np.float64]:
+    """The prior's (unnormalised) mass between consecutive ``edges`` of a column."""
+    return np.diff(np.exp(edges - edges[-1])) if linear else np.diff(edges)
+
+
+def prior_sd(lo: float, hi: float, linear: bool) -> float:
+    """SD of a sampled log parameter under its prior on [lo, hi]: uniform (width /
+    sqrt 12), or uniform in the parameter (a truncated exponential in the log:
+    ``sqrt(1 - w^2 / (4 sinh^2(w / 2)))`` for the width w).
+
+    Examples
+    --------
+    >>> round(prior_sd(0.0, 1.0, False), 4), round(prior_sd(0.0, 1e-3, True) * 12 ** 0.5 / 1e-3, 4)
+    (0.2887, 1.0)
+    """
+    w = float(hi - lo)
+    if not linear or w <= 0:
+        return float(w / np.sqrt(12.0))
+    return float(np.sqrt(max(1.0 - (w / 2) ** 2 / np.sinh(w / 2) ** 2, 0.0)))
+
+
+#: A box end counts as not excluded by the data when the marginal posterior over the
+#: prior there is at least this fraction of its largest value (a 95 % likelihood-ratio
+#: bound, exp(-chi2_1(0.95) / 2)) ...
+EDGE_RATIO = float(np.exp(-0.5 * st.chi2.ppf(0.95, 1)))
+#: ... on this many bins across the box.
+EDGE_BINS = 40
+
+
+def open_ends(x: NDArray, lo: float, hi: float, linear: bool = False,
+              bins: int = EDGE_BINS) -> tuple[bool, bool]:
+    """Whether the data leave each end of a parameter's box open: the marginal
+    posterior (draws ``x``) over the prior, on ``bins`` bins of [lo, hi], reaches
+    :data:`EDGE_RATIO` of its largest value in the end bin.
+
+    Examples
+    --------
+    >>> gen = np.random.default_rng(0)
+    >>> open_ends(gen.uniform(0, 3, 20000), 0.0, 10.0)
+    (True, False)
+    >>> open_ends(gen.normal(5, 0.5, 20000), 0.0, 10.0)
+    (False, False)
+    """
+    edges = np.linspace(lo, hi, bins + 1)
+    like = np.histogram(x, edges)[0] / _prior_mass(edges, linear)
+    top = like.max()
+    if not top > 0:
+        return False, False
+    return bool(like[0] >= EDGE_RATIO * top), bool(like[-1] >= EDGE_RATIO * top)
 
 
 @dataclass(frozen=True, eq=False)
@@ -287,21 +362,26 @@ class Posterior:
     lo: NDArray[np.float64]
     hi: NDArray[np.float64]
     diagnostics: dict[str, float] = field(default_factory=dict)
+    linear: tuple[bool, ...] | None = None
 
-    def summary(self, ci: float = 0.95, *, prior_ratio: float = 0.7,
-                edge_margin: float = 0.02) -> pd.DataFrame:
+    def summary(self, ci: float = 0.95, *, prior_ratio: float = 0.7) -> pd.DataFrame:
         """Per parameter: median, the central ``ci`` interval, the posterior SD over the
-        prior's, ``prior_only`` when that ratio exceeds ``prior_ratio`` (the data
-        barely narrowed the prior), and ``prior_edge`` when the interval reaches within
-        ``edge_margin`` of the prior's range of one of its ends (the interval is only a
-        bound there), all on the sampled scale."""
+        prior's (:func:`prior_sd`), ``prior_only`` when that ratio exceeds
+        ``prior_ratio`` (the data barely narrowed the prior), and ``prior_edge`` when
+        the data leave an end of the box open (:func:`open_ends`): the interval then
+        runs to that end (it is only a bound there); all on the sampled scale."""
         q = np.quantile(self.samples, [0.5, (1 - ci) / 2, (1 + ci) / 2], axis=0)
-        width = self.hi - self.lo
-        ratio = self.samples.std(axis=0) / (width / np.sqrt(12.0))
-        edge = (q[1] <= self.lo + edge_margin * width) | (q[2] >= self.hi - edge_margin * width)
-        return pd.DataFrame({"param": self.names, "median": q[0], "low": q[1], "high": q[2],
+        linear = self.linear or (False,) * len(self.names)
+        sd0 = np.array([prior_sd(a, b, lin)
+                        for a, b, lin in zip(self.lo, self.hi, linear, strict=True)])
+        ratio = self.samples.std(axis=0) / sd0
+        ends = np.array([open_ends(self.samples[:, j], self.lo[j], self.hi[j], linear[j])
+                         for j in range(len(self.names))]).reshape(-1, 2)
+        low = np.where(ends[:, 0], self.lo, q[1])
+        high = np.where(ends[:, 1], self.hi, q[2])
+        return pd.DataFrame({"param": self.names, "median": q[0], "low": low, "high": high,
                              "sd_over_prior": ratio, "prior_only": ratio > prior_ratio,
-                             "prior_edge": edge})
+                             "prior_edge": ends.any(axis=1)})
 
 
 def _start(problem: Problem, n_walkers: int, gen: np.random.Generator) -> NDArray:
@@ -379,7 +459,7 @@ def sample_posterior(problem: Problem, *, n_walkers: int, n_steps: int, burn: in
         "burn": burn,
     }
     return Posterior(problem.names, chain.reshape(-1, d), problem.lo, problem.hi,
-                     diagnostics)
+                     diagnostics, problem.linear)
 
 
 def predictive_check(em: Emulator, phi: NDArray, cond: ConditionStats, error: NDArray, *,

@@ -4,12 +4,13 @@ inference engine and its calibration (docs/method.md §4, §6)."""
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from gaitfractal._config import ConfigGroup, setting
 from gaitfractal.vocabulary import (
+    A_PRIORS,
     ENGINE_PARAMS,
     FIT_PARAM_SETS,
     FIT_STATS,
@@ -179,12 +180,12 @@ class FitSettings(ConfigGroup):
                      "first shared posterior; docs/method.md §4.3)."),
         comment="shared refinement: design points per condition ...")
     shared_check_points: int = setting(
-        16, minimum=2,
+        24, minimum=2,
         description=("Held-out posterior draws per condition measuring the shared emulators' "
                      "error."),
         comment="... held-out points per condition ...")
     shared_check_replicates: int = setting(
-        32, minimum=2,
+        40, minimum=2,
         description="Series per held-out point of the shared refinement.",
         comment="... with this many series each")
     ci_inflation: float = setting(
@@ -252,8 +253,9 @@ class FitSettings(ConfigGroup):
 class EngineSettings(ConfigGroup):
     """The inference engine: design, emulator, refinement and sampler (docs/method.md §4.3).
 
-    The prior is log-uniform on [``A_min``, ``A_max``] x [``gamma_min``, ``gamma_max``] x
-    [``r0_min``, ``r0_max``] x [``C_min``, ``C_max``]; the global design also spans the
+    The prior is uniform on [``A_min``, ``A_max``] in A (``A_prior``; or log-uniform) and
+    log-uniform on [``gamma_min``, ``gamma_max``] x [``r0_min``, ``r0_max``] x [``C_min``,
+    ``C_max``]; the global design also spans the
     series lengths [``length_min``, ``length_max``] and paces [``f0_min``, ``f0_max``].
 
     Examples
@@ -280,11 +282,19 @@ class EngineSettings(ConfigGroup):
         comment="... simulated this many per job")
     A_min: float = setting(
         0.25, exclusive_minimum=0,
-        description="Lowest A of the prior (log-uniform).",
-        comment="prior, log-uniform: A from ...")
+        description="Lowest A of the prior.",
+        comment="prior: A from ...")
     A_max: float = setting(
         32.0, exclusive_minimum=0,
         description="Highest A of the prior.", comment="... to")
+    A_prior: str = setting(
+        "uniform", enum=A_PRIORS,
+        description=("Shape of A's prior on [A_min, A_max]: \"uniform\" in A, or "
+                     "\"log-uniform\" (uniform in log A, as the other parameters). Uniform: "
+                     "below A of about 2 the free walks' statistics hardly depend on A, and "
+                     "a log-uniform prior's mass there pulled their A and the shared gamma "
+                     "low (docs/method.md §4.3)."),
+        comment="... uniform in A, or log-uniform (docs/method.md §4.3)")
     gamma_min: float = setting(
         0.003, exclusive_minimum=0,
         description="Lowest gamma of the prior (Hz).", comment="gamma (Hz) from ...")
@@ -393,6 +403,17 @@ class EngineSettings(ConfigGroup):
                 raise ValueError(f"need engine_{name}_min < engine_{name}_max, got {lo}, {hi}")
         if not self.burn < self.steps:
             raise ValueError(f"need engine_burn < engine_steps, got {self.burn}, {self.steps}")
+
+    def linear_prior(self, names: Sequence[str]) -> tuple[bool, ...]:
+        """For sampled log parameters ``names``: whether each one's prior is uniform in the
+        parameter itself (A with ``A_prior`` "uniform"), not in its log.
+
+        Examples
+        --------
+        >>> EngineSettings().linear_prior(("A", "gamma"))
+        (True, False)
+        """
+        return tuple(n == "A" and self.A_prior == "uniform" for n in names)
 
     def bounds(self) -> dict[str, tuple[float, float]]:
         """The global design's box (:data:`~gaitfractal.vocabulary.ENGINE_INPUTS`)."""
