@@ -660,11 +660,11 @@ properties:
     enum:
     - uniform
     - log-uniform
-    default: uniform
-    description: 'Shape of A''s prior on [A_min, A_max]: "uniform" in A, or "log-uniform" (uniform
-      in log A, as the other parameters). Uniform: below A of about 2 the free walks'' statistics
-      hardly depend on A, and a log-uniform prior''s mass there pulled their A and the shared
-      gamma low (docs/method.md §4.3).'
+    default: log-uniform
+    description: 'Shape of A''s prior on [A_min, A_max]: "log-uniform" (uniform in log A, as the
+      other parameters), or "uniform" in A. Below A of about 2 the free walks'' statistics hardly
+      depend on A, so the choice moves their A and, through A''s correlation with gamma, the shared
+      gamma; log-uniform is the calibrated one (docs/method.md §4.3-4.4).'
   engine_gamma_min:
     type: number
     exclusiveMinimum: 0

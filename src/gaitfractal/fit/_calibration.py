@@ -1,9 +1,9 @@
 """Calibration of the inference engine's intervals (docs/method.md §4.4).
 
 A calibration cohort is one condition of ``subjects`` subjects whose model parameters
-(A, gamma, r0, C) are drawn log-uniformly over the engine's prior box (for A not its
-prior, uniform in A by default: log-uniform truths keep a fair share of cohorts where
-the statistics hardly depend on A, the hardest case for its interval) and whose
+(A, gamma, r0, C) are drawn log-uniformly over the engine's prior box (its prior with
+the default ``engine_A_prior``; with A's prior uniform in A the truths stay log-uniform,
+which keeps a fair share of cohorts where the statistics hardly depend on A) and whose
 pace f0 is drawn uniformly from [``f0_min``, ``f0_max``]; every subject's series has its
 own seed and a length drawn from [``length_min``, ``length_max``], and is simulated and
 processed as records are (the design's path, :func:`~gaitfractal.fit.simulate_design`).

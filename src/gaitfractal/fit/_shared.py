@@ -201,8 +201,7 @@ def fit_shared(conds: Sequence[ConditionStats], emulators: Sequence[tuple[Emulat
 
     centre = np.array([np.log(start["gamma"]), np.log(start["r0n"]), float(start["B"]),
                        np.log(start["C"]), *[np.log(start[f"A[{c.label}]"]) for c in conds]])
-    # A_c's prior as a condition's (uniform in A by default); the shared ones log-uniform,
-    # B uniform
+    # A_c's prior as a condition's (engine_A_prior); the shared ones log-uniform, B uniform
     linear = (False,) * len(SHARED_PARAMS) + settings.linear_prior(("A",)) * len(conds)
     post = sample_posterior(Problem(names, lo, hi, loglik, candidates, linear), n_walkers=max(
         settings.walkers, 2 * len(names) + 2), n_steps=settings.steps, burn=settings.burn,

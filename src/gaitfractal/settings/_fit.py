@@ -253,8 +253,8 @@ class FitSettings(ConfigGroup):
 class EngineSettings(ConfigGroup):
     """The inference engine: design, emulator, refinement and sampler (docs/method.md §4.3).
 
-    The prior is uniform on [``A_min``, ``A_max``] in A (``A_prior``; or log-uniform) and
-    log-uniform on [``gamma_min``, ``gamma_max``] x [``r0_min``, ``r0_max``] x [``C_min``,
+    The prior is log-uniform on [``A_min``, ``A_max``] (``A_prior``; or uniform in A) and
+    on [``gamma_min``, ``gamma_max``] x [``r0_min``, ``r0_max``] x [``C_min``,
     ``C_max``]; the global design also spans the
     series lengths [``length_min``, ``length_max``] and paces [``f0_min``, ``f0_max``].
 
@@ -288,13 +288,13 @@ class EngineSettings(ConfigGroup):
         32.0, exclusive_minimum=0,
         description="Highest A of the prior.", comment="... to")
     A_prior: str = setting(
-        "uniform", enum=A_PRIORS,
-        description=("Shape of A's prior on [A_min, A_max]: \"uniform\" in A, or "
-                     "\"log-uniform\" (uniform in log A, as the other parameters). Uniform: "
-                     "below A of about 2 the free walks' statistics hardly depend on A, and "
-                     "a log-uniform prior's mass there pulled their A and the shared gamma "
-                     "low (docs/method.md §4.3)."),
-        comment="... uniform in A, or log-uniform (docs/method.md §4.3)")
+        "log-uniform", enum=A_PRIORS,
+        description=("Shape of A's prior on [A_min, A_max]: \"log-uniform\" (uniform in log "
+                     "A, as the other parameters), or \"uniform\" in A. Below A of about 2 "
+                     "the free walks' statistics hardly depend on A, so the choice moves "
+                     "their A and, through A's correlation with gamma, the shared gamma; "
+                     "log-uniform is the calibrated one (docs/method.md §4.3-4.4)."),
+        comment="... log-uniform, or uniform in A (docs/method.md §4.3)")
     gamma_min: float = setting(
         0.003, exclusive_minimum=0,
         description="Lowest gamma of the prior (Hz).", comment="gamma (Hz) from ...")
@@ -410,8 +410,10 @@ class EngineSettings(ConfigGroup):
 
         Examples
         --------
-        >>> EngineSettings().linear_prior(("A", "gamma"))
+        >>> EngineSettings(A_prior="uniform").linear_prior(("A", "gamma"))
         (True, False)
+        >>> EngineSettings().linear_prior(("A",))
+        (False,)
         """
         return tuple(n == "A" and self.A_prior == "uniform" for n in names)
 
