@@ -26,11 +26,11 @@ E is the emulator's own error covariance, measured on held-out replicated points
 (:func:`emulator_error`); it is added in both cases. The parameters are sampled as logs
 in a box; the prior is uniform on the box, or, for the columns a :class:`Problem` names
 ``linear``, uniform in the parameter itself (density proportional to ``exp(column)``:
-A's with ``engine_A_prior`` = uniform, docs/method.md §4.3); a point outside the box has log density -inf. A
-posterior summary flags an end of the box the data do not exclude (the marginal
-posterior over the prior there at least ``exp(-3.84 / 2)`` of its largest value, as a
-95 % likelihood-ratio bound would allow) and extends that interval to the end: there it
-is only a bound.
+A's with ``engine_A_prior`` = uniform, docs/method.md §4.3); a point outside the box
+has log density -inf. A posterior summary flags an end of the box the data do not
+exclude (the marginal posterior over the prior there at least ``exp(-3.84 / 2)`` of its
+largest value, as a 95 % likelihood-ratio bound would allow) and extends that interval
+to the end: there it is only a bound.
 
 Sampling is emcee's ensemble sampler (vectorised log density) with differential-
 evolution moves (80 % DE, 20 % DE snooker: on 24 prior-drawn cohorts the largest R-hat
