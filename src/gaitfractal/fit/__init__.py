@@ -67,16 +67,18 @@ _HOMES = {
         "calibration_stamp",
         "calibration_verdict", "check_stamps", "coverage_table", "variant_params",
     ),
-    "._emulator": ("Emulator", "design_points", "fit_emulator", "simulate_design", "stat_vector"),
+    "._emulator": (
+        "Emulator", "check_design", "design_points", "design_stamp", "fit_emulator",
+        "read_design", "simulate_design", "stat_vector",
+    ),
     "._posterior": (
         "ConditionStats", "Posterior", "Problem", "condition_loglik", "condition_stats",
         "emulator_error", "predictive_check", "sample_posterior",
     ),
     "._engine": (
-        "EngineFit", "check_design", "design_stamp", "engine_conditions",
+        "EngineFit", "engine_conditions",
         "fit_condition_engine", "fit_data_engine", "fit_from_design", "fixed_values",
-        "local_design", "local_designs", "posterior_draws", "read_design",
-        "refinement_designs",
+        "local_design", "local_designs", "posterior_draws", "refinement_designs",
         "subject_fits",
     ),
     "._engine_tables": ("TABLE_PARAMS", "engine_tables", "fit_tables", "identified"),

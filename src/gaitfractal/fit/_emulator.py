@@ -41,6 +41,7 @@ import itertools
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -49,16 +50,20 @@ from scipy.stats import qmc
 
 from gaitfractal import rng as seed_streams
 from gaitfractal.fit._table import run_jobs, series_statistics
+from gaitfractal.io import read_table, settings_hash
 from gaitfractal.model import SCPGParams, inner_frequencies, simulate_from_frequencies
-from gaitfractal.settings import AnalysisSettings, CleaningSettings
+from gaitfractal.settings import AnalysisSettings, CleaningSettings, EngineSettings
 from gaitfractal.vocabulary import ENGINE_INPUTS, ENGINE_STATS
 
 __all__ = [
     "Emulator",
+    "check_design",
     "design_points",
+    "design_stamp",
     "emulator_inputs",
     "fit_emulator",
     "input_box",
+    "read_design",
     "simulate_design",
     "stat_columns",
     "stat_vector",
@@ -358,3 +363,37 @@ def stat_columns(table: pd.DataFrame, stats: Sequence[str] = ENGINE_STATS) -> ND
     """The statistics of a :func:`simulate_design` table as an array (n, k)."""
     return table[list(stats)].to_numpy(dtype=float)
 
+
+def design_stamp(config: Mapping[str, Any], *, database: str) -> str:
+    """The settings hash a global design is stamped with: every key it depends on (the
+    design's engine keys, the model, the estimators, the cleaning) and the database
+    (whose recorder quantises the series), from ``config`` (flat keys)."""
+    keys = {**EngineSettings.design_subset(config),
+            **{k: v for k, v in config.items() if not k.startswith("engine_")},
+            "database": database}
+    return settings_hash(keys)
+
+
+def read_design(paths: Sequence[str], config: Mapping[str, Any], *, database: str
+                ) -> pd.DataFrame:
+    """The global design's chunk files ``paths`` as one table, checked against the
+    settings in ``config`` (flat keys, :func:`design_stamp`) by :func:`check_design`
+    (a ValueError that says what to delete)."""
+    design = pd.concat([read_table(f) for f in paths], ignore_index=True)
+    check_design(design, design_stamp(config, database=database))
+    return design
+
+
+def check_design(design: pd.DataFrame, stamp: str) -> None:
+    """Refuse a global design whose chunks carry another settings hash than ``stamp``,
+    or several commits (chunks simulated by different code)."""
+    hashes = sorted(set(design["settings_hash"]))
+    if hashes != [stamp]:
+        raise ValueError(f"the engine's design chunks were made with other settings "
+                         f"(hashes {hashes}, these settings {stamp}); delete "
+                         "results/<database>/engine/design/ and rerun.")
+    commits = sorted(set(design["commit"]))
+    if len(commits) > 1:
+        raise ValueError(f"the engine's design chunks were simulated by different code "
+                         f"(commits {commits}); delete results/<database>/engine/design/ "
+                         "and rerun.")

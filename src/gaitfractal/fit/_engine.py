@@ -13,7 +13,6 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -41,16 +40,15 @@ from gaitfractal.fit._posterior import (
     predictive_check,
     sample_posterior,
 )
-from gaitfractal.io import read_table, settings_hash
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import EngineSettings
 from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS
 
 __all__ = [
     "CONDITION_KEYS", "OBSERVED_STATS", "EngineFit", "Region", "build_emulator",
-    "check_design", "design_region", "design_stamp", "engine_conditions",
+    "design_region", "engine_conditions",
     "fit_condition_engine", "fit_data_engine", "fit_from_design", "fixed_values",
-    "local_design", "local_designs", "posterior_draws", "posterior_points", "read_design",
+    "local_design", "local_designs", "posterior_draws", "posterior_points",
     "refinement_designs", "subject_fits",
 ]
 
@@ -576,38 +574,3 @@ def posterior_draws(fits: Sequence[tuple[ConditionData, EngineFit]], *, n_draws:
         draws.insert(0, "condition", cdata.label)
         out.append(draws)
     return pd.concat(out, ignore_index=True) if out else pd.DataFrame()
-
-
-def design_stamp(config: Mapping[str, Any], *, database: str) -> str:
-    """The settings hash a global design is stamped with: every key it depends on (the
-    design's engine keys, the model, the estimators, the cleaning) and the database
-    (whose recorder quantises the series), from ``config`` (flat keys)."""
-    keys = {**EngineSettings.design_subset(config),
-            **{k: v for k, v in config.items() if not k.startswith("engine_")},
-            "database": database}
-    return settings_hash(keys)
-
-
-def read_design(paths: Sequence[str], config: Mapping[str, Any], *, database: str
-                ) -> pd.DataFrame:
-    """The global design's chunk files ``paths`` as one table, checked against the
-    settings in ``config`` (flat keys, :func:`design_stamp`) by :func:`check_design`
-    (a ValueError that says what to delete)."""
-    design = pd.concat([read_table(f) for f in paths], ignore_index=True)
-    check_design(design, design_stamp(config, database=database))
-    return design
-
-
-def check_design(design: pd.DataFrame, stamp: str) -> None:
-    """Refuse a global design whose chunks carry another settings hash than ``stamp``,
-    or several commits (chunks simulated by different code)."""
-    hashes = sorted(set(design["settings_hash"]))
-    if hashes != [stamp]:
-        raise ValueError(f"the engine's design chunks were made with other settings "
-                         f"(hashes {hashes}, these settings {stamp}); delete "
-                         "results/<database>/engine/design/ and rerun.")
-    commits = sorted(set(design["commit"]))
-    if len(commits) > 1:
-        raise ValueError(f"the engine's design chunks were simulated by different code "
-                         f"(commits {commits}); delete results/<database>/engine/design/ "
-                         "and rerun.")
