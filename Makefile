@@ -146,7 +146,7 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/run_all.py
 
 ## Calibration of the shared fit on 20 six-condition cohorts of known truth
-## (results/model/shared_calibration.md, about 25 min)
+## (results/model/shared_calibration.md, about an hour on 2 cores)
 calibrate-shared: TNAME = calibrate-shared
 calibrate-shared: $(STAMP)
 	@$(T0); $(BIN)/python benchmarks/study_shared.py; $(TSAVE)

@@ -18,7 +18,7 @@ gamma and r0n/C the SD of the z-scores has a 95 % chi-square interval that conta
 
 Writes results/model/shared_calibration.tsv (one row per cohort, round and parameter,
 stamped with the settings hash and commit) and results/model/shared_calibration.md. Run:
-``make calibrate-shared`` (about a minute a cohort on 2 cores).
+``make calibrate-shared`` (about 2-3 minutes a cohort on 2 cores).
 """
 
 from __future__ import annotations
