@@ -339,3 +339,27 @@ def test_subject_A_figure_rings_fits_at_the_grid_edge():
     fig = figures.subject_A_figure(subject_table().assign(at_boundary=np.nan))
     legend = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
     assert not any("edge" in t for t in legend)
+
+
+def _shared_table(edge: list[bool]) -> pd.DataFrame:
+    return pd.DataFrame({
+        "param": ["gamma", "r0n/C", "B", "A", "A", "A"], "condition": ["", "", "", "a", "b", "c"],
+        "median": [0.02, 1.0, 50.0, 2.0, 0.5, 8.0], "low": [0.018, 0.7, 30.0, 1.0, 0.25, 6.0],
+        "high": [0.022, 1.3, 70.0, 3.0, 1.2, 10.0], "predictive_p": [np.nan] * 3 + [0.5] * 3,
+        "prior_edge": [False] * 3 + edge})
+
+
+def test_shared_fit_figure_marks_intervals_that_reach_the_prior_end():
+    draws = pd.DataFrame({"gamma": [0.019, 0.021], "r0n/C": [0.9, 1.1], "B": [40.0, 60.0]})
+    fig = figures.shared_fit_figure(_shared_table([False, True, False]), draws)
+    ax = fig.axes[0]
+    hollow = [line for line in ax.get_lines()
+              if line.get_marker() == "o" and line.get_markerfacecolor() == "white"]
+    assert [list(line.get_xdata()) for line in hollow] == [[1.0]]
+    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert "interval reaches the prior's end (a bound)" in legend
+    # no bound: every marker filled, no such legend entry
+    fig = figures.shared_fit_figure(_shared_table([False] * 3), draws)
+    ax = fig.axes[0]
+    assert not [line for line in ax.get_lines() if line.get_markerfacecolor() == "white"]
+    assert ax.get_legend() is None

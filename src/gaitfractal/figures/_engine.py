@@ -171,10 +171,24 @@ def shared_fit_figure(params: pd.DataFrame, draws: pd.DataFrame, *,
         fig, axes = plt.subplots(1, 4, figsize=(14.0, 3.8), width_ratios=(1.6, 1, 1, 1))
         ax = axes[0]
         x = np.arange(len(A), dtype=float)
-        ax.errorbar(x, A["median"], yerr=[A["median"] - A["low"], A["high"] - A["median"]],
-                    ls="none", marker="o", color="#1b6ca8", capsize=3)
+        # an interval that runs to an end of the prior's box is only a bound there: open
+        # marker, dashed bar
+        edge = (A["prior_edge"].fillna(False).to_numpy(bool) if "prior_edge" in A.columns
+                else np.zeros(len(A), bool))
+        for sel, style in ((~edge, {"mfc": "#1b6ca8"}),
+                           (edge, {"mfc": "white", "label": "interval reaches the prior's "
+                                                           "end (a bound)"})):
+            if sel.any():
+                a = A[sel]
+                bars = ax.errorbar(x[sel], a["median"], yerr=[a["median"] - a["low"],
+                                                               a["high"] - a["median"]],
+                                   ls="none", marker="o", color="#1b6ca8", capsize=3,
+                                   **style)
+                if sel is edge:
+                    bars[2][0].set_linestyle("--")
         if "truth" in A.columns and A["truth"].notna().any():
             ax.plot(x, A["truth"], "x", color="0.2", ms=7, label="truth (synthetic)")
+        if edge.any() or ("truth" in A.columns and A["truth"].notna().any()):
             ax.legend(fontsize=7)
         labels = [c if not (p < 0.05) else f"{c}\n(does not fit, p = {p:.2g})"
                   for c, p in zip(A["condition"], A["predictive_p"], strict=True)]
@@ -206,7 +220,8 @@ def shared_fit_figure(params: pd.DataFrame, draws: pd.DataFrame, *,
             ax.set_xlabel(label)
             ax.set_yticks([])
         fig.suptitle(title or "Shared fit: gamma, r0n, B, C common to every condition, A per "
-                     "condition (median, 95 % interval)", y=0.97 if synthetic else 0.99)
-        fig.tight_layout(rect=(0, 0, 1, _top(synthetic)))
+                     "condition (median, 95 % interval)", fontsize=11,
+                     y=0.94 if synthetic else 0.99)
+        fig.tight_layout(rect=(0, 0, 1, _top(synthetic) - 0.05))
         _stamp(fig, synthetic)
     return fig
