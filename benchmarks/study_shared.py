@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import subprocess
 import time
 from pathlib import Path
@@ -140,17 +141,50 @@ def _summary(rows: pd.DataFrame, K: int, stamp: str, commit: str, seconds: float
             if rnd == 1 and p in ("gamma", "r0n/C"):
                 verdicts.append(sd_lo <= 1.0 <= sd_hi)
     ok = all(verdicts)
+    # how often one cohort has all nine intervals holding: the demo's own check is one
+    # such cohort (not a verdict; the rule above is)
+    final = rows[rows["round"] == 1]
+    every = final.groupby("cohort")["covered"].all()
+    e_lo, e_hi = wilson_interval(int(every.sum()), len(every))
+    lines += ["", f"Cohorts with all nine intervals holding their truths (reported round): "
+              f"{int(every.sum())}/{len(every)} = {every.mean():.2f} [{e_lo:.2f}, {e_hi:.2f}]."]
     lines += ["", f"Verdict (docs/method.md §4.4): {'met' if ok else 'not met'}: the pooled "
               "coverage's Wilson interval must overlap [0.93, 0.97] and the SD of z for gamma "
               "and r0n/C must have a 95 % interval containing 1."]
     return "\n".join(lines) + "\n"
 
 
+def _resummarise() -> int:
+    """Rewrite shared_calibration.md from the stored table (one settings hash and commit
+    required); the run's duration is read back from the old summary."""
+    rows = pd.read_csv(OUT / "shared_calibration.tsv", sep="\t")
+    stamps = rows[["settings_hash", "commit"]].drop_duplicates()
+    if len(stamps) != 1:
+        raise SystemExit(f"error: {OUT / 'shared_calibration.tsv'} mixes settings hashes or "
+                         f"commits ({stamps.to_dict('records')}); rerun make calibrate-shared.")
+    old = (OUT / "shared_calibration.md").read_text(encoding="utf-8")
+    minutes = re.search(r"; (\d+) min on 2 cores", old)
+    if minutes is None:
+        raise SystemExit(f"error: no run time in {OUT / 'shared_calibration.md'}; rerun "
+                         "make calibrate-shared.")
+    stamp = stamps.iloc[0]
+    text = _summary(rows, rows["cohort"].nunique(), str(stamp["settings_hash"]),
+                    str(stamp["commit"]), 60.0 * int(minutes.group(1)))
+    write_text(OUT / "shared_calibration.md", text)
+    print(text)
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--cohorts", type=int, default=20)
     ap.add_argument("--n-jobs", type=int, default=min(2, os.cpu_count() or 1))
+    ap.add_argument("--summarise", action="store_true",
+                    help="only rewrite the summary from the stored table (its stamp, "
+                         "commit and cohorts; the run's minutes from the old summary)")
     args = ap.parse_args(argv)
+    if args.summarise:
+        return _resummarise()
     base, analysis, cleaning = SCPGParams(), AnalysisSettings(), CleaningSettings()
 
     def simulate(points):

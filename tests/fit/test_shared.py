@@ -12,17 +12,22 @@ import pytest
 
 from gaitfractal.fit._emulator import design_points
 from gaitfractal.fit._engine import fit_from_design, local_design
-from gaitfractal.fit._posterior import condition_stats
+from gaitfractal.fit._posterior import condition_stats, profile_interval
 from gaitfractal.fit._shared import (
+    CANDIDATE_THIN,
     condition_emulator,
+    first_fit_table,
     fit_shared,
+    read_first_fit,
     shared_emulators,
     shared_n_free,
+    shared_problem,
     shared_r0,
     shared_refinement,
     shared_start,
     shared_tables,
 )
+from gaitfractal.io import read_table, write_table
 from gaitfractal.report import shared_summary
 from gaitfractal.settings import EngineSettings
 from gaitfractal.vocabulary import ENGINE_STATS
@@ -167,3 +172,40 @@ def test_a_smaller_t_exponent_widens_the_shared_intervals(toy_fits):
         widths.append(np.log(s.loc["gamma", "high"] / s.loc["gamma", "low"]))
     assert widths[0] < widths[1] and widths[0] < widths[2], widths
     assert shared_n_free(6) == pytest.approx(10 / 6)
+
+
+def test_the_first_fit_table_round_trips_exactly_and_gives_the_same_start(toy_fits, tmp_path):
+    """The reported shared fit starts from the first fit's stored medians and draws
+    (engine_shared_local.py writes them, fit_shared.py reads them): the stored floats
+    must come back bit for bit, or a rerun would not be byte-identical."""
+    table, conds, locals_, per_condition = toy_fits
+    ems = [condition_emulator(t, table, SETTINGS) for t in locals_]
+    start = shared_start(per_condition, [c.label for c in conds], f0n=F0N, B=100.0)
+    fit = fit_shared(conds, ems, dataclasses.replace(SETTINGS, steps=300, burn=100),
+                     f0n=F0N, start=start, B_max=200.0, key=3)
+    path = tmp_path / "shared_first.tsv"
+    write_table(first_fit_table(fit), path, float_format="%.17g")
+    got_start, got_draws = read_first_fit(read_table(path))
+    assert got_start == fit.start()
+    np.testing.assert_array_equal(got_draws, fit.posterior.samples[::CANDIDATE_THIN])
+    with pytest.raises(ValueError, match="one 'start' row"):
+        read_first_fit(read_table(path).iloc[1:])
+
+
+def test_the_profile_interval_of_gamma_matches_the_posterior_on_a_well_identified_fit(
+        toy_fits):
+    """Where gamma is well identified, the prior-free profile-likelihood interval and the
+    posterior's central interval nearly agree (both about the same likelihood)."""
+    table, conds, locals_, per_condition = toy_fits
+    ems = [condition_emulator(t, table, SETTINGS) for t in locals_]
+    start = shared_start(per_condition, [c.label for c in conds], f0n=F0N, B=100.0)
+    fit = fit_shared(conds, ems, SETTINGS, f0n=F0N, start=start, B_max=200.0, key=7)
+    problem = shared_problem(conds, ems, SETTINGS, f0n=F0N, B_max=200.0)
+    mle, low, high, prof = profile_interval(problem, fit.posterior.samples[::20], 0,
+                                            points=15)
+    s = fit.summary.set_index("param").loc["gamma"]
+    width = np.log(s["high"] / s["low"])
+    assert low < mle < high
+    assert abs(low - np.log(s["low"])) < 0.25 * width
+    assert abs(high - np.log(s["high"])) < 0.25 * width
+    assert prof["drop"].min() == 0.0

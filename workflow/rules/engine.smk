@@ -88,7 +88,8 @@ rule engine_shared_local:
         ),
         local=f"{ENGINE}/local.tsv",
     output:
-        f"{ENGINE}/shared_local.tsv",
+        design=f"{ENGINE}/shared_local.tsv",
+        first=f"{ENGINE}/shared_first.tsv",
     log:
         "logs/engine/{database}-shared_local.log",
     benchmark:

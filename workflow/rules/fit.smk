@@ -153,6 +153,7 @@ rule fit_shared:
         ),
         local=f"{ENGINE}/local.tsv",
         shared_local=f"{ENGINE}/shared_local.tsv",
+        shared_first=f"{ENGINE}/shared_first.tsv",
     output:
         params=report(
             "results/{database}/tables/fit_shared.tsv",

@@ -594,7 +594,7 @@ properties:
   fit_shared_points:
     type: integer
     minimum: 16
-    default: 1024
+    default: 2048
     description: Design points per condition of the shared refinement (drawn around the first
       shared posterior; docs/method.md §4.3).
   fit_shared_check_points:

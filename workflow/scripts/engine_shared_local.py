@@ -2,7 +2,7 @@
 then, for every condition, model series drawn around that joint posterior and held-out
 replicates at its draws, simulated and processed as this database's records are
 (docs/method.md §4.3). The shared fit (fit_shared.py) is sampled again on the emulators
-of these series."""
+of these series, started from the first fit's medians and draws (written beside them)."""
 
 import sys
 import time
@@ -13,6 +13,7 @@ import pandas as pd
 from gaitfractal.data import cleaning_for
 from gaitfractal.fit import (
     condition_medians,
+    first_fit_table,
     first_shared_fit,
     model_base,
     read_design,
@@ -71,6 +72,9 @@ except ValueError as err:  # the reason on the console too, not only in the log
     print(f"error: {err}", file=sys.stderr)
     sys.__stderr__.write(f"\nerror in the shared fit's refinement design of {db}:\n{err}\n")
     sys.exit(1)
-write_table(table, snakemake.output[0])
+write_table(table, snakemake.output.design)
+# the first fit's medians and draws, exact (round-tripping floats): the reported shared
+# fit starts from them instead of sampling the first fit again
+write_table(first_fit_table(first), snakemake.output.first, float_format="%.17g")
 print(f"engine: {len(table)} shared refinement series in {time.perf_counter() - start:.1f} s",
       file=sys.stderr)

@@ -1,6 +1,7 @@
 """Optional shared fit: gamma, r0n, B and C common to the six conditions of the paper's
 design, A per condition, as one joint likelihood on the conditions' emulators refined
-around the first shared posterior (engine_shared_local.py; docs/method.md §4.3); a table,
+around the first shared posterior (engine_shared_local.py, which also gives that fit's
+medians and draws as the start; docs/method.md §4.3); a table,
 its posterior draws, the emulators' error there, a Markdown summary and a figure."""
 
 import sys
@@ -17,6 +18,8 @@ from gaitfractal.fit import (
     fit_shared,
     model_base,
     read_design,
+    read_first_fit,
+    shared_conditions,
     shared_emulators,
     shared_tables,
 )
@@ -40,20 +43,26 @@ try:
     design = read_design(snakemake.input.design,
                          {**p.design, **p.model, **p.analysis, **p.cleaning}, database=db)
     local = read_table(snakemake.input.local)
-    starts = condition_medians(observed, design, local, engine, base=base, free=settings.free)
     sampler = settings.shared_sampler(engine)
-    conds, _, result = first_shared_fit(observed, local, design, starts, sampler, base=base,
-                                        B_max=settings.shared_B_max, ci=settings.ci)
-    labels = [c.label for c, _, _ in conds]
     refinement = read_table(snakemake.input.shared_local)
     check = pd.DataFrame()
     if len(refinement):
+        # the first shared fit (engine_shared_local.py) gives the start and candidates
+        conds = shared_conditions(observed, local, design, engine, base=base)
+        first_start, candidates = read_first_fit(read_table(snakemake.input.shared_first))
         stats = [s for _, s, _ in conds]
         emulators, regions, check = shared_emulators(stats, refinement, design, engine,
                                                      before=[e for _, _, e in conds])
-        result = fit_shared(stats, emulators, sampler, f0n=base.f0n, start=result.start(),
+        result = fit_shared(stats, emulators, sampler, f0n=base.f0n, start=first_start,
                             B_max=settings.shared_B_max, ci=settings.ci, key=12_000,
-                            regions=regions, candidates=result.posterior.samples[::25])
+                            regions=regions, candidates=candidates)
+    else:  # no refinement (engine_rounds=0): the first shared fit is the reported one
+        starts = condition_medians(observed, design, local, engine, base=base,
+                                   free=settings.free)
+        conds, _, result = first_shared_fit(observed, local, design, starts, sampler,
+                                            base=base, B_max=settings.shared_B_max,
+                                            ci=settings.ci)
+    labels = [c.label for c, _, _ in conds]
 except ValueError as err:  # the reason on the console too, not only in the log
     print(f"error: {err}", file=sys.stderr)
     sys.__stderr__.write(f"\nerror in the shared fit of {db}:\n{err}\n")

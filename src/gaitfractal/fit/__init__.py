@@ -54,8 +54,8 @@ _HOMES = {
         "CohortFit", "FitResult", "PaperModelFit", "cohort_tables",
     ),
     "._shared": (
-        "SharedFit", "condition_emulator", "condition_medians", "first_shared_fit",
-        "fit_shared",
+        "SharedFit", "condition_emulator", "condition_medians", "first_fit_table",
+        "first_shared_fit", "fit_shared", "read_first_fit", "shared_problem",
         "shared_conditions", "shared_emulators", "shared_n_free", "shared_r0",
         "shared_refinement", "shared_start", "shared_tables",
     ),
@@ -73,7 +73,7 @@ _HOMES = {
     ),
     "._posterior": (
         "ConditionStats", "Posterior", "Problem", "condition_loglik", "condition_stats",
-        "emulator_error", "predictive_check", "sample_posterior",
+        "emulator_error", "predictive_check", "profile_interval", "sample_posterior",
     ),
     "._engine": (
         "EngineFit", "engine_conditions",

@@ -59,6 +59,7 @@ import emcee
 import numpy as np
 import pandas as pd
 from numpy.typing import NDArray
+from scipy import optimize
 from scipy import stats as st
 from scipy.stats import qmc
 
@@ -382,6 +383,78 @@ class Posterior:
         return pd.DataFrame({"param": self.names, "median": q[0], "low": low, "high": high,
                              "sd_over_prior": ratio, "prior_only": ratio > prior_ratio,
                              "prior_edge": ends.any(axis=1)})
+
+
+def profile_interval(problem: Problem, draws: NDArray, j: int, *, points: int = 25,
+                     pad: float = 0.3, level: float = 0.95) -> tuple[float, float, float,
+                                                                     pd.DataFrame]:
+    """The profile likelihood of column ``j``: a prior-free cross-check of its interval.
+
+    On ``points`` values across the draws' range of column ``j`` (widened by ``pad`` of
+    that range on each side, inside the box), the log likelihood is maximised over the
+    other columns (Nelder-Mead from the best of the 200 draws nearest that value). The
+    interval is where twice the drop from the largest value stays within
+    ``chi2_1(level)``, its ends interpolated linearly between grid values (a grid end
+    where the drop never gets there).
+
+    Returns
+    -------
+    mle, low, high : float
+        The grid value of the largest profile, and the interval's ends (column ``j``'s
+        scale, as sampled).
+    table : DataFrame
+        ``value`` and ``drop`` (twice the log-likelihood drop) per grid value.
+
+    Examples
+    --------
+    >>> cov = np.array([[1.0, 0.8], [0.8, 1.0]])
+    >>> inv = np.linalg.inv(cov)
+    >>> ll = lambda t: -0.5 * np.einsum("pi,ij,pj->p", t, inv, t)
+    >>> prob = Problem(("x", "y"), np.full(2, -8.0), np.full(2, 8.0), ll)
+    >>> draws = np.random.default_rng(1).multivariate_normal([0, 0], cov, 4000)
+    >>> mle, low, high, _ = profile_interval(prob, draws, 0, points=41)
+    >>> abs(low + 1.96) < 0.02 and abs(high - 1.96) < 0.02
+    True
+    """
+    x = np.asarray(draws, dtype=float)
+    others = [k for k in range(x.shape[1]) if k != j]
+    ll = np.asarray(problem.loglik(x), dtype=float)
+    a, b = float(x[:, j].min()), float(x[:, j].max())
+    grid = np.unique(np.clip(np.linspace(a - pad * (b - a), b + pad * (b - a), points),
+                             problem.lo[j], problem.hi[j]))
+
+    def negll(rest: NDArray, v: float) -> float:
+        theta = np.insert(rest, j, v)[None, :]
+        if np.any(theta < problem.lo) or np.any(theta > problem.hi):
+            return np.inf
+        out = float(problem.loglik(theta)[0])
+        return -out if np.isfinite(out) else np.inf
+
+    prof = np.empty(grid.size)
+    for i, v in enumerate(grid):
+        near = np.argsort(np.abs(x[:, j] - v))[:200]
+        best = near[np.argmax(np.where(np.isfinite(ll[near]), ll[near], -np.inf))]
+        with np.errstate(invalid="ignore"):  # simplex vertices outside the box: inf
+            res = optimize.minimize(negll, x[best, others], args=(v,), method="Nelder-Mead",
+                                    options={"maxiter": 4000, "xatol": 1e-4, "fatol": 1e-4,
+                                             "adaptive": True})
+        prof[i] = -min(res.fun, negll(x[best, others], v))
+    drop = 2.0 * (prof.max() - prof)
+    cut = float(st.chi2.ppf(level, 1))
+    top = int(np.argmax(prof))
+    inside = drop <= cut
+
+    def end(step: int) -> float:
+        i = top
+        while 0 <= i + step < grid.size and inside[i + step]:
+            i += step
+        if not 0 <= i + step < grid.size:
+            return float(grid[i])
+        k = i + step  # first value outside: interpolate the crossing
+        return float(grid[i] + (cut - drop[i]) / (drop[k] - drop[i]) * (grid[k] - grid[i]))
+
+    return (float(grid[top]), end(-1), end(1),
+            pd.DataFrame({"value": grid, "drop": drop}))
 
 
 def _start(problem: Problem, n_walkers: int, gen: np.random.Generator) -> NDArray:

@@ -114,11 +114,7 @@ class SharedFit:
     def start(self) -> dict[str, float]:
         """The posterior's medians as start values of another shared fit (the names and
         scales :func:`fit_shared` takes)."""
-        med = np.median(self.posterior.samples, axis=0)
-        out = {}
-        for name, v in zip(self.posterior.names, med, strict=True):
-            out[name] = float(v) if name == "B" else float(np.exp(v))
-        return out
+        return read_first_fit(first_fit_table(self))[0]
 
     def condition_phi(self, samples: NDArray, i: int) -> NDArray:
         """Rows of log (A, gamma, r0, C) of condition ``i`` from joint draws."""
@@ -133,6 +129,47 @@ def _phi(theta: NDArray, i: int, f0: float, f0n: float) -> NDArray:
 
 def _names(labels: Sequence[str]) -> tuple[str, ...]:
     return (*SHARED_PARAMS, *(f"A[{c}]" for c in labels))
+
+
+def shared_problem(conds: Sequence[ConditionStats],
+                   emulators: Sequence[tuple[Emulator, NDArray]], settings: EngineSettings, *,
+                   f0n: float, B_max: float = 200.0,
+                   regions: Sequence[Region | None] | None = None,
+                   candidates: NDArray | None = None, n_free: float | None = None) -> Problem:
+    """The shared fit's :class:`~gaitfractal.fit.Problem` (box, prior, joint log
+    likelihood) over (log gamma, log r0n, B, log C, log A_c); see :func:`fit_shared`,
+    which samples it, for the arguments."""
+    if len(conds) != len(emulators) or not conds:
+        raise ValueError("need one emulator per condition, and at least one condition.")
+    b = settings.bounds()
+    names = _names([c.label for c in conds])
+    lo = np.array([np.log(b["gamma"][0]), np.log(b["r0"][0]), 0.0, np.log(b["C"][0]),
+                   *[np.log(b["A"][0])] * len(conds)])
+    hi = np.array([np.log(b["gamma"][1]), np.log(b["r0"][1]), float(B_max), np.log(b["C"][1]),
+                   *[np.log(b["A"][1])] * len(conds)])
+    r0_lo, r0_hi = np.log(b["r0"][0]), np.log(b["r0"][1])
+    covs = [c.covariance(settings.covariance) for c in conds]
+    n_free = shared_n_free(len(conds)) if n_free is None else float(n_free)
+    regions = list(regions) if regions is not None else [None] * len(conds)
+
+    def loglik(theta: NDArray) -> NDArray:
+        total = np.zeros(theta.shape[0])
+        for i, (cond, (em, err), cov, region) in enumerate(
+                zip(conds, emulators, covs, regions, strict=True)):
+            phi = _phi(theta, i, cond.f0, f0n)
+            inside = (phi[:, 2] >= r0_lo) & (phi[:, 2] <= r0_hi)
+            if region is not None:
+                inside &= region.contains(phi)
+            ll = np.full(theta.shape[0], -np.inf)
+            if inside.any():
+                ll[inside] = condition_loglik(em, phi[inside], cond, err, covariance=cov,
+                                              n_free=n_free)
+            total += ll
+        return total
+
+    # A_c's prior as a condition's (engine_A_prior); the shared ones log-uniform, B uniform
+    linear = (False,) * len(SHARED_PARAMS) + settings.linear_prior(("A",)) * len(conds)
+    return Problem(names, lo, hi, loglik, candidates, linear)
 
 
 def fit_shared(conds: Sequence[ConditionStats], emulators: Sequence[tuple[Emulator, NDArray]],
@@ -171,41 +208,14 @@ def fit_shared(conds: Sequence[ConditionStats], emulators: Sequence[tuple[Emulat
     n_free : float, optional
         The t kernel's ``n_free`` per condition (default :func:`shared_n_free`).
     """
-    if len(conds) != len(emulators) or not conds:
-        raise ValueError("need one emulator per condition, and at least one condition.")
-    b = settings.bounds()
-    names = _names([c.label for c in conds])
-    lo = np.array([np.log(b["gamma"][0]), np.log(b["r0"][0]), 0.0, np.log(b["C"][0]),
-                   *[np.log(b["A"][0])] * len(conds)])
-    hi = np.array([np.log(b["gamma"][1]), np.log(b["r0"][1]), float(B_max), np.log(b["C"][1]),
-                   *[np.log(b["A"][1])] * len(conds)])
-    r0_lo, r0_hi = np.log(b["r0"][0]), np.log(b["r0"][1])
+    problem = shared_problem(conds, emulators, settings, f0n=f0n, B_max=B_max,
+                             regions=regions, candidates=candidates, n_free=n_free)
     covs = [c.covariance(settings.covariance) for c in conds]
-    n_free = shared_n_free(len(conds)) if n_free is None else float(n_free)
-    regions = list(regions) if regions is not None else [None] * len(conds)
-
-    def loglik(theta: NDArray) -> NDArray:
-        total = np.zeros(theta.shape[0])
-        for i, (cond, (em, err), cov, region) in enumerate(
-                zip(conds, emulators, covs, regions, strict=True)):
-            phi = _phi(theta, i, cond.f0, f0n)
-            inside = (phi[:, 2] >= r0_lo) & (phi[:, 2] <= r0_hi)
-            if region is not None:
-                inside &= region.contains(phi)
-            ll = np.full(theta.shape[0], -np.inf)
-            if inside.any():
-                ll[inside] = condition_loglik(em, phi[inside], cond, err, covariance=cov,
-                                              n_free=n_free)
-            total += ll
-        return total
-
     centre = np.array([np.log(start["gamma"]), np.log(start["r0n"]), float(start["B"]),
                        np.log(start["C"]), *[np.log(start[f"A[{c.label}]"]) for c in conds]])
-    # A_c's prior as a condition's (engine_A_prior); the shared ones log-uniform, B uniform
-    linear = (False,) * len(SHARED_PARAMS) + settings.linear_prior(("A",)) * len(conds)
-    post = sample_posterior(Problem(names, lo, hi, loglik, candidates, linear), n_walkers=max(
-        settings.walkers, 2 * len(names) + 2), n_steps=settings.steps, burn=settings.burn,
-        seed=settings.seed, key=key, start=np.clip(centre, lo, hi))
+    post = sample_posterior(problem, n_walkers=max(settings.walkers, 2 * len(problem.names) + 2),
+                            n_steps=settings.steps, burn=settings.burn, seed=settings.seed,
+                            key=key, start=np.clip(centre, problem.lo, problem.hi))
     gen = seed_streams.generator(settings.seed, "posterior", key + 1)
     draws = post.samples[gen.choice(post.samples.shape[0],
                                     size=min(400, post.samples.shape[0]), replace=False)]
@@ -406,6 +416,47 @@ def first_shared_fit(observed: pd.DataFrame, local: pd.DataFrame, design: pd.Dat
     fit = fit_shared([s for _, s, _ in conds], [e for _, _, e in conds], settings,
                      f0n=base.f0n, start=start, B_max=B_max, ci=ci, key=key)
     return conds, start, fit
+
+
+#: Every this-many-th draw of the first shared posterior is a start candidate of the next.
+CANDIDATE_THIN = 25
+
+
+def first_fit_table(fit: SharedFit) -> pd.DataFrame:
+    """What the reported shared fit needs of the first one (:func:`first_shared_fit`), so
+    that it is not sampled twice: the medians (row ``start``) and every
+    :data:`CANDIDATE_THIN`-th draw (rows ``draw``), on the sampled scale (logs; B
+    linear). Write it with a round-tripping float format (``%.17g``).
+
+    Examples
+    --------
+    >>> post = Posterior(("gamma", "B"), np.log([[0.02, 1.0], [0.03, 1.0]]) * [1, 0] + [0, 50],
+    ...                  np.zeros(2), np.ones(2))
+    >>> fit = SharedFit(post, (), (), 1.0, pd.DataFrame(), {}, {})
+    >>> start, candidates = read_first_fit(first_fit_table(fit))
+    >>> round(start["gamma"], 6), start["B"], candidates.shape
+    (0.024495, 50.0, (1, 2))
+    """
+    samples = fit.posterior.samples
+    rows = np.vstack([np.median(samples, axis=0), samples[::CANDIDATE_THIN]])
+    table = pd.DataFrame(rows, columns=list(fit.posterior.names))
+    table.insert(0, "row", ["start"] + ["draw"] * (rows.shape[0] - 1))
+    return table
+
+
+def read_first_fit(table: pd.DataFrame) -> tuple[dict[str, float], NDArray[np.float64]]:
+    """The start values (the names and scales :func:`fit_shared` takes) and the candidate
+    draws of a :func:`first_fit_table`."""
+    names = [c for c in table.columns if c != "row"]
+    start_rows = table[table["row"] == "start"]
+    if len(start_rows) != 1 or not names:
+        raise ValueError("the first shared fit's table needs one 'start' row and the "
+                         "sampled parameters as columns; delete "
+                         "results/<database>/engine/shared_local.tsv and rerun.")
+    med = start_rows[names].to_numpy(float)[0]
+    start = {n: float(v) if n == "B" else float(np.exp(v))
+             for n, v in zip(names, med, strict=True)}
+    return start, table.loc[table["row"] == "draw", names].to_numpy(float)
 
 
 def condition_medians(observed: pd.DataFrame, design: pd.DataFrame, local: pd.DataFrame,
