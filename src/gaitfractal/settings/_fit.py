@@ -175,7 +175,7 @@ class FitSettings(ConfigGroup):
         description="Steps per walker of the shared fit discarded as burn-in.",
         comment="... of which discarded")
     shared_points: int = setting(
-        1024, minimum=16,
+        2048, minimum=16,
         description=("Design points per condition of the shared refinement (drawn around the "
                      "first shared posterior; docs/method.md §4.3)."),
         comment="shared refinement: design points per condition ...")
@@ -233,7 +233,7 @@ class FitSettings(ConfigGroup):
         Examples
         --------
         >>> FitSettings().shared_design(EngineSettings()).local_points
-        1024
+        2048
         """
         return dataclasses.replace(engine, local_points=self.shared_points,
                                    check_points=self.shared_check_points,
