@@ -29,7 +29,7 @@ TIMINGS := results/timings
 T0      := t0=$$(date +%s)
 TSAVE    = rc=$$?; mkdir -p $(TIMINGS); [ $$rc -ne 0 ] || echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/$(or $(TNAME),$@).s; exit $$rc
 
-.PHONY: all help reproduce demo calibrate calibrate-shared test test-slurm bench levels report refresh readme config lint lock clean
+.PHONY: all help reproduce demo demo-study calibrate calibrate-shared test test-slurm bench levels report refresh readme config lint lock clean
 
 all: reproduce
 
@@ -121,6 +121,8 @@ readme: $(STAMP)
 	  $(PASTE) $(RESULTS_MD) results/model/calibration/calibration.md --block calibration; fi
 	@if [ -f results/model/shared_calibration.md ]; then \
 	  $(PASTE) $(RESULTS_MD) results/model/shared_calibration.md --block shared_calibration; fi
+	@if [ -f results/synthetic/shared_study.md ]; then \
+	  $(PASTE) $(RESULTS_MD) results/synthetic/shared_study.md --block shared_study; fi
 	@mkdir -p $(TIMINGS); { echo "Wall times of the last runs in this clone ($$(nproc) cores):"; \
 	  for f in install test demo calibrate calibrate-shared test-slurm $$(cd $(TIMINGS) && ls reproduce-*.s 2>/dev/null | sed 's/[.]s$$//'); do \
 	  [ -f $(TIMINGS)/$$f.s ] && awk -v t=$$f '{d = t; sub(/^reproduce-/, "", d); \
@@ -144,6 +146,11 @@ test-slurm: $(STAMP)
 ## Speed benchmarks (ratios against references timed in the same run; results/bench/*.md)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run_all.py
+
+## The demo's shared gamma read five ways, and each condition's emulator scored finely
+## (after make demo; results/synthetic/shared_study.md, about 3 min on 2 cores)
+demo-study: $(STAMP)
+	$(BIN)/python benchmarks/study_demo_shared.py
 
 ## Calibration of the shared fit on 20 six-condition cohorts of known truth
 ## (results/model/shared_calibration.md, about an hour on 2 cores)

@@ -10,15 +10,20 @@ demo's own run (``make demo`` first), each on the pipeline's emulators and data.
    each): the emulator's error there (one-series SDs), and the observed mean's offset
    from the truth's (SDs of the observed mean).
 5. The shared fit with every condition's observed mean moved to the truth's (its spread
-   kept): what the prior and the emulators leave once the data's draw is gone.
+   kept): what the prior and the emulators leave once the data's draw is gone; and moved
+   to the emulators' own mean at the truth (no emulator error left either), under A's
+   log-uniform prior and under the uniform one: what the prior alone leaves.
+6. Each condition's own emulator (its fit's refinement) scored at 24 draws of its own
+   posterior x 40 series each, against the run's check of 16 x 8 series.
 
 Writes results/synthetic/shared_study.md. Run: ``.venv/bin/python
-benchmarks/study_demo_shared.py`` (about 2 minutes on 2 cores).
+benchmarks/study_demo_shared.py`` (about 3 minutes on 2 cores).
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import os
 import sys
 from pathlib import Path
@@ -29,6 +34,7 @@ import yaml
 
 from gaitfractal.data import cleaning_for
 from gaitfractal.fit import (
+    condition_emulator,
     fit_shared,
     model_base,
     profile_interval,
@@ -39,7 +45,9 @@ from gaitfractal.fit import (
     shared_r0,
     simulate_design,
 )
-from gaitfractal.fit._posterior import condition_stats, model_moments
+from gaitfractal.fit._emulator import emulator_inputs, stat_columns
+from gaitfractal.fit._engine import posterior_points
+from gaitfractal.fit._posterior import Posterior, condition_stats, emulator_error, model_moments
 from gaitfractal.io import read_table, write_text
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import (
@@ -49,7 +57,7 @@ from gaitfractal.settings import (
     FitSettings,
     ModelSettings,
 )
-from gaitfractal.vocabulary import ENGINE_STATS
+from gaitfractal.vocabulary import A_PRIORS, ENGINE_PARAMS, ENGINE_STATS
 
 DB = "synthetic"
 RESULTS = Path("results") / DB
@@ -92,7 +100,7 @@ def main(argv: list[str] | None = None) -> int:
                                              design, engine)
     sampler = fit.shared_sampler(engine)
 
-    def shared(cs, regs):
+    def shared(cs, regs, sampler=sampler):
         return fit_shared(cs, emulators, sampler, f0n=base.f0n, start=start,
                           B_max=fit.shared_B_max, ci=fit.ci, key=12_000, regions=regs,
                           candidates=candidates)
@@ -127,7 +135,7 @@ def main(argv: list[str] | None = None) -> int:
     sims = simulate_design(points.drop(columns=["i", "phi"]), series_base, analysis=analysis,
                            cleaning=cleaning, n_jobs=args.n_jobs)
     sims["i"] = points["i"]
-    moved, below = [], 0
+    moved, at_emulator, below = [], [], 0
     lines += ["| condition | emulator - simulation at the truth (one-series SDs: h0, log "
               "sigma, alpha, log cv) | observed - truth (SDs of the observed mean) |",
               "|---|---|---|"]
@@ -143,8 +151,38 @@ def main(argv: list[str] | None = None) -> int:
                      f"{', '.join(f'{v:+.2f}' for v in off)} |")
         moved.append(condition_stats(cond.label, cond.y - cond.mean + y.mean(axis=0),
                                      cond.lengths, cond.f0))
+        at_emulator.append(condition_stats(cond.label, cond.y - cond.mean + mu[0],
+                                           cond.lengths, cond.f0))
     # 5. the data's draw removed
     noise_free = shared(moved, regions)
+    by_prior = {prior: shared(at_emulator, regions,
+                              dataclasses.replace(sampler, A_prior=prior))
+                for prior in A_PRIORS}
+    # 6. the conditions' own emulators, scored finely
+    b = engine.bounds()
+    box = [np.log([b[p][0] for p in ENGINE_PARAMS]), np.log([b[p][1] for p in ENGINE_PARAMS])]
+    draws = read_table(RESULTS / "engine" / "posterior.tsv")
+    run_check = read_table(RESULTS / "tables" / "engine_emulator.tsv")
+    own = ["| condition | 24 x 40 (h0, log sigma, alpha, log cv) | the run's 16 x 8 |",
+           "|---|---|---|"]
+    above = 0
+    for i, cond in enumerate(stats):
+        em, _ = condition_emulator(local[local["condition"] == cond.label], design, engine)
+        d = np.log(draws.loc[draws["condition"] == cond.label, list(ENGINE_PARAMS)]
+                   .to_numpy(float))
+        held = posterior_points(Posterior(tuple(ENGINE_PARAMS), d, *box), cond, 24,
+                                spread=1.0, seed=engine.seed, key=90_000 + i,
+                                replicates=40)
+        out = simulate_design(held, series_base, analysis=analysis, cleaning=cleaning,
+                              n_jobs=args.n_jobs)
+        ok = out["ok"].to_numpy(bool)
+        _, tab = emulator_error(em, emulator_inputs(out)[ok], stat_columns(out)[ok],
+                                out["point"].to_numpy()[ok])
+        mine = run_check[(run_check["condition"] == cond.label)
+                         & (run_check["round"] == run_check["round"].max())]
+        above += int((tab["error_sd"] > 0.2).sum())
+        own.append(f"| {cond.label} | {', '.join(f'{v:.2f}' for v in tab['error_sd'])} | "
+                   f"{', '.join(f'{v:.2f}' for v in mine['error_sd'])} |")
     n_cells = len(stats) * len(ENGINE_STATS)
     g = f"{first['gamma']:g}"
     text = "\n".join([
@@ -159,9 +197,14 @@ def main(argv: list[str] | None = None) -> int:
         f"| posterior without the emulators' regions | {_interval(free.summary, 'gamma')} |",
         f"| observed means moved to the truth's (no data draw left) | "
         f"{_interval(noise_free.summary, 'gamma')} |",
+        *[f"| observed means moved to the emulators' at the truth, A's prior {prior} | "
+          f"{_interval(fit.summary, 'gamma')} |" for prior, fit in by_prior.items()],
         "", *lines, "",
         f"The observed mean lies below the truth's in {below} of {n_cells} condition x "
-        "statistic cells.", ""])
+        "statistic cells.", "",
+        "Each condition's own emulator (its fit's refinement), error in one-series SDs at "
+        "24 draws of its posterior x 40 series, beside the run's own check:", "", *own, "",
+        f"Above 0.2 SD: {above} of {n_cells} cells.", ""])
     write_text(RESULTS / "shared_study.md", text)
     print(text)
     return 0
