@@ -153,7 +153,7 @@ demo-study: $(STAMP)
 	$(BIN)/python benchmarks/study_demo_shared.py
 
 ## Calibration of the shared fit on 20 six-condition cohorts of known truth
-## (results/model/shared_calibration.md, about an hour on 2 cores)
+## (results/model/shared_calibration.md, about 1.5 hours on 2 cores)
 calibrate-shared: TNAME = calibrate-shared
 calibrate-shared: $(STAMP)
 	@$(T0); $(BIN)/python benchmarks/study_shared.py; $(TSAVE)

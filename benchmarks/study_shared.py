@@ -18,7 +18,7 @@ gamma and r0n/C the SD of the z-scores has a 95 % chi-square interval that conta
 
 Writes results/model/shared_calibration.tsv (one row per cohort, round and parameter,
 stamped with the settings hash and commit) and results/model/shared_calibration.md. Run:
-``make calibrate-shared`` (about 2-3 minutes a cohort on 2 cores).
+``make calibrate-shared`` (about 4-5 minutes a cohort on 2 cores, 92 min in all at a6adcf8).
 """
 
 from __future__ import annotations
@@ -220,7 +220,10 @@ def main(argv: list[str] | None = None) -> int:
                                           for r in last.itertuples()
                                           if not r.param.startswith("A[")), flush=True)
     seconds = time.perf_counter() - t0
-    stamp = settings_hash({"engine": repr(SHARED), "model": repr(base),
+    # every setting the rows depend on: the engine's box and sizes, the shared sampler and
+    # the shared refinement's sizes (method.md §4.4)
+    stamp = settings_hash({"engine": repr(ENGINE), "sampler": repr(SHARED),
+                           "shared_design": repr(SHARED_DESIGN), "model": repr(base),
                            "analysis": repr(analysis), "cleaning": repr(cleaning),
                            "cohorts": args.cohorts, "seed": SEED})
     commit = _commit()
