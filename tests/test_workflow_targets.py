@@ -16,8 +16,11 @@ pytestmark = [pytest.mark.workflow, pytest.mark.slow]
 # a handful of surrogates and bootstrap replicates per record
 MF = ("mf_n_surrogates=3", "mf_n_boot=20")
 VARIANTS = "holder_s_lo=3,clean_method=sd"
-# a few Nelder-Mead steps and a two-point profile of gamma
-SHARED = ("fit_shared=true", "fit_shared_walkers=22", "fit_shared_steps=120", "fit_shared_burn=40")
+# the shared fit on a short sampler and a small shared refinement: this test checks the
+# path and its caching, not the fit (make demo and make calibrate-shared check that)
+SHARED = ("fit_shared=true", "fit_shared_walkers=22", "fit_shared_steps=120",
+          "fit_shared_burn=40", "fit_shared_points=256", "fit_shared_check_points=6",
+          "fit_shared_check_replicates=8")
 CALIBRATION = ("calibration_cohorts=3", "calibration_variant_cohorts=1",
                "calibration_variants=standardize=false", "calibration_chunk=2",
                "calibration_subjects=3", "calibration_length_min=300",
