@@ -36,6 +36,7 @@ from gaitfractal.fit._emulator import design_points, simulate_design
 from gaitfractal.fit._engine import fit_from_design, local_design
 from gaitfractal.fit._posterior import condition_stats
 from gaitfractal.fit._shared import (
+    CANDIDATE_THIN,
     condition_emulator,
     fit_shared,
     shared_emulators,
@@ -130,7 +131,7 @@ def _shared(table, simulate, analysis, cleaning, base, n_jobs) -> str:
     refined, regions, check = shared_emulators(conds, refinement, table, ENGINE, before=ems)
     t0 = time.perf_counter()
     fit = fit_shared(conds, refined, SHARED, f0n=f0n, start=first.start(), key=5001,
-                     regions=regions, candidates=first.posterior.samples[::25])
+                     regions=regions, candidates=first.posterior.samples[::CANDIDATE_THIN])
     t_final = time.perf_counter() - t0
     s = fit.summary.set_index("param")
     worst = check.groupby("round")["error_sd"].max()

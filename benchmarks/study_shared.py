@@ -39,6 +39,7 @@ from gaitfractal.fit._emulator import design_points, simulate_design
 from gaitfractal.fit._engine import fit_from_design, local_design
 from gaitfractal.fit._posterior import condition_stats
 from gaitfractal.fit._shared import (
+    CANDIDATE_THIN,
     condition_emulator,
     fit_shared,
     shared_emulators,
@@ -213,7 +214,7 @@ def main(argv: list[str] | None = None) -> int:
         refined, regions, _ = shared_emulators(conds, refinement, table, ENGINE)
         final = fit_shared(conds, refined, SHARED, f0n=base.f0n, start=first.start(),
                            key=12_000, regions=regions,
-                           candidates=first.posterior.samples[::25])
+                           candidates=first.posterior.samples[::CANDIDATE_THIN])
         rows += _rows(first, truth, k, 0) + _rows(final, truth, k, 1)
         last = pd.DataFrame(rows[-len(truth):])
         print(f"cohort {k}: " + ", ".join(f"{r.param} {r.median:.3g} [{r.low:.3g}, {r.high:.3g}]"
