@@ -13,6 +13,9 @@ JOBS   ?= 2
 # Extra config overrides, e.g. make reproduce CONFIG="mirror=/srv/physionet/files"
 CONFIG ?=
 SMK    := $(BIN)/snakemake -j$(JOBS)
+# The environment the Snakefile gives its jobs (glibc's allocator keeps large freed
+# blocks: docs/method.md §6.1), for what the Makefile runs without Snakemake
+JOBENV  = env $$($(BIN)/python -m gaitfractal._jobenv)
 # The database of a run (the report is written beside its results): from CONFIG, or umwdb
 DB     := $(or $(patsubst database=%,%,$(filter database=%,$(CONFIG))),umwdb)
 # The report covers the default targets plus the optional analyses already run for DB
@@ -134,7 +137,7 @@ readme: $(STAMP)
 ## The test suite (offline; a process per core), its 25 slowest tests printed
 # every test's time is kept in results/timings/test-junit.xml
 test: $(STAMP)
-	@$(T0); mkdir -p $(TIMINGS); $(BIN)/python -m pytest -n $(JOBS) --maxschedchunk 1 \
+	@$(T0); mkdir -p $(TIMINGS); $(JOBENV) $(BIN)/python -m pytest -n $(JOBS) --maxschedchunk 1 \
 	  --durations=25 --junitxml=$(TIMINGS)/test-junit.xml $(PYTEST_ARGS); $(TSAVE)
 
 ## The demo through profiles/slurm on a local single-node SLURM, checked against a local run
@@ -145,22 +148,22 @@ test-slurm: $(STAMP)
 
 ## Speed benchmarks (ratios against references timed in the same run; results/bench/*.md)
 bench: $(STAMP)
-	$(BIN)/python benchmarks/run_all.py
+	$(JOBENV) $(BIN)/python benchmarks/run_all.py
 
 ## The demo's shared gamma read five ways, and each condition's emulator scored finely
 ## (after make demo; results/synthetic/shared_study.md, about 3 min on 2 cores)
 demo-study: $(STAMP)
-	$(BIN)/python benchmarks/study_demo_shared.py
+	$(JOBENV) $(BIN)/python benchmarks/study_demo_shared.py
 
 ## Calibration of the shared fit on 20 six-condition cohorts of known truth
 ## (results/model/shared_calibration.md, about 1.5 hours on 2 cores)
 calibrate-shared: TNAME = calibrate-shared
 calibrate-shared: $(STAMP)
-	@$(T0); $(BIN)/python benchmarks/study_shared.py; $(TSAVE)
+	@$(T0); $(JOBENV) $(BIN)/python benchmarks/study_shared.py; $(TSAVE)
 
 ## The level and power of every test the pipeline prints (results/levels.md, about 2 min)
 levels: $(STAMP)
-	$(BIN)/python benchmarks/study_levels.py
+	$(JOBENV) $(BIN)/python benchmarks/study_levels.py
 
 ## Lint: ruff, snakefmt and snakemake --lint (only the deliberate no-conda lint allowed)
 # The rules declare no conda environments on purpose: the supported deployment is the

@@ -3,9 +3,17 @@
 # Job priorities: 30 for the long data-independent jobs and the head of the data path,
 # 10 for the per-record and design jobs, 20 for the chain from the last record to the fit,
 # so that no long job is left to delay that chain at the end (measured on the demo).
+import os
+
 from snakemake.utils import min_version
 
+from gaitfractal._jobenv import job_environment
+
 min_version("9.0")
+
+# Every job inherits this: glibc's allocator keeps large freed blocks instead of faulting
+# them in again for each series (same outputs, faster; docs/method.md §6.1).
+os.environ.update(job_environment())
 
 
 configfile: "config/config.yaml"
