@@ -9,11 +9,9 @@ import pytest
 
 from gaitfractal.conditions import PACES, WALKS
 from gaitfractal.estimators import process
+from gaitfractal.report import DEFAULT, Variant, parse_variants
 from gaitfractal.report.sensitivity import (
-    DEFAULT,
-    Variant,
     cohort_shifts,
-    parse_variants,
     sensitivity_markdown,
     sensitivity_table,
     summarise_series,

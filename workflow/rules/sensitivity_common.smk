@@ -2,7 +2,7 @@
 # sensitivity.smk): the variants, parsed and checked when the workflow is read.
 import re
 
-from gaitfractal.report.sensitivity import parse_variants
+from gaitfractal.report import parse_variants
 
 try:
     SENSITIVITY_VARIANTS = parse_variants(config["sensitivity_variants"], base=config)

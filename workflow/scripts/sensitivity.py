@@ -8,9 +8,8 @@ import numpy as np
 import pandas as pd
 
 from gaitfractal.io import read_table, write_table, write_text
+from gaitfractal.report import DEFAULT, Variant
 from gaitfractal.report.sensitivity import (
-    DEFAULT,
-    Variant,
     cohort_shifts,
     sensitivity_markdown,
     sensitivity_table,

@@ -12,8 +12,8 @@ import pandas as pd
 from gaitfractal import rng as streams
 from gaitfractal.data import LOCAL, DataError, cleaning_for, read_clean_record, read_manifest
 from gaitfractal.io import read_table, write_table
+from gaitfractal.report import Variant
 from gaitfractal.report.sensitivity import (
-    Variant,
     summarise_series,
     variant_reproduction,
     walk_of,

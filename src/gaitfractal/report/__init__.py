@@ -8,7 +8,7 @@
 - :mod:`~gaitfractal.report.estimator_check`: the estimators on exact fGn, in a few lines;
 - :mod:`~gaitfractal.report.multifractality`: the multifractality check's verdicts;
 - :mod:`~gaitfractal.report.sensitivity`: the one-at-a-time sensitivity analysis, its
-  table and its summary;
+  table and its summary (its variants, read when the workflow is parsed, in ``_variants``);
 - :mod:`~gaitfractal.report.qc`: a database's QC report (what cleaning removed);
 - :mod:`~gaitfractal.report.calibration`: the calibration of the fit's intervals;
 - :mod:`~gaitfractal.report.shared_fit`: the summary of the optional shared fit.
@@ -33,9 +33,9 @@ _HOMES = {
     ".multifractality": ("c2_coverage_markdown", "multifractality_markdown"),
     ".qc": ("qc_report",),
     ".reproduction": ("choose_figure_subject", "reproduction_table"),
-    ".sensitivity": ("DEFAULT", "VARIANT_KEYS", "Variant", "cohort_shifts", "parse_variants",
-                    "sensitivity_markdown", "sensitivity_table", "summarise_series",
-                    "variant_reproduction", "verdict_shifts"),
+    "._variants": ("DEFAULT", "VARIANT_KEYS", "Variant", "parse_variants"),
+    ".sensitivity": ("cohort_shifts", "sensitivity_markdown", "sensitivity_table",
+                     "summarise_series", "variant_reproduction", "verdict_shifts"),
     ".shared_fit": ("shared_summary",),
 }
 
