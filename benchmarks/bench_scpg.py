@@ -9,7 +9,10 @@ strides against the target, PASS/FAIL, the speed ratio and the maximum stride
 difference between the two on the shorter series, and writes them to
 results/bench/bench_scpg.md (for the ``bench`` block of docs/results.md).
 
-Run: ``.venv/bin/python benchmarks/bench_scpg.py`` (about 10 s). Exit code 0.
+It also times :func:`gaitfractal.model.simulate_batch` (series side by side in 2, 3 and
+4 lanes) against the same series one at a time, and checks that they are byte-identical.
+
+Run: ``.venv/bin/python benchmarks/bench_scpg.py`` (about 20 s). Exit code 0.
 """
 
 from __future__ import annotations
@@ -20,10 +23,12 @@ import numpy as np
 from _summary import write_summary
 
 from gaitfractal.model import (
+    LANES,
     inner_frequencies,
     paper_params,
     reference_stride_intervals,
     simulate,
+    simulate_batch,
     simulate_from_frequencies,
     vdp_stride_intervals,
 )
@@ -33,6 +38,8 @@ N_REF = 100
 REPEATS = 15
 TARGET_S = 0.020
 SEED = 20030517
+BATCH = 12  # series of the batch timing (the three paces, free and paced, A 1 to 8)
+BATCH_REPEATS = 3
 
 
 def _median_time(func, repeats: int) -> float:
@@ -55,6 +62,21 @@ def main(argv: list[str] | None = None) -> int:
     t_full = _median_time(lambda: simulate(params, N_STRIDES, SEED), REPEATS)
     t_ode = _median_time(lambda: simulate_from_frequencies(freqs, params), REPEATS)
 
+    # many series side by side against the same series one at a time
+    grid = [paper_params(pace, m) for pace in ("slow", "normal", "fast") for m in (False, True)]
+    batch_params = [grid[k % len(grid)] for k in range(BATCH)]
+    batch_freqs = [inner_frequencies(q, n_total, np.random.default_rng(SEED + k))
+                   for k, q in enumerate(batch_params)]
+    pairs = list(zip(batch_freqs, batch_params, strict=True))
+    t_one = _median_time(lambda: [simulate_from_frequencies(f, q) for f, q in pairs],
+                         BATCH_REPEATS)
+    lane_times = {k: _median_time(lambda k=k: simulate_batch(batch_freqs, batch_params, lanes=k),
+                                  BATCH_REPEATS) for k in (2, 3, 4)}
+    same = all(a.tobytes() == b.tobytes() for a, b in zip(
+        simulate_batch(batch_freqs, batch_params),
+        [simulate_from_frequencies(f, q) for f, q in pairs], strict=True))
+    lanes_text = ", ".join(f"{k} lanes {t_one / t:.2f}x" for k, t in lane_times.items())
+
     short = freqs[:N_REF]
     t0 = time.perf_counter()
     ref = reference_stride_intervals(short, params.f0, params.A, mu=params.mu, p=params.p)
@@ -73,6 +95,8 @@ def main(argv: list[str] | None = None) -> int:
           f"(from {N_REF} strides, scaled)")
     print(f"  speed ratio reference / RK4    : {t_ref / t_ode:8.0f}x")
     print(f"  max |dT| vs reference ({N_REF} strides): {max_dt:.2e} s (target <= 1e-5 s)")
+    print(f"  {BATCH} series in one batch against one at a time ({t_one:.2f} s): {lanes_text} "
+          f"(default {LANES}); byte-identical: {same}")
     path = write_summary(
         "bench_scpg", "SCPG model",
         f"normal pace, A = {params.A:g}, dt = {params.dt:g} s, {N_STRIDES} strides "
@@ -84,7 +108,10 @@ def main(argv: list[str] | None = None) -> int:
          f"with event location: {t_ref * 1e3:.0f} ms (timed on {N_REF} strides, scaled), "
          f"{t_ref / t_ode:.0f}x slower",
          f"max |dT| between RK4 and the reference over {N_REF} strides: {max_dt:.1e} s "
-         f"(target <= 1e-5 s: {'PASS' if max_dt <= 1e-5 else 'FAIL'})"])
+         f"(target <= 1e-5 s: {'PASS' if max_dt <= 1e-5 else 'FAIL'})",
+         f"{BATCH} series ({N_STRIDES} strides each, the six paper settings) integrated side "
+         f"by side (`simulate_batch`) against one at a time ({t_one:.2f} s): {lanes_text} as "
+         f"fast (default {LANES} lanes); byte-identical: {'yes' if same else 'NO'}"])
     print(f"  summary: {path}")
     return 0
 

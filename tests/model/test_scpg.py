@@ -17,6 +17,7 @@ from gaitfractal.model import (
     random_walk_indices,
     reference_stride_intervals,
     simulate,
+    simulate_batch,
     simulate_from_frequencies,
     vdp_stride_intervals,
 )
@@ -172,6 +173,61 @@ def test_never_crossing_raises():
     # a cycle limit shorter than a period
     with pytest.raises(RuntimeError, match="did not cross zero upward within 0.3"):
         vdp_stride_intervals([1.0, 1.0], 1.0, 1.0, max_cycle_periods=0.3)
+
+
+def _alone(freqs, params):
+    try:
+        return simulate_from_frequencies(freqs, params)
+    except (ValueError, RuntimeError):
+        return None
+
+
+@pytest.mark.parametrize("lanes", [1, 2, 3, 5])
+def test_a_batch_gives_each_series_the_bytes_it_gets_alone(lanes):
+    # series of different lengths, paces, amplitudes and transients side by side, with
+    # ones the integrator refuses (no frequencies, a frequency <= 0, one too fast for the
+    # step, fewer frequencies than the transient) in between: None there, as alone it raises
+    rng = np.random.default_rng(11)
+    params, freqs = [], []
+    for k in range(9):
+        prm = dataclasses.replace(paper_params(("slow", "normal", "fast")[k % 3], k % 2 == 1),
+                                  A=float(rng.uniform(0.0, 8.0)), transient=int(10 + 5 * k))
+        params.append(prm)
+        freqs.append(inner_frequencies(prm, int(rng.integers(60, 400)), rng))
+    freqs[2] = np.zeros(0)
+    freqs[4] = np.r_[freqs[4][:5], -1.0, freqs[4][6:]]
+    freqs[6] = np.r_[freqs[6][:5], 500.0, freqs[6][6:]]
+    freqs[7] = freqs[7][:params[7].transient]
+    alone = [_alone(f, q) for f, q in zip(freqs, params, strict=True)]
+    assert [a is None for a in alone] == [k in (2, 4, 6, 7) for k in range(9)]
+    batch = simulate_batch(freqs, params, lanes=lanes)
+    for a, b in zip(alone, batch, strict=True):
+        assert (a is None and b is None) or (a.tobytes() == b.tobytes())
+
+
+def test_a_batch_whose_oscillators_stall_gives_none_for_those_alone():
+    # at rest without a driver the oscillator never crosses zero; driven it does: both in
+    # one batch, as each alone
+    base = dataclasses.replace(paper_params("normal", False), x_init=0.0, v_init=0.0,
+                               transient=0)
+    params = [dataclasses.replace(base, A=0.0), base]
+    freqs = [np.full(5, 1.0), np.full(5, 1.0)]
+    alone = [_alone(f, q) for f, q in zip(freqs, params, strict=True)]
+    batch = simulate_batch(freqs, params, lanes=2)
+    assert batch[0] is None and alone[0] is None
+    assert alone[1] is not None and alone[1].tobytes() == batch[1].tobytes()
+
+
+def test_a_batch_needs_one_oscillator_and_valid_lanes():
+    prm = paper_params("normal", False)
+    f = inner_frequencies(prm, 300, np.random.default_rng(1))
+    with pytest.raises(ValueError, match="share mu, p, dt"):
+        simulate_batch([f, f], [prm, dataclasses.replace(prm, mu=2.0)])
+    with pytest.raises(ValueError, match="lanes must be an integer >= 1"):
+        simulate_batch([f], [prm], lanes=0)
+    with pytest.raises(ValueError, match="1 frequency series but 2 params"):
+        simulate_batch([f], [prm, prm])
+    assert simulate_batch([], []) == []
 
 
 # --------------------------------------------------------------------------- chain

@@ -51,7 +51,7 @@ from scipy.stats import qmc
 from gaitfractal import rng as seed_streams
 from gaitfractal.fit._table import run_jobs, series_statistics
 from gaitfractal.io import read_table, settings_hash
-from gaitfractal.model import SCPGParams, inner_frequencies, simulate_from_frequencies
+from gaitfractal.model import SCPGParams, inner_frequencies, simulate_batch
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, EngineSettings
 from gaitfractal.vocabulary import ENGINE_INPUTS, ENGINE_STATS
 
@@ -165,26 +165,35 @@ def emulator_inputs(points: pd.DataFrame | Mapping[str, ArrayLike]) -> NDArray[n
                             for k, c in zip(ENGINE_INPUTS, cols, strict=True)])
 
 
-def _point_stats(job: tuple) -> list[dict[str, float]]:
-    base, row, analysis, cleaning = job
-    params = dataclasses.replace(
-        base, A=row["A"], gamma=row["gamma"], r0n=row["r0"], C=row["C"], f0=row["f0"],
-        f0n=row["f0"])
-    n = int(row["n_strides"])
-    x = None
-    try:
-        freqs = inner_frequencies(params, n + params.transient,
+#: Design points simulated per worker task: the integrator runs their series side by side
+#: (:func:`~gaitfractal.model.simulate_batch`); the rows do not depend on it.
+BATCH = 32
+
+
+def _batch_stats(job: tuple) -> list[dict[str, float]]:
+    base, rows, analysis, cleaning = job
+    params, freqs = [], []
+    for row in rows:
+        prm = dataclasses.replace(
+            base, A=row["A"], gamma=row["gamma"], r0n=row["r0"], C=row["C"], f0=row["f0"],
+            f0n=row["f0"])
+        try:
+            f = inner_frequencies(prm, int(row["n_strides"]) + prm.transient,
                                   np.random.default_rng(int(row["seed"])))
-        x = simulate_from_frequencies(freqs, params)
-    except (ValueError, RuntimeError):
-        x = None
-    try:
-        stats, ok = series_statistics(x, analysis, cleaning)
-    except ValueError:  # cleaned to a constant series (zero robust spread): no exponents
-        stats, ok = {}, False
-    y = stat_vector(stats) if ok else np.full(len(ENGINE_STATS), np.nan)
-    ok = bool(ok and np.all(np.isfinite(y)))
-    return [{**dict(zip(ENGINE_STATS, y.tolist(), strict=True)), "ok": ok}]
+        except (ValueError, RuntimeError):
+            f = np.zeros(0)  # no series: simulate_batch gives None
+        params.append(prm)
+        freqs.append(f)
+    out = []
+    for x in simulate_batch(freqs, params):
+        try:
+            stats, ok = series_statistics(x, analysis, cleaning)
+        except ValueError:  # cleaned to a constant series (zero robust spread): no exponents
+            stats, ok = {}, False
+        y = stat_vector(stats) if ok else np.full(len(ENGINE_STATS), np.nan)
+        ok = bool(ok and np.all(np.isfinite(y)))
+        out.append({**dict(zip(ENGINE_STATS, y.tolist(), strict=True)), "ok": ok})
+    return out
 
 
 def simulate_design(points: pd.DataFrame, base: SCPGParams, *, analysis: AnalysisSettings,
@@ -202,8 +211,10 @@ def simulate_design(points: pd.DataFrame, base: SCPGParams, *, analysis: Analysi
         ``log_cv``) and ``ok`` (False: the simulation failed or a statistic is not
         finite).
     """
-    jobs = [(base, row, analysis, cleaning) for row in points.to_dict("records")]
-    rows = run_jobs(_point_stats, jobs, n_jobs)
+    records = points.to_dict("records")
+    jobs = [(base, records[i:i + BATCH], analysis, cleaning)
+            for i in range(0, len(records), BATCH)]
+    rows = run_jobs(_batch_stats, jobs, n_jobs)
     return pd.concat([points.reset_index(drop=True), pd.DataFrame(rows)], axis=1)
 
 

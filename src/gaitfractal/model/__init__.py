@@ -5,8 +5,9 @@
 - the stochastic CPG: :func:`ar1_chain`, :func:`random_walk_indices`,
   :func:`inner_frequencies`;
 - the forced Van der Pol oscillator and its stride intervals:
-  :func:`vdp_stride_intervals`, :func:`simulate_from_frequencies`, :func:`simulate`
-  (numba RK4 kernels with located zero crossings in ``model._vdp``), and the adaptive
+  :func:`vdp_stride_intervals`, :func:`simulate_from_frequencies`, :func:`simulate`,
+  :func:`simulate_batch` (many series side by side, as fast as a few; numba RK4 kernels
+  with located zero crossings in ``model._vdp``), and the adaptive
   DOP853 reference :func:`reference_stride_intervals`;
 - paired free/metronome realisations sharing a frequency series and their ensembles:
   :func:`paired_series`, :func:`paired_ensemble`, :func:`ensemble_setup`;
@@ -31,7 +32,8 @@ _HOMES = {
     "gaitfractal.vocabulary": ("BOUNDARIES", "C_READINGS", "CHAIN_STARTS", "WALKER_STARTS"),
     ".scpg": ("DEFAULT_DT", "MIN_STEPS_PER_PERIOD", "SCPGParams", "paper_params"),
     "._chain": ("ar1_chain", "inner_frequencies", "random_walk_indices"),
-    "._oscillator": ("simulate", "simulate_from_frequencies", "vdp_stride_intervals"),
+    "._oscillator": ("LANES", "simulate", "simulate_batch", "simulate_from_frequencies",
+                     "vdp_stride_intervals"),
     "._ensemble": ("ensemble_setup", "paired_ensemble", "paired_series"),
     ".reference": ("reference_stride_intervals",),
     ".synthetic": (

@@ -8,7 +8,8 @@ Three kernels live here:
         x'' + mu (x^2 - p^2) x' + (2 pi f_j)^2 x = A sin(2 pi f0 t)
 
     cycle by cycle, where a cycle runs from one upward zero crossing of x to
-    the next and the inner frequency f_j is switched exactly at the crossing.
+    the next and the inner frequency f_j is switched exactly at the crossing;
+    several series side by side in "lanes" (one RK4 step of each in turn).
 ``tangent_spectrum``
     The same oscillator integrated with its variational (tangent) equations, for
     the Lyapunov exponents of :mod:`gaitfractal.model.lyapunov`: RK4 of the state
@@ -167,103 +168,159 @@ def _locate_crossing(x0, v0, x1, v1, t, h, w0, amp, w2, mu, p2):
     return tau, vc
 
 
-@njit(cache=True, fastmath={"contract"})
-def integrate_cycles(freqs, f0, amp, mu, p, x_init, v_init, dt, max_cycle_periods):
-    """Integrate the forced Van der Pol oscillator over ``len(freqs)`` cycles.
+# A lane's state in integrate_cycles: floats (a row of ``st``) ...
+_X, _V, _T0, _W2, _T_FIRST, _S, _C, _W0, _CH, _SH, _AMP = range(11)
+# ... and integers (a row of ``ist``): the series (-1: idle), its cycle (-1: before the
+# first crossing), the steps since t0 and their limit
+_SERIES, _CYCLE, _STEP, _MAX_STEPS = range(4)
 
-    Parameters
-    ----------
-    freqs : float64[n]
-        Inner frequency (Hz) of each cycle; ``freqs[0]`` is also used before the
-        first upward crossing.
-    f0, amp : float
-        Driver frequency (Hz) and amplitude.
-    mu, p : float
-        Van der Pol nonlinearity and amplitude parameter.
-    x_init, v_init : float
-        State at t = 0.
-    dt : float
-        RK4 step (s).
-    max_cycle_periods : float
-        Give up when a cycle (or the wait for the first crossing) lasts longer
-        than this many inner periods ``1 / f_j``.
+
+@njit(cache=True, inline="always")
+def _start_lane(k, i, starts, freqs, f0s, amps, x_init, v_init, dt, max_cycle_periods, half,
+                st, ist):
+    """Put series ``i`` in lane ``k``: its state at t = 0, waiting for the first crossing.
+
+    ``st[k]``: x, v, t0 (the last crossing, or 0), w2 = (2 pi f_j)^2, the first crossing's
+    time, the driver's sin and cos carried between steps (set at step 0), w0, cos and sin
+    of w0 dt / 2, the amplitude; ``ist[k]``: see ``_SERIES`` .. ``_MAX_STEPS``."""
+    w0 = 2.0 * math.pi * f0s[i]
+    f = freqs[starts[i]]
+    st[k, _X] = x_init
+    st[k, _V] = v_init
+    st[k, _T0] = 0.0
+    st[k, _W2] = (2.0 * math.pi * f) ** 2
+    st[k, _T_FIRST] = math.nan
+    st[k, _W0] = w0
+    st[k, _CH] = math.cos(w0 * half)
+    st[k, _SH] = math.sin(w0 * half)
+    st[k, _AMP] = amps[i]
+    ist[k, _SERIES] = i
+    ist[k, _CYCLE] = -1
+    ist[k, _STEP] = 0
+    ist[k, _MAX_STEPS] = int(max_cycle_periods / (f * dt)) + 1
+
+
+@njit(cache=True, fastmath={"contract"})
+def integrate_cycles(freqs, starts, f0s, amps, mu, p, x_init, v_init, dt, max_cycle_periods,
+                     lanes):
+    """Integrate the forced Van der Pol oscillator for several series, ``lanes`` at a time.
+
+    Series ``i`` has the inner frequencies ``freqs[starts[i]:starts[i + 1]]`` (one per
+    cycle; the first also before the first upward crossing), driver frequency ``f0s[i]``
+    (Hz) and amplitude ``amps[i]``; all share ``mu``, ``p``, the state ``(x_init,
+    v_init)`` at t = 0, the RK4 step ``dt`` (s) and ``max_cycle_periods`` (give up when a
+    cycle, or the wait for the first crossing, lasts longer than this many inner periods
+    ``1 / f_j``).
+
+    The lanes take one RK4 step each in turn, and a lane whose series ends takes the
+    next one. Their steps are independent chains of dependent floating-point operations,
+    so the processor overlaps them: two to four lanes run in about the time of one
+    (``benchmarks/bench_scpg.py``). Every series gets exactly the operations it gets
+    alone, in the same order, whatever ``lanes`` and whichever series share the call
+    (``tests/model/test_scpg.py`` checks the bytes).
 
     Returns
     -------
-    durations : float64[n]
-        Cycle durations (s); only the first ``n_done`` entries are valid.
-    n_done : int
-        Number of completed cycles.
-    status : int
+    durations : float64[len(freqs)]
+        Cycle durations (s), at the series' offsets; only the first ``n_done[i]`` of
+        series ``i`` are valid.
+    n_done : int64[n_series]
+        Completed cycles per series.
+    status : int64[n_series]
         STATUS_OK, or STATUS_NO_CROSSING if a cycle exceeded the step limit.
-    t_first : float
-        Time of the first upward crossing (start of cycle 0), NaN if none.
+    t_first : float64[n_series]
+        Time of each series' first upward crossing (start of cycle 0), NaN if none.
     """
-    n = freqs.shape[0]
-    out = np.empty(n, dtype=np.float64)
-    w0 = 2.0 * math.pi * f0
+    n_series = starts.shape[0] - 1
+    out = np.empty(freqs.shape[0], dtype=np.float64)
+    n_done = np.zeros(n_series, dtype=np.int64)
+    status = np.zeros(n_series, dtype=np.int64)
+    t_first = np.full(n_series, np.nan)
     p2 = p * p
     half = 0.5 * dt
-    ch = math.cos(w0 * half)
-    sh = math.sin(w0 * half)
     two_pi = 2.0 * math.pi
-
-    x = x_init
-    v = v_init
-    t_base = 0.0  # time of the last restart (0 or the last crossing)
-    cycle = -1  # -1: waiting for the first crossing
-    f = freqs[0]
-    w2 = (two_pi * f) ** 2
-    max_steps = int(max_cycle_periods / (f * dt)) + 1
-    t_prev_cross = 0.0
-    t_first = math.nan
-
-    m = 0  # steps taken since t_base
-    s = math.sin(w0 * t_base)
-    c = math.cos(w0 * t_base)
-    while True:
-        if m >= max_steps:
-            n_done = cycle if cycle > 0 else 0
-            return out, n_done, STATUS_NO_CROSSING, t_first
-        t = t_base + m * dt
-        if m % _RESYNC_STEPS == 0:
-            s = math.sin(w0 * t)
-            c = math.cos(w0 * t)
-        # driver at t + dt/2 and t + dt by angle addition
-        sm = s * ch + c * sh
-        cm = c * ch - s * sh
-        s1 = sm * ch + cm * sh
-        c1 = cm * ch - sm * sh
-        d0 = amp * s
-        dm = amp * sm
-        d1 = amp * s1
-        xn, vn = _rk4_step(x, v, d0, dm, d1, dt, w2, mu, p2)
-
-        if x < 0.0 and xn >= 0.0:
-            tau, vc = _locate_crossing(x, v, xn, vn, t, dt, w0, amp, w2, mu, p2)
-            t_cross = t + tau
-            if cycle >= 0:
-                out[cycle] = t_cross - t_prev_cross
+    st = np.zeros((lanes, 11))
+    ist = np.full((lanes, 4), -1, dtype=np.int64)
+    queued = 0
+    active = 0
+    for k in range(lanes):
+        if queued < n_series:
+            _start_lane(k, queued, starts, freqs, f0s, amps, x_init, v_init, dt,
+                        max_cycle_periods, half, st, ist)
+            queued += 1
+            active += 1
+    while active > 0:
+        for k in range(lanes):
+            i = ist[k, _SERIES]
+            if i < 0:
+                continue
+            m = ist[k, _STEP]
+            cycle = ist[k, _CYCLE]
+            finished = False
+            if m >= ist[k, _MAX_STEPS]:
+                n_done[i] = cycle if cycle > 0 else 0
+                status[i] = STATUS_NO_CROSSING
+                t_first[i] = st[k, _T_FIRST]
+                finished = True
             else:
-                t_first = t_cross
-            cycle += 1
-            if cycle >= n:
-                return out, n, STATUS_OK, t_first
-            t_prev_cross = t_cross
-            # restart exactly from the crossing state with the new frequency
-            f = freqs[cycle]
-            w2 = (two_pi * f) ** 2
-            max_steps = int(max_cycle_periods / (f * dt)) + 1
-            x = 0.0
-            v = vc
-            t_base = t_cross
-            m = 0
-            continue
-        x = xn
-        v = vn
-        s = s1
-        c = c1
-        m += 1
+                x = st[k, _X]
+                v = st[k, _V]
+                w0 = st[k, _W0]
+                amp = st[k, _AMP]
+                w2 = st[k, _W2]
+                t = st[k, _T0] + m * dt
+                if m % _RESYNC_STEPS == 0:
+                    s = math.sin(w0 * t)
+                    c = math.cos(w0 * t)
+                else:
+                    s = st[k, _S]
+                    c = st[k, _C]
+                ch = st[k, _CH]
+                sh = st[k, _SH]
+                # driver at t + dt/2 and t + dt by angle addition
+                sm = s * ch + c * sh
+                cm = c * ch - s * sh
+                s1 = sm * ch + cm * sh
+                c1 = cm * ch - sm * sh
+                xn, vn = _rk4_step(x, v, amp * s, amp * sm, amp * s1, dt, w2, mu, p2)
+                if x < 0.0 and xn >= 0.0:
+                    tau, vc = _locate_crossing(x, v, xn, vn, t, dt, w0, amp, w2, mu, p2)
+                    t_cross = t + tau
+                    if cycle >= 0:
+                        out[starts[i] + cycle] = t_cross - st[k, _T0]
+                    else:
+                        st[k, _T_FIRST] = t_cross
+                    cycle += 1
+                    ist[k, _CYCLE] = cycle
+                    if cycle >= starts[i + 1] - starts[i]:
+                        n_done[i] = cycle
+                        status[i] = STATUS_OK
+                        t_first[i] = st[k, _T_FIRST]
+                        finished = True
+                    else:
+                        # restart exactly from the crossing state with the new frequency
+                        f = freqs[starts[i] + cycle]
+                        st[k, _W2] = (two_pi * f) ** 2
+                        ist[k, _MAX_STEPS] = int(max_cycle_periods / (f * dt)) + 1
+                        st[k, _X] = 0.0
+                        st[k, _V] = vc
+                        st[k, _T0] = t_cross
+                        ist[k, _STEP] = 0
+                else:
+                    st[k, _X] = xn
+                    st[k, _V] = vn
+                    st[k, _S] = s1
+                    st[k, _C] = c1
+                    ist[k, _STEP] = m + 1
+            if finished:
+                ist[k, _SERIES] = -1
+                active -= 1
+                if queued < n_series:
+                    _start_lane(k, queued, starts, freqs, f0s, amps, x_init, v_init, dt,
+                                max_cycle_periods, half, st, ist)
+                    queued += 1
+                    active += 1
+    return out, n_done, status, t_first
 
 
 # --------------------------------------------------------------------------------------
