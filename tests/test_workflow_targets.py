@@ -103,7 +103,8 @@ def test_fit_shared_target(umwdb_run, umwdb_copy):
     # switching the shared fit on reruns nothing but the record of the configuration
     assert ran.get("fit_shared") == 1 and "fit" not in ran and "holder_record" not in ran, ran
     assert "engine_design" not in ran and "engine_local" not in ran, ran  # designs reused
-    assert ran.get("engine_shared_local") == 1, ran  # its own refinement, one job
+    # its own refinement: drawn in one job, simulated in another
+    assert ran.get("engine_shared_points") == 1 and ran.get("engine_shared_local") == 1, ran
     assert mtimes(work, *DEFAULT_RUN) == before
     tables = work / "results" / "umwdb" / "tables"
     params = read(tables / "fit_shared.tsv")
@@ -122,11 +123,13 @@ def test_fit_shared_target(umwdb_run, umwdb_copy):
     assert (check["error_sd"] >= 0).all()
     assert "refined around the shared posterior" in (tables / "fit_shared.md").read_text()
     # a fit key the designs do not depend on reruns the fits, not the shared refinement
-    again = run_snakemake(work, *umwdb_run.config, *SHARED, "fit_ci=0.9")
+    # (asked for the two fits' tables only: what lies downstream of them ran above)
+    fits = tuple(f"results/umwdb/tables/{t}.tsv" for t in ("fit_shared", "fit_parameters"))
+    again = run_snakemake(work, *umwdb_run.config, *SHARED, "fit_ci=0.9", targets=fits)
     assert again.returncode == 0, again.stderr[-3000:]
     ran = jobs_run(again)
     assert ran.get("fit_shared") == 1 and ran.get("fit") == 1, ran
-    assert "engine_shared_local" not in ran and "engine_local" not in ran, ran
+    assert not {"engine_shared_points", "engine_shared_local", "engine_local"} & set(ran), ran
 
 
 def test_calibrate_target_and_the_synthetic_mirror(tmp_path):

@@ -74,11 +74,12 @@ rule engine_local:
         "../scripts/engine_local.py"
 
 
-# The shared fit's refinement (fit_shared=true): the conditions' posteriors and the shared
-# fit on their emulators (from the designs alone, so a fit key such as fit_ci does not
-# rerun it), then every condition's design points around that joint posterior (one job
-# per database, about 40 s with 2 threads for the demo's six conditions).
-rule engine_shared_local:
+# The shared fit's refinement (fit_shared=true), in two jobs: the conditions' posteriors
+# and the shared fit on their emulators (from the designs alone, so a fit key such as
+# fit_ci does not rerun it) draw every condition's design points around that joint
+# posterior (serial: another job runs beside it), then one job on every core simulates
+# them (about 3 minutes with 2 threads for the demo's 18 048 series).
+rule engine_shared_points:
     input:
         summary="results/{database}/tables/holder_summary.tsv",
         design=expand(
@@ -88,16 +89,16 @@ rule engine_shared_local:
         ),
         local=f"{ENGINE}/local.tsv",
     output:
-        design=f"{ENGINE}/shared_local.tsv",
+        points=f"{ENGINE}/shared_points.tsv",
         first=f"{ENGINE}/shared_first.tsv",
     log:
-        "logs/engine/{database}-shared_local.log",
+        "logs/engine/{database}-shared_points.log",
     benchmark:
-        "logs/benchmarks/engine/{database}-shared_local.tsv"
+        "logs/benchmarks/engine/{database}-shared_points.tsv"
     wildcard_constraints:
         database=PACE_DATABASES,
     priority: 20
-    threads: 2
+    threads: 1
     resources:
         mem_mb=1500,
         runtime=30,
@@ -111,6 +112,31 @@ rule engine_shared_local:
             for k, v in FitSettings.subset(config, shared=True).items()
             if k == "fit_params" or k.startswith("fit_shared_")
         },
+        model=model_keys(),
+        analysis=analysis_keys(),
+        cleaning=CleaningSettings.subset(config),
+    script:
+        "../scripts/engine_shared_points.py"
+
+
+rule engine_shared_local:
+    input:
+        points=f"{ENGINE}/shared_points.tsv",
+    output:
+        design=f"{ENGINE}/shared_local.tsv",
+    log:
+        "logs/engine/{database}-shared_local.log",
+    benchmark:
+        "logs/benchmarks/engine/{database}-shared_local.tsv"
+    wildcard_constraints:
+        database=PACE_DATABASES,
+    priority: 20
+    threads: 2
+    resources:
+        mem_mb=1500,
+        runtime=30,
+    params:
+        code=SIMULATION_CODE,
         model=model_keys(),
         analysis=analysis_keys(),
         cleaning=CleaningSettings.subset(config),

@@ -107,7 +107,10 @@ rule fit_paper_model:
     benchmark:
         "logs/benchmarks/fit/paper_model.tsv"
     priority: 30
-    threads: 2
+    # one thread: it depends on no data, so it runs beside the records' jobs from the
+    # start; with two it waited for both cores and then held up the engine's designs
+    # (its rows do not depend on the number of workers)
+    threads: 1
     resources:
         mem_mb=1300,
         runtime=6,
@@ -142,7 +145,8 @@ rule paper_model_md:
 
 # Optional (fit_shared=true): gamma, r0n, B and C common to the six conditions, A per
 # condition, as one joint likelihood on the conditions' emulators refined around its
-# first posterior (engine_shared_local, engine.smk; docs/method.md §4.3).
+# first posterior (engine_shared_points, engine_shared_local: engine.smk; docs/method.md
+# §4.3).
 rule fit_shared:
     input:
         unpack(get_fit_input),

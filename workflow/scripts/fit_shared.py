@@ -1,7 +1,7 @@
 """Optional shared fit: gamma, r0n, B and C common to the six conditions of the paper's
 design, A per condition, as one joint likelihood on the conditions' emulators refined
-around the first shared posterior (engine_shared_local.py, which also gives that fit's
-medians and draws as the start; docs/method.md §4.3); a table,
+around the first shared posterior (engine_shared_points.py, which also gives that fit's
+medians and draws as the start, and engine_shared_local.py; docs/method.md §4.3); a table,
 its posterior draws, the emulators' error there, a Markdown summary and a figure."""
 
 import sys
@@ -47,7 +47,7 @@ try:
     refinement = read_table(snakemake.input.shared_local)
     check = pd.DataFrame()
     if len(refinement):
-        # the first shared fit (engine_shared_local.py) gives the start and candidates
+        # the first shared fit (engine_shared_points.py) gives the start and candidates
         conds = shared_conditions(observed, local, design, engine, base=base)
         first_start, candidates = read_first_fit(read_table(snakemake.input.shared_first))
         stats = [s for _, s, _ in conds]

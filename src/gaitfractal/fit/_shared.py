@@ -54,9 +54,9 @@ from gaitfractal.settings import EngineSettings
 from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS, SHARED_PARAMS
 
 __all__ = ["SharedFit", "condition_emulator", "condition_medians", "first_shared_fit",
-           "fit_shared",
-           "shared_conditions", "shared_emulators", "shared_n_free", "shared_r0",
-           "shared_refinement", "shared_start", "shared_tables"]
+           "fit_shared", "refinement_table", "shared_conditions", "shared_emulators",
+           "shared_n_free", "shared_points", "shared_r0", "shared_refinement", "shared_start",
+           "shared_tables"]
 
 
 def shared_r0(r0n: NDArray | float, B: NDArray | float, f0: float, f0n: float
@@ -238,17 +238,17 @@ def shared_n_free(n_conditions: int, n_shared: int = len(SHARED_PARAMS)) -> floa
     return (n_conditions + n_shared) / n_conditions
 
 
-def shared_refinement(fit: SharedFit, conds: Sequence[ConditionStats], simulate: Simulator,
-                      settings: EngineSettings, *, key: int) -> pd.DataFrame:
-    """Each condition's refinement design around the shared posterior ``fit``.
+def shared_points(fit: SharedFit, conds: Sequence[ConditionStats], settings: EngineSettings,
+                  *, key: int) -> pd.DataFrame:
+    """Each condition's refinement design around the shared posterior ``fit``, to simulate.
 
     A condition's points are drawn from the joint draws' (A_c, gamma, r0_c, C)
     (:meth:`SharedFit.condition_phi`) as the per-condition refinement draws them
     (:func:`~gaitfractal.fit.posterior_points`: ``local_points`` spread ``spread``
     times the posterior's covariance, and ``check_points`` x ``check_replicates``
-    held-out series at posterior draws); every condition's series are simulated in one
-    call of ``simulate``. Returns the rows with ``condition``, ``round`` (1), ``role`` and
-    ``point``, as ``local.tsv``. Stream keys ``key + 2 i`` and ``key + 2 i + 1``.
+    held-out series at posterior draws). Returns the points with ``condition``, ``role``
+    and ``point``; :func:`refinement_table` simulates them. Stream keys ``key + 2 i`` and
+    ``key + 2 i + 1``.
     """
     b = settings.bounds()
     lo = np.log([b[p][0] for p in ENGINE_PARAMS])
@@ -264,13 +264,27 @@ def shared_refinement(fit: SharedFit, conds: Sequence[ConditionStats], simulate:
                                 replicates=settings.check_replicates)
         batch += [new.assign(point=-1, condition=cond.label, role="train"),
                   held.assign(condition=cond.label, role="check")]
-    points = pd.concat(batch, ignore_index=True)
+    return pd.concat(batch, ignore_index=True)
+
+
+def refinement_table(points: pd.DataFrame, simulate: Simulator) -> pd.DataFrame:
+    """The series of :func:`shared_points` simulated (every condition's in one call of
+    ``simulate``): the rows with ``condition``, ``round`` (1), ``role`` and ``point``, as
+    ``local.tsv``."""
     lead = points[["condition", "role", "point"]].reset_index(drop=True)
     done = simulate(points.drop(columns=["condition", "role", "point"]))
     table = pd.concat([lead, done.reset_index(drop=True)], axis=1).assign(round=1)
     table["point"] = table["point"].astype(int)
     front = ["condition", "round", "role", "point"]
     return table[front + [c for c in table.columns if c not in front]]
+
+
+def shared_refinement(fit: SharedFit, conds: Sequence[ConditionStats], simulate: Simulator,
+                      settings: EngineSettings, *, key: int) -> pd.DataFrame:
+    """Each condition's refinement design around the shared posterior ``fit``, simulated:
+    :func:`refinement_table` of :func:`shared_points` (the workflow runs the two as two
+    jobs, the second on both cores)."""
+    return refinement_table(shared_points(fit, conds, settings, key=key), simulate)
 
 
 def shared_emulators(conds: Sequence[ConditionStats], refinement: pd.DataFrame,
