@@ -146,6 +146,7 @@ fit_shared_burn: 2000           # ... of which discarded
 fit_shared_points: 2048         # shared refinement: design points per condition ...
 fit_shared_check_points: 24     # ... held-out points per condition ...
 fit_shared_check_replicates: 40  # ... with this many series each
+fit_shared_jobs: 8              # ... simulated in this many one-core jobs
 fit_ci_inflation: 1.24          # widens A_low..A_high in log A about its centre: the factor make
                                 # calibrate estimated (docs/method.md §4)
 

@@ -20,7 +20,7 @@ VARIANTS = "holder_s_lo=3,clean_method=sd"
 # path and its caching, not the fit (make demo and make calibrate-shared check that)
 SHARED = ("fit_shared=true", "fit_shared_walkers=22", "fit_shared_steps=120",
           "fit_shared_burn=40", "fit_shared_points=256", "fit_shared_check_points=6",
-          "fit_shared_check_replicates=8")
+          "fit_shared_check_replicates=8", "fit_shared_jobs=3")
 CALIBRATION = ("calibration_cohorts=3", "calibration_variant_cohorts=1",
                "calibration_variants=standardize=false", "calibration_chunk=2",
                "calibration_subjects=3", "calibration_length_min=300",
@@ -103,8 +103,9 @@ def test_fit_shared_target(umwdb_run, umwdb_copy):
     # switching the shared fit on reruns nothing but the record of the configuration
     assert ran.get("fit_shared") == 1 and "fit" not in ran and "holder_record" not in ran, ran
     assert "engine_design" not in ran and "engine_local" not in ran, ran  # designs reused
-    # its own refinement: drawn in one job, simulated in another
+    # its own refinement: drawn in one job, simulated in fit_shared_jobs, joined in one
     assert ran.get("engine_shared_points") == 1 and ran.get("engine_shared_local") == 1, ran
+    assert ran.get("engine_shared_chunk") == 3, ran
     assert mtimes(work, *DEFAULT_RUN) == before
     tables = work / "results" / "umwdb" / "tables"
     params = read(tables / "fit_shared.tsv")
@@ -129,7 +130,10 @@ def test_fit_shared_target(umwdb_run, umwdb_copy):
     assert again.returncode == 0, again.stderr[-3000:]
     ran = jobs_run(again)
     assert ran.get("fit_shared") == 1 and ran.get("fit") == 1, ran
-    assert not {"engine_shared_points", "engine_shared_local", "engine_local"} & set(ran), ran
+    assert not {"engine_shared_points", "engine_shared_chunk", "engine_shared_local",
+                "engine_local"} & set(ran), ran
+    # the chunks are temporary: the joined design is what stays
+    assert not list((work / "results" / "umwdb" / "engine").glob("shared/chunk-*.tsv"))
 
 
 def test_calibrate_target_and_the_synthetic_mirror(tmp_path):

@@ -5,12 +5,13 @@ posterior must hold the true shared parameters and every condition's A."""
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from gaitfractal.fit._emulator import design_points
+from gaitfractal.fit._emulator import design_points, simulate_design
 from gaitfractal.fit._engine import fit_from_design, local_design
 from gaitfractal.fit._posterior import condition_stats, profile_interval
 from gaitfractal.fit._shared import (
@@ -18,7 +19,10 @@ from gaitfractal.fit._shared import (
     condition_emulator,
     first_fit_table,
     fit_shared,
+    join_refinement,
     read_first_fit,
+    refinement_chunk,
+    refinement_table,
     shared_emulators,
     shared_n_free,
     shared_problem,
@@ -28,8 +32,9 @@ from gaitfractal.fit._shared import (
     shared_tables,
 )
 from gaitfractal.io import read_table, write_table
+from gaitfractal.model import SCPGParams
 from gaitfractal.report import shared_summary
-from gaitfractal.settings import EngineSettings
+from gaitfractal.settings import AnalysisSettings, CleaningSettings, EngineSettings
 from gaitfractal.vocabulary import ENGINE_STATS
 
 from conftest import toy_simulate
@@ -190,6 +195,34 @@ def test_the_first_fit_table_round_trips_exactly_and_gives_the_same_start(toy_fi
     np.testing.assert_array_equal(got_draws, fit.posterior.samples[::CANDIDATE_THIN])
     with pytest.raises(ValueError, match="one 'start' row"):
         read_first_fit(read_table(path).iloc[1:])
+
+
+def test_the_refinement_in_chunks_is_the_refinement_in_one_job_to_the_byte(tmp_path):
+    """The workflow simulates the shared refinement's points in fit_shared_jobs chunks
+    (engine_shared_chunk.py, exact floats) and joins them (engine_shared_local.py): the
+    joined file must be the one a single job writes, whatever the number of chunks."""
+    n = 23
+    points = design_points(SETTINGS.bounds(), 32, 5).iloc[:n].assign(
+        condition=np.where(np.arange(n) < 12, "slow-free", "fast-metronome"),
+        role=np.where(np.arange(n) % 5 == 0, "check", "train"),
+        point=np.where(np.arange(n) % 5 == 0, np.arange(n) // 5, -1))
+    simulate = functools.partial(simulate_design, base=SCPGParams(),
+                                 analysis=AnalysisSettings(), cleaning=CleaningSettings())
+    one = tmp_path / "one.tsv"
+    write_table(refinement_table(points, simulate), one)
+    for jobs in (1, 4, 30):  # 30 > 23 points: some chunks are empty
+        chunks = []
+        for k in range(jobs):
+            path = tmp_path / f"chunk-{jobs}-{k}.tsv"
+            write_table(refinement_chunk(points, simulate, k, jobs), path, float_format="%.17g")
+            chunks.append(read_table(path))
+        joined = tmp_path / f"joined-{jobs}.tsv"
+        write_table(join_refinement(chunks), joined)
+        assert joined.read_bytes() == one.read_bytes(), jobs
+    with pytest.raises(ValueError, match="split differently"):
+        join_refinement(chunks[::-1])
+    with pytest.raises(ValueError, match="chunk must be in"):
+        refinement_chunk(points, simulate, 4, 4)
 
 
 def test_the_profile_interval_of_gamma_matches_the_posterior_on_a_well_identified_fit(

@@ -74,11 +74,12 @@ rule engine_local:
         "../scripts/engine_local.py"
 
 
-# The shared fit's refinement (fit_shared=true), in two jobs: the conditions' posteriors
+# The shared fit's refinement (fit_shared=true), in three steps: the conditions' posteriors
 # and the shared fit on their emulators (from the designs alone, so a fit key such as
 # fit_ci does not rerun it) draw every condition's design points around that joint
-# posterior (serial: another job runs beside it), then one job on every core simulates
-# them (about 3 minutes with 2 threads for the demo's 18 048 series).
+# posterior (serial: another job runs beside it), then fit_shared_jobs one-core jobs
+# simulate them (a cluster spreads them; the demo's 18 048 series take about 5 minutes of
+# one core), and a light job joins them in the order of the points.
 rule engine_shared_points:
     input:
         summary="results/{database}/tables/holder_summary.tsv",
@@ -119,9 +120,40 @@ rule engine_shared_points:
         "../scripts/engine_shared_points.py"
 
 
-rule engine_shared_local:
+rule engine_shared_chunk:
     input:
         points=f"{ENGINE}/shared_points.tsv",
+    output:
+        temp(f"{ENGINE}/shared/chunk-{{chunk}}.tsv"),
+    log:
+        "logs/engine/{database}-shared-{chunk}.log",
+    benchmark:
+        "logs/benchmarks/engine/{database}-shared-{chunk}.tsv"
+    wildcard_constraints:
+        database=PACE_DATABASES,
+        chunk=r"\d+",
+    priority: 20
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=10,
+    params:
+        jobs=config["fit_shared_jobs"],
+        code=SIMULATION_CODE,
+        model=model_keys(),
+        analysis=analysis_keys(),
+        cleaning=CleaningSettings.subset(config),
+    script:
+        "../scripts/engine_shared_chunk.py"
+
+
+rule engine_shared_local:
+    input:
+        chunks=expand(
+            f"{ENGINE}/shared/chunk-{{chunk}}.tsv",
+            chunk=range(config["fit_shared_jobs"]),
+            allow_missing=True,
+        ),
     output:
         design=f"{ENGINE}/shared_local.tsv",
     log:
@@ -131,14 +163,9 @@ rule engine_shared_local:
     wildcard_constraints:
         database=PACE_DATABASES,
     priority: 20
-    threads: 2
+    threads: 1
     resources:
-        mem_mb=1500,
-        runtime=30,
-    params:
-        code=SIMULATION_CODE,
-        model=model_keys(),
-        analysis=analysis_keys(),
-        cleaning=CleaningSettings.subset(config),
+        mem_mb=800,
+        runtime=5,
     script:
         "../scripts/engine_shared_local.py"

@@ -607,6 +607,12 @@ properties:
     minimum: 2
     default: 40
     description: Series per held-out point of the shared refinement.
+  fit_shared_jobs:
+    type: integer
+    minimum: 1
+    default: 8
+    description: One-core jobs the shared refinement's series are simulated in (a cluster spreads
+      them; no result depends on the split).
   fit_ci_inflation:
     type: number
     exclusiveMinimum: 0

@@ -1,44 +1,30 @@
-"""The shared fit's refinement design, simulated: every point engine_shared_points.py drew
-around the first shared posterior, simulated and processed as this database's records are
-(docs/method.md §4.3), on every core of the job."""
+"""The shared fit's refinement design: the chunks engine_shared_chunk.py simulated, joined
+in the order of the points (docs/method.md §4.3) and stamped with the commit."""
 
 import sys
-import time
 from typing import TYPE_CHECKING
 
 import pandas as pd
 
-from gaitfractal.data import cleaning_for
-from gaitfractal.fit import refinement_table, simulate_design
+from gaitfractal.fit import join_refinement
 from gaitfractal.io import git_commit, read_table, write_table
-from gaitfractal.model import SCPGParams
-from gaitfractal.settings import AnalysisSettings, CleaningSettings, ModelSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
-p = snakemake.params
-db = snakemake.wildcards.database
-model = ModelSettings.from_config(p.model)
-analysis = AnalysisSettings.from_config(p.analysis)
-cleaning = cleaning_for(db, CleaningSettings.from_config(p.cleaning))
-series_base = SCPGParams(**model.overrides())
-
-
-def simulate(points):
-    return simulate_design(points, series_base, analysis=analysis, cleaning=cleaning,
-                           n_jobs=snakemake.threads)
-
-
-start = time.perf_counter()
-points = read_table(snakemake.input.points)
-if points.empty:  # no refinement anywhere (engine_rounds = 0)
+try:
+    table = join_refinement([read_table(path) for path in snakemake.input.chunks])
+except ValueError as err:  # the reason on the console too, not only in the log
+    print(f"error: {err}", file=sys.stderr)
+    sys.__stderr__.write(f"\nerror in the shared refinement of "
+                         f"{snakemake.wildcards.database}:\n{err}\n")
+    sys.exit(1)
+if table.empty:  # no refinement anywhere (engine_rounds = 0)
     table = pd.DataFrame(columns=["condition", "round", "role", "point"])
 else:
-    table = refinement_table(points, simulate)
     table["commit"] = git_commit(snakemake.scriptdir)
 write_table(table, snakemake.output.design)
-print(f"engine: {len(table)} shared refinement series in {time.perf_counter() - start:.1f} s",
-      file=sys.stderr)
+print(f"engine: {len(table)} shared refinement series from "
+      f"{len(snakemake.input.chunks)} chunks", file=sys.stderr)

@@ -20,8 +20,8 @@ from a condition's observed statistics to a posterior.
 * ``fit._shared``: the shared fit, gamma, r0n, B and C common to the conditions and A per
   condition, as one joint likelihood (:func:`fit_shared`): first on the conditions' own
   emulators (:func:`first_shared_fit`), then on emulators refined around that posterior
-  (:func:`shared_refinement`: :func:`shared_points`, then :func:`refinement_table`;
-  :func:`shared_emulators`);
+  (:func:`shared_refinement`: :func:`shared_points`, then :func:`refinement_table`, in
+  jobs :func:`refinement_chunk` and :func:`join_refinement`; :func:`shared_emulators`);
 * ``fit._calibration``: the calibration of the engine's intervals on cohorts of known
   truth (:func:`calibrate_cohort`, :func:`coverage_table`, :func:`calibration_verdict`;
   docs/method.md §4.4);
@@ -56,7 +56,8 @@ _HOMES = {
     ),
     "._shared": (
         "SharedFit", "condition_emulator", "condition_medians", "first_fit_table",
-        "first_shared_fit", "fit_shared", "read_first_fit", "refinement_table",
+        "first_shared_fit", "fit_shared", "join_refinement", "read_first_fit",
+        "refinement_chunk", "refinement_table",
         "shared_problem", "shared_conditions", "shared_emulators", "shared_n_free",
         "shared_points", "shared_r0", "shared_refinement", "shared_start", "shared_tables",
     ),

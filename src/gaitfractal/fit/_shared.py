@@ -54,9 +54,9 @@ from gaitfractal.settings import EngineSettings
 from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS, SHARED_PARAMS
 
 __all__ = ["SharedFit", "condition_emulator", "condition_medians", "first_shared_fit",
-           "fit_shared", "refinement_table", "shared_conditions", "shared_emulators",
-           "shared_n_free", "shared_points", "shared_r0", "shared_refinement", "shared_start",
-           "shared_tables"]
+           "fit_shared", "join_refinement", "refinement_chunk", "refinement_table",
+           "shared_conditions", "shared_emulators", "shared_n_free", "shared_points",
+           "shared_r0", "shared_refinement", "shared_start", "shared_tables"]
 
 
 def shared_r0(r0n: NDArray | float, B: NDArray | float, f0: float, f0n: float
@@ -279,11 +279,47 @@ def refinement_table(points: pd.DataFrame, simulate: Simulator) -> pd.DataFrame:
     return table[front + [c for c in table.columns if c not in front]]
 
 
+def refinement_chunk(points: pd.DataFrame, simulate: Simulator, chunk: int,
+                     jobs: int) -> pd.DataFrame:
+    """Chunk ``chunk`` of ``jobs`` of :func:`refinement_table`: rows ``chunk``,
+    ``chunk + jobs``, ... of ``points`` simulated (interleaved, so that every chunk holds
+    long and short series of every condition alike). :func:`join_refinement` of the
+    ``jobs`` chunks is :func:`refinement_table` of ``points``."""
+    if not 0 <= chunk < jobs:
+        raise ValueError(f"chunk must be in [0, {jobs}), got {chunk}")
+    return refinement_table(points.iloc[chunk::jobs], simulate)
+
+
+def join_refinement(chunks: Sequence[pd.DataFrame]) -> pd.DataFrame:
+    """The chunks of :func:`refinement_chunk` (chunk 0, 1, ..., jobs - 1) as one table in
+    the order of the points.
+
+    Examples
+    --------
+    >>> t = pd.DataFrame({"point": range(7)})
+    >>> join_refinement([t.iloc[k::3] for k in range(3)])["point"].tolist()
+    [0, 1, 2, 3, 4, 5, 6]
+    """
+    jobs, n = len(chunks), sum(len(c) for c in chunks)
+    for k, c in enumerate(chunks):
+        if len(c) != len(range(k, n, jobs)):
+            raise ValueError(f"chunk {k} of {jobs} has {len(c)} rows, not "
+                             f"{len(range(k, n, jobs))} of {n}: the chunks were split "
+                             "differently; delete them and rerun.")
+    full = [c for c in chunks if len(c)]
+    if not full:
+        return chunks[0].iloc[:0] if chunks else pd.DataFrame()
+    order = np.argsort(np.concatenate([np.arange(k, n, jobs) for k, c in enumerate(chunks)
+                                       if len(c)]), kind="stable")
+    return pd.concat(full, ignore_index=True).iloc[order].reset_index(drop=True)
+
+
 def shared_refinement(fit: SharedFit, conds: Sequence[ConditionStats], simulate: Simulator,
                       settings: EngineSettings, *, key: int) -> pd.DataFrame:
     """Each condition's refinement design around the shared posterior ``fit``, simulated:
-    :func:`refinement_table` of :func:`shared_points` (the workflow runs the two as two
-    jobs, the second on both cores)."""
+    :func:`refinement_table` of :func:`shared_points` (the workflow draws the points in
+    one job and simulates them in ``fit_shared_jobs`` chunks, :func:`refinement_chunk`,
+    joined by :func:`join_refinement`)."""
     return refinement_table(shared_points(fit, conds, settings, key=key), simulate)
 
 

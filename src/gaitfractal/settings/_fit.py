@@ -188,6 +188,11 @@ class FitSettings(ConfigGroup):
         40, minimum=2,
         description="Series per held-out point of the shared refinement.",
         comment="... with this many series each")
+    shared_jobs: int = setting(
+        8, minimum=1,
+        description=("One-core jobs the shared refinement's series are simulated in (a "
+                     "cluster spreads them; no result depends on the split)."),
+        comment="... simulated in this many one-core jobs")
     ci_inflation: float = setting(
         1.24, exclusive_minimum=0,
         description=("Factor on the log-A half-width of the fit's intervals (A_low, A_high), "
@@ -239,11 +244,23 @@ class FitSettings(ConfigGroup):
                                    check_points=self.shared_check_points,
                                    check_replicates=self.shared_check_replicates)
 
+    #: Keys that split the work into jobs without changing a result: left out of
+    #: :meth:`subset` (the rules that split take them from the config themselves).
+    SCHEDULING_KEYS: ClassVar[tuple[str, ...]] = ("fit_shared_jobs",)
+
     @classmethod
     def subset(cls, config: Mapping[str, Any], *, shared: bool = False) -> dict[str, Any]:
-        """The fit keys; the ``fit_shared*`` keys only when ``shared`` (so that switching
-        the optional shared fit on reruns nothing else)."""
-        out = super().subset(config)
+        """The fit keys but :attr:`SCHEDULING_KEYS`; the ``fit_shared*`` keys only when
+        ``shared`` (so that switching the optional shared fit on reruns nothing else).
+
+        Examples
+        --------
+        >>> sorted(FitSettings.subset({"fit_shared_points": 9, "fit_shared_jobs": 4,
+        ...                            "fit_ci": 0.9}, shared=True))
+        ['fit_ci', 'fit_shared_points']
+        """
+        out = {k: v for k, v in super().subset(config).items()
+               if k not in cls.SCHEDULING_KEYS}
         if not shared:
             out = {k: v for k, v in out.items() if not k.startswith("fit_shared")}
         return out
