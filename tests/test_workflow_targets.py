@@ -14,7 +14,8 @@ from conftest import SMALL, jobs_run, run_snakemake
 pytestmark = [pytest.mark.workflow, pytest.mark.slow]
 
 # a handful of surrogates and bootstrap replicates per record
-MF = ("mf_n_surrogates=3", "mf_n_boot=20")
+MF = ("mf_n_surrogates=3", "mf_n_boot=20", "mf_n_model=20", "mf_model_grid=4",
+      "mf_coverage_series=10", "mf_coverage_lengths=500")  # the wiring, not the statistics
 VARIANTS = "holder_s_lo=3,clean_method=sd"
 # the shared fit on a short sampler and a small shared refinement: this test checks the
 # path and its caching, not the fit (make demo and make calibrate-shared check that)

@@ -256,6 +256,24 @@ def test_chain_autocorrelation_is_exponential(pace):
     assert np.max(np.abs(z)) < 5
 
 
+def test_the_chain_filter_is_lfilter_to_the_bit():
+    """The chain's AR(1) recursion (a numba kernel, so that simulating jobs need not import
+    scipy.signal) gives the very numbers of scipy's direct-form filter."""
+    from scipy.signal import lfilter
+
+    from gaitfractal.model import _vdp
+
+    rng = np.random.default_rng(3)
+    for r0 in (1.0, 25.0, 400.0, 1e5):
+        a = math.exp(-1.0 / r0)
+        for n in (1, 2, 1000):
+            e = rng.standard_normal(n) * math.sqrt(1 - a * a)
+            e[0] = 0.0 if n == 2 else e[0]
+            np.testing.assert_array_equal(_vdp.ar1_filter(e, a).view(np.int64),
+                                          lfilter([1.0], [1.0, -a], e).view(np.int64))
+    assert _vdp.ar1_filter(np.empty(0), 0.5).size == 0
+
+
 @pytest.mark.parametrize("standardize", [True, False])
 def test_chain_variance(standardize):
     n = 400_000

@@ -12,7 +12,6 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import pandas as pd
-from scipy.stats import false_discovery_control
 
 from gaitfractal.estimators._nulltests import DIRECTION, ESTIMATORS
 
@@ -56,6 +55,8 @@ def bh_calls(table: pd.DataFrame, kinds: Sequence[str], *, alpha: float) -> pd.D
     >>> bh_calls(t, ["phase"], alpha=0.05)["mf_leaders"].tolist()
     [True, False, True]
     """
+    from scipy.stats import false_discovery_control  # here: scipy.stats costs a second
+
     out = table.copy()
     for est, stat in ESTIMATORS.items():
         p = out[[f"p_{stat}_{k}" for k in kinds]].max(axis=1).to_numpy(dtype=float)

@@ -13,7 +13,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import OptimizeWarning, curve_fit
 
 from gaitfractal._validation import as_finite, check_positive
 
@@ -190,6 +189,10 @@ def fit_gaussian_histogram(centers: ArrayLike, density: ArrayLike) -> tuple[floa
     mu0 = float(np.sum(w * c))
     spacing = float(np.min(np.diff(np.sort(c))))
     sd0 = max(float(np.sqrt(np.sum(w * (c - mu0) ** 2))), spacing / 4)
+    # imported here: scipy.optimize costs about half a second, which the jobs that only
+    # read histograms (the figures) need not pay
+    from scipy.optimize import OptimizeWarning, curve_fit
+
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", OptimizeWarning)  # covariance is not used

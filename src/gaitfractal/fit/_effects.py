@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
-from scipy.stats import binomtest, t, wilcoxon
+
+from gaitfractal.estimators.stats import t_quantile
 
 __all__ = ["metronome_effect"]
 
@@ -58,11 +59,13 @@ def metronome_effect(subjects: pd.DataFrame, *, ci: float = 0.95) -> pd.DataFram
     n = d.size
     up = int((d > 0).sum())
     nonzero = int((d != 0).sum())
+    from scipy.stats import binomtest, wilcoxon  # here: scipy.stats costs a second
+
     sign_p = binomtest(up, nonzero, 0.5).pvalue if nonzero else float("nan")
     wil_p = wilcoxon(d).pvalue if nonzero >= 1 and n >= 2 else float("nan")
     mean = float(d.mean())
     if n >= 2:
-        half = float(t.ppf(0.5 + ci / 2, n - 1) * d.std(ddof=1) / np.sqrt(n))
+        half = float(t_quantile(0.5 + ci / 2, n - 1) * d.std(ddof=1) / np.sqrt(n))
     else:
         half = float("nan")
     return pd.DataFrame([{"n_subjects": n, "n_pairs": len(wide), "n_up": up,

@@ -46,7 +46,6 @@ from typing import Any
 import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike, NDArray
-from scipy.stats import qmc
 
 from gaitfractal import rng as seed_streams
 from gaitfractal.fit._table import run_jobs, series_statistics
@@ -127,6 +126,8 @@ def design_points(bounds: Mapping[str, tuple[float, float]], n_points: int, seed
     if n_points < 1:
         raise ValueError(f"n_points must be positive, got {n_points}.")
     gen = seed_streams.generator(seed, "design", stream_key)
+    from scipy.stats import qmc  # here: scipy.stats costs a second to import
+
     u = qmc.Sobol(len(ENGINE_INPUTS), scramble=True, seed=gen).random(n_points)
     x = lo + u * (hi - lo)
     x[:, logs] = np.exp(x[:, logs])

@@ -13,11 +13,11 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
 from numpy.typing import NDArray
-from scipy.spatial import cKDTree
 
 from gaitfractal import rng as seed_streams
 from gaitfractal.fit._design import DEFAULT_BY, ConditionData, split_conditions
@@ -43,6 +43,9 @@ from gaitfractal.fit._posterior import (
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import EngineSettings
 from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS
+
+if TYPE_CHECKING:  # imported where a region is built: scipy.spatial costs half a second
+    from scipy.spatial import cKDTree
 
 __all__ = [
     "CONDITION_KEYS", "OBSERVED_STATS", "EngineFit", "Region", "build_emulator",
@@ -96,6 +99,8 @@ def design_region(table: pd.DataFrame, names: Sequence[str], *,
     cov = np.atleast_2d(np.cov(theta, rowvar=False))
     whiten = np.linalg.inv(np.linalg.cholesky(cov + 1e-12 * np.eye(len(names))))
     z = (theta - center) @ whiten.T
+    from scipy.spatial import cKDTree
+
     tree = cKDTree(z)
     radius = float(np.quantile(tree.query(z, k=2)[0][:, 1], quantile))
     return Region(tuple(names), theta, center, whiten, tree, radius)

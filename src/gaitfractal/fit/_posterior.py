@@ -55,15 +55,13 @@ import functools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
-import emcee
 import numpy as np
 import pandas as pd
+import scipy.special
 from numpy.typing import NDArray
-from scipy import optimize
-from scipy import stats as st
-from scipy.stats import qmc
 
 from gaitfractal import rng as seed_streams
+from gaitfractal.estimators.stats import chi2_quantile
 from gaitfractal.fit._emulator import Emulator
 
 __all__ = [
@@ -327,7 +325,7 @@ def prior_sd(lo: float, hi: float, linear: bool) -> float:
 #: A box end counts as not excluded by the data when the marginal posterior over the
 #: prior there is at least this fraction of its largest value (a 95 % likelihood-ratio
 #: bound, exp(-chi2_1(0.95) / 2)) ...
-EDGE_RATIO = float(np.exp(-0.5 * st.chi2.ppf(0.95, 1)))
+EDGE_RATIO = float(np.exp(-0.5 * chi2_quantile(0.95, 1)))
 #: ... on this many bins across the box.
 EDGE_BINS = 40
 
@@ -430,6 +428,8 @@ def profile_interval(problem: Problem, draws: NDArray, j: int, *, points: int = 
         out = float(problem.loglik(theta)[0])
         return -out if np.isfinite(out) else np.inf
 
+    from scipy import optimize  # here: half a second that a fit without profiles skips
+
     prof = np.empty(grid.size)
     for i, v in enumerate(grid):
         near = np.argsort(np.abs(x[:, j] - v))[:200]
@@ -440,7 +440,7 @@ def profile_interval(problem: Problem, draws: NDArray, j: int, *, points: int = 
                                              "adaptive": True})
         prof[i] = -min(res.fun, negll(x[best, others], v))
     drop = 2.0 * (prof.max() - prof)
-    cut = float(st.chi2.ppf(level, 1))
+    cut = chi2_quantile(level, 1)
     top = int(np.argmax(prof))
     inside = drop <= cut
 
@@ -458,6 +458,8 @@ def profile_interval(problem: Problem, draws: NDArray, j: int, *, points: int = 
 
 
 def _start(problem: Problem, n_walkers: int, gen: np.random.Generator) -> NDArray:
+    from scipy.stats import qmc  # here: scipy.stats costs a second to import
+
     d = len(problem.names)
     u = qmc.Sobol(d, scramble=True, seed=gen).random(1024)
     pts = problem.lo + u * (problem.hi - problem.lo)
@@ -515,6 +517,8 @@ def sample_posterior(problem: Problem, *, n_walkers: int, n_steps: int, burn: in
             start[bad] = np.clip(centre + scale * gen.standard_normal((int(bad.sum()), d)),
                                  problem.lo, problem.hi)
     start = np.clip(start, problem.lo, problem.hi)
+    import emcee  # here: a second to import, which jobs that only read fits need not pay
+
     sampler = emcee.EnsembleSampler(n_walkers, d, problem.log_density, vectorize=True,
                                     moves=[(emcee.moves.DEMove(), 0.8),
                                            (emcee.moves.DESnookerMove(), 0.2)])
@@ -551,12 +555,13 @@ def predictive_check(em: Emulator, phi: NDArray, cond: ConditionStats, error: ND
     if cond.covariance(covariance) == "data":
         d = cond.mean[None, :] - model_mean(em, phi, cond)
         t2 = np.einsum("pi,ij,pj->p", d, np.linalg.inv(cond.mean_cov + error), d)
-        return float(np.mean(st.f.sf(t2 * (n - k) / (k * (n - 1)), k, n - k)))
+        f = np.maximum(t2, 0.0) * (n - k) / (k * (n - 1))
+        return float(np.mean(scipy.special.fdtrc(k, n - k, f)))
     mu, sigma = model_moments(em, phi, cond)
     d = cond.mean[None, :] - mu
     V = sigma / n + error[None]
     t2 = np.einsum("pi,pij,pj->p", d, np.linalg.inv(V), d)
-    return float(np.mean(st.chi2.sf(t2, k)))
+    return float(np.mean(scipy.special.chdtrc(k, np.maximum(t2, 0.0))))
 
 
 def condition_stats(label: str, y: NDArray, lengths: Sequence[float], f0: float

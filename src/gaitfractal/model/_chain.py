@@ -14,7 +14,6 @@ from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.signal import lfilter
 
 from gaitfractal._validation import is_real
 from gaitfractal.model import _vdp
@@ -56,7 +55,7 @@ def ar1_chain(params: SCPGParams, rng: np.random.Generator) -> NDArray[np.float6
         innov, sd0 = 1.0, 1.0 / math.sqrt(1.0 - a * a)
     e = z * innov
     e[0] = z[0] * sd0 if params.chain_start == "stationary" else 0.0
-    x = lfilter([1.0], [1.0, -a], e)
+    x = _vdp.ar1_filter(e, a)
     return params.f0 + params.gamma * x
 
 

@@ -1,6 +1,6 @@
 """Numba kernels of the SCPG model (private; see :mod:`gaitfractal.model`).
 
-Three kernels live here:
+Four kernels live here:
 
 ``integrate_cycles``
     Fixed-step RK4 integration of the forced Van der Pol oscillator
@@ -17,6 +17,10 @@ Three kernels live here:
     located by the stride kernel's :func:`_locate_crossing`.
 ``walk_indices``
     Integer random walk on a finite chain with reflecting or periodic ends.
+``ar1_filter``
+    The AR(1) recursion ``y[n] = a y[n-1] + e[n]`` of the chain of inner frequencies
+    (the same numbers as ``scipy.signal.lfilter([1], [1, -a], e)``, without importing
+    scipy.signal, about a second in every simulating job).
 
 They take and return plain arrays and scalars; argument checking is done by the
 public wrappers (:func:`gaitfractal.model.vdp_stride_intervals`,
@@ -37,7 +41,7 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["integrate_cycles", "tangent_spectrum", "walk_indices", "STATUS_OK",
+__all__ = ["ar1_filter", "integrate_cycles", "tangent_spectrum", "walk_indices", "STATUS_OK",
            "STATUS_NO_CROSSING", "STATUS_EXHAUSTED"]
 
 STATUS_OK = 0
@@ -499,3 +503,16 @@ def walk_indices(steps, start, length, periodic):
                 g = period - 1 - g
         pos[j + 1] = g
     return pos
+
+
+@njit(cache=True)
+def ar1_filter(e, a):
+    """``y[0] = e[0]``, ``y[n] = a y[n-1] + e[n]``: one multiplication and one addition a
+    step, in this order and not fused, as lfilter's direct form computes them."""
+    y = np.empty_like(e)
+    if e.size == 0:
+        return y
+    y[0] = e[0]
+    for n in range(1, e.size):
+        y[n] = a * y[n - 1] + e[n]
+    return y

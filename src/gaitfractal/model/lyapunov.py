@@ -59,11 +59,11 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike
-from scipy import stats
 
 from gaitfractal import rng as streams
 from gaitfractal._validation import check_int, is_real
 from gaitfractal.conditions import PACES, WALKS, check_pace, is_metronome
+from gaitfractal.estimators.stats import t_quantile
 from gaitfractal.model import _vdp
 from gaitfractal.model._chain import inner_frequencies
 from gaitfractal.model._oscillator import vdp_stride_intervals
@@ -331,7 +331,7 @@ def summarise_runs(values: ArrayLike, ci: float = 0.95) -> dict[str, float]:
     mean = float(x.mean())
     sd = float(x.std(ddof=1))
     se = sd / math.sqrt(x.size)
-    half = float(stats.t.ppf(0.5 + ci / 2, x.size - 1)) * se
+    half = t_quantile(0.5 + ci / 2, x.size - 1) * se
     return {"mean": mean, "sd": sd, "se": se, "low": mean - half, "high": mean + half,
             "n": int(x.size)}
 
