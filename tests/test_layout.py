@@ -69,14 +69,36 @@ def test_core_imports_no_stage(name):
     assert not bad, "the core imports a stage:\n" + "\n".join(bad)
 
 
+# Third-party modules that take about a second to import and that most jobs never call
+# (method §6.1): these alone may be imported inside the one function that needs them.
+DEFERRED = ("emcee", "scipy.optimize", "scipy.spatial", "scipy.stats")
+
+
+def _deferrable(node: ast.Import | ast.ImportFrom) -> bool:
+    names = ([node.module or ""] if isinstance(node, ast.ImportFrom)
+             else [a.name for a in node.names])
+    return all(n in DEFERRED or n.startswith(tuple(d + "." for d in DEFERRED)) for n in names)
+
+
 def test_no_import_inside_a_function():
     bad = []
     for path in MODULES:
         for fn in ast.walk(_tree(path)):
             if isinstance(fn, ast.FunctionDef | ast.AsyncFunctionDef):
                 bad += [f"{_rel(path)}:{node.lineno} in {fn.name}()"
-                        for node in ast.walk(fn) if isinstance(node, ast.Import | ast.ImportFrom)]
+                        for node in ast.walk(fn)
+                        if isinstance(node, ast.Import | ast.ImportFrom)
+                        and not _deferrable(node)]
     assert not bad, "imports inside functions:\n" + "\n".join(sorted(set(bad)))
+
+
+def test_the_deferred_imports_rule_can_fail():
+    parse = lambda src: ast.parse(src).body[0]  # noqa: E731
+    assert _deferrable(parse("from scipy.stats import qmc"))
+    assert _deferrable(parse("import emcee"))
+    assert not _deferrable(parse("from scipy import optimize"))
+    assert not _deferrable(parse("import numpy, emcee"))
+    assert not _deferrable(parse("from gaitfractal.fit import _engine"))
 
 
 def _markdown(text: str) -> bool:

@@ -97,6 +97,8 @@ def test_every_config_key_belongs_to_one_settings_group():
     for group in groups:
         keys = (group.subset(config, shared=True) if group is FitSettings
                 else group.subset(config))
+        # keys that schedule jobs but change no result are read by their group, unhashed
+        keys = [*keys, *(k for k in getattr(group, "SCHEDULING_KEYS", ()) if k in config)]
         for key in keys:
             owners.setdefault(key, []).append(group.__name__)
     for key, names in owners.items():

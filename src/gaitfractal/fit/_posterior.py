@@ -428,14 +428,14 @@ def profile_interval(problem: Problem, draws: NDArray, j: int, *, points: int = 
         out = float(problem.loglik(theta)[0])
         return -out if np.isfinite(out) else np.inf
 
-    from scipy import optimize  # here: half a second that a fit without profiles skips
+    from scipy.optimize import minimize  # here: half a second a fit without profiles skips
 
     prof = np.empty(grid.size)
     for i, v in enumerate(grid):
         near = np.argsort(np.abs(x[:, j] - v))[:200]
         best = near[np.argmax(np.where(np.isfinite(ll[near]), ll[near], -np.inf))]
         with np.errstate(invalid="ignore"):  # simplex vertices outside the box: inf
-            res = optimize.minimize(negll, x[best, others], args=(v,), method="Nelder-Mead",
+            res = minimize(negll, x[best, others], args=(v,), method="Nelder-Mead",
                                     options={"maxiter": 4000, "xatol": 1e-4, "fatol": 1e-4,
                                              "adaptive": True})
         prof[i] = -min(res.fun, negll(x[best, others], v))
