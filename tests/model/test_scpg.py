@@ -478,3 +478,39 @@ def test_initial_state_reaches_the_oscillator():
 def test_unknown_model_choices_are_rejected(field, value):
     with pytest.raises(ValueError, match=field):
         SCPGParams(**{field: value})
+
+
+_COMPILE_ORDER = """
+import hashlib, sys
+import numpy as np
+from gaitfractal.model import SCPGParams, simulate
+from gaitfractal.paper import PACE_F0, PAPER_A
+if sys.argv[1] == "tangent-first":
+    from gaitfractal.model.lyapunov import lyapunov_exponents
+    lyapunov_exponents(1 / 1.1, 4.0, duration=50.0, transient=10.0)
+x = np.concatenate([simulate(SCPGParams(A=PAPER_A[(p, m)], f0=PACE_F0[p], mu=mu), 3000, s)
+                    for p in PACE_F0 for m in (False, True) for s in (1, 2)
+                    for mu in (0.5, 1.0)])
+print(hashlib.sha256(x.tobytes()).hexdigest())
+"""
+
+
+@pytest.mark.slow
+def test_strides_do_not_depend_on_which_kernel_compiled_first(tmp_path):
+    """The stride and tangent kernels share the crossing locator. A numba callee without
+    its own fastmath option takes its first caller's, and the compiled code is cached on
+    disk by signature alone, so an unpinned helper made every later job's strides depend on
+    which job compiled it first. Two fresh processes, each with an empty cache, compile in
+    the two orders: the strides of 24 series of 3000 are the same bytes (with the helper
+    unpinned, 12 of the 72000 differed, by up to 5e-13 s)."""
+    import os
+    import subprocess
+    import sys
+
+    out = {}
+    for order in ("stride-first", "tangent-first"):
+        env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / order))
+        proc = subprocess.run([sys.executable, "-c", _COMPILE_ORDER, order], env=env,
+                              capture_output=True, text=True, check=True)
+        out[order] = proc.stdout.strip()
+    assert out["stride-first"] == out["tangent-first"], out

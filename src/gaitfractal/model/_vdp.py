@@ -31,7 +31,9 @@ The tangent step keeps its own grouping of the acceleration,
 ``drive - w2 x - mu (c3 x^2 - p^2) x'`` (``c3`` = 0: the linear test oscillator), and
 evaluates the driver by libm at every stage, while the stride kernel groups it as
 ``(drive - w2 x) - (mu x') (x^2 - p^2)``, contracts to FMA and runs the driver by angle
-addition: the two agree to rounding, and each keeps the last bits it always had.
+addition: the two agree to rounding, and each keeps the last bits it always had. The
+crossing locator they share is pinned to the stride kernel's contraction
+(``_SHARED_MATH``), so that no kernel's numbers depend on which was compiled first.
 """
 
 from __future__ import annotations
@@ -53,6 +55,12 @@ STATUS_EXHAUSTED = 1
 _RESYNC_STEPS = 128
 #: Maximum Newton/bisection iterations when locating a crossing inside a step.
 _MAX_ROOT_ITER = 60
+#: The floating-point contraction of the helpers both kernels call (the crossing locator and
+#: what it calls). A numba callee without its own fastmath option compiles with the first
+#: caller's, and its cache entry is keyed by signature alone: unpinned, the stride
+#: kernel's results depended on whether a job that compiled the tangent kernel had run
+#: first. Pinned to the stride kernel's own contraction (the bits every simulation had).
+_SHARED_MATH = {"contract"}
 
 
 @njit(cache=True, inline="always")
@@ -86,14 +94,14 @@ def _rk4_step(x, v, d0, dm, d1, h, w2, mu, p2):
     return xn, vn
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath=_SHARED_MATH)
 def _rk4_partial(x, v, t, h, w0, amp, w2, mu, p2):
     """One RK4 step of size ``h`` from (x, v) at time t, driver evaluated by libm."""
     return _rk4_step(x, v, amp * math.sin(w0 * t), amp * math.sin(w0 * (t + 0.5 * h)),
                      amp * math.sin(w0 * (t + h)), h, w2, mu, p2)
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath=_SHARED_MATH)
 def _hermite_root(x0, v0, x1, v1, h):
     """Root in [0, h] of the cubic Hermite interpolant of x (x0 < 0 <= x1).
 
@@ -136,7 +144,7 @@ def _hermite_root(x0, v0, x1, v1, h):
     return u * h
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath=_SHARED_MATH)
 def _locate_crossing(x0, v0, x1, v1, t, h, w0, amp, w2, mu, p2):
     """Locate the upward crossing of x inside the RK4 step [t, t + h].
 
