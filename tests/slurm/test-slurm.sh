@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# make test-slurm: the demo (database=synthetic) and a small calibration (make calibrate
+# make test-slurm: the demo (database=synthetic, fit_shared=true, as `make demo` runs it,
+# its shared refinement in fit_shared_jobs chunks) and a small calibration (make calibrate
 # with 6 cohorts in 3 jobs) through profiles/slurm on a single-node
 # SLURM started by tests/slurm/local-slurm.sh, checked against a local `snakemake -j2` run
 # of the same checkout: the tables must be byte-identical (and the figures, which the
@@ -60,7 +61,7 @@ CALIBRATION="calibration_cohorts=4 calibration_variant_cohorts=1 calibration_chu
 echo "test-slurm: local reference run ($WORK/local, -j$JOBS)" >&2
 t0=$(date +%s)
 (cd "$WORK/local" && snakemake -s "$REPO/Snakefile" -j"$JOBS" all calibrate \
-  --config database=synthetic $CALIBRATION >snakemake.log 2>&1) ||
+  --config database=synthetic fit_shared=true $CALIBRATION >snakemake.log 2>&1) ||
   { tail -40 "$WORK/local/snakemake.log"; exit 1; }
 local_s=$(( $(date +%s) - t0 ))
 
@@ -68,7 +69,7 @@ last_job=$(squeue -h --states=all -o %i | sort -n | tail -1)
 echo "test-slurm: SLURM run ($WORK/slurm, profiles/slurm; local run took ${local_s} s)" >&2
 t0=$(date +%s)
 (cd "$WORK/slurm" && snakemake -s "$REPO/Snakefile" --workflow-profile "$WORK/profile" \
-  all calibrate --config database=synthetic $CALIBRATION >snakemake.log 2>&1) ||
+  all calibrate --config database=synthetic fit_shared=true $CALIBRATION >snakemake.log 2>&1) ||
   { tail -60 "$WORK/slurm/snakemake.log"; exit 1; }
 slurm_s=$(( $(date +%s) - t0 ))
 scontrol show job -o >"$WORK/scontrol-jobs.txt"
