@@ -7,6 +7,7 @@ from functools import cache
 import numpy as np
 import pytest
 import pywt
+import scipy.fft
 from numpy.testing import assert_allclose, assert_array_equal
 from scipy.special import gamma, zeta
 
@@ -118,6 +119,22 @@ def test_cwt_each_scale_independent_of_others() -> None:
     for i in (0, 7, scales.size - 1):
         single = cwt_mexican_hat(x, [scales[i]])[0]
         assert_allclose(W[i], single, rtol=0, atol=1e-7 * np.abs(single).max())
+
+
+def test_cwt_cached_filter_bank_is_the_bank_computed_afresh() -> None:
+    # the transform with its cached bank against the same formula written out here, to
+    # the bit, for a first call, a repeated one and another length sharing the scales
+    scales = log_scales(2.0, 40.0, 8)
+    rng = np.random.default_rng(4)
+    for x in (rng.standard_normal(900), rng.standard_normal(900), rng.standard_normal(650)):
+        pad = int(np.ceil(8.0 * scales.max()))
+        padded = np.pad(x - x.mean(), pad, mode="symmetric")
+        length = scipy.fft.next_fast_len(padded.size, real=True)
+        spectrum = scipy.fft.rfft(padded, n=length)
+        sw = scales[:, None] * (2.0 * np.pi * np.arange(spectrum.size) / length)[None, :]
+        bank = np.sqrt(2.0 * np.pi) * sw**2 * np.exp(-0.5 * sw**2)
+        ref = scipy.fft.irfft(bank * spectrum[None, :], n=length, axis=-1)[:, pad:pad + x.size]
+        assert_array_equal(cwt_mexican_hat(x, scales), ref)
 
 
 def test_log_scales() -> None:

@@ -17,6 +17,7 @@ Z. R. Struzik, Fractals 8, 163 (2000); N. Scafetta, L. Griffin and B. J. West, P
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -104,6 +105,20 @@ def _as_scales(scales: ArrayLike) -> NDArray[np.float64]:
     return s
 
 
+@functools.lru_cache(maxsize=16)
+def _filter_bank(scales: tuple[float, ...], length: int) -> NDArray[np.float64]:
+    """The Mexican hat's filter bank psi_hat(s w) on an FFT of ``length`` (read-only).
+
+    Cached: a record's surrogates and a design's series of one length share it, and it
+    costs more than the transform it multiplies (about 3 of 6 ms at N = 3000).
+    """
+    s = np.asarray(scales)
+    sw = s[:, None] * (2.0 * np.pi * np.arange(length // 2 + 1) / length)[None, :]
+    bank = np.sqrt(2.0 * np.pi) * sw**2 * np.exp(-0.5 * sw**2)
+    bank.setflags(write=False)
+    return bank
+
+
 def cwt_mexican_hat(x: ArrayLike, scales: ArrayLike) -> NDArray[np.float64]:
     """L1-normalised Mexican-hat continuous wavelet transform, computed by FFT.
 
@@ -148,8 +163,7 @@ def cwt_mexican_hat(x: ArrayLike, scales: ArrayLike) -> NDArray[np.float64]:
     padded = np.pad(arr - arr.mean(), pad, mode="symmetric")
     length = scipy.fft.next_fast_len(padded.size, real=True)
     spectrum = scipy.fft.rfft(padded, n=length)
-    sw = s[:, None] * (2.0 * np.pi * np.arange(spectrum.size) / length)[None, :]
-    bank = np.sqrt(2.0 * np.pi) * sw**2 * np.exp(-0.5 * sw**2)
+    bank = _filter_bank(tuple(s.tolist()), length)
     out = scipy.fft.irfft(bank * spectrum[None, :], n=length, axis=-1)
     return np.ascontiguousarray(out[:, pad : pad + n])
 
