@@ -17,6 +17,7 @@ import pywt
 from _summary import write_summary
 
 from gaitfractal.estimators import fgn_davies_harte, local_holder_exponents
+from gaitfractal.estimators.holder import _filter_bank
 from gaitfractal.settings import AnalysisSettings
 
 N = 3000
@@ -50,12 +51,20 @@ def main(argv: list[str] | None = None) -> int:
     scales = local_holder_exponents(x, **kwargs).scales
     ours, n_ours = median_ms(lambda: local_holder_exponents(x, **kwargs), RUNS)
     ref, n_ref = median_ms(lambda: pywt.cwt(x, scales, "mexh", method="conv"), REFERENCE_RUNS)
+
+    def fresh() -> object:  # the filter bank computed anew, as on a series of a new length
+        _filter_bank.cache_clear()
+        return local_holder_exponents(x, **kwargs)
+
+    cold, n_cold = median_ms(fresh, RUNS)
     print(f"series: fGn H={HURST}, N={N}; {scales.size} scales {scales[0]:g}..{scales[-1]:g}")
     print(f"local_holder_exponents (CWT + maxima + fit): {ours:8.2f} ms  (median of {n_ours})")
     print(
         f"pywt.cwt 'mexh' method='conv' (CWT only):    {ref:8.2f} ms  (median of {n_ref})"
     )
     print(f"ratio ours / pywt: {ours / ref:.3f}")
+    print(f"with the filter bank computed anew each call: {cold:8.2f} ms  (median of {n_cold}); "
+          f"cached / anew {ours / cold:.3f}")
     verdict = "PASS" if ours <= TARGET_MS else "FAIL"
     print(f"target: median <= {TARGET_MS:g} ms -> {verdict}")
     path = write_summary(
@@ -65,7 +74,9 @@ def main(argv: list[str] | None = None) -> int:
         [f"local_holder_exponents (FFT transform + maxima + fit): {ours:.1f} ms, median of "
          f"{n_ours} runs (target <= {TARGET_MS:g} ms: {verdict})",
          f"pywt.cwt 'mexh', method='conv' (the transform alone): {ref:.1f} ms, median of "
-         f"{n_ref} runs; ratio ours / pywt {ours / ref:.3f}"])
+         f"{n_ref} runs; ratio ours / pywt {ours / ref:.3f}",
+         f"the filter bank computed anew each call (a series of a new length): {cold:.1f} ms, "
+         f"median of {n_cold} runs; the cached bank's ratio {ours / cold:.3f}"])
     print(f"summary: {path}")
     return 0
 
