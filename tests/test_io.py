@@ -2,15 +2,18 @@
 
 from __future__ import annotations
 
+import io
 import struct
+import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import pandas as pd  # noqa: E402
+import pytest  # noqa: E402
 
 from gaitfractal.figures import holder_histogram_figure, save_figure  # noqa: E402
-from gaitfractal.io import read_table, write_table  # noqa: E402
+from gaitfractal.io import exit_job, read_table, write_table  # noqa: E402
 
 
 def panels():
@@ -67,3 +70,16 @@ def test_stamps_read_back_as_text_even_when_all_digits(tmp_path):
     back = read_table(tmp_path / "t.tsv")
     assert back.settings_hash.tolist() == ["0123456789012345", "00ab"]
     assert back.commit.tolist() == ["0001", "x"]
+
+
+def test_exit_job_writes_the_reason_to_the_log_and_the_console(capfd, monkeypatch) -> None:
+    # a job's stderr is its log; the console is the process's own error stream
+    log = io.StringIO()
+    monkeypatch.setattr(sys, "stderr", log)
+    with pytest.raises(SystemExit) as exit_info:
+        exit_job("error in the fit of umwdb", ValueError("no subjects in condition slow-free"))
+    assert exit_info.value.code == 1
+    assert log.getvalue() == "error: no subjects in condition slow-free\n"
+    console = capfd.readouterr().err
+    assert console == "\nerror in the fit of umwdb:\nno subjects in condition slow-free\n"
+    assert "Traceback" not in console

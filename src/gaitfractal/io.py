@@ -12,14 +12,15 @@ import hashlib
 import json
 import os
 import subprocess
+import sys
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 import pandas as pd
 
-__all__ = ["atomic_path", "git_commit", "read_table", "settings_hash", "source_hash", "write_table",
-           "write_text"]
+__all__ = ["atomic_path", "exit_job", "git_commit", "read_table", "settings_hash", "source_hash",
+           "write_table", "write_text"]
 
 #: Columns always read as strings (subject ids; the stamps of stored results, whose hex
 #: digits may all be decimal ones).
@@ -103,3 +104,17 @@ def git_commit(directory: str | os.PathLike) -> str:
     except (OSError, subprocess.SubprocessError):
         return "unknown"
     return head + ("-dirty" if dirty else "")
+
+
+def exit_job(what: str, err: Exception) -> NoReturn:
+    """End a workflow job on bad input: the reason in its log and on the console.
+
+    A job's script sends ``sys.stderr`` to its log; Snakemake's console shows only the
+    job's own error stream (``sys.__stderr__``), so the reason is written to both, under
+    ``what`` (e.g. ``"error in the fit of umwdb"``), and the job exits with status 1 and
+    no traceback.
+    """
+    print(f"error: {err}", file=sys.stderr)
+    if sys.stderr is not sys.__stderr__:
+        sys.__stderr__.write(f"\n{what}:\n{err}\n")
+    sys.exit(1)

@@ -18,7 +18,7 @@ from gaitfractal.fit import (
     simulate_design,
     variant_params,
 )
-from gaitfractal.io import git_commit, write_table
+from gaitfractal.io import exit_job, git_commit, write_table
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import (
     AnalysisSettings,
@@ -43,8 +43,7 @@ try:
     design = read_design(snakemake.input.design,
                          {**p.design, **p.model, **p.analysis, **p.cleaning}, database=p.database)
 except ValueError as err:
-    sys.__stderr__.write(f"\nerror in the calibration: {err}\n")
-    sys.exit(1)
+    exit_job("error in the calibration", err)
 
 
 def simulator(model):

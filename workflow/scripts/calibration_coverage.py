@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 import pandas as pd
 
 from gaitfractal.fit import calibration_stamp, calibration_verdict, check_stamps, coverage_table
-from gaitfractal.io import read_table, write_table, write_text
+from gaitfractal.io import exit_job, read_table, write_table, write_text
 from gaitfractal.report import calibration_markdown
 from gaitfractal.settings import CalibrationSettings
 
@@ -23,8 +23,7 @@ times = pd.concat([read_table(f) for f in snakemake.input.times], ignore_index=T
 try:
     check_stamps(rows, calibration_stamp(p.stamp))
 except ValueError as err:
-    sys.__stderr__.write(f"\nerror in the calibration: {err}\n")
-    sys.exit(1)
+    exit_job("error in the calibration", err)
 table = coverage_table(rows, level=0.95)
 verdict = calibration_verdict(table, cal)
 write_table(rows, snakemake.output.rows)

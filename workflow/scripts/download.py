@@ -5,6 +5,7 @@ import sys
 from typing import TYPE_CHECKING
 
 from gaitfractal.data import DownloadError, fetch_database, preset
+from gaitfractal.io import exit_job
 from gaitfractal.settings import DownloadSettings
 
 if TYPE_CHECKING:
@@ -23,9 +24,7 @@ try:
                             settings=dataclasses.replace(s, mirror=mirror),
                             log=lambda line: print(line, file=sys.stderr))
 except DownloadError as err:
-    print(f"error: {err}", file=sys.stderr)
-    sys.__stderr__.write(f"\ndownload of {database} failed: {err}\n")
-    sys.exit(1)
+    exit_job(f"download of {database} failed", err)
 summary = ("refresh: " if refresh else "download: ") + report.summary()
 print(summary, file=sys.stderr)
 if refresh:

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 
 from gaitfractal.data import cleaning_for
 from gaitfractal.fit import local_designs, model_base, read_design, simulate_design
-from gaitfractal.io import git_commit, read_table, write_table
+from gaitfractal.io import exit_job, git_commit, read_table, write_table
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import (
     AnalysisSettings,
@@ -49,9 +49,7 @@ try:
                           base=model_base(observed, model, by),
                           log=lambda line: print(line, file=sys.stderr, flush=True))
 except ValueError as err:  # the reason on the console too, not only in the log
-    print(f"error: {err}", file=sys.stderr)
-    sys.__stderr__.write(f"\nerror in the engine's refinement design of {db}:\n{err}\n")
-    sys.exit(1)
+    exit_job(f"error in the engine's refinement design of {db}", err)
 table["commit"] = git_commit(snakemake.scriptdir)
 write_table(table, snakemake.output[0])
 print(f"engine: {len(table)} refinement series in {time.perf_counter() - start:.1f} s",

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 import pandas as pd
 
 from gaitfractal.fit import join_refinement
-from gaitfractal.io import git_commit, read_table, write_table
+from gaitfractal.io import exit_job, git_commit, read_table, write_table
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
@@ -17,10 +17,7 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 try:
     table = join_refinement([read_table(path) for path in snakemake.input.chunks])
 except ValueError as err:  # the reason on the console too, not only in the log
-    print(f"error: {err}", file=sys.stderr)
-    sys.__stderr__.write(f"\nerror in the shared refinement of "
-                         f"{snakemake.wildcards.database}:\n{err}\n")
-    sys.exit(1)
+    exit_job(f"error in the shared refinement of {snakemake.wildcards.database}", err)
 if table.empty:  # no refinement anywhere (engine_rounds = 0)
     table = pd.DataFrame(columns=["condition", "round", "role", "point"])
 else:

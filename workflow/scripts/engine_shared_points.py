@@ -19,7 +19,7 @@ from gaitfractal.fit import (
     read_design,
     shared_points,
 )
-from gaitfractal.io import read_table, write_table
+from gaitfractal.io import exit_job, read_table, write_table
 from gaitfractal.settings import EngineSettings, FitSettings, ModelSettings
 
 if TYPE_CHECKING:
@@ -50,9 +50,7 @@ try:
     else:  # no refinement anywhere: the shared fit stays on the conditions' emulators
         points = pd.DataFrame(columns=["condition", "role", "point"])
 except ValueError as err:  # the reason on the console too, not only in the log
-    print(f"error: {err}", file=sys.stderr)
-    sys.__stderr__.write(f"\nerror in the shared fit's refinement design of {db}:\n{err}\n")
-    sys.exit(1)
+    exit_job(f"error in the shared fit's refinement design of {db}", err)
 # exact floats (round-tripping): the simulation job reads the points as drawn, and the
 # reported shared fit starts from the first fit's medians and draws instead of sampling
 # the first fit again

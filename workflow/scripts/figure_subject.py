@@ -5,7 +5,7 @@ from typing import TYPE_CHECKING
 
 import pandas as pd
 
-from gaitfractal.io import read_table, write_table
+from gaitfractal.io import exit_job, read_table, write_table
 from gaitfractal.report import choose_figure_subject
 
 if TYPE_CHECKING:
@@ -18,8 +18,6 @@ try:
                                             snakemake.params.requested,
                                             read_table(snakemake.input.summary))
 except ValueError as err:
-    print(f"error: {err}", file=sys.stderr)
-    sys.__stderr__.write(f"\nerror while choosing the figure subject:\n{err}\n")
-    sys.exit(1)
+    exit_job("error while choosing the figure subject", err)
 print(f"figure subject {subject}: {reason}", file=sys.stderr)
 write_table(pd.DataFrame({"subject": [subject], "reason": [reason]}), snakemake.output[0])

@@ -19,7 +19,7 @@ from gaitfractal.fit import (
     posterior_draws,
     read_design,
 )
-from gaitfractal.io import read_table, write_table
+from gaitfractal.io import exit_job, read_table, write_table
 from gaitfractal.settings import EngineSettings, FitSettings, ModelSettings
 
 if TYPE_CHECKING:
@@ -44,9 +44,7 @@ try:
                            ci=fit.ci, subjects=fit.subjects,
                            log=lambda line: print(line, file=sys.stderr, flush=True))
 except ValueError as err:  # the reason on the console too, not only in the log
-    print(f"error: {err}", file=sys.stderr)
-    sys.__stderr__.write(f"\nerror in the fit of {db}:\n{err}\n")
-    sys.exit(1)
+    exit_job(f"error in the fit of {db}", err)
 elapsed = time.perf_counter() - start
 # a synthetic cohort's true parameters travel with its files
 truth = (read_table(Path(snakemake.input.manifest).parent / p.truth) if p.truth else None)

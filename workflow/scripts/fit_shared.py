@@ -23,7 +23,7 @@ from gaitfractal.fit import (
     shared_emulators,
     shared_tables,
 )
-from gaitfractal.io import read_table, write_table, write_text
+from gaitfractal.io import exit_job, read_table, write_table, write_text
 from gaitfractal.report import shared_summary
 from gaitfractal.settings import EngineSettings, FitSettings, ModelSettings
 
@@ -64,9 +64,7 @@ try:
                                             ci=settings.ci)
     labels = [c.label for c, _, _ in conds]
 except ValueError as err:  # the reason on the console too, not only in the log
-    print(f"error: {err}", file=sys.stderr)
-    sys.__stderr__.write(f"\nerror in the shared fit of {db}:\n{err}\n")
-    sys.exit(1)
+    exit_job(f"error in the shared fit of {db}", err)
 elapsed = time.perf_counter() - start
 # a synthetic cohort's true parameters travel with its files
 truth = read_table(Path(snakemake.input.manifest).parent / p.truth) if p.truth else None

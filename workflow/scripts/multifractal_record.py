@@ -12,7 +12,7 @@ import pandas as pd
 from gaitfractal import rng as streams
 from gaitfractal.data import DataError, read_job_record
 from gaitfractal.estimators import process, record_statistics
-from gaitfractal.io import write_table
+from gaitfractal.io import exit_job, write_table
 from gaitfractal.settings import (
     AnalysisSettings,
     CleaningSettings,
@@ -35,9 +35,7 @@ try:
         settings=RecordSettings.from_config(p.records),
         cleaning=CleaningSettings.from_config(p.cleaning), fmt=p.fmt)
 except DataError as err:
-    print(f"error: {err}", file=sys.stderr)
-    sys.__stderr__.write(f"\nerror while reading record {record}:\n{err}\n")
-    sys.exit(1)
+    exit_job(f"error while reading record {record}", err)
 analysis = AnalysisSettings.from_config(p.analysis)
 settings = MultifractalSettings.from_config(p.multifractal)
 out = process(interval, cleaning, analysis, time_s=time_s, dfa=False)

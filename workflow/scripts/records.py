@@ -16,7 +16,7 @@ from gaitfractal.data import (
     read_manifest,
     read_sheet,
 )
-from gaitfractal.io import write_table, write_text
+from gaitfractal.io import exit_job, write_table, write_text
 from gaitfractal.report import qc_report
 from gaitfractal.settings import CleaningSettings, RecordSettings, SampleSettings
 
@@ -39,9 +39,7 @@ try:
         bands=SampleSettings.from_config(snakemake.params.bands),
         preset_checks=not snakemake.params.samples)
 except (DataError, MappingError, SheetError, ValueError) as err:
-    print(f"error: {err}", file=sys.stderr)
-    sys.__stderr__.write(f"\nerror while reading the records of {database}:\n{err}\n")
-    sys.exit(1)
+    exit_job(f"error while reading the records of {database}", err)
 for line in problems:
     print(f"warning: {line}", file=sys.stderr)
 # what data these results describe: the sheet and every record's file, by sha256

@@ -15,7 +15,7 @@ from gaitfractal.data import (
     read_sheet,
     sheet_for,
 )
-from gaitfractal.io import write_text
+from gaitfractal.io import exit_job, write_text
 from gaitfractal.settings import RecordSettings
 
 if TYPE_CHECKING:
@@ -38,9 +38,7 @@ except (MappingError, SheetError) as err:
         settings = RecordSettings.from_config(p.records)
         draft = draft_sheet(paths, database=database, pattern=pattern_for(database, settings))
         write_text(Path(snakemake.output.sheet).with_suffix(".draft.tsv"), format_sheet(draft))
-    print(f"error: {err}", file=sys.stderr)
-    sys.__stderr__.write(f"\nerror while making the sample sheet of {database}:\n{err}\n")
-    sys.exit(1)
+    exit_job(f"error while making the sample sheet of {database}", err)
 write_text(snakemake.output.sheet, format_sheet(sheet))
 source = p.samples or f"the {database} preset's file-name pattern"
 print(f"{len(sheet)} records from {source}, data in {Path(p.data_dir)}", file=sys.stderr)
