@@ -153,6 +153,8 @@ fit_ci_inflation: 1.24          # widens A_low..A_high in log A about its centre
 # --- the parameters the inference engine fits (docs/method.md §4.3) -------------------
 fit_params: ""                  # fitted parameters: "" = A,gamma,r0,C; or "A", "A,gamma", ... (the
                                 # others at scpg_*)
+fit_predictive_draws: 20        # predictive check: posterior draws, each simulated as a cohort (0:
+                                # emulator's)
 
 # --- inference engine: emulated synthetic likelihood (make engine; docs/method.md §4.3) ---
 engine_seed: 7                  # seed of the design points and the sampler

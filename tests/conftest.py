@@ -354,7 +354,7 @@ SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 ENGINE_SMALL = ("engine_design_points=64", "engine_chunk=32", "engine_degree=1",
                 "engine_local_degree=1", "engine_rounds=1", "engine_local_points=32",
                 "engine_check_points=4", "engine_check_replicates=2", "engine_walkers=8",
-                "engine_steps=60", "engine_burn=20")
+                "engine_steps=60", "engine_burn=20", "fit_predictive_draws=4")
 
 # Small ensembles, grids and bootstraps: the workflow tests check the plumbing; the
 # statistics are tested on their own in test_holder, test_scpg and test_fit.

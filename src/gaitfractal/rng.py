@@ -42,6 +42,7 @@ STREAMS: dict[str, int | None] = {
     "design": 29,  # engine_seed: the inference engine's design points and their series
     "posterior": 31,  # engine_seed: the posterior sampler's walkers
     "c2_coverage": 37,  # mf_seed: the series of the check of c2's interval
+    "predictive": 41,  # engine_seed: posterior draws and series of the simulated predictive check
 }
 
 

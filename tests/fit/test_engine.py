@@ -24,9 +24,14 @@ from gaitfractal.fit._posterior import (
     condition_loglik,
     condition_stats,
     emulator_error,
-    predictive_check,
     prior_sd,
     sample_posterior,
+)
+from gaitfractal.fit._predictive import (
+    cohort_points,
+    predictive_check,
+    simulated_checks,
+    simulated_predictive_check,
 )
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, EngineSettings
@@ -264,6 +269,54 @@ def test_predictive_check_p_is_not_anticonservative(covariance, n):
     assert shifted < 0.05
 
 
+@pytest.mark.parametrize("covariance, n", [("model", 2), ("model", 5), ("data", 6),
+                                           ("data", 10), ("data", 20)])
+def test_simulated_predictive_check_p_is_not_anticonservative(covariance, n):
+    """The simulated check at the pipeline's sizes (20 posterior draws, each a cohort of n
+    series; 2-5 subjects with the model's covariance, 6-20 with the data's; four
+    correlated statistics, one of them moved by the parameter): under the model its p
+    falls below 0.05 at most about 5 % of the time, and a cohort the model cannot make is
+    rejected. The draws come from the parameter's posterior given the cohort. 300
+    cohorts: the bound 0.08 is 5 % plus 2.4 Monte-Carlo SDs."""
+    rng = np.random.default_rng(13)
+    cov = np.array([[1.0, 0.0, 0.9, 0.3], [0.0, 1.0, 0.0, 0.2], [0.9, 0.0, 1.0, 0.3],
+                    [0.3, 0.2, 0.3, 1.0]])
+    draws = 20
+
+    def p_value(y):
+        cond = condition_stats("c", y, np.full(len(y), 1.0), 1.0)
+        scale = (cond.mean_cov[0, 0] if cond.covariance(covariance) == "data"
+                 else cov[0, 0] / len(y))
+        theta = cond.mean[0] + np.sqrt(scale) * rng.standard_normal(draws)
+        mean = np.zeros((draws, 4))
+        mean[:, 0] = theta
+        sim = mean[:, None, :] + rng.multivariate_normal(np.zeros(4), cov, size=(draws, len(y)))
+        return simulated_predictive_check(cond, sim, covariance=covariance)
+
+    ps = np.array([p_value(rng.multivariate_normal(np.zeros(4), cov, size=n))
+                   for _ in range(300)])
+    assert np.all((ps >= 0) & (ps <= 1)) and np.mean(ps < 0.05) <= 0.08
+    if n < 5:
+        return  # too few subjects to demand power
+    m = max(n, 10)
+    assert p_value(rng.multivariate_normal([0.0, 3.0, 0.0, 0.0], cov, size=m)) < 0.05
+
+
+def test_simulated_predictive_check_leaves_out_failed_cohorts_and_needs_enough():
+    rng = np.random.default_rng(2)
+    cond = condition_stats("c", rng.normal(size=(8, 4)), np.full(8, 500.0), 1.0)
+    sim = rng.normal(size=(20, 8, 4))
+    p = simulated_predictive_check(cond, sim)
+    broken = sim.copy()
+    broken[3, 2, 1] = np.nan  # draw 3 has a failed series: left out
+    assert simulated_predictive_check(cond, broken) == pytest.approx(
+        simulated_predictive_check(cond, np.delete(sim, 3, axis=0)))
+    assert p != simulated_predictive_check(cond, np.delete(sim, 3, axis=0))
+    assert np.isnan(simulated_predictive_check(cond, sim[:1]))  # one cohort: no check
+    with pytest.raises(ValueError, match=r"shape \(draws, 8, 4\)"):
+        simulated_predictive_check(cond, sim[:, :5])
+
+
 def test_data_covariance_needs_enough_subjects():
     cond = condition_stats("c", np.zeros((3, 4)), np.full(3, 500.0), 1.0)
     assert cond.covariance() == "model"
@@ -330,6 +383,30 @@ def test_engine_path_recovers_known_parameters_of_a_toy_model():
     pts = posterior_points(fit.posterior, cond, 20, spread=1.5, seed=1, key=0, replicates=3)
     assert len(pts) == 60 and pts.point.nunique() == 20 and (pts.f0 == 1.0).all()
     assert pts.A.between(*BOUNDS["A"]).all() and pts.seed.nunique() == 60
+    # the predictive check simulated at 20 posterior draws: the model fits its own cohort,
+    # and a cohort whose sigma is 3 times the model's is rejected by the same draws
+    checked = simulated_checks([(fit, cond, 0)], toy_simulate, n_draws=20, seed=3)[0]
+    assert checked.predictive == "simulated" and fit.predictive == "emulator"
+    assert 0.05 < checked.predictive_p <= 1
+    assert checked.predictive_p_emulator == fit.predictive_p
+    again = simulated_checks([(fit, cond, 0)], toy_simulate, n_draws=20, seed=3)[0]
+    assert again.predictive_p == checked.predictive_p
+    wide = dataclasses.replace(cond, y=cond.y + np.array([0.0, np.log(3.0), 0.0, 0.0]))
+    assert simulated_checks([(fit, wide, 0)], toy_simulate, n_draws=20,
+                            seed=3)[0].predictive_p < 0.05
+    assert simulated_checks([(fit, cond, 0)], toy_simulate, n_draws=0, seed=3)[0] is fit
+
+
+def test_cohort_points_are_one_series_per_subject_and_draw_with_own_seeds():
+    cond = condition_stats("c", np.zeros((3, 4)), [300.4, 500.0, 701.6], 1.2)
+    phi = np.log([[1.0, 0.02, 30.0, 20.0], [2.0, 0.03, 40.0, 25.0]])
+    pts = cohort_points(phi, cond, seed=5, key=7)
+    assert len(pts) == 6 and list(pts["draw"]) == [0, 0, 0, 1, 1, 1]
+    assert list(pts["n_strides"]) == [300, 500, 702] * 2 and (pts.f0 == 1.2).all()
+    assert np.allclose(pts[list(ENGINE_PARAMS)].to_numpy(), np.exp(np.repeat(phi, 3, axis=0)))
+    assert pts.seed.nunique() == 6
+    assert pts.seed.tolist() == cohort_points(phi, cond, seed=5, key=7).seed.tolist()
+    assert pts.seed.tolist() != cohort_points(phi, cond, seed=5, key=8).seed.tolist()
 
 
 def test_design_stamp_names_its_settings_and_refuses_mixed_chunks():

@@ -22,6 +22,7 @@ CALIBRATION_STAMP = {
     **analysis_keys(),
     **CleaningSettings.subset(config),
     "fit_ci": config["fit_ci"],
+    "fit_predictive_draws": config["fit_predictive_draws"],
     "database": CALIBRATION_DB,
 }
 
@@ -54,6 +55,7 @@ rule calibration_chunk:
         analysis=analysis_keys(),
         cleaning=CleaningSettings.subset(config),
         ci=config["fit_ci"],
+        predictive_draws=config["fit_predictive_draws"],
         database=CALIBRATION_DB,
         stamp=CALIBRATION_STAMP,
     script:

@@ -636,6 +636,13 @@ properties:
     description: Parameters fitted per condition by the inference engine; "" fits all four (A,
       gamma, r0, C; r0 and C are identified only as r0 / C); "A" alone, or A with some of gamma,
       r0 and C, holds the others at the scpg_* values (docs/method.md §4.3).
+  fit_predictive_draws:
+    type: integer
+    minimum: 0
+    default: 20
+    description: 'Posterior draws of every fit''s predictive check, each simulated as a cohort
+      of the condition''s subjects (one series each, at its length); 0: the emulator''s check
+      alone (docs/method.md §4.3).'
   engine_seed:
     type: integer
     minimum: 0

@@ -58,7 +58,7 @@ for row in plan.to_dict("records"):
     start = time.perf_counter()
     out = calibrate_cohort(row, design, simulator(base), cal, engine,
                            simulate_truth=simulator(variant_params(base, row["variant"])),
-                           ci=p.ci)
+                           ci=p.ci, predictive_draws=p.predictive_draws)
     seconds = time.perf_counter() - start
     rows += [{**r, "seconds": round(seconds, 1)} for r in out]
     print(f"cohort {row['k']} ({row['variant']}): {seconds:.1f} s; "

@@ -1,6 +1,7 @@
 """Fit the SCPG model per condition (and A per subject) through the inference engine:
 the global and refinement designs' emulator, the synthetic likelihood of each condition's
-statistics, its posterior, diagnostics and predictive check (docs/method.md §4.3)."""
+statistics, its posterior, diagnostics and predictive check, simulated at posterior draws
+through the records' processing (docs/method.md §4.3)."""
 
 import sys
 import time
@@ -9,6 +10,7 @@ from typing import TYPE_CHECKING
 
 import pandas as pd
 
+from gaitfractal.data import cleaning_for
 from gaitfractal.figures import engine_figure, engine_pairs_figure, save_figure
 from gaitfractal.fit import (
     engine_tables,
@@ -18,9 +20,17 @@ from gaitfractal.fit import (
     model_base,
     posterior_draws,
     read_design,
+    simulate_design,
 )
 from gaitfractal.io import exit_job, read_table, write_table
-from gaitfractal.settings import EngineSettings, FitSettings, ModelSettings
+from gaitfractal.model import SCPGParams
+from gaitfractal.settings import (
+    AnalysisSettings,
+    CleaningSettings,
+    EngineSettings,
+    FitSettings,
+    ModelSettings,
+)
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
@@ -36,12 +46,24 @@ by = tuple(p.by.split(","))
 observed = read_table(snakemake.input.summary)
 base = model_base(observed, model, by)
 local = read_table(snakemake.input.local)
+analysis = AnalysisSettings.from_config(p.analysis)
+cleaning = cleaning_for(db, CleaningSettings.from_config(p.cleaning))
+model_params = SCPGParams(**model.overrides())
+
+
+def simulate(points):
+    """The predictive check's series, simulated and processed as the designs' are."""
+    return simulate_design(points, model_params, analysis=analysis, cleaning=cleaning,
+                           n_jobs=snakemake.threads)
+
+
 start = time.perf_counter()
 try:
     design = read_design(snakemake.input.design,
                          {**p.design, **p.model, **p.analysis, **p.cleaning}, database=db)
     fits = fit_data_engine(observed, design, local, engine, by=by, free=fit.free, base=base,
-                           ci=fit.ci, subjects=fit.subjects,
+                           ci=fit.ci, subjects=fit.subjects, simulate=simulate,
+                           predictive_draws=fit.predictive_draws,
                            log=lambda line: print(line, file=sys.stderr, flush=True))
 except ValueError as err:  # the reason on the console too, not only in the log
     exit_job(f"error in the fit of {db}", err)

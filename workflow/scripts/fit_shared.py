@@ -2,7 +2,8 @@
 design, A per condition, as one joint likelihood on the conditions' emulators refined
 around the first shared posterior (engine_shared_points.py, which also gives that fit's
 medians and draws as the start, and engine_shared_local.py; docs/method.md §4.3); a table,
-its posterior draws, the emulators' error there, a Markdown summary and a figure."""
+its posterior draws, the emulators' error there, the predictive check simulated at joint
+posterior draws, a Markdown summary and a figure."""
 
 import sys
 import time
@@ -11,6 +12,7 @@ from typing import TYPE_CHECKING
 
 import pandas as pd
 
+from gaitfractal.data import cleaning_for
 from gaitfractal.figures import save_figure, shared_fit_figure
 from gaitfractal.fit import (
     condition_medians,
@@ -21,11 +23,20 @@ from gaitfractal.fit import (
     read_first_fit,
     shared_conditions,
     shared_emulators,
+    shared_simulated_check,
     shared_tables,
+    simulate_design,
 )
 from gaitfractal.io import exit_job, read_table, write_table, write_text
+from gaitfractal.model import SCPGParams
 from gaitfractal.report import shared_summary
-from gaitfractal.settings import EngineSettings, FitSettings, ModelSettings
+from gaitfractal.settings import (
+    AnalysisSettings,
+    CleaningSettings,
+    EngineSettings,
+    FitSettings,
+    ModelSettings,
+)
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
@@ -38,6 +49,17 @@ settings = FitSettings.from_config(p.fit)
 engine = EngineSettings.from_config(p.engine)
 observed = read_table(snakemake.input.summary)
 base = model_base(observed, ModelSettings.from_config(p.model))
+analysis = AnalysisSettings.from_config(p.analysis)
+cleaning = cleaning_for(db, CleaningSettings.from_config(p.cleaning))
+model_params = SCPGParams(**ModelSettings.from_config(p.model).overrides())
+
+
+def simulate(points):
+    """The predictive check's series, simulated and processed as the designs' are."""
+    return simulate_design(points, model_params, analysis=analysis, cleaning=cleaning,
+                           n_jobs=snakemake.threads)
+
+
 start = time.perf_counter()
 try:
     design = read_design(snakemake.input.design,
@@ -63,6 +85,9 @@ try:
                                             base=base, B_max=settings.shared_B_max,
                                             ci=settings.ci)
     labels = [c.label for c, _, _ in conds]
+    result = shared_simulated_check(result, [s for _, s, _ in conds], simulate,
+                                    n_draws=settings.predictive_draws, seed=engine.seed,
+                                    key=13_000)
 except ValueError as err:  # the reason on the console too, not only in the log
     exit_job(f"error in the shared fit of {db}", err)
 elapsed = time.perf_counter() - start

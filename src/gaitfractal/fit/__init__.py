@@ -10,7 +10,10 @@ from a condition's observed statistics to a posterior.
   of their statistics (:func:`fit_emulator`);
 * ``fit._posterior``: a condition's likelihood, with the subjects' own covariance or the
   emulator's, plus the emulator's measured error (:func:`condition_loglik`), emcee
-  sampling with diagnostics (:func:`sample_posterior`) and the predictive check;
+  sampling with diagnostics (:func:`sample_posterior`);
+* ``fit._predictive``: the predictive checks, the emulator's (:func:`predictive_check`)
+  and the one simulated at posterior draws (:func:`simulated_predictive_check`,
+  :func:`simulated_checks`);
 * ``fit._engine``: one condition's refinement design around its posterior
   (:func:`local_design`), its fit from the designs (:func:`fit_from_design`), each
   subject's A (:func:`subject_fits`), and every condition of an observed table
@@ -59,7 +62,8 @@ _HOMES = {
         "first_shared_fit", "fit_shared", "join_refinement", "read_first_fit",
         "refinement_chunk", "refinement_table",
         "shared_problem", "shared_conditions", "shared_emulators", "shared_n_free",
-        "shared_points", "shared_r0", "shared_refinement", "shared_start", "shared_tables",
+        "shared_points", "shared_r0", "shared_refinement", "shared_simulated_check",
+        "shared_start", "shared_tables",
     ),
     "._table": ("default_A_grid", "refine_grid", "series_statistics", "simulation_table"),
     "._constants": ("DEFAULT_STATS", "FINE_POINTS", "MIN_SEEDS", "SHARED_PARAMS", "STATS"),
@@ -75,7 +79,11 @@ _HOMES = {
     ),
     "._posterior": (
         "ConditionStats", "Posterior", "Problem", "condition_loglik", "condition_stats",
-        "emulator_error", "predictive_check", "profile_interval", "sample_posterior",
+        "emulator_error", "profile_interval", "sample_posterior",
+    ),
+    "._predictive": (
+        "PREDICTIVE_ALPHA", "cohort_points", "predictive_check", "predictive_points",
+        "simulated_checks", "simulated_p_values", "simulated_predictive_check",
     ),
     "._engine": (
         "EngineFit", "engine_conditions",

@@ -42,6 +42,7 @@ from gaitfractal.estimators.stats import wilson_interval
 from gaitfractal.fit._emulator import stat_columns
 from gaitfractal.fit._engine import CONDITION_KEYS, fit_condition_engine
 from gaitfractal.fit._posterior import condition_stats
+from gaitfractal.fit._predictive import PREDICTIVE_ALPHA
 from gaitfractal.io import settings_hash
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import CalibrationSettings, EngineSettings
@@ -124,13 +125,15 @@ def _cohort_points(row: Mapping[str, Any], settings: CalibrationSettings) -> pd.
 
 def calibrate_cohort(row: Mapping[str, Any], design: pd.DataFrame, simulate: Simulator,
                      settings: CalibrationSettings, engine: EngineSettings, *,
-                     simulate_truth: Simulator, ci: float = 0.95) -> list[dict[str, Any]]:
+                     simulate_truth: Simulator, ci: float = 0.95,
+                     predictive_draws: int = 0) -> list[dict[str, Any]]:
     """One calibration cohort (a row of :func:`calibration_plan`): its subjects simulated
     by ``simulate_truth`` (the variant's model), fitted through the engine (``design``
     and ``simulate``: the assumed model's), scored per parameter (A, gamma, r0, C and
     r0 / C): truth, median, interval, covered, prior_only, with the fit's R-hat and
-    predictive p. A cohort whose series do not all give finite statistics is one row
-    with ``status`` naming the failure."""
+    predictive p (simulated at ``predictive_draws`` posterior draws by ``simulate``, the
+    assumed model; the emulator's p beside it). A cohort whose series do not all give
+    finite statistics is one row with ``status`` naming the failure."""
     k, variant = int(row["k"]), str(row["variant"])
     lead = {"k": k, "variant": variant, "f0": float(row["f0"])}
     table = simulate_truth(_cohort_points(row, settings))
@@ -141,7 +144,8 @@ def calibrate_cohort(row: Mapping[str, Any], design: pd.DataFrame, simulate: Sim
                            float(row["f0"]))
     try:
         fit = fit_condition_engine(cond, design, simulate, engine,
-                                   key=CONDITION_KEYS * (k + 1), ci=ci)
+                                   key=CONDITION_KEYS * (k + 1), ci=ci,
+                                   predictive_draws=predictive_draws)
     except ValueError as err:
         return [{**lead, "param": "", "status": f"fit failed: {err}"}]
     truth = {p: float(row[p]) for p in ENGINE_PARAMS}
@@ -153,7 +157,8 @@ def calibrate_cohort(row: Mapping[str, Any], design: pd.DataFrame, simulate: Sim
                     "median": r.median, "low": r.low, "high": r.high,
                     "covered": bool(r.low <= t <= r.high), "prior_only": bool(r.prior_only),
                     "rhat": fit.posterior.diagnostics["rhat"],
-                    "predictive_p": fit.predictive_p})
+                    "predictive_p": fit.predictive_p, "predictive": fit.predictive,
+                    "predictive_p_emulator": fit.predictive_p_emulator})
     return out
 
 
@@ -181,7 +186,8 @@ def check_stamps(rows: pd.DataFrame, stamp: str | None = None) -> None:
 def coverage_table(rows: pd.DataFrame, *, level: float = 0.95) -> pd.DataFrame:
     """Per variant and parameter: cohorts scored, intervals holding the truth, coverage
     with its Wilson interval (``level``), the share of prior-only posteriors, the median
-    R-hat, and the cohorts that failed."""
+    R-hat, the share of cohorts whose predictive p is below 0.05 (``misfit``; NaN for
+    rows without it), and the cohorts that failed."""
     good = rows[rows["status"] == "ok"]
     out = []
     for (variant, param), g in good.groupby(["variant", "param"], sort=False):
@@ -191,6 +197,8 @@ def coverage_table(rows: pd.DataFrame, *, level: float = 0.95) -> pd.DataFrame:
                     "coverage": hit / n, "coverage_low": lo, "coverage_high": hi,
                     "prior_only": float(g["prior_only"].mean()),
                     "rhat_median": float(g["rhat"].median()),
+                    "misfit": (float(np.mean(g["predictive_p"] < PREDICTIVE_ALPHA))
+                               if "predictive_p" in g else np.nan),
                     "failed": int(((rows["variant"] == variant)
                                    & (rows["status"] != "ok")).sum())})
     return pd.DataFrame(out)
@@ -221,7 +229,20 @@ def calibration_verdict(table: pd.DataFrame, settings: CalibrationSettings
         r = g.set_index("param").loc["A"]
         good = r.coverage >= settings.variant_floor
         ok &= bool(good)
+        misfit = (f"; predictive p < {PREDICTIVE_ALPHA} in {int(round(r.misfit * r.n))}"
+                  if np.isfinite(r.get("misfit", np.nan)) else "")
         lines.append(f"A under {variant}: {int(r.covered)} of {int(r.n)} ({r.coverage:.2f}, "
-                     f"Wilson [{r.coverage_low:.2f}, {r.coverage_high:.2f}]); "
+                     f"Wilson [{r.coverage_low:.2f}, {r.coverage_high:.2f}]{misfit}); "
                      f"{'pass' if good else 'FAIL'}")
+    if "misfit" in base.columns and "A" in base.index:
+        # the predictive check's level under the assumed model (A's row: one per cohort)
+        r = base.loc["A"]
+        if np.isfinite(r.misfit):
+            hits = int(round(r.misfit * r.n))
+            lo, hi = wilson_interval(hits, int(r.n), 0.95)
+            good = lo <= PREDICTIVE_ALPHA
+            ok &= bool(good)
+            lines.append(f"predictive check: p < {PREDICTIVE_ALPHA} in {hits} of {int(r.n)} "
+                         f"cohorts ({r.misfit:.2f}, Wilson [{lo:.2f}, {hi:.2f}]); "
+                         f"{'pass' if good else 'FAIL'}")
     return ok, lines

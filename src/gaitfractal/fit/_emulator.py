@@ -39,7 +39,7 @@ import dataclasses
 import functools
 import itertools
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -56,6 +56,7 @@ from gaitfractal.vocabulary import ENGINE_INPUTS, ENGINE_STATS
 
 __all__ = [
     "Emulator",
+    "Simulator",
     "check_design",
     "design_points",
     "design_stamp",
@@ -165,6 +166,10 @@ def emulator_inputs(points: pd.DataFrame | Mapping[str, ArrayLike]) -> NDArray[n
     return np.column_stack([c if k == "f0" else np.log(c)
                             for k, c in zip(ENGINE_INPUTS, cols, strict=True)])
 
+
+#: A function from design points (DataFrame of inputs and seeds) to their simulated table
+#: (:func:`simulate_design` with its settings bound, or a stand-in in tests).
+Simulator = Callable[[pd.DataFrame], pd.DataFrame]
 
 #: Design points simulated per worker task: the integrator runs their series side by side
 #: (:func:`~gaitfractal.model.simulate_batch`); the rows do not depend on it.

@@ -23,6 +23,7 @@ from gaitfractal import rng as seed_streams
 from gaitfractal.fit._design import DEFAULT_BY, ConditionData, split_conditions
 from gaitfractal.fit._emulator import (
     Emulator,
+    Simulator,
     emulator_inputs,
     fit_emulator,
     input_box,
@@ -37,9 +38,10 @@ from gaitfractal.fit._posterior import (
     condition_loglik,
     condition_stats,
     emulator_error,
-    predictive_check,
+    full_log_params,
     sample_posterior,
 )
+from gaitfractal.fit._predictive import predictive_check, simulated_checks
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import EngineSettings
 from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS
@@ -59,8 +61,6 @@ __all__ = [
 #: on (enough for the largest ``engine_rounds``).
 CONDITION_KEYS = 100
 
-#: A function from design points (DataFrame of inputs and seeds) to their simulated table.
-Simulator = Callable[[pd.DataFrame], pd.DataFrame]
 
 
 @dataclass(frozen=True, eq=False)
@@ -121,7 +121,9 @@ class EngineFit:
         Each refinement round's local emulator error on held-out replicates at posterior
         draws (per statistic, in SDs of one series).
     predictive_p : float
-        Posterior predictive p-value (:func:`~gaitfractal.fit._posterior.predictive_check`).
+        Posterior predictive p-value: from simulations at posterior draws
+        (:func:`simulated_checks`) when ``predictive`` is "simulated", else the emulator's
+        (:func:`~gaitfractal.fit._posterior.predictive_check`).
     covariance : str
         The likelihood's covariance ("data" or "model").
     n_design : int
@@ -134,6 +136,10 @@ class EngineFit:
         The parameters held fixed (not in ``posterior.names``) and their values.
     region : Region or None
         Where the emulator was trained (the posterior's support); None: the prior box.
+    predictive_p_emulator : float
+        The emulator's predictive p-value (beside the simulated one).
+    predictive : str
+        Where ``predictive_p`` comes from: "simulated" or "emulator".
     """
 
     label: str
@@ -147,6 +153,8 @@ class EngineFit:
     error: NDArray[np.float64]
     fixed: dict[str, float]
     region: Region | None = None
+    predictive_p_emulator: float = float("nan")
+    predictive: str = "emulator"
 
 
 def _in_box(x: NDArray, lo: NDArray, hi: NDArray) -> NDArray[np.bool_]:
@@ -212,15 +220,6 @@ def posterior_points(post: Posterior, cond: ConditionStats, n_points: int, *,
     return out
 
 
-def _full(theta: NDArray, free: Sequence[str], fixed: Mapping[str, float]) -> NDArray:
-    """Rows of log (A, gamma, r0, C) from rows of the free parameters' logs and the fixed
-    parameters' values."""
-    out = np.empty((theta.shape[0], len(ENGINE_PARAMS)))
-    for j, name in enumerate(ENGINE_PARAMS):
-        out[:, j] = theta[:, free.index(name)] if name in free else np.log(fixed[name])
-    return out
-
-
 def _problem(em: Emulator, err: NDArray, cond: ConditionStats,
              bounds: Mapping[str, tuple[float, float]], covariance: str,
              free: Sequence[str] = ENGINE_PARAMS,
@@ -239,7 +238,7 @@ def _problem(em: Emulator, err: NDArray, cond: ConditionStats,
         out = np.full(t.shape[0], -np.inf)
         inside = np.ones(t.shape[0], bool) if region is None else region.contains(t)
         if inside.any():
-            out[inside] = condition_loglik(em, _full(t[inside], free, fixed), cond, err,
+            out[inside] = condition_loglik(em, full_log_params(t[inside], free, fixed), cond, err,
                                            covariance=covariance, n_free=n_free,
                                            error_scale=error_scale)
         return out
@@ -397,25 +396,29 @@ def fit_from_design(cond: ConditionStats, global_table: pd.DataFrame,
                             key=post_key, **_sampler(settings))
     draws = post.samples[seed_streams.generator(seed, "posterior", key).choice(
         post.samples.shape[0], size=min(400, post.samples.shape[0]), replace=False)]
-    p = predictive_check(em, _full(draws, post.names, fixed), cond, err, covariance=cov)
+    p = predictive_check(em, full_log_params(draws, post.names, fixed), cond, err, covariance=cov)
     check = pd.concat(checks, ignore_index=True) if checks else pd.DataFrame()
     return EngineFit(cond.label, post, _summary(post, ci, fixed), check, p, cov, n_new,
-                     em, err, fixed, region)
+                     em, err, fixed, region, predictive_p_emulator=p)
 
 
 def fit_condition_engine(cond: ConditionStats, global_table: pd.DataFrame,
                          simulate: Simulator, settings: EngineSettings, *, key: int,
                          ci: float = 0.95, free: Sequence[str] = ENGINE_PARAMS,
-                         fixed: Mapping[str, float] | None = None) -> EngineFit:
+                         fixed: Mapping[str, float] | None = None,
+                         predictive_draws: int = 0) -> EngineFit:
     """One condition through the engine: :func:`local_design`, then
-    :func:`fit_from_design` (see the module docstring). ``global_table`` is the simulated
-    global design (:func:`simulate_design`) over the prior box ``settings.bounds()``;
-    ``simulate`` simulates further design points; ``free`` names the fitted parameters,
-    ``fixed`` the values of the others."""
+    :func:`fit_from_design` (see the module docstring) and, with ``predictive_draws``,
+    the simulated predictive check (:func:`simulated_checks`). ``global_table`` is the
+    simulated global design (:func:`simulate_design`) over the prior box
+    ``settings.bounds()``; ``simulate`` simulates further design points; ``free`` names
+    the fitted parameters, ``fixed`` the values of the others."""
     local = local_design(cond, global_table, simulate, settings, key=key, free=free,
                          fixed=fixed)
-    return fit_from_design(cond, global_table, local, settings, key=key, ci=ci, free=free,
-                           fixed=fixed)
+    fit = fit_from_design(cond, global_table, local, settings, key=key, ci=ci, free=free,
+                          fixed=fixed)
+    return simulated_checks([(fit, cond, key)], simulate, n_draws=predictive_draws,
+                            seed=settings.seed)[0]
 
 
 def subject_fits(fit: EngineFit, cond: ConditionStats, *, ci: float = 0.95,
@@ -530,24 +533,34 @@ def fit_data_engine(observed: pd.DataFrame, design: pd.DataFrame, local: pd.Data
                     settings: EngineSettings, *, by: Sequence[str] = DEFAULT_BY,
                     free: Sequence[str] = ENGINE_PARAMS, base: SCPGParams | None = None,
                     ci: float = 0.95, subjects: bool = True,
+                    simulate: Simulator | None = None, predictive_draws: int = 0,
                     log: Callable[[str], None] | None = None
                     ) -> list[tuple[ConditionData, EngineFit, pd.DataFrame]]:
     """Every condition of ``observed`` fitted from its designs (:func:`fit_from_design`),
-    with each subject's A (:func:`subject_fits`; an empty table when not ``subjects``).
+    with each subject's A (:func:`subject_fits`; an empty table when not ``subjects``)
+    and, given ``simulate`` and ``predictive_draws``, the predictive check simulated at
+    that many posterior draws (:func:`simulated_checks`, every condition in one call).
 
     ``design`` is the simulated global design (``settings.bounds()``), ``local`` the
     conditions' refinement designs (:func:`local_designs`, the same settings, data and
     ``free``).
     """
-    out = []
-    for i, (cdata, cond) in enumerate(engine_conditions(observed, by=by, base=base)):
+    conds = engine_conditions(observed, by=by, base=base)
+    fits = []
+    for i, (cdata, cond) in enumerate(conds):
         mine = (local[local["condition"] == cdata.label].drop(columns="condition")
                 if len(local) else pd.DataFrame())
         if settings.rounds and mine.empty:
             raise ValueError(f"no refinement design for condition {cdata.label}; rerun the "
                              "engine's local design (delete results/<database>/engine/).")
-        fit = fit_from_design(cond, design, mine, settings, key=_condition_key(i), ci=ci,
-                              free=free, fixed=_fixed(cdata, free))
+        fits.append(fit_from_design(cond, design, mine, settings, key=_condition_key(i),
+                                    ci=ci, free=free, fixed=_fixed(cdata, free)))
+    if simulate is not None:
+        fits = simulated_checks([(fit, cond, _condition_key(i)) for i, (fit, (_, cond))
+                                 in enumerate(zip(fits, conds, strict=True))],
+                                simulate, n_draws=predictive_draws, seed=settings.seed)
+    out = []
+    for fit, (cdata, cond) in zip(fits, conds, strict=True):
         subj = subject_fits(fit, cond, ci=ci) if subjects else pd.DataFrame()
         if len(subj):
             subj.insert(0, "subject", cdata.observed["subject"].to_numpy())
@@ -556,7 +569,7 @@ def fit_data_engine(observed: pd.DataFrame, design: pd.DataFrame, local: pd.Data
             log(f"{cond.label}: " + ", ".join(
                 f"{p} {s.loc[p, 'median']:.3g} [{s.loc[p, 'low']:.3g}, {s.loc[p, 'high']:.3g}]"
                 for p in s.index if not s.loc[p, "fixed"])
-                + f"; predictive p {fit.predictive_p:.2f}")
+                + f"; predictive p {fit.predictive_p:.2f} ({fit.predictive})")
         out.append((cdata, fit, subj))
     return out
 

@@ -83,10 +83,11 @@ def fit_tables(fits: Sequence[tuple[ConditionData, EngineFit, pd.DataFrame]],
     ``fixed``; per parameter p of :data:`TABLE_PARAMS` (r0 / C as ``r0_C``) its posterior
     median ``p``, interval ``p_low``, ``p_high`` (NaN when fixed) and ``p_prior_only``;
     ``at_boundary`` (free parameters whose interval reaches an end of the prior);
-    ``predictive_p``, ``objective`` (the observed mean's squared Mahalanobis distance
-    from the model's at the posterior median), the covariance used, the sampler's
-    R-hat, ESS and acceptance, the local emulator's largest measured error (SDs of one
-    series); obs_, sim_ and w_ per statistic; paper_A (pace design). With ``truth`` (a
+    ``predictive_p`` (and ``predictive``, where it comes from: "simulated" or
+    "emulator"; ``predictive_p_emulator``), ``objective`` (the observed mean's squared
+    Mahalanobis distance from the model's at the posterior median), the covariance used,
+    the sampler's R-hat, ESS and acceptance, the local emulator's largest measured error
+    (SDs of one series); obs_, sim_ and w_ per statistic; paper_A (pace design). With ``truth`` (a
     synthetic cohort): A_true (the condition's), A_true_subject_mean, f0_true and
     ``<p>_true`` (subjects' geometric mean) for gamma, r0, C and r0 / C; the subjects
     table gains A_true.
@@ -111,7 +112,9 @@ def fit_tables(fits: Sequence[tuple[ConditionData, EngineFit, pd.DataFrame]],
         check = fit.emulator_check
         last = check[check["round"] == check["round"].max()] if len(check) else check
         row.update({"at_boundary": _edges(fit.summary, fit.posterior),
-                    "predictive_p": fit.predictive_p, "covariance": fit.covariance,
+                    "predictive_p": fit.predictive_p, "predictive": fit.predictive,
+                    "predictive_p_emulator": fit.predictive_p_emulator,
+                    "covariance": fit.covariance,
                     "rhat": fit.posterior.diagnostics.get("rhat", np.nan),
                     "ess": fit.posterior.diagnostics.get("ess", np.nan),
                     "acceptance": fit.posterior.diagnostics.get("acceptance", np.nan),
@@ -166,7 +169,8 @@ def engine_tables(fits: Sequence[tuple[ConditionData, EngineFit]],
         true = _truth_of(cdata, truth)
         for row in fit.summary.to_dict("records"):
             params.append({**lead, **row, "truth": true.get(row["param"], np.nan),
-                           "predictive_p": fit.predictive_p, "covariance": fit.covariance})
+                           "predictive_p": fit.predictive_p, "predictive": fit.predictive,
+                           "covariance": fit.covariance})
         diags.append({**lead, **fit.posterior.diagnostics, "n_design": fit.n_design})
         if not fit.emulator_check.empty:
             checks.append(fit.emulator_check.assign(condition=cdata.label))

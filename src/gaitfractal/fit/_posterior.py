@@ -52,17 +52,17 @@ Examples
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
-import scipy.special
 from numpy.typing import NDArray
 
 from gaitfractal import rng as seed_streams
 from gaitfractal.estimators.stats import chi2_quantile
 from gaitfractal.fit._emulator import Emulator
+from gaitfractal.vocabulary import ENGINE_PARAMS
 
 __all__ = [
     "COVARIANCES",
@@ -72,10 +72,10 @@ __all__ = [
     "condition_loglik",
     "condition_stats",
     "emulator_error",
+    "full_log_params",
     "model_mean",
     "model_moments",
     "open_ends",
-    "predictive_check",
     "prior_sd",
     "sample_posterior",
 ]
@@ -539,29 +539,13 @@ def sample_posterior(problem: Problem, *, n_walkers: int, n_steps: int, burn: in
                      diagnostics, problem.linear)
 
 
-def predictive_check(em: Emulator, phi: NDArray, cond: ConditionStats, error: NDArray, *,
-                     covariance: str = "") -> float:
-    """Posterior predictive p-value of a condition's fit (docs/method.md §4.3).
-
-    At each posterior draw (rows of ``phi``) the observed mean's squared Mahalanobis
-    distance from the model's mean, in the likelihood's covariance, is referred to its
-    law under the model: Hotelling's ``F(k, n - k)`` (scaled) for ``"data"``, chi-square
-    with k degrees of freedom for ``"model"``. The p-value is the average of the tail
-    probabilities over the draws. The draws were fitted to the same data, so the p-value
-    is conservative (its level is below nominal).
-    """
-    phi = np.atleast_2d(phi)
-    k, n = cond.y.shape[1], cond.n
-    if cond.covariance(covariance) == "data":
-        d = cond.mean[None, :] - model_mean(em, phi, cond)
-        t2 = np.einsum("pi,ij,pj->p", d, np.linalg.inv(cond.mean_cov + error), d)
-        f = np.maximum(t2, 0.0) * (n - k) / (k * (n - 1))
-        return float(np.mean(scipy.special.fdtrc(k, n - k, f)))
-    mu, sigma = model_moments(em, phi, cond)
-    d = cond.mean[None, :] - mu
-    V = sigma / n + error[None]
-    t2 = np.einsum("pi,pij,pj->p", d, np.linalg.inv(V), d)
-    return float(np.mean(scipy.special.chdtrc(k, np.maximum(t2, 0.0))))
+def full_log_params(theta: NDArray, free: Sequence[str], fixed: Mapping[str, float]) -> NDArray:
+    """Rows of log (A, gamma, r0, C) from rows of the free parameters' logs and the fixed
+    parameters' values."""
+    out = np.empty((theta.shape[0], len(ENGINE_PARAMS)))
+    for j, name in enumerate(ENGINE_PARAMS):
+        out[:, j] = theta[:, free.index(name)] if name in free else np.log(fixed[name])
+    return out
 
 
 def condition_stats(label: str, y: NDArray, lengths: Sequence[float], f0: float

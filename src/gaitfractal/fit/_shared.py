@@ -21,7 +21,7 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pandas as pd
@@ -46,9 +46,9 @@ from gaitfractal.fit._posterior import (
     Problem,
     condition_loglik,
     emulator_error,
-    predictive_check,
     sample_posterior,
 )
+from gaitfractal.fit._predictive import cohort_points, predictive_check, simulated_p_values
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import EngineSettings
 from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS, SHARED_PARAMS
@@ -56,7 +56,8 @@ from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS, SHARED_PARAMS
 __all__ = ["SharedFit", "condition_emulator", "condition_medians", "first_shared_fit",
            "fit_shared", "join_refinement", "refinement_chunk", "refinement_table",
            "shared_conditions", "shared_emulators", "shared_n_free", "shared_points",
-           "shared_r0", "shared_refinement", "shared_start", "shared_tables"]
+           "shared_r0", "shared_refinement", "shared_simulated_check", "shared_start",
+           "shared_tables"]
 
 
 def shared_r0(r0n: NDArray | float, B: NDArray | float, f0: float, f0n: float
@@ -98,9 +99,15 @@ class SharedFit:
         Per parameter (the shared ones, r0n / C, then A per condition): median, interval,
         sd_over_prior, prior_only.
     predictive_p : dict
-        Per condition, the posterior predictive p-value at the joint posterior's draws.
+        Per condition, the posterior predictive p-value at the joint posterior's draws:
+        simulated (:func:`shared_simulated_check`) when ``predictive`` says so, else the
+        emulator's.
     covariance : dict
         Per condition, the likelihood's covariance ("data" or "model").
+    predictive_p_emulator : dict
+        Per condition, the emulator's predictive p-value.
+    predictive : str
+        "simulated" or "emulator": where ``predictive_p`` comes from.
     """
 
     posterior: Posterior
@@ -110,6 +117,8 @@ class SharedFit:
     summary: pd.DataFrame
     predictive_p: dict[str, float]
     covariance: dict[str, str]
+    predictive_p_emulator: dict[str, float] = field(default_factory=dict)
+    predictive: str = "emulator"
 
     def start(self) -> dict[str, float]:
         """The posterior's medians as start values of another shared fit (the names and
@@ -223,7 +232,35 @@ def fit_shared(conds: Sequence[ConditionStats], emulators: Sequence[tuple[Emulat
          for i, (c, (em, err), cov) in enumerate(zip(conds, emulators, covs, strict=True))}
     return SharedFit(post, tuple(c.label for c in conds), tuple(c.f0 for c in conds),
                      float(f0n), _shared_summary(post, ci), p,
-                     {c.label: v for c, v in zip(conds, covs, strict=True)})
+                     {c.label: v for c, v in zip(conds, covs, strict=True)}, dict(p))
+
+
+def shared_simulated_check(fit: SharedFit, conds: Sequence[ConditionStats],
+                           simulate: Simulator, *, n_draws: int, seed: int, key: int
+                           ) -> SharedFit:
+    """``fit`` with each condition's predictive p-value simulated at ``n_draws`` joint
+    posterior draws (the same draws for every condition; a replicated cohort of the
+    condition's subjects per draw, :func:`~gaitfractal.fit._engine.cohort_points`, stream
+    "predictive" keyed by ``key``, condition i by ``key + 1 + i``; every series in one
+    call of ``simulate``). A condition whose check has too few complete cohorts keeps
+    the emulator's p (and ``predictive`` stays "emulator" unless every one is
+    simulated). ``n_draws`` = 0: ``fit`` as it is."""
+    if n_draws <= 0:
+        return fit
+    samples = fit.posterior.samples
+    gen = seed_streams.generator(seed, "predictive", key)
+    pick = np.sort(gen.choice(samples.shape[0], size=min(n_draws, samples.shape[0]),
+                              replace=False))
+    tasks = [(cohort_points(fit.condition_phi(samples[pick], i), cond, seed=seed,
+                            key=key + 1 + i), cond, fit.covariance[cond.label])
+             for i, cond in enumerate(conds)]
+    ps = simulated_p_values(tasks, simulate)
+    p = {c.label: (q if np.isfinite(q) else fit.predictive_p[c.label])
+         for c, q in zip(conds, ps, strict=True)}
+    every = all(np.isfinite(q) for q in ps)
+    return replace(fit, predictive_p=p, predictive_p_emulator=dict(fit.predictive_p_emulator
+                                                                   or fit.predictive_p),
+                   predictive="simulated" if every else "emulator")
 
 
 def shared_n_free(n_conditions: int, n_shared: int = len(SHARED_PARAMS)) -> float:
@@ -408,6 +445,8 @@ def shared_tables(fit: SharedFit, truth: pd.DataFrame | None = None, *,
     s.loc[is_A, "condition"] = s.loc[is_A, "param"].str.slice(2, -1)
     s.loc[is_A, "param"] = "A"
     s["predictive_p"] = s["condition"].map(fit.predictive_p)
+    s["predictive"] = np.where(s["condition"] != "", fit.predictive, "")
+    s["predictive_p_emulator"] = s["condition"].map(fit.predictive_p_emulator)
     s["covariance"] = s["condition"].map(fit.covariance).fillna("")
     for k, v in fit.posterior.diagnostics.items():
         s[k] = v

@@ -96,7 +96,8 @@ def parameter_verdict(fits: pd.DataFrame, param: str, *, min_subjects: int = 3,
 
 def adequacy_line(fits: pd.DataFrame, *, alpha: float = 0.05) -> str:
     """Whether the fitted model reproduces each condition's statistics: the posterior
-    predictive p-value (docs/method.md §4.3); conditions below ``alpha`` first.
+    predictive p-value (docs/method.md §4.3; "simulated" when column ``predictive`` says
+    every one was simulated at posterior draws); conditions below ``alpha`` first.
 
     Examples
     --------
@@ -108,11 +109,13 @@ def adequacy_line(fits: pd.DataFrame, *, alpha: float = 0.05) -> str:
         return ""
     bad = fits[fits["predictive_p"] < alpha]
     good = fits[~(fits["predictive_p"] < alpha)]
+    simulated = "predictive" in fits.columns and bool((fits["predictive"] == "simulated").all())
+    how = "posterior predictive p" + (", simulated," if simulated else "")
     fine = ", ".join(f"{r.condition} (p = {r.predictive_p:.2g})" for r in good.itertuples())
     if bad.empty:
-        return f"The model fits every condition (posterior predictive p: {fine})."
+        return f"The model fits every condition ({how.rstrip(',')}: {fine})."
     out = ("The model does not fit " + ", ".join(
-        f"{r.condition} (posterior predictive p = {r.predictive_p:.2g} < {alpha:g})"
+        f"{r.condition} ({how} = {r.predictive_p:.2g} < {alpha:g})"
         for r in bad.itertuples()) + ": read its fitted parameters as the closest the "
         "model comes, not as estimates.")
     return out + (f" It fits {fine}." if fine else "")

@@ -47,11 +47,13 @@ def shared_summary(params: pd.DataFrame, *, wall_time: float | None = None,
     bad = A[A["predictive_p"] < alpha]
     fine = ", ".join(f"{r.condition} {r.predictive_p:.2g}" for r in A.itertuples()
                      if not r.predictive_p < alpha)
+    simulated = "predictive" in A.columns and bool((A["predictive"] == "simulated").all())
+    how = "posterior predictive p" + (", simulated," if simulated else "")
     if bad.empty:
-        lines = [f"The shared model fits every condition (posterior predictive p: {fine})."]
+        lines = [f"The shared model fits every condition ({how.rstrip(',')}: {fine})."]
     else:
         lines = ["The shared model does not fit " + ", ".join(
-            f"{r.condition} (posterior predictive p = {r.predictive_p:.2g} < {alpha:g})"
+            f"{r.condition} ({how} = {r.predictive_p:.2g} < {alpha:g})"
             for r in bad.itertuples()) + ": its parameters are the closest the model "
             "comes, not estimates." + (f" It fits {fine}." if fine else "")]
     head = "| parameter | median [95 % interval] |" + (" truth |" if has_truth else "")

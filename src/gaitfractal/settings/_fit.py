@@ -208,6 +208,13 @@ class FitSettings(ConfigGroup):
                      "scpg_* values (docs/method.md §4.3)."),
         comment=("fitted parameters: \"\" = A,gamma,r0,C; or \"A\", \"A,gamma\", ... (the "
                  "others at scpg_*)"))
+    predictive_draws: int = setting(
+        20, minimum=0, section=_SURFACE,
+        description=("Posterior draws of every fit's predictive check, each simulated as a "
+                     "cohort of the condition's subjects (one series each, at its length); 0: "
+                     "the emulator's check alone (docs/method.md §4.3)."),
+        comment="predictive check: posterior draws, each simulated as a cohort (0: emulator's)")
+
     def check(self) -> None:
         if self.params:  # "" = all four
             parse_fit_params(self.params)
