@@ -71,6 +71,12 @@ def test_a_cohort_of_known_truth_is_scored_per_parameter():
     assert (out.status == "ok").all() and (out.k == 0).all()
     assert out.covered.equals((out.low <= out.truth) & (out.truth <= out.high))
     assert out.truth[out.param == "r0/C"].iloc[0] == pytest.approx(row["r0"] / row["C"])
+    # the predictive check simulated at 10 posterior draws by the assumed model
+    checked = pd.DataFrame(calibrate_cohort(row, table, toy_simulate, CAL, ENGINE,
+                                            simulate_truth=toy_simulate, predictive_draws=10))
+    assert (checked.predictive == "simulated").all() and (out.predictive == "emulator").all()
+    assert checked.predictive_p.between(0, 1).all() and checked.predictive_p.nunique() == 1
+    assert checked.predictive_p_emulator.equals(out.predictive_p)
     # a cohort whose series fail is one row that says so
     def failing(points):
         return toy_simulate(points).assign(ok=False)
@@ -107,6 +113,25 @@ def test_coverage_and_the_verdicts_rule():
     table = coverage_table(pd.concat([good, _rows({"A": 8}, 10, "standardize=false")]))
     ok, lines = calibration_verdict(table, cal)
     assert not ok and "A under standardize=false" in lines[-1]
+
+
+def test_the_verdict_judges_the_predictive_checks_level_under_the_assumed_model():
+    cal = CalibrationSettings()
+
+    def rows(below, n=100, variant="none"):
+        t = _rows({"A": 95, "gamma": 95, "r0/C": 95} if variant == "none" else {"A": 10},
+                  n, variant)
+        return t.assign(predictive_p=np.where(t["k"] < below, 0.01, 0.5))
+
+    # 3 of 100 below 0.05: Wilson [0.01, 0.08] reaches 0.05; a variant's share is reported
+    table = coverage_table(pd.concat([rows(3), rows(6, 10, "C_reading=fwhm")]))
+    assert table.set_index(["variant", "param"]).loc[("none", "A"), "misfit"] == 0.03
+    ok, lines = calibration_verdict(table, cal)
+    assert ok and lines[-1].startswith("predictive check: p < 0.05 in 3 of 100")
+    assert "predictive p < 0.05 in 6" in lines[-2] and lines[-2].endswith("pass")
+    # 12 of 100: Wilson [0.07, 0.20] is above the level; fails
+    ok, lines = calibration_verdict(coverage_table(rows(12)), cal)
+    assert not ok and lines[-1].endswith("FAIL")
 
 
 def test_mixed_stamps_are_refused():

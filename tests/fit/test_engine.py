@@ -471,7 +471,7 @@ def test_fixed_parameters_the_split_path_and_each_subjects_A():
     assert (np.log(subj.A_high) <= a.max() + reach + 1e-9).all()
 
 
-def test_refinement_designs_in_one_batch_equal_one_condition_at_a_time():
+def test_refinement_designs_in_one_batch_or_in_workers_equal_one_condition_at_a_time():
     """The pipeline simulates every condition's refinement series in one call: the tables
     are those of each condition alone (two rounds, so the second round's posterior is
     sampled on the first round's local emulator)."""
@@ -503,3 +503,7 @@ def test_refinement_designs_in_one_batch_equal_one_condition_at_a_time():
         alone = local_design(cond, table, toy_simulate, settings, key=key)
         pd.testing.assert_frame_equal(batch.reset_index(drop=True), alone)
         assert list(batch["round"].unique()) == [1, 2]
+    # the first posteriors sampled in two worker processes: the same tables, bit for bit
+    pooled = refinement_designs(tasks, table, toy_simulate, settings, n_jobs=2)
+    for batch, other in zip(both, pooled, strict=True):
+        pd.testing.assert_frame_equal(batch, other, check_exact=True)

@@ -8,10 +8,9 @@
 # the RSS sampled every second, after it from the rules' benchmark files
 # (logs/benchmarks/, summarised by tests/slurm/resources_table.py). mem_mb = the larger
 # max RSS x 2, rounded up to 100 MB (at least 500); runtime = the longer wall time x 3,
-# rounded up to whole minutes (at least 5). The fits use 2 worker processes (threads:
-# 2); fit_shared, off in the demo, was not measured: its 2000 MB and 4 h are a guess (it
-# holds no more than the fit, and runs hundreds of candidates), to be replaced from its
-# benchmark file.
+# rounded up to whole minutes (at least 5). fit simulates its predictive check's series
+# on one core (it runs beside the shared refinement's jobs); fit_shared, last on the
+# demo's path, on two.
 
 
 rule fit:
@@ -181,7 +180,7 @@ rule fit_shared:
     wildcard_constraints:
         database=PACE_DATABASES,
     priority: 20
-    threads: 1
+    threads: 2
     resources:
         mem_mb=1500,
         runtime=15,

@@ -46,7 +46,7 @@ try:
     design = read_design(snakemake.input.design,
                          {**p.design, **p.model, **p.analysis, **p.cleaning}, database=db)
     table = local_designs(observed, design, engine, simulate, by=by, free=free,
-                          base=model_base(observed, model, by),
+                          base=model_base(observed, model, by), n_jobs=snakemake.threads,
                           log=lambda line: print(line, file=sys.stderr, flush=True))
 except ValueError as err:  # the reason on the console too, not only in the log
     exit_job(f"error in the engine's refinement design of {db}", err)

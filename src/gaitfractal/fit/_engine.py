@@ -42,6 +42,7 @@ from gaitfractal.fit._posterior import (
     sample_posterior,
 )
 from gaitfractal.fit._predictive import predictive_check, simulated_checks
+from gaitfractal.fit._table import run_jobs
 from gaitfractal.model import SCPGParams
 from gaitfractal.settings import EngineSettings
 from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS
@@ -279,23 +280,33 @@ def _sampler(settings: EngineSettings) -> dict[str, int]:
             "burn": settings.burn, "seed": settings.seed}
 
 
+def _first_posterior(job: tuple) -> list[Posterior]:
+    """A condition's first posterior, on the global emulator (a worker task of
+    :func:`refinement_designs`: the same draws in a worker as in the caller)."""
+    em, err, cond, cov, free, fixed, settings, key = job
+    return [sample_posterior(_problem(em, err, cond, settings.bounds(), cov, free, fixed,
+                                      error_scale=settings.global_error,
+                                      linear=settings.linear_prior(free)),
+                             key=key, **_sampler(settings))]
+
+
 def refinement_designs(tasks: Sequence[tuple[ConditionStats, int, Mapping[str, float]]],
                        global_table: pd.DataFrame, simulate: Simulator,
-                       settings: EngineSettings, *, free: Sequence[str] = ENGINE_PARAMS
-                       ) -> list[pd.DataFrame]:
+                       settings: EngineSettings, *, free: Sequence[str] = ENGINE_PARAMS,
+                       n_jobs: int = 1) -> list[pd.DataFrame]:
     """The refinement designs of several conditions, ``tasks`` of (condition, stream key,
-    fixed parameters), each as :func:`local_design` makes it; each round's series of
-    every condition are simulated in one call of ``simulate`` (one pool of workers, the
-    load balanced over conditions). A row's statistics do not depend on the batch it was
-    simulated in, so the tables equal those of one condition at a time."""
+    fixed parameters), each as :func:`local_design` makes it; the first posteriors are
+    sampled in ``n_jobs`` worker processes, and each round's series of every condition
+    are simulated in one call of ``simulate`` (one pool of workers, the load balanced over
+    conditions). Neither a posterior's draws nor a row's statistics depend on the worker
+    or the batch, so the tables equal those of one condition at a time."""
     bounds, seed = settings.bounds(), settings.seed
     em, err, _ = build_emulator(global_table, bounds, None, degree=settings.degree)
     covs = [cond.covariance(settings.covariance) for cond, _, _ in tasks]
     linear = settings.linear_prior(free)
-    posts = [sample_posterior(_problem(em, err, cond, bounds, cov, free, dict(fixed),
-                                       error_scale=settings.global_error, linear=linear),
-                              key=key, **_sampler(settings))
-             for (cond, key, fixed), cov in zip(tasks, covs, strict=True)]
+    posts = run_jobs(_first_posterior,
+                     [(em, err, cond, cov, tuple(free), dict(fixed), settings, key)
+                      for (cond, key, fixed), cov in zip(tasks, covs, strict=True)], n_jobs)
     tables: list[list[pd.DataFrame]] = [[] for _ in tasks]
     for r in range(settings.rounds):
         batch = []
@@ -510,14 +521,15 @@ def _fixed(cdata: ConditionData, free: Sequence[str]) -> dict[str, float]:
 def local_designs(observed: pd.DataFrame, design: pd.DataFrame, settings: EngineSettings,
                   simulate: Simulator, *, by: Sequence[str] = DEFAULT_BY,
                   free: Sequence[str] = ENGINE_PARAMS, base: SCPGParams | None = None,
-                  log: Callable[[str], None] | None = None) -> pd.DataFrame:
-    """Every condition's refinement design (:func:`refinement_designs`, each round of all
-    conditions in one simulation call), one table with a ``condition`` column; condition i
-    keys its streams from :data:`CONDITION_KEYS` (i + 1)."""
+                  n_jobs: int = 1, log: Callable[[str], None] | None = None) -> pd.DataFrame:
+    """Every condition's refinement design (:func:`refinement_designs`: the first
+    posteriors in ``n_jobs`` workers, each round of all conditions in one simulation
+    call), one table with a ``condition`` column; condition i keys its streams from
+    :data:`CONDITION_KEYS` (i + 1)."""
     conds = engine_conditions(observed, by=by, base=base)
     tasks = [(cond, _condition_key(i), _fixed(cdata, free))
              for i, (cdata, cond) in enumerate(conds)]
-    tables = refinement_designs(tasks, design, simulate, settings, free=free)
+    tables = refinement_designs(tasks, design, simulate, settings, free=free, n_jobs=n_jobs)
     out = []
     for (cdata, _), t in zip(conds, tables, strict=True):
         if log is not None:
