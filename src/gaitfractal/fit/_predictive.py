@@ -104,6 +104,7 @@ def simulated_predictive_check(cond: ConditionStats, sim: NDArray, *,
 
     Examples
     --------
+    >>> from gaitfractal.fit import condition_stats
     >>> rng = np.random.default_rng(1)
     >>> y = rng.normal(size=(10, 2))
     >>> cond = condition_stats("c", y, np.full(10, 500.0), 1.0)
