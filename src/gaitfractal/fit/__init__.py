@@ -88,10 +88,11 @@ _HOMES = {
     "._engine": (
         "EngineFit", "engine_conditions",
         "fit_condition_engine", "fit_data_engine", "fit_from_design", "fixed_values",
-        "local_design", "local_designs", "posterior_draws", "refinement_designs",
+        "local_design", "local_designs", "refinement_designs",
         "subject_fits",
     ),
-    "._engine_tables": ("TABLE_PARAMS", "engine_tables", "fit_tables", "identified"),
+    "._engine_tables": ("TABLE_PARAMS", "engine_tables", "fit_tables", "identified",
+                        "posterior_draws"),
 }
 
 __all__, __getattr__, __dir__ = exports(__name__, _HOMES)

@@ -54,7 +54,7 @@ __all__ = [
     "CONDITION_KEYS", "OBSERVED_STATS", "EngineFit", "Region", "build_emulator",
     "design_region", "engine_conditions",
     "fit_condition_engine", "fit_data_engine", "fit_from_design", "fixed_values",
-    "local_design", "local_designs", "posterior_draws", "posterior_points",
+    "local_design", "local_designs", "posterior_points",
     "refinement_designs", "subject_fits",
 ]
 
@@ -584,23 +584,3 @@ def fit_data_engine(observed: pd.DataFrame, design: pd.DataFrame, local: pd.Data
                 + f"; predictive p {fit.predictive_p:.2f} ({fit.predictive})")
         out.append((cdata, fit, subj))
     return out
-
-
-def posterior_draws(fits: Sequence[tuple[ConditionData, EngineFit]], *, n_draws: int,
-                    seed: int) -> pd.DataFrame:
-    """Up to ``n_draws`` posterior draws per condition (the parameters, and r0 / C), drawn
-    without replacement from the pooled chains (stream "posterior" of ``seed``, keyed by
-    the condition's index), for pair plots and for users' own summaries."""
-    out = []
-    for i, (cdata, fit, *_) in enumerate(fits):
-        s = fit.posterior.samples
-        gen = seed_streams.generator(seed, "posterior", 1000 + i)
-        pick = np.sort(gen.choice(s.shape[0], size=min(n_draws, s.shape[0]), replace=False))
-        draws = pd.DataFrame(np.exp(s[pick]), columns=list(fit.posterior.names))
-        for name, value in fit.fixed.items():
-            draws[name] = value
-        draws = draws[list(ENGINE_PARAMS)]
-        draws["r0/C"] = draws["r0"] / draws["C"]
-        draws.insert(0, "condition", cdata.label)
-        out.append(draws)
-    return pd.concat(out, ignore_index=True) if out else pd.DataFrame()

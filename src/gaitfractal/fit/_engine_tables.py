@@ -1,7 +1,8 @@
 """The inference engine's results as the tables the pipeline writes (docs/method.md §4.3):
 one row per condition with every parameter's median and interval
 (``fit_parameters.tsv``), each subject's A (``fit_subjects.tsv``) and the long tables of
-parameters, sampler diagnostics and the emulator's measured error."""
+parameters, sampler diagnostics and the emulator's measured error, and posterior draws
+per condition (``engine/posterior.tsv``)."""
 
 from __future__ import annotations
 
@@ -11,13 +12,14 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from gaitfractal import rng as seed_streams
 from gaitfractal.fit._design import DEFAULT_BY, ConditionData, paper_A
 from gaitfractal.fit._engine import OBSERVED_STATS_ORDER, EngineFit, engine_conditions
 from gaitfractal.fit._posterior import ConditionStats, Posterior, model_moments
 from gaitfractal.model import SCPGParams
 from gaitfractal.vocabulary import ENGINE_PARAMS, ENGINE_STATS
 
-__all__ = ["TABLE_PARAMS", "engine_tables", "fit_tables", "identified"]
+__all__ = ["TABLE_PARAMS", "engine_tables", "fit_tables", "identified", "posterior_draws"]
 
 
 #: The columns of the parameters in the conditions table (r0 / C as ``r0_C``).
@@ -191,3 +193,23 @@ def _truth_of(cdata: ConditionData, truth: pd.DataFrame | None) -> dict[str, flo
     if "r0" in out and "C" in out:
         out["r0/C"] = out["r0"] / out["C"]
     return out
+
+
+def posterior_draws(fits: Sequence[tuple[ConditionData, EngineFit]], *, n_draws: int,
+                    seed: int) -> pd.DataFrame:
+    """Up to ``n_draws`` posterior draws per condition (the parameters, and r0 / C), drawn
+    without replacement from the pooled chains (stream "posterior" of ``seed``, keyed by
+    the condition's index), for pair plots and for users' own summaries."""
+    out = []
+    for i, (cdata, fit, *_) in enumerate(fits):
+        s = fit.posterior.samples
+        gen = seed_streams.generator(seed, "posterior", 1000 + i)
+        pick = np.sort(gen.choice(s.shape[0], size=min(n_draws, s.shape[0]), replace=False))
+        draws = pd.DataFrame(np.exp(s[pick]), columns=list(fit.posterior.names))
+        for name, value in fit.fixed.items():
+            draws[name] = value
+        draws = draws[list(ENGINE_PARAMS)]
+        draws["r0/C"] = draws["r0"] / draws["C"]
+        draws.insert(0, "condition", cdata.label)
+        out.append(draws)
+    return pd.concat(out, ignore_index=True) if out else pd.DataFrame()
