@@ -363,3 +363,20 @@ def test_shared_fit_figure_marks_intervals_that_reach_the_prior_end():
     ax = fig.axes[0]
     assert not [line for line in ax.get_lines() if line.get_markerfacecolor() == "white"]
     assert ax.get_legend() is None
+
+
+def test_engine_figure_labels_a_log_axis_that_spans_less_than_a_decade():
+    """gamma's intervals on the demo lie between 0.01 and 0.05: no power of ten inside, so
+    1-2-3-5 ticks carry the numbers (the axis was bare before)."""
+    t = pd.DataFrame({"condition": ["a", "a", "b", "b"], "param": ["A", "gamma"] * 2,
+                      "median": [1.5, 0.018, 9.0, 0.021], "low": [0.3, 0.012, 4.0, 0.016],
+                      "high": [5.0, 0.038, 17.0, 0.034], "prior_only": [False] * 4,
+                      "predictive_p": [0.5, 0.5, 0.4, 0.4]})
+    fig = figures.engine_figure(t, ("A", "gamma"))
+    fig.canvas.draw()
+    for ax in fig.axes:
+        lo, hi = ax.get_ylim()
+        ticks = zip(ax.get_yticklabels(), ax.get_yticks(), strict=True)
+        shown = [tick.get_text() for tick, v in ticks if lo <= v <= hi and tick.get_text()]
+        assert len(shown) >= 2, (ax.get_title(), shown)
+    plt.close(fig)

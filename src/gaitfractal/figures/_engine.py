@@ -72,8 +72,7 @@ def engine_figure(params: pd.DataFrame, panels: Sequence[str] = ("A", "gamma", "
                 ax.plot(x, rows["truth"].to_numpy(float), ls="none", marker="x", ms=7,
                         color="#c0392b", label="truth")
             ax.set_yscale("log")
-            ax.yaxis.set_major_formatter(mticker.FormatStrFormatter("%g"))
-            ax.yaxis.set_minor_formatter(mticker.NullFormatter())
+            _log_ticks(ax.yaxis, *ax.get_ylim())
             ax.set_xticks(x, labels, fontsize=7, rotation=30 if len(conds) > 3 else 0)
             ax.set_xlim(-0.6, len(conds) - 0.4)
             ax.set_title(ENGINE_LABELS.get(p, p), fontsize=9)
@@ -83,6 +82,17 @@ def engine_figure(params: pd.DataFrame, panels: Sequence[str] = ("A", "gamma", "
         fig.tight_layout(rect=(0, 0, 1, _top(synthetic) - 0.03))
         _stamp(fig, synthetic)
     return fig
+
+
+def _log_ticks(axis, lo: float, hi: float) -> None:
+    """Labelled ticks on a log axis from ``lo`` to ``hi``: powers of ten over a wide range,
+    1-2-5 over a few decades, 1-2-3-5 under about one (where no power of ten may fall
+    inside and the axis would carry no number at all)."""
+    decades = np.log10(hi / lo) if lo > 0 and hi > lo else 1.0
+    subs = (1.0,) if decades > 3 else (1.0, 2.0, 5.0) if decades > 1.2 else (1.0, 2.0, 3.0, 5.0)
+    axis.set_major_locator(mticker.LogLocator(subs=subs))
+    axis.set_major_formatter(mticker.FormatStrFormatter("%g"))
+    axis.set_minor_formatter(mticker.NullFormatter())
 
 
 #: The pairs of the pair figure: the parameters the statistics identify.
