@@ -7,17 +7,9 @@ import sys
 import time
 from typing import TYPE_CHECKING
 
-from gaitfractal.data import cleaning_for
-from gaitfractal.fit import local_designs, model_base, read_design, simulate_design
+from gaitfractal.fit import design_simulator, local_designs, model_base, read_design
 from gaitfractal.io import exit_job, git_commit, read_table, write_table
-from gaitfractal.model import SCPGParams
-from gaitfractal.settings import (
-    AnalysisSettings,
-    CleaningSettings,
-    EngineSettings,
-    FitSettings,
-    ModelSettings,
-)
+from gaitfractal.settings import EngineSettings, FitSettings, ModelSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
@@ -28,18 +20,9 @@ p = snakemake.params
 db = snakemake.wildcards.database
 engine = EngineSettings.from_config(p.engine)
 model = ModelSettings.from_config(p.model)
-analysis = AnalysisSettings.from_config(p.analysis)
-cleaning = cleaning_for(db, CleaningSettings.from_config(p.cleaning))
 by = tuple(p.by.split(","))
 free = FitSettings.from_config(p.fit).free
-base = SCPGParams(**model.overrides())
-
-
-def simulate(points):
-    return simulate_design(points, base, analysis=analysis, cleaning=cleaning,
-                           n_jobs=snakemake.threads)
-
-
+simulate = design_simulator(db, p.model, p.analysis, p.cleaning, n_jobs=snakemake.threads)
 observed = read_table(snakemake.input.summary)
 start = time.perf_counter()
 try:

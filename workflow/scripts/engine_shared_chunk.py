@@ -7,11 +7,8 @@ import sys
 import time
 from typing import TYPE_CHECKING
 
-from gaitfractal.data import cleaning_for
-from gaitfractal.fit import refinement_chunk, simulate_design
+from gaitfractal.fit import design_simulator, refinement_chunk
 from gaitfractal.io import read_table, write_table
-from gaitfractal.model import SCPGParams
-from gaitfractal.settings import AnalysisSettings, CleaningSettings, ModelSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
@@ -21,17 +18,7 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 p = snakemake.params
 db = snakemake.wildcards.database
 chunk = int(snakemake.wildcards.chunk)
-model = ModelSettings.from_config(p.model)
-analysis = AnalysisSettings.from_config(p.analysis)
-cleaning = cleaning_for(db, CleaningSettings.from_config(p.cleaning))
-base = SCPGParams(**model.overrides())
-
-
-def simulate(points):
-    return simulate_design(points, base, analysis=analysis, cleaning=cleaning,
-                           n_jobs=snakemake.threads)
-
-
+simulate = design_simulator(db, p.model, p.analysis, p.cleaning, n_jobs=snakemake.threads)
 start = time.perf_counter()
 points = read_table(snakemake.input.points)
 # no points when there is no refinement anywhere (engine_rounds = 0)

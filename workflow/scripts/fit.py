@@ -10,9 +10,9 @@ from typing import TYPE_CHECKING
 
 import pandas as pd
 
-from gaitfractal.data import cleaning_for
 from gaitfractal.figures import engine_figure, engine_pairs_figure, save_figure
 from gaitfractal.fit import (
+    design_simulator,
     engine_tables,
     fit_data_engine,
     fit_tables,
@@ -20,17 +20,9 @@ from gaitfractal.fit import (
     model_base,
     posterior_draws,
     read_design,
-    simulate_design,
 )
 from gaitfractal.io import exit_job, read_table, write_table
-from gaitfractal.model import SCPGParams
-from gaitfractal.settings import (
-    AnalysisSettings,
-    CleaningSettings,
-    EngineSettings,
-    FitSettings,
-    ModelSettings,
-)
+from gaitfractal.settings import EngineSettings, FitSettings, ModelSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
@@ -46,17 +38,8 @@ by = tuple(p.by.split(","))
 observed = read_table(snakemake.input.summary)
 base = model_base(observed, model, by)
 local = read_table(snakemake.input.local)
-analysis = AnalysisSettings.from_config(p.analysis)
-cleaning = cleaning_for(db, CleaningSettings.from_config(p.cleaning))
-model_params = SCPGParams(**model.overrides())
-
-
-def simulate(points):
-    """The predictive check's series, simulated and processed as the designs' are."""
-    return simulate_design(points, model_params, analysis=analysis, cleaning=cleaning,
-                           n_jobs=snakemake.threads)
-
-
+# the predictive check's series, simulated and processed as the designs' are
+simulate = design_simulator(db, p.model, p.analysis, p.cleaning, n_jobs=snakemake.threads)
 start = time.perf_counter()
 try:
     design = read_design(snakemake.input.design,

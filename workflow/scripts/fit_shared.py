@@ -12,10 +12,10 @@ from typing import TYPE_CHECKING
 
 import pandas as pd
 
-from gaitfractal.data import cleaning_for
 from gaitfractal.figures import save_figure, shared_fit_figure
 from gaitfractal.fit import (
     condition_medians,
+    design_simulator,
     first_shared_fit,
     fit_shared,
     model_base,
@@ -25,18 +25,10 @@ from gaitfractal.fit import (
     shared_emulators,
     shared_simulated_check,
     shared_tables,
-    simulate_design,
 )
 from gaitfractal.io import exit_job, read_table, write_table, write_text
-from gaitfractal.model import SCPGParams
 from gaitfractal.report import shared_summary
-from gaitfractal.settings import (
-    AnalysisSettings,
-    CleaningSettings,
-    EngineSettings,
-    FitSettings,
-    ModelSettings,
-)
+from gaitfractal.settings import EngineSettings, FitSettings, ModelSettings
 
 if TYPE_CHECKING:
     from snakemake.script import snakemake
@@ -49,17 +41,8 @@ settings = FitSettings.from_config(p.fit)
 engine = EngineSettings.from_config(p.engine)
 observed = read_table(snakemake.input.summary)
 base = model_base(observed, ModelSettings.from_config(p.model))
-analysis = AnalysisSettings.from_config(p.analysis)
-cleaning = cleaning_for(db, CleaningSettings.from_config(p.cleaning))
-model_params = SCPGParams(**ModelSettings.from_config(p.model).overrides())
-
-
-def simulate(points):
-    """The predictive check's series, simulated and processed as the designs' are."""
-    return simulate_design(points, model_params, analysis=analysis, cleaning=cleaning,
-                           n_jobs=snakemake.threads)
-
-
+# the predictive check's series, simulated and processed as the designs' are
+simulate = design_simulator(db, p.model, p.analysis, p.cleaning, n_jobs=snakemake.threads)
 start = time.perf_counter()
 try:
     design = read_design(snakemake.input.design,

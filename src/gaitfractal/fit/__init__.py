@@ -74,7 +74,8 @@ _HOMES = {
         "calibration_verdict", "check_stamps", "coverage_table", "variant_params",
     ),
     "._emulator": (
-        "Emulator", "check_design", "design_points", "design_stamp", "fit_emulator",
+        "Emulator", "check_design", "design_points", "design_simulator", "design_stamp",
+        "fit_emulator",
         "read_design", "simulate_design", "stat_vector",
     ),
     "._posterior": (

@@ -48,10 +48,16 @@ import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 
 from gaitfractal import rng as seed_streams
+from gaitfractal.data.databases import cleaning_for
 from gaitfractal.fit._table import run_jobs, series_statistics
 from gaitfractal.io import read_table, settings_hash
 from gaitfractal.model import SCPGParams, inner_frequencies, simulate_batch
-from gaitfractal.settings import AnalysisSettings, CleaningSettings, EngineSettings
+from gaitfractal.settings import (
+    AnalysisSettings,
+    CleaningSettings,
+    EngineSettings,
+    ModelSettings,
+)
 from gaitfractal.vocabulary import ENGINE_INPUTS, ENGINE_STATS
 
 __all__ = [
@@ -59,6 +65,7 @@ __all__ = [
     "Simulator",
     "check_design",
     "design_points",
+    "design_simulator",
     "design_stamp",
     "emulator_inputs",
     "fit_emulator",
@@ -222,6 +229,25 @@ def simulate_design(points: pd.DataFrame, base: SCPGParams, *, analysis: Analysi
             for i in range(0, len(records), BATCH)]
     rows = run_jobs(_batch_stats, jobs, n_jobs)
     return pd.concat([points.reset_index(drop=True), pd.DataFrame(rows)], axis=1)
+
+
+def design_simulator(database: str, model: Mapping[str, Any], analysis: Mapping[str, Any],
+                     cleaning: Mapping[str, Any], *, n_jobs: int = 1) -> Simulator:
+    """:func:`simulate_design` bound to a database's settings as the rules pass them (the
+    config's ``scpg_*``, estimator and cleaning keys; the database's recorder rate): the
+    model series of the refinements and of the predictive checks, processed as that
+    database's records are, in ``n_jobs`` workers.
+
+    Examples
+    --------
+    >>> simulate = design_simulator("synthetic", {}, {}, {})
+    >>> simulate.keywords["cleaning"].recorder_hz > 0
+    True
+    """
+    return functools.partial(
+        simulate_design, base=SCPGParams(**ModelSettings.from_config(model).overrides()),
+        analysis=AnalysisSettings.from_config(analysis),
+        cleaning=cleaning_for(database, CleaningSettings.from_config(cleaning)), n_jobs=n_jobs)
 
 
 @functools.lru_cache(maxsize=32)

@@ -94,6 +94,20 @@ def parameter_verdict(fits: pd.DataFrame, param: str, *, min_subjects: int = 3,
     return f"{name}: " + "; ".join(claims) + f"{tail}."
 
 
+def predictive_name(fits: pd.DataFrame) -> str:
+    """How a table's predictive p-values are named in a sentence: "posterior predictive
+    p", with ", simulated," when column ``predictive`` says every one was simulated at
+    posterior draws.
+
+    Examples
+    --------
+    >>> predictive_name(pd.DataFrame({"predictive": ["simulated"] * 2}))
+    'posterior predictive p, simulated,'
+    """
+    simulated = "predictive" in fits.columns and bool((fits["predictive"] == "simulated").all())
+    return "posterior predictive p" + (", simulated," if simulated else "")
+
+
 def adequacy_line(fits: pd.DataFrame, *, alpha: float = 0.05) -> str:
     """Whether the fitted model reproduces each condition's statistics: the posterior
     predictive p-value (docs/method.md §4.3; "simulated" when column ``predictive`` says
@@ -109,8 +123,7 @@ def adequacy_line(fits: pd.DataFrame, *, alpha: float = 0.05) -> str:
         return ""
     bad = fits[fits["predictive_p"] < alpha]
     good = fits[~(fits["predictive_p"] < alpha)]
-    simulated = "predictive" in fits.columns and bool((fits["predictive"] == "simulated").all())
-    how = "posterior predictive p" + (", simulated," if simulated else "")
+    how = predictive_name(fits)
     fine = ", ".join(f"{r.condition} (p = {r.predictive_p:.2g})" for r in good.itertuples())
     if bad.empty:
         return f"The model fits every condition ({how.rstrip(',')}: {fine})."

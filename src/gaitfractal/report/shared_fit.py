@@ -8,6 +8,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from gaitfractal.report.groups import predictive_name
+
 __all__ = ["shared_summary"]
 
 
@@ -47,8 +49,7 @@ def shared_summary(params: pd.DataFrame, *, wall_time: float | None = None,
     bad = A[A["predictive_p"] < alpha]
     fine = ", ".join(f"{r.condition} {r.predictive_p:.2g}" for r in A.itertuples()
                      if not r.predictive_p < alpha)
-    simulated = "predictive" in A.columns and bool((A["predictive"] == "simulated").all())
-    how = "posterior predictive p" + (", simulated," if simulated else "")
+    how = predictive_name(A)
     if bad.empty:
         lines = [f"The shared model fits every condition ({how.rstrip(',')}: {fine})."]
     else:
