@@ -6,9 +6,10 @@ recovery, with the grid fit's time on the same data beside it.
    2500-3500 strides, the normal pace), processed as records are, then fitted through the
    engine: its refinement design (global emulator -> posterior -> design points drawn
    around it, held-out replicates at posterior draws; the pipeline's cached job), then
-   the fit from the designs (local emulator, its error, posterior, predictive check):
-   seconds of each, the local emulator's error in SDs of one series, whether each 95 %
-   interval holds the truth.
+   the fit from the designs (local emulator, its error, posterior), then its predictive
+   check simulated at posterior draws as the pipeline's fit runs it (fit_predictive_draws
+   replicated cohorts): seconds of each, the local emulator's error in SDs of one series,
+   whether each 95 % interval holds the truth.
 3. The 1-D grid fit of A alone (gamma, r0, C at their truths) on the first cohort, timed
    in the same run.
 4. The shared fit of the paper's six conditions (gamma, r0n, B, C common, A per
@@ -31,7 +32,7 @@ import numpy as np
 import pandas as pd
 from _summary import write_summary
 
-from gaitfractal.fit import fit_cohort, fit_condition, simulation_table
+from gaitfractal.fit import fit_cohort, fit_condition, simulated_checks, simulation_table
 from gaitfractal.fit._emulator import design_points, simulate_design
 from gaitfractal.fit._engine import fit_from_design, local_design
 from gaitfractal.fit._posterior import condition_stats
@@ -42,6 +43,7 @@ from gaitfractal.fit._shared import (
     shared_emulators,
     shared_r0,
     shared_refinement,
+    shared_simulated_check,
     shared_start,
 )
 from gaitfractal.model import SCPGParams
@@ -133,10 +135,16 @@ def _shared(table, simulate, analysis, cleaning, base, n_jobs) -> str:
     fit = fit_shared(conds, refined, SHARED, f0n=f0n, start=first.start(), key=5001,
                      regions=regions, candidates=first.posterior.samples[::CANDIDATE_THIN])
     t_final = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    fit = shared_simulated_check(fit, conds, simulate, n_draws=FitSettings().predictive_draws,
+                                 seed=SEED, key=13_000)
+    t_check = time.perf_counter() - t0
+    p_min = min(fit.predictive_p.values())
     s = fit.summary.set_index("param")
     worst = check.groupby("round")["error_sd"].max()
     print(f"4. shared fit of 6 conditions: first {t_first:.1f} s, shared refinement "
-          f"{t_refine:.0f} s, reported fit {t_final:.1f} s (per-condition refinement designs "
+          f"{t_refine:.0f} s, reported fit {t_final:.1f} s, its simulated predictive check "
+          f"{t_check:.0f} s (smallest p {p_min:.2f}) (per-condition refinement designs "
           f"{t_local:.0f} s); R-hat {fit.posterior.diagnostics['rhat']:.3f}", flush=True)
     print(s.round(4).to_string())
     t0 = time.perf_counter()
@@ -147,7 +155,10 @@ def _shared(table, simulate, analysis, cleaning, base, n_jobs) -> str:
     return (f"shared fit (gamma, r0n, B, C common, A per condition) of the paper's six "
             f"conditions, 10 subjects each at the model's defaults: the first fit "
             f"{t_first:.1f} s and the reported one {t_final:.1f} s once the designs exist "
-            f"(target 2 min), the shared refinement design {t_refine:.0f} s and the six "
+            f"(target 2 min), its predictive check simulated at "
+            f"{FitSettings().predictive_draws} joint draws {t_check:.0f} s (smallest of the "
+            f"six p-values {p_min:.2f}), the shared refinement design {t_refine:.0f} s and "
+            f"the six "
             f"conditions' own {t_local:.0f} s; "
             + "; ".join(f"{p} {s.loc[p, 'median']:.3g} [{s.loc[p, 'low']:.3g}, "
                         f"{s.loc[p, 'high']:.3g}]" for p in ("gamma", "r0n/C", "B"))
@@ -178,7 +189,8 @@ def main(argv: list[str] | None = None) -> int:
     items = [f"global design: {args.points} points in {t_design:.0f} s "
              f"({t_design / args.points * 1e3:.0f} ms a point with {args.n_jobs} worker(s)); "
              f"{int((~table.ok).sum())} points failed or degenerate"]
-    hits, times, local_times, errors = [], [], [], []
+    hits, times, local_times, errors, check_times = [], [], [], [], []
+    draws = FitSettings().predictive_draws
     for k, truth in enumerate(TRUTHS):
         obs = _cohort(truth, k, simulate)
         cond = condition_stats(f"truth {k}", obs[list(ENGINE_STATS)].to_numpy(),
@@ -191,6 +203,10 @@ def main(argv: list[str] | None = None) -> int:
         dt = time.perf_counter() - t0
         times.append(dt)
         local_times.append(t_local)
+        t0 = time.perf_counter()
+        fit = simulated_checks([(fit, cond, 10 * k)], simulate, n_draws=draws, seed=SEED)[0]
+        t_check = time.perf_counter() - t0
+        check_times.append(t_check)
         s = fit.summary.set_index("param")
         truth_all = {**truth, "r0/C": truth["r0"] / truth["C"]}
         inside = {p: bool(s.loc[p, "low"] <= v <= s.loc[p, "high"]) for p, v in truth_all.items()}
@@ -199,7 +215,8 @@ def main(argv: list[str] | None = None) -> int:
         err = _last(fit.emulator_check).error_sd.max()
         errors.append(err)
         print(f"2.{k} truth {truth}: refinement design {t_local:.1f} s ({len(local)} "
-              f"series), fit {dt:.1f} s, predictive p {fit.predictive_p:.2f}, R-hat "
+              f"series), fit {dt:.1f} s, predictive check {t_check:.1f} s, predictive p "
+              f"({fit.predictive}) {fit.predictive_p:.2f}, R-hat "
               f"{d['rhat']:.3f}, ESS {d['ess']:.0f}")
         print(s.round(4).to_string())
         print("   local emulator error (SD of one series):",
@@ -213,7 +230,7 @@ def main(argv: list[str] | None = None) -> int:
                         f"{' prior-only' if s.loc[p, 'prior_only'] else ''}"
                         for p in [*ENGINE_PARAMS, "r0/C"])
             + f"; emulator error at the posterior {err:.2f} SD at most; "
-            f"predictive p {fit.predictive_p:.2f}")
+            f"predictive p ({fit.predictive}) {fit.predictive_p:.2f}")
     # 3. the grid fit of A alone on the first cohort, same run
     truth = TRUTHS[0]
     obs = _cohort(truth, 0, simulate).rename(columns={"log_sigma": "sigma", "log_cv": "cv"})
@@ -231,7 +248,9 @@ def main(argv: list[str] | None = None) -> int:
     print(f"3. grid fit of A alone (15 A x 20 seeds): {t_grid:.1f} s, A = {res.A:.3g} "
           f"[{res.A_low:.3g}, {res.A_high:.3g}]")
     items.append(f"seconds per engine fit of 4 parameters once the designs exist: "
-                 f"{', '.join(f'{t:.1f}' for t in times)} (target 10 s); its refinement "
+                 f"{', '.join(f'{t:.1f}' for t in times)} (target 10 s), and its predictive "
+                 f"check simulated at {draws} posterior draws ({draws} x 10 series) "
+                 f"{', '.join(f'{t:.1f}' for t in check_times)} s; its refinement "
                  f"design {', '.join(f'{t:.0f}' for t in local_times)} s (simulated once, "
                  f"cached as a job); the 1-D grid fit of A alone on the first cohort (15 A x "
                  f"20 seeds, 200 bootstraps) {t_grid:.1f} s in the same run")
