@@ -10,15 +10,20 @@ shared fit on its emulators (round 1, the reported one), each with the shared fi
 sampler (``fit_shared_walkers``, ``_steps``, ``_burn``). Per cohort and parameter
 (gamma, r0n/C, B, the six A): the median, the 95 % interval, whether it holds the truth
 and the z-score (log median - log truth) / (log interval width / 3.92) (B on its own
-scale).
+scale); per cohort and condition, the reported fit's predictive p simulated as the
+pipeline's fit_shared runs it (fit_predictive_draws joint draws).
 
 The verdict rule (written in docs/method.md §4.4 before the run): pooled over the nine
 parameters, the Wilson 95 % interval of the coverage overlaps [0.93, 0.97], and for
-gamma and r0n/C the SD of the z-scores has a 95 % chi-square interval that contains 1.
+gamma and r0n/C the SD of the z-scores has a 95 % chi-square interval that contains 1;
+and the simulated predictive check rejects its own model at most at its level: the
+Wilson 95 % interval of the share of the cohorts' condition p-values below 0.05 reaches
+down to 0.05 or below.
 
 Writes results/model/shared_calibration.tsv (one row per cohort, round and parameter,
-stamped with the settings hash and commit) and results/model/shared_calibration.md. Run:
-``make calibrate-shared`` (about 4-5 minutes a cohort on 2 cores, 92 min in all at a6adcf8).
+stamped with the settings hash and commit), results/model/shared_predictive.tsv (one row
+per cohort and condition, stamped alike) and results/model/shared_calibration.md. Run:
+``make calibrate-shared`` (about 3-5 minutes a cohort on 2 cores, 92 min in all at a6adcf8).
 """
 
 from __future__ import annotations
@@ -38,6 +43,7 @@ from gaitfractal.estimators.stats import wilson_interval
 from gaitfractal.fit._emulator import design_points, simulate_design
 from gaitfractal.fit._engine import fit_from_design, local_design
 from gaitfractal.fit._posterior import condition_stats
+from gaitfractal.fit._predictive import PREDICTIVE_ALPHA
 from gaitfractal.fit._shared import (
     CANDIDATE_THIN,
     condition_emulator,
@@ -45,6 +51,7 @@ from gaitfractal.fit._shared import (
     shared_emulators,
     shared_r0,
     shared_refinement,
+    shared_simulated_check,
     shared_start,
 )
 from gaitfractal.io import settings_hash, write_table, write_text
@@ -67,6 +74,8 @@ ENGINE = EngineSettings(seed=SEED, length_min=1000.0, length_max=4000.0,
 SHARED = FitSettings().shared_sampler(ENGINE)
 #: ... and its refinement design's sizes (the pipeline's defaults).
 SHARED_DESIGN = FitSettings().shared_design(ENGINE)
+#: ... and its predictive check's draws (the pipeline's default).
+DRAWS = FitSettings().predictive_draws
 OUT = Path("results/model")
 
 
@@ -115,7 +124,25 @@ def _commit() -> str:
         return "unknown"
 
 
-def _summary(rows: pd.DataFrame, K: int, stamp: str, commit: str, seconds: float) -> str:
+def _predictive_lines(pred: pd.DataFrame) -> tuple[list[str], bool]:
+    """The simulated check's share of p below PREDICTIVE_ALPHA over the cohorts'
+    conditions (and over cohorts, any condition), and whether it meets the rule."""
+    low = pred["predictive_p"] < PREDICTIVE_ALPHA
+    n, c = len(pred), int(low.sum())
+    lo, hi = wilson_interval(c, n)
+    any_low = low.groupby(pred["cohort"]).any()
+    a_lo, a_hi = wilson_interval(int(any_low.sum()), len(any_low))
+    simulated = int((pred["predictive"] == "simulated").sum())
+    return ([f"Simulated predictive check of the reported fit ({simulated} of {n} p-values "
+             f"simulated): p < {PREDICTIVE_ALPHA:g} in {c}/{n} conditions = {c / n:.2f} "
+             f"[{lo:.2f}, {hi:.2f}] (the six of a cohort share its draws, so the interval is "
+             f"too narrow); cohorts where the headline would say that the model does not fit "
+             f"some condition: {int(any_low.sum())}/{len(any_low)} = {any_low.mean():.2f} "
+             f"[{a_lo:.2f}, {a_hi:.2f}]."], lo <= PREDICTIVE_ALPHA)
+
+
+def _summary(rows: pd.DataFrame, K: int, stamp: str, commit: str, seconds: float,
+             pred: pd.DataFrame | None = None) -> str:
     lines = [f"Shared-fit calibration: {K} cohorts of the paper's six conditions (10 subjects "
              "each) at the demo's truth (gamma 0.02, r0n 25, B 50, C 25, the paper's A), "
              f"through the pipeline's path; settings hash {stamp}, commit {commit}; "
@@ -149,9 +176,15 @@ def _summary(rows: pd.DataFrame, K: int, stamp: str, commit: str, seconds: float
     e_lo, e_hi = wilson_interval(int(every.sum()), len(every))
     lines += ["", f"Cohorts with all nine intervals holding their truths (reported round): "
               f"{int(every.sum())}/{len(every)} = {every.mean():.2f} [{e_lo:.2f}, {e_hi:.2f}]."]
-    lines += ["", f"Verdict (docs/method.md §4.4): {'met' if ok else 'not met'}: the pooled "
-              "coverage's Wilson interval must overlap [0.93, 0.97] and the SD of z for gamma "
-              "and r0n/C must have a 95 % interval containing 1."]
+    rule = ("the pooled coverage's Wilson interval must overlap [0.93, 0.97] and the SD of z "
+            "for gamma and r0n/C must have a 95 % interval containing 1")
+    if pred is not None:
+        text, level_ok = _predictive_lines(pred)
+        lines += ["", *text]
+        ok = ok and level_ok
+        rule += (f", and the Wilson interval of the share of p < {PREDICTIVE_ALPHA:g} must "
+                 f"reach down to {PREDICTIVE_ALPHA:g}")
+    lines += ["", f"Verdict (docs/method.md §4.4): {'met' if ok else 'not met'}: {rule}."]
     return "\n".join(lines) + "\n"
 
 
@@ -169,8 +202,16 @@ def _resummarise() -> int:
         raise SystemExit(f"error: no run time in {OUT / 'shared_calibration.md'}; rerun "
                          "make calibrate-shared.")
     stamp = stamps.iloc[0]
+    pred = None
+    if (OUT / "shared_predictive.tsv").exists():
+        pred = pd.read_csv(OUT / "shared_predictive.tsv", sep="\t")
+        other = pred[["settings_hash", "commit"]].drop_duplicates()
+        if len(other) != 1 or not (other.iloc[0] == stamp).all():
+            raise SystemExit(f"error: {OUT / 'shared_predictive.tsv'} is stamped otherwise "
+                             f"than {OUT / 'shared_calibration.tsv'}; rerun "
+                             "make calibrate-shared.")
     text = _summary(rows, rows["cohort"].nunique(), str(stamp["settings_hash"]),
-                    str(stamp["commit"]), 60.0 * int(minutes.group(1)))
+                    str(stamp["commit"]), 60.0 * int(minutes.group(1)), pred)
     write_text(OUT / "shared_calibration.md", text)
     print(text)
     return 0
@@ -197,6 +238,7 @@ def main(argv: list[str] | None = None) -> int:
     truth = {"gamma": base.gamma, "r0n/C": base.r0n / base.C, "B": base.B,
              **{f"A[{_label(p, m)}]": A for (p, m), A in PAPER_A.items()}}
     rows: list[dict] = []
+    pred_rows: list[dict] = []
     for k in range(args.cohorts):
         conds = _cohort(base, k, simulate)
         ems, medians = [], []
@@ -215,7 +257,12 @@ def main(argv: list[str] | None = None) -> int:
         final = fit_shared(conds, refined, SHARED, f0n=base.f0n, start=first.start(),
                            key=12_000, regions=regions,
                            candidates=first.posterior.samples[::CANDIDATE_THIN])
+        final = shared_simulated_check(final, conds, simulate, n_draws=DRAWS, seed=SEED,
+                                       key=13_000)
         rows += _rows(first, truth, k, 0) + _rows(final, truth, k, 1)
+        pred_rows += [{"cohort": k, "condition": c.label, "predictive_p": final.predictive_p[
+                           c.label], "predictive_p_emulator": final.predictive_p_emulator[
+                           c.label], "predictive": final.predictive} for c in conds]
         last = pd.DataFrame(rows[-len(truth):])
         print(f"cohort {k}: " + ", ".join(f"{r.param} {r.median:.3g} [{r.low:.3g}, {r.high:.3g}]"
                                           for r in last.itertuples()
@@ -226,12 +273,14 @@ def main(argv: list[str] | None = None) -> int:
     stamp = settings_hash({"engine": repr(ENGINE), "sampler": repr(SHARED),
                            "shared_design": repr(SHARED_DESIGN), "model": repr(base),
                            "analysis": repr(analysis), "cleaning": repr(cleaning),
-                           "cohorts": args.cohorts, "seed": SEED})
+                           "cohorts": args.cohorts, "seed": SEED, "predictive_draws": DRAWS})
     commit = _commit()
     out = pd.DataFrame(rows).assign(settings_hash=stamp, commit=commit)
     OUT.mkdir(parents=True, exist_ok=True)
+    pred = pd.DataFrame(pred_rows).assign(settings_hash=stamp, commit=commit)
     write_table(out, OUT / "shared_calibration.tsv")
-    text = _summary(out, args.cohorts, stamp, commit, seconds)
+    write_table(pred, OUT / "shared_predictive.tsv")
+    text = _summary(out, args.cohorts, stamp, commit, seconds, pred)
     write_text(OUT / "shared_calibration.md", text)
     print(text)
     return 0
