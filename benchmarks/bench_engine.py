@@ -70,6 +70,8 @@ ENGINE = EngineSettings(seed=SEED, length_min=BOUNDS["n_strides"][0],
                         f0_max=BOUNDS["f0"][1])
 #: ... and the shared fit's sampler (the pipeline's defaults).
 SHARED = FitSettings().shared_sampler(ENGINE)
+#: ... and the predictive checks' draws (the pipeline's default).
+DRAWS = FitSettings().predictive_draws
 #: ... and its refinement design's sizes (the pipeline's defaults).
 SHARED_DESIGN = FitSettings().shared_design(ENGINE)
 
@@ -136,7 +138,7 @@ def _shared(table, simulate, analysis, cleaning, base, n_jobs) -> str:
                      regions=regions, candidates=first.posterior.samples[::CANDIDATE_THIN])
     t_final = time.perf_counter() - t0
     t0 = time.perf_counter()
-    fit = shared_simulated_check(fit, conds, simulate, n_draws=FitSettings().predictive_draws,
+    fit = shared_simulated_check(fit, conds, simulate, n_draws=DRAWS,
                                  seed=SEED, key=13_000)
     t_check = time.perf_counter() - t0
     p_min = min(fit.predictive_p.values())
@@ -156,7 +158,7 @@ def _shared(table, simulate, analysis, cleaning, base, n_jobs) -> str:
             f"conditions, 10 subjects each at the model's defaults: the first fit "
             f"{t_first:.1f} s and the reported one {t_final:.1f} s once the designs exist "
             f"(target 2 min), its predictive check simulated at "
-            f"{FitSettings().predictive_draws} joint draws {t_check:.0f} s (smallest of the "
+            f"{DRAWS} joint draws {t_check:.0f} s (smallest of the "
             f"six p-values {p_min:.2f}), the shared refinement design {t_refine:.0f} s and "
             f"the six "
             f"conditions' own {t_local:.0f} s; "
@@ -190,7 +192,6 @@ def main(argv: list[str] | None = None) -> int:
              f"({t_design / args.points * 1e3:.0f} ms a point with {args.n_jobs} worker(s)); "
              f"{int((~table.ok).sum())} points failed or degenerate"]
     hits, times, local_times, errors, check_times = [], [], [], [], []
-    draws = FitSettings().predictive_draws
     for k, truth in enumerate(TRUTHS):
         obs = _cohort(truth, k, simulate)
         cond = condition_stats(f"truth {k}", obs[list(ENGINE_STATS)].to_numpy(),
@@ -204,7 +205,7 @@ def main(argv: list[str] | None = None) -> int:
         times.append(dt)
         local_times.append(t_local)
         t0 = time.perf_counter()
-        fit = simulated_checks([(fit, cond, 10 * k)], simulate, n_draws=draws, seed=SEED)[0]
+        fit = simulated_checks([(fit, cond, 10 * k)], simulate, n_draws=DRAWS, seed=SEED)[0]
         t_check = time.perf_counter() - t0
         check_times.append(t_check)
         s = fit.summary.set_index("param")
@@ -249,7 +250,7 @@ def main(argv: list[str] | None = None) -> int:
           f"[{res.A_low:.3g}, {res.A_high:.3g}]")
     items.append(f"seconds per engine fit of 4 parameters once the designs exist: "
                  f"{', '.join(f'{t:.1f}' for t in times)} (target 10 s), and its predictive "
-                 f"check simulated at {draws} posterior draws ({draws} x 10 series) "
+                 f"check simulated at {DRAWS} posterior draws ({DRAWS} x 10 series) "
                  f"{', '.join(f'{t:.1f}' for t in check_times)} s; its refinement "
                  f"design {', '.join(f'{t:.0f}' for t in local_times)} s (simulated once, "
                  f"cached as a job); the 1-D grid fit of A alone on the first cohort (15 A x "
