@@ -13,6 +13,8 @@ from gaitfractal.model import (
     SCPGParams,
     ar1_chain,
     inner_frequencies,
+    paired_batch,
+    paired_series,
     paper_params,
     random_walk_indices,
     reference_stride_intervals,
@@ -216,6 +218,50 @@ def test_a_batch_whose_oscillators_stall_gives_none_for_those_alone():
     batch = simulate_batch(freqs, params, lanes=2)
     assert batch[0] is None and alone[0] is None
     assert alone[1] is not None and alone[1].tobytes() == batch[1].tobytes()
+
+
+def _paired_one_by_one(base, A, lengths, rng, strict=True):
+    # the pairing as it was before the batch: one frequency draw, then each walk alone
+    freqs = inner_frequencies(base, max(lengths.values()) + base.transient, rng)
+    return {w: (simulate_from_frequencies if strict else _alone)(
+        freqs[:lengths[w] + base.transient], dataclasses.replace(base, A=a))
+        for w, a in A.items()}
+
+
+def test_paired_runs_in_one_batch_get_the_bytes_of_each_walk_alone():
+    # runs of several paces, two of them drawing from one generator (so the order of the
+    # draws matters), and one whose metronome walk stalls (at rest, undriven): None
+    # there, as alone
+    def make_runs():
+        shared = np.random.default_rng(3)
+        runs = []
+        for k, pace in enumerate(["slow", "normal", "fast", "normal"]):
+            base = dataclasses.replace(paper_params(pace, False), transient=20 + k,
+                                       x_init=0.0, v_init=0.0)
+            A = {"free": PAPER_A[(pace, False)], "metronome": PAPER_A[(pace, True)]}
+            runs.append((base, A, {"free": 300 + 50 * k, "metronome": 150},
+                         shared if k % 2 else np.random.default_rng(k)))
+        runs.append((runs[0][0], {"free": 1.0, "metronome": 0.0},
+                     {"free": 50, "metronome": 40}, np.random.default_rng(9)))
+        return runs
+
+    batch = paired_batch(make_runs(), strict=False)
+    alone = [_paired_one_by_one(*run, strict=False) for run in make_runs()]
+    assert alone[4]["metronome"] is None and alone[4]["free"] is not None
+    for b, a in zip(batch, alone, strict=True):
+        assert list(b) == list(a)
+        for w in a:
+            assert (a[w] is None and b[w] is None) or a[w].tobytes() == b[w].tobytes()
+    # strict: the failing walk raises, as alone; paired_series is a batch of one run
+    with pytest.raises((ValueError, RuntimeError)):
+        paired_batch(make_runs()[4:])
+    with pytest.raises((ValueError, RuntimeError)):
+        _paired_one_by_one(*make_runs()[4])
+    one = paired_series(*make_runs()[2])
+    assert all(one[w].tobytes() == batch[2][w].tobytes() for w in one)
+    with pytest.raises(ValueError, match="must name the same walks"):
+        paired_batch([(paper_params("slow", False), {"free": 1.0}, {"metronome": 10},
+                       np.random.default_rng(0))])
 
 
 def test_a_batch_needs_one_oscillator_and_valid_lanes():

@@ -25,7 +25,7 @@ from gaitfractal.fit._constants import _DEFAULTS, check_stats
 from gaitfractal.fit._curve import at_boundary, curve_from, interval, model_variance, table_arrays
 from gaitfractal.fit._results import PaperModelFit
 from gaitfractal.fit._table import check_grid, check_lengths, run_jobs, series_statistics
-from gaitfractal.model import paired_series, paper_params
+from gaitfractal.model import paired_batch, paper_params
 from gaitfractal.paper import PAPER_A, PAPER_LENGTHS, figures_of
 from gaitfractal.settings import AnalysisSettings, CleaningSettings, FitSettings, ModelSettings
 
@@ -39,7 +39,7 @@ PAPER_MODEL_LENGTHS: dict[str, tuple[int, int]] = {
 
 def _paper_rows(job: tuple) -> list[dict[str, Any]]:
     seed, gammas, readings, paces, lengths, base, analysis, cleaning = job
-    rows = []
+    runs, keys = [], []
     for std in readings:
         for gamma in gammas:
             for pace in paces:
@@ -47,15 +47,21 @@ def _paper_rows(job: tuple) -> list[dict[str, Any]]:
                 p = paper_params(pace, False, **{**base, "gamma": float(gamma),
                                                  "standardize": bool(std)})
                 amplitudes = {walk: PAPER_A[(pace, is_metronome(walk))] for walk in WALKS}
-                walks = paired_series(p, amplitudes, {"free": n_free, "metronome": n_met},
-                                      np.random.default_rng(seed), strict=False)
-                for walk, x in walks.items():
-                    stats, ok = series_statistics(x, analysis, cleaning)
-                    rows.append({"standardize": bool(std), "gamma": float(gamma), "seed": seed,
-                                 "pace": pace, "metronome": is_metronome(walk),
-                                 "A": amplitudes[walk], "f0": p.f0,
-                                 "n_strides": n_free if walk == "free" else n_met,
-                                 **stats, "ok": ok})
+                # a fresh generator per run: the same draws for every gamma and reading
+                runs.append((p, amplitudes, {"free": n_free, "metronome": n_met},
+                             np.random.default_rng(seed)))
+                keys.append((std, gamma, pace, p.f0, n_free, n_met))
+    rows = []
+    # every walk of the seed in one call of the integrator (the same strides as one by one)
+    for (std, gamma, pace, f0, n_free, n_met), (_, amplitudes, _, _), walks in zip(
+            keys, runs, paired_batch(runs, strict=False), strict=True):
+        for walk, x in walks.items():
+            stats, ok = series_statistics(x, analysis, cleaning)
+            rows.append({"standardize": bool(std), "gamma": float(gamma), "seed": seed,
+                         "pace": pace, "metronome": is_metronome(walk),
+                         "A": amplitudes[walk], "f0": f0,
+                         "n_strides": n_free if walk == "free" else n_met,
+                         **stats, "ok": ok})
     return rows
 
 

@@ -10,7 +10,7 @@
   with located zero crossings in ``model._vdp``), and the adaptive
   DOP853 reference :func:`reference_stride_intervals`;
 - paired free/metronome realisations sharing a frequency series and their ensembles:
-  :func:`paired_series`, :func:`paired_ensemble`, :func:`ensemble_setup`;
+  :func:`paired_series`, :func:`paired_batch`, :func:`paired_ensemble`, :func:`ensemble_setup`;
 - the synthetic stand-in cohort of ``make demo``: :func:`cohort_truth`,
   :func:`simulate_cohort`, :func:`render_two_column`, :func:`synthetic_file` (the
   multifractal random walk of the multifractality check is
@@ -34,7 +34,7 @@ _HOMES = {
     "._chain": ("ar1_chain", "inner_frequencies", "random_walk_indices"),
     "._oscillator": ("LANES", "simulate", "simulate_batch", "simulate_from_frequencies",
                      "vdp_stride_intervals"),
-    "._ensemble": ("ensemble_setup", "paired_ensemble", "paired_series"),
+    "._ensemble": ("ensemble_setup", "paired_batch", "paired_ensemble", "paired_series"),
     ".reference": ("reference_stride_intervals",),
     ".synthetic": (
         "cohort_truth", "render_two_column", "simulate_cohort", "synthetic_file",

@@ -3,7 +3,8 @@
 
 The paper's metronome runs reuse the free runs' frequency series with a larger A:
 :func:`paired_series` draws the frequencies once and drives each walk type with its own
-A; :func:`paired_ensemble` does so per seed, and :func:`ensemble_setup` gives one pace's
+A; :func:`paired_batch` does so for many runs in one call of the integrator,
+:func:`paired_ensemble` per seed, and :func:`ensemble_setup` gives one pace's
 parameters and amplitudes (the paper's, or fitted ones).
 """
 
@@ -18,11 +19,11 @@ from numpy.typing import NDArray
 
 from gaitfractal.conditions import WALKS, Condition, check_pace, is_metronome
 from gaitfractal.model._chain import inner_frequencies
-from gaitfractal.model._oscillator import simulate_from_frequencies
+from gaitfractal.model._oscillator import simulate_batch, simulate_from_frequencies
 from gaitfractal.model.scpg import SCPGParams, paper_params
 from gaitfractal.paper import PAPER_A
 
-__all__ = ["ensemble_setup", "paired_ensemble", "paired_series"]
+__all__ = ["ensemble_setup", "paired_batch", "paired_ensemble", "paired_series"]
 
 
 def paired_series(
@@ -66,21 +67,58 @@ def paired_series(
     >>> [x.size for x in out.values()]
     [200, 100]
     """
-    if set(A) != set(lengths):
-        raise ValueError(f"A and lengths must name the same walks, got {sorted(A)} and "
-                         f"{sorted(lengths)}")
-    n_max = max(int(n) for n in lengths.values())
-    freqs = inner_frequencies(base, n_max + base.transient, rng)
-    out: dict[str, NDArray[np.float64] | None] = {}
-    for walk, a in A.items():
-        params = dataclasses.replace(base, A=float(a))
-        try:
-            out[walk] = simulate_from_frequencies(
-                freqs[: int(lengths[walk]) + base.transient], params)
-        except (ValueError, RuntimeError):
-            if strict:
-                raise
-            out[walk] = None
+    return paired_batch([(base, A, lengths, rng)], strict=strict)[0]
+
+
+def paired_batch(
+    runs: Sequence[tuple[SCPGParams, Mapping[str, float], Mapping[str, int],
+                         np.random.Generator]],
+    *,
+    strict: bool = True,
+) -> list[dict[str, NDArray[np.float64] | None]]:
+    """:func:`paired_series` of many runs, their walks integrated in one batch.
+
+    Each run ``(base, A, lengths, rng)`` draws its inner frequencies from its ``rng`` in
+    the order of ``runs``, exactly as :func:`paired_series` would; then every walk of
+    every run goes through one :func:`~gaitfractal.model.simulate_batch` call (the
+    integrator advances several series side by side), so each walk's strides equal those
+    of :func:`simulate_from_frequencies` to the last bit. The runs must share mu, p, dt
+    and the initial state.
+
+    Returns
+    -------
+    list of dict walk -> NDArray[float64] or None
+        Per run, as :func:`paired_series` returns; with ``strict`` a failing walk raises
+        the error :func:`simulate_from_frequencies` gives it.
+
+    Examples
+    --------
+    >>> prm = paper_params("normal", False)
+    >>> runs = [(prm, {"free": 1.0, "metronome": 4.0}, {"free": 200, "metronome": 100},
+    ...          np.random.default_rng(k)) for k in range(2)]
+    >>> batch = paired_batch(runs)
+    >>> one = paired_series(*runs[0][:3], np.random.default_rng(0))
+    >>> all(np.array_equal(batch[0][w], one[w]) for w in one)
+    True
+    """
+    freqs_of: list[NDArray[np.float64]] = []
+    walks: list[tuple[int, str, NDArray[np.float64], SCPGParams]] = []
+    for r, (base, A, lengths, rng) in enumerate(runs):
+        if set(A) != set(lengths):
+            raise ValueError(f"A and lengths must name the same walks, got {sorted(A)} and "
+                             f"{sorted(lengths)}")
+        n_max = max(int(n) for n in lengths.values())
+        freqs = inner_frequencies(base, n_max + base.transient, rng)
+        freqs_of.append(freqs)
+        walks.extend((r, walk, freqs[: int(lengths[walk]) + base.transient],
+                      dataclasses.replace(base, A=float(a))) for walk, a in A.items())
+    strides = simulate_batch([f for _, _, f, _ in walks], [q for _, _, _, q in walks])
+    out: list[dict[str, NDArray[np.float64] | None]] = [{} for _ in runs]
+    for (r, walk, f, q), x in zip(walks, strides, strict=True):
+        if x is None and strict:
+            simulate_from_frequencies(f, q)  # raises the walk's own error
+            raise RuntimeError(f"walk {walk!r} of run {r} failed in the batch but not alone")
+        out[r][walk] = x
     return out
 
 
@@ -90,16 +128,17 @@ def paired_ensemble(
     lengths: Mapping[str, int],
     seeds: Sequence[int],
 ) -> dict[tuple[int, str], NDArray[np.float64]]:
-    """:func:`paired_series` for each seed (``numpy.random.default_rng(seed)``).
+    """:func:`paired_series` for each seed (``numpy.random.default_rng(seed)``), all
+    walks in one batch (:func:`paired_batch`).
 
     Returns
     -------
     dict (seed, walk) -> NDArray[float64]
         Stride intervals (s).
     """
+    runs = [(base, A, lengths, np.random.default_rng(seed)) for seed in seeds]
     out = {}
-    for seed in seeds:
-        walks = paired_series(base, A, lengths, np.random.default_rng(seed))
+    for seed, walks in zip(seeds, paired_batch(runs), strict=True):
         out.update({(int(seed), walk): x for walk, x in walks.items()})
     return out
 
