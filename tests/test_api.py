@@ -48,7 +48,7 @@ def test_the_package_loads_no_heavy_module_until_used():
 
 
 def test_a_record_job_imports_neither_http_nor_schema_validation():
-    # what holder_record.py imports: reading a record checks MANIFEST.tsv (data.physionet)
+    # what holder_subject.py imports: reading a record checks MANIFEST.tsv (data.physionet)
     # and the settings load from the config, but nothing is downloaded or validated there
     code = ("import sys, gaitfractal.settings; "
             "from gaitfractal.data import DataError, read_job_record, record_meta; "

@@ -37,7 +37,7 @@ def test_umwdb_like_end_to_end(umwdb_run, tmp_path):
     work = umwdb_run.work
     # the model's outputs were copied in and taken as up to date: none of their jobs ran
     ran = jobs_run(umwdb_run.proc)
-    assert ran["holder_record"] == 12 and ran["fit"] == 1, ran
+    assert ran["holder_subject"] == 2 and ran["fit"] == 1, ran  # one job per subject
     assert not set(ran) & set(MODEL_RULES), ran
     assert ran["scpg_ensemble"] == ran["scpg_holder"] == 3, ran  # the fitted ensembles alone
     tables = work / "results" / "umwdb" / "tables"
@@ -94,14 +94,14 @@ def test_umwdb_like_end_to_end(umwdb_run, tmp_path):
     assert manifest.source_url.str.startswith(umwdb_run.url).all()
 
     # a second run from scratch (of these outputs alone, from the downloaded files) gives
-    # byte-identical tables and figures: the records, a PNG and a PDF, one record's Hölder
+    # byte-identical tables and figures: the records, a PNG and a PDF, one subject's Hölder
     # analysis (with its surrogates), one model ensemble and the paper-model fit. (That the
     # fit's parallel simulations equal the serial ones is tests/fit/test_fit.py's.)
     digests = {p: hashlib.sha256((work / p).read_bytes()).hexdigest()
                for p in ("results/umwdb/tables/strides.tsv", "results/umwdb/tables/records.tsv",
                          "results/umwdb/figures/qc.png", "results/umwdb/figures/qc.pdf",
-                         "results/umwdb/holder/1-slow-free.tsv",
-                         "results/umwdb/holder/summary/2-fast-metronome.tsv",
+                         "results/umwdb/holder/1.tsv",
+                         "results/umwdb/holder/summary/2.tsv",
                          "results/umwdb/scpg/paper/slow.tsv",
                          "results/model/paper_model_fit.tsv")}
     again = tmp_path / "work"
@@ -115,7 +115,7 @@ def test_umwdb_like_end_to_end(umwdb_run, tmp_path):
     assert "Nothing to be done" in proc.stdout + proc.stderr
 
 
-def test_refresh_refetches_what_changed_and_reruns_its_record(umwdb_run, umwdb_copy, server,
+def test_refresh_refetches_what_changed_and_reruns_its_subject(umwdb_run, umwdb_copy, server,
                                                               http_root):
     # the session's run, its database served again by this test's server
     shutil.copytree(umwdb_run.work.parent / "served", http_root, dirs_exist_ok=True)
@@ -133,7 +133,8 @@ def test_refresh_refetches_what_changed_and_reruns_its_record(umwdb_run, umwdb_c
                          "download_retries=2", targets=summary, extra=("-n",))
     assert "Nothing to be done" in proc.stdout + proc.stderr, proc.stdout[-2000:]
 
-    # one upstream file changes: refresh fetches it alone, and only its record reruns
+    # one upstream file changes: refresh fetches it alone, and only its subject's Hölder
+    # job reruns
     summaries = sorted((work / "results" / "umwdb" / "holder" / "summary").glob("*.tsv"))
     before = {p.name: p.stat().st_mtime_ns for p in summaries}
     src = umwdb_server.root / "umwdb" / "1.0.0"
@@ -146,7 +147,7 @@ def test_refresh_refetches_what_changed_and_reruns_its_record(umwdb_run, umwdb_c
     proc = run_snakemake(work, *fixture_config(umwdb_server), targets=summary)
     assert proc.returncode == 0, proc.stderr[-3000:]
     rerun = sorted(p.name for p in summaries if p.stat().st_mtime_ns != before[p.name])
-    assert rerun == ["2-normal-free.tsv"]
+    assert rerun == ["2.tsv"]
 
     # a raw file edited by hand is noticed before it is parsed, with the fix
     raw = work / "data" / "raw" / "umwdb" / "1.0.0" / "data" / "1s.txt"
@@ -295,11 +296,12 @@ def test_plain_snakemake_shows_a_mapping_error_on_the_console(http_root, server,
     assert "data/one-slowish.txt" in out
 
 
-def test_a_mistyped_record_target_names_the_records(umwdb_run, umwdb_copy):
+def test_a_mistyped_subject_target_names_the_subjects(umwdb_run, umwdb_copy):
+    # the Hölder stage's outputs are per subject; a record's name there is not one
     proc = run_snakemake(umwdb_copy, *umwdb_run.config, extra=("-n",),
-                         targets=("results/umwdb/holder/1-slwo-free.tsv",))
+                         targets=("results/umwdb/holder/1-slow-free.tsv",))
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0
-    assert "no record '1-slwo-free' in results/umwdb/tables/records.tsv" in out
-    assert "the records are: 1-slow-free" in out
+    assert "no subject '1-slow-free' in results/umwdb/tables/records.tsv" in out
+    assert "the subjects are: 1, 2" in out
 

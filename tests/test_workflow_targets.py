@@ -102,7 +102,7 @@ def test_fit_shared_target(umwdb_run, umwdb_copy):
     assert proc.returncode == 0, proc.stderr[-3000:]
     ran = jobs_run(proc)
     # switching the shared fit on reruns nothing but the record of the configuration
-    assert ran.get("fit_shared") == 1 and "fit" not in ran and "holder_record" not in ran, ran
+    assert ran.get("fit_shared") == 1 and "fit" not in ran and "holder_subject" not in ran, ran
     assert "engine_design" not in ran and "engine_local" not in ran, ran  # designs reused
     # its own refinement: drawn in one job, simulated in fit_shared_jobs, joined in one
     assert ran.get("engine_shared_points") == 1 and ran.get("engine_shared_local") == 1, ran

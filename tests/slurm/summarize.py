@@ -97,9 +97,8 @@ def main(argv: list[str] | None = None) -> int:
         + f") for {len(bench)} rule jobs; {local_rules} light rule jobs ran on the "
         "submitting host (localrules)",
     ]
-    holder = [j for j in jobs if "holder_record" in j.get("Comment", j.get("JobName", ""))
-              or "holder_holder" in j.get("Comment", j.get("JobName", ""))]
-    lines.append(f"- the Hölder stage (`holder_record`, one job per record) reached SLURM as "
+    holder = [j for j in jobs if "holder_subject" in j.get("Comment", j.get("JobName", ""))]
+    lines.append(f"- the Hölder stage (`holder_subject`, one job per subject) reached SLURM as "
                  f"{len(holder)} jobs")
     if durations:
         lines.append(

@@ -144,6 +144,7 @@ wildcard_constraints:
     pace="|".join(PACES),
     setting="paper|fitted",
     record=r"[^/]+",
+    subject=r"[^/]+",
 
 
 # --- config groups, as rule params (a rule reruns only when its own group changes) -----

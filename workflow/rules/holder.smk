@@ -6,39 +6,42 @@
 # the RSS sampled every second, after it from the rules' benchmark files
 # (logs/benchmarks/, summarised by tests/slurm/resources_table.py). mem_mb = the larger
 # max RSS x 2, rounded up to 100 MB (at least 500); runtime = the longer wall time x 3,
-# rounded up to whole minutes (at least 5). holder_record scales with surrogates_n
-# (holder_runtime in inputs.smk). Its jobs are in no group: on SLURM each record is its
-# own job, so the stage spreads over nodes (a group of them was merged back into one SLURM
-# job by Snakemake after the records checkpoint; docs/cluster.md).
+# rounded up to whole minutes (at least 5). holder_subject scales with surrogates_n and
+# the subject's records (holder_runtime in inputs.smk). Its jobs are in no group: on SLURM
+# each subject is its own job, so the stage spreads over nodes (a group of them was merged
+# back into one SLURM job by Snakemake after the records checkpoint; docs/cluster.md).
 
 
-# Each record is read from its own raw files, verified against MANIFEST.tsv, and cleaned
-# as the records table is: a refresh of one file reruns that record's job alone.
-rule holder_record:
+# One job per subject: each of its records is read from its own raw files, verified
+# against MANIFEST.tsv, cleaned as the records table is, and analysed on its own (its
+# surrogates drawn from its own stream), so the tables do not depend on how records are
+# grouped into jobs; a refresh of one file reruns that subject's job alone. Per subject,
+# not per record: a record's analysis takes about a second, and a job's start (Python and
+# the imports) another; umwdb's 60 records are 10 jobs.
+rule holder_subject:
     input:
-        files=get_record_files,
+        files=get_subject_files,
     output:
-        h="results/{database}/holder/{record}.tsv",
-        summary="results/{database}/holder/summary/{record}.tsv",
+        h="results/{database}/holder/{subject}.tsv",
+        summary="results/{database}/holder/summary/{subject}.tsv",
     log:
-        "logs/holder/{database}-{record}.log",
+        "logs/holder/{database}-{subject}.log",
     benchmark:
-        "logs/benchmarks/holder/{database}-{record}.tsv"
+        "logs/benchmarks/holder/{database}-{subject}.tsv"
     priority: 10
     threads: 1
     resources:
         mem_mb=500,
         runtime=holder_runtime,
     params:
-        meta=get_record_meta,
+        records=get_subject_records,
         root=lambda wildcards: data_root(wildcards.database),
-        fmt=get_record_format,
-        records=RecordSettings.subset(config),
+        record_settings=RecordSettings.subset(config),
         cleaning=CleaningSettings.subset(config),
         analysis=analysis_keys(),
         surrogates=SurrogateSettings.subset(config),
     script:
-        "../scripts/holder_record.py"
+        "../scripts/holder_subject.py"
 
 
 rule holder_summary:

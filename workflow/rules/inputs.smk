@@ -130,10 +130,62 @@ def get_record_meta(wildcards):
     return record_meta(record_row(wildcards))
 
 
+def sheet_format(fmt):
+    """A record's format as the sheet can name it ("" for text: detected again)."""
+    return fmt if fmt in FORMATS and fmt != "text" else ""
+
+
 def get_record_format(wildcards):
     """The record's format as the sheet can name it ("" for text: detected again)."""
-    fmt = record_row(wildcards).format
-    return fmt if fmt in FORMATS and fmt != "text" else ""
+    return sheet_format(record_row(wildcards).format)
+
+
+def subject_ids(wildcards):
+    """The database's subjects, in the records table's order."""
+    return list(dict.fromkeys(get_records_table(wildcards).subject))
+
+
+def subject_rows(wildcards):
+    """The records-table rows of one subject; a subject that is not in it is an error that
+    lists the subjects there are."""
+    records = get_records_table(wildcards)
+    rows = records[records.subject == wildcards.subject]
+    if rows.empty:
+        subjects = subject_ids(wildcards)
+        shown = ", ".join(subjects[:12]) + (", ..." if len(subjects) > 12 else "")
+        raise ValueError(
+            f"no subject {wildcards.subject!r} in results/{wildcards.database}/tables/"
+            f"records.tsv; the subjects are: {shown}"
+        )
+    return rows
+
+
+def get_subject_files(wildcards):
+    """The raw files of one subject's records (a refresh of one file reruns that
+    subject's Hölder job alone)."""
+    root = data_root(wildcards.database)
+    return [
+        f"{root}/{f}"
+        for row in subject_rows(wildcards).itertuples()
+        for f in record_files(row.file, row.format, config["wfdb_annotation"])
+    ]
+
+
+def get_subject_records(wildcards):
+    """Per record of the subject: its id, the files it is read from (relative to the data
+    directory), its sheet format and the columns that travel with its results."""
+    out = []
+    for _, row in subject_rows(wildcards).iterrows():
+        files = record_files(row.file, row.format, config["wfdb_annotation"])
+        out.append(
+            {
+                "record": row.record,
+                "files": list(files),
+                "fmt": sheet_format(row.format),
+                "meta": record_meta(row),
+            }
+        )
+    return out
 
 
 def get_samples_input(wildcards):
@@ -167,17 +219,17 @@ def configured_samples(wildcards):
 
 def get_holder_summaries(wildcards):
     return expand(
-        "results/{database}/holder/summary/{record}.tsv",
+        "results/{database}/holder/summary/{subject}.tsv",
         database=wildcards.database,
-        record=get_records_table(wildcards).record,
+        subject=subject_ids(wildcards),
     )
 
 
 def get_holder_h(wildcards):
     return expand(
-        "results/{database}/holder/{record}.tsv",
+        "results/{database}/holder/{subject}.tsv",
         database=wildcards.database,
-        record=get_records_table(wildcards).record,
+        subject=subject_ids(wildcards),
     )
 
 
@@ -235,16 +287,19 @@ def get_multifractal_inputs(wildcards):
 
 
 # --- cluster resources ------------------------------------------------------------------
-# holder_record's longest job in the demo (default surrogates_n = 100), in seconds; a
-# record's job time grows linearly with surrogates_n (workflow/rules/holder.smk).
+# The longest time one record took in holder_record's per-record jobs in the demo (default
+# surrogates_n = 100), in seconds; a record's time grows linearly with surrogates_n
+# (workflow/rules/holder.smk).
 HOLDER_RECORD_MAX_SECONDS = 43
 
 
 def holder_runtime(wildcards):
-    """Runtime in minutes of one holder_record job at the configured surrogates_n: the
-    demo's longest x 3, scaled by surrogates_n / 100, at least 5."""
+    """Runtime in minutes of one holder_subject job at the configured surrogates_n: the
+    demo's longest record x 3 per record of the subject, scaled by surrogates_n / 100,
+    at least 5."""
     scale = max(1.0, config["surrogates_n"] / 100)
-    return max(5, math.ceil(3 * HOLDER_RECORD_MAX_SECONDS * scale / 60))
+    n = len(subject_rows(wildcards))
+    return max(5, math.ceil(3 * HOLDER_RECORD_MAX_SECONDS * n * scale / 60))
 
 
 def engine_by(wildcards):

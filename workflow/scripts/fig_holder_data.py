@@ -3,6 +3,7 @@
 import sys
 from typing import TYPE_CHECKING
 
+from gaitfractal.data import holder_by_record
 from gaitfractal.estimators import condition_histograms
 from gaitfractal.figures import holder_histogram_figure, save_figure
 from gaitfractal.io import read_table
@@ -16,7 +17,7 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 figure = FIGURES[int(snakemake.wildcards.n)]
 records = read_table(snakemake.input.records)
 chosen = read_table(snakemake.input.subject).iloc[0]
-h = {t.record.iloc[0]: t.h.to_numpy() for t in map(read_table, snakemake.input.h) if len(t)}
+h = holder_by_record(map(read_table, snakemake.input.h))
 subject = None if figure.cohort else chosen.subject
 panels = condition_histograms(h, records, metronome=figure.metronome, subject=subject,
                               bin_width=snakemake.params.bin_width)

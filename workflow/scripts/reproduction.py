@@ -4,6 +4,7 @@ import sys
 from typing import TYPE_CHECKING
 
 from gaitfractal import rng as streams
+from gaitfractal.data import holder_by_record
 from gaitfractal.estimators import reproduced_values
 from gaitfractal.io import read_table, write_table
 from gaitfractal.report import reproduction_table
@@ -16,7 +17,7 @@ sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: SIM115
 
 inp = snakemake.input
 fit = FitSettings.from_config(snakemake.params.fit)
-h = {t.record.iloc[0]: t.h.to_numpy() for t in map(read_table, inp.h) if len(t)}
+h = holder_by_record(map(read_table, inp.h))
 chosen = read_table(inp.subject)
 values, joint = reproduced_values(
     h, read_table(inp.records), read_table(inp.summary), chosen.subject[0],

@@ -7,7 +7,7 @@ database; :func:`gaitfractal.report.qc.qc_report` renders what the cleaning remo
 from __future__ import annotations
 
 import hashlib
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -38,7 +38,7 @@ from gaitfractal.settings import CleaningSettings, RecordSettings, SampleSetting
 from gaitfractal.vocabulary import MAPPING_CHECKS
 
 __all__ = ["RECORD_COLUMNS", "RECORD_META", "build_tables", "check_record_files",
-           "data_stamp", "design_bands", "expected_for",
+           "data_stamp", "design_bands", "expected_for", "holder_by_record",
            "pattern_for", "read_clean_record", "read_job_record", "record_covariates",
            "record_meta", "record_series", "sheet_for", "verify_files"]
 
@@ -84,6 +84,25 @@ def pattern_for(database: str, settings: RecordSettings) -> str:
 def expected_for(database: str, settings: RecordSettings) -> int:
     """The number of records expected: the configured one, or the preset's."""
     return settings.expected_records or int(preset(database)["expected_records"])
+
+
+def holder_by_record(tables: Iterable[pd.DataFrame]) -> dict[str, NDArray[np.float64]]:
+    """Each record's local Hölder exponents from the Hölder stage's tables (columns
+    record, position, h; one table per job, each holding one or more records), in the
+    order the records appear; a record without exponents has no rows, and no entry.
+
+    Examples
+    --------
+    >>> t = pd.DataFrame({"record": ["a", "a", "b"], "position": [3, 4, 3],
+    ...                   "h": [0.1, 0.2, 0.3]})
+    >>> {k: v.tolist() for k, v in holder_by_record([t, t.iloc[:0]]).items()}
+    {'a': [0.1, 0.2], 'b': [0.3]}
+    """
+    out: dict[str, NDArray[np.float64]] = {}
+    for table in tables:
+        for record, rows in table.groupby("record", sort=False):
+            out[str(record)] = rows["h"].to_numpy(float)
+    return out
 
 
 def record_series(strides: pd.DataFrame, record: str, *, kept_only: bool = True) -> NDArray:
