@@ -32,7 +32,7 @@ TIMINGS := results/timings
 T0      := t0=$$(date +%s)
 TSAVE    = rc=$$?; mkdir -p $(TIMINGS); [ $$rc -ne 0 ] || echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/$(or $(TNAME),$@).s; exit $$rc
 
-.PHONY: all help reproduce demo demo-study calibrate calibrate-shared test test-slurm bench levels report refresh readme config lint lock clean
+.PHONY: all help reproduce demo demo-study calibrate calibrate-shared calibrate-shared-f0n test test-slurm bench levels report refresh readme config lint lock clean
 
 all: reproduce
 
@@ -124,10 +124,12 @@ readme: $(STAMP)
 	  $(PASTE) $(RESULTS_MD) results/model/calibration/calibration.md --block calibration; fi
 	@if [ -f results/model/shared_calibration.md ]; then \
 	  $(PASTE) $(RESULTS_MD) results/model/shared_calibration.md --block shared_calibration; fi
+	@if [ -f results/model/shared_calibration_f0n.md ]; then \
+	  $(PASTE) $(RESULTS_MD) results/model/shared_calibration_f0n.md --block shared_calibration_f0n; fi
 	@if [ -f results/synthetic/shared_study.md ]; then \
 	  $(PASTE) $(RESULTS_MD) results/synthetic/shared_study.md --block shared_study; fi
 	@mkdir -p $(TIMINGS); { echo "Wall times of the last runs in this clone ($$(nproc) cores):"; \
-	  for f in install test demo calibrate calibrate-shared test-slurm $$(cd $(TIMINGS) && ls reproduce-*.s 2>/dev/null | sed 's/[.]s$$//'); do \
+	  for f in install test demo calibrate calibrate-shared calibrate-shared-f0n test-slurm $$(cd $(TIMINGS) && ls reproduce-*.s 2>/dev/null | sed 's/[.]s$$//'); do \
 	  [ -f $(TIMINGS)/$$f.s ] && awk -v t=$$f '{d = t; sub(/^reproduce-/, "", d); \
 	  name = t == "install" ? "venv install" : t ~ /^reproduce-/ ? "make reproduce (database " d ")" : "make " t; \
 	  printf "- %s: %d min %02d s\n", name, $$1 / 60, $$1 % 60}' $(TIMINGS)/$$f.s; done; \
@@ -160,6 +162,12 @@ demo-study: $(STAMP)
 calibrate-shared: TNAME = calibrate-shared
 calibrate-shared: $(STAMP)
 	@$(T0); $(JOBENV) $(BIN)/python benchmarks/study_shared.py; $(TSAVE)
+
+## The shared fit under a reading it does not assume, f0n elsewhere (8 cohorts whose r0 law
+## centres on a 1.2 s normal stride; results/model/shared_calibration_f0n.md, about 40 min)
+calibrate-shared-f0n: TNAME = calibrate-shared-f0n
+calibrate-shared-f0n: $(STAMP)
+	@$(T0); $(JOBENV) $(BIN)/python benchmarks/study_shared.py --f0n-truth 0.833333 --cohorts 8; $(TSAVE)
 
 ## The level and power of every test the pipeline prints (results/levels.md, about 2 min)
 levels: $(STAMP)

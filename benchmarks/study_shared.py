@@ -24,6 +24,14 @@ Writes results/model/shared_calibration.tsv (one row per cohort, round and param
 stamped with the settings hash and commit), results/model/shared_predictive.tsv (one row
 per cohort and condition, stamped alike) and results/model/shared_calibration.md. Run:
 ``make calibrate-shared`` (about 3-5 minutes a cohort on 2 cores, 92 min in all at a6adcf8).
+
+``--f0n-truth HZ`` runs the variant the fit does not assume, f0n elsewhere: the cohorts'
+r0 per pace follow the law around f0n = HZ while the fit assumes the paper's 1/1.1 Hz, so
+no (r0n, B) of the fit reproduces them. Only the six A and gamma have a truth there; the
+rule (method.md §4.4) is that the six A's coverage is at least 0.85; the predictive
+check's share of p < 0.05 is reported (its power), not judged. Its files are
+``shared_calibration_f0n.{tsv,md}`` and ``shared_predictive_f0n.tsv``
+(``make calibrate-shared-f0n``).
 """
 
 from __future__ import annotations
@@ -77,20 +85,25 @@ SHARED_DESIGN = FitSettings().shared_design(ENGINE)
 #: ... and its predictive check's draws (the pipeline's default).
 DRAWS = FitSettings().predictive_draws
 OUT = Path("results/model")
+#: The variant's floor on the six A's coverage (the per-condition variants' floor,
+#: ``calibration_variant_floor``; method.md §4.4).
+VARIANT_FLOOR = 0.85
 
 
 def _label(pace: str, metronome: bool) -> str:
     return f"{pace}-{'metronome' if metronome else 'free'}"
 
 
-def _cohort(base: SCPGParams, k: int, simulate) -> list:
-    """The six conditions of cohort ``k`` (its own seeds) as the engine's statistics."""
+def _cohort(base: SCPGParams, k: int, simulate, f0n: float | None = None) -> list:
+    """The six conditions of cohort ``k`` (its own seeds) as the engine's statistics;
+    their r0 from the law around ``f0n`` (default: the model's)."""
+    f0n = base.f0n if f0n is None else f0n
     out = []
     for i, ((pace, met), A) in enumerate(PAPER_A.items()):
         f0 = PACE_F0[pace]
         rng = np.random.default_rng([SEED, k, i])
         pts = pd.DataFrame([{"A": A, "gamma": base.gamma,
-                             "r0": shared_r0(base.r0n, base.B, f0, base.f0n), "C": base.C,
+                             "r0": shared_r0(base.r0n, base.B, f0, f0n), "C": base.C,
                              "n_strides": int(rng.integers(*LENGTHS)), "f0": f0}
                             for _ in range(10)])
         pts["seed"] = rng.integers(2 ** 32, size=10)
@@ -188,31 +201,80 @@ def _summary(rows: pd.DataFrame, K: int, stamp: str, commit: str, seconds: float
     return "\n".join(lines) + "\n"
 
 
-def _resummarise() -> int:
-    """Rewrite shared_calibration.md from the stored table (one settings hash and commit
-    required); the run's duration is read back from the old summary."""
-    rows = pd.read_csv(OUT / "shared_calibration.tsv", sep="\t")
+def _variant_summary(rows: pd.DataFrame, K: int, stamp: str, commit: str, seconds: float,
+                     pred: pd.DataFrame, f0n_truth: float, f0n_fit: float) -> str:
+    """The f0n-elsewhere variant: the coverage of gamma and the six A per round, the six
+    A's by condition, the rule on the reported six A's, the predictive check's share."""
+    lines = [f"Shared-fit calibration, variant f0n elsewhere: {K} cohorts of the paper's six "
+             f"conditions (10 subjects each) whose r0 per pace follows the law around f0n = "
+             f"{f0n_truth:.4g} Hz, fitted assuming f0n = {f0n_fit:.4g} Hz (gamma 0.02, "
+             "r0n 25, B 50, C 25, the paper's A); r0n, B and C have no truth in the fit's "
+             f"terms; settings hash {stamp}, commit {commit}; {seconds / 60:.0f} min on 2 "
+             "cores.", ""]
+    lines += ["| round | parameter | coverage of the 95 % interval [Wilson] | mean z |",
+              "|---|---|---|---|"]
+    ok = False
+    for rnd, g in rows.groupby("round"):
+        name = {0: "first (conditions' emulators)", 1: "reported (refined)"}[rnd]
+        for p, d in (("gamma", g[g.param == "gamma"]), ("six A", g[g.param.str.startswith("A[")])):
+            n, c = len(d), int(d.covered.sum())
+            lo, hi = wilson_interval(c, n)
+            lines.append(f"| {name} | {p} | {c}/{n} = {c / n:.2f} [{lo:.2f}, {hi:.2f}] | "
+                         f"{d.z.mean():+.2f} |")
+            if rnd == 1 and p == "six A":
+                ok = c / n >= VARIANT_FLOOR
+    final = rows[(rows["round"] == 1) & rows.param.str.startswith("A[")]
+    by = final.groupby("param", sort=False)["covered"].agg(["sum", "count"])
+    lines += ["", "Reported round, A by condition: " + ", ".join(
+        f"{p[2:-1]} {int(r['sum'])}/{int(r['count'])}" for p, r in by.iterrows()) + "."]
+    low = pred["predictive_p"] < PREDICTIVE_ALPHA
+    c, n = int(low.sum()), len(pred)
+    lo, hi = wilson_interval(c, n)
+    lines += ["", f"Simulated predictive check of the reported fit (its power against this "
+              f"reading; reported, not judged): p < {PREDICTIVE_ALPHA:g} in {c}/{n} conditions "
+              f"= {c / n:.2f} [{lo:.2f}, {hi:.2f}]."]
+    lines += ["", f"Verdict (docs/method.md §4.4): {'met' if ok else 'not met'}: the six A's "
+              f"coverage must be at least {VARIANT_FLOOR:g}."]
+    return "\n".join(lines) + "\n"
+
+
+def _files(variant: bool) -> tuple[Path, Path, Path]:
+    """The rows, the predictive p-values and the summary (of the f0n variant if asked)."""
+    tag = "_f0n" if variant else ""
+    return (OUT / f"shared_calibration{tag}.tsv", OUT / f"shared_predictive{tag}.tsv",
+            OUT / f"shared_calibration{tag}.md")
+
+
+def _resummarise(f0n_truth: float | None) -> int:
+    """Rewrite the summary from the stored tables (one settings hash and commit required);
+    the run's duration is read back from the old summary."""
+    rows_path, pred_path, md_path = _files(f0n_truth is not None)
+    rows = pd.read_csv(rows_path, sep="\t")
     stamps = rows[["settings_hash", "commit"]].drop_duplicates()
     if len(stamps) != 1:
-        raise SystemExit(f"error: {OUT / 'shared_calibration.tsv'} mixes settings hashes or "
+        raise SystemExit(f"error: {rows_path} mixes settings hashes or "
                          f"commits ({stamps.to_dict('records')}); rerun make calibrate-shared.")
-    old = (OUT / "shared_calibration.md").read_text(encoding="utf-8")
+    old = md_path.read_text(encoding="utf-8")
     minutes = re.search(r"; (\d+) min on 2 cores", old)
     if minutes is None:
-        raise SystemExit(f"error: no run time in {OUT / 'shared_calibration.md'}; rerun "
-                         "make calibrate-shared.")
+        raise SystemExit(f"error: no run time in {md_path}; rerun make calibrate-shared.")
     stamp = stamps.iloc[0]
     pred = None
-    if (OUT / "shared_predictive.tsv").exists():
-        pred = pd.read_csv(OUT / "shared_predictive.tsv", sep="\t")
+    if pred_path.exists():
+        pred = pd.read_csv(pred_path, sep="\t")
         other = pred[["settings_hash", "commit"]].drop_duplicates()
         if len(other) != 1 or not (other.iloc[0] == stamp).all():
-            raise SystemExit(f"error: {OUT / 'shared_predictive.tsv'} is stamped otherwise "
-                             f"than {OUT / 'shared_calibration.tsv'}; rerun "
-                             "make calibrate-shared.")
-    text = _summary(rows, rows["cohort"].nunique(), str(stamp["settings_hash"]),
-                    str(stamp["commit"]), 60.0 * int(minutes.group(1)), pred)
-    write_text(OUT / "shared_calibration.md", text)
+            raise SystemExit(f"error: {pred_path} is stamped otherwise than {rows_path}; "
+                             "rerun make calibrate-shared.")
+    args = (rows, rows["cohort"].nunique(), str(stamp["settings_hash"]), str(stamp["commit"]),
+            60.0 * int(minutes.group(1)))
+    if f0n_truth is None:
+        text = _summary(*args, pred)
+    else:
+        if pred is None:
+            raise SystemExit(f"error: {pred_path} is missing; rerun make calibrate-shared-f0n.")
+        text = _variant_summary(*args, pred, f0n_truth, SCPGParams().f0n)
+    write_text(md_path, text)
     print(text)
     return 0
 
@@ -224,9 +286,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--summarise", action="store_true",
                     help="only rewrite the summary from the stored table (its stamp, "
                          "commit and cohorts; the run's minutes from the old summary)")
+    ap.add_argument("--f0n-truth", type=float, default=None, metavar="HZ",
+                    help="the variant f0n elsewhere: the cohorts' r0 law centred at HZ, "
+                         "the fit assuming the model's f0n")
     args = ap.parse_args(argv)
+    if args.f0n_truth is not None and not 0.3 <= args.f0n_truth <= 2.0:
+        raise SystemExit(f"error: --f0n-truth {args.f0n_truth} is not a pace in Hz "
+                         "(0.3-2.0); e.g. --f0n-truth 0.833333 for a 1.2 s normal stride")
     if args.summarise:
-        return _resummarise()
+        return _resummarise(args.f0n_truth)
     base, analysis, cleaning = SCPGParams(), AnalysisSettings(), CleaningSettings()
 
     def simulate(points):
@@ -235,12 +303,15 @@ def main(argv: list[str] | None = None) -> int:
 
     t0 = time.perf_counter()
     table = simulate(design_points(ENGINE.bounds(), ENGINE.design_points, SEED))
-    truth = {"gamma": base.gamma, "r0n/C": base.r0n / base.C, "B": base.B,
+    variant = args.f0n_truth is not None
+    # under the variant r0n, B and C have no truth in the fit's parameterisation
+    truth = {"gamma": base.gamma,
+             **({} if variant else {"r0n/C": base.r0n / base.C, "B": base.B}),
              **{f"A[{_label(p, m)}]": A for (p, m), A in PAPER_A.items()}}
     rows: list[dict] = []
     pred_rows: list[dict] = []
     for k in range(args.cohorts):
-        conds = _cohort(base, k, simulate)
+        conds = _cohort(base, k, simulate, args.f0n_truth)
         ems, medians = [], []
         for i, cond in enumerate(conds):
             local = local_design(cond, table, simulate, ENGINE, key=1000 + 100 * i)
@@ -273,15 +344,19 @@ def main(argv: list[str] | None = None) -> int:
     stamp = settings_hash({"engine": repr(ENGINE), "sampler": repr(SHARED),
                            "shared_design": repr(SHARED_DESIGN), "model": repr(base),
                            "analysis": repr(analysis), "cleaning": repr(cleaning),
-                           "cohorts": args.cohorts, "seed": SEED, "predictive_draws": DRAWS})
+                           "cohorts": args.cohorts, "seed": SEED, "predictive_draws": DRAWS,
+                           **({"f0n_truth": args.f0n_truth} if variant else {})})
     commit = _commit()
     out = pd.DataFrame(rows).assign(settings_hash=stamp, commit=commit)
     OUT.mkdir(parents=True, exist_ok=True)
     pred = pd.DataFrame(pred_rows).assign(settings_hash=stamp, commit=commit)
-    write_table(out, OUT / "shared_calibration.tsv")
-    write_table(pred, OUT / "shared_predictive.tsv")
-    text = _summary(out, args.cohorts, stamp, commit, seconds, pred)
-    write_text(OUT / "shared_calibration.md", text)
+    rows_path, pred_path, md_path = _files(variant)
+    write_table(out, rows_path)
+    write_table(pred, pred_path)
+    text = (_variant_summary(out, args.cohorts, stamp, commit, seconds, pred, args.f0n_truth,
+                             base.f0n) if variant
+            else _summary(out, args.cohorts, stamp, commit, seconds, pred))
+    write_text(md_path, text)
     print(text)
     return 0
 
