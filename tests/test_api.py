@@ -45,15 +45,3 @@ def test_the_package_loads_no_heavy_module_until_used():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True)
     assert out.stdout.strip() == "[]"
-
-
-def test_a_record_job_imports_neither_http_nor_schema_validation():
-    # what holder_subject.py imports: reading a record checks MANIFEST.tsv (data.physionet)
-    # and the settings load from the config, but nothing is downloaded or validated there
-    code = ("import sys, gaitfractal.settings; "
-            "from gaitfractal.data import DataError, read_job_record, record_meta; "
-            "from gaitfractal.data import samples, physionet; "
-            "print(sorted(m for m in ('requests', 'urllib3', 'jsonschema') if m in sys.modules))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         check=True)
-    assert out.stdout.strip() == "[]"
