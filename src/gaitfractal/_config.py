@@ -22,6 +22,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import Field, asdict, fields
 from typing import Any, ClassVar
 
+import jsonschema
 import yaml
 
 __all__ = ["ConfigGroup", "check_config", "cli_value", "coerce", "config_fields", "config_schema",
@@ -389,8 +390,6 @@ def check_config(config: Mapping[str, Any], schema: Mapping[str, Any],
         problems.append(f"config key {key} is given without a value ({key}=); give one, or "
                         f"leave the key out for its default {known[key].get('default')!r}"
                         + (f" ({desc})" if desc else ""))
-    import jsonschema  # here: the Snakefile validates, the jobs need not import it (0.05 s)
-
     validator = jsonschema.Draft202012Validator({**schema, "additionalProperties": True})
     rest = {k: v for k, v in config.items() if k not in empty}
     for err in sorted(validator.iter_errors(rest), key=lambda e: list(e.path)):

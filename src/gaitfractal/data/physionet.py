@@ -23,16 +23,14 @@ from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path, PurePosixPath
-from typing import TYPE_CHECKING
+
+import requests
+from requests.adapters import HTTPAdapter
+from urllib3.exceptions import ReadTimeoutError
+from urllib3.util.retry import Retry
 
 from gaitfractal.io import write_text
 from gaitfractal.settings import DownloadSettings
-
-# requests (with urllib3) is imported where a download happens: every pipeline job imports
-# this module (MANIFEST checks) and most never download (0.06 s each)
-if TYPE_CHECKING:
-    import requests
-    from urllib3.util.retry import Retry
 
 __all__ = [
     "ChecksumError",
@@ -200,7 +198,6 @@ def _decode_index(data: bytes, url: str) -> str:
 
 def _capped_retry(cap: float, log: Callable[[str], None]) -> type[Retry]:
     """A Retry that honours Retry-After up to ``cap`` seconds, and says so."""
-    from urllib3.util.retry import Retry
 
     class CappedRetry(Retry):
         def get_retry_after(self, response):
@@ -234,9 +231,6 @@ class _Source:
         self.deadline = deadline
         self.session: requests.Session | None = None
         if self.mirror is None:
-            import requests
-            from requests.adapters import HTTPAdapter
-
             retry = _capped_retry(retry_after_max, log)(
                 total=retries, connect=retries, read=retries, status=retries,
                 backoff_factor=backoff, status_forcelist=_RETRIED_STATUS,
@@ -277,9 +271,6 @@ class _Source:
             yield from iter(lambda: fh.read(_CHUNK), b"")
 
     def _get(self, url: str) -> requests.Response:
-        import requests
-        from urllib3.exceptions import ReadTimeoutError
-
         try:
             return self.session.get(url, stream=True, timeout=self.timeout)
         except requests.exceptions.RetryError as err:
@@ -317,8 +308,6 @@ class _Source:
         if self.mirror is not None:
             yield from self._mirror_chunks(rel)
             return
-        import requests
-
         url = self.url(rel)
         start = time.monotonic()
         resp = self._get(url)

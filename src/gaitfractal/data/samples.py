@@ -46,6 +46,7 @@ from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 from typing import Any, Literal
 
+import jsonschema
 import numpy as np
 import pandas as pd
 
@@ -229,8 +230,6 @@ def _schema_problems(row: Mapping[str, Any], schema: Mapping[str, Any], *,
                      skip: set[str] = frozenset()) -> list[str]:
     """The schema's problems with a typed row, but for the columns in ``skip`` (already
     refused for their type or vocabulary)."""
-    import jsonschema  # here: only the sample sheet's rule validates rows (0.05 s a job)
-
     validator = jsonschema.Draft202012Validator(schema)
     out = []
     for err in sorted(validator.iter_errors({k: v for k, v in row.items() if k not in skip}),
