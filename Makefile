@@ -38,7 +38,8 @@ all: reproduce
 
 ## List the targets (this text); variables: CONFIG="key=value ...", JOBS=2, PYTHON=python3.11
 help:
-	@awk '/^## /{doc=substr($$0, 4); next} /^# /{next} /^[a-z][a-z-]*:/{if (doc) {split($$0, t, ":"); \
+	@awk '/^## /{doc = doc ? doc " " substr($$0, 4) : substr($$0, 4); next} /^# /{next} \
+	  /^[a-z][a-z0-9-]*:/{if (doc) {split($$0, t, ":"); \
 	  printf "  make %-10s %s\n", t[1], doc}; doc=""; next} {doc=""}' $(MAKEFILE_LIST)
 
 $(STAMP): environment.lock pyproject.toml
