@@ -165,7 +165,7 @@ calibrate-shared: $(STAMP)
 	@$(T0); $(JOBENV) $(BIN)/python benchmarks/study_shared.py; $(TSAVE)
 
 ## The shared fit under a reading it does not assume, f0n elsewhere (8 cohorts whose r0 law
-## centres on a 1.2 s normal stride; results/model/shared_calibration_f0n.md, about 40 min)
+## centres on a 1.2 s normal stride; results/model/shared_calibration_f0n.md, 30 min at f643867)
 calibrate-shared-f0n: TNAME = calibrate-shared-f0n
 calibrate-shared-f0n: $(STAMP)
 	@$(T0); $(JOBENV) $(BIN)/python benchmarks/study_shared.py --f0n-truth 0.833333 --cohorts 8; $(TSAVE)

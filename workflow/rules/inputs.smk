@@ -165,9 +165,7 @@ def get_subject_files(wildcards):
     subject's Hölder job alone)."""
     root = data_root(wildcards.database)
     return [
-        f"{root}/{f}"
-        for row in subject_rows(wildcards).itertuples()
-        for f in record_files(row.file, row.format, config["wfdb_annotation"])
+        f"{root}/{f}" for rec in get_subject_records(wildcards) for f in rec["files"]
     ]
 
 

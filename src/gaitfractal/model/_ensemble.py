@@ -101,7 +101,6 @@ def paired_batch(
     >>> all(np.array_equal(batch[0][w], one[w]) for w in one)
     True
     """
-    freqs_of: list[NDArray[np.float64]] = []
     walks: list[tuple[int, str, NDArray[np.float64], SCPGParams]] = []
     for r, (base, A, lengths, rng) in enumerate(runs):
         if set(A) != set(lengths):
@@ -109,7 +108,6 @@ def paired_batch(
                              f"{sorted(lengths)}")
         n_max = max(int(n) for n in lengths.values())
         freqs = inner_frequencies(base, n_max + base.transient, rng)
-        freqs_of.append(freqs)
         walks.extend((r, walk, freqs[: int(lengths[walk]) + base.transient],
                       dataclasses.replace(base, A=float(a))) for walk, a in A.items())
     strides = simulate_batch([f for _, _, f, _ in walks], [q for _, _, _, q in walks])
