@@ -1,14 +1,21 @@
 # gaitfractal: one-command set-up and runs. Every target bootstraps .venv from
-# environment.lock (hash-pinned) when it is missing or older than the lock. The packages
-# are byte-compiled at install, on every core (compileall -j0; pip's own compile is
-# serial): where PYTHONDONTWRITEBYTECODE is set (this project's CI) nothing is cached
-# later, so without it every Snakemake job would compile its imports anew (about 5 s a
-# job instead of 1). Third-party warnings while compiling (MFDFA's docstring escapes)
-# are not shown.
+# environment.lock (hash-pinned) when it is missing or older than the lock: pip installs
+# the lock's uv (its hashes checked), and uv installs the rest of the lock, hash-checked
+# too (about 5 s where pip takes 35: docs/method.md §6.2); INSTALLER=pip, or a machine
+# with no uv wheel, installs the rest of the lock with pip. The packages are byte-compiled at
+# install, on every core (compileall -j0; the installers' own compile is serial or
+# includes the packages' test suites, a third of the files, which no job imports): where
+# PYTHONDONTWRITEBYTECODE is set (this project's CI) nothing is cached later, so without
+# it every Snakemake job would compile its imports anew (about 5 s a job instead of 1).
+# Third-party warnings while compiling (MFDFA's docstring escapes) are not shown.
 PYTHON ?= python3.11
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
+# How .venv is installed from environment.lock: uv (falls back to pip) or pip
+INSTALLER ?= uv
+PIP    := $(BIN)/python -m pip install --quiet --disable-pip-version-check --no-compile
+UV     := $(BIN)/uv pip install --quiet --python $(BIN)/python
 JOBS   ?= 2
 # Extra config overrides, e.g. make reproduce CONFIG="mirror=/srv/physionet/files"
 CONFIG ?=
@@ -36,7 +43,8 @@ TSAVE    = rc=$$?; mkdir -p $(TIMINGS); [ $$rc -ne 0 ] || echo $$(( $$(date +%s)
 
 all: reproduce
 
-## List the targets (this text); variables: CONFIG="key=value ...", JOBS=2, PYTHON=python3.11
+## List the targets (this text); variables: CONFIG="key=value ...", JOBS=2, PYTHON=python3.11,
+## INSTALLER=uv (or pip)
 help:
 	@awk '/^## /{doc = doc ? doc " " substr($$0, 4) : substr($$0, 4); next} /^# /{next} \
 	  /^[a-z][a-z0-9-]*:/{if (doc) {split($$0, t, ":"); \
@@ -44,10 +52,17 @@ help:
 
 $(STAMP): environment.lock pyproject.toml
 	@command -v $(PYTHON) >/dev/null || { echo "error: $(PYTHON) not found; install Python 3.11 or run 'make PYTHON=/path/to/python3.11 ...'" >&2; exit 1; }
-	@$(T0); set -e; $(PYTHON) -m venv $(VENV) && \
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-compile --require-hashes -r environment.lock && \
-	$(BIN)/python -W ignore -m compileall -q -j0 $$($(BIN)/python -c 'import sysconfig; print(sysconfig.get_path("purelib"))') && \
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e . ; \
+	@case "$(INSTALLER)" in uv|pip) ;; *) echo "error: INSTALLER=$(INSTALLER); use uv or pip" >&2; exit 1;; esac
+	@$(T0); set -e; rm -rf $(VENV); $(PYTHON) -m venv $(VENV); \
+	awk '/^uv==/ {u = 1} {print > (u ? "$(VENV)/uv.lock" : "$(VENV)/pip.lock")} \
+	  u && !/\\$$/ {u = 0}' environment.lock; \
+	if [ "$(INSTALLER)" = uv ] && $(PIP) --require-hashes --no-deps -r $(VENV)/uv.lock && [ -x $(BIN)/uv ]; then \
+	  $(UV) --require-hashes -r environment.lock && $(UV) --no-deps --no-build-isolation -e .; \
+	else \
+	  [ "$(INSTALLER)" = pip ] || echo "note: uv could not be installed here; installing with pip (slower)" >&2; \
+	  $(PIP) --require-hashes -r $(VENV)/pip.lock && $(PIP) --no-deps --no-build-isolation -e .; \
+	fi; \
+	$(BIN)/python -W ignore -m compileall -q -j0 -x '/tests?/' $$($(BIN)/python -c 'import sysconfig; print(sysconfig.get_path("purelib"))'); \
 	mkdir -p $(TIMINGS); echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/install.s
 	@touch $(STAMP)
 
@@ -185,9 +200,9 @@ lint: $(STAMP)
 	then cat .snakemake-lint.txt; rm -f .snakemake-lint.txt; exit 1; fi
 	@rm -f .snakemake-lint.txt; echo "snakemake --lint: no lints but the deliberate one (no conda envs)"
 
-## Regenerate environment.lock from requirements.in (needs uv: pip install uv)
+## Regenerate environment.lock from requirements.in (with the venv's uv, else uv on PATH)
 lock:
-	uv pip compile --generate-hashes --python-version 3.11 requirements.in -o environment.lock
+	$(or $(wildcard $(BIN)/uv),uv) pip compile --generate-hashes --python-version 3.11 requirements.in -o environment.lock
 
 ## Remove results/*/, logs and Snakemake's state (downloads in data/ are kept)
 clean:
