@@ -1,7 +1,7 @@
 """Where the demo's shared fit puts gamma, and why (docs/method.md §4.3): checks on the
 demo's own run (``make demo`` first), each on the pipeline's emulators and data.
 
-1. The reported shared fit, rebuilt from the run's files as ``fit_shared.py`` builds it
+1. The reported shared fit, rebuilt from the run's files as ``fit_shared_sample.py`` builds it
    (the check that this study reads the run it names).
 2. The profile likelihood of gamma (the other ten parameters maximised, no prior) and its
    95 % likelihood-ratio interval.

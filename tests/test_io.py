@@ -13,7 +13,13 @@ import pandas as pd  # noqa: E402
 import pytest  # noqa: E402
 
 from gaitfractal.figures import holder_histogram_figure, save_figure  # noqa: E402
-from gaitfractal.io import exit_job, read_table, write_table  # noqa: E402
+from gaitfractal.io import (  # noqa: E402
+    exit_job,
+    read_handoff,
+    read_table,
+    write_handoff,
+    write_table,
+)
 
 
 def panels():
@@ -62,6 +68,20 @@ def test_tables_round_trip_with_text_subjects_and_no_temporary_left(tmp_path):
     assert back.subject.tolist() == ["01", "2"]
     assert back.x.iloc[1] == float("%.10g" % (1 / 3))
     assert [p.name for p in tmp_path.iterdir()] == ["t.tsv"]
+
+
+def test_a_handoff_reads_back_equal_with_no_temporary_left(tmp_path):
+    import numpy as np
+
+    obj = {"samples": np.random.default_rng(1).normal(size=(50, 4)),
+           "summary": pd.DataFrame({"param": ["gamma"], "median": [0.02]}),
+           "covariance": {"slow-free": "data"}}
+    write_handoff(obj, tmp_path / "fit.pickle")
+    back = read_handoff(tmp_path / "fit.pickle")
+    assert np.array_equal(back["samples"], obj["samples"])  # the same floats, bit for bit
+    pd.testing.assert_frame_equal(back["summary"], obj["summary"])
+    assert back["covariance"] == obj["covariance"]
+    assert [p.name for p in tmp_path.iterdir()] == ["fit.pickle"]
 
 
 def test_stamps_read_back_as_text_even_when_all_digits(tmp_path):

@@ -103,6 +103,7 @@ def test_fit_shared_target(umwdb_run, umwdb_copy):
     ran = jobs_run(proc)
     # switching the shared fit on reruns nothing but the record of the configuration
     assert ran.get("fit_shared") == 1 and "fit" not in ran and "holder_subject" not in ran, ran
+    assert ran.get("fit_shared_sample") == 1, ran  # its sampler, a job of its own
     assert "engine_design" not in ran and "engine_local" not in ran, ran  # designs reused
     # its own refinement: drawn in one job, simulated in fit_shared_jobs, joined in one
     assert ran.get("engine_shared_points") == 1 and ran.get("engine_shared_local") == 1, ran
@@ -130,11 +131,12 @@ def test_fit_shared_target(umwdb_run, umwdb_copy):
     again = run_snakemake(work, *umwdb_run.config, *SHARED, "fit_ci=0.9", targets=fits)
     assert again.returncode == 0, again.stderr[-3000:]
     ran = jobs_run(again)
-    assert ran.get("fit_shared") == 1 and ran.get("fit") == 1, ran
+    assert ran.get("fit_shared") == ran.get("fit_shared_sample") == ran.get("fit") == 1, ran
     assert not {"engine_shared_points", "engine_shared_chunk", "engine_shared_local",
                 "engine_local"} & set(ran), ran
-    # the chunks are temporary: the joined design is what stays
+    # the chunks and the sampler's handoff are temporary: the joined design is what stays
     assert not list((work / "results" / "umwdb" / "engine").glob("shared/chunk-*.tsv"))
+    assert not (work / "results" / "umwdb" / "engine" / "shared_sampled.pickle").exists()
 
 
 def test_calibrate_target_and_the_synthetic_mirror(tmp_path):

@@ -3,7 +3,10 @@
 Tables are tab-separated with a fixed float format; ``subject`` is always read as text
 (ids like ``01`` stay as they are). Every writer goes through a temporary name beside the
 target and ``os.replace``, so an interrupted run never leaves a partial output. Figures
-are saved by :func:`gaitfractal.figures.save_figure`, through :func:`atomic_path`.
+are saved by :func:`gaitfractal.figures.save_figure`, through :func:`atomic_path`. A
+fit handed from one job of a run to the next (the shared fit's posterior, sampled on one
+core, to its predictive check on two) goes through :func:`write_handoff`: a pickle, never
+a result (the rule marks it temporary).
 """
 
 from __future__ import annotations
@@ -11,6 +14,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import pickle
 import subprocess
 import sys
 from collections.abc import Mapping
@@ -19,8 +23,8 @@ from typing import Any, NoReturn
 
 import pandas as pd
 
-__all__ = ["atomic_path", "exit_job", "git_commit", "read_table", "settings_hash", "source_hash",
-           "write_table", "write_text"]
+__all__ = ["atomic_path", "exit_job", "git_commit", "read_handoff", "read_table", "settings_hash",
+           "source_hash", "write_handoff", "write_table", "write_text"]
 
 #: Columns always read as strings (subject ids; the stamps of stored results, whose hex
 #: digits may all be decimal ones).
@@ -52,6 +56,22 @@ def write_table(df: pd.DataFrame, path: str | os.PathLike, *,
     """Write a tab-separated table atomically with a fixed float format."""
     write_text(path, df.to_csv(sep="\t", index=False, float_format=float_format,
                                lineterminator="\n"))
+
+
+def write_handoff(obj: Any, path: str | os.PathLike) -> None:
+    """Pickle ``obj`` to ``path`` atomically: what one job of a run hands to the next, read
+    back by :func:`read_handoff` with the same code (not a stored result)."""
+    tmp = atomic_path(path)
+    with open(tmp, "wb") as f:
+        pickle.dump(obj, f, protocol=pickle.HIGHEST_PROTOCOL)
+    os.replace(tmp, path)
+
+
+def read_handoff(path: str | os.PathLike) -> Any:
+    """The object :func:`write_handoff` wrote to ``path`` (a file this run's own jobs
+    wrote: unpickling runs code, so never point it at a file from elsewhere)."""
+    with open(path, "rb") as f:
+        return pickle.load(f)
 
 
 def settings_hash(values: Mapping[str, Any]) -> str:

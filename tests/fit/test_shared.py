@@ -181,7 +181,7 @@ def test_a_smaller_t_exponent_widens_the_shared_intervals(toy_fits):
 
 def test_the_first_fit_table_round_trips_exactly_and_gives_the_same_start(toy_fits, tmp_path):
     """The reported shared fit starts from the first fit's stored medians and draws
-    (engine_shared_points.py writes them, fit_shared.py reads them): the stored floats
+    (engine_shared_points.py writes them, fit_shared_sample.py reads them): the stored floats
     must come back bit for bit, or a rerun would not be byte-identical."""
     table, conds, locals_, per_condition = toy_fits
     ems = [condition_emulator(t, table, SETTINGS) for t in locals_]

@@ -10,7 +10,7 @@
 # max RSS x 2, rounded up to 100 MB (at least 500); runtime = the longer wall time x 3,
 # rounded up to whole minutes (at least 5). fit simulates its predictive check's series
 # on one core (it runs beside the shared refinement's jobs); fit_shared, last on the
-# demo's path, on two.
+# demo's path, on two (fit_shared_sample, split from it, keeps its resources).
 
 
 rule fit:
@@ -145,8 +145,9 @@ rule paper_model_md:
 # Optional (fit_shared=true): gamma, r0n, B and C common to the six conditions, A per
 # condition, as one joint likelihood on the conditions' emulators refined around its
 # first posterior (engine_shared_points, engine_shared_local: engine.smk; docs/method.md
-# §4.3).
-rule fit_shared:
+# §4.3), in two jobs: the serial sampler on one core (the run's last figures use the
+# other), then the predictive check's simulations on two and the outputs.
+rule fit_shared_sample:
     input:
         unpack(get_fit_input),
         design=expand(
@@ -158,6 +159,35 @@ rule fit_shared:
         shared_local=f"{ENGINE}/shared_local.tsv",
         shared_first=f"{ENGINE}/shared_first.tsv",
     output:
+        posterior=temp(f"{ENGINE}/shared_sampled.pickle"),
+        emulator="results/{database}/tables/fit_shared_emulator.tsv",
+    log:
+        "logs/fit/{database}-fit_shared_sample.log",
+    benchmark:
+        "logs/benchmarks/fit/{database}-fit_shared_sample.tsv"
+    wildcard_constraints:
+        database=PACE_DATABASES,
+    priority: 20
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=15,
+    params:
+        engine=EngineSettings.subset(config),
+        design=EngineSettings.design_subset(config),
+        fit=FitSettings.subset(config, shared=True),
+        model=model_keys(),
+        analysis=analysis_keys(),
+        cleaning=CleaningSettings.subset(config),
+    script:
+        "../scripts/fit_shared_sample.py"
+
+
+rule fit_shared:
+    input:
+        unpack(get_fit_input),
+        posterior=f"{ENGINE}/shared_sampled.pickle",
+    output:
         params=report(
             "results/{database}/tables/fit_shared.tsv",
             caption="../report/fit_shared.rst",
@@ -165,7 +195,6 @@ rule fit_shared:
             labels={"table": "shared parameters (joint fit)"},
         ),
         draws=f"{ENGINE}/shared_posterior.tsv",
-        emulator="results/{database}/tables/fit_shared_emulator.tsv",
         summary="results/{database}/tables/fit_shared.md",
         figure=report(
             "results/{database}/figures/fit_shared.png",
@@ -186,7 +215,6 @@ rule fit_shared:
         runtime=15,
     params:
         engine=EngineSettings.subset(config),
-        design=EngineSettings.design_subset(config),
         fit=FitSettings.subset(config, shared=True),
         model=model_keys(),
         analysis=analysis_keys(),

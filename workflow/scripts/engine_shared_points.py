@@ -1,7 +1,7 @@
 """The shared fit's refinement design, drawn: the shared fit on the conditions' own
 emulators, then, for every condition, the design points around that joint posterior and
 the held-out replicates at its draws (docs/method.md §4.3). engine_shared_local.py
-simulates them on every core; the shared fit (fit_shared.py) is sampled again on their
+simulates them on every core; the shared fit (fit_shared_sample.py) is sampled again on their
 emulators, started from the first fit's medians and draws (written beside them). This
 job is serial, so the scheduler runs another beside it."""
 
