@@ -285,10 +285,12 @@ def get_multifractal_inputs(wildcards):
 
 
 # --- cluster resources ------------------------------------------------------------------
-# The longest time one record took in holder_record's per-record jobs in the demo (default
-# surrogates_n = 100), in seconds; a record's time grows linearly with surrogates_n
-# (workflow/rules/holder.smk).
-HOLDER_RECORD_MAX_SECONDS = 43
+# A record's share of the longest holder_subject job in four demos at a8a142a (default
+# surrogates_n = 100; 10.9 s for a subject's 6 records, the others 7.6-9.8 s), in seconds;
+# a record's time grows linearly with surrogates_n (make test-slurm's sweep: 62-69 s for a
+# subject's 6 records at surrogates_n = 1000; workflow/rules/holder.smk). Was 43 s, from
+# the per-record jobs of before, which requested 13 min a subject (129 at 1000).
+HOLDER_RECORD_MAX_SECONDS = 1.8
 
 
 def holder_runtime(wildcards):
