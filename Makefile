@@ -2,7 +2,9 @@
 # environment.lock (hash-pinned) when it is missing or older than the lock: pip installs
 # the lock's uv (its hashes checked), and uv installs the rest of the lock, hash-checked
 # too (about 5 s where pip takes 35: docs/method.md §6.2); INSTALLER=pip, or a machine
-# with no uv wheel, installs the rest of the lock with pip. The packages are byte-compiled at
+# with no uv wheel, installs the rest of the lock with pip. Any failed step stops the
+# install with its error and leaves no stamp (the next target starts again from an empty
+# .venv). The packages are byte-compiled at
 # install, on every core (compileall -j0; the installers' own compile is serial or
 # includes the packages' test suites, a third of the files, which no job imports): where
 # PYTHONDONTWRITEBYTECODE is set (this project's CI) nothing is cached later, so without
@@ -57,10 +59,12 @@ $(STAMP): environment.lock pyproject.toml
 	awk '/^uv==/ {u = 1} {print > (u ? "$(VENV)/uv.lock" : "$(VENV)/pip.lock")} \
 	  u && !/\\$$/ {u = 0}' environment.lock; \
 	if [ "$(INSTALLER)" = uv ] && $(PIP) --require-hashes --no-deps -r $(VENV)/uv.lock && [ -x $(BIN)/uv ]; then \
-	  $(UV) --require-hashes -r environment.lock && $(UV) --no-deps --no-build-isolation -e .; \
+	  $(UV) --require-hashes -r environment.lock; \
+	  $(UV) --no-deps --no-build-isolation -e .; \
 	else \
-	  [ "$(INSTALLER)" = pip ] || echo "note: uv could not be installed here; installing with pip (slower)" >&2; \
-	  $(PIP) --require-hashes -r $(VENV)/pip.lock && $(PIP) --no-deps --no-build-isolation -e .; \
+	  if [ "$(INSTALLER)" = uv ]; then echo "note: uv could not be installed here; installing with pip (slower)" >&2; fi; \
+	  $(PIP) --require-hashes -r $(VENV)/pip.lock; \
+	  $(PIP) --no-deps --no-build-isolation -e .; \
 	fi; \
 	$(BIN)/python -W ignore -m compileall -q -j0 -x '/tests?/' $$($(BIN)/python -c 'import sysconfig; print(sysconfig.get_path("purelib"))'); \
 	mkdir -p $(TIMINGS); echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/install.s
