@@ -4,11 +4,11 @@
 # too (about 5 s where pip takes 35: docs/method.md §6.2); INSTALLER=pip, or a machine
 # with no uv wheel, installs the rest of the lock with pip. Any failed step stops the
 # install with its error and leaves no stamp (the next target starts again from an empty
-# .venv). The packages are byte-compiled at
-# install, on every core (compileall -j0; the installers' own compile is serial or
-# includes the packages' test suites, a third of the files, which no job imports): where
-# PYTHONDONTWRITEBYTECODE is set (this project's CI) nothing is cached later, so without
-# it every Snakemake job would compile its imports anew (about 5 s a job instead of 1).
+# .venv). The packages are byte-compiled at install, on every core (compileall -j0; the
+# installers' own compile is serial or includes the packages' test suites, a third of the
+# files, which no job imports): where PYTHONDONTWRITEBYTECODE is set (this project's CI)
+# nothing is cached later, so without it every Snakemake job would compile its imports
+# anew (about 5 s a job instead of 1).
 # Third-party warnings while compiling (MFDFA's docstring escapes) are not shown.
 PYTHON ?= python3.11
 VENV   := .venv
