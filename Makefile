@@ -41,7 +41,7 @@ TIMINGS := results/timings
 T0      := t0=$$(date +%s)
 TSAVE    = rc=$$?; mkdir -p $(TIMINGS); [ $$rc -ne 0 ] || echo $$(( $$(date +%s) - t0 )) > $(TIMINGS)/$(or $(TNAME),$@).s; exit $$rc
 
-.PHONY: all help reproduce demo demo-study calibrate calibrate-shared calibrate-shared-f0n test test-slurm bench levels report refresh readme config lint lock clean
+.PHONY: all help reproduce demo demo-study time-demo calibrate calibrate-shared calibrate-shared-f0n test test-slurm bench levels report refresh readme config lint lock clean
 
 all: reproduce
 
@@ -153,6 +153,7 @@ readme: $(STAMP)
 	  [ -f $(TIMINGS)/$$f.s ] && awk -v t=$$f '{d = t; sub(/^reproduce-/, "", d); \
 	  name = t == "install" ? "venv install" : t ~ /^reproduce-/ ? "make reproduce (database " d ")" : "make " t; \
 	  printf "- %s: %d min %02d s\n", name, $$1 / 60, $$1 % 60}' $(TIMINGS)/$$f.s; done; \
+	  if [ -f $(TIMINGS)/demo_against.md ]; then echo; cat $(TIMINGS)/demo_against.md; fi; \
 	  true; } > $(TIMINGS)/timings.md
 	$(PASTE) README.md $(TIMINGS)/timings.md --block timings
 
@@ -171,6 +172,11 @@ test-slurm: $(STAMP)
 ## Speed benchmarks (ratios against references timed in the same run; results/bench/*.md)
 bench: $(STAMP)
 	$(JOBENV) $(BIN)/python benchmarks/run_all.py
+
+# (PAIRS pairs of runs in ABBA order, default 2; results/timings/demo_against.md)
+## make demo's time from fresh clones against BASE's (default 67120ab; about 25 min)
+time-demo: $(STAMP)
+	$(BIN)/python benchmarks/time_demo.py $(if $(BASE),--base $(BASE)) $(if $(PAIRS),--pairs $(PAIRS)) --jobs $(JOBS)
 
 ## The demo's shared gamma read five ways, and each condition's emulator scored finely
 ## (after make demo; results/synthetic/shared_study.md, about 3 min on 2 cores)
