@@ -140,8 +140,13 @@ def time_one(label: str, commit: str, workdir: Path, name: str, jobs: int,
     """Clone, check out ``commit``, run ``make demo`` and time it; the clone is removed."""
     clone = workdir / name
     log = workdir / f"{name}.log"
-    subprocess.run(["git", "clone", "-q", str(REPO), str(clone)], check=True)
-    _git("checkout", "-q", commit, cwd=clone)
+    try:
+        subprocess.run(["git", "clone", "-q", str(REPO), str(clone)], check=True)
+        _git("checkout", "-q", commit, cwd=clone)
+    except subprocess.CalledProcessError as err:
+        raise SystemExit(f"error: could not clone {REPO} at {commit} into {clone} "
+                         f"({err}); is there room in {workdir}? (--workdir picks another "
+                         "folder)") from None
     start = time.monotonic()
     with open(log, "w") as out:
         rc = subprocess.run(["make", "demo", f"JOBS={jobs}"], cwd=clone, env=dict(env),
