@@ -89,16 +89,13 @@ def summary(runs: Sequence[Run], *, head: str, base: str, n_cores: int) -> str:
              "| run | commit | total | install | demo |", "|---|---|---|---|---|"]
     lines += [f"| {i + 1} | {r.commit} | {minutes(r.total)} | {minutes(r.install)} | "
               f"{minutes(r.demo)} |" for i, r in enumerate(runs)]
-    sums = {}
-    for side in ("head", "base"):
-        mine = [r for r in runs if r.label == side]
-        sums[side] = (sum(r.total for r in mine),
-                      None if any(r.demo is None for r in mine) else sum(r.demo for r in mine))
-    ratio = sums["head"][0] / sums["base"][0]
+    head_runs = [r for r in runs if r.label == "head"]
+    base_runs = [r for r in runs if r.label == "base"]
+    ratio = sum(r.total for r in head_runs) / sum(r.total for r in base_runs)
     lines += ["", f"- total, head / base: {ratio:.3f}"]
-    if sums["head"][1] is not None and sums["base"][1] is not None:
-        lines.append(f"- the demo alone (no install), head / base: "
-                     f"{sums['head'][1] / sums['base'][1]:.3f}")
+    if all(r.demo is not None for r in runs):
+        demo_ratio = sum(r.demo for r in head_runs) / sum(r.demo for r in base_runs)
+        lines.append(f"- the demo alone (no install), head / base: {demo_ratio:.3f}")
     return "\n".join(lines) + "\n"
 
 
